@@ -1,0 +1,47 @@
+//! Options shared by every subcommand: `--set NAME=VALUE` and `--json`.
+
+use crate::model::VehicleParams;
+use clap::Args as ClapArgs;
+
+/// Vehicle overrides and output format.
+#[derive(Debug, Clone, ClapArgs)]
+pub struct Common {
+    /// Override a parameter, e.g. `--set geometry.lf=1.5` (repeatable; same names as the FMU).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Print a machine-readable JSON result on stdout instead of the text report.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl Common {
+    /// Table 1 defaults with every `--set` applied; the first bad one is the error.
+    pub fn vehicle(&self) -> Result<VehicleParams, String> {
+        let mut p = VehicleParams::default();
+        for (name, value) in self.overrides()? {
+            if p.get(&name).is_some() {
+                p.set(&name, value).map_err(|e| e.to_string())?;
+            } else {
+                return Err(crate::model::ParamError::Unknown(name).to_string());
+            }
+        }
+        Ok(p)
+    }
+
+    /// The `--set` pairs, parsed.
+    pub fn overrides(&self) -> Result<Vec<(String, f64)>, String> {
+        self.set.iter().map(|s| parse_assignment(s)).collect()
+    }
+}
+
+/// Parses `NAME=VALUE` with a numeric value.
+pub fn parse_assignment(s: &str) -> Result<(String, f64), String> {
+    let (name, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("--set expects NAME=VALUE, got '{s}'"))?;
+    let v: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("--set {name}: '{value}' is not a number"))?;
+    Ok((name.trim().to_string(), v))
+}

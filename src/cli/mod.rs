@@ -1,0 +1,33 @@
+//! The `fullcar` command line: one module per subcommand.
+
+pub mod common;
+pub mod frf;
+pub mod modes;
+
+use clap::{Parser, Subcommand};
+
+/// Reproduces Mondin et al. (CILAMCE 2024) and builds the FullCar FMU.
+#[derive(Debug, Parser)]
+#[command(name = "fullcar", version, about)]
+pub struct Cli {
+    /// What to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Natural frequencies and mode shapes (paper Table 2) beside the paper's values.
+    Modes(modes::Args),
+    /// Seat transmissibility (paper Figure 3): CSV and SVG plot.
+    Frf(frf::Args),
+}
+
+/// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
+pub fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Modes(a) => modes::run(&a),
+        Command::Frf(a) => frf::run(&a),
+    }
+}

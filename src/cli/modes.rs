@@ -1,0 +1,13 @@
+//! `fullcar modes`. To be written.
+use super::common::Common;
+/// Arguments of `modes`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    /// Shared options.
+    pub common: Common,
+}
+/// Runs `modes`.
+pub fn run(_a: &Args) -> Result<(), String> {
+    Err("not yet implemented".into())
+}

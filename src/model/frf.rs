@@ -1,0 +1,1 @@
+//! Frequency response (paper Figure 3). To be written.

@@ -1,0 +1,247 @@
+//! Vehicle parameters (paper Table 1) with validation.
+//!
+//! One table, [`PARAMETERS`], names every quantity once: the CLI's `--set NAME=VALUE` and the FMU's
+//! parameter variables use the same names, and validation reads its allowed range from it.
+
+use std::fmt;
+
+/// Which values a parameter accepts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Range {
+    /// Finite and strictly positive (masses, inertias, stiffnesses, lengths).
+    Positive,
+    /// Finite and zero or positive (dampings).
+    NonNegative,
+    /// Any finite value (signed seat offsets).
+    Finite,
+}
+
+impl Range {
+    /// Whether `v` lies in the range.
+    pub fn contains(self, v: f64) -> bool {
+        v.is_finite()
+            && match self {
+                Range::Positive => v > 0.0,
+                Range::NonNegative => v >= 0.0,
+                Range::Finite => true,
+            }
+    }
+
+    /// Human-readable description, used in error messages.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Range::Positive => "finite and > 0",
+            Range::NonNegative => "finite and >= 0",
+            Range::Finite => "finite",
+        }
+    }
+}
+
+/// Static description of one vehicle parameter.
+#[derive(Debug, Clone, Copy)]
+pub struct ParamInfo {
+    /// Public name (CLI `--set` and FMU variable name).
+    pub name: &'static str,
+    /// The paper's symbol (Table 1).
+    pub symbol: &'static str,
+    /// SI unit, as declared in the FMU's UnitDefinitions.
+    pub unit: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// Table 1 value as printed.
+    pub default: f64,
+    /// Accepted values.
+    pub range: Range,
+}
+
+macro_rules! vehicle_params {
+    ($( $field:ident, $name:literal, $sym:literal, $unit:literal, $default:expr, $range:ident, $desc:literal; )*) => {
+        /// The full-car model's physical parameters, SI units.
+        ///
+        /// `Default` is paper Table 1 exactly as printed (lf = 1.55 m). The paper's Table 2 was
+        /// evidently computed with lf = 1.50 m; see [`VehicleParams::paper_table2`].
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub struct VehicleParams {
+            $( #[doc = $desc] pub $field: f64, )*
+        }
+
+        /// Every vehicle parameter, in declaration order.
+        pub const PARAMETERS: &[ParamInfo] = &[
+            $( ParamInfo { name: $name, symbol: $sym, unit: $unit, description: $desc,
+                           default: $default, range: Range::$range }, )*
+        ];
+
+        impl Default for VehicleParams {
+            fn default() -> Self {
+                Self { $( $field: $default, )* }
+            }
+        }
+
+        impl VehicleParams {
+            /// Value of the parameter called `name`, if there is one.
+            pub fn get(&self, name: &str) -> Option<f64> {
+                match name {
+                    $( $name => Some(self.$field), )*
+                    _ => None,
+                }
+            }
+
+            /// Mutable slot of the parameter called `name` (no validation; see [`Self::set`]).
+            fn slot(&mut self, name: &str) -> Option<&mut f64> {
+                match name {
+                    $( $name => Some(&mut self.$field), )*
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+
+vehicle_params! {
+    seat_m,        "seat.m",         "m1",     "kg",     100.0,   Positive,    "Mass of the driver's seat with its occupant (m1)";
+    seat_k,        "seat.k",         "k1",     "N/m",    98935.0, Positive,    "Seat stiffness (k1)";
+    seat_c,        "seat.c",         "c1",     "N.s/m",  615.0,   NonNegative, "Seat damping (c1)";
+    seat_x,        "seat.x",         "ls",     "m",      0.234,   Finite,      "Longitudinal position of the seat ahead of the CG (ls)";
+    seat_y,        "seat.y",         "bs",     "m",      0.520,   Finite,      "Lateral position of the seat, positive to the left of the CG (bs)";
+    body_m,        "body.m",         "m2",     "kg",     3500.0,  Positive,    "Sprung (body) mass (m2)";
+    body_i_pitch,  "body.I_pitch",   "Ip",     "kg.m2",  4140.0,  Positive,    "Body pitch moment of inertia (Ip)";
+    body_i_roll,   "body.I_roll",    "Ir",     "kg.m2",  700.7,   Positive,    "Body roll moment of inertia (Ir)";
+    lf,            "geometry.lf",    "lf",     "m",      1.55,    Positive,    "Distance from the CG forward to the front axle (lf)";
+    lr,            "geometry.lr",    "lr",     "m",      1.98,    Positive,    "Distance from the CG back to the rear axle (lr)";
+    bl,            "geometry.bl",    "bl",     "m",      1.04,    Positive,    "Lateral distance from the CG to the left wheels (bl)";
+    br,            "geometry.br",    "br",     "m",      1.04,    Positive,    "Lateral distance from the CG to the right wheels (br)";
+    wheel_m,       "wheel.m",        "m3..m6", "kg",     44.0,    Positive,    "Unsprung mass of each wheel (m3..m6)";
+    front_k_susp,  "front.k_susp",   "k2,k3",  "N/m",    96861.0, Positive,    "Front suspension stiffness (k2, k3)";
+    front_c_susp,  "front.c_susp",   "c2,c3",  "N.s/m",  2460.0,  NonNegative, "Front suspension damping (c2, c3)";
+    rear_k_susp,   "rear.k_susp",    "k4,k5",  "N/m",    52310.0, Positive,    "Rear suspension stiffness (k4, k5; printed 'front' in Table 1)";
+    rear_c_susp,   "rear.c_susp",    "c4,c5",  "N.s/m",  2500.0,  NonNegative, "Rear suspension damping (c4, c5)";
+    front_k_tire,  "front.k_tire",   "k6,k7",  "N/m",    200000.0, Positive,   "Front tire stiffness (k6, k7)";
+    front_c_tire,  "front.c_tire",   "c6,c7",  "N.s/m",  615.0,   NonNegative, "Front tire damping (c6, c7)";
+    rear_k_tire,   "rear.k_tire",    "k8,k9",  "N/m",    200000.0, Positive,   "Rear tire stiffness (k8, k9)";
+    rear_c_tire,   "rear.c_tire",    "c8,c9",  "N.s/m",  615.0,   NonNegative, "Rear tire damping (c8, c9)";
+}
+
+/// A rejected parameter value: names the parameter, the value and the allowed range.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamError {
+    /// No parameter has this name.
+    Unknown(String),
+    /// The value is outside the parameter's range.
+    OutOfRange {
+        /// Parameter name.
+        name: &'static str,
+        /// Rejected value.
+        value: f64,
+        /// Allowed range.
+        range: Range,
+    },
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ParamError::Unknown(name) => {
+                let known: Vec<&str> = PARAMETERS.iter().map(|p| p.name).collect();
+                write!(f, "unknown parameter '{name}' (known: {})", known.join(", "))
+            }
+            ParamError::OutOfRange { name, value, range } => write!(
+                f,
+                "parameter {name} = {value} is invalid: must be {}",
+                range.describe()
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Static information about the parameter called `name`.
+pub fn param_info(name: &str) -> Option<&'static ParamInfo> {
+    PARAMETERS.iter().find(|p| p.name == name)
+}
+
+impl VehicleParams {
+    /// Table 1 with lf = 1.50 m: the vehicle the paper's Table 2 was computed for
+    /// (see the erratum in DOMAIN.md section 1).
+    pub fn paper_table2() -> Self {
+        Self {
+            lf: 1.50,
+            ..Self::default()
+        }
+    }
+
+    /// Sets one parameter by name after checking its range; on error nothing changes.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError> {
+        let info = param_info(name).ok_or_else(|| ParamError::Unknown(name.to_string()))?;
+        if !info.range.contains(value) {
+            return Err(ParamError::OutOfRange {
+                name: info.name,
+                value,
+                range: info.range,
+            });
+        }
+        *self.slot(name).expect("every PARAMETERS entry has a slot") = value;
+        Ok(())
+    }
+
+    /// Checks every parameter; the first invalid one is reported.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for info in PARAMETERS {
+            let value = self.get(info.name).expect("every PARAMETERS entry has a value");
+            if !info.range.contains(value) {
+                return Err(ParamError::OutOfRange {
+                    name: info.name,
+                    value,
+                    range: info.range,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Wheelbase lf + lr (m): the distance a rear wheel trails its front wheel.
+    pub fn wheelbase(&self) -> f64 {
+        self.lf + self.lr
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_table_1_as_printed() {
+        let p = VehicleParams::default();
+        assert_eq!(p.seat_m, 100.0);
+        assert_eq!(p.body_m, 3500.0);
+        assert_eq!(p.lf, 1.55);
+        assert_eq!(p.rear_k_susp, 52310.0);
+        assert_eq!(p.get("body.I_roll"), Some(700.7));
+        assert!(p.validate().is_ok());
+        assert_eq!(VehicleParams::paper_table2().lf, 1.50);
+    }
+
+    #[test]
+    fn set_rejects_bad_values_and_keeps_the_old_one() {
+        let mut p = VehicleParams::default();
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let err = p.set("seat.k", bad).unwrap_err();
+            let msg = err.to_string();
+            assert!(msg.contains("seat.k") && msg.contains("> 0"), "{msg}");
+        }
+        assert_eq!(p.seat_k, 98935.0);
+        assert!(p.set("seat.c", 0.0).is_ok());
+        assert!(p.set("seat.c", -0.1).unwrap_err().to_string().contains(">= 0"));
+        assert!(p.set("seat.y", -0.52).is_ok());
+        assert!(matches!(p.set("nope", 1.0), Err(ParamError::Unknown(_))));
+        p.set("geometry.lf", 1.5).unwrap();
+        assert_eq!(p.lf, 1.5);
+    }
+
+    #[test]
+    fn table_names_are_unique() {
+        for (i, a) in PARAMETERS.iter().enumerate() {
+            assert!(PARAMETERS[i + 1..].iter().all(|b| b.name != a.name), "{}", a.name);
+        }
+    }
+}
