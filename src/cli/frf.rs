@@ -1,13 +1,207 @@
-//! `fullcar frf`. To be written.
+//! `fullcar frf`: seat transmissibility like paper Figure 3 — CSV, two-panel SVG and the peaks.
+
 use super::common::Common;
+use super::plot::{write_svg, Panel, Series};
+use crate::model::frf::{
+    db, log_frequencies, rear_delay, seat_peak, sweep, Excitation, FrfPoint, Peak, SeatQuantity,
+};
+use crate::model::Matrices;
+use serde_json::json;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
 /// Arguments of `frf`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
     /// Shared options.
     pub common: Common,
+    /// Vehicle speed (m/s): sets the rear-wheel delay wheelbase / speed.
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Lowest frequency (Hz).
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    pub fmin: f64,
+    /// Highest frequency (Hz).
+    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
+    pub fmax: f64,
+    /// Number of log-spaced frequencies.
+    #[arg(long, default_value_t = 600)]
+    pub points: usize,
+    /// Directory for frf.csv and frf.svg (created if missing).
+    #[arg(long, default_value = ".")]
+    pub out: PathBuf,
 }
+
+/// The curves drawn and tabulated: Figure 3's six plus both tracks in phase.
+const CURVES: [Excitation; 7] = [
+    Excitation::Wheel(0),
+    Excitation::Wheel(1),
+    Excitation::Wheel(2),
+    Excitation::Wheel(3),
+    Excitation::SameTrack { left: false },
+    Excitation::SameTrack { left: true },
+    Excitation::BothTracks,
+];
+
+fn check(a: &Args) -> Result<(), String> {
+    if !(a.speed.is_finite() && a.speed > 0.0) {
+        return Err(format!(
+            "--speed {} is invalid: must be finite and > 0",
+            a.speed
+        ));
+    }
+    if !(a.fmin.is_finite() && a.fmax.is_finite() && 0.0 < a.fmin && a.fmin < a.fmax) {
+        return Err(format!(
+            "--fmin {} --fmax {} are invalid: need 0 < fmin < fmax",
+            a.fmin, a.fmax
+        ));
+    }
+    if a.points < 2 {
+        return Err(format!("--points {} is invalid: must be >= 2", a.points));
+    }
+    Ok(())
+}
+
 /// Runs `frf`.
-pub fn run(_a: &Args) -> Result<(), String> {
-    Err("not yet implemented".into())
+pub fn run(a: &Args) -> Result<(), String> {
+    check(a)?;
+    let p = a.common.vehicle()?;
+    let mats = Matrices::assemble(&p);
+    let delay = rear_delay(p.wheelbase(), a.speed);
+    let freqs = log_frequencies(a.fmin, a.fmax, a.points);
+    let curves: Vec<Vec<FrfPoint>> = CURVES
+        .iter()
+        .map(|&e| sweep(&mats, e, delay, &freqs))
+        .collect();
+    let band = (a.fmin, a.fmax);
+    let n_search = a.points.max(400);
+    let peaks: Vec<(Peak, Peak)> = CURVES
+        .iter()
+        .map(|&e| {
+            (
+                seat_peak(&mats, e, delay, SeatQuantity::Displacement, band, n_search),
+                seat_peak(&mats, e, delay, SeatQuantity::Acceleration, band, n_search),
+            )
+        })
+        .collect();
+    // Same-track notches: ωT an odd multiple of π.
+    let notches: Vec<f64> = (0..)
+        .map(|k| (2 * k + 1) as f64 / (2.0 * delay))
+        .take_while(|&f| f <= a.fmax)
+        .filter(|&f| f >= a.fmin)
+        .collect();
+
+    std::fs::create_dir_all(&a.out)
+        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
+    let csv_path = a.out.join("frf.csv");
+    let svg_path = a.out.join("frf.svg");
+    std::fs::write(&csv_path, csv(&freqs, &curves))
+        .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    write_svg(&svg_path, &panels(&curves, a.speed), (900, 1000))?;
+
+    if a.common.json {
+        let out = json!({
+            "speed_m_s": a.speed,
+            "lf_m": p.lf,
+            "rear_delay_s": delay,
+            "files": { "csv": csv_path, "svg": svg_path },
+            "same_track_notches_hz": notches,
+            "peaks": CURVES.iter().zip(&peaks).map(|(e, (d, acc))| json!({
+                "excitation": e.label(),
+                "displacement": { "f_hz": d.f_hz, "gain_db": d.gain_db },
+                "acceleration": { "f_hz": acc.f_hz, "gain_db": acc.gain_db },
+            })).collect::<Vec<_>>(),
+            "curves": {
+                "f_hz": freqs,
+                "seat_displacement_db": CURVES.iter().zip(&curves).map(|(e, c)|
+                    (e.label(), json!(c.iter().map(|q| db(q.seat_disp)).collect::<Vec<_>>())))
+                    .collect::<serde_json::Map<_, _>>(),
+                "seat_acceleration_db": CURVES.iter().zip(&curves).map(|(e, c)|
+                    (e.label(), json!(c.iter().map(|q| db(q.seat_acc)).collect::<Vec<_>>())))
+                    .collect::<serde_json::Map<_, _>>(),
+            },
+        });
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
+        );
+        return Ok(());
+    }
+
+    println!(
+        "Seat transmissibility at {} m/s (rear delay {:.4} s, lf = {} m)",
+        a.speed, delay, p.lf
+    );
+    println!(
+        "{:>12} {:>14} {:>12} {:>14} {:>12}",
+        "input", "disp peak Hz", "dB (m/m)", "acc peak Hz", "dB ((m/s2)/m)"
+    );
+    for (e, (d, acc)) in CURVES.iter().zip(&peaks) {
+        println!(
+            "{:>12} {:>14.4} {:>12.2} {:>14.4} {:>12.2}",
+            e.label(),
+            d.f_hz,
+            d.gain_db,
+            acc.f_hz,
+            acc.gain_db
+        );
+    }
+    let list: Vec<String> = notches.iter().map(|f| format!("{f:.3}")).collect();
+    println!("same-track notches (2k+1) v / 2L: {} Hz", list.join(", "));
+    println!("wrote {} and {}", csv_path.display(), svg_path.display());
+    Ok(())
+}
+
+fn csv(freqs: &[f64], curves: &[Vec<FrfPoint>]) -> String {
+    let mut s = String::from("f_hz");
+    for e in CURVES {
+        let _ = write!(s, ",disp_db_{0},acc_db_{0}", e.label());
+    }
+    s.push('\n');
+    for (i, f) in freqs.iter().enumerate() {
+        let _ = write!(s, "{f:.6}");
+        for c in curves {
+            let _ = write!(s, ",{:.6},{:.6}", db(c[i].seat_disp), db(c[i].seat_acc));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// Figure 3's two panels: single wheels dashed, same-track solid (both tracks is CSV/JSON only).
+fn panels(curves: &[Vec<FrfPoint>], speed: f64) -> [Panel; 2] {
+    let series = |acc: bool| -> Vec<Series> {
+        CURVES
+            .iter()
+            .zip(curves)
+            .filter(|(e, _)| !matches!(e, Excitation::BothTracks))
+            .map(|(e, c)| {
+                let pts = c
+                    .iter()
+                    .map(|q| (q.f_hz, db(if acc { q.seat_acc } else { q.seat_disp })))
+                    .collect();
+                match e {
+                    Excitation::Wheel(_) => Series::dashed(e.label(), pts),
+                    _ => Series::solid(e.label(), pts),
+                }
+            })
+            .collect()
+    };
+    [
+        Panel {
+            title: format!("(a) Seat displacement, {speed} m/s"),
+            x_label: "frequency (Hz)".into(),
+            y_label: "magnitude (dB, m/m)".into(),
+            log_x: true,
+            series: series(false),
+        },
+        Panel {
+            title: format!("(b) Seat vertical acceleration, {speed} m/s"),
+            x_label: "frequency (Hz)".into(),
+            y_label: "magnitude (dB, (m/s2)/m)".into(),
+            log_x: true,
+            series: series(true),
+        },
+    ]
 }

@@ -3,6 +3,7 @@
 pub mod common;
 pub mod frf;
 pub mod modes;
+pub mod plot;
 
 use clap::{Parser, Subcommand};
 
