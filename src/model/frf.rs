@@ -311,6 +311,35 @@ mod tests {
     }
 
     #[test]
+    fn peak_search_beats_a_fine_grid_from_a_coarse_one() {
+        let mats = Matrices::assemble(&VehicleParams::paper_table2());
+        let (exc, t) = (Excitation::Wheel(1), 0.35);
+        for q in [SeatQuantity::Displacement, SeatQuantity::Acceleration] {
+            let pk = seat_peak(&mats, exc, t, q, (0.5, 20.0), 60);
+            let fine = log_frequencies(0.5, 20.0, 3_000); // 0.12 % spacing
+            let (fbest, gbest) = fine
+                .iter()
+                .map(|&f| {
+                    let (d, a) = seat_response(&mats, exc, t, f);
+                    (
+                        f,
+                        db(if q == SeatQuantity::Displacement {
+                            d
+                        } else {
+                            a
+                        }),
+                    )
+                })
+                .fold((0.0, f64::MIN), |b, x| if x.1 > b.1 { x } else { b });
+            assert!(pk.gain_db >= gbest - 1e-6, "{q:?}: {pk:?} vs grid {gbest}");
+            assert!(
+                (pk.f_hz - fbest).abs() < 1e-3 * fbest,
+                "{q:?}: {pk:?} vs {fbest}"
+            );
+        }
+    }
+
+    #[test]
     fn log_frequencies_span_the_band() {
         let f = log_frequencies(0.1, 30.0, 5);
         assert_eq!(f.len(), 5);
