@@ -1,0 +1,116 @@
+//! The digital Wk / Wd weighting filter at the simulation sample rate.
+//!
+//! Each Annex A section becomes one biquad by the bilinear transform prewarped at that section's
+//! own characteristic frequency (Hh at f1, Hl at f2, Ht at f4, Hs at sqrt(f5 f6)). Measured from
+//! the coefficients ([`WeightingFilter::digital_gain`]), the worst gain error over the 1/3-octave
+//! centres 0.5-80 Hz is, for Wk, always at 80 Hz and negative (tests/comfort_weighting.rs):
+//!
+//! | sample rate | worst error 0.5-80 Hz (Wk) | plain bilinear, for comparison |
+//! |---|---|---|
+//! | 250 Hz | -26 % | -58 % |
+//! | 500 Hz | -5.7 % | -13.6 % |
+//! | 1 kHz | -1.4 % | -3.3 % |
+//! | 2 kHz | -0.35 % | -0.82 % |
+//! | 5 kHz | -0.06 % | -0.13 % |
+//!
+//! From 1 kHz up the error is within 2 %. Rates at or below [`MIN_SAMPLE_RATE_HZ`] are refused:
+//! there Hl's 100 Hz corner is at or above Nyquist and cannot be prewarped, and the 80 Hz band
+//! edge is lost. Between 200 Hz and 1 kHz the filter works with the error above.
+
+use super::biquad::Biquad;
+use super::weighting::Weighting;
+use super::ComfortError;
+use crate::snapshot::{take, Snapshot, SnapshotError};
+
+/// Sample rates must be strictly above this (Hz): twice Hl's 100 Hz corner.
+pub const MIN_SAMPLE_RATE_HZ: f64 = 200.0;
+/// Sample rates above this (Hz) are refused: the 0.4 Hz poles would sit so close to z = 1 that
+/// the coefficients lose their meaning in f64.
+pub const MAX_SAMPLE_RATE_HZ: f64 = 1.0e6;
+
+/// A Wk or Wd weighting filter: a cascade of biquads processing one sample at a time, O(1) state.
+#[derive(Clone, Debug)]
+pub struct WeightingFilter {
+    weighting: Weighting,
+    sample_rate_hz: f64,
+    sections: Vec<Biquad>,
+}
+
+impl WeightingFilter {
+    /// Designs the filter for `sample_rate_hz`; `Err` unless
+    /// [`MIN_SAMPLE_RATE_HZ`] < `sample_rate_hz` <= [`MAX_SAMPLE_RATE_HZ`].
+    pub fn new(w: Weighting, sample_rate_hz: f64) -> Result<Self, ComfortError> {
+        // Written so that NaN fails too.
+        if !(sample_rate_hz > MIN_SAMPLE_RATE_HZ && sample_rate_hz <= MAX_SAMPLE_RATE_HZ) {
+            return Err(ComfortError::new(format!(
+                "{w:?} weighting: sample rate {sample_rate_hz} Hz is outside the allowed range \
+                 ({MIN_SAMPLE_RATE_HZ} Hz, {MAX_SAMPLE_RATE_HZ} Hz]; ISO 2631-1 needs the band \
+                 up to 80 Hz and the 100 Hz band limit below Nyquist (use 1 kHz or more for a \
+                 gain error within 2 %)"
+            )));
+        }
+        let sections = w
+            .sections()
+            .iter()
+            .map(|s| Biquad::bilinear(s, sample_rate_hz))
+            .collect();
+        Ok(WeightingFilter {
+            weighting: w,
+            sample_rate_hz,
+            sections,
+        })
+    }
+
+    /// Weights one sample of acceleration (m/s2 in, m/s2 out).
+    #[inline]
+    pub fn process(&mut self, x: f64) -> f64 {
+        self.sections.iter_mut().fold(x, |v, s| s.process(v))
+    }
+
+    /// Clears the filter memory (as at t = 0, all inputs zero before).
+    pub fn reset(&mut self) {
+        for s in &mut self.sections {
+            s.set_state([0.0; 2]);
+        }
+    }
+
+    /// |H(e^{j 2 pi f / fs})| of the digital filter, computed from its coefficients.
+    pub fn digital_gain(&self, f_hz: f64) -> f64 {
+        self.sections
+            .iter()
+            .map(|s| s.response(f_hz, self.sample_rate_hz).norm())
+            .product()
+    }
+
+    /// The weighting this filter implements.
+    pub fn weighting(&self) -> Weighting {
+        self.weighting
+    }
+
+    /// The sample rate the filter was designed for (Hz).
+    pub fn sample_rate_hz(&self) -> f64 {
+        self.sample_rate_hz
+    }
+}
+
+impl Snapshot for WeightingFilter {
+    fn save(&self, out: &mut Vec<f64>) {
+        for s in &self.sections {
+            out.extend_from_slice(&s.state());
+        }
+    }
+
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        let n = 2 * self.sections.len();
+        let v = take(input, n, "weighting filter")?;
+        if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
+            return Err(SnapshotError(format!(
+                "weighting filter: non-finite state value {bad}"
+            )));
+        }
+        for (s, st) in self.sections.iter_mut().zip(v.chunks_exact(2)) {
+            s.set_state([st[0], st[1]]);
+        }
+        Ok(())
+    }
+}
