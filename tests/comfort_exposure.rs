@@ -96,3 +96,33 @@ fn assessment_reports_both_regulations_and_serialises() {
     assert_eq!(json["nho09_aren"]["verdict"], "ActionExceeded");
     assert_eq!(json["periods"].as_array().unwrap().len(), 4);
 }
+
+#[test]
+fn one_long_period_equals_the_papers_four_hours() {
+    // Same vibration for four 1-h periods or one 4-h period: aren and VDVR agree, because both
+    // scale the measurement linearly in time (energy, fourth-power dose).
+    use fullcar::comfort::SeatComfort;
+    let fs = 1000.0;
+    let mut seat = SeatComfort::new(fs).unwrap();
+    for n in 0..(5.0 * fs) as usize {
+        let t = n as f64 / fs;
+        seat.push(
+            (2.0 * std::f64::consts::PI * 5.0 * t).sin()
+                + 0.5 * (2.0 * std::f64::consts::PI * 1.3 * t).cos(),
+        );
+    }
+    let one = [seat.period("drive", 4.0 * 3600.0)];
+    let m = seat.meter();
+    let four = paper_periods(m.aw(), m.vdv(), m.duration());
+    assert!((aren(&one) / aren(&four) - 1.0).abs() < 1e-12);
+    assert!((vdvr(&one) / vdvr(&four) - 1.0).abs() < 1e-12);
+    assert!((aren(&one) - m.aw() * 0.5f64.sqrt()).abs() < 1e-12);
+    assert!((vdvr(&one) - m.vdv() * (4.0 * 3600.0 / 5.0f64).powf(0.25)).abs() < 1e-9);
+}
+
+#[test]
+fn nothing_measured_gives_zero_dose() {
+    let p = period(0.0, 0.0, 0.0, 3600.0);
+    assert_eq!(p.vdv_exposure(), 0.0);
+    assert_eq!(vdvr(&[p]), 0.0);
+}

@@ -130,19 +130,23 @@ fn prewarping_beats_the_plain_bilinear_error_at_80_hz() {
 
 #[test]
 fn documented_low_rate_errors_hold() {
-    // The table in src/comfort/filter.rs: worst Wk error -26 % at 250 Hz, -5.7 % at 500 Hz.
-    for (fs, doc) in [
-        (250.0, -0.26),
-        (500.0, -0.057),
-        (1000.0, -0.014),
-        (2000.0, -0.0035),
-    ] {
-        let (f, e) = worst_digital_error(Weighting::Wk, fs);
-        assert_eq!(f, 80.0, "worst centre at {fs} Hz");
-        assert!(
-            (e - doc).abs() < 0.05 * doc.abs(),
-            "at {fs} Hz: {e}, documented {doc}"
-        );
+    // The table in src/comfort/filter.rs (worst error, always at 80 Hz), held to 5 % of its value.
+    let table = [
+        (250.0, -0.264, -0.267),
+        (500.0, -0.057, -0.058),
+        (1000.0, -0.0140, -0.0142),
+        (2000.0, -0.0035, -0.0035),
+        (5000.0, -0.00056, -0.00057),
+    ];
+    for (fs, wk, wd) in table {
+        for (w, doc) in [(Weighting::Wk, wk), (Weighting::Wd, wd)] {
+            let (f, e) = worst_digital_error(w, fs);
+            assert_eq!(f, 80.0, "{w:?}: worst centre at {fs} Hz");
+            assert!(
+                (e - doc).abs() < 0.05 * doc.abs(),
+                "{w:?} at {fs} Hz: {e}, documented {doc}"
+            );
+        }
     }
 }
 
@@ -150,8 +154,13 @@ fn documented_low_rate_errors_hold() {
 fn digital_gain_is_measured_by_the_filter_itself() {
     // Steady-state amplitude of a processed sine equals digital_gain: the coefficients and the
     // difference equation agree.
-    let fs = 1000.0;
-    for f in [0.8, 4.0, 31.5, 80.0] {
+    for (fs, f) in [
+        (1000.0, 0.8),
+        (1000.0, 4.0),
+        (1000.0, 31.5),
+        (1000.0, 80.0),
+        (1e5, 4.0),
+    ] {
         let mut filt = WeightingFilter::new(Weighting::Wk, fs).unwrap();
         let n_settle = (20.0 * fs) as usize; // 0.4 Hz poles decay within a few seconds
         let n_meas = (10.0 * fs) as usize;

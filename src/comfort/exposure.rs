@@ -5,6 +5,7 @@
 //! power, so a VDV measured over T_meas extrapolates as VDV_exp = VDV_meas (T_exp / T_meas)^(1/4)
 //! and periods combine as VDVR = (sum VDV_i^4)^(1/4) (ISO 2631-1 6.3.2; NHO-09).
 
+use super::VibrationMeter;
 use serde::Serialize;
 
 /// Eight hours in seconds, the reference day of A(8) and aren.
@@ -32,9 +33,26 @@ pub struct Period {
 }
 
 impl Period {
-    /// The VDV extrapolated to the exposure time: VDV_meas (T_exp / T_meas)^(1/4).
+    /// A period from an online measurement (already weighted; pass the axis factor as `k`, e.g.
+    /// [`K_Z`]) that represents `exposure_s` seconds of the day.
+    pub fn from_meter(name: &str, meter: &VibrationMeter, k: f64, exposure_s: f64) -> Self {
+        Period {
+            name: name.to_string(),
+            aw: k * meter.aw(),
+            vdv: k * meter.vdv(),
+            measured_s: meter.duration(),
+            exposure_s,
+        }
+    }
+
+    /// The VDV extrapolated to the exposure time: VDV_meas (T_exp / T_meas)^(1/4); 0 when nothing
+    /// was measured yet.
     pub fn vdv_exposure(&self) -> f64 {
-        self.vdv * (self.exposure_s / self.measured_s).powf(0.25)
+        if self.measured_s > 0.0 {
+            self.vdv * (self.exposure_s / self.measured_s).powf(0.25)
+        } else {
+            0.0
+        }
     }
 }
 

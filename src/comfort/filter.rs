@@ -3,15 +3,15 @@
 //! Each Annex A section becomes one biquad by the bilinear transform prewarped at that section's
 //! own characteristic frequency (Hh at f1, Hl at f2, Ht at f4, Hs at sqrt(f5 f6)). Measured from
 //! the coefficients ([`WeightingFilter::digital_gain`]), the worst gain error over the 1/3-octave
-//! centres 0.5-80 Hz is, for Wk, always at 80 Hz and negative (tests/comfort_weighting.rs):
+//! centres 0.5-80 Hz is at 80 Hz and negative (tests/comfort_weighting.rs):
 //!
-//! | sample rate | worst error 0.5-80 Hz (Wk) | plain bilinear, for comparison |
-//! |---|---|---|
-//! | 250 Hz | -26 % | -58 % |
-//! | 500 Hz | -5.7 % | -13.6 % |
-//! | 1 kHz | -1.4 % | -3.3 % |
-//! | 2 kHz | -0.35 % | -0.82 % |
-//! | 5 kHz | -0.06 % | -0.13 % |
+//! | sample rate | Wk worst error 0.5-80 Hz | Wd | Wk, plain bilinear, for comparison |
+//! |---|---|---|---|
+//! | 250 Hz | -26.4 % | -26.7 % | -58 % |
+//! | 500 Hz | -5.7 % | -5.8 % | -14 % |
+//! | 1 kHz | -1.40 % | -1.42 % | -3.4 % |
+//! | 2 kHz | -0.35 % | -0.35 % | -0.8 % |
+//! | 5 kHz | -0.056 % | -0.057 % | -0.13 % |
 //!
 //! From 1 kHz up the error is within 2 %. Rates at or below [`MIN_SAMPLE_RATE_HZ`] are refused:
 //! there Hl's 100 Hz corner is at or above Nyquist and cannot be prewarped, and the 80 Hz band

@@ -70,6 +70,12 @@ impl SeatComfort {
         &self.meter
     }
 
+    /// The measurement so far as one exposure period of `exposure_s` seconds (kz = 1). Four
+    /// identical 1 h periods (the paper's day) give the same aren and VDVR as one of 4 h.
+    pub fn period(&self, name: &str, exposure_s: f64) -> exposure::Period {
+        exposure::Period::from_meter(name, &self.meter, exposure::K_Z, exposure_s)
+    }
+
     /// The Wk filter.
     pub fn filter(&self) -> &WeightingFilter {
         &self.filter
