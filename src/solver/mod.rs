@@ -1,1 +1,325 @@
-//! Placeholder: being written.
+//! The paper's three time integrators (sections 2.3-2.5, eqs. 7-10) behind one trait.
+//!
+//! * [`Newmark`]: average acceleration (β = 1/4, γ = 1/2 by default, paper section 2.4), with the
+//!   effective-stiffness inverse folded into precomputed 8×8 and 8×4 maps.
+//! * [`CentralDifference`]: the explicit recursion of paper eq. 8, conditionally stable; see
+//!   [`cfd_max_step`].
+//! * [`StateSpace`]: x' = A x + B zr (paper eq. 10, state of [`crate::model::state_space`])
+//!   discretised exactly with the matrix exponential for a road that is linear within each step
+//!   (first-order hold), so its only error is the road's interpolation.
+//!
+//! Every solver precomputes its matrices once in `new`; `step` works on fixed-size nalgebra types
+//! only and allocates nothing. [`Solver`] dispatches by `match` (no `Box`) and is `Clone`, so the
+//! FMU can keep copies in state snapshots.
+//!
+//! # Cost per step (full car, multiply-adds; 1 MAC = 2 flops)
+//!
+//! | solver | update | kinematics (q', q'') | total MAC | flops |
+//! | --- | --- | --- | --- | --- |
+//! | Newmark | 3 (8×8) + 2 (8×4) = 256 | vector ops ≈ 40 | ≈ 300 | ≈ 600 |
+//! | central difference | 2 (8×8) + 2 (8×4) = 192 | eq. 6: 2 (8×8) + 2 (8×4) = 192 | ≈ 390 | ≈ 780 |
+//! | state space | 16×16 + 2 (16×4) = 384 | q' 8×4, q'' 8×16 + 2 (8×4) = 224 | ≈ 610 | ≈ 1220 |
+//!
+//! The build targets baseline x86-64 (SSE2: two f64 lanes, separate multiply and add), so the
+//! peak of one core is about 4 flops per cycle; at ~3 GHz that bounds the steps at roughly 50, 65
+//! and 100 ns, less in practice because the matrices (2-4 KiB) stay in L1 and the independent
+//! column updates pipeline well. With `-C target-cpu=native` (AVX2 + FMA, 16 flops/cycle) the bound
+//! falls fourfold. Measured figures: `cargo bench --bench solver`.
+
+mod central_difference;
+mod newmark;
+mod stability;
+mod state_space;
+
+pub use central_difference::CentralDifference;
+pub use newmark::Newmark;
+pub use stability::{cfd_max_step, cfd_spectral_radius};
+pub use state_space::StateSpace;
+
+use crate::model::matrices::{Matrices, Vec4, Vec8};
+use crate::snapshot::{take, Snapshot, SnapshotError};
+
+/// Road height and rate under the four wheels (FR, FL, RR, RL) at one instant.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct RoadSample {
+    /// Road height zr, m.
+    pub z: Vec4,
+    /// Road rate zr', m/s (height rate in time, i.e. slope times speed).
+    pub zdot: Vec4,
+}
+
+/// Displacement, velocity and acceleration of the 8 DoFs at one instant.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Kinematics {
+    /// Generalised displacements q.
+    pub q: Vec8,
+    /// Generalised velocities q'.
+    pub qd: Vec8,
+    /// Generalised accelerations q''.
+    pub qdd: Vec8,
+}
+
+/// Which integrator, with its parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SolverKind {
+    /// Newmark's method (paper eq. 9) with parameters β and γ.
+    Newmark {
+        /// β: weight of q''_{n+1} in the displacement update.
+        beta: f64,
+        /// γ: weight of q''_{n+1} in the velocity update.
+        gamma: f64,
+    },
+    /// Central differences (paper eqs. 7-8).
+    CentralDifference,
+    /// Exact discretisation of the state-space form (paper eq. 10), first-order-hold road.
+    StateSpace,
+}
+
+impl SolverKind {
+    /// Integer code used by the FMU and CLI: 1 Newmark, 2 central difference, 3 state space.
+    pub fn code(self) -> i64 {
+        match self {
+            Self::Newmark { .. } => 1,
+            Self::CentralDifference => 2,
+            Self::StateSpace => 3,
+        }
+    }
+
+    /// Inverse of [`SolverKind::code`]; `beta` and `gamma` are used (and validated) for Newmark only.
+    pub fn from_code(code: i64, beta: f64, gamma: f64) -> Result<Self, SolverError> {
+        match code {
+            1 => {
+                newmark::validate(beta, gamma)?;
+                Ok(Self::Newmark { beta, gamma })
+            }
+            2 => Ok(Self::CentralDifference),
+            3 => Ok(Self::StateSpace),
+            _ => Err(SolverError::new(format!(
+                "solver.kind = {code} is not a solver; allowed: 1 (newmark), 2 (cfd), 3 (state-space)"
+            ))),
+        }
+    }
+
+    /// Short name: "newmark", "cfd" or "state-space".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Newmark { .. } => "newmark",
+            Self::CentralDifference => "cfd",
+            Self::StateSpace => "state-space",
+        }
+    }
+
+    /// Newmark average acceleration (β = 1/4, γ = 1/2), the paper's choice after Bathe.
+    pub fn newmark_default() -> Self {
+        Self::Newmark {
+            beta: 0.25,
+            gamma: 0.5,
+        }
+    }
+}
+
+/// A time integrator of paper eq. 6 driven by the road under the wheels.
+pub trait Integrator: Snapshot {
+    /// Sets the initial conditions q, q' and the road at the current time (q'' follows from eq. 6).
+    fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample);
+    /// Advances by one step h; `road_next` is the road at t + h (the road at t was stored).
+    fn step(&mut self, road_next: &RoadSample);
+    /// q, q', q'' at the current time (after the last step).
+    fn kinematics(&self) -> &Kinematics;
+    /// The fixed step h, s.
+    fn step_size(&self) -> f64;
+}
+
+/// Any of the three integrators; dispatch by `match`, cloneable for FMU state snapshots.
+#[derive(Clone, Debug)]
+pub enum Solver {
+    /// See [`Newmark`].
+    Newmark(Newmark),
+    /// See [`CentralDifference`].
+    CentralDifference(CentralDifference),
+    /// See [`StateSpace`].
+    StateSpace(StateSpace),
+}
+
+impl Solver {
+    /// Builds the chosen integrator for the model and step `h` (validated), at rest on a flat road.
+    pub fn new(kind: SolverKind, mats: &Matrices, h: f64) -> Result<Self, SolverError> {
+        Ok(match kind {
+            SolverKind::Newmark { beta, gamma } => {
+                Self::Newmark(Newmark::new(mats, h, beta, gamma)?)
+            }
+            SolverKind::CentralDifference => {
+                Self::CentralDifference(CentralDifference::new(mats, h)?)
+            }
+            SolverKind::StateSpace => Self::StateSpace(StateSpace::new(mats, h)?),
+        })
+    }
+
+    /// The kind (and parameters) of this solver.
+    pub fn kind(&self) -> SolverKind {
+        match self {
+            Self::Newmark(s) => s.kind(),
+            Self::CentralDifference(_) => SolverKind::CentralDifference,
+            Self::StateSpace(_) => SolverKind::StateSpace,
+        }
+    }
+}
+
+macro_rules! dispatch {
+    ($self:expr, $s:ident => $e:expr) => {
+        match $self {
+            Solver::Newmark($s) => $e,
+            Solver::CentralDifference($s) => $e,
+            Solver::StateSpace($s) => $e,
+        }
+    };
+}
+
+impl Integrator for Solver {
+    fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
+        dispatch!(self, s => s.reset(q, qd, road))
+    }
+    #[inline]
+    fn step(&mut self, road_next: &RoadSample) {
+        dispatch!(self, s => s.step(road_next))
+    }
+    #[inline]
+    fn kinematics(&self) -> &Kinematics {
+        dispatch!(self, s => s.kinematics())
+    }
+    fn step_size(&self) -> f64 {
+        dispatch!(self, s => s.step_size())
+    }
+}
+
+/// The solver's snapshot starts with its kind code and step, so a snapshot taken from another
+/// solver configuration is refused instead of silently misread.
+impl Snapshot for Solver {
+    fn save(&self, out: &mut Vec<f64>) {
+        out.push(self.kind().code() as f64);
+        out.push(self.step_size());
+        dispatch!(self, s => s.save(out))
+    }
+
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        let mut rest = *input;
+        let head = take(&mut rest, 2, "solver header")?;
+        let (code, h) = (self.kind().code(), self.step_size());
+        if head[0] != code as f64 || head[1].to_bits() != h.to_bits() {
+            return Err(SnapshotError(format!(
+                "solver snapshot is for kind {} with step {} s, this solver is kind {code} with step {h} s",
+                head[0], head[1]
+            )));
+        }
+        dispatch!(self, s => s.load(&mut rest))?;
+        *input = rest;
+        Ok(())
+    }
+}
+
+/// An invalid solver setting; the message names the variable, its value and the allowed range.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SolverError(String);
+
+impl SolverError {
+    pub(crate) fn new(msg: String) -> Self {
+        Self(msg)
+    }
+
+    /// The message (also given by `Display`).
+    pub fn message(&self) -> &str {
+        &self.0
+    }
+}
+
+impl std::fmt::Display for SolverError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for SolverError {}
+
+/// Checks that the step is finite and positive (common to all solvers).
+pub(crate) fn validate_step(h: f64) -> Result<(), SolverError> {
+    if h.is_finite() && h > 0.0 {
+        Ok(())
+    } else {
+        Err(SolverError::new(format!(
+            "solver.step = {h} s is not allowed; it must be finite and > 0"
+        )))
+    }
+}
+
+/// Writes kinematics and a road sample (32 values) for a snapshot.
+pub(crate) fn save_kinematics_road(k: &Kinematics, road: &RoadSample, out: &mut Vec<f64>) {
+    out.extend_from_slice(k.q.as_slice());
+    out.extend_from_slice(k.qd.as_slice());
+    out.extend_from_slice(k.qdd.as_slice());
+    out.extend_from_slice(road.z.as_slice());
+    out.extend_from_slice(road.zdot.as_slice());
+}
+
+/// Reads what [`save_kinematics_road`] wrote.
+pub(crate) fn load_kinematics_road(
+    input: &mut &[f64],
+) -> Result<(Kinematics, RoadSample), SnapshotError> {
+    let v = take(input, 32, "solver kinematics and road")?;
+    Ok((
+        Kinematics {
+            q: Vec8::from_column_slice(&v[0..8]),
+            qd: Vec8::from_column_slice(&v[8..16]),
+            qdd: Vec8::from_column_slice(&v[16..24]),
+        },
+        RoadSample {
+            z: Vec4::from_column_slice(&v[24..28]),
+            zdot: Vec4::from_column_slice(&v[28..32]),
+        },
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::VehicleParams;
+
+    #[test]
+    fn codes_and_names_round_trip() {
+        for kind in [
+            SolverKind::newmark_default(),
+            SolverKind::CentralDifference,
+            SolverKind::StateSpace,
+        ] {
+            assert_eq!(SolverKind::from_code(kind.code(), 0.25, 0.5), Ok(kind));
+        }
+        assert_eq!(SolverKind::StateSpace.name(), "state-space");
+        assert!(SolverKind::from_code(4, 0.25, 0.5).is_err());
+    }
+
+    #[test]
+    fn invalid_steps_are_refused_with_the_variable_name() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        for kind in [
+            SolverKind::newmark_default(),
+            SolverKind::CentralDifference,
+            SolverKind::StateSpace,
+        ] {
+            for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+                let e = Solver::new(kind, &mats, h).unwrap_err();
+                assert!(e.to_string().contains("solver.step"), "{e}");
+            }
+        }
+    }
+
+    #[test]
+    fn snapshot_of_another_solver_is_refused_and_leaves_state_unchanged() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let a = Solver::new(SolverKind::StateSpace, &mats, 1e-3).unwrap();
+        let mut b = Solver::new(SolverKind::newmark_default(), &mats, 1e-3).unwrap();
+        let mut snap = Vec::new();
+        a.save(&mut snap);
+        let before = *b.kinematics();
+        assert!(b.load(&mut snap.as_slice()).is_err());
+        assert_eq!(*b.kinematics(), before);
+    }
+}

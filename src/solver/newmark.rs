@@ -1,0 +1,182 @@
+//! Newmark's method (paper eq. 9 and section 2.4, in the effective-stiffness form of Rao/Bathe).
+//!
+//! With a0 = 1/(βh²), a1 = γ/(βh), a2 = 1/(βh), a3 = 1/(2β) − 1, a4 = γ/β − 1, a5 = h/2 (γ/β − 2)
+//! and K̂ = K + a0 M + a1 C, equilibrium (eq. 6) at t_{n+1} gives
+//!
+//! q_{n+1} = K̂⁻¹ [Kr zr_{n+1} + Cr zr'_{n+1} + M (a0 q + a2 q' + a3 q'') + C (a1 q + a4 q' + a5 q'')],
+//! q''_{n+1} = a0 (q_{n+1} − q_n) − a2 q'_n − a3 q''_n,  q'_{n+1} = q'_n + h [(1 − γ) q''_n + γ q''_{n+1}].
+//!
+//! K̂⁻¹ is folded into five constant maps once, so a step is three 8×8 and two 8×4 products.
+//! Newmark carries q'' itself and it satisfies eq. 6 at t_{n+1}, so the kinematics are all at the
+//! current time and second-order accurate for γ = 1/2.
+
+use super::{
+    load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
+    SolverError, SolverKind,
+};
+use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8};
+use crate::model::state_space::acceleration;
+use crate::snapshot::{Snapshot, SnapshotError};
+
+/// Newmark integrator with precomputed effective-stiffness maps.
+#[derive(Clone, Debug)]
+pub struct Newmark {
+    mats: Matrices,
+    h: f64,
+    beta: f64,
+    gamma: f64,
+    a0: f64,
+    a2: f64,
+    a3: f64,
+    /// K̂⁻¹ (a0 M + a1 C), K̂⁻¹ (a2 M + a4 C), K̂⁻¹ (a3 M + a5 C).
+    map_q: Mat8,
+    map_qd: Mat8,
+    map_qdd: Mat8,
+    /// K̂⁻¹ Kr, K̂⁻¹ Cr.
+    map_z: Mat8x4,
+    map_zd: Mat8x4,
+    kin: Kinematics,
+    road: RoadSample,
+}
+
+/// Accepted: γ in [0.5, 1] and β in [(γ + 1/2)²/4, 1], the region where Newmark is unconditionally
+/// stable (Hughes, The Finite Element Method, 9.1); the upper bounds only exclude nonsense.
+pub(crate) fn validate(beta: f64, gamma: f64) -> Result<(), SolverError> {
+    if !(gamma.is_finite() && (0.5..=1.0).contains(&gamma)) {
+        return Err(SolverError::new(format!(
+            "newmark.gamma = {gamma} is not allowed; it must be in [0.5, 1] (unconditional stability)"
+        )));
+    }
+    let beta_min = 0.25 * (gamma + 0.5) * (gamma + 0.5);
+    if !(beta.is_finite() && beta >= beta_min && beta <= 1.0) {
+        return Err(SolverError::new(format!(
+            "newmark.beta = {beta} is not allowed; with newmark.gamma = {gamma} it must be in \
+             [{beta_min}, 1] ((gamma + 0.5)^2 / 4 for unconditional stability)"
+        )));
+    }
+    Ok(())
+}
+
+impl Newmark {
+    /// Precomputes the step maps for step `h` and parameters β, γ (validated, see the module docs).
+    pub fn new(mats: &Matrices, h: f64, beta: f64, gamma: f64) -> Result<Self, SolverError> {
+        validate_step(h)?;
+        validate(beta, gamma)?;
+        let a0 = 1.0 / (beta * h * h);
+        let a1 = gamma / (beta * h);
+        let a2 = 1.0 / (beta * h);
+        let a3 = 0.5 / beta - 1.0;
+        let a4 = gamma / beta - 1.0;
+        let a5 = 0.5 * h * (gamma / beta - 2.0);
+        let k_eff = mats.k + mats.m * a0 + mats.c * a1;
+        let lu = k_eff.lu();
+        let solve8 = |rhs: Mat8| -> Result<Mat8, SolverError> {
+            lu.solve(&rhs).ok_or_else(|| {
+                SolverError::new(format!(
+                    "solver.step = {h} s makes the Newmark effective stiffness singular"
+                ))
+            })
+        };
+        let solve4 = |rhs: Mat8x4| -> Result<Mat8x4, SolverError> {
+            lu.solve(&rhs).ok_or_else(|| {
+                SolverError::new(format!(
+                    "solver.step = {h} s makes the Newmark effective stiffness singular"
+                ))
+            })
+        };
+        Ok(Self {
+            mats: mats.clone(),
+            h,
+            beta,
+            gamma,
+            a0,
+            a2,
+            a3,
+            map_q: solve8(mats.m * a0 + mats.c * a1)?,
+            map_qd: solve8(mats.m * a2 + mats.c * a4)?,
+            map_qdd: solve8(mats.m * a3 + mats.c * a5)?,
+            map_z: solve4(mats.kr)?,
+            map_zd: solve4(mats.cr)?,
+            kin: Kinematics::default(),
+            road: RoadSample::default(),
+        })
+    }
+
+    /// This solver's kind with its β and γ.
+    pub fn kind(&self) -> SolverKind {
+        SolverKind::Newmark {
+            beta: self.beta,
+            gamma: self.gamma,
+        }
+    }
+}
+
+impl Integrator for Newmark {
+    fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
+        let qdd = acceleration(&self.mats, q, qd, &road.z, &road.zdot);
+        self.kin = Kinematics {
+            q: *q,
+            qd: *qd,
+            qdd,
+        };
+        self.road = *road;
+    }
+
+    #[inline]
+    fn step(&mut self, road_next: &RoadSample) {
+        let Kinematics { q, qd, qdd } = self.kin;
+        let q1 = self.map_q * q
+            + self.map_qd * qd
+            + self.map_qdd * qdd
+            + self.map_z * road_next.z
+            + self.map_zd * road_next.zdot;
+        let qdd1 = (q1 - q) * self.a0 - qd * self.a2 - qdd * self.a3;
+        let qd1 = qd + (qdd * (1.0 - self.gamma) + qdd1 * self.gamma) * self.h;
+        self.kin = Kinematics {
+            q: q1,
+            qd: qd1,
+            qdd: qdd1,
+        };
+        self.road = *road_next;
+    }
+
+    fn kinematics(&self) -> &Kinematics {
+        &self.kin
+    }
+
+    fn step_size(&self) -> f64 {
+        self.h
+    }
+}
+
+/// Snapshot: q, q', q'' and the stored road (32 values).
+impl Snapshot for Newmark {
+    fn save(&self, out: &mut Vec<f64>) {
+        save_kinematics_road(&self.kin, &self.road, out);
+    }
+
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        let (kin, road) = load_kinematics_road(input)?;
+        self.kin = kin;
+        self.road = road;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parameters_outside_the_unconditionally_stable_region_are_refused() {
+        assert!(validate(0.25, 0.5).is_ok());
+        assert!(validate(0.31, 0.6).is_ok());
+        assert!(validate(0.30, 0.6).is_err());
+        let e = validate(0.25, 0.4).unwrap_err().to_string();
+        assert!(e.contains("newmark.gamma = 0.4"), "{e}");
+        // Linear acceleration (β = 1/6) is only conditionally stable.
+        let e = validate(1.0 / 6.0, 0.5).unwrap_err().to_string();
+        assert!(e.contains("newmark.beta") && e.contains("[0.25, 1]"), "{e}");
+        assert!(validate(f64::NAN, 0.5).is_err());
+    }
+}

@@ -1,0 +1,146 @@
+//! Exact discretisation of the state-space form x' = A x + B zr (paper eq. 10).
+//!
+//! The state is that of [`crate::model::state_space`], x = [q; q' − M⁻¹Cr zr], so the input is the
+//! road height alone. For a road linear within the step (first-order hold),
+//! zr(t_n + s) = zr_n + (zr_{n+1} − zr_n) s/h, the solution is exactly
+//!
+//! x_{n+1} = Φ x_n + G0 zr_n + G1 zr_{n+1},   Φ = e^{Ah},
+//!
+//! with Φ, F1 = ∫₀ʰ e^{Aτ} dτ B and F2 = ∫₀ʰ e^{A(h−s)} B s/h ds read from the exponential of the
+//! augmented 24×24 matrix [[Ah, Bh, 0], [0, 0, I], [0, 0, 0]] = [[Φ, F1, F2], ...]
+//! (Van Loan, IEEE TAC 1978), and G0 = F1 − F2, G1 = F2. The only error is the interpolation of the
+//! road between samples; the exponential itself is nalgebra's Padé-13 scaling and squaring.
+//!
+//! Kinematics at t_{n+1}: q = x₁, q' = x₂ + M⁻¹Cr zr, and q'' = x₂' + M⁻¹Cr zr' with
+//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state.
+
+use super::{
+    load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
+    SolverError,
+};
+use crate::model::matrices::{Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
+use crate::model::state_space::{Mat16, Mat16x4, StateSpaceModel, Vec16, NSTATE};
+use crate::snapshot::{take, Snapshot, SnapshotError};
+use nalgebra::SMatrix;
+
+const NAUG: usize = NSTATE + 2 * NWHEEL;
+type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
+
+/// Exact (first-order-hold) discrete state-space integrator.
+#[derive(Clone, Debug)]
+pub struct StateSpace {
+    h: f64,
+    phi: Mat16,
+    g0: Mat16x4,
+    g1: Mat16x4,
+    minv_cr: Mat8x4,
+    a_low: Mat8x16,
+    b_low: Mat8x4,
+    x: Vec16,
+    kin: Kinematics,
+    road: RoadSample,
+}
+
+impl StateSpace {
+    /// Computes Φ, G0, G1 for step `h` from the matrix exponential.
+    pub fn new(mats: &Matrices, h: f64) -> Result<Self, SolverError> {
+        validate_step(h)?;
+        let ss = StateSpaceModel::new(mats);
+        let mut aug = SMatrix::<f64, NAUG, NAUG>::zeros();
+        aug.fixed_view_mut::<NSTATE, NSTATE>(0, 0)
+            .copy_from(&(ss.a * h));
+        aug.fixed_view_mut::<NSTATE, NWHEEL>(0, NSTATE)
+            .copy_from(&(ss.b * h));
+        for i in 0..NWHEEL {
+            aug[(NSTATE + i, NSTATE + NWHEEL + i)] = 1.0;
+        }
+        let e = aug.exp();
+        if !e.iter().all(|v| v.is_finite()) {
+            return Err(SolverError::new(format!(
+                "solver.step = {h} s: the matrix exponential e^(A h) overflowed; use a smaller step"
+            )));
+        }
+        let phi: Mat16 = e.fixed_view::<NSTATE, NSTATE>(0, 0).into_owned();
+        let f1: Mat16x4 = e.fixed_view::<NSTATE, NWHEEL>(0, NSTATE).into_owned();
+        let f2: Mat16x4 = e
+            .fixed_view::<NSTATE, NWHEEL>(0, NSTATE + NWHEEL)
+            .into_owned();
+        Ok(Self {
+            h,
+            phi,
+            g0: f1 - f2,
+            g1: f2,
+            minv_cr: ss.minv_cr,
+            a_low: ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned(),
+            b_low: ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned(),
+            x: Vec16::zeros(),
+            kin: Kinematics::default(),
+            road: RoadSample::default(),
+        })
+    }
+
+    /// The discrete transition matrix Φ = e^{Ah}.
+    pub fn transition(&self) -> &Mat16 {
+        &self.phi
+    }
+
+    /// The current state x = [q; q' − M⁻¹Cr zr].
+    pub fn state(&self) -> &Vec16 {
+        &self.x
+    }
+
+    #[inline]
+    fn kinematics_from_state(&self, road: &RoadSample) -> Kinematics {
+        let x = &self.x;
+        Kinematics {
+            q: x.fixed_rows::<NDOF>(0).into_owned(),
+            qd: x.fixed_rows::<NDOF>(NDOF) + self.minv_cr * road.z,
+            qdd: self.a_low * x + self.b_low * road.z + self.minv_cr * road.zdot,
+        }
+    }
+}
+
+impl Integrator for StateSpace {
+    fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
+        self.x.fixed_rows_mut::<NDOF>(0).copy_from(q);
+        self.x
+            .fixed_rows_mut::<NDOF>(NDOF)
+            .copy_from(&(qd - self.minv_cr * road.z));
+        self.kin = self.kinematics_from_state(road);
+        self.road = *road;
+    }
+
+    #[inline]
+    fn step(&mut self, road_next: &RoadSample) {
+        self.x = self.phi * self.x + self.g0 * self.road.z + self.g1 * road_next.z;
+        self.kin = self.kinematics_from_state(road_next);
+        self.road = *road_next;
+    }
+
+    fn kinematics(&self) -> &Kinematics {
+        &self.kin
+    }
+
+    fn step_size(&self) -> f64 {
+        self.h
+    }
+}
+
+/// Snapshot: q, q', q'', the stored road, then the state x (48 values).
+impl Snapshot for StateSpace {
+    fn save(&self, out: &mut Vec<f64>) {
+        save_kinematics_road(&self.kin, &self.road, out);
+        out.extend_from_slice(self.x.as_slice());
+    }
+
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        let mut rest = *input;
+        let (kin, road) = load_kinematics_road(&mut rest)?;
+        let x = Vec16::from_column_slice(take(&mut rest, NSTATE, "state-space x")?);
+        self.kin = kin;
+        self.road = road;
+        self.x = x;
+        *input = rest;
+        Ok(())
+    }
+}
