@@ -16,29 +16,26 @@
 //! kinematics are the initial conditions.) The recursion itself uses displacements only, so this
 //! choice does not affect the trajectory q.
 
+use super::kernel::{stack, Map};
 use super::stability::cfd_max_step;
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
 };
-use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8};
+use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::acceleration;
 use crate::snapshot::{take, Snapshot, SnapshotError};
+use nalgebra::SMatrix;
 
 /// Central-difference integrator of eq. 8.
 #[derive(Clone, Debug)]
 pub struct CentralDifference {
     mats: Matrices,
     h: f64,
-    p1: Mat8,
-    p2: Mat8,
-    pz: Mat8x4,
-    pzd: Mat8x4,
-    /// −M⁻¹K, −M⁻¹C, M⁻¹Kr, M⁻¹Cr for q'' from eq. 6.
-    acc_q: Mat8,
-    acc_qd: Mat8,
-    acc_z: Mat8x4,
-    acc_zd: Mat8x4,
+    /// [P1 P2 Pz Pzd], applied to [q_n; q_{n−1}; zr_n; zr'_n].
+    advance: Map<NDOF, 24>,
+    /// [−M⁻¹K −M⁻¹C M⁻¹Kr M⁻¹Cr] (eq. 6), applied to [q; q'; zr; zr'].
+    accel: Map<NDOF, 24>,
     /// q_{n−1}.
     q_prev: Vec8,
     kin: Kinematics,
@@ -69,19 +66,34 @@ impl CentralDifference {
         Ok(Self {
             mats: mats.clone(),
             h,
-            p1: lhs_inv * (m_h2 * 2.0 - mats.k),
-            p2: -(lhs_inv * (m_h2 - c_2h)),
-            pz: lhs_inv * mats.kr,
-            pzd: lhs_inv * mats.cr,
-            acc_q: -(minv * mats.k),
-            acc_qd: -(minv * mats.c),
-            acc_z: minv * mats.kr,
-            acc_zd: minv * mats.cr,
+            advance: Map::from_matrix(&blocks(
+                &(lhs_inv * (m_h2 * 2.0 - mats.k)),
+                &(-(lhs_inv * (m_h2 - c_2h))),
+                &(lhs_inv * mats.kr),
+                &(lhs_inv * mats.cr),
+            )),
+            accel: Map::from_matrix(&blocks(
+                &(-(minv * mats.k)),
+                &(-(minv * mats.c)),
+                &(minv * mats.kr),
+                &(minv * mats.cr),
+            )),
             q_prev: Vec8::zeros(),
             kin: Kinematics::default(),
             road: RoadSample::default(),
         })
     }
+}
+
+/// [a b c d] for two 8×8 and two 8×4 blocks.
+fn blocks(a: &Mat8, b: &Mat8, c: &Mat8x4, d: &Mat8x4) -> SMatrix<f64, NDOF, 24> {
+    let mut m = SMatrix::<f64, NDOF, 24>::zeros();
+    m.fixed_view_mut::<NDOF, NDOF>(0, 0).copy_from(a);
+    m.fixed_view_mut::<NDOF, NDOF>(0, NDOF).copy_from(b);
+    m.fixed_view_mut::<NDOF, NWHEEL>(0, 2 * NDOF).copy_from(c);
+    m.fixed_view_mut::<NDOF, NWHEEL>(0, 2 * NDOF + NWHEEL)
+        .copy_from(d);
+    m
 }
 
 impl Integrator for CentralDifference {
@@ -100,13 +112,21 @@ impl Integrator for CentralDifference {
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
         let q = self.kin.q;
-        let q1 =
-            self.p1 * q + self.p2 * self.q_prev + self.pz * self.road.z + self.pzd * self.road.zdot;
+        let u: [f64; 24] = stack(&[
+            q.as_slice(),
+            self.q_prev.as_slice(),
+            self.road.z.as_slice(),
+            self.road.zdot.as_slice(),
+        ]);
+        let q1 = Vec8::from(self.advance.apply(&u));
         let qd1 = (q1 * 3.0 - q * 4.0 + self.q_prev) * (0.5 / self.h);
-        let qdd1 = self.acc_q * q1
-            + self.acc_qd * qd1
-            + self.acc_z * road_next.z
-            + self.acc_zd * road_next.zdot;
+        let v: [f64; 24] = stack(&[
+            q1.as_slice(),
+            qd1.as_slice(),
+            road_next.z.as_slice(),
+            road_next.zdot.as_slice(),
+        ]);
+        let qdd1 = Vec8::from(self.accel.apply(&v));
         self.q_prev = q;
         self.kin = Kinematics {
             q: q1,

@@ -14,19 +14,25 @@
 //!
 //! # Cost per step (full car, multiply-adds; 1 MAC = 2 flops)
 //!
-//! | solver | update | kinematics (q', q'') | total MAC | flops |
-//! | --- | --- | --- | --- | --- |
-//! | Newmark | 3 (8×8) + 2 (8×4) = 256 | vector ops ≈ 40 | ≈ 300 | ≈ 600 |
-//! | central difference | 2 (8×8) + 2 (8×4) = 192 | eq. 6: 2 (8×8) + 2 (8×4) = 192 | ≈ 390 | ≈ 780 |
-//! | state space | 16×16 + 2 (16×4) = 384 | q' 8×4, q'' 8×16 + 2 (8×4) = 224 | ≈ 610 | ≈ 1220 |
+//! Each step is one or two fused constant maps (`kernel::Map`, column-major fixed arrays) applied
+//! to a stacked input vector, plus a few 8-vector updates:
 //!
-//! The build targets baseline x86-64 (SSE2: two f64 lanes, separate multiply and add), so the
-//! peak of one core is about 4 flops per cycle; at ~3 GHz that bounds the steps at roughly 50, 65
-//! and 100 ns, less in practice because the matrices (2-4 KiB) stay in L1 and the independent
-//! column updates pipeline well. With `-C target-cpu=native` (AVX2 + FMA, 16 flops/cycle) the bound
-//! falls fourfold. Measured figures: `cargo bench --bench solver`.
+//! | solver | maps | MAC | flops | measured (best, SSE2 build) |
+//! | --- | --- | --- | --- | --- |
+//! | Newmark | 8×32 on [q; q'; q''; zr_{n+1}; zr'_{n+1}] + 40 vector | ≈ 300 | ≈ 600 | ≈ 48-53 ns |
+//! | central difference | 8×24 (eq. 8) + 8×24 (eq. 6) + 24 vector | ≈ 410 | ≈ 820 | ≈ 58-64 ns |
+//! | state space | 24×28 ([x_{n+1}; q''_{n+1}]) + 8×4 (q' feed-through) | ≈ 700 | ≈ 1400 | ≈ 90-95 ns |
+//!
+//! The crate is built for baseline x86-64 (SSE2: two f64 lanes, no FMA). On the project's
+//! Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per cycle (two 2-lane
+//! multiplies and two 2-lane adds), i.e. ≈ 17-25 Gflop/s with turbo, so the state-space step is at
+//! its arithmetic bound and the other two within ~1.5× of it. `-C target-cpu=x86-64-v3` (AVX2 +
+//! FMA, 4 lanes fused) would cut the bound ~4×; the same 24×28 kernel measured alone goes from
+//! ≈ 65 ns to ≈ 40 ns there. Measured figures (criterion, contended machine):
+//! `cargo bench --bench solver`.
 
 mod central_difference;
+mod kernel;
 mod newmark;
 mod stability;
 mod state_space;
@@ -131,6 +137,10 @@ pub trait Integrator: Snapshot {
 }
 
 /// Any of the three integrators; dispatch by `match`, cloneable for FMU state snapshots.
+///
+/// The variants hold their precomputed maps inline (5-10 KiB): no `Box`, so a step is one
+/// predictable branch and the maps sit next to the state in memory.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 pub enum Solver {
     /// See [`Newmark`].

@@ -6,17 +6,20 @@
 //! q_{n+1} = K̂⁻¹ [Kr zr_{n+1} + Cr zr'_{n+1} + M (a0 q + a2 q' + a3 q'') + C (a1 q + a4 q' + a5 q'')],
 //! q''_{n+1} = a0 (q_{n+1} − q_n) − a2 q'_n − a3 q''_n,  q'_{n+1} = q'_n + h [(1 − γ) q''_n + γ q''_{n+1}].
 //!
-//! K̂⁻¹ is folded into five constant maps once, so a step is three 8×8 and two 8×4 products.
+//! K̂⁻¹ is folded into one constant 8×32 map once, so a step is one product with
+//! [q; q'; q''; zr_{n+1}; zr'_{n+1}] plus vector updates.
 //! Newmark carries q'' itself and it satisfies eq. 6 at t_{n+1}, so the kinematics are all at the
 //! current time and second-order accurate for γ = 1/2.
 
+use super::kernel::{stack, Map};
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError, SolverKind,
 };
-use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8};
+use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::acceleration;
 use crate::snapshot::{Snapshot, SnapshotError};
+use nalgebra::SMatrix;
 
 /// Newmark integrator with precomputed effective-stiffness maps.
 #[derive(Clone, Debug)]
@@ -28,13 +31,8 @@ pub struct Newmark {
     a0: f64,
     a2: f64,
     a3: f64,
-    /// K̂⁻¹ (a0 M + a1 C), K̂⁻¹ (a2 M + a4 C), K̂⁻¹ (a3 M + a5 C).
-    map_q: Mat8,
-    map_qd: Mat8,
-    map_qdd: Mat8,
-    /// K̂⁻¹ Kr, K̂⁻¹ Cr.
-    map_z: Mat8x4,
-    map_zd: Mat8x4,
+    /// q_{n+1} = K̂⁻¹ [a0 M + a1 C, a2 M + a4 C, a3 M + a5 C, Kr, Cr] [q; q'; q''; zr_{n+1}; zr'_{n+1}].
+    map: Map<NDOF, 32>,
     kin: Kinematics,
     road: RoadSample,
 }
@@ -84,6 +82,17 @@ impl Newmark {
                 ))
             })
         };
+        let mut map = SMatrix::<f64, NDOF, 32>::zeros();
+        map.fixed_view_mut::<NDOF, NDOF>(0, 0)
+            .copy_from(&solve8(mats.m * a0 + mats.c * a1)?);
+        map.fixed_view_mut::<NDOF, NDOF>(0, 8)
+            .copy_from(&solve8(mats.m * a2 + mats.c * a4)?);
+        map.fixed_view_mut::<NDOF, NDOF>(0, 16)
+            .copy_from(&solve8(mats.m * a3 + mats.c * a5)?);
+        map.fixed_view_mut::<NDOF, NWHEEL>(0, 24)
+            .copy_from(&solve4(mats.kr)?);
+        map.fixed_view_mut::<NDOF, NWHEEL>(0, 28)
+            .copy_from(&solve4(mats.cr)?);
         Ok(Self {
             mats: mats.clone(),
             h,
@@ -92,11 +101,7 @@ impl Newmark {
             a0,
             a2,
             a3,
-            map_q: solve8(mats.m * a0 + mats.c * a1)?,
-            map_qd: solve8(mats.m * a2 + mats.c * a4)?,
-            map_qdd: solve8(mats.m * a3 + mats.c * a5)?,
-            map_z: solve4(mats.kr)?,
-            map_zd: solve4(mats.cr)?,
+            map: Map::from_matrix(&map),
             kin: Kinematics::default(),
             road: RoadSample::default(),
         })
@@ -125,11 +130,14 @@ impl Integrator for Newmark {
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
         let Kinematics { q, qd, qdd } = self.kin;
-        let q1 = self.map_q * q
-            + self.map_qd * qd
-            + self.map_qdd * qdd
-            + self.map_z * road_next.z
-            + self.map_zd * road_next.zdot;
+        let u: [f64; 32] = stack(&[
+            q.as_slice(),
+            qd.as_slice(),
+            qdd.as_slice(),
+            road_next.z.as_slice(),
+            road_next.zdot.as_slice(),
+        ]);
+        let q1 = Vec8::from(self.map.apply(&u));
         let qdd1 = (q1 - q) * self.a0 - qd * self.a2 - qdd * self.a3;
         let qd1 = qd + (qdd * (1.0 - self.gamma) + qdd1 * self.gamma) * self.h;
         self.kin = Kinematics {

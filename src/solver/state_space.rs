@@ -12,8 +12,11 @@
 //! road between samples; the exponential itself is nalgebra's Padé-13 scaling and squaring.
 //!
 //! Kinematics at t_{n+1}: q = x₁, q' = x₂ + M⁻¹Cr zr, and q'' = x₂' + M⁻¹Cr zr' with
-//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state.
+//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. The step folds the
+//! update and q'' into one 24×28 map of [x_n; zr_n; zr_{n+1}; zr'_{n+1}] (no dependent second
+//! product), plus the 8×4 feed-through for q'.
 
+use super::kernel::Map;
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
@@ -31,12 +34,16 @@ type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 pub struct StateSpace {
     h: f64,
     phi: Mat16,
-    g0: Mat16x4,
-    g1: Mat16x4,
+    /// [x_{n+1}; q''_{n+1}] = [[Φ, G0, G1, 0], [A₂Φ, A₂G0, A₂G1 + B₂, M⁻¹Cr]] [x_n; zr_n; zr_{n+1}; zr'_{n+1}].
+    advance: Map<NAUG, 28>,
+    /// M⁻¹Cr: q' = x₂ + M⁻¹Cr zr.
+    feed: Map<NDOF, NWHEEL>,
     minv_cr: Mat8x4,
     a_low: Mat8x16,
     b_low: Mat8x4,
-    x: Vec16,
+    /// Step input [x_n; zr_n; zr_{n+1}; zr'_{n+1}]: the state and stored road live in place, so a
+    /// step only writes the new road and the new state.
+    u: [f64; 28],
     kin: Kinematics,
     road: RoadSample,
 }
@@ -65,15 +72,30 @@ impl StateSpace {
         let f2: Mat16x4 = e
             .fixed_view::<NSTATE, NWHEEL>(0, NSTATE + NWHEEL)
             .into_owned();
+        let (g0, g1) = (f1 - f2, f2);
+        let a_low: Mat8x16 = ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned();
+        let b_low: Mat8x4 = ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned();
+        let mut adv = SMatrix::<f64, NAUG, 28>::zeros();
+        adv.fixed_view_mut::<NSTATE, NSTATE>(0, 0).copy_from(&phi);
+        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 16).copy_from(&g0);
+        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 20).copy_from(&g1);
+        adv.fixed_view_mut::<NDOF, NSTATE>(16, 0)
+            .copy_from(&(a_low * phi));
+        adv.fixed_view_mut::<NDOF, NWHEEL>(16, 16)
+            .copy_from(&(a_low * g0));
+        adv.fixed_view_mut::<NDOF, NWHEEL>(16, 20)
+            .copy_from(&(a_low * g1 + b_low));
+        adv.fixed_view_mut::<NDOF, NWHEEL>(16, 24)
+            .copy_from(&ss.minv_cr);
         Ok(Self {
             h,
             phi,
-            g0: f1 - f2,
-            g1: f2,
+            advance: Map::from_matrix(&adv),
+            feed: Map::from_matrix(&ss.minv_cr),
             minv_cr: ss.minv_cr,
-            a_low: ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned(),
-            b_low: ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned(),
-            x: Vec16::zeros(),
+            a_low,
+            b_low,
+            u: [0.0; 28],
             kin: Kinematics::default(),
             road: RoadSample::default(),
         })
@@ -85,13 +107,13 @@ impl StateSpace {
     }
 
     /// The current state x = [q; q' − M⁻¹Cr zr].
-    pub fn state(&self) -> &Vec16 {
-        &self.x
+    pub fn state(&self) -> Vec16 {
+        Vec16::from_column_slice(&self.u[..NSTATE])
     }
 
     #[inline]
     fn kinematics_from_state(&self, road: &RoadSample) -> Kinematics {
-        let x = &self.x;
+        let x = &self.state();
         Kinematics {
             q: x.fixed_rows::<NDOF>(0).into_owned(),
             qd: x.fixed_rows::<NDOF>(NDOF) + self.minv_cr * road.z,
@@ -102,18 +124,28 @@ impl StateSpace {
 
 impl Integrator for StateSpace {
     fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
-        self.x.fixed_rows_mut::<NDOF>(0).copy_from(q);
-        self.x
-            .fixed_rows_mut::<NDOF>(NDOF)
-            .copy_from(&(qd - self.minv_cr * road.z));
+        let x2 = qd - self.minv_cr * road.z;
+        self.u[..NDOF].copy_from_slice(q.as_slice());
+        self.u[NDOF..NSTATE].copy_from_slice(x2.as_slice());
+        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(road.z.as_slice());
         self.kin = self.kinematics_from_state(road);
         self.road = *road;
     }
 
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
-        self.x = self.phi * self.x + self.g0 * self.road.z + self.g1 * road_next.z;
-        self.kin = self.kinematics_from_state(road_next);
+        let z1: [f64; NWHEEL] = road_next.z.into();
+        self.u[NSTATE + NWHEEL..NSTATE + 2 * NWHEEL].copy_from_slice(&z1);
+        self.u[NSTATE + 2 * NWHEEL..].copy_from_slice(road_next.zdot.as_slice());
+        let y = self.advance.apply(&self.u);
+        self.u[..NSTATE].copy_from_slice(&y[..NSTATE]);
+        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
+        let feed = self.feed.apply(&z1);
+        for i in 0..NDOF {
+            self.kin.q[i] = y[i];
+            self.kin.qd[i] = y[NDOF + i] + feed[i];
+            self.kin.qdd[i] = y[NSTATE + i];
+        }
         self.road = *road_next;
     }
 
@@ -130,16 +162,17 @@ impl Integrator for StateSpace {
 impl Snapshot for StateSpace {
     fn save(&self, out: &mut Vec<f64>) {
         save_kinematics_road(&self.kin, &self.road, out);
-        out.extend_from_slice(self.x.as_slice());
+        out.extend_from_slice(&self.u[..NSTATE]);
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
         let mut rest = *input;
         let (kin, road) = load_kinematics_road(&mut rest)?;
-        let x = Vec16::from_column_slice(take(&mut rest, NSTATE, "state-space x")?);
+        let x = take(&mut rest, NSTATE, "state-space x")?;
         self.kin = kin;
         self.road = road;
-        self.x = x;
+        self.u[..NSTATE].copy_from_slice(x);
+        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(road.z.as_slice());
         *input = rest;
         Ok(())
     }
