@@ -14,18 +14,18 @@
 //!
 //! # Cost per step (full car, multiply-adds; 1 MAC = 2 flops)
 //!
-//! Each step is one or two fused constant maps (`kernel::Map`, column-major fixed arrays) applied
+//! Each step is one to three fused constant maps (`kernel::Map`, column-major fixed arrays) applied
 //! to a stacked input vector, plus a few 8-vector updates:
 //!
 //! | solver | maps | MAC | flops | measured (best, SSE2 build) |
 //! | --- | --- | --- | --- | --- |
 //! | Newmark | 8×32 on [q; q'; q''; zr_{n+1}; zr'_{n+1}] + 40 vector | ≈ 300 | ≈ 600 | ≈ 48-53 ns |
 //! | central difference | 8×24 (eq. 8) + 8×24 (eq. 6) + 24 vector | ≈ 410 | ≈ 820 | ≈ 58-64 ns |
-//! | state space | 24×28 ([x_{n+1}; q''_{n+1}]) + 8×4 (q' feed-through) | ≈ 700 | ≈ 1400 | ≈ 90-95 ns |
+//! | state space | 16×24 (x_{n+1}) + 8×24 (q'') + 8×4 (q' feed-through) | ≈ 610 | ≈ 1220 | ≈ 84 ns |
 //!
 //! The crate is built for baseline x86-64 (SSE2: two f64 lanes, no FMA). On the project's
 //! Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per cycle (two 2-lane
-//! multiplies and two 2-lane adds), i.e. ≈ 17-25 Gflop/s with turbo, so the state-space step is at
+//! multiplies and two 2-lane adds), i.e. ≈ 17-25 Gflop/s with turbo, so the state-space step is near
 //! its arithmetic bound and the other two within ~1.5× of it. `-C target-cpu=x86-64-v3` (AVX2 +
 //! FMA, 4 lanes fused) would cut the bound ~4×; the same 24×28 kernel measured alone goes from
 //! ≈ 65 ns to ≈ 40 ns there. Measured figures (criterion, contended machine):

@@ -12,10 +12,10 @@
 //! road between samples; the exponential itself is nalgebra's Padé-13 scaling and squaring.
 //!
 //! Kinematics at t_{n+1}: q = x₁, q' = x₂ + M⁻¹Cr zr, and q'' = x₂' + M⁻¹Cr zr' with
-//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. The step folds the
-//! update and q'' into one 24×28 map of [x_n; zr_n; zr_{n+1}; zr'_{n+1}] (no dependent second
-//! product), plus the 8×4 feed-through for q'.
-
+//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. A step is a 16×24 map
+//! of [x_n; zr_n; zr_{n+1}], an 8×24 map of [x_{n+1}; zr_{n+1}; zr'_{n+1}] for q'' and the 8×4
+//! feed-through for q' (608 MAC; folding q'' into one 24×28 map of the old state was measured
+//! slower: 704 MAC).
 use super::kernel::Map;
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
@@ -34,16 +34,18 @@ type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 pub struct StateSpace {
     h: f64,
     phi: Mat16,
-    /// [x_{n+1}; q''_{n+1}] = [[Φ, G0, G1, 0], [A₂Φ, A₂G0, A₂G1 + B₂, M⁻¹Cr]] [x_n; zr_n; zr_{n+1}; zr'_{n+1}].
-    advance: Map<NAUG, 28>,
+    /// x_{n+1} = [Φ G0 G1] [x_n; zr_n; zr_{n+1}].
+    advance: Map<NSTATE, 24>,
+    /// q''_{n+1} = [A₂ B₂ M⁻¹Cr] [x_{n+1}; zr_{n+1}; zr'_{n+1}].
+    accel: Map<NDOF, 24>,
     /// M⁻¹Cr: q' = x₂ + M⁻¹Cr zr.
     feed: Map<NDOF, NWHEEL>,
     minv_cr: Mat8x4,
     a_low: Mat8x16,
     b_low: Mat8x4,
-    /// Step input [x_n; zr_n; zr_{n+1}; zr'_{n+1}]: the state and stored road live in place, so a
-    /// step only writes the new road and the new state.
-    u: [f64; 28],
+    /// Step input [x_n; zr_n; zr_{n+1}]: the state and stored road live in place, so a step only
+    /// writes the new road and the new state.
+    u: [f64; 24],
     kin: Kinematics,
     road: RoadSample,
 }
@@ -75,27 +77,25 @@ impl StateSpace {
         let (g0, g1) = (f1 - f2, f2);
         let a_low: Mat8x16 = ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned();
         let b_low: Mat8x4 = ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned();
-        let mut adv = SMatrix::<f64, NAUG, 28>::zeros();
+        let mut adv = SMatrix::<f64, NSTATE, 24>::zeros();
         adv.fixed_view_mut::<NSTATE, NSTATE>(0, 0).copy_from(&phi);
         adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 16).copy_from(&g0);
         adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 20).copy_from(&g1);
-        adv.fixed_view_mut::<NDOF, NSTATE>(16, 0)
-            .copy_from(&(a_low * phi));
-        adv.fixed_view_mut::<NDOF, NWHEEL>(16, 16)
-            .copy_from(&(a_low * g0));
-        adv.fixed_view_mut::<NDOF, NWHEEL>(16, 20)
-            .copy_from(&(a_low * g1 + b_low));
-        adv.fixed_view_mut::<NDOF, NWHEEL>(16, 24)
+        let mut acc = SMatrix::<f64, NDOF, 24>::zeros();
+        acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low);
+        acc.fixed_view_mut::<NDOF, NWHEEL>(0, 16).copy_from(&b_low);
+        acc.fixed_view_mut::<NDOF, NWHEEL>(0, 20)
             .copy_from(&ss.minv_cr);
         Ok(Self {
             h,
             phi,
             advance: Map::from_matrix(&adv),
+            accel: Map::from_matrix(&acc),
             feed: Map::from_matrix(&ss.minv_cr),
             minv_cr: ss.minv_cr,
             a_low,
             b_low,
-            u: [0.0; 28],
+            u: [0.0; 24],
             kin: Kinematics::default(),
             road: RoadSample::default(),
         })
@@ -135,16 +135,20 @@ impl Integrator for StateSpace {
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
         let z1: [f64; NWHEEL] = road_next.z.into();
-        self.u[NSTATE + NWHEEL..NSTATE + 2 * NWHEEL].copy_from_slice(&z1);
-        self.u[NSTATE + 2 * NWHEEL..].copy_from_slice(road_next.zdot.as_slice());
-        let y = self.advance.apply(&self.u);
-        self.u[..NSTATE].copy_from_slice(&y[..NSTATE]);
-        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
+        self.u[NSTATE + NWHEEL..].copy_from_slice(&z1);
+        let x1 = self.advance.apply(&self.u);
+        let mut v = [0.0; 24];
+        v[..NSTATE].copy_from_slice(&x1);
+        v[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
+        v[NSTATE + NWHEEL..].copy_from_slice(road_next.zdot.as_slice());
+        let qdd = self.accel.apply(&v);
         let feed = self.feed.apply(&z1);
+        self.u[..NSTATE].copy_from_slice(&x1);
+        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
         for i in 0..NDOF {
-            self.kin.q[i] = y[i];
-            self.kin.qd[i] = y[NDOF + i] + feed[i];
-            self.kin.qdd[i] = y[NSTATE + i];
+            self.kin.q[i] = x1[i];
+            self.kin.qd[i] = x1[NDOF + i] + feed[i];
+            self.kin.qdd[i] = qdd[i];
         }
         self.road = *road_next;
     }
