@@ -1,9 +1,13 @@
 //! The `fullcar` command line: one module per subcommand.
 
 pub mod common;
+pub mod exposure;
+pub mod figure2;
 pub mod frf;
 pub mod modes;
 pub mod plot;
+pub mod progress;
+pub mod simulate;
 
 use clap::{Parser, Subcommand};
 
@@ -23,6 +27,10 @@ pub enum Command {
     Modes(modes::Args),
     /// Seat transmissibility (paper Figure 3): CSV and SVG plot.
     Frf(frf::Args),
+    /// The three integrators on an ISO 8608 road (paper Figure 2): r.m.s. and deviations.
+    Simulate(simulate::Args),
+    /// ISO 2631-1 / EU / NHO-09 whole-body-vibration exposure (paper section 3.3).
+    Exposure(exposure::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -30,5 +38,7 @@ pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Modes(a) => modes::run(&a),
         Command::Frf(a) => frf::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
+        Command::Exposure(a) => exposure::run(&a),
     }
 }

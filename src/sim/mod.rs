@@ -1,1 +1,376 @@
-//! Placeholder: being written.
+//! The simulator: road, integrator and comfort evaluation stepped together.
+//!
+//! This is what the FMU, the CLI and the benchmarks drive. It holds no FMI types.
+//!
+//! # Time
+//!
+//! The state lives on a fixed internal grid t_n = t0 + n h (integer counter, no drift). A call to
+//! [`Simulator::advance`] takes every grid step up to the requested time; when that time falls
+//! between two grid points the outputs are a second-order Taylor extrapolation from the last grid
+//! point (error O(h³ q''') for the displacement). The trajectory therefore does not depend on how a
+//! host splits its communication steps, and the comfort filters always see a uniform sample rate.
+//!
+//! # Road
+//!
+//! With the built-in road the front axle travels x = x_base + v (n − n_base) h; the speed is held
+//! between calls to [`Simulator::set_speed`]. External road heights are extrapolated linearly from the
+//! values and time derivatives set at the last communication point (held when no derivative is set).
+
+mod outputs;
+mod snapshot;
+
+pub use outputs::Outputs;
+
+use crate::comfort::SeatComfort;
+use crate::model::{Dof, Matrices, Modes, Vec4, Vec8, VehicleParams};
+use crate::road::{Road, RoadClass, RoadSpec};
+use crate::solver::{cfd_max_step, Integrator, RoadSample, Solver, SolverKind};
+use std::fmt;
+
+/// Where the road under the wheels comes from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RoadSource {
+    /// Heights set from outside (FMU inputs road.z_fr … road.z_rl).
+    External,
+    /// The built-in two-track ISO 8608 road.
+    Builtin(RoadSpec),
+}
+
+/// Everything fixed for one run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimConfig {
+    /// Vehicle parameters.
+    pub vehicle: VehicleParams,
+    /// Integration method.
+    pub solver: SolverKind,
+    /// Internal step h (s).
+    pub step: f64,
+    /// Road source.
+    pub road: RoadSource,
+    /// Daily exposure duration (s) that the A(8), aren and VDVR outputs assume.
+    pub exposure_duration: f64,
+}
+
+impl Default for SimConfig {
+    /// Table 1, Newmark average acceleration, h = 1 ms, class E road with seed 1, and the paper's
+    /// four exposure periods of one hour.
+    fn default() -> Self {
+        Self {
+            vehicle: VehicleParams::default(),
+            solver: SolverKind::newmark_default(),
+            step: 1e-3,
+            road: RoadSource::Builtin(RoadSpec::iso8608(RoadClass::E, 1)),
+            exposure_duration: 4.0 * 3600.0,
+        }
+    }
+}
+
+/// A rejected configuration or input: names the variable, the value and what is allowed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimError(pub String);
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for SimError {}
+
+fn err(e: impl fmt::Display) -> SimError {
+    SimError(e.to_string())
+}
+
+/// Relative tolerance for deciding that a requested time lies on the internal grid.
+const GRID_TOL: f64 = 1e-9;
+
+/// One vehicle on one road, stepped in time.
+#[derive(Clone)]
+pub struct Simulator {
+    cfg: SimConfig,
+    mats: Matrices,
+    natural_frequencies: [f64; 8],
+    cfd_max_step: f64,
+    solver: Solver,
+    road: Option<Road>,
+    /// Seat comfort evaluation; `None` when the step is too coarse for the Wk filter (> 5 ms).
+    comfort: Option<SeatComfort>,
+    state: Dynamic,
+}
+
+/// The dynamic state besides the solver's and the comfort meter's (saved by snapshots).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Dynamic {
+    /// Start time t0 of the internal grid.
+    t0: f64,
+    /// Internal steps taken since t0.
+    n: u64,
+    /// Time of the last communication point (may lie between grid points).
+    t_comm: f64,
+    /// Vehicle speed (m/s), held between calls to `set_speed`.
+    speed: f64,
+    /// Front-axle distance at step `n_base`.
+    x_base: f64,
+    /// Step at which the speed last changed.
+    n_base: u64,
+    /// External road heights and rates set at `ext_t`.
+    ext_z: Vec4,
+    ext_zdot: Vec4,
+    ext_t: f64,
+    /// Road under the wheels at the current grid point.
+    road: RoadSample,
+    /// Wk-weighted seat acceleration at the current grid point.
+    a_w: f64,
+}
+
+impl Simulator {
+    /// Validates the configuration and builds the run, at rest in static equilibrium on the road at
+    /// t = 0 (x = 0) with the default speed of 10 m/s.
+    pub fn new(cfg: SimConfig) -> Result<Self, SimError> {
+        cfg.vehicle.validate().map_err(err)?;
+        if !(cfg.exposure_duration.is_finite() && cfg.exposure_duration > 0.0) {
+            return Err(SimError(format!(
+                "exposure.duration = {} is invalid: must be finite and > 0 s",
+                cfg.exposure_duration
+            )));
+        }
+        let mats = Matrices::assemble(&cfg.vehicle);
+        let modes = Modes::compute(&mats);
+        let solver = Solver::new(cfg.solver, &mats, cfg.step).map_err(err)?;
+        let road = match &cfg.road {
+            RoadSource::External => None,
+            RoadSource::Builtin(spec) => Some(Road::new(spec.clone()).map_err(err)?),
+        };
+        // Too coarse a step for the Wk filter (the paper's 0.08825 s) runs without comfort metrics.
+        let comfort = SeatComfort::new(1.0 / cfg.step).ok();
+        let mut sim = Self {
+            natural_frequencies: modes.natural_frequencies_hz,
+            cfd_max_step: cfd_max_step(&mats),
+            mats,
+            solver,
+            road,
+            comfort,
+            state: Dynamic {
+                t0: 0.0,
+                n: 0,
+                t_comm: 0.0,
+                speed: 10.0,
+                x_base: 0.0,
+                n_base: 0,
+                ext_z: Vec4::zeros(),
+                ext_zdot: Vec4::zeros(),
+                ext_t: 0.0,
+                road: RoadSample::default(),
+                a_w: 0.0,
+            },
+            cfg,
+        };
+        sim.restart(0.0);
+        Ok(sim)
+    }
+
+    /// The configuration the run was built from.
+    pub fn config(&self) -> &SimConfig {
+        &self.cfg
+    }
+
+    /// The assembled matrices of eq. 6.
+    pub fn matrices(&self) -> &Matrices {
+        &self.mats
+    }
+
+    /// Time of the last communication point (s).
+    pub fn time(&self) -> f64 {
+        self.state.t_comm
+    }
+
+    /// Time of the current internal grid point (s).
+    pub fn grid_time(&self) -> f64 {
+        self.state.t0 + self.state.n as f64 * self.cfg.step
+    }
+
+    /// Front-axle distance travelled at the current grid point (m).
+    pub fn distance(&self) -> f64 {
+        self.distance_at(self.state.n)
+    }
+
+    /// Restarts the run at time `t0`: x = 0, static equilibrium on the road there, comfort metrics
+    /// cleared. The speed and external inputs set so far are kept.
+    pub fn reset_time(&mut self, t0: f64) {
+        self.restart(t0);
+    }
+
+    fn restart(&mut self, t0: f64) {
+        let s = &mut self.state;
+        s.t0 = t0;
+        s.n = 0;
+        s.t_comm = t0;
+        s.x_base = 0.0;
+        s.n_base = 0;
+        s.ext_t = t0;
+        let road = self.road_at(0);
+        // Static equilibrium K q = Kr zr: no start-up transient from a road that is not flat at x = 0.
+        let q = self
+            .mats
+            .k
+            .lu()
+            .solve(&(self.mats.kr * road.z))
+            .unwrap_or_else(Vec8::zeros);
+        self.solver.reset(&q, &Vec8::zeros(), &road);
+        if let Some(c) = self.comfort.as_mut() {
+            c.reset();
+        }
+        self.state.road = road;
+        self.state.a_w = 0.0;
+    }
+
+    /// Sets the vehicle speed (m/s) from the current grid point on.
+    pub fn set_speed(&mut self, v: f64) -> Result<(), SimError> {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(SimError(format!(
+                "speed = {v} is invalid: must be finite and >= 0 m/s"
+            )));
+        }
+        if v != self.state.speed {
+            self.state.x_base = self.distance_at(self.state.n);
+            self.state.n_base = self.state.n;
+            self.state.speed = v;
+        }
+        Ok(())
+    }
+
+    /// The vehicle speed (m/s).
+    pub fn speed(&self) -> f64 {
+        self.state.speed
+    }
+
+    /// Sets the external road heights (m) under FR, FL, RR, RL at the current communication time, with
+    /// their time derivatives (m/s; zeros hold the heights). Used only with [`RoadSource::External`].
+    pub fn set_road_inputs(&mut self, z: [f64; 4], zdot: [f64; 4]) -> Result<(), SimError> {
+        const NAMES: [&str; 4] = ["road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"];
+        for (i, name) in NAMES.iter().enumerate() {
+            if !z[i].is_finite() {
+                return Err(SimError(format!(
+                    "{name} = {} is invalid: must be finite",
+                    z[i]
+                )));
+            }
+            if !zdot[i].is_finite() {
+                return Err(SimError(format!(
+                    "derivative of {name} = {} is invalid: must be finite",
+                    zdot[i]
+                )));
+            }
+        }
+        let s = &mut self.state;
+        s.ext_z = Vec4::from(z);
+        s.ext_zdot = Vec4::from(zdot);
+        s.ext_t = s.t_comm;
+        Ok(())
+    }
+
+    /// Integrates from [`Self::time`] to `t_end` (s). On error nothing changes.
+    pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
+        let h = self.cfg.step;
+        let t = self.state.t_comm;
+        if !t_end.is_finite() || t_end < t - GRID_TOL * h.max(t.abs()) {
+            return Err(SimError(format!(
+                "cannot advance to t = {t_end} s from t = {t} s: the target must be finite and not earlier"
+            )));
+        }
+        // Grid steps n+1 .. n_end with t0 + n_end h <= t_end (within tolerance).
+        let n_end = (((t_end - self.state.t0) / h) * (1.0 + GRID_TOL) + GRID_TOL).floor();
+        let n_end = if n_end < 0.0 { 0 } else { n_end as u64 };
+        while self.state.n < n_end {
+            self.grid_step();
+        }
+        self.state.t_comm = t_end;
+        Ok(())
+    }
+
+    /// One internal step of size h.
+    fn grid_step(&mut self) {
+        let n_next = self.state.n + 1;
+        let road = self.road_at(n_next);
+        self.solver.step(&road);
+        self.state.n = n_next;
+        self.state.road = road;
+        if let Some(c) = self.comfort.as_mut() {
+            self.state.a_w = c.push(self.solver.kinematics().qdd[Dof::Seat as usize]);
+        }
+    }
+
+    fn distance_at(&self, n: u64) -> f64 {
+        let s = &self.state;
+        s.x_base + s.speed * (n - s.n_base) as f64 * self.cfg.step
+    }
+
+    /// Road under the four wheels at grid step `n`.
+    fn road_at(&mut self, n: u64) -> RoadSample {
+        let wheelbase = self.cfg.vehicle.wheelbase();
+        let x = self.distance_at(n);
+        let t = self.state.t0 + n as f64 * self.cfg.step;
+        let s = &self.state;
+        match self.road.as_mut() {
+            Some(road) => {
+                let (z, zdot) = road.wheels(x, wheelbase, s.speed);
+                RoadSample {
+                    z: Vec4::from(z),
+                    zdot: Vec4::from(zdot),
+                }
+            }
+            None => RoadSample {
+                z: s.ext_z + s.ext_zdot * (t - s.ext_t),
+                zdot: s.ext_zdot,
+            },
+        }
+    }
+
+    /// Outputs at the last communication point.
+    pub fn outputs(&self) -> Outputs {
+        let r = self.state.t_comm - self.grid_time();
+        Outputs::evaluate(self, r.max(0.0))
+    }
+
+    /// Time derivatives of the outputs where the model knows them (displacements → velocities,
+    /// velocities → accelerations, road heights → road rates), zero elsewhere.
+    pub fn output_derivatives(&self) -> Outputs {
+        Outputs::derivatives(self)
+    }
+
+    /// Undamped natural frequencies (Hz) of the configured vehicle.
+    pub fn natural_frequencies(&self) -> [f64; 8] {
+        self.natural_frequencies
+    }
+
+    /// Central-difference stability limit (s) for the configured vehicle.
+    pub fn cfd_max_step(&self) -> f64 {
+        self.cfd_max_step
+    }
+
+    /// The comfort evaluation of the seat acceleration so far; `None` when the internal step is too
+    /// coarse for the ISO 2631-1 Wk filter (sample rate <= 200 Hz).
+    pub fn comfort(&self) -> Option<&SeatComfort> {
+        self.comfort.as_ref()
+    }
+
+    /// Internal steps taken since the start.
+    pub fn grid_steps(&self) -> u64 {
+        self.state.n
+    }
+
+    /// Current kinematics at the grid point.
+    pub fn kinematics(&self) -> &crate::solver::Kinematics {
+        self.solver.kinematics()
+    }
+
+    /// The road sample at the current grid point.
+    pub fn road_sample(&self) -> &RoadSample {
+        &self.state.road
+    }
+
+    /// Current Wk-weighted seat acceleration (m/s²).
+    pub fn weighted_seat_acceleration(&self) -> f64 {
+        self.state.a_w
+    }
+}

@@ -1,0 +1,298 @@
+//! `fullcar exposure`: the paper's section 3.3 (NHO-09 verdict) and the EU A(8), made honest:
+//! the verdict for the class's lower bound, geometric mean and upper bound, over several seeds.
+
+use super::common::Common;
+use crate::comfort::exposure::{self, DailyExposure, Verdict};
+use crate::road::{Bound, RoadClass, RoadSpec};
+use crate::sim::{RoadSource, SimConfig, Simulator};
+
+use crate::solver::SolverKind;
+use serde::Serialize;
+
+/// The paper's result (section 3.3): aren = 1.3 m/s² for four periods of about one hour.
+pub const PAPER_AREN: f64 = 1.3;
+
+/// Arguments of `exposure`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Shared options.
+    #[command(flatten)]
+    pub common: Common,
+    /// ISO 8608 road class A-H.
+    #[arg(long, default_value = "E")]
+    pub road: String,
+    /// Vehicle speed (m/s).
+    #[arg(long, default_value_t = 10.0)]
+    pub speed: f64,
+    /// Simulated (measured) time per run (s).
+    #[arg(long, default_value_t = 600.0)]
+    pub duration: f64,
+    /// Daily exposure periods: `4x1h`, or a comma list such as `1h,30min,2.5h,900s`.
+    #[arg(long, default_value = "4x1h")]
+    pub periods: String,
+    /// Road seed of the main run; the spread uses seeds 1..=seeds.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Number of seeds for the spread.
+    #[arg(long, default_value_t = 8)]
+    pub seeds: u64,
+    /// Internal step h (s).
+    #[arg(long, default_value_t = 1e-3)]
+    pub step: f64,
+}
+
+/// Parses `4x1h` or `1h,30min,900s` into durations in seconds.
+pub fn parse_periods(s: &str) -> Result<Vec<f64>, String> {
+    let one = |d: &str| -> Result<f64, String> {
+        let d = d.trim();
+        let (num, scale) = if let Some(v) = d.strip_suffix("min") {
+            (v, 60.0)
+        } else if let Some(v) = d.strip_suffix('h') {
+            (v, 3600.0)
+        } else if let Some(v) = d.strip_suffix('s') {
+            (v, 1.0)
+        } else {
+            (d, 1.0)
+        };
+        let v: f64 = num
+            .trim()
+            .parse()
+            .map_err(|_| format!("--periods: '{d}' is not a duration like 1h, 30min or 900s"))?;
+        if !(v.is_finite() && v > 0.0) {
+            return Err(format!("--periods: '{d}' must be a positive duration"));
+        }
+        Ok(v * scale)
+    };
+    if let Some((n, d)) = s.split_once('x') {
+        let n: usize = n
+            .trim()
+            .parse()
+            .map_err(|_| format!("--periods: '{n}' is not a count in NxDURATION"))?;
+        if n == 0 || n > 1000 {
+            return Err(format!("--periods: count {n} must be 1..=1000"));
+        }
+        Ok(vec![one(d)?; n])
+    } else {
+        s.split(',').map(one).collect()
+    }
+}
+
+/// Metrics of one simulated run.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunMetrics {
+    /// Road seed.
+    pub seed: u64,
+    /// Gd(n0) used (m³).
+    pub gd_n0: f64,
+    /// Weighted r.m.s. aw (m/s²).
+    pub aw: f64,
+    /// MTVV (m/s²).
+    pub mtvv: f64,
+    /// VDV over the run (m/s^1.75).
+    pub vdv: f64,
+    /// Crest factor.
+    pub crest_factor: f64,
+    /// Whether ISO 2631-1's additional methods are called for.
+    pub additional_methods_needed: bool,
+    /// The working day: EU A(8) and VDV, NHO-09 aren and VDVR, with verdicts.
+    pub daily: DailyExposure,
+}
+
+/// Mean and spread over seeds for one class bound.
+#[derive(Debug, Clone, Serialize)]
+pub struct Spread {
+    /// lower, mean or upper.
+    pub bound: &'static str,
+    /// Gd(n0) (m³).
+    pub gd_n0: f64,
+    /// Mean aren over the seeds.
+    pub aren_mean: f64,
+    /// Sample standard deviation of aren.
+    pub aren_std: f64,
+    /// Smallest and largest aren.
+    pub aren_min: f64,
+    /// Largest aren.
+    pub aren_max: f64,
+    /// NHO-09 verdict of the mean.
+    pub verdict: Verdict,
+}
+
+/// The report.
+#[derive(Debug, Serialize)]
+pub struct Report {
+    /// Road class letter.
+    pub road: char,
+    /// Speed (m/s).
+    pub speed: f64,
+    /// Measured time per run (s).
+    pub duration: f64,
+    /// Exposure periods (s).
+    pub periods_s: Vec<f64>,
+    /// The main run (class value, `--seed`).
+    pub run: RunMetrics,
+    /// aren over seeds for the class's lower bound, geometric mean and upper bound.
+    pub spread: Vec<Spread>,
+    /// The paper's aren.
+    pub paper_aren: f64,
+}
+
+fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, String> {
+    let cfg = SimConfig {
+        vehicle: a.common.vehicle()?,
+        solver: SolverKind::StateSpace,
+        step: a.step,
+        road: RoadSource::Builtin(spec.clone()),
+        exposure_duration: periods.iter().sum(),
+    };
+    let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
+    sim.set_speed(a.speed).map_err(|e| e.to_string())?;
+    sim.advance(a.duration).map_err(|e| e.to_string())?;
+    let comfort = sim.comfort().ok_or_else(|| {
+        format!(
+            "--step {}: too coarse for the ISO 2631-1 Wk filter (the sample rate must exceed 200 Hz)",
+            a.step
+        )
+    })?;
+    let list: Vec<_> = periods
+        .iter()
+        .enumerate()
+        .map(|(i, &t)| comfort.period(&format!("period {}", i + 1), t))
+        .collect();
+    let m = comfort.meter();
+    Ok(RunMetrics {
+        seed: spec.seed,
+        gd_n0: spec.gd_n0,
+        aw: m.aw(),
+        mtvv: m.mtvv(),
+        vdv: m.vdv(),
+        crest_factor: m.crest_factor(),
+        additional_methods_needed: m.flags().any(),
+        daily: exposure::assess(&list),
+    })
+}
+
+/// Text for a verdict.
+pub fn describe(v: Verdict) -> &'static str {
+    match v {
+        Verdict::BelowAction => "below the action level",
+        Verdict::ActionExceeded => "ACTION LEVEL EXCEEDED",
+        Verdict::LimitExceeded => "LIMIT EXCEEDED",
+    }
+}
+
+/// Runs `exposure`.
+pub fn run(a: &Args) -> Result<(), String> {
+    let class = RoadClass::from_letter(&a.road)
+        .ok_or_else(|| format!("--road {}: expected a class letter A-H", a.road))?;
+    if !(a.duration.is_finite() && a.duration > 0.0) {
+        return Err(format!(
+            "--duration {}: must be finite and > 0 s",
+            a.duration
+        ));
+    }
+    if a.seeds == 0 {
+        return Err("--seeds 0: at least one seed is needed".into());
+    }
+    let periods = parse_periods(&a.periods)?;
+    let run = simulate(a, RoadSpec::iso8608(class, a.seed), &periods)?;
+    let mut spread = Vec::new();
+    for (bound, name) in [
+        (Bound::Lower, "lower"),
+        (Bound::Mean, "mean"),
+        (Bound::Upper, "upper"),
+    ] {
+        let gd = class.gd_n0(bound);
+        let mut arens = Vec::new();
+        for seed in 1..=a.seeds {
+            let spec = RoadSpec {
+                gd_n0: gd,
+                ..RoadSpec::iso8608(class, seed)
+            };
+            arens.push(simulate(a, spec, &periods)?.daily.nho09_aren.value);
+        }
+        let n = arens.len() as f64;
+        let mean = arens.iter().sum::<f64>() / n;
+        let var = if arens.len() > 1 {
+            arens.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)
+        } else {
+            0.0
+        };
+        spread.push(Spread {
+            bound: name,
+            gd_n0: gd,
+            aren_mean: mean,
+            aren_std: var.sqrt(),
+            aren_min: arens.iter().copied().fold(f64::INFINITY, f64::min),
+            aren_max: arens.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            verdict: exposure::NHO09_AREN.verdict(mean),
+        });
+    }
+    let report = Report {
+        road: class.letter(),
+        speed: a.speed,
+        duration: a.duration,
+        periods_s: periods,
+        run,
+        spread,
+        paper_aren: PAPER_AREN,
+    };
+    if a.common.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
+        );
+    } else {
+        print_report(&report);
+    }
+    Ok(())
+}
+
+fn print_report(r: &Report) {
+    let total_h: f64 = r.periods_s.iter().sum::<f64>() / 3600.0;
+    println!(
+        "Whole-body vibration at the seat (ISO 2631-1 Wk, z axis, kz = 1): class {} road, {} m/s, {} s simulated, seed {}",
+        r.road, r.speed, r.duration, r.run.seed
+    );
+    println!(
+        "  aw    = {:.3} m/s2   MTVV = {:.3} m/s2   VDV = {:.2} m/s^1.75   crest factor = {:.2}",
+        r.run.aw, r.run.mtvv, r.run.vdv, r.run.crest_factor
+    );
+    if r.run.additional_methods_needed {
+        println!("  ISO 2631-1: the basic method may underestimate; see MTVV and VDV");
+    }
+    println!(
+        "Daily exposure: {} periods, {:.2} h in all",
+        r.periods_s.len(),
+        total_h
+    );
+    let d = &r.run.daily;
+    for (name, j) in [
+        ("EU A(8)", &d.eu_a8),
+        ("EU VDV", &d.eu_vdv),
+        ("NHO-09 aren", &d.nho09_aren),
+        ("NHO-09 VDVR", &d.nho09_vdvr),
+    ] {
+        println!(
+            "  {:<12} {:>7.3}  (action {}, limit {})  {}",
+            name,
+            j.value,
+            j.limits.action,
+            j.limits.limit,
+            describe(j.verdict)
+        );
+    }
+    println!("The paper reports aren = {} m/s2 (above the 1.1 m/s2 limit) for one unpublished road realisation,", r.paper_aren);
+    println!("computed with h = 0.08825 s. aren over seeds for the class's bounds:");
+    for s in &r.spread {
+        println!(
+            "  {:<5} Gd(n0) = {:>9.3e} m3: aren = {:.3} +- {:.3} m/s2 (min {:.3}, max {:.3})  {}",
+            s.bound,
+            s.gd_n0,
+            s.aren_mean,
+            s.aren_std,
+            s.aren_min,
+            s.aren_max,
+            describe(s.verdict)
+        );
+    }
+}

@@ -1,0 +1,65 @@
+//! The paper's Figure 2: seat and body displacement and acceleration, the methods overlaid, and each
+//! method's difference from the reference.
+
+use super::plot::{write_svg, Panel, Series};
+use super::simulate::Report;
+use std::path::Path;
+
+/// Writes the figure: four panels of the signals, then one panel of differences per signal.
+pub fn plot(
+    path: &Path,
+    report: &Report,
+    names: &[&str],
+    times: &[f64],
+    rows: &[Vec<[f64; 4]>],
+) -> Result<(), String> {
+    const TITLES: [(&str, &str); 4] = [
+        ("Seat vertical displacement", "m"),
+        ("Body vertical displacement", "m"),
+        ("Seat vertical acceleration", "m/s2"),
+        ("Body vertical acceleration", "m/s2"),
+    ];
+    let reference = report
+        .reference
+        .as_deref()
+        .and_then(|r| names.iter().position(|n| *n == r));
+    let curve = |i: usize, s: usize, minus: Option<usize>| -> Vec<(f64, f64)> {
+        times
+            .iter()
+            .enumerate()
+            .map(|(k, &t)| (t, rows[i][k][s] - minus.map_or(0.0, |r| rows[r][k][s])))
+            .collect()
+    };
+    let mut panels = Vec::new();
+    for (s, (title, unit)) in TITLES.iter().enumerate() {
+        panels.push(Panel {
+            title: format!("{title} (class {} road, {} m/s)", report.road, report.speed),
+            x_label: "time (s)".into(),
+            y_label: unit.to_string(),
+            log_x: false,
+            series: (0..names.len())
+                .map(|i| Series::solid(names[i], curve(i, s, None)))
+                .collect(),
+        });
+    }
+    if let Some(r) = reference {
+        for (s, (title, unit)) in TITLES.iter().enumerate() {
+            let series: Vec<Series> = (0..names.len())
+                .filter(|&i| i != r)
+                .map(|i| {
+                    Series::solid(format!("{} - {}", names[i], names[r]), curve(i, s, Some(r)))
+                })
+                .collect();
+            if !series.is_empty() {
+                panels.push(Panel {
+                    title: format!("{title}: difference from {}", names[r]),
+                    x_label: "time (s)".into(),
+                    y_label: unit.to_string(),
+                    log_x: false,
+                    series,
+                });
+            }
+        }
+    }
+    write_svg(path, &panels, (1000, 260 * panels.len() as u32))
+}

@@ -1,0 +1,135 @@
+//! The named output signals of a [`Simulator`] (the FMU's outputs and the CLI's CSV columns).
+
+use super::Simulator;
+use crate::comfort::exposure::{self, Period};
+use crate::model::matrices::{body_point, corner_constants, wheel_positions, Vec8};
+use crate::model::Dof;
+
+/// Every output signal at one instant. Wheel arrays are ordered FR, FL, RR, RL.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Outputs {
+    /// Seat vertical displacement (m).
+    pub seat_z: f64,
+    /// Seat vertical velocity (m/s).
+    pub seat_v: f64,
+    /// Seat vertical acceleration (m/s²).
+    pub seat_a: f64,
+    /// Body vertical displacement at the CG (m).
+    pub body_z: f64,
+    /// Body vertical velocity (m/s).
+    pub body_v: f64,
+    /// Body vertical acceleration (m/s²).
+    pub body_a: f64,
+    /// Pitch angle, positive nose down (rad).
+    pub pitch: f64,
+    /// Pitch rate (rad/s).
+    pub pitch_rate: f64,
+    /// Pitch acceleration (rad/s²).
+    pub pitch_acc: f64,
+    /// Roll angle, positive left side up (rad).
+    pub roll: f64,
+    /// Roll rate (rad/s).
+    pub roll_rate: f64,
+    /// Roll acceleration (rad/s²).
+    pub roll_acc: f64,
+    /// Wheel vertical displacements (m).
+    pub wheel_z: [f64; 4],
+    /// Road height applied under each wheel (m).
+    pub road_z: [f64; 4],
+    /// Suspension deflection, body attachment point minus wheel, positive in extension (m).
+    pub suspension_deflection: [f64; 4],
+    /// Dynamic tire force kt (zr − zw) + ct (żr − żw), positive in compression (N).
+    pub tire_force: [f64; 4],
+    /// Wk-weighted seat acceleration now (m/s²).
+    pub comfort_a_w: f64,
+    /// Weighted r.m.s. acceleration aw since the start (m/s²).
+    pub comfort_aw: f64,
+    /// Maximum transient vibration value, running r.m.s. with τ = 1 s (m/s²).
+    pub comfort_mtvv: f64,
+    /// Vibration dose value since the start (m/s^1.75).
+    pub comfort_vdv: f64,
+    /// Crest factor max|aw| / aw.
+    pub comfort_crest_factor: f64,
+    /// EU A(8) for the configured exposure duration (m/s²).
+    pub comfort_a8: f64,
+    /// NHO-09 normalised exposure acceleration aren for the exposure duration (m/s²).
+    pub comfort_aren: f64,
+    /// NHO-09 VDVR, the dose scaled to the exposure duration (m/s^1.75).
+    pub comfort_vdvr: f64,
+}
+
+impl Outputs {
+    /// Outputs `r` seconds after the current grid point (second-order Taylor extrapolation).
+    pub(super) fn evaluate(sim: &Simulator, r: f64) -> Self {
+        let k = sim.kinematics();
+        let q: Vec8 = k.q + k.qd * r + k.qdd * (0.5 * r * r);
+        let qd: Vec8 = k.qd + k.qdd * r;
+        let qdd = k.qdd;
+        let road = sim.road_sample();
+        let zr = road.z + road.zdot * r;
+        let p = &sim.config().vehicle;
+        let (_, _, kt, ct) = corner_constants(p);
+        let mut out = Self {
+            seat_z: q[Dof::Seat as usize],
+            seat_v: qd[Dof::Seat as usize],
+            seat_a: qdd[Dof::Seat as usize],
+            body_z: q[Dof::Body as usize],
+            body_v: qd[Dof::Body as usize],
+            body_a: qdd[Dof::Body as usize],
+            pitch: q[Dof::Pitch as usize],
+            pitch_rate: qd[Dof::Pitch as usize],
+            pitch_acc: qdd[Dof::Pitch as usize],
+            roll: q[Dof::Roll as usize],
+            roll_rate: qd[Dof::Roll as usize],
+            roll_acc: qdd[Dof::Roll as usize],
+            ..Self::default()
+        };
+        for (w, &(x, y)) in wheel_positions(p).iter().enumerate() {
+            let wi = Dof::WheelFr as usize + w;
+            out.wheel_z[w] = q[wi];
+            out.road_z[w] = zr[w];
+            out.suspension_deflection[w] = body_point(x, y).dot(&q) - q[wi];
+            out.tire_force[w] = kt[w] * (zr[w] - q[wi]) + ct[w] * (road.zdot[w] - qd[wi]);
+        }
+        let Some(meter) = sim.comfort().map(|c| c.meter()) else {
+            return out;
+        };
+        let t_exp = sim.config().exposure_duration;
+        let period = [Period::from_meter("run", meter, exposure::K_Z, t_exp)];
+        out.comfort_a_w = sim.weighted_seat_acceleration();
+        out.comfort_aw = meter.aw();
+        out.comfort_mtvv = meter.mtvv();
+        out.comfort_vdv = meter.vdv();
+        out.comfort_crest_factor = meter.crest_factor();
+        out.comfort_a8 = exposure::a8(meter.aw(), t_exp);
+        if meter.duration() > 0.0 {
+            out.comfort_aren = exposure::aren(&period);
+            out.comfort_vdvr = exposure::vdvr(&period);
+        }
+        out
+    }
+
+    /// d/dt of the outputs where the model knows it; zero elsewhere.
+    pub(super) fn derivatives(sim: &Simulator) -> Self {
+        let now = sim.outputs();
+        let road = sim.road_sample();
+        let mut d = Self {
+            seat_z: now.seat_v,
+            seat_v: now.seat_a,
+            body_z: now.body_v,
+            body_v: now.body_a,
+            pitch: now.pitch_rate,
+            pitch_rate: now.pitch_acc,
+            roll: now.roll_rate,
+            roll_rate: now.roll_acc,
+            ..Self::default()
+        };
+        let qd =
+            sim.kinematics().qd + sim.kinematics().qdd * (sim.time() - sim.grid_time()).max(0.0);
+        for w in 0..4 {
+            d.wheel_z[w] = qd[Dof::WheelFr as usize + w];
+            d.road_z[w] = road.zdot[w];
+        }
+        d
+    }
+}
