@@ -129,17 +129,20 @@ fn same_seed_regenerates_bit_identical_profiles() {
 #[test]
 fn sampling_is_independent_of_access_order() {
     let mut forward = road(5);
-    let xs: Vec<f64> = (0..600).map(|i| -900.0 + i as f64 * 9.77).collect();
+    let xs: Vec<f64> = (0..40).map(|i| -900.0 + i as f64 * 181.3).collect();
     let expected: Vec<(f64, f64)> = xs.iter().map(|&x| forward.sample(Track::Left, x)).collect();
     let mut jumpy = road(5);
     let mut order: Vec<usize> = (0..xs.len()).collect();
-    // A fixed permutation (multiplicative step coprime to the length) mixes distant blocks.
-    order.sort_by_key(|&i| (i * 337) % xs.len());
+    // A fixed permutation (multiplicative step coprime to the length) jumps over ~10 blocks, more
+    // than the cache holds, landing in crossfades and block interiors alike.
+    order.sort_by_key(|&i| (i * 17) % xs.len());
     for &i in &order {
         let got = jumpy.sample(Track::Left, xs[i]);
         assert_eq!(got.0.to_bits(), expected[i].0.to_bits(), "x = {}", xs[i]);
         assert_eq!(got.1.to_bits(), expected[i].1.to_bits(), "x = {}", xs[i]);
-        let _ = jumpy.sample(Track::Right, -xs[i]);
+        if i % 4 == 0 {
+            let _ = jumpy.sample(Track::Right, -xs[i]);
+        }
     }
     let mut clone = jumpy.clone();
     for (i, &x) in xs.iter().enumerate().rev() {

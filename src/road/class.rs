@@ -53,7 +53,7 @@ impl RoadClass {
 
     /// The class with FMU index `i` (`road.class`): 1..=8 maps to A..=H.
     pub fn from_index(i: i64) -> Option<Self> {
-        usize::try_from(i - 1)
+        usize::try_from(i.checked_sub(1)?)
             .ok()
             .and_then(|k| ALL.get(k).copied())
     }
