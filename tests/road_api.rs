@@ -233,3 +233,28 @@ fn memory_is_bounded() {
     assert_eq!(r.memory_bytes(), before);
     assert!(before < 4 << 20, "{before} bytes");
 }
+
+/// The FMU moves a Road between threads and clones it for state rollback.
+#[test]
+fn road_is_send_and_clone() {
+    fn check<T: Send + Clone>() {}
+    check::<Road>();
+}
+
+/// The band integral has a separate closed form at w = 1: Gd(n0) n0 ln(n_max / n_min).
+#[test]
+fn variance_closed_form_at_waviness_one() {
+    let spec = RoadSpec {
+        waviness: 1.0,
+        ..RoadSpec::iso8608(RoadClass::C, 0)
+    };
+    let expected = 256e-6 * 0.1 * (2.83f64 / 0.011).ln();
+    assert!((spec.variance() / expected - 1.0).abs() < 1e-12);
+    // And it matches a fine midpoint sum of psd(n).
+    let k = 200_000;
+    let dn = (spec.n_max - spec.n_min) / k as f64;
+    let sum: f64 = (0..k)
+        .map(|i| spec.psd(spec.n_min + (i as f64 + 0.5) * dn) * dn)
+        .sum();
+    assert!((sum / expected - 1.0).abs() < 1e-4);
+}
