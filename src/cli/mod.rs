@@ -5,6 +5,7 @@ pub mod exposure;
 pub mod figure2;
 pub mod frf;
 pub mod modes;
+pub mod paper;
 pub mod plot;
 pub mod progress;
 pub mod simulate;
@@ -31,6 +32,8 @@ pub enum Command {
     Simulate(simulate::Args),
     /// ISO 2631-1 / EU / NHO-09 whole-body-vibration exposure (paper section 3.3).
     Exposure(exposure::Args),
+    /// The whole paper on the defaults: Table 2, Figures 2 and 3, the exposure verdict.
+    Paper(paper::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -40,5 +43,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Frf(a) => frf::run(&a),
         Command::Simulate(a) => simulate::run(&a),
         Command::Exposure(a) => exposure::run(&a),
+        Command::Paper(a) => paper::run(&a),
     }
 }
