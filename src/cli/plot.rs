@@ -172,6 +172,20 @@ fn draw_panel<DB: DrawingBackend>(
     Ok(())
 }
 
+/// A y tick label with enough significant digits for small ranges (differences between solvers).
+fn tick_label(v: f64) -> String {
+    let a = v.abs();
+    if a < 1e-12 {
+        // Rounding noise of a zero tick (plotters steps ticks by repeated addition).
+        "0".to_string()
+    } else if !(1e-2..1e4).contains(&a) {
+        format!("{v:.1e}")
+    } else {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -205,19 +219,5 @@ mod tests {
     #[test]
     fn an_empty_panel_is_not_an_error() {
         assert!(render_svg(&[Panel::default()], (200, 100)).is_ok());
-    }
-}
-
-/// A y tick label with enough significant digits for small ranges (differences between solvers).
-fn tick_label(v: f64) -> String {
-    let a = v.abs();
-    if a < 1e-12 {
-        // Rounding noise of a zero tick (plotters steps ticks by repeated addition).
-        "0".to_string()
-    } else if !(1e-2..1e4).contains(&a) {
-        format!("{v:.1e}")
-    } else {
-        let s = format!("{v:.3}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
     }
 }
