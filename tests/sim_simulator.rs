@@ -98,8 +98,7 @@ fn snapshot_of_another_configuration_is_refused_and_changes_nothing() {
     s.advance(0.5).unwrap();
     let mut snap = Vec::new();
     s.save(&mut snap);
-    let mut p = VehicleParams::default();
-    p.lf = 1.5;
+    let p = VehicleParams::paper_table2();
     let mut other = Simulator::new(SimConfig {
         vehicle: p,
         ..SimConfig::default()
