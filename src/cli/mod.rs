@@ -1,6 +1,7 @@
 //! The `fullcar` command line: one module per subcommand.
 
 pub mod common;
+pub mod fmu;
 pub mod frf;
 pub mod modes;
 
@@ -22,6 +23,8 @@ pub enum Command {
     Modes(modes::Args),
     /// Seat transmissibility (paper Figure 3): CSV and SVG plot.
     Frf(frf::Args),
+    /// Package the FMI 2.0 Co-Simulation FMU(s) into target/fmu/<modelIdentifier>.fmu.
+    Fmu(fmu::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -29,5 +32,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Modes(a) => modes::run(&a),
         Command::Frf(a) => frf::run(&a),
+        Command::Fmu(a) => fmu::run(&a),
     }
 }

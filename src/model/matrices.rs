@@ -176,6 +176,9 @@ mod tests {
             .solve(&(mats.kr * Vec4::new(0.01, 0.0, 0.0, 0.0)))
             .unwrap();
         assert!(q[Dof::Pitch as usize] < 0.0, "nose up is negative pitch");
-        assert!(q[Dof::Roll as usize] < 0.0, "right side up is negative roll");
+        assert!(
+            q[Dof::Roll as usize] < 0.0,
+            "right side up is negative roll"
+        );
     }
 }

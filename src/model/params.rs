@@ -142,7 +142,11 @@ impl fmt::Display for ParamError {
         match self {
             ParamError::Unknown(name) => {
                 let known: Vec<&str> = PARAMETERS.iter().map(|p| p.name).collect();
-                write!(f, "unknown parameter '{name}' (known: {})", known.join(", "))
+                write!(
+                    f,
+                    "unknown parameter '{name}' (known: {})",
+                    known.join(", ")
+                )
             }
             ParamError::OutOfRange { name, value, range } => write!(
                 f,
@@ -187,7 +191,9 @@ impl VehicleParams {
     /// Checks every parameter; the first invalid one is reported.
     pub fn validate(&self) -> Result<(), ParamError> {
         for info in PARAMETERS {
-            let value = self.get(info.name).expect("every PARAMETERS entry has a value");
+            let value = self
+                .get(info.name)
+                .expect("every PARAMETERS entry has a value");
             if !info.range.contains(value) {
                 return Err(ParamError::OutOfRange {
                     name: info.name,
@@ -231,7 +237,11 @@ mod tests {
         }
         assert_eq!(p.seat_k, 98935.0);
         assert!(p.set("seat.c", 0.0).is_ok());
-        assert!(p.set("seat.c", -0.1).unwrap_err().to_string().contains(">= 0"));
+        assert!(p
+            .set("seat.c", -0.1)
+            .unwrap_err()
+            .to_string()
+            .contains(">= 0"));
         assert!(p.set("seat.y", -0.52).is_ok());
         assert!(matches!(p.set("nope", 1.0), Err(ParamError::Unknown(_))));
         p.set("geometry.lf", 1.5).unwrap();
@@ -241,7 +251,11 @@ mod tests {
     #[test]
     fn table_names_are_unique() {
         for (i, a) in PARAMETERS.iter().enumerate() {
-            assert!(PARAMETERS[i + 1..].iter().all(|b| b.name != a.name), "{}", a.name);
+            assert!(
+                PARAMETERS[i + 1..].iter().all(|b| b.name != a.name),
+                "{}",
+                a.name
+            );
         }
     }
 }

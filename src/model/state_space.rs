@@ -46,7 +46,8 @@ impl StateSpaceModel {
         let mut a = Mat16::zeros();
         a.fixed_view_mut::<NDOF, NDOF>(0, NDOF)
             .copy_from(&Mat8::identity());
-        a.fixed_view_mut::<NDOF, NDOF>(NDOF, 0).copy_from(&(-minv_k));
+        a.fixed_view_mut::<NDOF, NDOF>(NDOF, 0)
+            .copy_from(&(-minv_k));
         a.fixed_view_mut::<NDOF, NDOF>(NDOF, NDOF)
             .copy_from(&(-minv_c));
 

@@ -1,0 +1,482 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{5b0e520c-38b8-4ca6-d20b-1b740bd71e61}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m/s1.75"/>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logCalls" description="Every FMI function call"/>
+    <Category name="logSolver" description="Integrator and step information"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" tolerance="0.000001" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="seat.m" valueReference="1" description="Mass of the driver&apos;s seat with its occupant (m1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="100"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="seat.k" valueReference="2" description="Seat stiffness (k1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="98935"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="seat.c" valueReference="3" description="Seat damping (c1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="615"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="seat.x" valueReference="4" description="Longitudinal position of the seat ahead of the CG (ls)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.234"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="seat.y" valueReference="5" description="Lateral position of the seat, positive to the left of the CG (bs)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.52"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="body.m" valueReference="6" description="Sprung (body) mass (m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="3500"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="body.I_pitch" valueReference="7" description="Body pitch moment of inertia (Ip)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="4140"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="body.I_roll" valueReference="8" description="Body roll moment of inertia (Ir)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="700.7"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="geometry.lf" valueReference="9" description="Distance from the CG forward to the front axle (lf)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.55"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="geometry.lr" valueReference="10" description="Distance from the CG back to the rear axle (lr)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.98"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="geometry.bl" valueReference="11" description="Lateral distance from the CG to the left wheels (bl)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.04"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="geometry.br" valueReference="12" description="Lateral distance from the CG to the right wheels (br)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.04"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="wheel.m" valueReference="13" description="Unsprung mass of each wheel (m3..m6)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="44"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="front.k_susp" valueReference="14" description="Front suspension stiffness (k2, k3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="96861"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="front.c_susp" valueReference="15" description="Front suspension damping (c2, c3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="2460"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="rear.k_susp" valueReference="16" description="Rear suspension stiffness (k4, k5; printed &apos;front&apos; in Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="52310"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="rear.c_susp" valueReference="17" description="Rear suspension damping (c4, c5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="2500"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="front.k_tire" valueReference="18" description="Front tire stiffness (k6, k7)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="200000"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="front.c_tire" valueReference="19" description="Front tire damping (c6, c7)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="615"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="rear.k_tire" valueReference="20" description="Rear tire stiffness (k8, k9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="200000"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="rear.c_tire" valueReference="21" description="Rear tire damping (c8, c9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="615"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="solver" valueReference="1" description="Integrator: 1 Newmark (paper eq. 9), 2 central differences (eqs. 7-8), 3 exact state-space discretisation (eq. 10)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="solver.step" valueReference="30" description="Internal integration step h; the communication step need not be a multiple of it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="newmark.beta" valueReference="31" description="Newmark beta (1/4 = average acceleration, after Bathe)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="newmark.gamma" valueReference="32" description="Newmark gamma" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="road.source" valueReference="2" description="Road: 0 = the road.z_* inputs, 1 = built-in ISO 8608 random road" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="road.class" valueReference="3" description="ISO 8608 road class 1..8 = A..H (5 = E, the paper&apos;s road)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="5"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="road.Gd_n0" valueReference="40" description="Displacement PSD Gd(n0) at n0 = 0.1 cycles/m; 0 = the class&apos;s geometric mean" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="road.seed" valueReference="4" description="Seed of the built-in road&apos;s random phases (same seed, same road)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2147483647" start="1"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="road.coherence_cutoff" valueReference="41" description="Left/right coherence cut-off nl, cycles/m (paper, after Fossati et al.)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="road.n_min" valueReference="42" description="Lowest spatial frequency of the built-in road, cycles/m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0" start="0.011"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="road.n_max" valueReference="43" description="Highest spatial frequency of the built-in road, cycles/m" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0" start="2.83"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="exposure.duration" valueReference="50" description="Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="14400"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="speed" valueReference="60" description="Forward speed; held constant within a communication step" causality="input" variability="continuous">
+      <Real unit="m/s" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="road.z_fr" valueReference="61" description="Road height under the front-right wheel (used when road.source = 0)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="road.z_fl" valueReference="62" description="Road height under the front-left wheel (used when road.source = 0)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="road.z_rr" valueReference="63" description="Road height under the rear-right wheel (used when road.source = 0)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="road.z_rl" valueReference="64" description="Road height under the rear-left wheel (used when road.source = 0)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="seat.z" valueReference="100" description="Seat vertical displacement (q1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="seat.v" valueReference="101" description="Seat vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="seat.a" valueReference="102" description="Seat vertical acceleration (unweighted)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="body.z" valueReference="103" description="Body (CG) vertical displacement (q2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="body.v" valueReference="104" description="Body vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="body.a" valueReference="105" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="body.pitch" valueReference="106" description="Body pitch angle (q3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="body.pitch_rate" valueReference="107" description="Body pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="body.pitch_acc" valueReference="108" description="Body pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="body.roll" valueReference="109" description="Body roll angle (q4)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="body.roll_rate" valueReference="110" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="body.roll_acc" valueReference="111" description="Body roll acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="wheel_fr.z" valueReference="112" description="Front-right wheel vertical displacement (q5)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="wheel_fl.z" valueReference="113" description="Front-left wheel vertical displacement (q6)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="wheel_rr.z" valueReference="114" description="Rear-right wheel vertical displacement (q7)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="wheel_rl.z" valueReference="115" description="Rear-left wheel vertical displacement (q8)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="wheel_fr.road_z" valueReference="116" description="Road height applied under the front-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="wheel_fl.road_z" valueReference="117" description="Road height applied under the front-left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="wheel_rr.road_z" valueReference="118" description="Road height applied under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="wheel_rl.road_z" valueReference="119" description="Road height applied under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="suspension_fr.deflection" valueReference="120" description="Front-right suspension deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="suspension_fl.deflection" valueReference="121" description="Front-left suspension deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="suspension_rr.deflection" valueReference="122" description="Rear-right suspension deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="suspension_rl.deflection" valueReference="123" description="Rear-left suspension deflection" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="tire_fr.force" valueReference="124" description="Front-right dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="tire_fl.force" valueReference="125" description="Front-left dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="tire_rr.force" valueReference="126" description="Rear-right dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="tire_rl.force" valueReference="127" description="Rear-left dynamic tire force" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="comfort.a_w" valueReference="128" description="Wk-weighted seat acceleration now (ISO 2631-1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="comfort.aw" valueReference="129" description="r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="comfort.mtvv" valueReference="130" description="Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="comfort.vdv" valueReference="131" description="Vibration dose value since the start (ISO 2631-1 eq. 5)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="comfort.crest_factor" valueReference="132" description="Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="comfort.A8" valueReference="133" description="Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="comfort.aren" valueReference="134" description="Normalised exposure aren (NHO-09), T = exposure.duration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="comfort.vdvr" valueReference="135" description="Resulting vibration dose value VDVR (NHO-09), T = exposure.duration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s1.75"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="modal.f1" valueReference="200" description="Undamped natural frequency 1 (lowest) for the parameters set" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="modal.f2" valueReference="201" description="Undamped natural frequency 2" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="modal.f3" valueReference="202" description="Undamped natural frequency 3" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="modal.f4" valueReference="203" description="Undamped natural frequency 4" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="modal.f5" valueReference="204" description="Undamped natural frequency 5" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="modal.f6" valueReference="205" description="Undamped natural frequency 6" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="modal.f7" valueReference="206" description="Undamped natural frequency 7" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="modal.f8" valueReference="207" description="Undamped natural frequency 8 (highest)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="solver.cfd_max_step" valueReference="210" description="Stability limit of central differences, 2 / omega_max (paper eq. 8)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

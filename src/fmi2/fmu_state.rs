@@ -1,0 +1,162 @@
+//! Saved FMU states (fmi2GetFMUstate) and their byte form (fmi2SerializeFMUstate).
+//!
+//! A saved state holds clones, so a restore is bit-exact. The byte form stores the host-set values
+//! and the model's dynamic [`Snapshot`] as little-endian f64; deserializing rebuilds the model's
+//! structure from the stored parameter values and then loads the dynamic state, so a state
+//! serialized by one instance loads into another (of the same interface: the GUID hash is checked).
+
+use super::model::{FmuModel, Value, Values};
+use super::schema::fnv1a;
+use super::state::State;
+use crate::snapshot::take;
+
+/// Everything an instance needs to continue from a saved point.
+#[derive(Clone)]
+pub struct SavedState<M: FmuModel> {
+    /// FMI state at save time.
+    pub state: State,
+    /// Host-set values and input derivatives.
+    pub values: Values,
+    /// The model, if built.
+    pub model: Option<M>,
+    /// Current communication point.
+    pub comm_time: f64,
+    /// Start time from fmi2SetupExperiment.
+    pub start_time: f64,
+    /// Stop time from fmi2SetupExperiment.
+    pub stop_time: Option<f64>,
+    /// Inputs set since the last step.
+    pub inputs_dirty: bool,
+}
+
+const MAGIC: &[u8; 8] = b"FMI2STAT";
+
+fn guid_hash<M: FmuModel>() -> u64 {
+    fnv1a(0xcbf2_9ce4_8422_2325, M::info().guid().as_bytes())
+}
+
+fn b(x: bool) -> f64 {
+    if x {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// The byte form of `s`.
+pub fn serialize<M: FmuModel>(s: &SavedState<M>) -> Vec<u8> {
+    let mut f = vec![
+        f64::from(s.state.code()),
+        s.comm_time,
+        s.start_time,
+        s.stop_time.unwrap_or(0.0),
+        b(s.stop_time.is_some()),
+        b(s.inputs_dirty),
+        b(s.model.is_some()),
+    ];
+    for v in s.values.all() {
+        match v {
+            Value::Real(x) => f.push(*x),
+            Value::Integer(i) => f.push(f64::from(*i)),
+            Value::Boolean(x) => f.push(b(*x)),
+            Value::String(x) => {
+                f.push(x.len() as f64);
+                f.extend(x.bytes().map(f64::from));
+            }
+        }
+    }
+    f.extend_from_slice(s.values.all_derivatives());
+    if let Some(m) = &s.model {
+        m.save(&mut f);
+    }
+    let mut out = Vec::with_capacity(24 + 8 * f.len());
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&guid_hash::<M>().to_le_bytes());
+    out.extend_from_slice(&(f.len() as u64).to_le_bytes());
+    for x in f {
+        out.extend_from_slice(&x.to_le_bytes());
+    }
+    out
+}
+
+fn flag(x: f64, what: &str) -> Result<bool, String> {
+    match x {
+        0.0 => Ok(false),
+        1.0 => Ok(true),
+        _ => Err(format!("serialized FMU state: {what} = {x} is not a flag")),
+    }
+}
+
+/// Parses the byte form written by [`serialize`] for the same model interface.
+pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
+    let bad = |m: &str| format!("serialized FMU state rejected: {m}");
+    if bytes.len() < 24 || &bytes[..8] != MAGIC {
+        return Err(bad("not an FMU state of this library"));
+    }
+    let word = |i: usize| u64::from_le_bytes(bytes[i..i + 8].try_into().expect("8 bytes"));
+    if word(8) != guid_hash::<M>() {
+        return Err(bad(&format!(
+            "it was saved by another interface than {} {}",
+            M::info().model_name,
+            M::info().guid()
+        )));
+    }
+    let n = usize::try_from(word(16)).map_err(|_| bad("bad length"))?;
+    if bytes.len() != 24 + 8 * n {
+        return Err(bad(&format!(
+            "{} bytes, header says {}",
+            bytes.len(),
+            24 + 8 * n
+        )));
+    }
+    let f: Vec<f64> = bytes[24..]
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes(c.try_into().expect("8")))
+        .collect();
+    let mut input: &[f64] = &f;
+    let e = |e: crate::snapshot::SnapshotError| bad(&e.to_string());
+    let head = take(&mut input, 7, "header").map_err(e)?;
+    let state = State::from_code(head[0] as u32).ok_or_else(|| bad("unknown FMI state"))?;
+    let (comm_time, start_time) = (head[1], head[2]);
+    let stop_time = flag(head[4], "stop flag")?.then_some(head[3]);
+    let inputs_dirty = flag(head[5], "inputs flag")?;
+    let has_model = flag(head[6], "model flag")?;
+    let mut values = Values::new(M::info());
+    for i in 0..M::info().variables.len() {
+        let x = take(&mut input, 1, "values").map_err(e)?[0];
+        let v = match values.at(i) {
+            Value::Real(_) => Value::Real(x),
+            Value::Integer(_) => Value::Integer(x as i32),
+            Value::Boolean(_) => Value::Boolean(flag(x, "boolean")?),
+            Value::String(_) => {
+                let chars = take(&mut input, x as usize, "string").map_err(e)?;
+                let s: Vec<u8> = chars.iter().map(|&c| c as u8).collect();
+                Value::String(String::from_utf8(s).map_err(|_| bad("string not UTF-8"))?)
+            }
+        };
+        values.store(i, v);
+    }
+    let ders = take(&mut input, M::info().variables.len(), "input derivatives").map_err(e)?;
+    for (i, &d) in ders.iter().enumerate() {
+        values.store_derivative(i, d);
+    }
+    let model = if has_model {
+        let mut m = M::build(&values).map_err(|m| bad(&m))?;
+        m.load(&mut input).map_err(e)?;
+        Some(m)
+    } else {
+        None
+    };
+    if !input.is_empty() {
+        return Err(bad(&format!("{} values left over", input.len())));
+    }
+    Ok(SavedState {
+        state,
+        values,
+        model,
+        comm_time,
+        start_time,
+        stop_time,
+        inputs_dirty,
+    })
+}

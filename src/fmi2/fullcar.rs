@@ -1,0 +1,290 @@
+//! The FullCar model behind the FMU: maps the variable table onto [`Simulator`]. No physics here.
+
+use super::model::{FmuModel, Value, Values};
+use super::schema::{ModelInfo, Variable};
+use super::vr;
+use super::FULLCAR_INFO;
+use crate::model::params::param_info;
+use crate::model::{VehicleParams, PARAMETERS};
+use crate::road::{RoadClass, RoadSpec};
+use crate::sim::{Outputs, RoadSource, SimConfig, Simulator};
+use crate::snapshot::{Snapshot, SnapshotError};
+use crate::solver::SolverKind;
+
+/// The simulator with its outputs cached after every change (hosts read many outputs per step).
+#[derive(Clone)]
+pub struct FullCar {
+    sim: Simulator,
+    out: Outputs,
+    modal: [f64; 8],
+    cfd_max_step: f64,
+}
+
+/// The simulator configuration the FMU variables describe.
+pub fn config(values: &Values) -> Result<SimConfig, String> {
+    let mut vehicle = VehicleParams::default();
+    for (i, p) in PARAMETERS.iter().enumerate() {
+        vehicle
+            .set(p.name, values.real(vr::VEHICLE_FIRST + i as u32))
+            .map_err(|e| e.to_string())?;
+    }
+    let solver = SolverKind::from_code(
+        i64::from(values.integer(vr::SOLVER)),
+        values.real(vr::NEWMARK_BETA),
+        values.real(vr::NEWMARK_GAMMA),
+    )
+    .map_err(|e| e.to_string())?;
+    let road = match values.integer(vr::ROAD_SOURCE) {
+        0 => RoadSource::External,
+        1 => {
+            let code = values.integer(vr::ROAD_CLASS);
+            let class = RoadClass::from_index(i64::from(code))
+                .ok_or_else(|| format!("road.class = {code} is invalid: must be 1..8 (A..H)"))?;
+            let seed = values.integer(vr::ROAD_SEED);
+            let seed = u64::try_from(seed)
+                .map_err(|_| format!("road.seed = {seed} is invalid: must be >= 0"))?;
+            let mut spec = RoadSpec::iso8608(class, seed);
+            let gd = values.real(vr::ROAD_GD_N0);
+            if gd > 0.0 {
+                spec.gd_n0 = gd;
+            }
+            spec.coherence_cutoff = values.real(vr::ROAD_COHERENCE);
+            spec.n_min = values.real(vr::ROAD_N_MIN);
+            spec.n_max = values.real(vr::ROAD_N_MAX);
+            RoadSource::Builtin(spec)
+        }
+        s => {
+            return Err(format!(
+                "road.source = {s} is invalid: must be 0 (inputs) or 1 (built-in)"
+            ))
+        }
+    };
+    Ok(SimConfig {
+        vehicle,
+        solver,
+        step: values.real(vr::SOLVER_STEP),
+        road,
+        exposure_duration: values.real(vr::EXPOSURE),
+    })
+}
+
+impl FullCar {
+    /// The wrapped simulator.
+    pub fn simulator(&self) -> &Simulator {
+        &self.sim
+    }
+
+    fn refresh(&mut self) {
+        self.out = self.sim.outputs();
+    }
+}
+
+/// The value of output `vr` in `o` (value references OUTPUT_FIRST.. in table order).
+fn output(o: &Outputs, vr: u32) -> Option<f64> {
+    let i = vr.checked_sub(vr::OUTPUT_FIRST)? as usize;
+    let scalars = [
+        o.seat_z,
+        o.seat_v,
+        o.seat_a,
+        o.body_z,
+        o.body_v,
+        o.body_a,
+        o.pitch,
+        o.pitch_rate,
+        o.pitch_acc,
+        o.roll,
+        o.roll_rate,
+        o.roll_acc,
+    ];
+    let comfort = [
+        o.comfort_a_w,
+        o.comfort_aw,
+        o.comfort_mtvv,
+        o.comfort_vdv,
+        o.comfort_crest_factor,
+        o.comfort_a8,
+        o.comfort_aren,
+        o.comfort_vdvr,
+    ];
+    match i {
+        0..=11 => Some(scalars[i]),
+        12..=15 => Some(o.wheel_z[i - 12]),
+        16..=19 => Some(o.road_z[i - 16]),
+        20..=23 => Some(o.suspension_deflection[i - 20]),
+        24..=27 => Some(o.tire_force[i - 24]),
+        28..=35 => Some(comfort[i - 28]),
+        _ => None,
+    }
+}
+
+impl Snapshot for FullCar {
+    fn save(&self, out: &mut Vec<f64>) {
+        self.sim.save(out);
+    }
+
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        self.sim.load(input)?;
+        self.refresh();
+        Ok(())
+    }
+}
+
+impl FmuModel for FullCar {
+    fn info() -> &'static ModelInfo {
+        &FULLCAR_INFO
+    }
+
+    fn check(var: &Variable, value: &Value) -> Result<(), String> {
+        let Value::Real(x) = *value else {
+            return Ok(());
+        };
+        if let Some(p) = param_info(var.name) {
+            if !p.range.contains(x) {
+                return Err(format!(
+                    "{} = {x} is invalid: must be {} ({})",
+                    var.name,
+                    p.range.describe(),
+                    p.symbol
+                ));
+            }
+        }
+        let strictly_positive = [
+            vr::SOLVER_STEP,
+            vr::NEWMARK_BETA,
+            vr::NEWMARK_GAMMA,
+            vr::ROAD_COHERENCE,
+            vr::ROAD_N_MIN,
+            vr::ROAD_N_MAX,
+            vr::EXPOSURE,
+        ];
+        if strictly_positive.contains(&var.vr) && x <= 0.0 {
+            return Err(format!("{} = {x} is invalid: must be > 0", var.name));
+        }
+        Ok(())
+    }
+
+    fn build(values: &Values) -> Result<Self, String> {
+        let sim = Simulator::new(config(values)?).map_err(|e| e.to_string())?;
+        let mut m = Self {
+            out: Outputs::default(),
+            modal: sim.natural_frequencies(),
+            cfd_max_step: sim.cfd_max_step(),
+            sim,
+        };
+        m.refresh();
+        Ok(m)
+    }
+
+    fn reset_time(&mut self, t0: f64) {
+        self.sim.reset_time(t0);
+        self.refresh();
+    }
+
+    fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
+        self.sim
+            .set_speed(values.real(vr::SPEED))
+            .map_err(|e| e.to_string())?;
+        if matches!(self.sim.config().road, RoadSource::External) {
+            let z = std::array::from_fn(|i| values.real(vr::ROAD_Z_FIRST + i as u32));
+            let zdot = std::array::from_fn(|i| values.real_derivative(vr::ROAD_Z_FIRST + i as u32));
+            self.sim
+                .set_road_inputs(z, zdot)
+                .map_err(|e| e.to_string())?;
+        }
+        self.refresh();
+        Ok(())
+    }
+
+    fn advance(&mut self, t_end: f64) -> Result<(), String> {
+        self.sim.advance(t_end).map_err(|e| e.to_string())?;
+        self.refresh();
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    fn real(&self, r: u32) -> Option<f64> {
+        match r {
+            vr::MODAL_FIRST..=207 => Some(self.modal[(r - vr::MODAL_FIRST) as usize]),
+            vr::CFD_MAX_STEP => Some(self.cfd_max_step),
+            _ => output(&self.out, r),
+        }
+    }
+
+    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+        let d = self.sim.output_derivatives();
+        for (o, &r) in out.iter_mut().zip(vrs) {
+            *o = output(&d, r).ok_or(r)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::schema::{Causality, Start};
+
+    /// The FMU's Table 1 parameters are the library's, with the same names, values and units, in
+    /// the order the value references assume (VEHICLE_FIRST + index).
+    #[test]
+    fn vehicle_parameters_match_table_1() {
+        for (i, p) in PARAMETERS.iter().enumerate() {
+            let v = FULLCAR_INFO
+                .variable(p.name)
+                .unwrap_or_else(|| panic!("{} missing", p.name));
+            assert_eq!(v.vr, vr::VEHICLE_FIRST + i as u32, "{}", p.name);
+            assert_eq!(v.start, Start::Real(p.default), "{}", p.name);
+            assert_eq!(v.unit, p.unit, "{}", p.name);
+            assert!(
+                v.description.contains(&format!("({})", p.symbol)),
+                "{}: paper symbol",
+                p.name
+            );
+        }
+        assert_eq!(PARAMETERS.len() as u32, vr::VEHICLE_END - vr::VEHICLE_FIRST);
+    }
+
+    /// Every output value reference maps to an Outputs field, and no two to the same position.
+    #[test]
+    fn every_output_is_dispatched() {
+        let outputs: Vec<_> = FULLCAR_INFO
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+            .collect();
+        assert_eq!(outputs.len(), 36);
+        for (k, v) in outputs.iter().enumerate() {
+            assert_eq!(v.vr, vr::OUTPUT_FIRST + k as u32, "{}", v.name);
+            assert!(output(&Outputs::default(), v.vr).is_some(), "{}", v.name);
+        }
+        assert!(output(&Outputs::default(), vr::OUTPUT_FIRST + 36).is_none());
+        let mut o = Outputs::default();
+        o.tire_force[3] = 7.0;
+        o.comfort_vdvr = 9.0;
+        assert_eq!(
+            output(&o, FULLCAR_INFO.variable("tire_rl.force").unwrap().vr),
+            Some(7.0)
+        );
+        assert_eq!(
+            output(&o, FULLCAR_INFO.variable("comfort.vdvr").unwrap().vr),
+            Some(9.0)
+        );
+    }
+
+    #[test]
+    fn default_values_give_the_default_config() {
+        let cfg = config(&Values::new(&FULLCAR_INFO)).unwrap();
+        let d = SimConfig::default();
+        assert_eq!(cfg.vehicle, d.vehicle);
+        assert_eq!(cfg.solver, d.solver);
+        assert_eq!(cfg.step, d.step);
+        assert_eq!(cfg.exposure_duration, d.exposure_duration);
+        match (cfg.road, d.road) {
+            (RoadSource::Builtin(a), RoadSource::Builtin(b)) => assert_eq!(a, b),
+            _ => panic!("default road is the built-in one"),
+        }
+    }
+}

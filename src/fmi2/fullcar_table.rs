@@ -1,0 +1,196 @@
+// The FullCar FMU's interface (issue 5, "The public interface"), as plain data.
+//
+// `include!`d by build.rs and by the crate (after schema.rs): no `use`, no inner attributes.
+
+/// Value references of the FullCar variables (Reals and Integers have separate spaces).
+pub mod vr {
+    /// First vehicle parameter; vehicle parameter i of `PARAMETERS` has value reference 1 + i.
+    pub const VEHICLE_FIRST: u32 = 1;
+    /// One past the last vehicle parameter.
+    pub const VEHICLE_END: u32 = 22;
+    /// solver.step
+    pub const SOLVER_STEP: u32 = 30;
+    /// newmark.beta
+    pub const NEWMARK_BETA: u32 = 31;
+    /// newmark.gamma
+    pub const NEWMARK_GAMMA: u32 = 32;
+    /// road.Gd_n0
+    pub const ROAD_GD_N0: u32 = 40;
+    /// road.coherence_cutoff
+    pub const ROAD_COHERENCE: u32 = 41;
+    /// road.n_min
+    pub const ROAD_N_MIN: u32 = 42;
+    /// road.n_max
+    pub const ROAD_N_MAX: u32 = 43;
+    /// exposure.duration
+    pub const EXPOSURE: u32 = 50;
+    /// speed (input)
+    pub const SPEED: u32 = 60;
+    /// road.z_fr, road.z_fl, road.z_rr, road.z_rl (inputs) start here.
+    pub const ROAD_Z_FIRST: u32 = 61;
+    /// Outputs start here, in the order of `OUTPUT_NAMES`.
+    pub const OUTPUT_FIRST: u32 = 100;
+    /// modal.f1 .. modal.f8 start here.
+    pub const MODAL_FIRST: u32 = 200;
+    /// solver.cfd_max_step
+    pub const CFD_MAX_STEP: u32 = 210;
+    /// Integer `solver`.
+    pub const SOLVER: u32 = 1;
+    /// Integer `road.source`.
+    pub const ROAD_SOURCE: u32 = 2;
+    /// Integer `road.class`.
+    pub const ROAD_CLASS: u32 = 3;
+    /// Integer `road.seed`.
+    pub const ROAD_SEED: u32 = 4;
+}
+
+/// Names of the 21 vehicle parameters (paper Table 1), the knowns the calculated parameters use.
+pub const FULLCAR_VEHICLE_NAMES: &[&str] = &[
+    "seat.m", "seat.k", "seat.c", "seat.x", "seat.y", "body.m", "body.I_pitch", "body.I_roll",
+    "geometry.lf", "geometry.lr", "geometry.bl", "geometry.br", "wheel.m", "front.k_susp",
+    "front.c_susp", "rear.k_susp", "rear.c_susp", "front.k_tire", "front.c_tire", "rear.k_tire",
+    "rear.c_tire",
+];
+
+const P: Option<f64> = Some(0.0);
+
+/// Units used by the FullCar variables (exponents of kg, m, s, A, K, mol, cd, rad).
+pub const FULLCAR_UNITS: &[UnitDef] = &[
+    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "kg.m2", base: Some([1, 2, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m3", base: Some([0, 3, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "1/m", base: Some([0, -1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "rad", base: Some([0, 0, 0, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "rad/s", base: Some([0, 0, -1, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "rad/s2", base: Some([0, 0, -2, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s1.75", base: None },
+];
+
+/// The FullCar variables: parameters, inputs, outputs, calculated parameters.
+pub const FULLCAR_VARIABLES: &[Variable] = &[
+    // Paper Table 1 (same names, values and order as crate::model::PARAMETERS; a test checks it).
+    real_param("seat.m", 1, 100.0, "kg", P, None, "Mass of the driver's seat with its occupant (m1)"),
+    real_param("seat.k", 2, 98935.0, "N/m", P, None, "Seat stiffness (k1)"),
+    real_param("seat.c", 3, 615.0, "N.s/m", P, None, "Seat damping (c1)"),
+    real_param("seat.x", 4, 0.234, "m", None, None, "Longitudinal position of the seat ahead of the CG (ls)"),
+    real_param("seat.y", 5, 0.520, "m", None, None, "Lateral position of the seat, positive to the left of the CG (bs)"),
+    real_param("body.m", 6, 3500.0, "kg", P, None, "Sprung (body) mass (m2)"),
+    real_param("body.I_pitch", 7, 4140.0, "kg.m2", P, None, "Body pitch moment of inertia (Ip)"),
+    real_param("body.I_roll", 8, 700.7, "kg.m2", P, None, "Body roll moment of inertia (Ir)"),
+    real_param("geometry.lf", 9, 1.55, "m", P, None, "Distance from the CG forward to the front axle (lf)"),
+    real_param("geometry.lr", 10, 1.98, "m", P, None, "Distance from the CG back to the rear axle (lr)"),
+    real_param("geometry.bl", 11, 1.04, "m", P, None, "Lateral distance from the CG to the left wheels (bl)"),
+    real_param("geometry.br", 12, 1.04, "m", P, None, "Lateral distance from the CG to the right wheels (br)"),
+    real_param("wheel.m", 13, 44.0, "kg", P, None, "Unsprung mass of each wheel (m3..m6)"),
+    real_param("front.k_susp", 14, 96861.0, "N/m", P, None, "Front suspension stiffness (k2, k3)"),
+    real_param("front.c_susp", 15, 2460.0, "N.s/m", P, None, "Front suspension damping (c2, c3)"),
+    real_param("rear.k_susp", 16, 52310.0, "N/m", P, None, "Rear suspension stiffness (k4, k5; printed 'front' in Table 1)"),
+    real_param("rear.c_susp", 17, 2500.0, "N.s/m", P, None, "Rear suspension damping (c4, c5)"),
+    real_param("front.k_tire", 18, 200000.0, "N/m", P, None, "Front tire stiffness (k6, k7)"),
+    real_param("front.c_tire", 19, 615.0, "N.s/m", P, None, "Front tire damping (c6, c7)"),
+    real_param("rear.k_tire", 20, 200000.0, "N/m", P, None, "Rear tire stiffness (k8, k9)"),
+    real_param("rear.c_tire", 21, 615.0, "N.s/m", P, None, "Rear tire damping (c8, c9)"),
+    // Solver.
+    int_param("solver", vr::SOLVER, 1, 1, 3, "Integrator: 1 Newmark (paper eq. 9), 2 central differences (eqs. 7-8), 3 exact state-space discretisation (eq. 10)"),
+    real_param("solver.step", vr::SOLVER_STEP, 0.001, "s", P, None, "Internal integration step h; the communication step need not be a multiple of it"),
+    real_param("newmark.beta", vr::NEWMARK_BETA, 0.25, "", P, None, "Newmark beta (1/4 = average acceleration, after Bathe)"),
+    real_param("newmark.gamma", vr::NEWMARK_GAMMA, 0.5, "", P, None, "Newmark gamma"),
+    // Road.
+    int_param("road.source", vr::ROAD_SOURCE, 1, 0, 1, "Road: 0 = the road.z_* inputs, 1 = built-in ISO 8608 random road"),
+    int_param("road.class", vr::ROAD_CLASS, 5, 1, 8, "ISO 8608 road class 1..8 = A..H (5 = E, the paper's road)"),
+    real_param("road.Gd_n0", vr::ROAD_GD_N0, 0.0, "m3", P, None, "Displacement PSD Gd(n0) at n0 = 0.1 cycles/m; 0 = the class's geometric mean"),
+    int_param("road.seed", vr::ROAD_SEED, 1, 0, 2147483647, "Seed of the built-in road's random phases (same seed, same road)"),
+    real_param("road.coherence_cutoff", vr::ROAD_COHERENCE, 0.2, "1/m", P, None, "Left/right coherence cut-off nl, cycles/m (paper, after Fossati et al.)"),
+    real_param("road.n_min", vr::ROAD_N_MIN, 0.011, "1/m", P, None, "Lowest spatial frequency of the built-in road, cycles/m"),
+    real_param("road.n_max", vr::ROAD_N_MAX, 2.83, "1/m", P, None, "Highest spatial frequency of the built-in road, cycles/m"),
+    // Exposure.
+    real_param("exposure.duration", vr::EXPOSURE, 14400.0, "s", P, None, "Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h)"),
+    // Inputs.
+    real_input("speed", vr::SPEED, 10.0, "m/s", P, "Forward speed; held constant within a communication step"),
+    real_input("road.z_fr", vr::ROAD_Z_FIRST, 0.0, "m", None, "Road height under the front-right wheel (used when road.source = 0)"),
+    real_input("road.z_fl", vr::ROAD_Z_FIRST + 1, 0.0, "m", None, "Road height under the front-left wheel (used when road.source = 0)"),
+    real_input("road.z_rr", vr::ROAD_Z_FIRST + 2, 0.0, "m", None, "Road height under the rear-right wheel (used when road.source = 0)"),
+    real_input("road.z_rl", vr::ROAD_Z_FIRST + 3, 0.0, "m", None, "Road height under the rear-left wheel (used when road.source = 0)"),
+    // Outputs (value reference OUTPUT_FIRST + position).
+    real_output("seat.z", 100, "m", "Seat vertical displacement (q1)"),
+    real_output("seat.v", 101, "m/s", "Seat vertical velocity"),
+    real_output("seat.a", 102, "m/s2", "Seat vertical acceleration (unweighted)"),
+    real_output("body.z", 103, "m", "Body (CG) vertical displacement (q2)"),
+    real_output("body.v", 104, "m/s", "Body vertical velocity"),
+    real_output("body.a", 105, "m/s2", "Body vertical acceleration"),
+    real_output("body.pitch", 106, "rad", "Body pitch angle (q3)"),
+    real_output("body.pitch_rate", 107, "rad/s", "Body pitch rate"),
+    real_output("body.pitch_acc", 108, "rad/s2", "Body pitch acceleration"),
+    real_output("body.roll", 109, "rad", "Body roll angle (q4)"),
+    real_output("body.roll_rate", 110, "rad/s", "Body roll rate"),
+    real_output("body.roll_acc", 111, "rad/s2", "Body roll acceleration"),
+    real_output("wheel_fr.z", 112, "m", "Front-right wheel vertical displacement (q5)"),
+    real_output("wheel_fl.z", 113, "m", "Front-left wheel vertical displacement (q6)"),
+    real_output("wheel_rr.z", 114, "m", "Rear-right wheel vertical displacement (q7)"),
+    real_output("wheel_rl.z", 115, "m", "Rear-left wheel vertical displacement (q8)"),
+    real_output("wheel_fr.road_z", 116, "m", "Road height applied under the front-right wheel"),
+    real_output("wheel_fl.road_z", 117, "m", "Road height applied under the front-left wheel"),
+    real_output("wheel_rr.road_z", 118, "m", "Road height applied under the rear-right wheel"),
+    real_output("wheel_rl.road_z", 119, "m", "Road height applied under the rear-left wheel"),
+    real_output("suspension_fr.deflection", 120, "m", "Front-right suspension deflection"),
+    real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection"),
+    real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection"),
+    real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection"),
+    real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force"),
+    real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force"),
+    real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force"),
+    real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force"),
+    real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1)"),
+    real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)"),
+    real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)"),
+    real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)"),
+    real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)"),
+    real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)"),
+    real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration"),
+    real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration"),
+    // Calculated parameters.
+    real_calculated("modal.f1", 200, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
+    real_calculated("modal.f2", 201, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 2"),
+    real_calculated("modal.f3", 202, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 3"),
+    real_calculated("modal.f4", 203, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 4"),
+    real_calculated("modal.f5", 204, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 5"),
+    real_calculated("modal.f6", 205, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 6"),
+    real_calculated("modal.f7", 206, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 7"),
+    real_calculated("modal.f8", 207, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 8 (highest)"),
+    real_calculated("solver.cfd_max_step", vr::CFD_MAX_STEP, "s", FULLCAR_VEHICLE_NAMES, "Stability limit of central differences, 2 / omega_max (paper eq. 8)"),
+];
+
+/// The FullCar FMU (modelIdentifier FullCar).
+pub const FULLCAR_INFO: ModelInfo = ModelInfo {
+    model_name: "FullCar",
+    model_identifier: "FullCar",
+    description: "8-DOF full-car ride model with driver's seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort",
+    version: "0.1.0",
+    capabilities: Capabilities {
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: true,
+        max_output_derivative_order: 1,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    },
+    units: FULLCAR_UNITS,
+    log_categories: &[
+        ("logStatusWarning", "Messages with status fmi2Warning"),
+        ("logStatusError", "Messages with status fmi2Error"),
+        ("logStatusFatal", "Messages with status fmi2Fatal"),
+        ("logCalls", "Every FMI function call"),
+        ("logSolver", "Integrator and step information"),
+        ("logAll", "Everything"),
+    ],
+    default_experiment: [0.0, 10.0, 1e-6, 0.01],
+    variables: FULLCAR_VARIABLES,
+};

@@ -1,0 +1,393 @@
+//! One FMU instance: the FMI state, the host-set values and the model, generic over [`FmuModel`].
+//!
+//! The C exports (exports.rs) only convert arguments and check the state table; everything else
+//! happens here in safe Rust, returning `Err(reason)` that the exports log and turn into fmi2Error.
+
+use super::fmu_state::{self, SavedState};
+use super::logger::Logger;
+use super::model::{check_table_range, settable, FmuModel, Value, Values};
+use super::schema::{Causality, ModelInfo, VarType};
+use super::state::State;
+use std::any::Any;
+use std::path::PathBuf;
+
+/// What every instance offers the exports, whatever the model (object safe, so one set of exports
+/// serves every model in the library).
+#[allow(missing_docs)]
+pub trait Component: Send {
+    fn info(&self) -> &'static ModelInfo;
+    fn logger(&self) -> &Logger;
+    fn state(&self) -> State;
+    /// Moves to the Error state (after a panic or a failed step).
+    fn fail(&mut self);
+    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String>;
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String>;
+    fn enter_initialization_mode(&mut self) -> Result<(), String>;
+    fn exit_initialization_mode(&mut self) -> Result<(), String>;
+    fn terminate(&mut self) -> Result<(), String>;
+    fn reset(&mut self) -> Result<(), String>;
+    fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
+    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String>;
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), String>;
+    fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), String>;
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
+    fn last_successful_time(&self) -> f64;
+    fn save(&self) -> Box<dyn Any + Send>;
+    fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String>;
+    fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String>;
+    fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String>;
+    fn resource_dir(&self) -> Option<&PathBuf>;
+}
+
+/// An instance of model `M`.
+pub struct Instance<M: FmuModel> {
+    log: Logger,
+    state: State,
+    values: Values,
+    model: Option<M>,
+    comm_time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    inputs_dirty: bool,
+    resources: Option<PathBuf>,
+}
+
+/// Two communication points closer than this (relative to max(1, |t|)) are the same point, so a
+/// host that accumulates t += h is not rejected for rounding.
+const TIME_TOLERANCE: f64 = 1e-8;
+
+impl<M: FmuModel> Instance<M> {
+    /// A fresh instance in state Instantiated with the start values.
+    pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
+        Self {
+            log,
+            state: State::Instantiated,
+            values: Values::new(M::info()),
+            model: None,
+            comm_time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            inputs_dirty: true,
+            resources,
+        }
+    }
+
+    fn position(&self, ty: VarType, vr: u32) -> Result<usize, String> {
+        self.values.position(ty, vr).ok_or_else(|| {
+            format!(
+                "{} has no {ty:?} variable with value reference {vr}",
+                M::info().model_name
+            )
+        })
+    }
+
+    /// The model, built from the current parameters if initialization has not built it yet (so
+    /// calculated parameters can be read in initialization mode).
+    fn model(&mut self) -> Result<&M, String> {
+        if self.model.is_none() {
+            let m = M::build(&self.values)?;
+            self.model = Some(m);
+        }
+        Ok(self.model.as_ref().expect("just built"))
+    }
+
+    fn initialized(&self) -> bool {
+        !matches!(self.state, State::Instantiated | State::InitializationMode)
+    }
+
+    fn read(&mut self, ty: VarType, vr: u32) -> Result<Value, String> {
+        let i = self.position(ty, vr)?;
+        let var = self.values.variable(i);
+        match var.causality {
+            Causality::Parameter | Causality::Input => Ok(self.values.at(i).clone()),
+            Causality::Output | Causality::CalculatedParameter => {
+                let m = self
+                    .model()
+                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
+                let v = match ty {
+                    VarType::Real => m.real(vr).map(Value::Real),
+                    VarType::Integer => m.integer(vr).map(Value::Integer),
+                    _ => None,
+                };
+                v.ok_or_else(|| format!("{} is not provided by the model", var.name))
+            }
+        }
+    }
+}
+
+impl<M: FmuModel> Component for Instance<M> {
+    fn info(&self) -> &'static ModelInfo {
+        M::info()
+    }
+
+    fn logger(&self) -> &Logger {
+        &self.log
+    }
+
+    fn state(&self) -> State {
+        self.state
+    }
+
+    fn fail(&mut self) {
+        self.state = State::Error;
+    }
+
+    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+        self.log.set_debug_logging(on, categories)
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
+        if !start.is_finite() {
+            return Err(format!("startTime = {start} is not finite"));
+        }
+        if let Some(s) = stop {
+            if !(s.is_finite() && s >= start) {
+                return Err(format!(
+                    "stopTime = {s} is invalid: must be finite and >= startTime = {start}"
+                ));
+            }
+        }
+        self.start_time = start;
+        self.stop_time = stop;
+        self.comm_time = start;
+        Ok(())
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), String> {
+        self.state = State::InitializationMode;
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), String> {
+        let mut m = match self.model.take() {
+            Some(m) => m,
+            None => M::build(&self.values)?,
+        };
+        m.reset_time(self.start_time);
+        if let Err(e) = m.apply_inputs(&self.values) {
+            self.model = Some(m);
+            return Err(e);
+        }
+        self.model = Some(m);
+        self.inputs_dirty = false;
+        self.comm_time = self.start_time;
+        self.state = State::StepComplete;
+        self.log.debug(
+            "logSolver",
+            &format!("initialized at t = {}", self.start_time),
+        );
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> Result<(), String> {
+        self.state = State::Terminated;
+        Ok(())
+    }
+
+    fn reset(&mut self) -> Result<(), String> {
+        let log = self.log.clone();
+        *self = Self::new(log, self.resources.take());
+        Ok(())
+    }
+
+    fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
+        vrs.iter().map(|&vr| self.read(ty, vr)).collect()
+    }
+
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            match self.read(VarType::Real, vr)? {
+                Value::Real(x) => *o = x,
+                _ => unreachable!("Real variables hold Reals"),
+            }
+        }
+        Ok(())
+    }
+
+    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
+        // Check all first: on error nothing changes.
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (&vr, v) in vrs.iter().zip(values) {
+            let i = self.position(ty, vr)?;
+            let var = self.values.variable(i);
+            settable(var, self.initialized())?;
+            check_table_range(var, &v)?;
+            M::check(var, &v)?;
+            checked.push((i, v));
+        }
+        for (i, v) in checked {
+            let var = self.values.variable(i);
+            if var.causality == Causality::Parameter && !self.initialized() {
+                // The cached model (built for calculated parameters) no longer fits.
+                self.model = None;
+            } else if var.causality == Causality::Parameter {
+                // A tunable parameter: the model reads it with the inputs at the next step.
+                self.inputs_dirty = true;
+            } else {
+                // A new input value without a derivative is held (FMI 2.0 section 4.2.1).
+                self.values.store_derivative(i, 0.0);
+                self.inputs_dirty = true;
+            }
+            self.values.store(i, v);
+        }
+        Ok(())
+    }
+
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), String> {
+        let mut checked = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &d) in vrs.iter().zip(orders).zip(values) {
+            let i = self.position(VarType::Real, vr)?;
+            let var = self.values.variable(i);
+            if var.causality != Causality::Input {
+                return Err(format!("{} is not an input: no input derivative", var.name));
+            }
+            if order != 1 {
+                return Err(format!(
+                    "{}: input derivative of order {order} not supported (only 1: linear extrapolation)",
+                    var.name
+                ));
+            }
+            if !d.is_finite() {
+                return Err(format!("{}: input derivative {d} is not finite", var.name));
+            }
+            checked.push((i, d));
+        }
+        for (i, d) in checked {
+            self.values.store_derivative(i, d);
+        }
+        self.inputs_dirty = true;
+        Ok(())
+    }
+
+    fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let i = self.position(VarType::Real, vr)?;
+            let var = self.values.variable(i);
+            if var.causality != Causality::Output {
+                return Err(format!(
+                    "{} is not an output: no output derivative",
+                    var.name
+                ));
+            }
+            if order != 1 {
+                return Err(format!(
+                    "{}: output derivative of order {order} not provided (maxOutputDerivativeOrder = 1)",
+                    var.name
+                ));
+            }
+        }
+        let m = self.model()?;
+        m.real_derivatives(vrs, out)
+            .map_err(|vr| format!("value reference {vr} has no output derivative"))
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        let tol = TIME_TOLERANCE * t.abs().max(1.0);
+        if !(t.is_finite() && (t - self.comm_time).abs() <= tol) {
+            return Err(format!(
+                "currentCommunicationPoint = {t} differs from the FMU's time {} (tolerance {tol})",
+                self.comm_time
+            ));
+        }
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(format!(
+                "communicationStepSize = {h} is invalid: must be finite and >= 0"
+            ));
+        }
+        let t_end = t + h;
+        if let Some(stop) = self.stop_time {
+            if t_end > stop + tol {
+                return Err(format!(
+                    "step to {t_end} passes stopTime = {stop} set in fmi2SetupExperiment"
+                ));
+            }
+        }
+        let inputs_dirty = self.inputs_dirty;
+        let m = self
+            .model
+            .as_mut()
+            .ok_or("no model: fmi2ExitInitializationMode was not completed")?;
+        let before = if inputs_dirty { Some(m.clone()) } else { None };
+        if inputs_dirty {
+            m.apply_inputs(&self.values)?;
+        }
+        if let Err(e) = m.advance(t_end) {
+            if let Some(b) = before {
+                *m = b;
+            }
+            self.state = State::Error;
+            return Err(format!("step {t} -> {t_end} failed: {e}"));
+        }
+        self.inputs_dirty = false;
+        self.comm_time = t_end;
+        self.log
+            .debug("logSolver", &format!("fmi2DoStep {t} -> {t_end}"));
+        Ok(())
+    }
+
+    fn last_successful_time(&self) -> f64 {
+        self.comm_time
+    }
+
+    fn save(&self) -> Box<dyn Any + Send> {
+        Box::new(SavedState::<M> {
+            state: self.state,
+            values: self.values.clone(),
+            model: self.model.clone(),
+            comm_time: self.comm_time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            inputs_dirty: self.inputs_dirty,
+        })
+    }
+
+    fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String> {
+        let s = saved
+            .downcast_ref::<SavedState<M>>()
+            .ok_or("the FMU state belongs to another model")?;
+        self.state = s.state;
+        self.values = s.values.clone();
+        self.model = s.model.clone();
+        self.comm_time = s.comm_time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.inputs_dirty = s.inputs_dirty;
+        Ok(())
+    }
+
+    fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
+        let s = saved
+            .downcast_ref::<SavedState<M>>()
+            .ok_or("the FMU state belongs to another model")?;
+        Ok(fmu_state::serialize(s))
+    }
+
+    fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
+        Ok(Box::new(fmu_state::deserialize::<M>(bytes)?))
+    }
+
+    fn resource_dir(&self) -> Option<&PathBuf> {
+        self.resources.as_ref()
+    }
+}

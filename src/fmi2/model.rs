@@ -1,0 +1,242 @@
+//! The one trait a model implements to become an FMU, and the values the host has set.
+//!
+//! The FMI layer is generic over [`FmuModel`]: FullCar implements it today, the companion Seat and
+//! Tire models (issue 6) implement it the same way and reuse every export unchanged.
+
+use super::schema::{Causality, ModelInfo, Start, VarType, Variable};
+use crate::snapshot::Snapshot;
+use std::collections::HashMap;
+
+/// A value of one of the four FMI 2.0 base types.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// Real.
+    Real(f64),
+    /// Integer.
+    Integer(i32),
+    /// Boolean.
+    Boolean(bool),
+    /// String.
+    String(String),
+}
+
+impl std::fmt::Display for Value {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Value::Real(x) => write!(f, "{x}"),
+            Value::Integer(x) => write!(f, "{x}"),
+            Value::Boolean(x) => write!(f, "{x}"),
+            Value::String(x) => write!(f, "\"{x}\""),
+        }
+    }
+}
+
+/// Current values of every parameter and input (start values until the host sets them), plus the
+/// time derivatives of the Real inputs (fmi2SetRealInputDerivatives; 0 when not given).
+#[derive(Clone, Debug)]
+pub struct Values {
+    info: &'static ModelInfo,
+    index: HashMap<(VarTypeKey, u32), usize>,
+    values: Vec<Value>,
+    derivatives: Vec<f64>,
+}
+
+type VarTypeKey = u8;
+
+fn key(ty: VarType) -> VarTypeKey {
+    ty as u8
+}
+
+impl Values {
+    /// Start values of `info`'s variables (calculated ones hold a placeholder never read).
+    pub fn new(info: &'static ModelInfo) -> Self {
+        let values = info
+            .variables
+            .iter()
+            .map(|v| match (v.start, v.ty) {
+                (Start::Real(x), _) => Value::Real(x),
+                (Start::Integer(x), _) => Value::Integer(x),
+                (Start::Boolean(x), _) => Value::Boolean(x),
+                (Start::String(x), _) => Value::String(x.to_string()),
+                (Start::None, VarType::Real) => Value::Real(f64::NAN),
+                (Start::None, VarType::Integer) => Value::Integer(0),
+                (Start::None, VarType::Boolean) => Value::Boolean(false),
+                (Start::None, VarType::String) => Value::String(String::new()),
+            })
+            .collect();
+        let index = info
+            .variables
+            .iter()
+            .enumerate()
+            .map(|(i, v)| ((key(v.ty), v.vr), i))
+            .collect();
+        Self {
+            info,
+            index,
+            values,
+            derivatives: vec![0.0; info.variables.len()],
+        }
+    }
+
+    /// The model these values belong to.
+    pub fn info(&self) -> &'static ModelInfo {
+        self.info
+    }
+
+    /// Position in the variable table of the `ty` variable with value reference `vr`.
+    pub fn position(&self, ty: VarType, vr: u32) -> Option<usize> {
+        self.index.get(&(key(ty), vr)).copied()
+    }
+
+    /// Variable at table position `i`.
+    pub fn variable(&self, i: usize) -> &'static Variable {
+        &self.info.variables[i]
+    }
+
+    /// Value at table position `i`.
+    pub fn at(&self, i: usize) -> &Value {
+        &self.values[i]
+    }
+
+    /// Stores a value at table position `i` (already checked by the caller).
+    pub fn store(&mut self, i: usize, v: Value) {
+        self.values[i] = v;
+    }
+
+    /// Input derivative at table position `i`.
+    pub fn derivative_at(&self, i: usize) -> f64 {
+        self.derivatives[i]
+    }
+
+    /// Stores an input derivative at table position `i`.
+    pub fn store_derivative(&mut self, i: usize, d: f64) {
+        self.derivatives[i] = d;
+    }
+
+    /// Every value in table order (for serialization).
+    pub fn all(&self) -> &[Value] {
+        &self.values
+    }
+
+    /// Every input derivative in table order (for serialization).
+    pub fn all_derivatives(&self) -> &[f64] {
+        &self.derivatives
+    }
+
+    /// Real parameter or input with value reference `vr`.
+    ///
+    /// # Panics
+    /// If the table has no such Real: a programming error in the model adapter.
+    pub fn real(&self, vr: u32) -> f64 {
+        match self.position(VarType::Real, vr).map(|i| &self.values[i]) {
+            Some(Value::Real(x)) => *x,
+            _ => panic!(
+                "{}: no Real with value reference {vr}",
+                self.info.model_name
+            ),
+        }
+    }
+
+    /// Time derivative of the Real input `vr` set by the host (0 if none).
+    pub fn real_derivative(&self, vr: u32) -> f64 {
+        self.position(VarType::Real, vr)
+            .map_or(0.0, |i| self.derivatives[i])
+    }
+
+    /// Integer parameter or input with value reference `vr`.
+    ///
+    /// # Panics
+    /// If the table has no such Integer.
+    pub fn integer(&self, vr: u32) -> i32 {
+        match self.position(VarType::Integer, vr).map(|i| &self.values[i]) {
+            Some(Value::Integer(x)) => *x,
+            _ => panic!(
+                "{}: no Integer with value reference {vr}",
+                self.info.model_name
+            ),
+        }
+    }
+}
+
+/// Checks `value` against the table's type, finiteness and inclusive min/max; the message names the
+/// variable, the value and the allowed range.
+pub fn check_table_range(var: &Variable, value: &Value) -> Result<(), String> {
+    let x = match value {
+        Value::Real(x) => *x,
+        Value::Integer(i) => f64::from(*i),
+        _ => return Ok(()),
+    };
+    let range = match (var.min, var.max) {
+        (Some(lo), Some(hi)) => format!("in [{lo}, {hi}]"),
+        (Some(lo), None) => format!(">= {lo}"),
+        (None, Some(hi)) => format!("<= {hi}"),
+        (None, None) => "finite".to_string(),
+    };
+    let ok =
+        x.is_finite() && var.min.map_or(true, |lo| x >= lo) && var.max.map_or(true, |hi| x <= hi);
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{} = {value} is invalid: must be {range}",
+            var.name
+        ))
+    }
+}
+
+/// A simulation model exposed as an FMI 2.0 Co-Simulation slave. No FMI types appear here: the
+/// generic instance does state checks, logging and C conversion.
+pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
+    /// The model's interface (the same table that generated its modelDescription.xml).
+    fn info() -> &'static ModelInfo;
+
+    /// Model-specific check of one value before it is stored (the table's min/max and finiteness
+    /// are checked already). `Err` names the variable, the value and the allowed range.
+    fn check(var: &Variable, value: &Value) -> Result<(), String> {
+        let _ = (var, value);
+        Ok(())
+    }
+
+    /// Builds the model from the parameter values, at time 0.
+    fn build(values: &Values) -> Result<Self, String>;
+
+    /// Sets the start time (fmi2SetupExperiment).
+    fn reset_time(&mut self, t0: f64);
+
+    /// Applies the current inputs (and their derivatives) at the current time.
+    fn apply_inputs(&mut self, values: &Values) -> Result<(), String>;
+
+    /// Integrates to `t_end`; on `Err` the model is unchanged.
+    fn advance(&mut self, t_end: f64) -> Result<(), String>;
+
+    /// Current model time.
+    fn time(&self) -> f64;
+
+    /// Value of a Real output or calculated parameter.
+    fn real(&self, vr: u32) -> Option<f64>;
+
+    /// Value of an Integer output or calculated parameter.
+    fn integer(&self, vr: u32) -> Option<i32> {
+        let _ = vr;
+        None
+    }
+
+    /// First time derivatives of Real outputs, in the order of `vrs`; `None` for a non-output.
+    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;
+}
+
+/// Whether the host may set `var` now: parameters before initialization ends, inputs always.
+pub fn settable(var: &Variable, initialized: bool) -> Result<(), String> {
+    use super::schema::Variability;
+    match var.causality {
+        Causality::Input => Ok(()),
+        Causality::Parameter if !initialized || var.variability != Variability::Fixed => Ok(()),
+        Causality::Parameter => Err(format!(
+            "{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode (use fmi2Reset)",
+            var.name
+        )),
+        Causality::CalculatedParameter | Causality::Output => {
+            Err(format!("{} is computed by the FMU and cannot be set", var.name))
+        }
+    }
+}

@@ -1,0 +1,339 @@
+// The FMI 2.0 interface description, as plain data.
+//
+// This file is `include!`d by build.rs (to write modelDescription.xml) and by the crate (to drive
+// get/set dispatch), so it uses nothing outside `core`/`std` and has no inner attributes.
+
+/// FMI 2.0 base type of a scalar variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    /// `fmi2Real` (f64).
+    Real,
+    /// `fmi2Integer` (i32); selectors are Integers because libcosim and ecos cannot set Enumerations.
+    Integer,
+    /// `fmi2Boolean`.
+    Boolean,
+    /// `fmi2String`.
+    String,
+}
+
+/// FMI 2.0 `causality`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// Set by the host before initialization.
+    Parameter,
+    /// Computed from parameters during initialization (no start value).
+    CalculatedParameter,
+    /// Set by the host at communication points.
+    Input,
+    /// Computed by the FMU.
+    Output,
+}
+
+/// FMI 2.0 `variability`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Changes only before initialization ends.
+    Fixed,
+    /// Changes at any communication point.
+    Continuous,
+}
+
+/// FMI 2.0 `initial`; `Omitted` writes no attribute (required for inputs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    /// No `initial` attribute.
+    Omitted,
+    /// The start value is used as is.
+    Exact,
+    /// Computed by the FMU; no start value allowed.
+    Calculated,
+}
+
+/// A start value of the variable's type, or none for calculated variables.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    /// No start value (initial = calculated).
+    None,
+    /// Real start value.
+    Real(f64),
+    /// Integer start value.
+    Integer(i32),
+    /// Boolean start value.
+    Boolean(bool),
+    /// String start value.
+    String(&'static str),
+}
+
+/// What an unknown depends on, for ModelStructure.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Deps {
+    /// No `dependencies` attribute: depends on every known.
+    All,
+    /// `dependencies=""`: only through the internal state (no direct feedthrough).
+    None,
+    /// On exactly these variables (by name).
+    On(&'static [&'static str]),
+}
+
+/// One scalar variable: the single source of truth for modelDescription.xml and get/set dispatch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Variable {
+    /// Structured FMI name.
+    pub name: &'static str,
+    /// Value reference (unique per type).
+    pub vr: u32,
+    /// Base type.
+    pub ty: VarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// Initial.
+    pub initial: Initial,
+    /// Start value.
+    pub start: Start,
+    /// Unit name (declared in the model's units), "" for none.
+    pub unit: &'static str,
+    /// Inclusive minimum written to the XML and checked at set time.
+    pub min: Option<f64>,
+    /// Inclusive maximum written to the XML and checked at set time.
+    pub max: Option<f64>,
+    /// Description (parameters carry the paper's symbol).
+    pub description: &'static str,
+    /// Dependencies of an output at communication points (ModelStructure/Outputs).
+    pub output_deps: Deps,
+    /// Dependencies during initialization (ModelStructure/InitialUnknowns).
+    pub initial_deps: Deps,
+}
+
+/// A unit and its SI base-unit exponents (kg, m, s, A, K, mol, cd, rad), if integer.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct UnitDef {
+    /// Unit name as used by variables.
+    pub name: &'static str,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad; `None` when not expressible (m/s^1.75).
+    pub base: Option<[i32; 8]>,
+}
+
+/// Co-Simulation capability flags, written to the XML and honoured by the exports.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Capabilities {
+    /// The communication step may change between calls.
+    pub can_handle_variable_communication_step_size: bool,
+    /// fmi2SetRealInputDerivatives (order 1) is used to extrapolate inputs within a step.
+    pub can_interpolate_inputs: bool,
+    /// Highest order fmi2GetRealOutputDerivatives provides.
+    pub max_output_derivative_order: u32,
+    /// fmi2Get/SetFMUstate work.
+    pub can_get_and_set_fmu_state: bool,
+    /// fmi2(De)SerializeFMUstate work.
+    pub can_serialize_fmu_state: bool,
+    /// fmi2GetDirectionalDerivative works.
+    pub provides_directional_derivative: bool,
+}
+
+/// Everything the model description says about one model.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelInfo {
+    /// `modelName`.
+    pub model_name: &'static str,
+    /// `modelIdentifier`: the binary's and the archive's name.
+    pub model_identifier: &'static str,
+    /// Model description text.
+    pub description: &'static str,
+    /// Model version.
+    pub version: &'static str,
+    /// Capability flags.
+    pub capabilities: Capabilities,
+    /// Every unit a variable uses.
+    pub units: &'static [UnitDef],
+    /// Log categories (name, description); the first ones are the standard status categories.
+    pub log_categories: &'static [(&'static str, &'static str)],
+    /// DefaultExperiment: start, stop, tolerance, step size.
+    pub default_experiment: [f64; 4],
+    /// The variables, in the order they appear in the XML.
+    pub variables: &'static [Variable],
+}
+
+/// FNV-1a (64 bit) over `bytes`, continuing from `h`.
+pub const fn fnv1a(mut h: u64, bytes: &[u8]) -> u64 {
+    let mut i = 0;
+    while i < bytes.len() {
+        h ^= bytes[i] as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        i += 1;
+    }
+    h
+}
+
+impl ModelInfo {
+    /// The GUID: two FNV-1a hashes (different offsets) of everything a host binds to (identifier,
+    /// capability flags, units, every variable's attributes). It changes exactly when the interface
+    /// changes, and fmi2Instantiate rejects any other.
+    pub fn guid(&self) -> String {
+        let text = self.interface_text();
+        let a = fnv1a(0xcbf2_9ce4_8422_2325, text.as_bytes());
+        let b = fnv1a(0x6c62_272e_07bb_0142, text.as_bytes());
+        format!(
+            "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",
+            a >> 32,
+            (a >> 16) & 0xffff,
+            a & 0xffff,
+            b >> 48,
+            b & 0xffff_ffff_ffff
+        )
+    }
+
+    /// Canonical text of the interface, hashed by [`ModelInfo::guid`].
+    pub fn interface_text(&self) -> String {
+        let mut s = format!(
+            "{}|{}|{}|{:?}|{:?}|{:?}\n",
+            self.model_name,
+            self.model_identifier,
+            self.version,
+            self.capabilities,
+            self.default_experiment,
+            self.log_categories
+        );
+        for u in self.units {
+            s.push_str(&format!("{u:?}\n"));
+        }
+        for v in self.variables {
+            s.push_str(&format!("{v:?}\n"));
+        }
+        s
+    }
+
+    /// The variable called `name`.
+    pub fn variable(&self, name: &str) -> Option<&'static Variable> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+}
+
+/// A fixed Real parameter with a start value.
+pub const fn real_param(
+    name: &'static str,
+    vr: u32,
+    start: f64,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Initial::Exact,
+        start: Start::Real(start),
+        unit,
+        min,
+        max,
+        description,
+        output_deps: Deps::All,
+        initial_deps: Deps::All,
+    }
+}
+
+/// A fixed Integer parameter (a selector or a seed) with a start value.
+pub const fn int_param(
+    name: &'static str,
+    vr: u32,
+    start: i32,
+    min: i32,
+    max: i32,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Integer,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Initial::Exact,
+        start: Start::Integer(start),
+        unit: "",
+        min: Some(min as f64),
+        max: Some(max as f64),
+        description,
+        output_deps: Deps::All,
+        initial_deps: Deps::All,
+    }
+}
+
+/// A continuous Real input (no `initial` attribute, as FMI 2.0 requires for inputs).
+pub const fn real_input(
+    name: &'static str,
+    vr: u32,
+    start: f64,
+    unit: &'static str,
+    min: Option<f64>,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: Initial::Omitted,
+        start: Start::Real(start),
+        unit,
+        min,
+        max: None,
+        description,
+        output_deps: Deps::All,
+        initial_deps: Deps::All,
+    }
+}
+
+/// A continuous Real output without direct feedthrough (it changes only in fmi2DoStep).
+pub const fn real_output(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        initial: Initial::Calculated,
+        start: Start::None,
+        unit,
+        min: None,
+        max: None,
+        description,
+        output_deps: Deps::None,
+        initial_deps: Deps::All,
+    }
+}
+
+/// A Real calculated parameter depending on the listed parameters.
+pub const fn real_calculated(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    deps: &'static [&'static str],
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality: Causality::CalculatedParameter,
+        variability: Variability::Fixed,
+        initial: Initial::Calculated,
+        start: Start::None,
+        unit,
+        min: None,
+        max: None,
+        description,
+        output_deps: Deps::All,
+        initial_deps: Deps::On(deps),
+    }
+}

@@ -1,0 +1,152 @@
+//! The FMI 2.0 Co-Simulation state machine (FMI 2.0.4 section 4.2.4) as one table: which function
+//! may be called in which state.
+
+/// Instance states (the "start and end" state has no instance, so no entry).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum State {
+    /// After fmi2Instantiate / fmi2Reset.
+    Instantiated = 1,
+    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    InitializationMode = 2,
+    /// At a communication point, ready for fmi2DoStep.
+    StepComplete = 4,
+    /// An asynchronous fmi2DoStep is running (never entered: steps are synchronous).
+    StepInProgress = 8,
+    /// fmi2DoStep returned fmi2Discard (never entered: a step either succeeds or fails with fmi2Error).
+    StepFailed = 16,
+    /// fmi2CancelStep was called (never entered, see StepInProgress).
+    StepCanceled = 32,
+    /// After fmi2Terminate.
+    Terminated = 64,
+    /// After fmi2Error from fmi2DoStep, a panic, or a failed restore.
+    Error = 128,
+}
+
+impl State {
+    /// Stable code used in serialized FMU states.
+    pub fn code(self) -> u32 {
+        self as u32
+    }
+
+    /// Inverse of [`State::code`].
+    pub fn from_code(c: u32) -> Option<Self> {
+        use State::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepInProgress,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+        ]
+        .into_iter()
+        .find(|s| s.code() == c)
+    }
+}
+
+/// The FMI functions that take an instance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Func {
+    SetDebugLogging,
+    FreeInstance,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetVariable,
+    SetVariable,
+    GetFmuState,
+    SetFmuState,
+    FreeFmuState,
+    SerializedFmuStateSize,
+    SerializeFmuState,
+    DeSerializeFmuState,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+}
+
+const INST: u32 = State::Instantiated as u32;
+const INIT: u32 = State::InitializationMode as u32;
+const DONE: u32 = State::StepComplete as u32;
+const BUSY: u32 = State::StepInProgress as u32;
+const FAIL: u32 = State::StepFailed as u32;
+const CANC: u32 = State::StepCanceled as u32;
+const TERM: u32 = State::Terminated as u32;
+const ERR: u32 = State::Error as u32;
+
+/// Bit mask of the states in which `f` may be called (FMI 2.0.4 table in section 4.2.4).
+pub const fn allowed(f: Func) -> u32 {
+    match f {
+        Func::SetDebugLogging => INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR,
+        Func::FreeInstance | Func::Reset => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+        Func::SetupExperiment | Func::EnterInitializationMode => INST,
+        Func::ExitInitializationMode => INIT,
+        Func::Terminate => DONE | FAIL,
+        Func::GetVariable | Func::GetDirectionalDerivative => {
+            INIT | DONE | FAIL | CANC | TERM | ERR
+        }
+        Func::SetVariable | Func::SetRealInputDerivatives => INST | INIT | DONE,
+        Func::GetFmuState
+        | Func::SetFmuState
+        | Func::FreeFmuState
+        | Func::SerializedFmuStateSize
+        | Func::SerializeFmuState
+        | Func::DeSerializeFmuState => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+        Func::GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
+        Func::DoStep => DONE,
+        Func::CancelStep => BUSY,
+        Func::GetStatus => DONE | BUSY | FAIL | TERM,
+    }
+}
+
+/// `Ok` if `f` may be called in state `s`, else the reason.
+pub fn check(f: Func, s: State) -> Result<(), String> {
+    if allowed(f) & (s as u32) != 0 {
+        Ok(())
+    } else {
+        Err(format!(
+            "fmi2{f:?} is not allowed in state {s:?} (FMI 2.0 section 4.2.4)"
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lifecycle_order_is_enforced() {
+        assert!(check(Func::DoStep, State::StepComplete).is_ok());
+        assert!(check(Func::DoStep, State::Instantiated).is_err());
+        assert!(check(Func::DoStep, State::InitializationMode).is_err());
+        assert!(check(Func::ExitInitializationMode, State::Instantiated).is_err());
+        assert!(check(Func::SetupExperiment, State::InitializationMode).is_err());
+        assert!(check(Func::GetVariable, State::Instantiated).is_err());
+        assert!(check(Func::CancelStep, State::StepComplete).is_err());
+        assert!(check(Func::Reset, State::Error).is_ok());
+        let msg = check(Func::DoStep, State::Terminated).unwrap_err();
+        assert!(
+            msg.contains("DoStep") && msg.contains("Terminated"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn state_codes_round_trip() {
+        for c in 0..=256 {
+            if let Some(s) = State::from_code(c) {
+                assert_eq!(s.code(), c);
+            }
+        }
+        assert_eq!(State::from_code(4), Some(State::StepComplete));
+        assert_eq!(State::from_code(3), None);
+    }
+}
