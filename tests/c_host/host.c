@@ -1,0 +1,100 @@
+/* A minimal FMI 2.0 Co-Simulation host in C: compiled against the standard fmi2Functions.h (fmpy's
+ * copy) plus the FMU's own header, linked with libfullcar.so, and run through a full lifecycle.
+ * Usage: host GUID. Exit status 0 when every call behaved as the standard says. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2Functions.h"
+#include "fullcar_fmi2.h"
+
+static int errors_logged = 0;
+
+static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    char buf[2048];
+    va_list ap;
+    va_start(ap, message);
+    vsnprintf(buf, sizeof buf, message, ap); /* messages are printf formats: '%' comes escaped */
+    va_end(ap);
+    if (env != (void *)&errors_logged) {
+        fprintf(stderr, "componentEnvironment not passed back\n");
+        exit(2);
+    }
+    if (status == fmi2Error) errors_logged++;
+    printf("[%s] %s %d: %s\n", category, name, (int)status, buf);
+}
+
+#define CHECK(cond) do { if (!(cond)) { fprintf(stderr, "FAILED line %d: %s\n", __LINE__, #cond); return 1; } } while (0)
+
+int main(int argc, char **argv) {
+    CHECK(argc == 2);
+    const char *guid = argv[1];
+    fmi2CallbackFunctions cb = {logger, calloc, free, NULL, &errors_logged};
+    CHECK(strcmp(fmi2GetVersion(), "2.0") == 0);
+    CHECK(strcmp(fmi2GetTypesPlatform(), fmi2TypesPlatform) == 0);
+
+    CHECK(fmi2Instantiate("bad", fmi2CoSimulation, "{wrong}", NULL, &cb, fmi2False, fmi2False) == NULL);
+    CHECK(errors_logged == 1);
+
+    fmi2Component c = fmi2Instantiate("car", fmi2CoSimulation, guid, "file:///tmp", &cb, fmi2False, fmi2False);
+    CHECK(c != NULL);
+    /* value references from the generated modelDescription.xml: geometry.lf = 9, seat.a = 102,
+       modal.f2 = 201, solver (Integer) = 1 */
+    const fmi2ValueReference lf = 9, seat_a = 102, f2 = 201, solver = 1;
+    fmi2Real v = 1.5;
+    CHECK(fmi2SetReal(c, &lf, 1, &v) == fmi2OK);
+    fmi2Integer bad_solver = 9;
+    CHECK(fmi2SetInteger(c, &solver, 1, &bad_solver) == fmi2Error);
+    CHECK(fmi2DoStep(c, 0.0, 0.01, fmi2True) == fmi2Error); /* illegal before initialization */
+    CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, 1.0) == fmi2OK);
+    CHECK(fmi2EnterInitializationMode(c) == fmi2OK);
+    CHECK(fmi2ExitInitializationMode(c) == fmi2OK);
+    fmi2Real f = 0;
+    CHECK(fmi2GetReal(c, &f2, 1, &f) == fmi2OK);
+    printf("modal.f2 = %.6f Hz\n", f);
+
+    double t = 0, h = 0.01, sum2 = 0;
+    fmi2FMUstate s = NULL;
+    double a_at_half = 0;
+    for (int k = 0; k < 100; k++) {
+        if (k == 50) CHECK(fmi2GetFMUstate(c, &s) == fmi2OK);
+        CHECK(fmi2DoStep(c, t, h, fmi2True) == fmi2OK);
+        t += h;
+        fmi2Real a;
+        CHECK(fmi2GetReal(c, &seat_a, 1, &a) == fmi2OK);
+        CHECK(isfinite(a));
+        if (k == 50) a_at_half = a;
+        sum2 += a * a;
+    }
+    printf("seat.a rms over 1 s = %.6g m/s2\n", sqrt(sum2 / 100));
+    CHECK(sum2 > 0);
+
+    /* roll back to t = 0.5 and redo one step: identical */
+    CHECK(fmi2SetFMUstate(c, s) == fmi2OK);
+    CHECK(fmi2DoStep(c, 0.5, h, fmi2False) == fmi2OK);
+    fmi2Real a2;
+    CHECK(fmi2GetReal(c, &seat_a, 1, &a2) == fmi2OK);
+    CHECK(memcmp(&a2, &a_at_half, sizeof a2) == 0);
+
+    size_t n = 0;
+    CHECK(fmi2SerializedFMUstateSize(c, s, &n) == fmi2OK && n > 0);
+    fmi2Byte *bytes = malloc(n);
+    CHECK(fmi2SerializeFMUstate(c, s, bytes, n) == fmi2OK);
+    fmi2FMUstate s2 = NULL;
+    CHECK(fmi2DeSerializeFMUstate(c, bytes, n, &s2) == fmi2OK);
+    free(bytes);
+    CHECK(fmi2FreeFMUstate(c, &s) == fmi2OK && s == NULL);
+    CHECK(fmi2FreeFMUstate(c, &s2) == fmi2OK && s2 == NULL);
+
+    fmi2Real last = 0;
+    CHECK(fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &last) == fmi2OK);
+    CHECK(fabs(last - 0.51) < 1e-12);
+    CHECK(fmi2Terminate(c) == fmi2OK);
+    CHECK(fmi2Reset(c) == fmi2OK);
+    fmi2FreeInstance(c);
+    printf("C host: full lifecycle OK (%d errors logged as expected)\n", errors_logged);
+    return errors_logged == 3 ? 0 : 1;
+}

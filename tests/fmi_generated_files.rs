@@ -1,0 +1,90 @@
+//! The committed modelDescription.xml and C header are what the build generates (issue 5 point 6);
+//! the GUID is a hash of the interface. Regenerate after an interface change with
+//! `FULLCAR_BLESS=1 cargo test --test fmi_generated_files`.
+
+use fullcar::fmi2::registry::MODELS;
+use fullcar::fmi2::schema::{ModelInfo, Variable};
+use fullcar::fmi2::FULLCAR_INFO;
+use std::path::Path;
+
+fn compare(committed: &Path, generated: &str) {
+    if std::env::var_os("FULLCAR_BLESS").is_some() {
+        std::fs::create_dir_all(committed.parent().unwrap()).unwrap();
+        std::fs::write(committed, generated).unwrap();
+    }
+    let have = std::fs::read_to_string(committed).unwrap_or_default();
+    assert!(
+        have == generated,
+        "{} is stale: regenerate with FULLCAR_BLESS=1 cargo test --test fmi_generated_files",
+        committed.display()
+    );
+}
+
+#[test]
+fn committed_model_descriptions_are_current() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for p in MODELS {
+        let path = root
+            .join("modelDescription")
+            .join(p.info.model_identifier)
+            .join("modelDescription.xml");
+        compare(&path, p.model_description);
+        assert!(p
+            .model_description
+            .contains(&format!("guid=\"{}\"", p.info.guid())));
+    }
+}
+
+#[test]
+fn committed_header_is_current() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let generated = include_str!(concat!(env!("OUT_DIR"), "/fullcar_fmi2.h"));
+    compare(&root.join("include/fullcar_fmi2.h"), generated);
+    for f in [
+        "fmi2DoStep",
+        "fmi2GetFMUstate",
+        "fmi2SetRealInputDerivatives",
+        "fmi2GetStringStatus",
+    ] {
+        assert!(
+            generated.contains(&format!("{f}(")),
+            "{f} missing from the header"
+        );
+    }
+}
+
+fn with_variables(vars: Vec<Variable>) -> ModelInfo {
+    ModelInfo {
+        variables: Vec::leak(vars),
+        ..FULLCAR_INFO
+    }
+}
+
+#[test]
+fn guid_is_stable_and_follows_the_interface() {
+    let g = FULLCAR_INFO.guid();
+    assert_eq!(g, FULLCAR_INFO.guid());
+    assert_eq!(g.len(), 38, "{g}");
+    assert_eq!(with_variables(FULLCAR_INFO.variables.to_vec()).guid(), g);
+    let mut v = FULLCAR_INFO.variables.to_vec();
+    v[0].unit = "g";
+    assert_ne!(
+        with_variables(v).guid(),
+        g,
+        "a unit change changes the GUID"
+    );
+    let mut v = FULLCAR_INFO.variables.to_vec();
+    v.pop();
+    assert_ne!(
+        with_variables(v).guid(),
+        g,
+        "a removed variable changes the GUID"
+    );
+    let mut v = FULLCAR_INFO.variables.to_vec();
+    v[3].vr += 1000;
+    assert_ne!(
+        with_variables(v).guid(),
+        g,
+        "a value reference change changes the GUID"
+    );
+}
