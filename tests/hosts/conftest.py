@@ -1,0 +1,120 @@
+"""Shared fixtures for the host suites: the packaged FMU and a small fmpy-based host with a logger
+that records every message (status, category, message)."""
+
+import pathlib
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
+from fmpy import calloc, free
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMU = ROOT / "target" / "fmu" / "FullCar.fmu"
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    if not FMU.exists():
+        pytest.fail(f"{FMU} missing: run `cargo build --release && cargo run --release -- fmu` first")
+    return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def md(fmu_path):
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path, tmp_path_factory):
+    return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("FullCar")))
+
+
+@pytest.fixture(scope="session")
+def vrs(md):
+    return {v.name: v.valueReference for v in md.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def output_names(md):
+    return [v.name for v in md.modelVariables if v.causality == "output"]
+
+
+class Host:
+    """One FMU instance driven through fmpy's FMU2Slave, with a recording logger."""
+
+    def __init__(self, md, unzipdir, name="car", guid=None):
+        self.messages = []
+
+        def log(env, instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(log)
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.outputs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+        self.fmu = FMU2Slave(
+            guid=guid or md.guid,
+            unzipDirectory=unzipdir,
+            modelIdentifier=md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.fmu.instantiate(callbacks=self.callbacks)
+        self.t = 0.0
+
+    def init(self, reals=None, ints=None, start=0.0):
+        reals, ints = reals or {}, ints or {}
+        if reals:
+            self.fmu.setReal([self.vr[n] for n in reals], list(reals.values()))
+        if ints:
+            self.fmu.setInteger([self.vr[n] for n in ints], list(ints.values()))
+        self.fmu.setupExperiment(startTime=start)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+        self.t = start
+
+    def step(self, h, n=1):
+        rows = []
+        for _ in range(n):
+            self.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+            self.t += h
+            rows.append(self.fmu.getReal(self.outputs))
+        return np.array(rows)
+
+    def get(self, *names):
+        return self.fmu.getReal([self.vr[n] for n in names])
+
+    def errors(self):
+        return [m for s, c, m in self.messages if s == 3]
+
+    def close(self):
+        self.fmu.freeInstance()
+
+
+@pytest.fixture
+def host(md, unzipdir):
+    made = []
+
+    def make(name="car", guid=None):
+        h = Host(md, unzipdir, name, guid)
+        made.append(h)
+        return h
+
+    yield make
+    for h in made:
+        try:
+            h.close()
+        except Exception:
+            pass
+
+
+def rms(x):
+    return float(np.sqrt(np.mean(np.square(x))))
