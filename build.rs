@@ -282,7 +282,9 @@ fn main() {
     println!("cargo:rerun-if-changed=src/fmi2/exports.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
 
-    for info in [&FULLCAR_INFO] {
+    // One entry per packaged model (the Seat and Tire companions of issue 6 join here).
+    const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO];
+    for info in MODELS {
         let xml = model_description(info).expect("writing modelDescription.xml");
         std::fs::write(out.join(format!("{}.xml", info.model_identifier)), xml).expect("write XML");
     }

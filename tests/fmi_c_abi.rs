@@ -323,7 +323,7 @@ fn logger_escapes_percent_and_obeys_categories() {
 #[test]
 fn directional_derivatives_are_refused_as_declared() {
     use fullcar::fmi2::FULLCAR_INFO;
-    assert!(!FULLCAR_INFO.capabilities.provides_directional_derivative);
+    const { assert!(!FULLCAR_INFO.capabilities.provides_directional_derivative) };
     let fmi = Fmi::load();
     let i = fmi.instantiate("dd");
     i.init();

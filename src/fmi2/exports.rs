@@ -97,7 +97,9 @@ fn guard(c: fmi2Component, func: Func, body: impl FnOnce(&mut Handle) -> Res) ->
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
         state::check(func, h.inner.state())?;
-        h.inner.logger().debug("logCalls", &format!("fmi2{func:?}"));
+        h.inner
+            .logger()
+            .debug("logCalls", || format!("fmi2{func:?}"));
         body(h)
     }));
     match result {

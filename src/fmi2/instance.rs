@@ -183,10 +183,9 @@ impl<M: FmuModel> Component for Instance<M> {
         self.inputs_dirty = false;
         self.comm_time = self.start_time;
         self.state = State::StepComplete;
-        self.log.debug(
-            "logSolver",
-            &format!("initialized at t = {}", self.start_time),
-        );
+        self.log.debug("logSolver", || {
+            format!("initialized at t = {}", self.start_time)
+        });
         Ok(())
     }
 
@@ -323,26 +322,22 @@ impl<M: FmuModel> Component for Instance<M> {
                 ));
             }
         }
-        let inputs_dirty = self.inputs_dirty;
         let m = self
             .model
             .as_mut()
             .ok_or("no model: fmi2ExitInitializationMode was not completed")?;
-        let before = if inputs_dirty { Some(m.clone()) } else { None };
-        if inputs_dirty {
+        if self.inputs_dirty {
+            // Values were checked when set; a failure here is a model-level inconsistency.
             m.apply_inputs(&self.values)?;
         }
         if let Err(e) = m.advance(t_end) {
-            if let Some(b) = before {
-                *m = b;
-            }
             self.state = State::Error;
             return Err(format!("step {t} -> {t_end} failed: {e}"));
         }
         self.inputs_dirty = false;
         self.comm_time = t_end;
         self.log
-            .debug("logSolver", &format!("fmi2DoStep {t} -> {t_end}"));
+            .debug("logSolver", || format!("fmi2DoStep {t} -> {t_end}"));
         Ok(())
     }
 

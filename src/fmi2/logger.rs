@@ -82,10 +82,11 @@ impl Logger {
         on(category) || on("logAll")
     }
 
-    /// Logs a debug message in `category` if that category is enabled.
-    pub fn debug(&self, category: &str, msg: &str) {
+    /// Logs a debug message in `category` if that category is enabled (the message is only built
+    /// then, keeping the per-step cost of disabled logging to a lookup).
+    pub fn debug(&self, category: &str, msg: impl FnOnce() -> String) {
         if self.enabled(category) {
-            self.emit(FMI2_OK, category, msg);
+            self.emit(FMI2_OK, category, &msg());
         }
     }
 
