@@ -238,11 +238,13 @@ mod tests {
             assert_eq!(v.vr, vr::VEHICLE_FIRST + i as u32, "{}", p.name);
             assert_eq!(v.start, Start::Real(p.default), "{}", p.name);
             assert_eq!(v.unit, p.unit, "{}", p.name);
-            assert!(
-                v.description.contains(&format!("({})", p.symbol)),
-                "{}: paper symbol",
-                p.name
-            );
+            for sym in p.symbol.split(',') {
+                assert!(
+                    v.description.contains(sym),
+                    "{}: paper symbol {sym}",
+                    p.name
+                );
+            }
         }
         assert_eq!(PARAMETERS.len() as u32, vr::VEHICLE_END - vr::VEHICLE_FIRST);
     }
