@@ -4,6 +4,7 @@ pub mod common;
 pub mod fmu;
 pub mod frf;
 pub mod modes;
+pub mod plot;
 
 use clap::{Parser, Subcommand};
 
