@@ -51,6 +51,7 @@ pub fn config(values: &Values) -> Result<SimConfig, String> {
             spec.coherence_cutoff = values.real(vr::ROAD_COHERENCE);
             spec.n_min = values.real(vr::ROAD_N_MIN);
             spec.n_max = values.real(vr::ROAD_N_MAX);
+            spec.waviness = values.real(vr::ROAD_WAVINESS);
             RoadSource::Builtin(spec)
         }
         s => {
@@ -152,7 +153,7 @@ impl FmuModel for FullCar {
             vr::SOLVER_STEP,
             vr::NEWMARK_BETA,
             vr::NEWMARK_GAMMA,
-            vr::ROAD_COHERENCE,
+            vr::ROAD_WAVINESS,
             vr::ROAD_N_MIN,
             vr::ROAD_N_MAX,
             vr::EXPOSURE,

@@ -22,13 +22,15 @@ pub mod vr {
     pub const ROAD_N_MIN: u32 = 42;
     /// road.n_max
     pub const ROAD_N_MAX: u32 = 43;
+    /// road.waviness
+    pub const ROAD_WAVINESS: u32 = 44;
     /// exposure.duration
     pub const EXPOSURE: u32 = 50;
     /// speed (input)
     pub const SPEED: u32 = 60;
     /// road.z_fr, road.z_fl, road.z_rr, road.z_rl (inputs) start here.
     pub const ROAD_Z_FIRST: u32 = 61;
-    /// Outputs start here, in the order of `OUTPUT_NAMES`.
+    /// Outputs start here, in table order (the adapter maps them by offset).
     pub const OUTPUT_FIRST: u32 = 100;
     /// modal.f1 .. modal.f8 start here.
     pub const MODAL_FIRST: u32 = 200;
@@ -111,6 +113,15 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_param("road.coherence_cutoff", vr::ROAD_COHERENCE, 0.2, "1/m", P, None, "Left/right coherence cut-off nl, cycles/m (paper, after Fossati et al.)"),
     real_param("road.n_min", vr::ROAD_N_MIN, 0.011, "1/m", P, None, "Lowest spatial frequency of the built-in road, cycles/m"),
     real_param("road.n_max", vr::ROAD_N_MAX, 2.83, "1/m", P, None, "Highest spatial frequency of the built-in road, cycles/m"),
+    real_param(
+        "road.waviness",
+        vr::ROAD_WAVINESS,
+        2.0,
+        "",
+        P,
+        None,
+        "Exponent w of the road PSD Gd(n) = Gd(n0) (n / n0)^-w (ISO 8608: 2)",
+    ),
     // Exposure.
     real_param("exposure.duration", vr::EXPOSURE, 14400.0, "s", P, None, "Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h)"),
     // Inputs.
