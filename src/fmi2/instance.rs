@@ -174,11 +174,12 @@ impl<M: FmuModel> Component for Instance<M> {
             Some(m) => m,
             None => M::build(&self.values)?,
         };
-        m.reset_time(self.start_time);
+        // Inputs first: the model starts in equilibrium on the road it is given at t0.
         if let Err(e) = m.apply_inputs(&self.values) {
             self.model = Some(m);
             return Err(e);
         }
+        m.reset_time(self.start_time);
         self.model = Some(m);
         self.inputs_dirty = false;
         self.comm_time = self.start_time;
