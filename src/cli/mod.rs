@@ -1,10 +1,14 @@
 //! The `fullcar` command line: one module per subcommand.
 
 pub mod common;
+pub mod exposure;
+pub mod figure2;
 pub mod fmu;
 pub mod frf;
 pub mod modes;
 pub mod plot;
+pub mod progress;
+pub mod simulate;
 
 use clap::{Parser, Subcommand};
 
@@ -24,6 +28,10 @@ pub enum Command {
     Modes(modes::Args),
     /// Seat transmissibility (paper Figure 3): CSV and SVG plot.
     Frf(frf::Args),
+    /// The three integrators on an ISO 8608 road (paper Figure 2): r.m.s. and deviations.
+    Simulate(simulate::Args),
+    /// ISO 2631-1 / EU / NHO-09 whole-body-vibration exposure (paper section 3.3).
+    Exposure(exposure::Args),
     /// Package the FMI 2.0 Co-Simulation FMU(s) into target/fmu/<modelIdentifier>.fmu.
     Fmu(fmu::Args),
 }
@@ -33,6 +41,8 @@ pub fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Modes(a) => modes::run(&a),
         Command::Frf(a) => frf::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
+        Command::Exposure(a) => exposure::run(&a),
         Command::Fmu(a) => fmu::run(&a),
     }
 }
