@@ -51,6 +51,6 @@ pub fn instantiate(
 ) -> Option<Box<dyn Component>> {
     MODELS
         .iter()
-        .find(|p| std::ptr::eq(p.info, info))
+        .find(|p| p.info.model_identifier == info.model_identifier)
         .map(|p| (p.new)(log, res))
 }
