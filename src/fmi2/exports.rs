@@ -18,6 +18,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 const HANDLE_MAGIC: u64 = 0x4655_4c4c_4341_5231; // "FULLCAR1"
 const STATE_MAGIC: u64 = 0x4655_4c4c_5354_4131;
 
+/// `repr(C)` so `magic` sits at offset 0 and can be checked before a reference is formed.
+#[repr(C)]
 struct Handle {
     magic: u64,
     inner: Box<dyn Component>,
@@ -25,6 +27,7 @@ struct Handle {
     strings: Vec<CString>,
 }
 
+#[repr(C)]
 struct StateBox {
     magic: u64,
     saved: Box<dyn Any + Send>,
@@ -89,12 +92,15 @@ fn guard(c: fmi2Component, func: Func, body: impl FnOnce(&mut Handle) -> Res) ->
     if c.is_null() || (c as usize) % std::mem::align_of::<Handle>() != 0 {
         return FMI2_ERROR;
     }
-    // SAFETY: non-null, aligned, and by the FMI contract a pointer fmi2Instantiate returned and
-    // fmi2FreeInstance has not freed; the magic word catches some misuse.
-    let h = unsafe { &mut *c.cast::<Handle>() };
-    if h.magic != HANDLE_MAGIC {
+    let p = c.cast::<Handle>();
+    // SAFETY: non-null and aligned; by the FMI contract a pointer fmi2Instantiate returned and
+    // fmi2FreeInstance has not freed. The magic word (offset 0, repr(C)) is read through the raw
+    // pointer first, so a foreign pointer is refused before a reference to it exists.
+    if unsafe { std::ptr::addr_of!((*p).magic).read() } != HANDLE_MAGIC {
         return FMI2_ERROR;
     }
+    // SAFETY: as above, and the magic matched.
+    let h = unsafe { &mut *p };
     let result = catch_unwind(AssertUnwindSafe(|| {
         state::check(func, h.inner.state())?;
         h.inner
@@ -536,9 +542,14 @@ unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
     if s.is_null() || (s as usize) % std::mem::align_of::<StateBox>() != 0 {
         return None;
     }
-    // SAFETY: by the caller's contract a live StateBox; the magic catches some misuse.
-    let b = unsafe { &mut *s.cast::<StateBox>() };
-    (b.magic == STATE_MAGIC).then_some(b)
+    let p = s.cast::<StateBox>();
+    // SAFETY: by the caller's contract a live StateBox; the magic (offset 0) is read through the
+    // raw pointer before a reference is formed.
+    if unsafe { std::ptr::addr_of!((*p).magic).read() } != STATE_MAGIC {
+        return None;
+    }
+    // SAFETY: as above, and the magic matched.
+    Some(unsafe { &mut *p })
 }
 
 /// Restores a saved state (bit-exact).
@@ -884,4 +895,61 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     value: *mut fmi2String,
 ) -> fmi2Status {
     status_query(c, s, value, |_| None)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::fullcar::FullCar;
+    use crate::fmi2::instance::Instance;
+    use crate::fmi2::state::State;
+
+    /// A panic inside an export becomes fmi2Error and moves the instance to the Error state.
+    #[test]
+    fn panics_never_cross_the_boundary() {
+        let log = Logger::new(None, std::ptr::null_mut(), "p", &[], false);
+        let inner: Box<dyn Component> = Box::new(Instance::<FullCar>::new(log, None));
+        let h = Box::into_raw(Box::new(Handle {
+            magic: HANDLE_MAGIC,
+            inner,
+            strings: Vec::new(),
+        }));
+        let c: fmi2Component = h.cast();
+        let s = guard(c, Func::SetupExperiment, |_| panic!("boom"));
+        assert_eq!(s, FMI2_ERROR);
+        // SAFETY: h is the live handle made above.
+        assert_eq!(unsafe { (*h).inner.state() }, State::Error);
+        // Only what the Error state allows works now.
+        assert_eq!(guard(c, Func::SetupExperiment, |_| Ok(())), FMI2_ERROR);
+        // SAFETY: c is live; fmi2Reset is allowed in Error and frees nothing.
+        assert_eq!(unsafe { fmi2Reset(c) }, FMI2_OK);
+        // SAFETY: h is live.
+        assert_eq!(unsafe { (*h).inner.state() }, State::Instantiated);
+        // SAFETY: c is live and freed once.
+        unsafe { fmi2FreeInstance(c) };
+    }
+
+    #[test]
+    fn null_and_foreign_pointers_are_refused() {
+        assert_eq!(
+            guard(std::ptr::null_mut(), Func::DoStep, |_| Ok(())),
+            FMI2_ERROR
+        );
+        let mut not_a_handle = [0u64; 8];
+        let c: fmi2Component = not_a_handle.as_mut_ptr().cast();
+        assert_eq!(guard(c, Func::DoStep, |_| Ok(())), FMI2_ERROR);
+        // SAFETY: NULL is rejected before any dereference.
+        assert!(unsafe {
+            fmi2Instantiate(
+                std::ptr::null(),
+                1,
+                std::ptr::null(),
+                std::ptr::null(),
+                std::ptr::null(),
+                0,
+                0,
+            )
+        }
+        .is_null());
+    }
 }
