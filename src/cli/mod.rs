@@ -3,6 +3,7 @@
 pub mod common;
 pub mod exposure;
 pub mod figure2;
+pub mod fmu;
 pub mod frf;
 pub mod modes;
 pub mod paper;
@@ -34,6 +35,8 @@ pub enum Command {
     Exposure(exposure::Args),
     /// The whole paper on the defaults: Table 2, Figures 2 and 3, the exposure verdict.
     Paper(paper::Args),
+    /// Package the FMI 2.0 Co-Simulation FMU(s) into target/fmu/<modelIdentifier>.fmu.
+    Fmu(fmu::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -44,5 +47,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Simulate(a) => simulate::run(&a),
         Command::Exposure(a) => exposure::run(&a),
         Command::Paper(a) => paper::run(&a),
+        Command::Fmu(a) => fmu::run(&a),
     }
 }
