@@ -8,6 +8,8 @@ step() { printf '\n==> %s\n' "$*"; }
 
 step "Python environment (fmpy, libcosimpy, ecospy, scipy)"
 bash scripts/setup_python.sh
+# Every host must be importable here: the host suites would otherwise skip rather than fail.
+.venv/bin/python -c "import fmpy, libcosimpy, ecospy"
 
 step "Format and lints"
 cargo fmt --all -- --check
