@@ -127,11 +127,15 @@ fn table1_as_printed_gives_pitch_mode_1_971_hz() {
 #[test]
 fn table2_mode_shape_magnitudes_match_with_rows_z7_z8_swapped() {
     let modes = Modes::compute(&Matrices::assemble(&VehicleParams::paper_table2()));
+    let mut worst = (0.0f64, 0, 0);
     for (mode, printed_column) in PAPER_SHAPES.iter().enumerate() {
         for (dof, &row) in PAPER_ROW.iter().enumerate() {
             let ours = modes.shapes[(dof, mode)].abs();
             let misprint = MISPRINTS.iter().find(|m| m.0 == mode && m.1 == row);
             let paper = printed_column[row].abs();
+            if misprint.is_none() && (ours - paper).abs() > worst.0 {
+                worst = ((ours - paper).abs(), mode + 1, row + 1);
+            }
             match misprint {
                 // The printed value is off by well over the tolerance; the corrected one matches.
                 Some(&(_, _, printed, fixed, why)) => {
@@ -153,6 +157,10 @@ fn table2_mode_shape_magnitudes_match_with_rows_z7_z8_swapped() {
             }
         }
     }
+    println!(
+        "largest mode-shape magnitude deviation from Table 2: {:.2e} (mode {}, paper row z{})",
+        worst.0, worst.1, worst.2
+    );
 }
 
 #[test]
