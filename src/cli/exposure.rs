@@ -134,6 +134,11 @@ pub struct Report {
     pub spread: Vec<Spread>,
     /// The paper's aren.
     pub paper_aren: f64,
+    /// Gd(n0) (m³) at which the seed-mean aren equals the paper's: the model is linear, so aren
+    /// scales exactly with sqrt(Gd(n0)).
+    pub paper_equivalent_gd_n0: f64,
+    /// The ISO 8608 class whose [lower, upper] range holds that Gd(n0).
+    pub paper_equivalent_class: Option<char>,
 }
 
 fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, String> {
@@ -227,6 +232,11 @@ pub fn run(a: &Args) -> Result<(), String> {
             verdict: exposure::NHO09_AREN.verdict(mean),
         });
     }
+    let mean = spread
+        .iter()
+        .find(|s| s.bound == "mean")
+        .expect("the mean bound is always evaluated");
+    let equivalent = mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2);
     let report = Report {
         road: class.letter(),
         speed: a.speed,
@@ -235,6 +245,11 @@ pub fn run(a: &Args) -> Result<(), String> {
         run,
         spread,
         paper_aren: PAPER_AREN,
+        paper_equivalent_gd_n0: equivalent,
+        paper_equivalent_class: RoadClass::ALL
+            .iter()
+            .find(|c| equivalent >= c.gd_n0(Bound::Lower) && equivalent < c.gd_n0(Bound::Upper))
+            .map(|c| c.letter()),
     };
     if a.common.json {
         println!(
@@ -293,6 +308,20 @@ fn print_report(r: &Report) {
             s.aren_min,
             s.aren_max,
             describe(s.verdict)
+        );
+    }
+    if let Some(mean) = r.spread.iter().find(|s| s.bound == "mean") {
+        println!(
+            "The seed-to-seed spread ({:.1} % of the mean) cannot explain the paper's value: the model is linear, so aren \
+             scales with sqrt(Gd(n0)), and aren = {} needs Gd(n0) = {:.3e} m3 (class {}), {:.2} times the class E value. \
+             A generator with the common amplitude sqrt(Gd dn) instead of sqrt(2 Gd dn) halves Gd (aren x 0.71, the \
+             'lower' row), and at the paper's h = 0.08825 s (11.3 Hz sampling) the Wk band above 5.7 Hz, where the seat \
+             resonance at 5.2 Hz lives, cannot be represented at all.",
+            100.0 * mean.aren_std / mean.aren_mean,
+            r.paper_aren,
+            r.paper_equivalent_gd_n0,
+            r.paper_equivalent_class.map_or("-".to_string(), |c| c.to_string()),
+            r.paper_equivalent_gd_n0 / mean.gd_n0
         );
     }
 }
