@@ -14,7 +14,7 @@ VPY=.venv/bin/python
 # Quiet when everything is already there.
 if ! "$VPY" -c "import fmpy, lxml, pytest, numpy, scipy, libcosimpy, ecospy" 2>/dev/null; then
     "$VPY" -m pip install --quiet --upgrade pip
-    "$VPY" -m pip install --quiet fmpy lxml pytest numpy scipy libcosimpy ecospy
+    "$VPY" -m pip install --quiet -r scripts/requirements.txt
 fi
 
 # ecospy's native library links against oneTBB; Debian ships it as libtbb12.
