@@ -50,7 +50,9 @@ pub struct VibrationMeter {
     window: Vec<f64>,
     next: usize,
     window_sum: f64,
-    mtvv: f64,
+    /// Largest window sum so far: MTVV = sqrt(max sum / n), and since sqrt and the division are
+    /// monotonic, tracking the sum needs neither per sample and gives the same value bit for bit.
+    max_window_sum: f64,
 }
 
 impl VibrationMeter {
@@ -73,7 +75,7 @@ impl VibrationMeter {
             window: vec![0.0; n],
             next: 0,
             window_sum: 0.0,
-            mtvv: 0.0,
+            max_window_sum: 0.0,
         }
     }
 
@@ -93,7 +95,7 @@ impl VibrationMeter {
             // per sample on average.
             self.window_sum = self.window.iter().sum();
         }
-        self.mtvv = self.mtvv.max(self.running_rms());
+        self.max_window_sum = self.max_window_sum.max(self.window_sum);
     }
 
     /// Clears all metrics (a new measurement with the same time step).
@@ -122,12 +124,17 @@ impl VibrationMeter {
 
     /// Linear running r.m.s. over the last second (m/s2), ISO 2631-1 eq. 2.
     pub fn running_rms(&self) -> f64 {
-        (self.window_sum.max(0.0) / self.window.len() as f64).sqrt()
+        Self::rms_of_window_sum(self.window_sum, self.window.len())
     }
 
     /// Maximum transient vibration value (m/s2): the largest running r.m.s. so far.
     pub fn mtvv(&self) -> f64 {
-        self.mtvv
+        Self::rms_of_window_sum(self.max_window_sum, self.window.len())
+    }
+
+    /// sqrt(max(sum, 0) / n): the running r.m.s. of a window whose squares add up to `sum`.
+    fn rms_of_window_sum(sum: f64, n: usize) -> f64 {
+        (sum.max(0.0) / n as f64).sqrt()
     }
 
     /// Vibration dose value (m/s^1.75).
@@ -158,7 +165,7 @@ impl VibrationMeter {
         }
         BasicMethodFlags {
             crest_factor: self.crest_factor() > CREST_FACTOR_LIMIT,
-            mtvv_ratio: self.mtvv / aw > MTVV_RATIO_LIMIT,
+            mtvv_ratio: self.mtvv() / aw > MTVV_RATIO_LIMIT,
             vdv_ratio: self.vdv() / (aw * self.duration().powf(0.25)) > VDV_RATIO_LIMIT,
         }
     }
@@ -166,7 +173,8 @@ impl VibrationMeter {
 
 impl Snapshot for VibrationMeter {
     /// Layout: window length, sample count, sum aw^2, sum aw^4, peak, ring position, window sum,
-    /// MTVV, then the window of squared samples.
+    /// largest window sum (MTVV² times the window length, kept instead of MTVV so that a restored
+    /// meter continues bit for bit), then the window of squared samples.
     fn save(&self, out: &mut Vec<f64>) {
         out.extend_from_slice(&[
             self.window.len() as f64,
@@ -176,7 +184,7 @@ impl Snapshot for VibrationMeter {
             self.peak,
             self.next as f64,
             self.window_sum,
-            self.mtvv,
+            self.max_window_sum,
         ]);
         out.extend_from_slice(&self.window);
     }
@@ -205,7 +213,7 @@ impl Snapshot for VibrationMeter {
             || !head[6].is_finite()
         {
             return Err(SnapshotError(
-                "vibration meter: sums, peak and MTVV must be finite and >= 0".into(),
+                "vibration meter: sums, peak and largest window sum must be finite and >= 0".into(),
             ));
         }
         let window = take(input, n, "vibration meter window")?;
@@ -220,7 +228,7 @@ impl Snapshot for VibrationMeter {
         self.peak = head[4];
         self.next = head[5] as usize;
         self.window_sum = head[6];
-        self.mtvv = head[7];
+        self.max_window_sum = head[7];
         self.window.copy_from_slice(window);
         Ok(())
     }

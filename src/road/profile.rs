@@ -46,6 +46,9 @@ pub struct Road {
     segments: [(i64, Vec<Complex<f64>>); 2],
     blocks: Vec<Block>,
     clock: u64,
+    /// (block index, cache slot) of the last two blocks read, most recent first: a monotonic walk of
+    /// the front and the rear axle finds its block here with one compare instead of a cache scan.
+    hot: [(i64, usize); 2],
 }
 
 impl Road {
@@ -69,6 +72,7 @@ impl Road {
             segments: [(i64::MIN, Vec::new()), (i64::MIN, Vec::new())],
             blocks: Vec::with_capacity(CACHE_BLOCKS),
             clock: 0,
+            hot: [(i64::MIN, 0); 2],
         })
     }
 
@@ -106,9 +110,11 @@ impl Road {
         if !u.is_finite() || u.abs() > MAX_GRID_INDEX {
             return ([f64::NAN; 2], [f64::NAN; 2]);
         }
-        let base = u.floor();
-        let t = u - base;
-        let i0 = base as i64 - 1;
+        // floor(u) without a libm call (baseline x86-64 has no SSE4.1 roundsd); exact for |u| <= 2^52.
+        let trunc = u as i64;
+        let base = trunc - i64::from((trunc as f64) > u);
+        let t = u - base as f64;
+        let i0 = base - 1;
         let p = self.four_points(i0);
         let mut z = [0.0; 2];
         let mut slope = [0.0; 2];
@@ -156,7 +162,8 @@ impl Road {
         let b3 = (i0 + 3) >> self.log2_h;
         if b0 == b3 {
             let j = (i0 & mask) as usize;
-            let z = &self.block(b0).z[j..j + 4];
+            let k = self.slot(b0);
+            let z = &self.blocks[k].z[j..j + 4];
             [z[0], z[1], z[2], z[3]]
         } else {
             std::array::from_fn(|k| {
@@ -164,6 +171,31 @@ impl Road {
                 self.block(i >> self.log2_h).z[(i & mask) as usize]
             })
         }
+    }
+
+    /// Cache slot of block `b`: the two most recent blocks are checked first (the slot's own index
+    /// is compared too, so an eviction can never return a stale slot).
+    #[inline]
+    fn slot(&mut self, b: i64) -> usize {
+        self.clock += 1;
+        for m in 0..2 {
+            let (idx, k) = self.hot[m];
+            if idx == b && self.blocks[k].index == b {
+                self.blocks[k].last_use = self.clock;
+                if m == 1 {
+                    self.hot.swap(0, 1);
+                }
+                return k;
+            }
+        }
+        self.block(b);
+        let k = self
+            .blocks
+            .iter()
+            .position(|blk| blk.index == b)
+            .unwrap_or(0);
+        self.hot = [(b, k), self.hot[0]];
+        k
     }
 
     /// Block `b`, from the cache or synthesised (evicting the least recently used).

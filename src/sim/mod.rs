@@ -296,7 +296,7 @@ impl Simulator {
         self.state.n = n_next;
         self.state.road = road;
         if let Some(c) = self.comfort.as_mut() {
-            self.state.a_w = c.push(self.solver.kinematics().qdd[Dof::Seat as usize]);
+            self.state.a_w = c.push(self.solver.dof_acceleration(Dof::Seat as usize));
         }
     }
 

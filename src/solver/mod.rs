@@ -132,6 +132,12 @@ pub trait Integrator: Snapshot {
     fn step(&mut self, road_next: &RoadSample);
     /// q, q', q'' at the current time (after the last step).
     fn kinematics(&self) -> &Kinematics;
+    /// q''[dof] at the current time, equal to `kinematics().qdd[dof]`; solvers that build their
+    /// kinematics lazily (state space) compute just this one value.
+    #[inline]
+    fn dof_acceleration(&self, dof: usize) -> f64 {
+        self.kinematics().qdd[dof]
+    }
     /// The fixed step h, s.
     fn step_size(&self) -> f64;
 }
@@ -196,6 +202,10 @@ impl Integrator for Solver {
     #[inline]
     fn kinematics(&self) -> &Kinematics {
         dispatch!(self, s => s.kinematics())
+    }
+    #[inline]
+    fn dof_acceleration(&self, dof: usize) -> f64 {
+        dispatch!(self, s => s.dof_acceleration(dof))
     }
     fn step_size(&self) -> f64 {
         dispatch!(self, s => s.step_size())

@@ -12,10 +12,13 @@
 //! road between samples; the exponential itself is nalgebra's Padé-13 scaling and squaring.
 //!
 //! Kinematics at t_{n+1}: q = x₁, q' = x₂ + M⁻¹Cr zr, and q'' = x₂' + M⁻¹Cr zr' with
-//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. A step is a 16×24 map
-//! of [x_n; zr_n; zr_{n+1}], an 8×24 map of [x_{n+1}; zr_{n+1}; zr'_{n+1}] for q'' and the 8×4
-//! feed-through for q' (608 MAC; folding q'' into one 24×28 map of the old state was measured
-//! slower: 704 MAC).
+//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. A step is one 16×24
+//! map of [zr_n; zr_{n+1}; x_n] (384 MAC; the road columns come first so that the loop-carried
+//! dependency x_n → x_{n+1} is the last 16 multiply-adds of each row, not all 24). The kinematics
+//! (an 8×24 map of [x_{n+1}; zr_{n+1}; zr'_{n+1}] for q'' and the 8×4 feed-through for q', 224 MAC)
+//! are computed only when asked for, once per step at most; a single acceleration
+//! ([`Integrator::dof_acceleration`], e.g. the seat's for the comfort filter) is one 24-term row of
+//! that map, summed in the same order so it equals the full kinematics bit for bit.
 use super::kernel::Map;
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
@@ -25,8 +28,11 @@ use crate::model::matrices::{Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{Mat16, Mat16x4, StateSpaceModel, Vec16, NSTATE};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 use nalgebra::SMatrix;
+use std::cell::OnceCell;
 
 const NAUG: usize = NSTATE + 2 * NWHEEL;
+/// Offset of the state x in the step input [zr_n; zr_{n+1}; x_n].
+const X: usize = 2 * NWHEEL;
 type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 
 /// Exact (first-order-hold) discrete state-space integrator.
@@ -34,19 +40,22 @@ type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 pub struct StateSpace {
     h: f64,
     phi: Mat16,
-    /// x_{n+1} = [Φ G0 G1] [x_n; zr_n; zr_{n+1}].
+    /// x_{n+1} = [G0 G1 Φ] [zr_n; zr_{n+1}; x_n].
     advance: Map<NSTATE, 24>,
     /// q''_{n+1} = [A₂ B₂ M⁻¹Cr] [x_{n+1}; zr_{n+1}; zr'_{n+1}].
     accel: Map<NDOF, 24>,
+    /// The rows of `accel`, for one acceleration alone.
+    accel_rows: [[f64; 24]; NDOF],
     /// M⁻¹Cr: q' = x₂ + M⁻¹Cr zr.
     feed: Map<NDOF, NWHEEL>,
     minv_cr: Mat8x4,
     a_low: Mat8x16,
     b_low: Mat8x4,
-    /// Step input [x_n; zr_n; zr_{n+1}]: the state and stored road live in place, so a step only
+    /// Step input [zr_n; zr_{n+1}; x_n]: the state and stored road live in place, so a step only
     /// writes the new road and the new state.
     u: [f64; 24],
-    kin: Kinematics,
+    /// Kinematics at the current time, filled on first use after a step.
+    kin: OnceCell<Kinematics>,
     road: RoadSample,
 }
 
@@ -78,9 +87,11 @@ impl StateSpace {
         let a_low: Mat8x16 = ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned();
         let b_low: Mat8x4 = ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned();
         let mut adv = SMatrix::<f64, NSTATE, 24>::zeros();
-        adv.fixed_view_mut::<NSTATE, NSTATE>(0, 0).copy_from(&phi);
-        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 16).copy_from(&g0);
-        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 20).copy_from(&g1);
+        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 0).copy_from(&g0);
+        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, NWHEEL)
+            .copy_from(&g1);
+        adv.fixed_view_mut::<NSTATE, NSTATE>(0, 2 * NWHEEL)
+            .copy_from(&phi);
         let mut acc = SMatrix::<f64, NDOF, 24>::zeros();
         acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low);
         acc.fixed_view_mut::<NDOF, NWHEEL>(0, 16).copy_from(&b_low);
@@ -91,12 +102,13 @@ impl StateSpace {
             phi,
             advance: Map::from_matrix(&adv),
             accel: Map::from_matrix(&acc),
+            accel_rows: std::array::from_fn(|i| std::array::from_fn(|j| acc[(i, j)])),
             feed: Map::from_matrix(&ss.minv_cr),
             minv_cr: ss.minv_cr,
             a_low,
             b_low,
             u: [0.0; 24],
-            kin: Kinematics::default(),
+            kin: OnceCell::from(Kinematics::default()),
             road: RoadSample::default(),
         })
     }
@@ -108,7 +120,31 @@ impl StateSpace {
 
     /// The current state x = [q; q' − M⁻¹Cr zr].
     pub fn state(&self) -> Vec16 {
-        Vec16::from_column_slice(&self.u[..NSTATE])
+        Vec16::from_column_slice(&self.u[X..])
+    }
+
+    /// [x_{n+1}; zr_{n+1}; zr'_{n+1}], the input of the acceleration map.
+    #[inline]
+    fn accel_input(&self) -> [f64; 24] {
+        let mut v = [0.0; 24];
+        v[..NSTATE].copy_from_slice(&self.u[X..]);
+        v[NSTATE..NSTATE + NWHEEL].copy_from_slice(self.road.z.as_slice());
+        v[NSTATE + NWHEEL..].copy_from_slice(self.road.zdot.as_slice());
+        v
+    }
+
+    /// The kinematics after a step, from the state and the stored road.
+    fn stepped_kinematics(&self) -> Kinematics {
+        let qdd = self.accel.apply(&self.accel_input());
+        let feed = self.feed.apply(&self.road.z.into());
+        let x = &self.u[X..];
+        let mut kin = Kinematics::default();
+        for i in 0..NDOF {
+            kin.q[i] = x[i];
+            kin.qd[i] = x[NDOF + i] + feed[i];
+            kin.qdd[i] = qdd[i];
+        }
+        kin
     }
 
     #[inline]
@@ -125,36 +161,40 @@ impl StateSpace {
 impl Integrator for StateSpace {
     fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
         let x2 = qd - self.minv_cr * road.z;
-        self.u[..NDOF].copy_from_slice(q.as_slice());
-        self.u[NDOF..NSTATE].copy_from_slice(x2.as_slice());
-        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(road.z.as_slice());
-        self.kin = self.kinematics_from_state(road);
+        self.u[X..X + NDOF].copy_from_slice(q.as_slice());
+        self.u[X + NDOF..].copy_from_slice(x2.as_slice());
+        self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
+        self.kin = OnceCell::from(self.kinematics_from_state(road));
         self.road = *road;
     }
 
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
         let z1: [f64; NWHEEL] = road_next.z.into();
-        self.u[NSTATE + NWHEEL..].copy_from_slice(&z1);
+        self.u[NWHEEL..2 * NWHEEL].copy_from_slice(&z1);
         let x1 = self.advance.apply(&self.u);
-        let mut v = [0.0; 24];
-        v[..NSTATE].copy_from_slice(&x1);
-        v[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
-        v[NSTATE + NWHEEL..].copy_from_slice(road_next.zdot.as_slice());
-        let qdd = self.accel.apply(&v);
-        let feed = self.feed.apply(&z1);
-        self.u[..NSTATE].copy_from_slice(&x1);
-        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
-        for i in 0..NDOF {
-            self.kin.q[i] = x1[i];
-            self.kin.qd[i] = x1[NDOF + i] + feed[i];
-            self.kin.qdd[i] = qdd[i];
-        }
+        self.u[X..].copy_from_slice(&x1);
+        self.u[..NWHEEL].copy_from_slice(&z1);
         self.road = *road_next;
+        self.kin = OnceCell::new();
     }
 
     fn kinematics(&self) -> &Kinematics {
-        &self.kin
+        self.kin.get_or_init(|| self.stepped_kinematics())
+    }
+
+    #[inline]
+    fn dof_acceleration(&self, dof: usize) -> f64 {
+        if let Some(kin) = self.kin.get() {
+            return kin.qdd[dof];
+        }
+        // The same terms in the same order as `Map::apply`, so the value equals kinematics().qdd.
+        let v = self.accel_input();
+        let mut y = 0.0;
+        for (&a, &vj) in self.accel_rows[dof].iter().zip(v.iter()) {
+            y += a * vj;
+        }
+        y
     }
 
     fn step_size(&self) -> f64 {
@@ -165,18 +205,18 @@ impl Integrator for StateSpace {
 /// Snapshot: q, q', q'', the stored road, then the state x (48 values).
 impl Snapshot for StateSpace {
     fn save(&self, out: &mut Vec<f64>) {
-        save_kinematics_road(&self.kin, &self.road, out);
-        out.extend_from_slice(&self.u[..NSTATE]);
+        save_kinematics_road(self.kinematics(), &self.road, out);
+        out.extend_from_slice(&self.u[X..]);
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
         let mut rest = *input;
         let (kin, road) = load_kinematics_road(&mut rest)?;
         let x = take(&mut rest, NSTATE, "state-space x")?;
-        self.kin = kin;
+        self.kin = OnceCell::from(kin);
         self.road = road;
-        self.u[..NSTATE].copy_from_slice(x);
-        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(road.z.as_slice());
+        self.u[X..].copy_from_slice(x);
+        self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
         *input = rest;
         Ok(())
     }
