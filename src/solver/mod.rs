@@ -33,6 +33,7 @@
 
 mod central_difference;
 mod kernel;
+mod modal_step;
 mod newmark;
 mod stability;
 mod state_space;

@@ -20,6 +20,7 @@
 //! ([`Integrator::dof_acceleration`], e.g. the seat's for the comfort filter) is one 24-term row of
 //! that map, summed in the same order so it equals the full kinematics bit for bit.
 use super::kernel::Map;
+use super::modal_step::{modal_basis, ModalBasis, ModalStep};
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
@@ -35,14 +36,25 @@ const NAUG: usize = NSTATE + 2 * NWHEEL;
 const X: usize = 2 * NWHEEL;
 type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 
+/// The state update, in the coordinates s that the solver carries.
+#[derive(Clone, Debug)]
+enum Advance {
+    /// s = x: x_{n+1} = [G0 G1 Φ] [zr_n; zr_{n+1}; x_n] (384 MAC).
+    Dense(Map<NSTATE, 24>),
+    /// s = ξ = T⁻¹ x, block-diagonal Φ (160 MAC); see [`super::modal_step`].
+    Modal(ModalStep, ModalBasis),
+}
+
 /// Exact (first-order-hold) discrete state-space integrator.
+///
+/// When A has eight complex pairs and a well-conditioned eigenbasis (Table 1 does), the state is
+/// carried in real modal coordinates, which makes a step 2.4× cheaper; otherwise densely.
 #[derive(Clone, Debug)]
 pub struct StateSpace {
     h: f64,
     phi: Mat16,
-    /// x_{n+1} = [G0 G1 Φ] [zr_n; zr_{n+1}; x_n].
-    advance: Map<NSTATE, 24>,
-    /// q''_{n+1} = [A₂ B₂ M⁻¹Cr] [x_{n+1}; zr_{n+1}; zr'_{n+1}].
+    advance: Advance,
+    /// q''_{n+1} = [A₂ T  B₂  M⁻¹Cr] [s_{n+1}; zr_{n+1}; zr'_{n+1}] (T = I in the dense form).
     accel: Map<NDOF, 24>,
     /// The rows of `accel`, for one acceleration alone.
     accel_rows: [[f64; 24]; NDOF],
@@ -51,7 +63,7 @@ pub struct StateSpace {
     minv_cr: Mat8x4,
     a_low: Mat8x16,
     b_low: Mat8x4,
-    /// Step input [zr_n; zr_{n+1}; x_n]: the state and stored road live in place, so a step only
+    /// Step input [zr_n; zr_{n+1}; s_n]: the state and stored road live in place, so a step only
     /// writes the new road and the new state.
     u: [f64; 24],
     /// Kinematics at the current time, filled on first use after a step.
@@ -62,6 +74,10 @@ pub struct StateSpace {
 impl StateSpace {
     /// Computes Φ, G0, G1 for step `h` from the matrix exponential.
     pub fn new(mats: &Matrices, h: f64) -> Result<Self, SolverError> {
+        Self::build(mats, h, true)
+    }
+
+    fn build(mats: &Matrices, h: f64, allow_modal: bool) -> Result<Self, SolverError> {
         validate_step(h)?;
         let ss = StateSpaceModel::new(mats);
         let mut aug = SMatrix::<f64, NAUG, NAUG>::zeros();
@@ -86,21 +102,34 @@ impl StateSpace {
         let (g0, g1) = (f1 - f2, f2);
         let a_low: Mat8x16 = ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned();
         let b_low: Mat8x4 = ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned();
-        let mut adv = SMatrix::<f64, NSTATE, 24>::zeros();
-        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 0).copy_from(&g0);
-        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, NWHEEL)
-            .copy_from(&g1);
-        adv.fixed_view_mut::<NSTATE, NSTATE>(0, 2 * NWHEEL)
-            .copy_from(&phi);
+        let modal = allow_modal
+            .then(|| modal_basis(&ss.a))
+            .flatten()
+            .and_then(|basis| Some((ModalStep::new(&basis, &phi, &g0, &g1)?, basis)));
+        let (advance, a_low_s) = match modal {
+            Some((step, basis)) => {
+                let a_low_t = a_low * basis.t;
+                (Advance::Modal(step, basis), a_low_t)
+            }
+            None => {
+                let mut adv = SMatrix::<f64, NSTATE, 24>::zeros();
+                adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 0).copy_from(&g0);
+                adv.fixed_view_mut::<NSTATE, NWHEEL>(0, NWHEEL)
+                    .copy_from(&g1);
+                adv.fixed_view_mut::<NSTATE, NSTATE>(0, 2 * NWHEEL)
+                    .copy_from(&phi);
+                (Advance::Dense(Map::from_matrix(&adv)), a_low)
+            }
+        };
         let mut acc = SMatrix::<f64, NDOF, 24>::zeros();
-        acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low);
+        acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low_s);
         acc.fixed_view_mut::<NDOF, NWHEEL>(0, 16).copy_from(&b_low);
         acc.fixed_view_mut::<NDOF, NWHEEL>(0, 20)
             .copy_from(&ss.minv_cr);
         Ok(Self {
             h,
             phi,
-            advance: Map::from_matrix(&adv),
+            advance,
             accel: Map::from_matrix(&acc),
             accel_rows: std::array::from_fn(|i| std::array::from_fn(|j| acc[(i, j)])),
             feed: Map::from_matrix(&ss.minv_cr),
@@ -120,10 +149,19 @@ impl StateSpace {
 
     /// The current state x = [q; q' − M⁻¹Cr zr].
     pub fn state(&self) -> Vec16 {
-        Vec16::from_column_slice(&self.u[X..])
+        let s = Vec16::from_column_slice(&self.u[X..]);
+        match &self.advance {
+            Advance::Dense(_) => s,
+            Advance::Modal(_, basis) => basis.t * s,
+        }
     }
 
-    /// [x_{n+1}; zr_{n+1}; zr'_{n+1}], the input of the acceleration map.
+    /// Whether the state is carried in modal coordinates (see the type's docs).
+    pub fn is_modal(&self) -> bool {
+        matches!(self.advance, Advance::Modal(..))
+    }
+
+    /// [s_{n+1}; zr_{n+1}; zr'_{n+1}], the input of the acceleration map.
     #[inline]
     fn accel_input(&self) -> [f64; 24] {
         let mut v = [0.0; 24];
@@ -137,7 +175,7 @@ impl StateSpace {
     fn stepped_kinematics(&self) -> Kinematics {
         let qdd = self.accel.apply(&self.accel_input());
         let feed = self.feed.apply(&self.road.z.into());
-        let x = &self.u[X..];
+        let x: [f64; NSTATE] = self.state().into();
         let mut kin = Kinematics::default();
         for i in 0..NDOF {
             kin.q[i] = x[i];
@@ -148,8 +186,7 @@ impl StateSpace {
     }
 
     #[inline]
-    fn kinematics_from_state(&self, road: &RoadSample) -> Kinematics {
-        let x = &self.state();
+    fn kinematics_from_state(&self, x: &Vec16, road: &RoadSample) -> Kinematics {
         Kinematics {
             q: x.fixed_rows::<NDOF>(0).into_owned(),
             qd: x.fixed_rows::<NDOF>(NDOF) + self.minv_cr * road.z,
@@ -161,10 +198,16 @@ impl StateSpace {
 impl Integrator for StateSpace {
     fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
         let x2 = qd - self.minv_cr * road.z;
-        self.u[X..X + NDOF].copy_from_slice(q.as_slice());
-        self.u[X + NDOF..].copy_from_slice(x2.as_slice());
+        let mut x = Vec16::zeros();
+        x.fixed_rows_mut::<NDOF>(0).copy_from(q);
+        x.fixed_rows_mut::<NDOF>(NDOF).copy_from(&x2);
+        let s = match &self.advance {
+            Advance::Dense(_) => x,
+            Advance::Modal(_, basis) => basis.t_inv * x,
+        };
+        self.u[X..].copy_from_slice(s.as_slice());
         self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
-        self.kin = OnceCell::from(self.kinematics_from_state(road));
+        self.kin = OnceCell::from(self.kinematics_from_state(&x, road));
         self.road = *road;
     }
 
@@ -172,7 +215,10 @@ impl Integrator for StateSpace {
     fn step(&mut self, road_next: &RoadSample) {
         let z1: [f64; NWHEEL] = road_next.z.into();
         self.u[NWHEEL..2 * NWHEEL].copy_from_slice(&z1);
-        let x1 = self.advance.apply(&self.u);
+        let x1 = match &self.advance {
+            Advance::Dense(map) => map.apply(&self.u),
+            Advance::Modal(step, _) => step.apply(&self.u),
+        };
         self.u[X..].copy_from_slice(&x1);
         self.u[..NWHEEL].copy_from_slice(&z1);
         self.road = *road_next;
@@ -202,7 +248,8 @@ impl Integrator for StateSpace {
     }
 }
 
-/// Snapshot: q, q', q'', the stored road, then the state x (48 values).
+/// Snapshot: q, q', q'', the stored road, then the carried state s (x, or its modal coordinates
+/// ξ = T⁻¹ x, saved as they are so that a restored run continues bit for bit; 48 values).
 impl Snapshot for StateSpace {
     fn save(&self, out: &mut Vec<f64>) {
         save_kinematics_road(self.kinematics(), &self.road, out);
@@ -219,5 +266,59 @@ impl Snapshot for StateSpace {
         self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
         *input = rest;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Vec4, VehicleParams};
+
+    /// The modal form is chosen for Table 1 and follows the dense form to round-off over 5 s of a
+    /// multi-sine road (all kinematics, relative to each signal's peak).
+    #[test]
+    fn modal_form_equals_the_dense_form() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let mut modal = StateSpace::build(&mats, 1e-3, true).unwrap();
+        let mut dense = StateSpace::build(&mats, 1e-3, false).unwrap();
+        assert!(modal.is_modal() && !dense.is_modal());
+        let road = |n: usize| {
+            let t = n as f64 * 1e-3;
+            let f = |k: f64| 0.01 * (2.0 * std::f64::consts::PI * k * t + k).sin();
+            let fd = |k: f64| {
+                0.02 * std::f64::consts::PI * k * (2.0 * std::f64::consts::PI * k * t + k).cos()
+            };
+            RoadSample {
+                z: Vec4::new(f(1.1), f(2.3), f(5.7), f(11.0)),
+                zdot: Vec4::new(fd(1.1), fd(2.3), fd(5.7), fd(11.0)),
+            }
+        };
+        let q0 = Vec8::from_fn(|i, _| 1e-3 * i as f64);
+        modal.reset(&q0, &Vec8::zeros(), &road(0));
+        dense.reset(&q0, &Vec8::zeros(), &road(0));
+        let mut peak = [0.0f64; 3];
+        let mut dev = [0.0f64; 3];
+        for n in 1..=5000 {
+            modal.step(&road(n));
+            dense.step(&road(n));
+            assert_eq!(modal.dof_acceleration(0), modal.kinematics().qdd[0]);
+            let (a, b) = (modal.kinematics(), dense.kinematics());
+            for (k, (x, y)) in [(&a.q, &b.q), (&a.qd, &b.qd), (&a.qdd, &b.qdd)]
+                .iter()
+                .enumerate()
+            {
+                peak[k] = peak[k].max(y.amax());
+                dev[k] = dev[k].max((*x - *y).amax());
+            }
+        }
+        for k in 0..3 {
+            assert!(
+                dev[k] <= 1e-9 * peak[k],
+                "{k}: {} vs peak {}",
+                dev[k],
+                peak[k]
+            );
+        }
+        assert!((modal.state() - dense.state()).amax() <= 1e-9 * dense.state().amax());
     }
 }
