@@ -307,22 +307,23 @@ impl Simulator {
 
     /// Road under the four wheels at grid step `n`.
     fn road_at(&mut self, n: u64) -> RoadSample {
-        let wheelbase = self.cfg.vehicle.wheelbase();
-        let x = self.distance_at(n);
-        let t = self.state.t0 + n as f64 * self.cfg.step;
         let s = &self.state;
         match self.road.as_mut() {
             Some(road) => {
-                let (z, zdot) = road.wheels(x, wheelbase, s.speed);
+                let x = s.x_base + s.speed * (n - s.n_base) as f64 * self.cfg.step;
+                let (z, zdot) = road.wheels(x, self.cfg.vehicle.wheelbase(), s.speed);
                 RoadSample {
                     z: Vec4::from(z),
                     zdot: Vec4::from(zdot),
                 }
             }
-            None => RoadSample {
-                z: s.ext_z + s.ext_zdot * (t - s.ext_t),
-                zdot: s.ext_zdot,
-            },
+            None => {
+                let t = s.t0 + n as f64 * self.cfg.step;
+                RoadSample {
+                    z: s.ext_z + s.ext_zdot * (t - s.ext_t),
+                    zdot: s.ext_zdot,
+                }
+            }
         }
     }
 
