@@ -1,6 +1,7 @@
 //! The `fullcar` command line: one module per subcommand.
 
 pub mod common;
+pub mod export;
 pub mod exposure;
 pub mod figure2;
 pub mod frf;
@@ -31,6 +32,8 @@ pub enum Command {
     Simulate(simulate::Args),
     /// ISO 2631-1 / EU / NHO-09 whole-body-vibration exposure (paper section 3.3).
     Exposure(exposure::Args),
+    /// Writes A, B, the road under the wheels and the state-space seat response for scipy.
+    ExportSystem(export::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -40,5 +43,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Frf(a) => frf::run(&a),
         Command::Simulate(a) => simulate::run(&a),
         Command::Exposure(a) => exposure::run(&a),
+        Command::ExportSystem(a) => export::run(&a),
     }
 }

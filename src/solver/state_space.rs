@@ -36,7 +36,9 @@ const NAUG: usize = NSTATE + 2 * NWHEEL;
 const X: usize = 2 * NWHEEL;
 type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 
-/// The state update, in the coordinates s that the solver carries.
+/// The state update, in the coordinates s that the solver carries. Both variants hold their maps
+/// inline (3-5 KiB, like [`super::Solver`]): no indirection in the step.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 enum Advance {
     /// s = x: x_{n+1} = [G0 G1 Φ] [zr_n; zr_{n+1}; x_n] (384 MAC).
