@@ -49,6 +49,18 @@ pub struct Road {
     /// (block index, cache slot) of the last two blocks read, most recent first: a monotonic walk of
     /// the front and the rear axle finds its block here with one compare instead of a cache scan.
     hot: [(i64, usize); 2],
+    /// Catmull-Rom coefficients of the last two grid intervals read (front and rear axle): at
+    /// 1 kHz and 10 m/s a wheel stays ~4 steps in one 4.4 cm interval, so most calls only evaluate.
+    spans: [Span; 2],
+    /// Which of `spans` was used last (the other one is replaced on a miss).
+    span_mru: usize,
+}
+
+/// Catmull-Rom coefficients [p1, a1, a2, a3] of both tracks on grid interval [base, base + 1).
+#[derive(Clone, Copy)]
+struct Span {
+    base: i64,
+    c: [[f64; 2]; 4],
 }
 
 impl Road {
@@ -73,6 +85,12 @@ impl Road {
             blocks: Vec::with_capacity(CACHE_BLOCKS),
             clock: 0,
             hot: [(i64::MIN, 0); 2],
+            // No grid index reaches i64::MIN (|index| <= 2^52), so these never match.
+            spans: [Span {
+                base: i64::MIN,
+                c: [[0.0; 2]; 4],
+            }; 2],
+            span_mru: 0,
         })
     }
 
@@ -114,16 +132,46 @@ impl Road {
         let trunc = u as i64;
         let base = trunc - i64::from((trunc as f64) > u);
         let t = u - base as f64;
-        let i0 = base - 1;
-        let p = self.four_points(i0);
+        let c = &self.spans[self.span(base)].c;
         let mut z = [0.0; 2];
         let mut slope = [0.0; 2];
         for k in 0..2 {
-            let (h, d) = catmull_rom(p[0][k], p[1][k], p[2][k], p[3][k], t);
+            let (h, d) = catmull_rom_eval([c[0][k], c[1][k], c[2][k], c[3][k]], t);
             z[k] = h;
             slope[k] = d * self.inv_dx;
         }
         (z, slope)
+    }
+
+    /// Index into `spans` of the Catmull-Rom coefficients of grid interval [base, base + 1).
+    #[inline]
+    fn span(&mut self, base: i64) -> usize {
+        let k = if self.spans[0].base == base {
+            0
+        } else if self.spans[1].base == base {
+            1
+        } else {
+            self.new_span(base)
+        };
+        self.span_mru = k;
+        k
+    }
+
+    /// Computes the coefficients of a grid interval not among the last two into the least recently
+    /// used entry (kept out of line so that the common path stays small).
+    #[inline(never)]
+    fn new_span(&mut self, base: i64) -> usize {
+        let p = self.four_points(base - 1);
+        let mut c = [[0.0; 2]; 4];
+        for k in 0..2 {
+            let a = catmull_rom_coefficients(p[0][k], p[1][k], p[2][k], p[3][k]);
+            for (cj, aj) in c.iter_mut().zip(a) {
+                cj[k] = aj;
+            }
+        }
+        let k = 1 - self.span_mru;
+        self.spans[k] = Span { base, c };
+        k
     }
 
     /// Heights and vertical rates under FR, FL, RR, RL for the front axle at `x_front` moving at
@@ -266,12 +314,19 @@ impl Road {
     }
 }
 
-/// Catmull-Rom cubic through p1 (t = 0) and p2 (t = 1): value and derivative d/dt.
+/// Catmull-Rom cubic through p1 (t = 0) and p2 (t = 1) as p1 + a1 t + a2 t² + a3 t³: [p1, a1, a2, a3].
 #[inline]
-fn catmull_rom(p0: f64, p1: f64, p2: f64, p3: f64, t: f64) -> (f64, f64) {
+fn catmull_rom_coefficients(p0: f64, p1: f64, p2: f64, p3: f64) -> [f64; 4] {
     let a1 = 0.5 * (p2 - p0);
     let a2 = p0 - 2.5 * p1 + 2.0 * p2 - 0.5 * p3;
     let a3 = 0.5 * (p3 - p0) + 1.5 * (p1 - p2);
+    [p1, a1, a2, a3]
+}
+
+/// Value and derivative d/dt of the cubic with coefficients [p1, a1, a2, a3] (Horner).
+#[inline]
+fn catmull_rom_eval(c: [f64; 4], t: f64) -> (f64, f64) {
+    let [p1, a1, a2, a3] = c;
     let z = p1 + t * (a1 + t * (a2 + t * a3));
     let d = a1 + t * (2.0 * a2 + t * 3.0 * a3);
     (z, d)

@@ -21,7 +21,14 @@
 //! | --- | --- | --- | --- | --- |
 //! | Newmark | 8×32 on [q; q'; q''; zr_{n+1}; zr'_{n+1}] + 40 vector | ≈ 300 | ≈ 600 | ≈ 48-53 ns |
 //! | central difference | 8×24 (eq. 8) + 8×24 (eq. 6) + 24 vector | ≈ 410 | ≈ 820 | ≈ 58-64 ns |
-//! | state space | 16×24 (x_{n+1}) + 8×24 (q'') + 8×4 (q' feed-through) | ≈ 610 | ≈ 1220 | ≈ 84 ns |
+//! | state space, modal (Table 1) | 16×8 + eight 2×2 blocks (ξ_{n+1}) + one 24-term q'' row | ≈ 184 | ≈ 370 | see below |
+//! | state space, dense fallback | 16×24 (x_{n+1}) + one 24-term q'' row | ≈ 408 | ≈ 820 | |
+//!
+//! The state-space kinematics (q, q', all of q'') are computed only when asked for, at most once per
+//! step (≈ 480 more MAC in the modal form); the simulator asks for the seat's q'' alone
+//! ([`Integrator::dof_acceleration`]). Whole loop (road + solver + Wk comfort), callgrind
+//! instructions per step with the state-space solver: ≈ 1890 before this layout, ≈ 815 now
+//! (`cargo bench --bench sim`; scripts/compare_lsim.py times 1 h at 1 kHz against scipy).
 //!
 //! The crate is built for baseline x86-64 (SSE2: two f64 lanes, no FMA). On the project's
 //! Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per cycle (two 2-lane

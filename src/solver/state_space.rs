@@ -236,11 +236,19 @@ impl Integrator for StateSpace {
         if let Some(kin) = self.kin.get() {
             return kin.qdd[dof];
         }
-        // The same terms in the same order as `Map::apply`, so the value equals kinematics().qdd.
-        let v = self.accel_input();
+        // The same terms in the same order as `Map::apply` on `accel_input()` (state, road, road
+        // rate), so the value equals kinematics().qdd bit for bit; read in place, not copied.
+        let (row_s, rest) = self.accel_rows[dof].split_at(NSTATE);
+        let (row_z, row_zd) = rest.split_at(NWHEEL);
         let mut y = 0.0;
-        for (&a, &vj) in self.accel_rows[dof].iter().zip(v.iter()) {
-            y += a * vj;
+        for (&a, &v) in row_s.iter().zip(&self.u[X..]) {
+            y += a * v;
+        }
+        for (&a, &v) in row_z.iter().zip(self.road.z.iter()) {
+            y += a * v;
+        }
+        for (&a, &v) in row_zd.iter().zip(self.road.zdot.iter()) {
+            y += a * v;
         }
         y
     }
