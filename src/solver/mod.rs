@@ -140,7 +140,7 @@ pub trait Integrator: Snapshot {
     fn step(&mut self, road_next: &RoadSample);
     /// q, q', q'' at the current time (after the last step).
     fn kinematics(&self) -> &Kinematics;
-    /// q''[dof] at the current time, equal to `kinematics().qdd[dof]`; solvers that build their
+    /// `q''[dof]` at the current time, equal to `kinematics().qdd[dof]`; solvers that build their
     /// kinematics lazily (state space) compute just this one value.
     #[inline]
     fn dof_acceleration(&self, dof: usize) -> f64 {
