@@ -25,7 +25,7 @@
 //! | state space, dense fallback | 16×24 (x_{n+1}) + one 24-term q'' row | ≈ 408 | ≈ 820 | |
 //!
 //! The state-space kinematics (q, q', all of q'') are computed only when asked for, at most once per
-//! step (≈ 480 more MAC in the modal form); the simulator asks for the seat's q'' alone
+//! step (one fixed 24×24 map, 576 MAC); the simulator asks for the seat's q'' alone
 //! ([`Integrator::dof_acceleration`]). Whole loop (road + solver + Wk comfort), callgrind
 //! instructions per step with the state-space solver: ≈ 1890 before this layout, ≈ 815 now
 //! (`cargo bench --bench sim`; scripts/compare_lsim.py times 1 h at 1 kHz against scipy).

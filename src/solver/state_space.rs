@@ -15,7 +15,7 @@
 //! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. A step is one 16×24
 //! map of [zr_n; zr_{n+1}; x_n] (384 MAC; the road columns come first so that the loop-carried
 //! dependency x_n → x_{n+1} is the last 16 multiply-adds of each row, not all 24). The kinematics
-//! (an 8×24 map of [x_{n+1}; zr_{n+1}; zr'_{n+1}] for q'' and the 8×4 feed-through for q', 224 MAC)
+//! (one 24×24 map of [s_{n+1}; zr_{n+1}; zr'_{n+1}], s the carried state, 576 MAC)
 //! are computed only when asked for, once per step at most; a single acceleration
 //! ([`Integrator::dof_acceleration`], e.g. the seat's for the comfort filter) is one 24-term row of
 //! that map, summed in the same order so it equals the full kinematics bit for bit.
@@ -56,12 +56,11 @@ pub struct StateSpace {
     h: f64,
     phi: Mat16,
     advance: Advance,
-    /// q''_{n+1} = [A₂ T  B₂  M⁻¹Cr] [s_{n+1}; zr_{n+1}; zr'_{n+1}] (T = I in the dense form).
-    accel: Map<NDOF, 24>,
-    /// The rows of `accel`, for one acceleration alone.
+    /// [q; q'; q'']_{n+1} = [[T₁ 0 0]; [T₂ M⁻¹Cr 0]; [A₂T B₂ M⁻¹Cr]] [s_{n+1}; zr_{n+1}; zr'_{n+1}]
+    /// with x = T s (T = I in the dense form): the whole kinematics in one fixed-size map.
+    kin_map: Map<24, 24>,
+    /// The q'' rows of `kin_map`, for one acceleration alone.
     accel_rows: [[f64; 24]; NDOF],
-    /// M⁻¹Cr: q' = x₂ + M⁻¹Cr zr.
-    feed: Map<NDOF, NWHEEL>,
     minv_cr: Mat8x4,
     a_low: Mat8x16,
     b_low: Mat8x4,
@@ -123,18 +122,31 @@ impl StateSpace {
                 (Advance::Dense(Map::from_matrix(&adv)), a_low)
             }
         };
+        let t_s = match &advance {
+            Advance::Dense(_) => Mat16::identity(),
+            Advance::Modal(_, basis) => basis.t,
+        };
+        let mut kin_map = SMatrix::<f64, 24, 24>::zeros();
+        kin_map
+            .fixed_view_mut::<NSTATE, NSTATE>(0, 0)
+            .copy_from(&t_s);
+        kin_map
+            .fixed_view_mut::<NDOF, NWHEEL>(NDOF, NSTATE)
+            .copy_from(&ss.minv_cr);
         let mut acc = SMatrix::<f64, NDOF, 24>::zeros();
         acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low_s);
         acc.fixed_view_mut::<NDOF, NWHEEL>(0, 16).copy_from(&b_low);
         acc.fixed_view_mut::<NDOF, NWHEEL>(0, 20)
             .copy_from(&ss.minv_cr);
+        kin_map
+            .fixed_view_mut::<NDOF, 24>(NSTATE, 0)
+            .copy_from(&acc);
         Ok(Self {
             h,
             phi,
             advance,
-            accel: Map::from_matrix(&acc),
+            kin_map: Map::from_matrix(&kin_map),
             accel_rows: std::array::from_fn(|i| std::array::from_fn(|j| acc[(i, j)])),
-            feed: Map::from_matrix(&ss.minv_cr),
             minv_cr: ss.minv_cr,
             a_low,
             b_low,
@@ -175,16 +187,12 @@ impl StateSpace {
 
     /// The kinematics after a step, from the state and the stored road.
     fn stepped_kinematics(&self) -> Kinematics {
-        let qdd = self.accel.apply(&self.accel_input());
-        let feed = self.feed.apply(&self.road.z.into());
-        let x: [f64; NSTATE] = self.state().into();
-        let mut kin = Kinematics::default();
-        for i in 0..NDOF {
-            kin.q[i] = x[i];
-            kin.qd[i] = x[NDOF + i] + feed[i];
-            kin.qdd[i] = qdd[i];
+        let y = self.kin_map.apply(&self.accel_input());
+        Kinematics {
+            q: Vec8::from_column_slice(&y[..NDOF]),
+            qd: Vec8::from_column_slice(&y[NDOF..NSTATE]),
+            qdd: Vec8::from_column_slice(&y[NSTATE..]),
         }
-        kin
     }
 
     #[inline]
