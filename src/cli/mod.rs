@@ -1,6 +1,7 @@
 //! The `fullcar` command line: one module per subcommand.
 
 pub mod common;
+pub mod export;
 pub mod exposure;
 pub mod figure2;
 pub mod fmu;
@@ -37,6 +38,8 @@ pub enum Command {
     Paper(paper::Args),
     /// Package the FMI 2.0 Co-Simulation FMU(s) into target/fmu/<modelIdentifier>.fmu.
     Fmu(fmu::Args),
+    /// Writes A, B, the road under the wheels and the state-space seat response for scipy.
+    ExportSystem(export::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -48,5 +51,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Exposure(a) => exposure::run(&a),
         Command::Paper(a) => paper::run(&a),
         Command::Fmu(a) => fmu::run(&a),
+        Command::ExportSystem(a) => export::run(&a),
     }
 }

@@ -12,11 +12,15 @@
 //! road between samples; the exponential itself is nalgebra's Padé-13 scaling and squaring.
 //!
 //! Kinematics at t_{n+1}: q = x₁, q' = x₂ + M⁻¹Cr zr, and q'' = x₂' + M⁻¹Cr zr' with
-//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. A step is a 16×24 map
-//! of [x_n; zr_n; zr_{n+1}], an 8×24 map of [x_{n+1}; zr_{n+1}; zr'_{n+1}] for q'' and the 8×4
-//! feed-through for q' (608 MAC; folding q'' into one 24×28 map of the old state was measured
-//! slower: 704 MAC).
+//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. A step is one 16×24
+//! map of [zr_n; zr_{n+1}; x_n] (384 MAC; the road columns come first so that the loop-carried
+//! dependency x_n → x_{n+1} is the last 16 multiply-adds of each row, not all 24). The kinematics
+//! (one 24×24 map of [s_{n+1}; zr_{n+1}; zr'_{n+1}], s the carried state, 576 MAC)
+//! are computed only when asked for, once per step at most; a single acceleration
+//! ([`Integrator::dof_acceleration`], e.g. the seat's for the comfort filter) is one 24-term row of
+//! that map, summed in the same order so it equals the full kinematics bit for bit.
 use super::kernel::Map;
+use super::modal_step::{modal_basis, ModalBasis, ModalStep};
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
@@ -25,34 +29,56 @@ use crate::model::matrices::{Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{Mat16, Mat16x4, StateSpaceModel, Vec16, NSTATE};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 use nalgebra::SMatrix;
+use std::cell::OnceCell;
 
 const NAUG: usize = NSTATE + 2 * NWHEEL;
+/// Offset of the state x in the step input [zr_n; zr_{n+1}; x_n].
+const X: usize = 2 * NWHEEL;
 type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 
+/// The state update, in the coordinates s that the solver carries. Both variants hold their maps
+/// inline (3-5 KiB, like [`super::Solver`]): no indirection in the step.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Debug)]
+enum Advance {
+    /// s = x: x_{n+1} = [G0 G1 Φ] [zr_n; zr_{n+1}; x_n] (384 MAC).
+    Dense(Map<NSTATE, 24>),
+    /// s = ξ = T⁻¹ x, block-diagonal Φ (160 MAC); see [`super::modal_step`].
+    Modal(ModalStep, ModalBasis),
+}
+
 /// Exact (first-order-hold) discrete state-space integrator.
+///
+/// When A has eight complex pairs and a well-conditioned eigenbasis (Table 1 does), the state is
+/// carried in real modal coordinates, which makes a step 2.4× cheaper; otherwise densely.
 #[derive(Clone, Debug)]
 pub struct StateSpace {
     h: f64,
     phi: Mat16,
-    /// x_{n+1} = [Φ G0 G1] [x_n; zr_n; zr_{n+1}].
-    advance: Map<NSTATE, 24>,
-    /// q''_{n+1} = [A₂ B₂ M⁻¹Cr] [x_{n+1}; zr_{n+1}; zr'_{n+1}].
-    accel: Map<NDOF, 24>,
-    /// M⁻¹Cr: q' = x₂ + M⁻¹Cr zr.
-    feed: Map<NDOF, NWHEEL>,
+    advance: Advance,
+    /// [q; q'; q'']_{n+1} = [[T₁ 0 0]; [T₂ M⁻¹Cr 0]; [A₂T B₂ M⁻¹Cr]] [s_{n+1}; zr_{n+1}; zr'_{n+1}]
+    /// with x = T s (T = I in the dense form): the whole kinematics in one fixed-size map.
+    kin_map: Map<24, 24>,
+    /// The q'' rows of `kin_map`, for one acceleration alone.
+    accel_rows: [[f64; 24]; NDOF],
     minv_cr: Mat8x4,
     a_low: Mat8x16,
     b_low: Mat8x4,
-    /// Step input [x_n; zr_n; zr_{n+1}]: the state and stored road live in place, so a step only
+    /// Step input [zr_n; zr_{n+1}; s_n]: the state and stored road live in place, so a step only
     /// writes the new road and the new state.
     u: [f64; 24],
-    kin: Kinematics,
+    /// Kinematics at the current time, filled on first use after a step.
+    kin: OnceCell<Kinematics>,
     road: RoadSample,
 }
 
 impl StateSpace {
     /// Computes Φ, G0, G1 for step `h` from the matrix exponential.
     pub fn new(mats: &Matrices, h: f64) -> Result<Self, SolverError> {
+        Self::build(mats, h, true)
+    }
+
+    fn build(mats: &Matrices, h: f64, allow_modal: bool) -> Result<Self, SolverError> {
         validate_step(h)?;
         let ss = StateSpaceModel::new(mats);
         let mut aug = SMatrix::<f64, NAUG, NAUG>::zeros();
@@ -77,26 +103,55 @@ impl StateSpace {
         let (g0, g1) = (f1 - f2, f2);
         let a_low: Mat8x16 = ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned();
         let b_low: Mat8x4 = ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned();
-        let mut adv = SMatrix::<f64, NSTATE, 24>::zeros();
-        adv.fixed_view_mut::<NSTATE, NSTATE>(0, 0).copy_from(&phi);
-        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 16).copy_from(&g0);
-        adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 20).copy_from(&g1);
+        let modal = allow_modal
+            .then(|| modal_basis(&ss.a))
+            .flatten()
+            .and_then(|basis| Some((ModalStep::new(&basis, &phi, &g0, &g1)?, basis)));
+        let (advance, a_low_s) = match modal {
+            Some((step, basis)) => {
+                let a_low_t = a_low * basis.t;
+                (Advance::Modal(step, basis), a_low_t)
+            }
+            None => {
+                let mut adv = SMatrix::<f64, NSTATE, 24>::zeros();
+                adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 0).copy_from(&g0);
+                adv.fixed_view_mut::<NSTATE, NWHEEL>(0, NWHEEL)
+                    .copy_from(&g1);
+                adv.fixed_view_mut::<NSTATE, NSTATE>(0, 2 * NWHEEL)
+                    .copy_from(&phi);
+                (Advance::Dense(Map::from_matrix(&adv)), a_low)
+            }
+        };
+        let t_s = match &advance {
+            Advance::Dense(_) => Mat16::identity(),
+            Advance::Modal(_, basis) => basis.t,
+        };
+        let mut kin_map = SMatrix::<f64, 24, 24>::zeros();
+        kin_map
+            .fixed_view_mut::<NSTATE, NSTATE>(0, 0)
+            .copy_from(&t_s);
+        kin_map
+            .fixed_view_mut::<NDOF, NWHEEL>(NDOF, NSTATE)
+            .copy_from(&ss.minv_cr);
         let mut acc = SMatrix::<f64, NDOF, 24>::zeros();
-        acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low);
+        acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low_s);
         acc.fixed_view_mut::<NDOF, NWHEEL>(0, 16).copy_from(&b_low);
         acc.fixed_view_mut::<NDOF, NWHEEL>(0, 20)
             .copy_from(&ss.minv_cr);
+        kin_map
+            .fixed_view_mut::<NDOF, 24>(NSTATE, 0)
+            .copy_from(&acc);
         Ok(Self {
             h,
             phi,
-            advance: Map::from_matrix(&adv),
-            accel: Map::from_matrix(&acc),
-            feed: Map::from_matrix(&ss.minv_cr),
+            advance,
+            kin_map: Map::from_matrix(&kin_map),
+            accel_rows: std::array::from_fn(|i| std::array::from_fn(|j| acc[(i, j)])),
             minv_cr: ss.minv_cr,
             a_low,
             b_low,
             u: [0.0; 24],
-            kin: Kinematics::default(),
+            kin: OnceCell::from(Kinematics::default()),
             road: RoadSample::default(),
         })
     }
@@ -108,12 +163,40 @@ impl StateSpace {
 
     /// The current state x = [q; q' − M⁻¹Cr zr].
     pub fn state(&self) -> Vec16 {
-        Vec16::from_column_slice(&self.u[..NSTATE])
+        let s = Vec16::from_column_slice(&self.u[X..]);
+        match &self.advance {
+            Advance::Dense(_) => s,
+            Advance::Modal(_, basis) => basis.t * s,
+        }
+    }
+
+    /// Whether the state is carried in modal coordinates (see the type's docs).
+    pub fn is_modal(&self) -> bool {
+        matches!(self.advance, Advance::Modal(..))
+    }
+
+    /// [s_{n+1}; zr_{n+1}; zr'_{n+1}], the input of the acceleration map.
+    #[inline]
+    fn accel_input(&self) -> [f64; 24] {
+        let mut v = [0.0; 24];
+        v[..NSTATE].copy_from_slice(&self.u[X..]);
+        v[NSTATE..NSTATE + NWHEEL].copy_from_slice(self.road.z.as_slice());
+        v[NSTATE + NWHEEL..].copy_from_slice(self.road.zdot.as_slice());
+        v
+    }
+
+    /// The kinematics after a step, from the state and the stored road.
+    fn stepped_kinematics(&self) -> Kinematics {
+        let y = self.kin_map.apply(&self.accel_input());
+        Kinematics {
+            q: Vec8::from_column_slice(&y[..NDOF]),
+            qd: Vec8::from_column_slice(&y[NDOF..NSTATE]),
+            qdd: Vec8::from_column_slice(&y[NSTATE..]),
+        }
     }
 
     #[inline]
-    fn kinematics_from_state(&self, road: &RoadSample) -> Kinematics {
-        let x = &self.state();
+    fn kinematics_from_state(&self, x: &Vec16, road: &RoadSample) -> Kinematics {
         Kinematics {
             q: x.fixed_rows::<NDOF>(0).into_owned(),
             qd: x.fixed_rows::<NDOF>(NDOF) + self.minv_cr * road.z,
@@ -125,36 +208,57 @@ impl StateSpace {
 impl Integrator for StateSpace {
     fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
         let x2 = qd - self.minv_cr * road.z;
-        self.u[..NDOF].copy_from_slice(q.as_slice());
-        self.u[NDOF..NSTATE].copy_from_slice(x2.as_slice());
-        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(road.z.as_slice());
-        self.kin = self.kinematics_from_state(road);
+        let mut x = Vec16::zeros();
+        x.fixed_rows_mut::<NDOF>(0).copy_from(q);
+        x.fixed_rows_mut::<NDOF>(NDOF).copy_from(&x2);
+        let s = match &self.advance {
+            Advance::Dense(_) => x,
+            Advance::Modal(_, basis) => basis.t_inv * x,
+        };
+        self.u[X..].copy_from_slice(s.as_slice());
+        self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
+        self.kin = OnceCell::from(self.kinematics_from_state(&x, road));
         self.road = *road;
     }
 
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
         let z1: [f64; NWHEEL] = road_next.z.into();
-        self.u[NSTATE + NWHEEL..].copy_from_slice(&z1);
-        let x1 = self.advance.apply(&self.u);
-        let mut v = [0.0; 24];
-        v[..NSTATE].copy_from_slice(&x1);
-        v[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
-        v[NSTATE + NWHEEL..].copy_from_slice(road_next.zdot.as_slice());
-        let qdd = self.accel.apply(&v);
-        let feed = self.feed.apply(&z1);
-        self.u[..NSTATE].copy_from_slice(&x1);
-        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(&z1);
-        for i in 0..NDOF {
-            self.kin.q[i] = x1[i];
-            self.kin.qd[i] = x1[NDOF + i] + feed[i];
-            self.kin.qdd[i] = qdd[i];
-        }
+        self.u[NWHEEL..2 * NWHEEL].copy_from_slice(&z1);
+        let x1 = match &self.advance {
+            Advance::Dense(map) => map.apply(&self.u),
+            Advance::Modal(step, _) => step.apply(&self.u),
+        };
+        self.u[X..].copy_from_slice(&x1);
+        self.u[..NWHEEL].copy_from_slice(&z1);
         self.road = *road_next;
+        self.kin = OnceCell::new();
     }
 
     fn kinematics(&self) -> &Kinematics {
-        &self.kin
+        self.kin.get_or_init(|| self.stepped_kinematics())
+    }
+
+    #[inline]
+    fn dof_acceleration(&self, dof: usize) -> f64 {
+        if let Some(kin) = self.kin.get() {
+            return kin.qdd[dof];
+        }
+        // The same terms in the same order as `Map::apply` on `accel_input()` (state, road, road
+        // rate), so the value equals kinematics().qdd bit for bit; read in place, not copied.
+        let (row_s, rest) = self.accel_rows[dof].split_at(NSTATE);
+        let (row_z, row_zd) = rest.split_at(NWHEEL);
+        let mut y = 0.0;
+        for (&a, &v) in row_s.iter().zip(&self.u[X..]) {
+            y += a * v;
+        }
+        for (&a, &v) in row_z.iter().zip(self.road.z.iter()) {
+            y += a * v;
+        }
+        for (&a, &v) in row_zd.iter().zip(self.road.zdot.iter()) {
+            y += a * v;
+        }
+        y
     }
 
     fn step_size(&self) -> f64 {
@@ -162,22 +266,77 @@ impl Integrator for StateSpace {
     }
 }
 
-/// Snapshot: q, q', q'', the stored road, then the state x (48 values).
+/// Snapshot: q, q', q'', the stored road, then the carried state s (x, or its modal coordinates
+/// ξ = T⁻¹ x, saved as they are so that a restored run continues bit for bit; 48 values).
 impl Snapshot for StateSpace {
     fn save(&self, out: &mut Vec<f64>) {
-        save_kinematics_road(&self.kin, &self.road, out);
-        out.extend_from_slice(&self.u[..NSTATE]);
+        save_kinematics_road(self.kinematics(), &self.road, out);
+        out.extend_from_slice(&self.u[X..]);
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
         let mut rest = *input;
         let (kin, road) = load_kinematics_road(&mut rest)?;
         let x = take(&mut rest, NSTATE, "state-space x")?;
-        self.kin = kin;
+        self.kin = OnceCell::from(kin);
         self.road = road;
-        self.u[..NSTATE].copy_from_slice(x);
-        self.u[NSTATE..NSTATE + NWHEEL].copy_from_slice(road.z.as_slice());
+        self.u[X..].copy_from_slice(x);
+        self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
         *input = rest;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Vec4, VehicleParams};
+
+    /// The modal form is chosen for Table 1 and follows the dense form to round-off over 5 s of a
+    /// multi-sine road (all kinematics, relative to each signal's peak).
+    #[test]
+    fn modal_form_equals_the_dense_form() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let mut modal = StateSpace::build(&mats, 1e-3, true).unwrap();
+        let mut dense = StateSpace::build(&mats, 1e-3, false).unwrap();
+        assert!(modal.is_modal() && !dense.is_modal());
+        let road = |n: usize| {
+            let t = n as f64 * 1e-3;
+            let f = |k: f64| 0.01 * (2.0 * std::f64::consts::PI * k * t + k).sin();
+            let fd = |k: f64| {
+                0.02 * std::f64::consts::PI * k * (2.0 * std::f64::consts::PI * k * t + k).cos()
+            };
+            RoadSample {
+                z: Vec4::new(f(1.1), f(2.3), f(5.7), f(11.0)),
+                zdot: Vec4::new(fd(1.1), fd(2.3), fd(5.7), fd(11.0)),
+            }
+        };
+        let q0 = Vec8::from_fn(|i, _| 1e-3 * i as f64);
+        modal.reset(&q0, &Vec8::zeros(), &road(0));
+        dense.reset(&q0, &Vec8::zeros(), &road(0));
+        let mut peak = [0.0f64; 3];
+        let mut dev = [0.0f64; 3];
+        for n in 1..=5000 {
+            modal.step(&road(n));
+            dense.step(&road(n));
+            assert_eq!(modal.dof_acceleration(0), modal.kinematics().qdd[0]);
+            let (a, b) = (modal.kinematics(), dense.kinematics());
+            for (k, (x, y)) in [(&a.q, &b.q), (&a.qd, &b.qd), (&a.qdd, &b.qdd)]
+                .iter()
+                .enumerate()
+            {
+                peak[k] = peak[k].max(y.amax());
+                dev[k] = dev[k].max((*x - *y).amax());
+            }
+        }
+        for k in 0..3 {
+            assert!(
+                dev[k] <= 1e-9 * peak[k],
+                "{k}: {} vs peak {}",
+                dev[k],
+                peak[k]
+            );
+        }
+        assert!((modal.state() - dense.state()).amax() <= 1e-9 * dense.state().amax());
     }
 }
