@@ -10,6 +10,7 @@
 
 pub mod cli;
 pub mod comfort;
+pub mod companion;
 pub mod fmi2;
 pub mod model;
 pub mod road;

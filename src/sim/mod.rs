@@ -16,9 +16,11 @@
 //! between calls to [`Simulator::set_speed`]. External road heights are extrapolated linearly from the
 //! values and time derivatives set at the last communication point (held when no derivative is set).
 
+mod coupling;
 mod outputs;
 mod snapshot;
 
+pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
 pub use outputs::Outputs;
 
 use crate::comfort::SeatComfort;
@@ -96,6 +98,8 @@ pub struct Simulator {
     /// Seat comfort evaluation; `None` when the step is too coarse for the Wk filter (> 5 ms).
     comfort: Option<SeatComfort>,
     state: Dynamic,
+    /// Seat and/or tires external (issue 6); `None` for the monolithic model.
+    coupled: Option<Box<coupling::Coupled>>,
 }
 
 /// The dynamic state besides the solver's and the comfort meter's (saved by snapshots).
@@ -127,6 +131,13 @@ impl Simulator {
     /// Validates the configuration and builds the run, at rest in static equilibrium on the road at
     /// t = 0 (x = 0) with the default speed of 10 m/s.
     pub fn new(cfg: SimConfig) -> Result<Self, SimError> {
+        Self::new_coupled(cfg, Coupling::default())
+    }
+
+    /// Like [`Simulator::new`], with the seat and/or the tires replaced by external models whose
+    /// forces are set with [`Simulator::set_force_inputs`] (see the `coupling` module docs for the
+    /// design: 8×8 matrices with the elements removed, forces as extra load terms).
+    pub fn new_coupled(cfg: SimConfig, coupling: Coupling) -> Result<Self, SimError> {
         cfg.vehicle.validate().map_err(err)?;
         if !(cfg.exposure_duration.is_finite() && cfg.exposure_duration > 0.0) {
             return Err(SimError(format!(
@@ -136,13 +147,39 @@ impl Simulator {
         }
         let mats = Matrices::assemble(&cfg.vehicle);
         let modes = Modes::compute(&mats);
-        let solver = Solver::new(cfg.solver, &mats, cfg.step).map_err(err)?;
+        let (solver, coupled) = if coupling.is_builtin() {
+            (Solver::new(cfg.solver, &mats, cfg.step).map_err(err)?, None)
+        } else {
+            let (cm, seat_in) = coupling::coupled_matrices(&cfg.vehicle, coupling);
+            let seat_solver = match coupling.seat {
+                Port::Builtin => None,
+                Port::External => {
+                    let sm = Matrices {
+                        kr: seat_in,
+                        cr: crate::model::matrices::Mat8x4::zeros(),
+                        ..cm.clone()
+                    };
+                    Some(Solver::new(cfg.solver, &sm, cfg.step).map_err(err)?)
+                }
+            };
+            let c = coupling::Coupled {
+                coupling,
+                seat_solver,
+                f_static: Vec4::from(static_tire_loads(&cfg.vehicle)),
+                forces: coupling::ForceInputs::default(),
+                kin: crate::solver::Kinematics::default(),
+            };
+            let solver = Solver::new(cfg.solver, &cm, cfg.step).map_err(err)?;
+            (solver, Some(Box::new(c)))
+        };
         let road = match &cfg.road {
             RoadSource::External => None,
             RoadSource::Builtin(spec) => Some(Road::new(spec.clone()).map_err(err)?),
         };
         // Too coarse a step for the Wk filter (the paper's 0.08825 s) runs without comfort metrics.
-        let comfort = SeatComfort::new(1.0 / cfg.step).ok();
+        let comfort = SeatComfort::new(1.0 / cfg.step)
+            .ok()
+            .filter(|_| coupling.seat == Port::Builtin);
         let mut sim = Self {
             natural_frequencies: modes.natural_frequencies_hz,
             cfd_max_step: cfd_max_step(&mats),
@@ -164,6 +201,7 @@ impl Simulator {
                 a_w: 0.0,
             },
             cfg,
+            coupled,
         };
         sim.restart(0.0);
         Ok(sim)
@@ -216,7 +254,22 @@ impl Simulator {
             .lu()
             .solve(&(self.mats.kr * road.z))
             .unwrap_or_else(Vec8::zeros);
-        self.solver.reset(&q, &Vec8::zeros(), &road);
+        match self.coupled.as_mut() {
+            None => self.solver.reset(&q, &Vec8::zeros(), &road),
+            Some(c) => {
+                c.forces.t = t0;
+                let mut q = q;
+                if let Some(s) = c.seat_solver.as_mut() {
+                    // The seat spring is unstretched in static equilibrium: the seat DoF is zero in
+                    // the primary solver and the seat solver starts at rest.
+                    q[Dof::Seat as usize] = 0.0;
+                    s.reset(&Vec8::zeros(), &Vec8::zeros(), &c.forces.seat_sample(t0));
+                }
+                self.solver
+                    .reset(&q, &Vec8::zeros(), &c.primary_input(&road, t0));
+                c.combine(self.solver.kinematics());
+            }
+        }
         if let Some(c) = self.comfort.as_mut() {
             c.reset();
         }
@@ -290,6 +343,9 @@ impl Simulator {
 
     /// One internal step of size h.
     fn grid_step(&mut self) {
+        if self.coupled.is_some() {
+            return self.coupled_step();
+        }
         let n_next = self.state.n + 1;
         let road = self.road_at(n_next);
         self.solver.step(&road);
@@ -298,6 +354,80 @@ impl Simulator {
         if let Some(c) = self.comfort.as_mut() {
             self.state.a_w = c.push(self.solver.kinematics().qdd[Dof::Seat as usize]);
         }
+    }
+
+    /// One internal step of a coupled run: the primary solver on its input (road or tire forces),
+    /// the seat solver on the seat force, kinematics summed.
+    fn coupled_step(&mut self) {
+        let n_next = self.state.n + 1;
+        let t = self.state.t0 + n_next as f64 * self.cfg.step;
+        let road = self.road_at(n_next);
+        let Some(c) = self.coupled.as_mut() else {
+            return;
+        };
+        self.solver.step(&c.primary_input(&road, t));
+        if let Some(s) = c.seat_solver.as_mut() {
+            s.step(&c.forces.seat_sample(t));
+        }
+        c.combine(self.solver.kinematics());
+        self.state.n = n_next;
+        self.state.road = road;
+        if let Some(cm) = self.comfort.as_mut() {
+            self.state.a_w = cm.push(c.kin.qdd[Dof::Seat as usize]);
+        }
+    }
+
+    /// Which subsystems are external.
+    pub fn coupling(&self) -> Coupling {
+        self.coupled
+            .as_ref()
+            .map_or(Coupling::default(), |c| c.coupling)
+    }
+
+    /// Sets the external forces at the current communication time, with their time derivatives
+    /// (zeros hold them): the seat force on the body at the mount point (N, positive up) and the
+    /// total tire forces on the wheels FR, FL, RR, RL (N, positive up, i.e. in compression; the
+    /// static loads of [`static_tire_loads`] are subtracted). Values for built-in ports are ignored.
+    pub fn set_force_inputs(
+        &mut self,
+        seat: (f64, f64),
+        tires: ([f64; 4], [f64; 4]),
+    ) -> Result<(), SimError> {
+        let all = [seat.0, seat.1].into_iter().chain(tires.0).chain(tires.1);
+        if let Some(bad) = all.into_iter().find(|x| !x.is_finite()) {
+            return Err(SimError(format!(
+                "external force input {bad} is invalid: forces and their rates must be finite"
+            )));
+        }
+        let t = self.state.t_comm;
+        if let Some(c) = self.coupled.as_mut() {
+            c.forces = coupling::ForceInputs {
+                seat: seat.0,
+                seat_rate: seat.1,
+                tires: Vec4::from(tires.0),
+                tires_rate: Vec4::from(tires.1),
+                t,
+            };
+        }
+        Ok(())
+    }
+
+    /// The static tire loads (N) the external tire forces are measured against.
+    pub fn static_tire_loads(&self) -> [f64; 4] {
+        static_tire_loads(&self.cfg.vehicle)
+    }
+
+    /// The dynamic tire forces (external force minus static load, N) applied at the current grid
+    /// point when the tires are external.
+    pub(crate) fn applied_tire_forces(&self) -> Option<Vec4> {
+        let c = self.coupled.as_ref()?;
+        (c.coupling.tires == Port::External)
+            .then(|| c.forces.tire_sample(self.grid_time(), &c.f_static).z)
+    }
+
+    /// Mount-point row e_s (z_mount = e_s · q), when the seat is external.
+    pub(crate) fn seat_mount_row(&self) -> Vec8 {
+        coupling::mount_row(&self.cfg.vehicle)
     }
 
     fn distance_at(&self, n: u64) -> f64 {
@@ -361,7 +491,10 @@ impl Simulator {
 
     /// Current kinematics at the grid point.
     pub fn kinematics(&self) -> &crate::solver::Kinematics {
-        self.solver.kinematics()
+        match &self.coupled {
+            None => self.solver.kinematics(),
+            Some(c) => &c.kin,
+        }
     }
 
     /// The road sample at the current grid point.

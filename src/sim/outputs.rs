@@ -56,6 +56,16 @@ pub struct Outputs {
     pub comfort_aren: f64,
     /// NHO-09 VDVR, the dose scaled to the exposure duration (m/s^1.75).
     pub comfort_vdvr: f64,
+    /// Seat mount point on the body: vertical displacement (m), the external seat's base.
+    pub seat_mount_z: f64,
+    /// Seat mount point vertical velocity (m/s).
+    pub seat_mount_v: f64,
+    /// Seat mount point vertical acceleration (m/s²).
+    pub seat_mount_a: f64,
+    /// Wheel (hub) vertical velocities (m/s), the external tires' hub port.
+    pub wheel_v: [f64; 4],
+    /// Road rate under each wheel (m/s).
+    pub road_v: [f64; 4],
 }
 
 impl Outputs {
@@ -90,7 +100,16 @@ impl Outputs {
             out.road_z[w] = zr[w];
             out.suspension_deflection[w] = body_point(x, y).dot(&q) - q[wi];
             out.tire_force[w] = kt[w] * (zr[w] - q[wi]) + ct[w] * (road.zdot[w] - qd[wi]);
+            out.wheel_v[w] = qd[wi];
+            out.road_v[w] = road.zdot[w];
         }
+        if let Some(f) = sim.applied_tire_forces() {
+            out.tire_force = f.into();
+        }
+        let mount = sim.seat_mount_row();
+        out.seat_mount_z = mount.dot(&q);
+        out.seat_mount_v = mount.dot(&qd);
+        out.seat_mount_a = mount.dot(&qdd);
         let Some(meter) = sim.comfort().map(|c| c.meter()) else {
             return out;
         };
@@ -129,7 +148,14 @@ impl Outputs {
         for w in 0..4 {
             d.wheel_z[w] = qd[Dof::WheelFr as usize + w];
             d.road_z[w] = road.zdot[w];
+            d.wheel_v[w] = now_qdd(sim)[Dof::WheelFr as usize + w];
         }
+        d.seat_mount_z = now.seat_mount_v;
+        d.seat_mount_v = now.seat_mount_a;
         d
     }
+}
+
+fn now_qdd(sim: &Simulator) -> Vec8 {
+    sim.kinematics().qdd
 }

@@ -6,7 +6,7 @@
 use super::{Dynamic, RoadSource, Simulator};
 use crate::model::{Vec4, PARAMETERS};
 use crate::snapshot::{take, Snapshot, SnapshotError};
-use crate::solver::RoadSample;
+use crate::solver::{Integrator, RoadSample};
 
 /// Format version of the snapshot layout.
 const VERSION: f64 = 1.0;
@@ -35,6 +35,13 @@ impl Simulator {
                 s.coherence_cutoff,
                 f64::from_bits(s.seed),
             ]),
+        }
+        if let Some(c) = &self.coupled {
+            f.extend([
+                2.0,
+                c.coupling.seat.code() as f64,
+                c.coupling.tires.code() as f64,
+            ]);
         }
         f
     }
@@ -72,6 +79,12 @@ impl Snapshot for Simulator {
         self.solver.save(out);
         if let Some(c) = &self.comfort {
             c.save(out);
+        }
+        if let Some(c) = &self.coupled {
+            out.extend(c.forces.to_vec());
+            if let Some(s) = &c.seat_solver {
+                s.save(out);
+            }
         }
     }
 
@@ -115,8 +128,18 @@ impl Snapshot for Simulator {
         if let Some(c) = comfort.as_mut() {
             c.load(&mut cursor)?;
         }
+        let mut coupled = self.coupled.clone();
+        if let Some(c) = coupled.as_mut() {
+            c.forces =
+                super::coupling::ForceInputs::from_slice(take(&mut cursor, 11, "external forces")?);
+            if let Some(s) = c.seat_solver.as_mut() {
+                s.load(&mut cursor)?;
+            }
+            c.combine(solver.kinematics());
+        }
         self.solver = solver;
         self.comfort = comfort;
+        self.coupled = coupled;
         self.state = dynamic;
         *input = cursor;
         Ok(())

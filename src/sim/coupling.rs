@@ -1,0 +1,260 @@
+//! Coupling variants: the seat and/or the four tires replaced by external models (issue 6).
+//!
+//! # Design
+//!
+//! The matrices stay 8×8 so every solver is reused unchanged:
+//!
+//! * **External seat.** The seat spring-damper (k1, c1) is removed from K and C; the seat DoF keeps
+//!   its mass m1 and a spring k1 and damper c1 *to ground*, so it is decoupled and, never excited,
+//!   stays exactly at rest (its outputs are 0 and the comfort metrics are unavailable). The force
+//!   the external seat exerts on the body enters at the mount point (ls, bs) through the generalised
+//!   load e_s F with e_s = [`body_point`]`(ls, bs)` (the virtual work of F on the mount point).
+//! * **External tires.** The four tire spring-dampers are removed from K and C; each wheel DoF
+//!   takes the external tire force instead. Gravity is not in eq. 6 (q is measured from static
+//!   equilibrium), so the force applied is the external (total) force minus the static wheel load
+//!   of [`static_tire_loads`]; a companion tire that reports F0 + k (zr − zw) + c (żr − żw) with F0
+//!   that static load therefore reproduces the built-in tire exactly.
+//!
+//! The solvers take a 4-column input (Kr zr + Cr zr'). The model is linear, so the response is the
+//! sum of two solvers with the same M, C, K: the *primary* one driven by the road (built-in tires)
+//! or by the four tire forces (external tires: Kr = wheel unit columns, Cr = 0, the "road" sample
+//! carrying forces), and, with an external seat, a *seat* solver driven by the seat force alone
+//! (Kr column 0 = e_s). Both start from the state the monolithic model starts from.
+
+use super::SimError;
+use crate::model::matrices::{body_point, corner_constants, Mat8x4};
+use crate::model::{Dof, Matrices, Vec4, Vec8, VehicleParams};
+use crate::solver::{Integrator, Kinematics, RoadSample, Solver};
+
+/// Standard gravity (m/s², ISO 80000-3), for the static wheel loads.
+pub const GRAVITY: f64 = 9.80665;
+
+/// Whether a subsystem is the built-in one or comes from outside through a port.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Port {
+    /// Part of the monolithic model (paper eq. 6).
+    #[default]
+    Builtin,
+    /// Replaced by an external model; the simulator exposes the port kinematics and takes forces.
+    External,
+}
+
+impl Port {
+    /// FMU code: 0 built-in, 1 external.
+    pub fn code(self) -> i64 {
+        match self {
+            Self::Builtin => 0,
+            Self::External => 1,
+        }
+    }
+
+    /// Inverse of [`Port::code`]; `name` is the variable named in the error.
+    pub fn from_code(code: i64, name: &str) -> Result<Self, SimError> {
+        match code {
+            0 => Ok(Self::Builtin),
+            1 => Ok(Self::External),
+            _ => Err(SimError(format!(
+                "{name} = {code} is invalid: must be 0 (built-in) or 1 (external)"
+            ))),
+        }
+    }
+}
+
+/// Which subsystems are external.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Coupling {
+    /// The driver's seat with its occupant (DoF 1, k1, c1).
+    pub seat: Port,
+    /// The four tires (k6..k9, c6..c9).
+    pub tires: Port,
+}
+
+impl Coupling {
+    /// The monolithic model of the paper.
+    pub fn is_builtin(&self) -> bool {
+        self.seat == Port::Builtin && self.tires == Port::Builtin
+    }
+}
+
+/// Static tire loads (N, positive in compression) FR, FL, RR, RL: the tire forces that balance
+/// gravity on the whole vehicle, K q_g = −g M u (u = 1 on the vertical DoFs, 0 on pitch and roll),
+/// F = −kt q_g,wheel. They follow the weight distribution (lr / (lf + lr) of the sprung weight on
+/// the front axle, the seat's weight at (ls, bs)) and sum to the total weight.
+pub fn static_tire_loads(p: &VehicleParams) -> [f64; 4] {
+    let mats = Matrices::assemble(p);
+    let mut w = mats.mass_diagonal() * -GRAVITY;
+    w[Dof::Pitch as usize] = 0.0;
+    w[Dof::Roll as usize] = 0.0;
+    let q = mats.k.lu().solve(&w).unwrap_or_else(Vec8::zeros);
+    let (_, _, kt, _) = corner_constants(p);
+    std::array::from_fn(|i| -kt[i] * q[Dof::WheelFr as usize + i])
+}
+
+/// The matrices of the coupled variant: see the module docs. Also returns the seat force input
+/// matrix (column 0 = e_s, the rest zero).
+pub(super) fn coupled_matrices(p: &VehicleParams, c: Coupling) -> (Matrices, Mat8x4) {
+    let mut m = Matrices::assemble(p);
+    let s = Dof::Seat as usize;
+    let e_s = body_point(p.seat_x, p.seat_y);
+    if c.seat == Port::External {
+        // Remove k1 (e eᵀ) with e = unit(seat) − e_s, then tie the seat DoF to ground.
+        let mut e = -e_s;
+        e[s] = 1.0;
+        let ee = e * e.transpose();
+        m.k -= ee * p.seat_k;
+        m.c -= ee * p.seat_c;
+        m.k[(s, s)] = p.seat_k;
+        m.c[(s, s)] = p.seat_c;
+    }
+    if c.tires == Port::External {
+        let (_, _, kt, ct) = corner_constants(p);
+        for w in 0..4 {
+            let i = Dof::WheelFr as usize + w;
+            m.k[(i, i)] -= kt[w];
+            m.c[(i, i)] -= ct[w];
+        }
+        m.kr = Mat8x4::zeros();
+        m.cr = Mat8x4::zeros();
+        for w in 0..4 {
+            m.kr[(Dof::WheelFr as usize + w, w)] = 1.0;
+        }
+    }
+    let mut seat_in = Mat8x4::zeros();
+    seat_in.set_column(0, &e_s);
+    (m, seat_in)
+}
+
+/// External forces set at a communication point, extrapolated linearly with their rates.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(super) struct ForceInputs {
+    /// Seat force on the body at the mount point, positive up (N).
+    pub seat: f64,
+    /// Its time derivative (N/s).
+    pub seat_rate: f64,
+    /// Total tire forces on the wheels FR, FL, RR, RL, positive up (compression) (N).
+    pub tires: Vec4,
+    /// Their time derivatives (N/s).
+    pub tires_rate: Vec4,
+    /// Time at which they were set (s).
+    pub t: f64,
+}
+
+impl ForceInputs {
+    /// Seat-solver input at time `t`.
+    pub fn seat_sample(&self, t: f64) -> RoadSample {
+        let dt = t - self.t;
+        RoadSample {
+            z: Vec4::new(self.seat + self.seat_rate * dt, 0.0, 0.0, 0.0),
+            zdot: Vec4::new(self.seat_rate, 0.0, 0.0, 0.0),
+        }
+    }
+
+    /// Primary-solver input at time `t` with external tires: the dynamic part F − F_static.
+    pub fn tire_sample(&self, t: f64, f_static: &Vec4) -> RoadSample {
+        let dt = t - self.t;
+        RoadSample {
+            z: self.tires + self.tires_rate * dt - f_static,
+            zdot: self.tires_rate,
+        }
+    }
+
+    /// Flat values for snapshots (11).
+    pub fn to_vec(self) -> Vec<f64> {
+        let mut v = vec![self.seat, self.seat_rate];
+        v.extend(self.tires.iter());
+        v.extend(self.tires_rate.iter());
+        v.push(self.t);
+        v
+    }
+
+    /// Inverse of [`Self::to_vec`].
+    pub fn from_slice(v: &[f64]) -> Self {
+        Self {
+            seat: v[0],
+            seat_rate: v[1],
+            tires: Vec4::from_column_slice(&v[2..6]),
+            tires_rate: Vec4::from_column_slice(&v[6..10]),
+            t: v[10],
+        }
+    }
+}
+
+/// Mount-point row e_s: z_mount = e_s · q.
+pub(super) fn mount_row(p: &VehicleParams) -> Vec8 {
+    body_point(p.seat_x, p.seat_y)
+}
+
+/// State of a coupled run besides the primary solver (which lives in the simulator).
+#[derive(Clone)]
+pub(super) struct Coupled {
+    pub coupling: Coupling,
+    /// Response to the seat force (external seat only).
+    pub seat_solver: Option<Solver>,
+    /// Static tire loads subtracted from external tire forces.
+    pub f_static: Vec4,
+    /// The forces set at the last communication point.
+    pub forces: ForceInputs,
+    /// Sum of the primary and seat solvers' kinematics at the grid point.
+    pub kin: Kinematics,
+}
+
+impl Coupled {
+    /// Input of the primary solver at time `t`, given the road there.
+    pub fn primary_input(&self, road: &RoadSample, t: f64) -> RoadSample {
+        match self.coupling.tires {
+            Port::Builtin => *road,
+            Port::External => self.forces.tire_sample(t, &self.f_static),
+        }
+    }
+
+    /// Combines the primary kinematics with the seat solver's.
+    pub fn combine(&mut self, primary: &Kinematics) {
+        self.kin = *primary;
+        if let Some(s) = &self.seat_solver {
+            let k = s.kinematics();
+            self.kin.q += k.q;
+            self.kin.qd += k.qd;
+            self.kin.qdd += k.qdd;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn static_loads_sum_to_the_weight_and_follow_the_axle_distribution() {
+        let p = VehicleParams::default();
+        let f = static_tire_loads(&p);
+        let total = (p.seat_m + p.body_m + 4.0 * p.wheel_m) * GRAVITY;
+        assert!((f.iter().sum::<f64>() - total).abs() < 1e-6 * total);
+        // Moments about the CG: the front axle carries lr / (lf + lr) of the body weight.
+        let front_body = f[0] + f[1] - 2.0 * p.wheel_m * GRAVITY;
+        let rear_body = f[2] + f[3] - 2.0 * p.wheel_m * GRAVITY;
+        let moment = front_body * p.lf - rear_body * p.lr - p.seat_m * GRAVITY * p.seat_x;
+        assert!(moment.abs() < 1e-6 * total, "pitch moment {moment}");
+        assert!(f.iter().all(|&x| x > 0.0));
+    }
+
+    #[test]
+    fn external_seat_decouples_the_seat_dof() {
+        let p = VehicleParams::default();
+        let c = Coupling {
+            seat: Port::External,
+            tires: Port::Builtin,
+        };
+        let (m, seat_in) = coupled_matrices(&p, c);
+        for j in 1..8 {
+            assert!(m.k[(0, j)].abs() < 1e-9 && m.k[(j, 0)].abs() < 1e-9);
+            assert!(m.c[(0, j)].abs() < 1e-9 && m.c[(j, 0)].abs() < 1e-9);
+        }
+        // Adding the seat element back (force k1 (z1 − e_s q)) restores the monolithic K.
+        let full = Matrices::assemble(&p);
+        let mut e = -seat_in.column(0).into_owned();
+        e[0] = 1.0;
+        let mut k = m.k + e * e.transpose() * p.seat_k;
+        k[(0, 0)] -= p.seat_k;
+        assert!((k - full.k).abs().max() < 1e-6);
+    }
+}

@@ -1,0 +1,233 @@
+//! Coupling variants (issue 6): with linear companions exchanging values at every step the coupled
+//! systems converge to the monolithic FullCar of paper eq. 6.
+
+use fullcar::companion::{Seat, SeatParams, Tire, TireParams};
+use fullcar::model::VehicleParams;
+use fullcar::road::{RoadClass, RoadSpec};
+use fullcar::sim::{Coupling, Port, RoadSource, SimConfig, Simulator};
+use fullcar::snapshot::Snapshot;
+
+const DURATION: f64 = 2.0;
+const SPEED: f64 = 20.0;
+
+fn config(h: f64, class: RoadClass) -> SimConfig {
+    SimConfig {
+        step: h,
+        road: RoadSource::Builtin(RoadSpec::iso8608(class, 3)),
+        ..SimConfig::default()
+    }
+}
+
+fn rms(v: &[f64]) -> f64 {
+    (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+}
+
+/// Monolithic seat acceleration and the four dynamic tire forces, sampled every `big` s.
+fn monolithic(h: f64, big: f64, class: RoadClass) -> (Vec<f64>, Vec<[f64; 4]>) {
+    let mut sim = Simulator::new(config(h, class)).unwrap();
+    sim.set_speed(SPEED).unwrap();
+    let n = (DURATION / big).round() as usize;
+    let (mut a, mut f) = (Vec::new(), Vec::new());
+    for i in 1..=n {
+        sim.advance(i as f64 * big).unwrap();
+        let o = sim.outputs();
+        a.push(o.seat_a);
+        f.push(o.tire_force);
+    }
+    (a, f)
+}
+
+/// FullCar with an external seat and the Seat companion, Jacobi exchange every `big` s.
+fn with_seat(h: f64, big: f64) -> Vec<f64> {
+    let coupling = Coupling {
+        seat: Port::External,
+        tires: Port::Builtin,
+    };
+    let mut car = Simulator::new_coupled(config(h, RoadClass::E), coupling).unwrap();
+    car.set_speed(SPEED).unwrap();
+    let mut seat = Seat::new(SeatParams::default()).unwrap();
+    let o = car.outputs();
+    seat.set_base(o.seat_mount_z, o.seat_mount_v, o.seat_mount_a)
+        .unwrap();
+    seat.reset(0.0);
+    let n = (DURATION / big).round() as usize;
+    let mut a = Vec::new();
+    for i in 1..=n {
+        let t = i as f64 * big;
+        car.set_force_inputs((seat.force(), 0.0), ([0.0; 4], [0.0; 4]))
+            .unwrap();
+        let o = car.outputs();
+        seat.set_base(o.seat_mount_z, o.seat_mount_v, o.seat_mount_a)
+            .unwrap();
+        car.advance(t).unwrap();
+        seat.advance(t).unwrap();
+        a.push(seat.acceleration());
+    }
+    a
+}
+
+/// FullCar with external tires and four Tire companions, Jacobi exchange every `big` s.
+fn with_tires(
+    h: f64,
+    big: f64,
+    class: RoadClass,
+    lift_off: bool,
+) -> (Vec<f64>, Vec<[f64; 4]>, Vec<Tire>) {
+    let coupling = Coupling {
+        seat: Port::Builtin,
+        tires: Port::External,
+    };
+    let mut car = Simulator::new_coupled(config(h, class), coupling).unwrap();
+    car.set_speed(SPEED).unwrap();
+    let p = VehicleParams::default();
+    let f0 = car.static_tire_loads();
+    let kc = [
+        (p.front_k_tire, p.front_c_tire),
+        (p.front_k_tire, p.front_c_tire),
+        (p.rear_k_tire, p.rear_c_tire),
+        (p.rear_k_tire, p.rear_c_tire),
+    ];
+    let mut tires: Vec<Tire> = (0..4)
+        .map(|w| {
+            Tire::new(TireParams {
+                k: kc[w].0,
+                c: kc[w].1,
+                preload: f0[w],
+                lift_off,
+            })
+            .unwrap()
+        })
+        .collect();
+    let n = (DURATION / big).round() as usize;
+    let (mut a, mut f) = (Vec::new(), Vec::new());
+    for i in 1..=n {
+        let t = i as f64 * big;
+        let o = car.outputs();
+        for (w, tire) in tires.iter_mut().enumerate() {
+            tire.set_inputs(o.wheel_z[w], o.wheel_v[w], o.road_z[w], o.road_v[w])
+                .unwrap();
+        }
+        let forces: [f64; 4] = std::array::from_fn(|w| tires[w].force());
+        // First-order hold: the force rate k (żr − żw) − c z̈w from the hub and road rates.
+        let d = car.output_derivatives();
+        let rates: [f64; 4] = std::array::from_fn(|w| {
+            if tires[w].in_contact() {
+                kc[w].0 * (o.road_v[w] - o.wheel_v[w]) - kc[w].1 * d.wheel_v[w]
+            } else {
+                0.0
+            }
+        });
+        car.set_force_inputs((0.0, 0.0), (forces, rates)).unwrap();
+        car.advance(t).unwrap();
+        for tire in tires.iter_mut() {
+            tire.advance(t).unwrap();
+        }
+        let o = car.outputs();
+        a.push(o.seat_a);
+        // The tire force the companion computes from the new state (dynamic part).
+        f.push(std::array::from_fn(|w| {
+            let lin =
+                kc[w].0 * (o.road_z[w] - o.wheel_z[w]) + kc[w].1 * (o.road_v[w] - o.wheel_v[w]);
+            if lift_off {
+                lin.max(-f0[w])
+            } else {
+                lin
+            }
+        }));
+    }
+    (a, f, tires)
+}
+
+fn rel_err(a: &[f64], b: &[f64]) -> f64 {
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
+    rms(&d) / rms(b)
+}
+
+#[test]
+fn external_seat_converges_to_the_monolithic_model() {
+    let h = 1e-3;
+    let (reference, _) = monolithic(h, h, RoadClass::E);
+    let e1 = rel_err(&with_seat(h, h), &reference);
+    eprintln!("seat coupling error at H = h = 1 ms: {e1:.3e}");
+    assert!(e1 < 0.01, "{e1}");
+    let h2 = 2.5e-4;
+    let (reference2, _) = monolithic(h2, h2, RoadClass::E);
+    let e2 = rel_err(&with_seat(h2, h2), &reference2);
+    eprintln!("seat coupling error at H = h = 0.25 ms: {e2:.3e}");
+    // First-order coupling (values held over a step): 4× smaller step, at least 3× smaller error.
+    assert!(e2 < e1 / 3.0, "{e1} -> {e2}");
+}
+
+#[test]
+fn external_linear_tires_converge_to_the_monolithic_model() {
+    let h = 1e-3;
+    let (reference, rf) = monolithic(h, h, RoadClass::E);
+    let (a, f, tires) = with_tires(h, h, RoadClass::E, false);
+    let e1 = rel_err(&a, &reference);
+    let fr: Vec<f64> = rf.iter().map(|x| x[0]).collect();
+    let ff: Vec<f64> = f.iter().map(|x| x[0]).collect();
+    let ef = rel_err(&ff, &fr);
+    eprintln!("tire coupling error at H = h = 1 ms: seat a {e1:.3e}, FR force {ef:.3e}");
+    assert!(e1 < 0.01 && ef < 0.02, "{e1} {ef}");
+    assert!(tires.iter().all(|t| t.lift_off_count() == 0));
+}
+
+#[test]
+fn coupled_snapshot_restores_bit_exactly() {
+    let coupling = Coupling {
+        seat: Port::External,
+        tires: Port::External,
+    };
+    let mut a = Simulator::new_coupled(config(1e-3, RoadClass::E), coupling).unwrap();
+    a.set_force_inputs((5.0, 1.0), ([3000.0; 4], [10.0; 4]))
+        .unwrap();
+    a.advance(0.1).unwrap();
+    let mut snap = Vec::new();
+    a.save(&mut snap);
+    let mut b = a.clone();
+    b.advance(0.3).unwrap();
+    b.load(&mut snap.as_slice()).unwrap();
+    a.advance(0.2).unwrap();
+    b.advance(0.2).unwrap();
+    assert_eq!(a.outputs(), b.outputs());
+    // A monolithic snapshot does not fit a coupled simulator.
+    let mono = Simulator::new(config(1e-3, RoadClass::E)).unwrap();
+    let mut s = Vec::new();
+    mono.save(&mut s);
+    assert!(b.load(&mut s.as_slice()).is_err());
+}
+
+/// Class G at 20 m/s: the lift-off tire never pulls, wheels leave the road, and until the first
+/// lift-off the run is identical to the linear tire's.
+#[test]
+fn lift_off_tires_on_class_g_never_pull_and_match_linear_while_on_the_ground() {
+    let h = 1e-3;
+    let (a_lin, f_lin, _) = with_tires(h, h, RoadClass::G, false);
+    let (a_nl, f_nl, tires) = with_tires(h, h, RoadClass::G, true);
+    let f0 = fullcar::sim::static_tire_loads(&VehicleParams::default());
+    let episodes: u64 = tires.iter().map(|t| t.lift_off_count()).sum();
+    let airborne: f64 = tires.iter().map(|t| t.lift_off_time()).sum();
+    eprintln!("class G, 20 m/s, {DURATION} s: {episodes} lift-off episodes, {airborne:.3} s airborne in total");
+    assert!(episodes > 0, "class G at 20 m/s lifts wheels");
+    for f in &f_nl {
+        for w in 0..4 {
+            assert!(f[w] + f0[w] >= -1e-9, "pulling tire force {}", f[w] + f0[w]);
+        }
+    }
+    // The linear tire pulls somewhere (else the test proves nothing).
+    assert!(f_lin.iter().any(|f| (0..4).any(|w| f[w] + f0[w] < 0.0)));
+    let first = f_lin
+        .iter()
+        .position(|f| (0..4).any(|w| f[w] + f0[w] <= 0.0))
+        .unwrap();
+    eprintln!("first lift-off at t = {} s", (first + 1) as f64 * h);
+    assert!(first > 0);
+    assert_eq!(a_lin[..first], a_nl[..first]);
+    assert_ne!(a_lin, a_nl);
+    // On class D the wheels stay on the ground (the linear model's smallest total tire force is
+    // ~1.3 kN of ~10 kN static): the lift-off tire is the linear one, bit for bit.
+    let (a_e_lin, _, _) = with_tires(h, h, RoadClass::D, false);
+    let (a_e_nl, _, tires_e) = with_tires(h, h, RoadClass::D, true);
+    assert!(tires_e.iter().all(|t| t.lift_off_count() == 0));
+    assert_eq!(a_e_lin, a_e_nl);
+}
