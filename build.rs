@@ -11,6 +11,7 @@ use std::path::PathBuf;
 mod schema {
     include!("src/fmi2/schema.rs");
     include!("src/fmi2/fullcar_table.rs");
+    include!("src/fmi2/companion_tables.rs");
 }
 use schema::*;
 
@@ -279,11 +280,12 @@ fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=src/fmi2/schema.rs");
     println!("cargo:rerun-if-changed=src/fmi2/fullcar_table.rs");
+    println!("cargo:rerun-if-changed=src/fmi2/companion_tables.rs");
     println!("cargo:rerun-if-changed=src/fmi2/exports.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
 
     // One entry per packaged model (the Seat and Tire companions of issue 6 join here).
-    const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO];
+    const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO];
     for info in MODELS {
         let xml = model_description(info).expect("writing modelDescription.xml");
         std::fs::write(out.join(format!("{}.xml", info.model_identifier)), xml).expect("write XML");

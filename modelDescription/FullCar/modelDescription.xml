@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{9ae00736-bafe-85cc-cb79-08775fd50b75}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{afa4621d-2eda-2712-4303-4a424e4588c3}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -216,195 +216,276 @@
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 40 -->
+    <ScalarVariable name="seat.coupling" valueReference="5" description="Seat: 0 built-in (paper eq. 6), 1 external (the seat DoF is dropped; seat_mount.* ports; seat and comfort outputs are 0)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="tire.coupling" valueReference="6" description="Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="seat_mount.f_z" valueReference="70" description="Force of the external seat on the body at the seat mount point, positive up (seat.coupling = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="wheel_fr.f_z" valueReference="71" description="Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="10215.190084"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="wheel_fl.f_z" valueReference="72" description="Total vertical tire force on the front-left wheel (tire.coupling = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="10515.012343"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="wheel_rr.f_z" valueReference="73" description="Total vertical tire force on the rear-right wheel (tire.coupling = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="8054.598866"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="wheel_rl.f_z" valueReference="74" description="Total vertical tire force on the rear-left wheel (tire.coupling = 1)" causality="input" variability="continuous">
+      <Real unit="N" start="8245.109107"/>
+    </ScalarVariable>
+    <!-- index 47 -->
     <ScalarVariable name="seat.z" valueReference="100" description="Seat vertical displacement (q1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 48 -->
     <ScalarVariable name="seat.v" valueReference="101" description="Seat vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 49 -->
     <ScalarVariable name="seat.a" valueReference="102" description="Seat vertical acceleration (unweighted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 50 -->
     <ScalarVariable name="body.z" valueReference="103" description="Body (CG) vertical displacement (q2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 51 -->
     <ScalarVariable name="body.v" valueReference="104" description="Body vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 52 -->
     <ScalarVariable name="body.a" valueReference="105" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 53 -->
     <ScalarVariable name="body.pitch" valueReference="106" description="Body pitch angle (q3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 54 -->
     <ScalarVariable name="body.pitch_rate" valueReference="107" description="Body pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 55 -->
     <ScalarVariable name="body.pitch_acc" valueReference="108" description="Body pitch acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 56 -->
     <ScalarVariable name="body.roll" valueReference="109" description="Body roll angle (q4)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 57 -->
     <ScalarVariable name="body.roll_rate" valueReference="110" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 58 -->
     <ScalarVariable name="body.roll_acc" valueReference="111" description="Body roll acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 59 -->
     <ScalarVariable name="wheel_fr.z" valueReference="112" description="Front-right wheel vertical displacement (q5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 60 -->
     <ScalarVariable name="wheel_fl.z" valueReference="113" description="Front-left wheel vertical displacement (q6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 61 -->
     <ScalarVariable name="wheel_rr.z" valueReference="114" description="Rear-right wheel vertical displacement (q7)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 62 -->
     <ScalarVariable name="wheel_rl.z" valueReference="115" description="Rear-left wheel vertical displacement (q8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 63 -->
     <ScalarVariable name="wheel_fr.road_z" valueReference="116" description="Road height applied under the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 64 -->
     <ScalarVariable name="wheel_fl.road_z" valueReference="117" description="Road height applied under the front-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 65 -->
     <ScalarVariable name="wheel_rr.road_z" valueReference="118" description="Road height applied under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 66 -->
     <ScalarVariable name="wheel_rl.road_z" valueReference="119" description="Road height applied under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 67 -->
     <ScalarVariable name="suspension_fr.deflection" valueReference="120" description="Front-right suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 68 -->
     <ScalarVariable name="suspension_fl.deflection" valueReference="121" description="Front-left suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 69 -->
     <ScalarVariable name="suspension_rr.deflection" valueReference="122" description="Rear-right suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 70 -->
     <ScalarVariable name="suspension_rl.deflection" valueReference="123" description="Rear-left suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 71 -->
     <ScalarVariable name="tire_fr.force" valueReference="124" description="Front-right dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 72 -->
     <ScalarVariable name="tire_fl.force" valueReference="125" description="Front-left dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 73 -->
     <ScalarVariable name="tire_rr.force" valueReference="126" description="Rear-right dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 74 -->
     <ScalarVariable name="tire_rl.force" valueReference="127" description="Rear-left dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 75 -->
     <ScalarVariable name="comfort.a_w" valueReference="128" description="Wk-weighted seat acceleration now (ISO 2631-1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 76 -->
     <ScalarVariable name="comfort.aw" valueReference="129" description="r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 77 -->
     <ScalarVariable name="comfort.mtvv" valueReference="130" description="Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 78 -->
     <ScalarVariable name="comfort.vdv" valueReference="131" description="Vibration dose value since the start (ISO 2631-1 eq. 5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 79 -->
     <ScalarVariable name="comfort.crest_factor" valueReference="132" description="Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 80 -->
     <ScalarVariable name="comfort.A8" valueReference="133" description="Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 81 -->
     <ScalarVariable name="comfort.aren" valueReference="134" description="Normalised exposure aren (NHO-09), T = exposure.duration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 82 -->
     <ScalarVariable name="comfort.vdvr" valueReference="135" description="Resulting vibration dose value VDVR (NHO-09), T = exposure.duration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 83 -->
+    <ScalarVariable name="seat_mount.z" valueReference="136" description="Seat mount point on the body: vertical displacement (the external seat&apos;s base)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="seat_mount.v_z" valueReference="137" description="Seat mount point vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="seat_mount.a_z" valueReference="138" description="Seat mount point vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="wheel_fr.v_z" valueReference="139" description="Front-right wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="wheel_fl.v_z" valueReference="140" description="Front-left wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="wheel_rr.v_z" valueReference="141" description="Rear-right wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="wheel_rl.v_z" valueReference="142" description="Rear-left wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="wheel_fr.road_v" valueReference="143" description="Road rate under the front-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="wheel_fl.road_v" valueReference="144" description="Road rate under the front-left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="wheel_rr.road_v" valueReference="145" description="Road rate under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="wheel_rl.road_v" valueReference="146" description="Road rate under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 94 -->
     <ScalarVariable name="modal.f1" valueReference="200" description="Undamped natural frequency 1 (lowest) for the parameters set" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 95 -->
     <ScalarVariable name="modal.f2" valueReference="201" description="Undamped natural frequency 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 96 -->
     <ScalarVariable name="modal.f3" valueReference="202" description="Undamped natural frequency 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 97 -->
     <ScalarVariable name="modal.f4" valueReference="203" description="Undamped natural frequency 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 98 -->
     <ScalarVariable name="modal.f5" valueReference="204" description="Undamped natural frequency 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 99 -->
     <ScalarVariable name="modal.f6" valueReference="205" description="Undamped natural frequency 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 100 -->
     <ScalarVariable name="modal.f7" valueReference="206" description="Undamped natural frequency 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 101 -->
     <ScalarVariable name="modal.f8" valueReference="207" description="Undamped natural frequency 8 (highest)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 102 -->
     <ScalarVariable name="solver.cfd_max_step" valueReference="210" description="Stability limit of central differences, 2 / omega_max (paper eq. 8)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="tire_fr.f_static" valueReference="220" description="Static front-right tire load from the weight distribution (the Tire preload)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="tire_fl.f_static" valueReference="221" description="Static front-left tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="tire_rr.f_static" valueReference="222" description="Static rear-right tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="tire_rl.f_static" valueReference="223" description="Static rear-left tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
@@ -434,15 +515,26 @@
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
@@ -472,15 +564,37 @@
       <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -49,6 +49,12 @@ pub fn run(a: &Args) -> Result<(), String> {
         let path = a.out.join(format!("{}.fmu", p.info.model_identifier));
         write_fmu(p, &so, &path)?;
         println!("wrote {} ({})", path.display(), p.info.guid());
+        let osp = a.out.join(format!(
+            "{}_OspModelDescription.xml",
+            p.info.model_identifier
+        ));
+        std::fs::write(&osp, crate::fmi2::osp::osp_model_description(p.info))
+            .map_err(|e| format!("{}: {e}", osp.display()))?;
     }
     Ok(())
 }

@@ -7,7 +7,7 @@ use super::FULLCAR_INFO;
 use crate::model::params::param_info;
 use crate::model::{VehicleParams, PARAMETERS};
 use crate::road::{RoadClass, RoadSpec};
-use crate::sim::{Outputs, RoadSource, SimConfig, Simulator};
+use crate::sim::{Coupling, Outputs, Port, RoadSource, SimConfig, Simulator};
 use crate::snapshot::{Snapshot, SnapshotError};
 use crate::solver::SolverKind;
 
@@ -18,6 +18,17 @@ pub struct FullCar {
     out: Outputs,
     modal: [f64; 8],
     cfd_max_step: f64,
+}
+
+/// The coupling the FMU variables seat.coupling and tire.coupling describe.
+pub fn coupling(values: &Values) -> Result<Coupling, String> {
+    let port = |r: u32, name: &str| {
+        Port::from_code(i64::from(values.integer(r)), name).map_err(|e| e.to_string())
+    };
+    Ok(Coupling {
+        seat: port(vr::SEAT_COUPLING, "seat.coupling")?,
+        tires: port(vr::TIRE_COUPLING, "tire.coupling")?,
+    })
 }
 
 /// The simulator configuration the FMU variables describe.
@@ -114,6 +125,11 @@ fn output(o: &Outputs, vr: u32) -> Option<f64> {
         20..=23 => Some(o.suspension_deflection[i - 20]),
         24..=27 => Some(o.tire_force[i - 24]),
         28..=35 => Some(comfort[i - 28]),
+        36 => Some(o.seat_mount_z),
+        37 => Some(o.seat_mount_v),
+        38 => Some(o.seat_mount_a),
+        39..=42 => Some(o.wheel_v[i - 39]),
+        43..=46 => Some(o.road_v[i - 43]),
         _ => None,
     }
 }
@@ -165,7 +181,8 @@ impl FmuModel for FullCar {
     }
 
     fn build(values: &Values) -> Result<Self, String> {
-        let sim = Simulator::new(config(values)?).map_err(|e| e.to_string())?;
+        let sim = Simulator::new_coupled(config(values)?, coupling(values)?)
+            .map_err(|e| e.to_string())?;
         let mut m = Self {
             out: Outputs::default(),
             modal: sim.natural_frequencies(),
@@ -192,6 +209,18 @@ impl FmuModel for FullCar {
                 .set_road_inputs(z, zdot)
                 .map_err(|e| e.to_string())?;
         }
+        if !self.sim.coupling().is_builtin() {
+            let seat = (
+                values.real(vr::SEAT_FORCE),
+                values.real_derivative(vr::SEAT_FORCE),
+            );
+            let f = std::array::from_fn(|i| values.real(vr::TIRE_FORCE_FIRST + i as u32));
+            let fdot =
+                std::array::from_fn(|i| values.real_derivative(vr::TIRE_FORCE_FIRST + i as u32));
+            self.sim
+                .set_force_inputs(seat, (f, fdot))
+                .map_err(|e| e.to_string())?;
+        }
         self.refresh();
         Ok(())
     }
@@ -210,6 +239,7 @@ impl FmuModel for FullCar {
         match r {
             vr::MODAL_FIRST..=207 => Some(self.modal[(r - vr::MODAL_FIRST) as usize]),
             vr::CFD_MAX_STEP => Some(self.cfd_max_step),
+            220..=223 => Some(self.sim.static_tire_loads()[(r - vr::F_STATIC_FIRST) as usize]),
             _ => output(&self.out, r),
         }
     }
@@ -258,12 +288,12 @@ mod tests {
             .iter()
             .filter(|v| v.causality == Causality::Output)
             .collect();
-        assert_eq!(outputs.len(), 36);
+        assert_eq!(outputs.len(), 47);
         for (k, v) in outputs.iter().enumerate() {
             assert_eq!(v.vr, vr::OUTPUT_FIRST + k as u32, "{}", v.name);
             assert!(output(&Outputs::default(), v.vr).is_some(), "{}", v.name);
         }
-        assert!(output(&Outputs::default(), vr::OUTPUT_FIRST + 36).is_none());
+        assert!(output(&Outputs::default(), vr::OUTPUT_FIRST + 47).is_none());
         let mut o = Outputs::default();
         o.tire_force[3] = 7.0;
         o.comfort_vdvr = 9.0;
@@ -275,6 +305,27 @@ mod tests {
             output(&o, FULLCAR_INFO.variable("comfort.vdvr").unwrap().vr),
             Some(9.0)
         );
+    }
+
+    /// The tire force inputs start at the static loads, so an unconnected external-tire FullCar
+    /// stays in equilibrium.
+    #[test]
+    fn tire_force_starts_are_the_static_loads() {
+        let f = crate::sim::static_tire_loads(&VehicleParams::default());
+        for (w, name) in [
+            "wheel_fr.f_z",
+            "wheel_fl.f_z",
+            "wheel_rr.f_z",
+            "wheel_rl.f_z",
+        ]
+        .iter()
+        .enumerate()
+        {
+            let Start::Real(x) = FULLCAR_INFO.variable(name).unwrap().start else {
+                panic!("{name} has a Real start");
+            };
+            assert!((x - f[w]).abs() < 1e-5, "{name}: {x} vs {}", f[w]);
+        }
     }
 
     #[test]

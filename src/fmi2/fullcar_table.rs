@@ -44,6 +44,16 @@ pub mod vr {
     pub const ROAD_CLASS: u32 = 3;
     /// Integer `road.seed`.
     pub const ROAD_SEED: u32 = 4;
+    /// Integer `seat.coupling` (issue 6).
+    pub const SEAT_COUPLING: u32 = 5;
+    /// Integer `tire.coupling` (issue 6).
+    pub const TIRE_COUPLING: u32 = 6;
+    /// seat_mount.f_z (input).
+    pub const SEAT_FORCE: u32 = 70;
+    /// wheel_fr.f_z .. wheel_rl.f_z (inputs) start here.
+    pub const TIRE_FORCE_FIRST: u32 = 71;
+    /// tire_fr.f_static .. tire_rl.f_static (calculated) start here.
+    pub const F_STATIC_FIRST: u32 = 220;
 }
 
 /// Names of the 21 vehicle parameters (paper Table 1), the knowns the calculated parameters use.
@@ -130,6 +140,14 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_input("road.z_fl", vr::ROAD_Z_FIRST + 1, 0.0, "m", None, "Road height under the front-left wheel (used when road.source = 0)"),
     real_input("road.z_rr", vr::ROAD_Z_FIRST + 2, 0.0, "m", None, "Road height under the rear-right wheel (used when road.source = 0)"),
     real_input("road.z_rl", vr::ROAD_Z_FIRST + 3, 0.0, "m", None, "Road height under the rear-left wheel (used when road.source = 0)"),
+    // Coupling ports (issue 6; OSP linear mechanical ports, axis z up).
+    int_param("seat.coupling", vr::SEAT_COUPLING, 0, 0, 1, "Seat: 0 built-in (paper eq. 6), 1 external (the seat DoF is dropped; seat_mount.* ports; seat and comfort outputs are 0)"),
+    int_param("tire.coupling", vr::TIRE_COUPLING, 0, 0, 1, "Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)"),
+    real_input("seat_mount.f_z", vr::SEAT_FORCE, 0.0, "N", None, "Force of the external seat on the body at the seat mount point, positive up (seat.coupling = 1)"),
+    real_input("wheel_fr.f_z", vr::TIRE_FORCE_FIRST, 10215.190084, "N", None, "Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1)"),
+    real_input("wheel_fl.f_z", vr::TIRE_FORCE_FIRST + 1, 10515.012343, "N", None, "Total vertical tire force on the front-left wheel (tire.coupling = 1)"),
+    real_input("wheel_rr.f_z", vr::TIRE_FORCE_FIRST + 2, 8054.598866, "N", None, "Total vertical tire force on the rear-right wheel (tire.coupling = 1)"),
+    real_input("wheel_rl.f_z", vr::TIRE_FORCE_FIRST + 3, 8245.109107, "N", None, "Total vertical tire force on the rear-left wheel (tire.coupling = 1)"),
     // Outputs (value reference OUTPUT_FIRST + position).
     real_output("seat.z", 100, "m", "Seat vertical displacement (q1)"),
     real_output("seat.v", 101, "m/s", "Seat vertical velocity"),
@@ -167,6 +185,17 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)"),
     real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration"),
     real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration"),
+    real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)"),
+    real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity"),
+    real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration"),
+    real_output("wheel_fr.v_z", 139, "m/s", "Front-right wheel hub vertical velocity"),
+    real_output("wheel_fl.v_z", 140, "m/s", "Front-left wheel hub vertical velocity"),
+    real_output("wheel_rr.v_z", 141, "m/s", "Rear-right wheel hub vertical velocity"),
+    real_output("wheel_rl.v_z", 142, "m/s", "Rear-left wheel hub vertical velocity"),
+    real_output("wheel_fr.road_v", 143, "m/s", "Road rate under the front-right wheel"),
+    real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel"),
+    real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel"),
+    real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel"),
     // Calculated parameters.
     real_calculated("modal.f1", 200, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
     real_calculated("modal.f2", 201, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 2"),
@@ -177,6 +206,10 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_calculated("modal.f7", 206, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 7"),
     real_calculated("modal.f8", 207, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 8 (highest)"),
     real_calculated("solver.cfd_max_step", vr::CFD_MAX_STEP, "s", FULLCAR_VEHICLE_NAMES, "Stability limit of central differences, 2 / omega_max (paper eq. 8)"),
+    real_calculated("tire_fr.f_static", vr::F_STATIC_FIRST, "N", FULLCAR_VEHICLE_NAMES, "Static front-right tire load from the weight distribution (the Tire preload)"),
+    real_calculated("tire_fl.f_static", vr::F_STATIC_FIRST + 1, "N", FULLCAR_VEHICLE_NAMES, "Static front-left tire load"),
+    real_calculated("tire_rr.f_static", vr::F_STATIC_FIRST + 2, "N", FULLCAR_VEHICLE_NAMES, "Static rear-right tire load"),
+    real_calculated("tire_rl.f_static", vr::F_STATIC_FIRST + 3, "N", FULLCAR_VEHICLE_NAMES, "Static rear-left tire load"),
 ];
 
 /// The FullCar FMU (modelIdentifier FullCar).

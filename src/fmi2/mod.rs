@@ -29,6 +29,16 @@ pub mod fullcar_table {
     include!("fullcar_table.rs");
 }
 
+/// The Seat and Tire companion tables (plain data, also compiled into build.rs).
+pub mod companion_tables {
+    use super::schema::*;
+    include!("companion_tables.rs");
+}
+/// The Seat and Tire companion FMU models.
+pub mod companions;
+/// OSP-IS port descriptions shipped beside the FMUs.
+pub mod osp;
+
 pub use fullcar_table::{
     vr, FULLCAR_INFO, FULLCAR_UNITS, FULLCAR_VARIABLES, FULLCAR_VEHICLE_NAMES,
 };

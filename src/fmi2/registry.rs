@@ -22,11 +22,23 @@ fn boxed<M: FmuModel>(log: Logger, res: Option<PathBuf>) -> Box<dyn Component> {
 }
 
 /// Every model, with its XML.
-pub const MODELS: &[Packaged] = &[Packaged {
-    info: &super::FULLCAR_INFO,
-    model_description: include_str!(concat!(env!("OUT_DIR"), "/FullCar.xml")),
-    new: boxed::<FullCar>,
-}];
+pub const MODELS: &[Packaged] = &[
+    Packaged {
+        info: &super::FULLCAR_INFO,
+        model_description: include_str!(concat!(env!("OUT_DIR"), "/FullCar.xml")),
+        new: boxed::<FullCar>,
+    },
+    Packaged {
+        info: &super::companion_tables::SEAT_INFO,
+        model_description: include_str!(concat!(env!("OUT_DIR"), "/Seat.xml")),
+        new: boxed::<super::companions::SeatFmu>,
+    },
+    Packaged {
+        info: &super::companion_tables::TIRE_INFO,
+        model_description: include_str!(concat!(env!("OUT_DIR"), "/Tire.xml")),
+        new: boxed::<super::companions::TireFmu>,
+    },
+];
 
 /// The model whose GUID is `guid`.
 pub fn model_by_guid(guid: &str) -> Option<&'static ModelInfo> {

@@ -1,0 +1,112 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Seat" guid="{581b9048-7ad1-47bc-e301-ceaa09fa5819}" description="Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Seat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logCalls" description="Every FMI function call"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" tolerance="0.000001" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="seat.m" valueReference="1" description="Mass of seat and occupant (paper Table 1 m1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="100"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="seat.k" valueReference="2" description="Seat stiffness (Table 1 k1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="98935"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="seat.c" valueReference="3" description="Seat damping (Table 1 c1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="615"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="seat.stop_gap" valueReference="4" description="Free travel |z - z_base| before the end stop engages; 0 = no end stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="seat.stop_k" valueReference="5" description="End-stop stiffness beyond the gap" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="seat.step" valueReference="6" description="Runge-Kutta 4 substep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0.0001"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="base.z" valueReference="10" description="Vertical displacement of the seat mount point (FullCar seat_mount.z)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="base.v_z" valueReference="11" description="Vertical velocity of the mount point (FullCar seat_mount.v_z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="base.a_z" valueReference="12" description="Vertical acceleration of the mount point (FullCar seat_mount.a_z), for quadratic extrapolation" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="base.f_z" valueReference="20" description="Force of the seat on the body at the mount point, positive up (FullCar seat_mount.f_z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="seat.z" valueReference="21" description="Seat vertical displacement from static equilibrium" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="seat.v" valueReference="22" description="Seat vertical velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="seat.a" valueReference="23" description="Seat vertical acceleration (unweighted; ISO 2631-1 input)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="seat.deflection" valueReference="24" description="Seat deflection z - z_base" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,102 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Tire" guid="{62f02b99-3d96-074a-febb-1a3444bae6ff}" description="Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Tire" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
+    <Category name="logCalls" description="Every FMI function call"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" tolerance="0.000001" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="tire.k" valueReference="1" description="Tire vertical stiffness (Table 1 k6..k9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="200000"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="tire.c" valueReference="2" description="Tire vertical damping (Table 1 c6..c9)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="615"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="tire.preload" valueReference="3" description="Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="10215.190084"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="tire.lift_off" valueReference="1" description="1: the force never pulls (max(0, F)), the wheel can leave the road; 0: linear tire" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="hub.z" valueReference="10" description="Wheel hub vertical displacement (FullCar wheel_*.z)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="hub.v_z" valueReference="11" description="Wheel hub vertical velocity (FullCar wheel_*.v_z)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="road.z" valueReference="12" description="Road height under the wheel (FullCar wheel_*.road_z)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="road.v_z" valueReference="13" description="Road rate under the wheel (FullCar wheel_*.road_v)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="hub.f_z" valueReference="20" description="Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="tire.in_contact" valueReference="21" description="1 while the tire carries load, 0 while the wheel is off the road" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="tire.lift_off_count" valueReference="22" description="Lift-off episodes since the start" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="tire.lift_off_time" valueReference="23" description="Total time off the road since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

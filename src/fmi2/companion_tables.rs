@@ -1,0 +1,115 @@
+// The Seat and Tire companion FMUs' interfaces (issue 6), as plain data.
+//
+// `include!`d by build.rs and by the crate (after schema.rs): no `use`, no inner attributes.
+
+/// Value references of the Seat variables.
+pub mod seat_vr {
+    /// seat.m, seat.k, seat.c, seat.stop_gap, seat.stop_k, seat.step (parameters 1..=6).
+    pub const PARAM_FIRST: u32 = 1;
+    /// base.z, base.v_z, base.a_z (inputs).
+    pub const BASE_FIRST: u32 = 10;
+    /// base.f_z (output); seat.z, seat.v, seat.a, seat.deflection follow.
+    pub const OUTPUT_FIRST: u32 = 20;
+}
+
+/// Value references of the Tire variables.
+pub mod tire_vr {
+    /// tire.k, tire.c, tire.preload (parameters 1..=3).
+    pub const PARAM_FIRST: u32 = 1;
+    /// Integer tire.lift_off.
+    pub const LIFT_OFF: u32 = 1;
+    /// hub.z, hub.v_z, road.z, road.v_z (inputs).
+    pub const INPUT_FIRST: u32 = 10;
+    /// hub.f_z (output); tire.in_contact, tire.lift_off_count, tire.lift_off_time follow.
+    pub const OUTPUT_FIRST: u32 = 20;
+}
+
+const COMPANION_UNITS: &[UnitDef] = &[
+    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
+];
+
+const COMPANION_LOG: &[(&str, &str)] = &[
+    ("logStatusWarning", "Messages with status fmi2Warning"),
+    ("logStatusError", "Messages with status fmi2Error"),
+    ("logStatusFatal", "Messages with status fmi2Fatal"),
+    ("logCalls", "Every FMI function call"),
+    ("logAll", "Everything"),
+];
+
+const COMPANION_CAPS: Capabilities = Capabilities {
+    can_handle_variable_communication_step_size: true,
+    can_interpolate_inputs: false,
+    max_output_derivative_order: 0,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: false,
+};
+
+const Z0: Option<f64> = Some(0.0);
+
+/// The Seat variables.
+pub const SEAT_VARIABLES: &[Variable] = &[
+    real_param("seat.m", 1, 100.0, "kg", Z0, None, "Mass of seat and occupant (paper Table 1 m1)"),
+    real_param("seat.k", 2, 98935.0, "N/m", Z0, None, "Seat stiffness (Table 1 k1)"),
+    real_param("seat.c", 3, 615.0, "N.s/m", Z0, None, "Seat damping (Table 1 c1)"),
+    real_param("seat.stop_gap", 4, 0.0, "m", Z0, None, "Free travel |z - z_base| before the end stop engages; 0 = no end stop"),
+    real_param("seat.stop_k", 5, 0.0, "N/m", Z0, None, "End-stop stiffness beyond the gap"),
+    real_param("seat.step", 6, 0.0001, "s", Z0, None, "Runge-Kutta 4 substep"),
+    real_input("base.z", 10, 0.0, "m", None, "Vertical displacement of the seat mount point (FullCar seat_mount.z)"),
+    real_input("base.v_z", 11, 0.0, "m/s", None, "Vertical velocity of the mount point (FullCar seat_mount.v_z)"),
+    real_input("base.a_z", 12, 0.0, "m/s2", None, "Vertical acceleration of the mount point (FullCar seat_mount.a_z), for quadratic extrapolation"),
+    real_output("base.f_z", 20, "N", "Force of the seat on the body at the mount point, positive up (FullCar seat_mount.f_z)"),
+    real_output("seat.z", 21, "m", "Seat vertical displacement from static equilibrium"),
+    real_output("seat.v", 22, "m/s", "Seat vertical velocity"),
+    real_output("seat.a", 23, "m/s2", "Seat vertical acceleration (unweighted; ISO 2631-1 input)"),
+    real_output("seat.deflection", 24, "m", "Seat deflection z - z_base"),
+];
+
+/// The Seat FMU (modelIdentifier Seat).
+pub const SEAT_INFO: ModelInfo = ModelInfo {
+    model_name: "Seat",
+    model_identifier: "Seat",
+    description: "Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1",
+    version: "0.1.0",
+    capabilities: COMPANION_CAPS,
+    units: COMPANION_UNITS,
+    log_categories: COMPANION_LOG,
+    default_experiment: [0.0, 10.0, 1e-6, 0.001],
+    variables: SEAT_VARIABLES,
+};
+
+/// The Tire variables.
+pub const TIRE_VARIABLES: &[Variable] = &[
+    real_param("tire.k", 1, 200000.0, "N/m", Z0, None, "Tire vertical stiffness (Table 1 k6..k9)"),
+    real_param("tire.c", 2, 615.0, "N.s/m", Z0, None, "Tire vertical damping (Table 1 c6..c9)"),
+    real_param("tire.preload", 3, 10215.190084, "N", Z0, None, "Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)"),
+    int_param("tire.lift_off", 1, 1, 0, 1, "1: the force never pulls (max(0, F)), the wheel can leave the road; 0: linear tire"),
+    real_input("hub.z", 10, 0.0, "m", None, "Wheel hub vertical displacement (FullCar wheel_*.z)"),
+    real_input("hub.v_z", 11, 0.0, "m/s", None, "Wheel hub vertical velocity (FullCar wheel_*.v_z)"),
+    real_input("road.z", 12, 0.0, "m", None, "Road height under the wheel (FullCar wheel_*.road_z)"),
+    real_input("road.v_z", 13, 0.0, "m/s", None, "Road rate under the wheel (FullCar wheel_*.road_v)"),
+    real_output("hub.f_z", 20, "N", "Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)"),
+    real_output("tire.in_contact", 21, "", "1 while the tire carries load, 0 while the wheel is off the road"),
+    real_output("tire.lift_off_count", 22, "", "Lift-off episodes since the start"),
+    real_output("tire.lift_off_time", 23, "s", "Total time off the road since the start"),
+];
+
+/// The Tire FMU (modelIdentifier Tire).
+pub const TIRE_INFO: ModelInfo = ModelInfo {
+    model_name: "Tire",
+    model_identifier: "Tire",
+    description: "Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1",
+    version: "0.1.0",
+    capabilities: COMPANION_CAPS,
+    units: COMPANION_UNITS,
+    log_categories: COMPANION_LOG,
+    default_experiment: [0.0, 10.0, 1e-6, 0.001],
+    variables: TIRE_VARIABLES,
+};

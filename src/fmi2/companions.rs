@@ -1,0 +1,165 @@
+//! The Seat and Tire companion FMUs (issue 6): the variable tables of `companion_tables.rs` mapped
+//! onto [`crate::companion`]. No physics here.
+
+use super::companion_tables::{seat_vr, tire_vr, SEAT_INFO, TIRE_INFO};
+use super::model::{FmuModel, Values};
+use super::schema::ModelInfo;
+use crate::companion::{Seat, SeatParams, Tire, TireParams};
+use crate::snapshot::{Snapshot, SnapshotError};
+
+/// The Seat FMU model.
+#[derive(Clone)]
+pub struct SeatFmu(Seat);
+
+impl Snapshot for SeatFmu {
+    fn save(&self, out: &mut Vec<f64>) {
+        self.0.save(out)
+    }
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        self.0.load(input)
+    }
+}
+
+impl FmuModel for SeatFmu {
+    fn info() -> &'static ModelInfo {
+        &SEAT_INFO
+    }
+
+    fn build(values: &Values) -> Result<Self, String> {
+        let r = |i: u32| values.real(seat_vr::PARAM_FIRST + i);
+        Seat::new(SeatParams {
+            m: r(0),
+            k: r(1),
+            c: r(2),
+            stop_gap: r(3),
+            stop_k: r(4),
+            step: r(5),
+        })
+        .map(Self)
+    }
+
+    fn reset_time(&mut self, t0: f64) {
+        self.0.reset(t0);
+    }
+
+    fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
+        let b = |i: u32| values.real(seat_vr::BASE_FIRST + i);
+        self.0.set_base(b(0), b(1), b(2))
+    }
+
+    fn advance(&mut self, t_end: f64) -> Result<(), String> {
+        self.0.advance(t_end)
+    }
+
+    fn time(&self) -> f64 {
+        self.0.time()
+    }
+
+    fn real(&self, vr: u32) -> Option<f64> {
+        let s = &self.0;
+        Some(match vr.checked_sub(seat_vr::OUTPUT_FIRST)? {
+            0 => s.force(),
+            1 => s.z(),
+            2 => s.v(),
+            3 => s.acceleration(),
+            4 => s.deflection(),
+            _ => return None,
+        })
+    }
+
+    fn real_derivatives(&self, vrs: &[u32], _out: &mut [f64]) -> Result<(), u32> {
+        vrs.first().map_or(Ok(()), |&r| Err(r))
+    }
+}
+
+/// The Tire FMU model.
+#[derive(Clone)]
+pub struct TireFmu(Tire);
+
+impl Snapshot for TireFmu {
+    fn save(&self, out: &mut Vec<f64>) {
+        self.0.save(out)
+    }
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        self.0.load(input)
+    }
+}
+
+impl FmuModel for TireFmu {
+    fn info() -> &'static ModelInfo {
+        &TIRE_INFO
+    }
+
+    fn build(values: &Values) -> Result<Self, String> {
+        let r = |i: u32| values.real(tire_vr::PARAM_FIRST + i);
+        Tire::new(TireParams {
+            k: r(0),
+            c: r(1),
+            preload: r(2),
+            lift_off: values.integer(tire_vr::LIFT_OFF) != 0,
+        })
+        .map(Self)
+    }
+
+    fn reset_time(&mut self, t0: f64) {
+        self.0.reset(t0);
+    }
+
+    fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
+        let u = |i: u32| values.real(tire_vr::INPUT_FIRST + i);
+        self.0.set_inputs(u(0), u(1), u(2), u(3))
+    }
+
+    fn advance(&mut self, t_end: f64) -> Result<(), String> {
+        self.0.advance(t_end)
+    }
+
+    fn time(&self) -> f64 {
+        self.0.time()
+    }
+
+    fn real(&self, vr: u32) -> Option<f64> {
+        let t = &self.0;
+        Some(match vr.checked_sub(tire_vr::OUTPUT_FIRST)? {
+            0 => t.force(),
+            1 => f64::from(u8::from(t.in_contact())),
+            2 => t.lift_off_count() as f64,
+            3 => t.lift_off_time(),
+            _ => return None,
+        })
+    }
+
+    fn real_derivatives(&self, vrs: &[u32], _out: &mut [f64]) -> Result<(), u32> {
+        vrs.first().map_or(Ok(()), |&r| Err(r))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::schema::Causality;
+
+    /// Every output of both tables is dispatched.
+    #[test]
+    fn every_companion_output_is_dispatched() {
+        let seat = SeatFmu::build(&Values::new(&SEAT_INFO)).unwrap();
+        let tire = TireFmu::build(&Values::new(&TIRE_INFO)).unwrap();
+        for v in SEAT_INFO
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            assert!(seat.real(v.vr).is_some(), "{}", v.name);
+        }
+        for v in TIRE_INFO
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            assert!(tire.real(v.vr).is_some(), "{}", v.name);
+        }
+        // The default preload is the default vehicle's front-right static load.
+        let f0 = crate::sim::static_tire_loads(&crate::model::VehicleParams::default())[0];
+        assert!((tire.real(tire_vr::OUTPUT_FIRST).unwrap() - f0).abs() < 1e-5);
+    }
+}

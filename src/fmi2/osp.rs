@@ -1,0 +1,84 @@
+//! OSP Interface Specification (OSP-IS 1.0) port descriptions: `<id>_OspModelDescription.xml`,
+//! shipped beside each FMU so that libcosim/ecos can connect linear mechanical ports as a whole
+//! (issue 6). Each port pairs a Force group with a LinearVelocity group of opposite causality,
+//! axis z (up).
+
+use super::schema::{Causality, ModelInfo};
+
+/// One linear mechanical port: (port name, force variable, velocity variable).
+pub type Port = (&'static str, &'static str, &'static str);
+
+/// The ports of the model `id` (FullCar, Seat, Tire).
+pub fn ports(id: &str) -> &'static [Port] {
+    match id {
+        "FullCar" => &[
+            ("seat_mount", "seat_mount.f_z", "seat_mount.v_z"),
+            ("wheel_fr", "wheel_fr.f_z", "wheel_fr.v_z"),
+            ("wheel_fl", "wheel_fl.f_z", "wheel_fl.v_z"),
+            ("wheel_rr", "wheel_rr.f_z", "wheel_rr.v_z"),
+            ("wheel_rl", "wheel_rl.f_z", "wheel_rl.v_z"),
+        ],
+        "Seat" => &[("base", "base.f_z", "base.v_z")],
+        "Tire" => &[("hub", "hub.f_z", "hub.v_z")],
+        _ => &[],
+    }
+}
+
+/// The OSP model description of `info`.
+pub fn osp_model_description(info: &ModelInfo) -> String {
+    let mut x = String::from(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
+         <OspModelDescription xmlns=\"https://open-simulation-platform.com/OspModelDescription/1.0.0\" version=\"1.0\">\n\
+         \x20 <UnitDefinitions>\n\
+         \x20   <Unit name=\"N\"><BaseUnit kg=\"1\" m=\"1\" s=\"-2\"/></Unit>\n\
+         \x20   <Unit name=\"m/s\"><BaseUnit m=\"1\" s=\"-1\"/></Unit>\n\
+         \x20 </UnitDefinitions>\n\
+         \x20 <VariableGroups>\n",
+    );
+    for (port, f, v) in ports(info.model_identifier) {
+        x.push_str(&format!(
+            "    <LinearMechanicalPort name=\"{port}\">\n\
+             \x20     <Force name=\"{port}.force\"><Variable ref=\"{f}\" unit=\"N\"/></Force>\n\
+             \x20     <LinearVelocity name=\"{port}.velocity\"><Variable ref=\"{v}\" unit=\"m/s\"/></LinearVelocity>\n\
+             \x20   </LinearMechanicalPort>\n"
+        ));
+    }
+    x.push_str("  </VariableGroups>\n</OspModelDescription>\n");
+    x
+}
+
+/// Whether force and velocity of every port exist with opposite causality (input/output).
+pub fn check_ports(info: &ModelInfo) -> Result<(), String> {
+    for (port, f, v) in ports(info.model_identifier) {
+        let fv = info.variable(f).ok_or(format!("{port}: no variable {f}"))?;
+        let vv = info.variable(v).ok_or(format!("{port}: no variable {v}"))?;
+        let io = |c: Causality| matches!(c, Causality::Input | Causality::Output);
+        if !(io(fv.causality) && io(vv.causality) && fv.causality != vv.causality) {
+            return Err(format!("{port}: {f} and {v} need opposite causality"));
+        }
+        if fv.unit != "N" || vv.unit != "m/s" {
+            return Err(format!("{port}: units {} and {}", fv.unit, vv.unit));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::registry::MODELS;
+
+    #[test]
+    fn every_port_is_a_force_velocity_pair_of_opposite_causality() {
+        for p in MODELS {
+            assert!(!ports(p.info.model_identifier).is_empty());
+            check_ports(p.info).unwrap();
+            let xml = osp_model_description(p.info);
+            for (_, f, v) in ports(p.info.model_identifier) {
+                assert!(
+                    xml.contains(&format!("ref=\"{f}\"")) && xml.contains(&format!("ref=\"{v}\""))
+                );
+            }
+        }
+    }
+}
