@@ -68,6 +68,19 @@ pub struct Instance<M: FmuModel> {
 const TIME_TOLERANCE: f64 = 1e-8;
 
 impl<M: FmuModel> Instance<M> {
+    /// Direct feedthrough: outputs read after new inputs reflect them (the Tire's force is an
+    /// algebraic function of its inputs; issue 6). Applying inputs at the current time is
+    /// idempotent, so the next fmi2DoStep sees the same model.
+    fn apply_pending_inputs(&mut self) -> Result<(), String> {
+        if self.inputs_dirty && self.state == State::StepComplete {
+            if let Some(m) = self.model.as_mut() {
+                m.apply_inputs(&self.values)?;
+                self.inputs_dirty = false;
+            }
+        }
+        Ok(())
+    }
+
     /// A fresh instance in state Instantiated with the start values.
     pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
         Self {
@@ -202,10 +215,12 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
+        self.apply_pending_inputs()?;
         vrs.iter().map(|&vr| self.read(ty, vr)).collect()
     }
 
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        self.apply_pending_inputs()?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             match self.read(VarType::Real, vr)? {
                 Value::Real(x) => *o = x,

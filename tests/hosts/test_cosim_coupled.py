@@ -1,0 +1,204 @@
+"""Coupled systems (issue 6) driven by a small fmpy master: FullCar (external seat) + Seat and
+FullCar (external tires) + 4 Tire, fixed communication step H, Jacobi and Gauss-Seidel.
+
+With the linear companions the coupled result converges to the monolithic FullCar (same internal
+step) as H shrinks; the lift-off tire on an ISO 8608 class G road at 20 m/s never pulls.
+"""
+
+import math
+import pathlib
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FMUS = ROOT / "target" / "fmu"
+T_END = 2.0
+SPEED = 20.0
+H_INTERNAL = 2.5e-4
+WHEELS = ["fr", "fl", "rr", "rl"]
+_cache = {}
+
+
+def load(name):
+    if name not in _cache:
+        path = FMUS / f"{name}.fmu"
+        if not path.exists():
+            pytest.fail(f"{path} missing: run `cargo build --release && cargo run --release -- fmu`")
+        md = read_model_description(str(path))
+        _cache[name] = (md, extract(str(path)), {v.name: v for v in md.modelVariables})
+    return _cache[name]
+
+
+class Slave:
+    def __init__(self, name, inst, reals=None, ints=None):
+        md, unz, self.vars = load(name)
+        self.s = FMU2Slave(guid=md.guid, unzipDirectory=unz,
+                           modelIdentifier=md.coSimulation.modelIdentifier, instanceName=inst)
+        self.s.instantiate()
+        self.s.setupExperiment(startTime=0.0)
+        self.s.enterInitializationMode()
+        for k, v in (reals or {}).items():
+            self.set(k, v)
+        for k, v in (ints or {}).items():
+            self.s.setInteger([self.vars[k].valueReference], [v])
+
+    def set(self, name, value):
+        self.s.setReal([self.vars[name].valueReference], [value])
+
+    def get(self, *names):
+        return self.s.getReal([self.vars[n].valueReference for n in names])
+
+    def done(self):
+        self.s.terminate()
+        self.s.freeInstance()
+
+
+def car(seat, tires, cls=5):
+    return Slave("FullCar", f"car{seat}{tires}",
+                 {"solver.step": H_INTERNAL, "speed": SPEED},
+                 {"seat.coupling": seat, "tire.coupling": tires, "road.class": cls, "road.seed": 3})
+
+
+def monolithic(H, cls=5):
+    c = car(0, 0, cls)
+    c.s.exitInitializationMode()
+    n = round(T_END / H)
+    out = []
+    for i in range(n):
+        c.s.doStep(i * H, H)
+        out.append(c.get("seat.a")[0])
+    c.done()
+    return np.array(out)
+
+
+def seat_system(H, scheme):
+    c = car(1, 0)
+    s = Slave("Seat", "seat")
+
+    def base_to_seat():
+        for a, b in [("seat_mount.z", "base.z"), ("seat_mount.v_z", "base.v_z"), ("seat_mount.a_z", "base.a_z")]:
+            s.set(b, c.get(a)[0])
+
+    base_to_seat()
+    c.s.exitInitializationMode()
+    s.s.exitInitializationMode()
+    out = []
+    for i in range(round(T_END / H)):
+        t = i * H
+        c.set("seat_mount.f_z", s.get("base.f_z")[0])
+        if scheme == "jacobi":
+            base_to_seat()
+            c.s.doStep(t, H)
+            s.s.doStep(t, H)
+        else:  # Gauss-Seidel: the car first; the seat gets the car's new state, Taylor-shifted back
+            c.s.doStep(t, H)  # to t (the Seat extrapolates its base from the step start)
+            z, v, a = c.get("seat_mount.z", "seat_mount.v_z", "seat_mount.a_z")
+            s.set("base.z", z - v * H + 0.5 * a * H * H)
+            s.set("base.v_z", v - a * H)
+            s.set("base.a_z", a)
+            s.s.doStep(t, H)
+        out.append(s.get("seat.a")[0])
+    c.done()
+    s.done()
+    return np.array(out)
+
+
+def tire_system(H, scheme, cls=5, lift_off=0, hold=0):
+    c = car(0, 1, cls)
+    f0 = c.get(*[f"tire_{w}.f_static" for w in WHEELS])
+    tires = []
+    for w, f in zip(WHEELS, f0):
+        k, d = (200000.0, 615.0)
+        tires.append(Slave("Tire", f"tire_{w}", {"tire.k": k, "tire.c": d, "tire.preload": f},
+                           {"tire.lift_off": lift_off}))
+
+    def hub_to_tires():
+        for w, t in zip(WHEELS, tires):
+            for a, b in [(f"wheel_{w}.z", "hub.z"), (f"wheel_{w}.v_z", "hub.v_z"),
+                         (f"wheel_{w}.road_z", "road.z"), (f"wheel_{w}.road_v", "road.v_z")]:
+                t.set(b, c.get(a)[0])
+
+    def tires_to_car(initialized=True):
+        for w, t in zip(WHEELS, tires):
+            vr = c.vars[f"wheel_{w}.f_z"].valueReference
+            c.set(f"wheel_{w}.f_z", t.get("hub.f_z")[0])
+            if hold == 1 and initialized:
+                # First-order hold: dF/dt = k (vr - vw) - c aw while in contact (master-side).
+                vw, vroad = c.get(f"wheel_{w}.v_z", f"wheel_{w}.road_v")
+                aw = c.s.getRealOutputDerivatives([c.vars[f"wheel_{w}.v_z"].valueReference], [1])[0]
+                rate = (200000.0 * (vroad - vw) - 615.0 * aw) if t.get("tire.in_contact")[0] else 0.0
+                c.s.setRealInputDerivatives([vr], [1], [rate])
+
+    hub_to_tires()
+    tires_to_car(initialized=False)
+    c.s.exitInitializationMode()
+    for t in tires:
+        t.s.exitInitializationMode()
+    out, forces = [], []
+    for i in range(round(T_END / H)):
+        tt = i * H
+        if scheme == "jacobi":
+            tires_to_car()  # forces from the previous exchange
+            hub_to_tires()
+        else:  # Gauss-Seidel: tires evaluated on the car's current state, then the car
+            hub_to_tires()
+            tires_to_car()
+        forces.append([t.get("hub.f_z")[0] for t in tires])
+        c.s.doStep(tt, H)
+        for t in tires:
+            t.s.doStep(tt, H)
+        out.append(c.get("seat.a")[0])
+    stats = [(t.get("tire.lift_off_count")[0], t.get("tire.lift_off_time")[0]) for t in tires]
+    c.done()
+    for t in tires:
+        t.done()
+    return np.array(out), np.array(forces), stats
+
+
+def rel(a, b):
+    return float(np.sqrt(np.mean((a - b) ** 2)) / np.sqrt(np.mean(b ** 2)))
+
+
+STEPS = [4e-3, 2e-3, 1e-3]
+
+
+@pytest.mark.parametrize("system", ["seat", "tires-zoh", "tires-foh"])
+@pytest.mark.parametrize("scheme", ["jacobi", "gauss-seidel"])
+def test_coupled_converges_to_monolithic(system, scheme):
+    errs = []
+    for H in STEPS:
+        ref = monolithic(H)
+        if system == "seat":
+            got = seat_system(H, scheme)
+        else:
+            got = tire_system(H, scheme, hold=int(system == "tires-foh"))[0]
+        errs.append(rel(got, ref))
+    orders = [math.log2(errs[i] / errs[i + 1]) for i in range(len(errs) - 1)]
+    print(f"\n{system} {scheme}: " + ", ".join(f"H={H*1e3:g} ms err={e:.3e}" for H, e in zip(STEPS, errs))
+          + " orders " + ", ".join(f"{p:.2f}" for p in orders))
+    # The < 1 % target at H = 1 ms holds for the seat (both schemes) and for Gauss-Seidel tires with
+    # a first-order hold of the forces; the zero-order hold (~1-3 %) and Jacobi tires (the algebraic
+    # tire force lags a whole step, ~2-3 %) converge at order ~1 but are above 1 % at 1 ms.
+    if system == "seat" or (system == "tires-foh" and scheme == "gauss-seidel"):
+        assert errs[-1] < 0.01, errs
+    assert all(errs[i + 1] < errs[i] for i in range(len(errs) - 1)), errs
+    assert orders[-1] > 0.7, orders
+
+
+def test_lift_off_tires_on_class_g():
+    H = 1e-3
+    a_lin, f_lin, _ = tire_system(H, "gauss-seidel", cls=7, lift_off=0)
+    a_nl, f_nl, stats = tire_system(H, "gauss-seidel", cls=7, lift_off=1)
+    count = sum(s[0] for s in stats)
+    airborne = sum(s[1] for s in stats)
+    print(f"\nclass G, 20 m/s, {T_END} s: {count:.0f} lift-off episodes, {airborne:.3f} s airborne "
+          f"(per wheel {[(int(c), round(d, 3)) for c, d in stats]})")
+    assert (f_nl >= 0.0).all()
+    assert count > 0
+    assert (f_lin < 0.0).any()
+    first = int(np.argmax((f_lin <= 0.0).any(axis=1)))
+    assert first > 0
+    np.testing.assert_array_equal(a_lin[:first], a_nl[:first])
