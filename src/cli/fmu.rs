@@ -24,6 +24,18 @@ pub struct Args {
     pub model: Option<String>,
 }
 
+/// Whether `needle` occurs in `haystack` (the cdylib embeds its modelDescription.xml verbatim).
+fn contains(haystack: &[u8], needle: &[u8]) -> bool {
+    let Some((&first, rest)) = needle.split_first() else {
+        return true;
+    };
+    haystack
+        .iter()
+        .enumerate()
+        .filter(|&(_, &b)| b == first)
+        .any(|(i, _)| haystack.get(i + 1..i + 1 + rest.len()) == Some(rest))
+}
+
 /// Runs the subcommand.
 pub fn run(a: &Args) -> Result<(), String> {
     let lib = match &a.lib {
@@ -45,6 +57,14 @@ pub fn run(a: &Args) -> Result<(), String> {
             .is_some_and(|m| m != p.info.model_identifier)
         {
             continue;
+        }
+        if !contains(&so, p.model_description.as_bytes()) {
+            return Err(format!(
+                "{} was built from another interface than this executable's {} (stale: `cargo run` \
+                 does not relink the cdylib); run `cargo build --release` first",
+                lib.display(),
+                p.info.model_identifier
+            ));
         }
         let path = a.out.join(format!("{}.fmu", p.info.model_identifier));
         write_fmu(p, &so, &path)?;
