@@ -5,8 +5,8 @@
 //! structure from the stored parameter values and then loads the dynamic state, so a state
 //! serialized by one instance loads into another (of the same interface: the GUID hash is checked).
 
-use super::model::{FmuModel, Value, Values};
-use super::schema::fnv1a;
+use super::model::{check_table_range, FmuModel, Value, Values};
+use super::schema::{fnv1a, Causality};
 use super::state::State;
 use crate::snapshot::take;
 
@@ -118,6 +118,9 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
     let head = take(&mut input, 7, "header").map_err(e)?;
     let state = State::from_code(head[0] as u32).ok_or_else(|| bad("unknown FMI state"))?;
     let (comm_time, start_time) = (head[1], head[2]);
+    if !(comm_time.is_finite() && start_time.is_finite() && head[3].is_finite()) {
+        return Err(bad("a time is not finite"));
+    }
     let stop_time = flag(head[4], "stop flag")?.then_some(head[3]);
     let inputs_dirty = flag(head[5], "inputs flag")?;
     let has_model = flag(head[6], "model flag")?;
@@ -134,6 +137,14 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
                 Value::String(String::from_utf8(s).map_err(|_| bad("string not UTF-8"))?)
             }
         };
+        // A blob is host data: its values pass the same checks as fmi2SetXXX, so a corrupted one
+        // cannot smuggle in a parameter the instance would have refused.
+        let var = values.variable(i);
+        if matches!(var.causality, Causality::Parameter | Causality::Input) {
+            check_table_range(var, &v)
+                .and_then(|()| M::check(var, &v))
+                .map_err(|m| bad(&m))?;
+        }
         values.store(i, v);
     }
     let ders = take(&mut input, M::info().variables.len(), "input derivatives").map_err(e)?;

@@ -1,7 +1,7 @@
 //! The FullCar model behind the FMU: maps the variable table onto [`Simulator`]. No physics here.
 
 use super::model::{FmuModel, Value, Values};
-use super::schema::{ModelInfo, Variable};
+use super::schema::{ModelInfo, VarType, Variable};
 use super::vr;
 use super::FULLCAR_INFO;
 use crate::model::params::param_info;
@@ -118,6 +118,35 @@ fn output(o: &Outputs, vr: u32) -> Option<f64> {
     }
 }
 
+/// 2^53: the largest grid step count for which t0 + n h is exact.
+const MAX_GRID_STEPS: f64 = 9_007_199_254_740_992.0;
+
+/// Value reference of the first motion output (everything but the ratios of the comfort metrics)
+/// that is not finite: after a step it means the motion itself diverged.
+fn first_non_finite(o: &Outputs) -> Option<u32> {
+    let motion = [
+        o.seat_z,
+        o.seat_v,
+        o.seat_a,
+        o.body_z,
+        o.body_v,
+        o.body_a,
+        o.pitch,
+        o.pitch_rate,
+        o.pitch_acc,
+        o.roll,
+        o.roll_rate,
+        o.roll_acc,
+    ];
+    let groups = [o.wheel_z, o.road_z, o.suspension_deflection, o.tire_force];
+    motion
+        .iter()
+        .chain(groups.iter().flatten())
+        .chain(std::iter::once(&o.comfort_a_w))
+        .position(|x| !x.is_finite())
+        .map(|i| vr::OUTPUT_FIRST + i as u32)
+}
+
 impl Snapshot for FullCar {
     fn save(&self, out: &mut Vec<f64>) {
         self.sim.save(out);
@@ -196,9 +225,33 @@ impl FmuModel for FullCar {
         Ok(())
     }
 
+    fn check_step(&self, t_end: f64) -> Result<(), String> {
+        let h = self.sim.config().step;
+        let steps = (t_end - self.sim.time()) / h;
+        // Past 2^53 grid steps the grid time t0 + n h is no longer exact in f64 (and the step
+        // would run for years): refused instead of looping on a saturated step count.
+        if !(self.sim.grid_steps() as f64 + steps <= MAX_GRID_STEPS) {
+            return Err(format!(
+                "a step to t = {t_end} s needs {steps:.3e} internal steps of {h} s: more than 2^53 in total, beyond which the internal time grid is not exact"
+            ));
+        }
+        Ok(())
+    }
+
     fn advance(&mut self, t_end: f64) -> Result<(), String> {
         self.sim.advance(t_end).map_err(|e| e.to_string())?;
         self.refresh();
+        if let Some(r) = first_non_finite(&self.out) {
+            let name = FULLCAR_INFO
+                .variables
+                .iter()
+                .find(|v| v.vr == r && v.ty == VarType::Real)
+                .map_or("?", |v| v.name);
+            return Err(format!(
+                "{name} = {} at t = {t_end} s: the motion is no longer finite (integrator unstable at this solver.step, or an input such as speed or an input derivative out of any physical range)",
+                self.real(r).unwrap_or(f64::NAN)
+            ));
+        }
         Ok(())
     }
 

@@ -310,9 +310,10 @@ impl<M: FmuModel> Component for Instance<M> {
                 self.comm_time
             ));
         }
-        if !(h.is_finite() && h >= 0.0) {
+        // FMI 2.0 section 4.2.2: a communication step has a positive size.
+        if !(h.is_finite() && h > 0.0) {
             return Err(format!(
-                "communicationStepSize = {h} is invalid: must be finite and >= 0"
+                "communicationStepSize = {h} is invalid: must be finite and > 0"
             ));
         }
         let t_end = t + h;
@@ -327,6 +328,8 @@ impl<M: FmuModel> Component for Instance<M> {
             .model
             .as_mut()
             .ok_or("no model: fmi2ExitInitializationMode was not completed")?;
+        // Argument errors are found before anything changes, so the instance stays usable.
+        m.check_step(t_end)?;
         if self.inputs_dirty {
             // Values were checked when set; a failure here is a model-level inconsistency.
             m.apply_inputs(&self.values)?;

@@ -206,7 +206,14 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
     /// Applies the current inputs (and their derivatives) at the current time.
     fn apply_inputs(&mut self, values: &Values) -> Result<(), String>;
 
-    /// Integrates to `t_end`; on `Err` the model is unchanged.
+    /// Whether the model can integrate to `t_end` at all, checked before anything changes (so a
+    /// refused step leaves the instance as it was); `Err` names the reason.
+    fn check_step(&self, t_end: f64) -> Result<(), String> {
+        let _ = t_end;
+        Ok(())
+    }
+
+    /// Integrates to `t_end`; `Err` if it could not (the instance then enters the Error state).
     fn advance(&mut self, t_end: f64) -> Result<(), String>;
 
     /// Current model time.
