@@ -6,6 +6,8 @@ use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+pub mod raw;
+
 pub type Comp = *mut c_void;
 pub type Vr = c_uint;
 pub const OK: c_int = 0;
