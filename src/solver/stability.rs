@@ -32,6 +32,11 @@ pub fn cfd_spectral_radius(mats: &Matrices, h: f64) -> f64 {
     for i in 0..NDOF {
         t[(NDOF + i, i)] = 1.0;
     }
+    // A non-finite matrix (parameters whose products overflow, e.g. a seat mass of 1e-300 kg)
+    // would keep nalgebra's Schur iteration, which has no iteration limit here, from converging.
+    if !t.iter().all(|x| x.is_finite()) {
+        return f64::INFINITY;
+    }
     t.complex_eigenvalues()
         .iter()
         .map(|l| l.norm())
