@@ -1,0 +1,49 @@
+//! Issue 7 point 2, the long run of the random-call driver: `cargo run --release --example
+//! fuzz_calls -- [CALLS] [SEED] [extremes]` (default 10^6 calls from seed 1). Exits non-zero (or aborts,
+//! naming the call) on any crash, hang (> 60 s in one call) or broken invariant; prints what the
+//! driver did and how resident memory moved.
+
+#[path = "../tests/fmi_support/mod.rs"]
+#[allow(dead_code)]
+mod fmi_support;
+
+use fmi_support::fuzz::Driver;
+use std::time::Duration;
+
+fn rss_kib() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmRSS:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse().ok())
+        })
+        .unwrap_or(0)
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let calls: u64 = args.next().map_or(1_000_000, |a| a.parse().expect("CALLS"));
+    let seed: u64 = args.next().map_or(1, |a| a.parse().expect("SEED"));
+    let extremes = args.next().is_some_and(|a| a == "extremes");
+    let mut d = Driver::new(seed, Duration::from_secs(60), extremes);
+    let chunk = (calls / 10).max(1);
+    let mut done = 0;
+    while done < calls {
+        done = (done + chunk).min(calls);
+        d.run(done);
+        println!(
+            "{done:>9} calls  {:>7.1} s  RSS {:>7} KiB  steps ok {:>8}  instances {:>6}  states {:>7}",
+            d.elapsed().as_secs_f64(),
+            rss_kib(),
+            d.stats.steps_ok,
+            d.stats.instances,
+            d.stats.states
+        );
+    }
+    let s = &d.stats;
+    println!(
+        "seed {seed}: {} calls, statuses OK/Warning/Discard/Error = {:?}, slowest call {:?} (fmi2{}), zero crashes, zero hangs",
+        s.calls, s.status, s.slowest, s.slowest_call
+    );
+}
