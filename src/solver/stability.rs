@@ -17,6 +17,9 @@ use crate::model::Modes;
 /// growth.
 const RHO_TOL: f64 = 1e-9;
 
+/// Iteration bound of the 16x16 Schur decomposition (a converging one takes a few dozen).
+const SCHUR_MAX_ITERATIONS: usize = 10_000;
+
 /// Spectral radius of the one-step amplification matrix of eq. 8 at step `h` (∞ if singular).
 pub fn cfd_spectral_radius(mats: &Matrices, h: f64) -> f64 {
     let m_h2 = mats.m / (h * h);
@@ -32,12 +35,19 @@ pub fn cfd_spectral_radius(mats: &Matrices, h: f64) -> f64 {
     for i in 0..NDOF {
         t[(NDOF + i, i)] = 1.0;
     }
-    // A non-finite matrix (parameters whose products overflow, e.g. a seat mass of 1e-300 kg)
-    // would keep nalgebra's Schur iteration, which has no iteration limit here, from converging.
+    // A non-finite matrix (parameters whose products overflow, e.g. a seat mass of 1e-300 kg),
+    // or a badly scaled one, can keep the Schur iteration from converging: `complex_eigenvalues`
+    // has no iteration limit and would loop forever, so the decomposition is bounded and an
+    // unconverged one counts as unstable. Converging cases give the same eigenvalues (Q is only
+    // accumulated beside T).
     if !t.iter().all(|x| x.is_finite()) {
         return f64::INFINITY;
     }
-    t.complex_eigenvalues()
+    let Some(schur) = nalgebra::Schur::try_new(t, f64::EPSILON, SCHUR_MAX_ITERATIONS) else {
+        return f64::INFINITY;
+    };
+    schur
+        .complex_eigenvalues()
         .iter()
         .map(|l| l.norm())
         .fold(0.0, f64::max)
