@@ -1081,3 +1081,19 @@ fn a_step_that_diverges_is_reported_and_recoverable() {
     fresh.step();
     assert_eq!(car.step(), fresh.step(), "recovered from the saved state");
 }
+
+/// Every declared road.class (1..8 = A..H, ISO 8608) initializes and steps: classes F-H were
+/// refused at fmi2ExitInitializationMode because road.Gd_n0 was capped at 0.01 m^3 while ISO
+/// 8608 class H's geometric mean is 262144e-6 m^3 (found by tests/hosts/test_determinism.py).
+#[test]
+fn every_iso_8608_class_initializes_and_steps() {
+    for class in 1..=8 {
+        let mut car = Car::new(api(), "class", &[("road.class", class)]);
+        car.init();
+        let y = car.step();
+        assert!(
+            y.iter().all(|b| f64::from_bits(*b).is_finite()),
+            "class {class}"
+        );
+    }
+}

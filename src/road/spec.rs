@@ -86,11 +86,12 @@ impl RoadSpec {
     /// Checks every field; the error names the first bad one, its value and its allowed range.
     pub fn validate(&self) -> Result<(), RoadError> {
         let ok = |v: f64, lo: f64, hi: f64| v.is_finite() && v > lo && v <= hi;
-        if !ok(self.gd_n0, 0.0, 1e-2) {
+        // ISO 8608 class H spans 0.131-0.524 m^3 (geometric mean 0.262 m^3 = 262144e-6).
+        if !ok(self.gd_n0, 0.0, 1.0) {
             return Err(RoadError::new(
                 "road.Gd_n0",
                 self.gd_n0,
-                "finite, > 0 and <= 0.01 m^3 (ISO 8608 class H is 2.62e-4)",
+                "finite, > 0 and <= 1 m^3 (ISO 8608 class H is 0.262)",
             ));
         }
         if !(self.waviness.is_finite() && (0.5..=5.0).contains(&self.waviness)) {
