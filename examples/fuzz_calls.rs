@@ -4,7 +4,6 @@
 //! driver did and how resident memory moved.
 
 #[path = "../tests/fmi_support/mod.rs"]
-#[allow(dead_code)]
 mod fmi_support;
 
 use fmi_support::fuzz::Driver;

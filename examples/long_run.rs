@@ -9,7 +9,6 @@
 //!    Exits non-zero when a check fails.
 
 #[path = "../tests/fmi_support/mod.rs"]
-#[allow(dead_code)]
 mod fmi_support;
 
 use fmi_support::*;
@@ -31,7 +30,9 @@ fn rss_kib() -> u64 {
 fn main() {
     let mut args = std::env::args().skip(1);
     let hours: f64 = args.next().map_or(8.0, |a| a.parse().expect("HOURS"));
-    let rss_steps: u64 = args.next().map_or(1_000_000, |a| a.parse().expect("RSS_STEPS"));
+    let rss_steps: u64 = args
+        .next()
+        .map_or(1_000_000, |a| a.parse().expect("RSS_STEPS"));
     let fmi = Fmi::load();
     let mut ok = true;
 
@@ -114,7 +115,10 @@ fn main() {
         let rel = (last - first) / first;
         println!(
             "r.m.s. of {name} per hour: {} ; last vs first {:+.2} %",
-            rms.iter().map(|r| format!("{r:.5e}")).collect::<Vec<_>>().join(" "),
+            rms.iter()
+                .map(|r| format!("{r:.5e}"))
+                .collect::<Vec<_>>()
+                .join(" "),
             100.0 * rel
         );
         ok &= rel.abs() <= 0.05;
@@ -126,7 +130,12 @@ fn main() {
         meter.push(filter.process(a));
     }
     let live = i
-        .get_real(&[vr("comfort.aw"), vr("comfort.vdv"), vr("comfort.mtvv"), vr("comfort.crest_factor")])
+        .get_real(&[
+            vr("comfort.aw"),
+            vr("comfort.vdv"),
+            vr("comfort.mtvv"),
+            vr("comfort.crest_factor"),
+        ])
         .unwrap();
     let offline = [meter.aw(), meter.vdv(), meter.mtvv(), meter.crest_factor()];
     for (k, name) in ["aw", "vdv", "mtvv", "crest_factor"].iter().enumerate() {

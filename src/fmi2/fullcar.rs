@@ -230,7 +230,8 @@ impl FmuModel for FullCar {
         let steps = (t_end - self.sim.time()) / h;
         // Past 2^53 grid steps the grid time t0 + n h is no longer exact in f64 (and the step
         // would run for years): refused instead of looping on a saturated step count.
-        if !(self.sim.grid_steps() as f64 + steps <= MAX_GRID_STEPS) {
+        let total = self.sim.grid_steps() as f64 + steps;
+        if total.is_nan() || total > MAX_GRID_STEPS {
             return Err(format!(
                 "a step to t = {t_end} s needs {steps:.3e} internal steps of {h} s: more than 2^53 in total, beyond which the internal time grid is not exact"
             ));
