@@ -15,6 +15,10 @@
 //! method itself, and q''_{n+1} from eq. 6 with that velocity and the road at t_{n+1}. (At t0 the
 //! kinematics are the initial conditions.) The recursion itself uses displacements only, so this
 //! choice does not affect the trajectory q.
+//!
+//! q'' is built lazily: the step loop only needs the seat acceleration, so
+//! [`Integrator::dof_acceleration`] evaluates one row of eq. 6 (24 multiply-adds instead of 192),
+//! in the same term order as the full product, so it equals `kinematics().qdd` bit for bit.
 
 use super::kernel::{stack, Map};
 use super::stability::cfd_max_step;
@@ -26,6 +30,7 @@ use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::acceleration;
 use crate::snapshot::{take, Snapshot, SnapshotError};
 use nalgebra::SMatrix;
+use std::cell::OnceCell;
 
 /// Central-difference integrator of eq. 8.
 #[derive(Clone, Debug)]
@@ -36,9 +41,15 @@ pub struct CentralDifference {
     advance: Map<NDOF, 24>,
     /// [−M⁻¹K −M⁻¹C M⁻¹Kr M⁻¹Cr] (eq. 6), applied to [q; q'; zr; zr'].
     accel: Map<NDOF, 24>,
+    /// The rows of `accel`, for one DOF's acceleration.
+    accel_rows: [[f64; 24]; NDOF],
     /// q_{n−1}.
     q_prev: Vec8,
-    kin: Kinematics,
+    /// q_n and q'_n (always current).
+    q: Vec8,
+    qd: Vec8,
+    /// The full kinematics, filled on demand after a step.
+    kin: OnceCell<Kinematics>,
     road: RoadSample,
 }
 
@@ -63,6 +74,12 @@ impl CentralDifference {
             ))
         })?;
         let minv = Mat8::from_diagonal(&mats.mass_diagonal().map(|m| 1.0 / m));
+        let accel = blocks(
+            &(-(minv * mats.k)),
+            &(-(minv * mats.c)),
+            &(minv * mats.kr),
+            &(minv * mats.cr),
+        );
         Ok(Self {
             mats: mats.clone(),
             h,
@@ -72,14 +89,12 @@ impl CentralDifference {
                 &(lhs_inv * mats.kr),
                 &(lhs_inv * mats.cr),
             )),
-            accel: Map::from_matrix(&blocks(
-                &(-(minv * mats.k)),
-                &(-(minv * mats.c)),
-                &(minv * mats.kr),
-                &(minv * mats.cr),
-            )),
+            accel: Map::from_matrix(&accel),
+            accel_rows: std::array::from_fn(|i| std::array::from_fn(|j| accel[(i, j)])),
             q_prev: Vec8::zeros(),
-            kin: Kinematics::default(),
+            q: Vec8::zeros(),
+            qd: Vec8::zeros(),
+            kin: OnceCell::from(Kinematics::default()),
             road: RoadSample::default(),
         })
     }
@@ -96,22 +111,37 @@ fn blocks(a: &Mat8, b: &Mat8, c: &Mat8x4, d: &Mat8x4) -> SMatrix<f64, NDOF, 24> 
     m
 }
 
+impl CentralDifference {
+    /// [q; q'; zr; zr'] at the current time, the input of eq. 6.
+    #[inline(always)]
+    fn accel_input(&self) -> [f64; 24] {
+        stack(&[
+            self.q.as_slice(),
+            self.qd.as_slice(),
+            self.road.z.as_slice(),
+            self.road.zdot.as_slice(),
+        ])
+    }
+}
+
 impl Integrator for CentralDifference {
     fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
         let qdd = acceleration(&self.mats, q, qd, &road.z, &road.zdot);
         let h = self.h;
         self.q_prev = q - qd * h + qdd * (0.5 * h * h);
-        self.kin = Kinematics {
+        self.q = *q;
+        self.qd = *qd;
+        self.kin = OnceCell::from(Kinematics {
             q: *q,
             qd: *qd,
             qdd,
-        };
+        });
         self.road = *road;
     }
 
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
-        let q = self.kin.q;
+        let q = self.q;
         let u: [f64; 24] = stack(&[
             q.as_slice(),
             self.q_prev.as_slice(),
@@ -120,24 +150,33 @@ impl Integrator for CentralDifference {
         ]);
         let q1 = Vec8::from(self.advance.apply(&u));
         let qd1 = (q1 * 3.0 - q * 4.0 + self.q_prev) * (0.5 / self.h);
-        let v: [f64; 24] = stack(&[
-            q1.as_slice(),
-            qd1.as_slice(),
-            road_next.z.as_slice(),
-            road_next.zdot.as_slice(),
-        ]);
-        let qdd1 = Vec8::from(self.accel.apply(&v));
         self.q_prev = q;
-        self.kin = Kinematics {
-            q: q1,
-            qd: qd1,
-            qdd: qdd1,
-        };
+        self.q = q1;
+        self.qd = qd1;
         self.road = *road_next;
+        self.kin = OnceCell::new();
     }
 
     fn kinematics(&self) -> &Kinematics {
-        &self.kin
+        self.kin.get_or_init(|| Kinematics {
+            q: self.q,
+            qd: self.qd,
+            qdd: Vec8::from(self.accel.apply(&self.accel_input())),
+        })
+    }
+
+    #[inline]
+    fn dof_acceleration(&self, dof: usize) -> f64 {
+        if let Some(kin) = self.kin.get() {
+            return kin.qdd[dof];
+        }
+        // The same terms in the same order as `Map::apply`, so the value equals kinematics().qdd.
+        let u = self.accel_input();
+        let mut y = 0.0;
+        for (&a, &uj) in self.accel_rows[dof].iter().zip(u.iter()) {
+            y += a * uj;
+        }
+        y
     }
 
     fn step_size(&self) -> f64 {
@@ -148,7 +187,7 @@ impl Integrator for CentralDifference {
 /// Snapshot: q, q', q'', the stored road, then q_{n−1} (40 values).
 impl Snapshot for CentralDifference {
     fn save(&self, out: &mut Vec<f64>) {
-        save_kinematics_road(&self.kin, &self.road, out);
+        save_kinematics_road(self.kinematics(), &self.road, out);
         out.extend_from_slice(self.q_prev.as_slice());
     }
 
@@ -156,10 +195,60 @@ impl Snapshot for CentralDifference {
         let mut rest = *input;
         let (kin, road) = load_kinematics_road(&mut rest)?;
         let q_prev = Vec8::from_column_slice(take(&mut rest, 8, "central difference q_prev")?);
-        self.kin = kin;
+        self.q = kin.q;
+        self.qd = kin.qd;
+        self.kin = OnceCell::from(kin);
         self.road = road;
         self.q_prev = q_prev;
         *input = rest;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Vec4, VehicleParams};
+
+    fn road(n: usize) -> RoadSample {
+        let t = n as f64 * 1e-3;
+        let f = |k: f64| 0.01 * (2.0 * std::f64::consts::PI * k * t + k).sin();
+        let fd = |k: f64| {
+            0.02 * std::f64::consts::PI * k * (2.0 * std::f64::consts::PI * k * t + k).cos()
+        };
+        RoadSample {
+            z: Vec4::new(f(1.1), f(2.3), f(5.7), f(11.0)),
+            zdot: Vec4::new(fd(1.1), fd(2.3), fd(5.7), fd(11.0)),
+        }
+    }
+
+    /// The lazy one-row acceleration equals the full eq. 6 product bit for bit, and a snapshot
+    /// taken with q'' not yet built restores a solver that continues identically.
+    #[test]
+    fn lazy_acceleration_is_the_full_product_and_snapshots_continue_identically() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let mut s = CentralDifference::new(&mats, 1e-3).unwrap();
+        s.reset(
+            &Vec8::from_fn(|i, _| 1e-3 * i as f64),
+            &Vec8::zeros(),
+            &road(0),
+        );
+        for n in 1..=200 {
+            s.step(&road(n));
+            let lazy: Vec<f64> = (0..NDOF).map(|d| s.dof_acceleration(d)).collect();
+            let full = s.clone().kinematics().qdd;
+            assert_eq!(lazy.as_slice(), full.as_slice());
+        }
+        let mut saved = Vec::new();
+        s.save(&mut saved);
+        let mut restored = CentralDifference::new(&mats, 1e-3).unwrap();
+        restored.load(&mut saved.as_slice()).unwrap();
+        for n in 201..=400 {
+            s.step(&road(n));
+            restored.step(&road(n));
+            assert_eq!(s.dof_acceleration(0), restored.dof_acceleration(0));
+            assert_eq!(s.kinematics(), restored.kinematics());
+        }
+        assert!(s.kinematics().qdd.amax() > 0.0);
     }
 }

@@ -20,7 +20,7 @@
 //! | solver | maps | MAC | flops | measured (best, SSE2 build) |
 //! | --- | --- | --- | --- | --- |
 //! | Newmark | 8×32 on [q; q'; q''; zr_{n+1}; zr'_{n+1}] + 40 vector | ≈ 300 | ≈ 600 | ≈ 48-53 ns |
-//! | central difference | 8×24 (eq. 8) + 8×24 (eq. 6) + 24 vector | ≈ 410 | ≈ 820 | ≈ 58-64 ns |
+//! | central difference | 8×24 (eq. 8) + one 24-term q'' row (all of q'' on demand) + 24 vector | ≈ 240 | ≈ 480 | |
 //! | state space, modal (Table 1) | 16×8 + eight 2×2 blocks (ξ_{n+1}) + one 24-term q'' row | ≈ 184 | ≈ 370 | see below |
 //! | state space, dense fallback | 16×24 (x_{n+1}) + one 24-term q'' row | ≈ 408 | ≈ 820 | |
 //!
