@@ -739,7 +739,7 @@ const NON_NEGATIVE: &[&str] = &[
     "road.coherence_cutoff",
     "speed",
 ];
-/// Signed positions and road heights.
+/// Signed positions, road heights and the coupling ports' forces.
 const ANY_FINITE: &[&str] = &[
     "seat.x",
     "seat.y",
@@ -747,6 +747,11 @@ const ANY_FINITE: &[&str] = &[
     "road.z_fl",
     "road.z_rr",
     "road.z_rl",
+    "seat_mount.f_z",
+    "wheel_fr.f_z",
+    "wheel_fl.f_z",
+    "wheel_rr.f_z",
+    "wheel_rl.f_z",
 ];
 
 #[test]
