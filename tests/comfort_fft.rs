@@ -1,6 +1,9 @@
 //! Independent cross-check of the time-domain Wk filter: weight a random broadband signal in the
 //! frequency domain with the analogue |Wk| (rustfft) and compare the weighted r.m.s.
 
+mod comfort_support;
+
+use comfort_support::frequency_domain_aw;
 use fullcar::comfort::{VibrationMeter, Weighting, WeightingFilter};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha20Rng;
@@ -38,17 +41,7 @@ fn time_domain_aw_matches_frequency_domain_weighting() {
         let x = band_limited_noise(n, fs, seed);
 
         // Frequency domain: |X_k|^2 |Wk(f_k)|^2 summed (Parseval), with the analogue gain.
-        let mut spec: Vec<Complex<f64>> = x.iter().map(|&v| Complex::new(v, 0.0)).collect();
-        FftPlanner::new().plan_fft_forward(n).process(&mut spec);
-        let energy: f64 = spec
-            .iter()
-            .enumerate()
-            .map(|(k, c)| {
-                let f = k.min(n - k) as f64 * fs / n as f64;
-                c.norm_sqr() * Weighting::Wk.analog_gain(f).powi(2)
-            })
-            .sum();
-        let aw_freq = (energy / (n as f64 * n as f64)).sqrt();
+        let aw_freq = frequency_domain_aw(&x, fs, Weighting::Wk);
 
         // Time domain: the signal is periodic, so one period settles the filter (the 0.4 Hz
         // poles decay in a few seconds) and the second is in steady state.

@@ -2,9 +2,11 @@
 //! filter inside the simulator) against an independent frequency-domain weighting of the recorded
 //! signal with the analogue |Wk| of ISO 2631-1 Annex A (rustfft, Parseval).
 
+mod comfort_support;
+
+use comfort_support::frequency_domain_aw;
 use fullcar::comfort::Weighting;
 use fullcar::sim::{SimConfig, Simulator};
-use rustfft::{num_complex::Complex, FftPlanner};
 
 #[test]
 fn simulated_seat_aw_matches_frequency_domain_weighting() {
@@ -18,17 +20,7 @@ fn simulated_seat_aw_matches_frequency_domain_weighting() {
     }
     let live = sim.outputs().comfort_aw;
 
-    let mut spec: Vec<Complex<f64>> = record.iter().map(|&v| Complex::new(v, 0.0)).collect();
-    FftPlanner::new().plan_fft_forward(n).process(&mut spec);
-    let energy: f64 = spec
-        .iter()
-        .enumerate()
-        .map(|(k, c)| {
-            let f = k.min(n - k) as f64 * fs / n as f64;
-            c.norm_sqr() * Weighting::Wk.analog_gain(f).powi(2)
-        })
-        .sum();
-    let offline = (energy / (n as f64 * n as f64)).sqrt();
+    let offline = frequency_domain_aw(&record, fs, Weighting::Wk);
     let rel = live / offline - 1.0;
     println!(
         "seat aw: live {live:.5} m/s2, frequency-domain {offline:.5} m/s2, difference {rel:+.3e}"
