@@ -145,12 +145,19 @@ fn bad_values_are_rejected_and_leave_the_instance_unchanged() {
 fn inconsistent_parameters_are_reported_at_exit_initialization_at_the_latest() {
     let fmi = Fmi::load();
     let i = fmi.instantiate("late");
-    // Each value is positive, but Newmark with gamma < 1/2 is not a valid integrator.
-    assert_eq!(i.set_real(&[vr("newmark.gamma")], &[0.1]), OK);
+    // Out of its declared range, gamma is refused at once.
+    assert_eq!(i.set_real(&[vr("newmark.gamma")], &[0.1]), ERROR);
+    // Each value in its own range, but beta = 1/4 with gamma = 0.9 is not unconditionally stable
+    // (beta >= (gamma + 1/2)^2 / 4): only the pair can tell, at exit of initialization.
+    assert_eq!(i.set_real(&[vr("newmark.gamma")], &[0.9]), OK);
     assert_eq!(i.setup(0.0, None), OK);
     assert_eq!(i.enter(), OK);
     assert_eq!(i.exit(), ERROR);
-    assert!(i.last_error().contains("gamma"), "{}", i.last_error());
+    assert!(
+        i.last_error().contains("newmark.beta"),
+        "{}",
+        i.last_error()
+    );
     // The host can fix it and continue.
     assert_eq!(i.set_real(&[vr("newmark.gamma")], &[0.5]), OK);
     assert_eq!(i.exit(), OK);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{afa4621d-2eda-2712-4303-4a424e4588c3}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{8f9c23c3-ed21-b2e4-d01a-93b488c0cc0b}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -153,11 +153,11 @@
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="newmark.beta" valueReference="31" description="Newmark beta (1/4 = average acceleration, after Bathe)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.25"/>
+      <Real min="0.25" max="1" start="0.25"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="newmark.gamma" valueReference="32" description="Newmark gamma" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.5"/>
+      <Real min="0.5" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="road.source" valueReference="2" description="Road: 0 = the road.z_* inputs, 1 = built-in ISO 8608 random road" causality="parameter" variability="fixed" initial="exact">
@@ -510,10 +510,10 @@
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
+      <Unknown index="71" dependencies="43"/>
+      <Unknown index="72" dependencies="44"/>
+      <Unknown index="73" dependencies="45"/>
+      <Unknown index="74" dependencies="46"/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seat" guid="{581b9048-7ad1-47bc-e301-ceaa09fa5819}" description="Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Seat" guid="{edf13ace-0999-154f-5ba2-43919964f87a}" description="Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Seat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -95,11 +95,11 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies=""/>
+      <Unknown index="10" dependencies="7 8"/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
+      <Unknown index="13" dependencies="7 8"/>
+      <Unknown index="14" dependencies="7"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="10"/>

@@ -65,11 +65,11 @@ pub const SEAT_VARIABLES: &[Variable] = &[
     real_input("base.z", 10, 0.0, "m", None, "Vertical displacement of the seat mount point (FullCar seat_mount.z)"),
     real_input("base.v_z", 11, 0.0, "m/s", None, "Vertical velocity of the mount point (FullCar seat_mount.v_z)"),
     real_input("base.a_z", 12, 0.0, "m/s2", None, "Vertical acceleration of the mount point (FullCar seat_mount.a_z), for quadratic extrapolation"),
-    real_output("base.f_z", 20, "N", "Force of the seat on the body at the mount point, positive up (FullCar seat_mount.f_z)"),
+    real_output("base.f_z", 20, "N", "Force of the seat on the body at the mount point, positive up (FullCar seat_mount.f_z)").feedthrough(&["base.z", "base.v_z"]),
     real_output("seat.z", 21, "m", "Seat vertical displacement from static equilibrium"),
     real_output("seat.v", 22, "m/s", "Seat vertical velocity"),
-    real_output("seat.a", 23, "m/s2", "Seat vertical acceleration (unweighted; ISO 2631-1 input)"),
-    real_output("seat.deflection", 24, "m", "Seat deflection z - z_base"),
+    real_output("seat.a", 23, "m/s2", "Seat vertical acceleration (unweighted; ISO 2631-1 input)").feedthrough(&["base.z", "base.v_z"]),
+    real_output("seat.deflection", 24, "m", "Seat deflection z - z_base").feedthrough(&["base.z"]),
 ];
 
 /// The Seat FMU (modelIdentifier Seat).
@@ -95,7 +95,7 @@ pub const TIRE_VARIABLES: &[Variable] = &[
     real_input("hub.v_z", 11, 0.0, "m/s", None, "Wheel hub vertical velocity (FullCar wheel_*.v_z)"),
     real_input("road.z", 12, 0.0, "m", None, "Road height under the wheel (FullCar wheel_*.road_z)"),
     real_input("road.v_z", 13, 0.0, "m/s", None, "Road rate under the wheel (FullCar wheel_*.road_v)"),
-    real_output("hub.f_z", 20, "N", "Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)"),
+    real_output("hub.f_z", 20, "N", "Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)").feedthrough(&["hub.z", "hub.v_z", "road.z", "road.v_z"]),
     real_output("tire.in_contact", 21, "", "1 while the tire carries load, 0 while the wheel is off the road"),
     real_output("tire.lift_off_count", 22, "", "Lift-off episodes since the start"),
     real_output("tire.lift_off_time", 23, "s", "Total time off the road since the start"),

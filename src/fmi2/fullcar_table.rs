@@ -113,8 +113,8 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     // Solver.
     int_param("solver", vr::SOLVER, 1, 1, 3, "Integrator: 1 Newmark (paper eq. 9), 2 central differences (eqs. 7-8), 3 exact state-space discretisation (eq. 10)"),
     real_param("solver.step", vr::SOLVER_STEP, 0.001, "s", P, None, "Internal integration step h; the communication step need not be a multiple of it"),
-    real_param("newmark.beta", vr::NEWMARK_BETA, 0.25, "", P, None, "Newmark beta (1/4 = average acceleration, after Bathe)"),
-    real_param("newmark.gamma", vr::NEWMARK_GAMMA, 0.5, "", P, None, "Newmark gamma"),
+    real_param("newmark.beta", vr::NEWMARK_BETA, 0.25, "", Some(0.25), Some(1.0), "Newmark beta (1/4 = average acceleration, after Bathe)"),
+    real_param("newmark.gamma", vr::NEWMARK_GAMMA, 0.5, "", Some(0.5), Some(1.0), "Newmark gamma"),
     // Road.
     int_param("road.source", vr::ROAD_SOURCE, 1, 0, 1, "Road: 0 = the road.z_* inputs, 1 = built-in ISO 8608 random road"),
     int_param("road.class", vr::ROAD_CLASS, 5, 1, 8, "ISO 8608 road class 1..8 = A..H (5 = E, the paper's road)"),
@@ -173,10 +173,11 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection"),
     real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection"),
     real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection"),
-    real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force"),
-    real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force"),
-    real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force"),
-    real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force"),
+    // With tire.coupling = 1 the tire force is the external input itself (minus the static load).
+    real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]),
+    real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]),
+    real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]),
+    real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]),
     real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1)"),
     real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)"),
     real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)"),

@@ -289,7 +289,17 @@ pub const fn real_input(
     }
 }
 
-/// A continuous Real output without direct feedthrough (it changes only in fmi2DoStep).
+impl Variable {
+    /// The same output with direct feedthrough from the named inputs (FMI 2.0 ModelStructure
+    /// `dependencies`): its value changes as soon as one of them is set.
+    pub const fn feedthrough(mut self, inputs: &'static [&'static str]) -> Self {
+        self.output_deps = Deps::On(inputs);
+        self
+    }
+}
+
+/// A continuous Real output without direct feedthrough (it changes only in fmi2DoStep); see
+/// [`Variable::feedthrough`] for one that follows its inputs at once.
 pub const fn real_output(
     name: &'static str,
     vr: u32,
