@@ -15,6 +15,17 @@ pub struct Common {
 }
 
 impl Common {
+    /// Prints `report` as JSON with `--json`, else runs the text report.
+    pub fn emit<T: serde::Serialize>(&self, report: &T, text: impl FnOnce()) -> Result<(), String> {
+        if self.json {
+            let json = serde_json::to_string_pretty(report).map_err(|e| e.to_string())?;
+            println!("{json}");
+        } else {
+            text();
+        }
+        Ok(())
+    }
+
     /// Table 1 defaults with every `--set` applied; the first bad one is the error.
     pub fn vehicle(&self) -> Result<VehicleParams, String> {
         let mut p = VehicleParams::default();

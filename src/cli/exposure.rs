@@ -251,15 +251,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             .find(|c| equivalent >= c.gd_n0(Bound::Lower) && equivalent < c.gd_n0(Bound::Upper))
             .map(|c| c.letter()),
     };
-    if a.common.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
-        );
-    } else {
-        print_report(&report);
-    }
-    Ok(())
+    a.common.emit(&report, || print_report(&report))
 }
 
 fn print_report(r: &Report) {

@@ -246,15 +246,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     if let Some(dir) = &a.out {
         write_outputs(dir, &report, &times, &rows, &running)?;
     }
-    if a.common.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
-        );
-    } else {
-        print_report(&report);
-    }
-    Ok(())
+    a.common.emit(&report, || print_report(&report))
 }
 
 fn print_report(r: &Report) {

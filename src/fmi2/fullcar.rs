@@ -94,20 +94,7 @@ impl FullCar {
 /// The value of output `vr` in `o` (value references OUTPUT_FIRST.. in table order).
 fn output(o: &Outputs, vr: u32) -> Option<f64> {
     let i = vr.checked_sub(vr::OUTPUT_FIRST)? as usize;
-    let scalars = [
-        o.seat_z,
-        o.seat_v,
-        o.seat_a,
-        o.body_z,
-        o.body_v,
-        o.body_a,
-        o.pitch,
-        o.pitch_rate,
-        o.pitch_acc,
-        o.roll,
-        o.roll_rate,
-        o.roll_acc,
-    ];
+    let scalars = o.motion_scalars();
     let comfort = [
         o.comfort_a_w,
         o.comfort_aw,
@@ -140,20 +127,7 @@ const MAX_GRID_STEPS: f64 = 9_007_199_254_740_992.0;
 /// Value reference of the first motion output (everything but the ratios of the comfort metrics)
 /// that is not finite: after a step it means the motion itself diverged.
 fn first_non_finite(o: &Outputs) -> Option<u32> {
-    let motion = [
-        o.seat_z,
-        o.seat_v,
-        o.seat_a,
-        o.body_z,
-        o.body_v,
-        o.body_a,
-        o.pitch,
-        o.pitch_rate,
-        o.pitch_acc,
-        o.roll,
-        o.roll_rate,
-        o.roll_acc,
-    ];
+    let motion = o.motion_scalars();
     let groups = [o.wheel_z, o.road_z, o.suspension_deflection, o.tire_force];
     motion
         .iter()

@@ -69,6 +69,25 @@ pub struct Outputs {
 }
 
 impl Outputs {
+    /// The twelve seat and body signals in declaration order (seat z/v/a, body z/v/a, pitch,
+    /// pitch rate/acc, roll, roll rate/acc): the FMU's first outputs.
+    pub fn motion_scalars(&self) -> [f64; 12] {
+        [
+            self.seat_z,
+            self.seat_v,
+            self.seat_a,
+            self.body_z,
+            self.body_v,
+            self.body_a,
+            self.pitch,
+            self.pitch_rate,
+            self.pitch_acc,
+            self.roll,
+            self.roll_rate,
+            self.roll_acc,
+        ]
+    }
+
     /// Outputs `r` seconds after the current grid point (second-order Taylor extrapolation).
     pub(super) fn evaluate(sim: &Simulator, r: f64) -> Self {
         let k = sim.kinematics();
