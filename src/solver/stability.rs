@@ -17,10 +17,18 @@ use crate::model::Modes;
 /// growth.
 const RHO_TOL: f64 = 1e-9;
 
+/// Eigenvalues this close to +1 belong to rigid-body or very slow modes (λ = e^{sh} ≈ 1 + sh): they
+/// are stable at any step unless the model itself is (s with Re s > 0, which the model's positive
+/// matrices exclude), and eq. 8 goes unstable through λ = −1, at the fast end. They are left out of
+/// ρ because a rigid-body mode (K and C singular, e.g. the car with its tires replaced by external
+/// ones) is a double, defective λ = 1 that rounding splits by about √ε ≈ 1e-8, past [`RHO_TOL`].
+const SLOW_MODE_RADIUS: f64 = 1e-6;
+
 /// Iteration bound of the 16x16 Schur decomposition (a converging one takes a few dozen).
 const SCHUR_MAX_ITERATIONS: usize = 10_000;
 
-/// Spectral radius of the one-step amplification matrix of eq. 8 at step `h` (∞ if singular).
+/// Spectral radius of the one-step amplification matrix of eq. 8 at step `h` (∞ if singular),
+/// over the modes that can go unstable (see [`SLOW_MODE_RADIUS`]).
 pub fn cfd_spectral_radius(mats: &Matrices, h: f64) -> f64 {
     let m_h2 = mats.m / (h * h);
     let c_2h = mats.c / (2.0 * h);
@@ -49,6 +57,7 @@ pub fn cfd_spectral_radius(mats: &Matrices, h: f64) -> f64 {
     schur
         .complex_eigenvalues()
         .iter()
+        .filter(|l| (*l - 1.0).norm() > SLOW_MODE_RADIUS)
         .map(|l| l.norm())
         .fold(0.0, f64::max)
 }
@@ -108,5 +117,17 @@ mod tests {
             // Just above the limit the recursion grows.
             assert!(cfd_spectral_radius(&oscillators(&omega, &[zeta; 8]), h * 1.001) > 1.0);
         }
+    }
+
+    /// A free mass (no spring, no damper: q_{n+1} = 2 q_n − q_{n−1}, a defective λ = 1) beside
+    /// an oscillator: the limit is the oscillator's 2/ω, not 0.
+    #[test]
+    fn rigid_body_mode_does_not_limit_the_step() {
+        let omega = [0.0, 10.0, 20.0, 50.0, 80.0, 60.0, 40.0, 30.0];
+        let h = cfd_max_step(&oscillators(
+            &omega,
+            &[0.0, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1],
+        ));
+        assert!((h - 2.0 / 80.0).abs() < 1e-9 * h, "{h}");
     }
 }
