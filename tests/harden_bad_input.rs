@@ -621,6 +621,27 @@ fn stepping_rows() -> Vec<Bad> {
                 (c.api.deserialize)(c.c, b.as_ptr(), b.len(), &mut null_mut())
             }
         ),
+        // Issue 7: one flipped exponent bit made solver.step 2.3e-13 s, and the next 0.01 s step
+        // ran 4e10 internal steps (minutes: the host froze). The blob passes the set checks.
+        bad!(
+            "DeSerializeFMUstate with solver.step = 2^-32 x 0.001 inside",
+            ERROR,
+            ["solver.step", ">= 0.000001"],
+            |c| {
+                let s = c.state();
+                let mut b = c.bytes(s);
+                c.free(s);
+                let i = fullcar::fmi2::FULLCAR_INFO
+                    .variables
+                    .iter()
+                    .position(|v| v.name == "solver.step")
+                    .unwrap();
+                let at = 24 + 8 * (7 + i);
+                let h = f64::from_le_bytes(b[at..at + 8].try_into().unwrap());
+                b[at..at + 8].copy_from_slice(&(h * 2f64.powi(-32)).to_le_bytes());
+                (c.api.deserialize)(c.c, b.as_ptr(), b.len(), &mut null_mut())
+            }
+        ),
         // Logging.
         bad!("unknown log category", ERROR, ["logNope"], |c| (c
             .api
@@ -856,6 +877,36 @@ fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
         assert_eq!(car.step(), fresh.step());
     }
     eprintln!("{rows} bad parameter values refused with the variable and value named");
+}
+
+/// Issue 7: a positive but absurdly small internal step is refused when set (with the allowed
+/// range), so no fmi2DoStep can turn into billions of internal steps; the smallest allowed works.
+#[test]
+fn internal_steps_below_a_microsecond_are_refused() {
+    let api = api();
+    let mut car = Car::new(api, "tiny", &[]);
+    // SAFETY: a live instance in initialization mode.
+    unsafe {
+        assert_eq!((api.setup_experiment)(car.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!((api.enter_init)(car.c), OK);
+        for h in [2.3e-13, 1e-9, 9.99e-7] {
+            let before = car.env.count();
+            assert_eq!(set1(&car, "solver.step", h), ERROR, "{h}");
+            let log = car.env.since(before);
+            assert!(
+                log.iter().any(|m| m.starts_with("3|")
+                    && m.contains("solver.step")
+                    && m.contains(&format!("{h}"))
+                    && m.contains(">= 0.000001")),
+                "{log:?}"
+            );
+            assert_eq!(car.real("solver.step"), 0.001);
+        }
+        assert_eq!(set1(&car, "solver.step", fullcar::solver::MIN_STEP), OK);
+        assert_eq!((api.exit_init)(car.c), OK);
+        assert_eq!((api.do_step)(car.c, 0.0, 1e-3, 1), OK);
+    }
+    car.t = 1e-3;
 }
 
 #[test]

@@ -268,13 +268,19 @@ impl std::fmt::Display for SolverError {
 
 impl std::error::Error for SolverError {}
 
-/// Checks that the step is finite and positive (common to all solvers).
+/// Smallest internal step (s): 1 µs resolves the fastest mode (13 Hz wheel hop) 76 000 times
+/// over and the Wk filter's 80 Hz band 12 500 times; below it a single communication step of 1 s
+/// would already take millions of internal steps, so a smaller value is a mistake (or a corrupted
+/// FMU state) that would freeze the host, not a finer result.
+pub const MIN_STEP: f64 = 1e-6;
+
+/// Checks that the step is finite and at least [`MIN_STEP`] (common to all solvers).
 pub(crate) fn validate_step(h: f64) -> Result<(), SolverError> {
-    if h.is_finite() && h > 0.0 {
+    if h.is_finite() && h >= MIN_STEP {
         Ok(())
     } else {
         Err(SolverError::new(format!(
-            "solver.step = {h} s is not allowed; it must be finite and > 0"
+            "solver.step = {h} s is not allowed; it must be finite and >= {MIN_STEP} s"
         )))
     }
 }
