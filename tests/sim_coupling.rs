@@ -231,3 +231,37 @@ fn lift_off_tires_on_class_g_never_pull_and_match_linear_while_on_the_ground() {
     assert!(tires_e.iter().all(|t| t.lift_off_count() == 0));
     assert_eq!(a_e_lin, a_e_nl);
 }
+
+/// The central-difference limit reported is the one of the matrices the FMU integrates: without
+/// the tire springs (about 13 Hz wheel hop) the wheels only have their suspension, so the limit
+/// grows, and a step between the two limits is accepted coupled and refused monolithic.
+#[test]
+fn cfd_limit_follows_the_coupling() {
+    use fullcar::solver::SolverKind;
+    let cfd = |h: f64| SimConfig {
+        solver: SolverKind::CentralDifference,
+        ..config(h, RoadClass::E)
+    };
+    let tires = Coupling {
+        seat: Port::Builtin,
+        tires: Port::External,
+    };
+    let seat = Coupling {
+        seat: Port::External,
+        tires: Port::Builtin,
+    };
+    let mono = Simulator::new(cfd(1e-3)).unwrap().cfd_max_step();
+    let free = Simulator::new_coupled(cfd(1e-3), tires)
+        .unwrap()
+        .cfd_max_step();
+    let seated = Simulator::new_coupled(cfd(1e-3), seat)
+        .unwrap()
+        .cfd_max_step();
+    assert!(free > 1.5 * mono, "{free} vs {mono}");
+    assert!(seated >= mono, "{seated} vs {mono}");
+    let between = 0.5 * (mono + free);
+    let refused = Simulator::new(cfd(between)).err().expect("above the limit");
+    assert!(refused.to_string().contains("stability limit"), "{refused}");
+    assert!(Simulator::new_coupled(cfd(between), tires).is_ok());
+    assert!(Simulator::new_coupled(cfd(free * 1.001), tires).is_err());
+}

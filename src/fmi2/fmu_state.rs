@@ -15,7 +15,7 @@ use crate::snapshot::take;
 pub struct SavedState<M: FmuModel> {
     /// FMI state at save time.
     pub state: State,
-    /// Host-set values and input derivatives.
+    /// Host-set values, input derivatives and which values the host set.
     pub values: Values,
     /// The model, if built.
     pub model: Option<M>,
@@ -66,6 +66,7 @@ pub fn serialize<M: FmuModel>(s: &SavedState<M>) -> Vec<u8> {
         }
     }
     f.extend_from_slice(s.values.all_derivatives());
+    f.extend((0..s.values.all().len()).map(|i| b(s.values.is_host_set(i))));
     if let Some(m) = &s.model {
         m.save(&mut f);
     }
@@ -149,7 +150,17 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
     }
     let ders = take(&mut input, M::info().variables.len(), "input derivatives").map_err(e)?;
     for (i, &d) in ders.iter().enumerate() {
+        if !d.is_finite() {
+            let name = values.variable(i).name;
+            return Err(bad(&format!(
+                "input derivative of {name} = {d} is not finite"
+            )));
+        }
         values.store_derivative(i, d);
+    }
+    let set = take(&mut input, M::info().variables.len(), "host-set flags").map_err(e)?;
+    for (i, &x) in set.iter().enumerate() {
+        values.mark_host_set(i, flag(x, "host-set flag")?);
     }
     let model = if has_model {
         let mut m = M::build(&values).map_err(|m| bad(&m))?;

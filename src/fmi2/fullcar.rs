@@ -169,7 +169,6 @@ impl FmuModel for FullCar {
             }
         }
         let strictly_positive = [
-            vr::SOLVER_STEP,
             vr::NEWMARK_BETA,
             vr::NEWMARK_GAMMA,
             vr::ROAD_WAVINESS,
@@ -272,10 +271,41 @@ impl FmuModel for FullCar {
         }
     }
 
+    fn check_input_derivative(values: &Values, var: &Variable) -> Result<(), String> {
+        let unused = |why: &str| {
+            Err(format!(
+                "{}: an input derivative would be ignored ({why}), so it is refused",
+                var.name
+            ))
+        };
+        let road_z = vr::ROAD_Z_FIRST..vr::ROAD_Z_FIRST + 4;
+        let tire_f = vr::TIRE_FORCE_FIRST..vr::TIRE_FORCE_FIRST + 4;
+        match var.vr {
+            vr::SPEED => unused("the speed is held over a communication step; set it at every communication point"),
+            r if road_z.contains(&r) && values.integer(vr::ROAD_SOURCE) != 0 => {
+                unused("road.source = 1: the built-in road is used; set road.source = 0 to drive the wheels from the road.z_* inputs")
+            }
+            vr::SEAT_FORCE if values.integer(vr::SEAT_COUPLING) == 0 => {
+                unused("seat.coupling = 0: the built-in seat is used")
+            }
+            r if tire_f.contains(&r) && values.integer(vr::TIRE_COUPLING) == 0 => {
+                unused("tire.coupling = 0: the built-in tires are used")
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// The external tire forces default to the static loads of the vehicle as parameterised, so
+    /// an unconnected external-tire car stays in equilibrium whatever its masses and geometry.
+    fn input_start(&self, r: u32) -> Option<f64> {
+        let i = r.checked_sub(vr::TIRE_FORCE_FIRST)? as usize;
+        (i < 4).then(|| self.sim.static_tire_loads()[i])
+    }
+
     fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let d = self.sim.output_derivatives();
         for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = output(&d, r).ok_or(r)?;
+            *o = output(&d, r).filter(|x| !x.is_nan()).ok_or(r)?;
         }
         Ok(())
     }
@@ -335,8 +365,8 @@ mod tests {
         );
     }
 
-    /// The tire force inputs start at the static loads, so an unconnected external-tire FullCar
-    /// stays in equilibrium.
+    /// The tire force inputs' declared starts are the default vehicle's static loads (for other
+    /// parameters the FMU uses theirs until the host sets the inputs: `input_start`).
     #[test]
     fn tire_force_starts_are_the_static_loads() {
         let f = crate::sim::static_tire_loads(&VehicleParams::default());

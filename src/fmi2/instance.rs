@@ -70,15 +70,43 @@ const TIME_TOLERANCE: f64 = 1e-8;
 impl<M: FmuModel> Instance<M> {
     /// Direct feedthrough: outputs read after new inputs reflect them (the Tire's force is an
     /// algebraic function of its inputs; issue 6). Applying inputs at the current time is
-    /// idempotent, so the next fmi2DoStep sees the same model.
+    /// idempotent, so the next fmi2DoStep sees the same model. In initialization mode the outputs
+    /// are those the model will start from: built from the parameters set so far, with the
+    /// inputs set so far, restarted at the start time (e.g. in equilibrium on an external road),
+    /// exactly as fmi2ExitInitializationMode does.
     fn apply_pending_inputs(&mut self) -> Result<(), String> {
-        if self.inputs_dirty && self.state == State::StepComplete {
-            if let Some(m) = self.model.as_mut() {
+        if !self.inputs_dirty {
+            return Ok(());
+        }
+        match self.state {
+            State::StepComplete => {
+                if let Some(m) = self.model.as_mut() {
+                    m.apply_inputs(&self.values)?;
+                    self.inputs_dirty = false;
+                }
+            }
+            State::InitializationMode => {
+                self.model()?;
+                let m = self.model.as_mut().expect("just built");
                 m.apply_inputs(&self.values)?;
+                m.reset_time(self.start_time);
                 self.inputs_dirty = false;
             }
+            _ => {}
         }
         Ok(())
+    }
+
+    /// Inputs the host has not set take the model's parameter-dependent value, if it has one.
+    fn follow_input_starts(values: &mut Values, m: &M) {
+        for i in 0..values.info().variables.len() {
+            let var = values.variable(i);
+            if var.causality == Causality::Input && !values.is_host_set(i) {
+                if let Some(x) = m.input_start(var.vr) {
+                    values.store(i, Value::Real(x));
+                }
+            }
+        }
     }
 
     /// A fresh instance in state Instantiated with the start values.
@@ -110,6 +138,7 @@ impl<M: FmuModel> Instance<M> {
     fn model(&mut self) -> Result<&M, String> {
         if self.model.is_none() {
             let m = M::build(&self.values)?;
+            Self::follow_input_starts(&mut self.values, &m);
             self.model = Some(m);
         }
         Ok(self.model.as_ref().expect("just built"))
@@ -185,7 +214,11 @@ impl<M: FmuModel> Component for Instance<M> {
     fn exit_initialization_mode(&mut self) -> Result<(), String> {
         let mut m = match self.model.take() {
             Some(m) => m,
-            None => M::build(&self.values)?,
+            None => {
+                let m = M::build(&self.values)?;
+                Self::follow_input_starts(&mut self.values, &m);
+                m
+            }
         };
         // Inputs first: the model starts in equilibrium on the road it is given at t0.
         if let Err(e) = m.apply_inputs(&self.values) {
@@ -244,17 +277,16 @@ impl<M: FmuModel> Component for Instance<M> {
         for (i, v) in checked {
             let var = self.values.variable(i);
             if var.causality == Causality::Parameter && !self.initialized() {
-                // The cached model (built for calculated parameters) no longer fits.
+                // The cached model (built for calculated parameters) no longer fits; the next
+                // read rebuilds it and applies the inputs again.
                 self.model = None;
-            } else if var.causality == Causality::Parameter {
-                // A tunable parameter: the model reads it with the inputs at the next step.
-                self.inputs_dirty = true;
-            } else {
+            } else if var.causality == Causality::Input {
                 // A new input value without a derivative is held (FMI 2.0 section 4.2.1).
                 self.values.store_derivative(i, 0.0);
-                self.inputs_dirty = true;
             }
-            self.values.store(i, v);
+            // A tunable parameter or an input: the model reads it at the next step or read.
+            self.inputs_dirty = true;
+            self.values.store_from_host(i, v);
         }
         Ok(())
     }
@@ -282,6 +314,9 @@ impl<M: FmuModel> Component for Instance<M> {
                 return Err(format!("{}: input derivative {d} is not finite", var.name));
             }
             checked.push((i, d));
+        }
+        for &(i, _) in &checked {
+            M::check_input_derivative(&self.values, self.values.variable(i))?;
         }
         for (i, d) in checked {
             self.values.store_derivative(i, d);
@@ -312,9 +347,16 @@ impl<M: FmuModel> Component for Instance<M> {
                 ));
             }
         }
+        self.apply_pending_inputs()?;
         let m = self.model()?;
-        m.real_derivatives(vrs, out)
-            .map_err(|vr| format!("value reference {vr} has no output derivative"))
+        m.real_derivatives(vrs, out).map_err(|vr| {
+            let name = M::info()
+                .variables
+                .iter()
+                .find(|v| v.vr == vr && v.ty == VarType::Real)
+                .map_or("?", |v| v.name);
+            format!("{name}: its time derivative is not known to the model")
+        })
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {

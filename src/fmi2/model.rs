@@ -39,6 +39,8 @@ pub struct Values {
     index: HashMap<(VarTypeKey, u32), usize>,
     values: Vec<Value>,
     derivatives: Vec<f64>,
+    /// Which values the host has set (the others may follow the parameters: [`FmuModel::input_start`]).
+    host_set: Vec<bool>,
 }
 
 type VarTypeKey = u8;
@@ -75,6 +77,7 @@ impl Values {
             index,
             values,
             derivatives: vec![0.0; info.variables.len()],
+            host_set: vec![false; info.variables.len()],
         }
     }
 
@@ -101,6 +104,22 @@ impl Values {
     /// Stores a value at table position `i` (already checked by the caller).
     pub fn store(&mut self, i: usize, v: Value) {
         self.values[i] = v;
+    }
+
+    /// Stores a value the host set at position `i` (it then no longer follows the parameters).
+    pub fn store_from_host(&mut self, i: usize, v: Value) {
+        self.values[i] = v;
+        self.host_set[i] = true;
+    }
+
+    /// Whether the host has set the value at position `i`.
+    pub fn is_host_set(&self, i: usize) -> bool {
+        self.host_set[i]
+    }
+
+    /// Marks (or unmarks) the value at position `i` as set by the host (restoring a saved state).
+    pub fn mark_host_set(&mut self, i: usize, set: bool) {
+        self.host_set[i] = set;
     }
 
     /// Input derivative at table position `i`.
@@ -228,7 +247,24 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         None
     }
 
-    /// First time derivatives of Real outputs, in the order of `vrs`; `None` for a non-output.
+    /// Whether input `var` uses a first time derivative with the parameters in `values` (FMI 2.0
+    /// section 4.2.1: canInterpolateInputs). An input whose derivative would be ignored (held by
+    /// design, or an input the configuration does not read) is refused with the reason, so a host
+    /// does not believe it interpolates what the model holds.
+    fn check_input_derivative(values: &Values, var: &Variable) -> Result<(), String> {
+        let _ = (values, var);
+        Ok(())
+    }
+
+    /// A parameter-dependent value for an input the host has not set (a declared start is a
+    /// constant): the value the model assumes instead, or `None` to keep the declared start.
+    fn input_start(&self, vr: u32) -> Option<f64> {
+        let _ = vr;
+        None
+    }
+
+    /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one
+    /// whose derivative the model does not know.
     fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;
 }
 

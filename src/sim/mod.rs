@@ -147,8 +147,15 @@ impl Simulator {
         }
         let mats = Matrices::assemble(&cfg.vehicle);
         let modes = Modes::compute(&mats);
-        let (solver, coupled) = if coupling.is_builtin() {
-            (Solver::new(cfg.solver, &mats, cfg.step).map_err(err)?, None)
+        // The stability limit of the matrices actually integrated: with external tires or seat the
+        // removed springs no longer bound the step (the companions' own limits are theirs).
+        let (solver, coupled, cfd_limit) = if coupling.is_builtin() {
+            let limit = cfd_max_step(&mats);
+            (
+                Solver::new(cfg.solver, &mats, cfg.step).map_err(err)?,
+                None,
+                limit,
+            )
         } else {
             let (cm, seat_in) = coupling::coupled_matrices(&cfg.vehicle, coupling);
             let seat_solver = match coupling.seat {
@@ -170,7 +177,7 @@ impl Simulator {
                 kin: crate::solver::Kinematics::default(),
             };
             let solver = Solver::new(cfg.solver, &cm, cfg.step).map_err(err)?;
-            (solver, Some(Box::new(c)))
+            (solver, Some(Box::new(c)), cfd_max_step(&cm))
         };
         let road = match &cfg.road {
             RoadSource::External => None,
@@ -182,7 +189,7 @@ impl Simulator {
             .filter(|_| coupling.seat == Port::Builtin);
         let mut sim = Self {
             natural_frequencies: modes.natural_frequencies_hz,
-            cfd_max_step: cfd_max_step(&mats),
+            cfd_max_step: cfd_limit,
             mats,
             solver,
             road,
@@ -419,10 +426,20 @@ impl Simulator {
 
     /// The dynamic tire forces (external force minus static load, N) applied at the current grid
     /// point when the tires are external.
-    pub(crate) fn applied_tire_forces(&self) -> Option<Vec4> {
+    pub(crate) fn applied_tire_forces(&self, t: f64) -> Option<Vec4> {
         let c = self.coupled.as_ref()?;
-        (c.coupling.tires == Port::External)
-            .then(|| c.forces.tire_sample(self.grid_time(), &c.f_static).z)
+        (c.coupling.tires == Port::External).then(|| c.forces.tire_sample(t, &c.f_static).z)
+    }
+
+    /// Rates of the external tire forces (their input derivatives), with external tires.
+    pub(crate) fn applied_tire_force_rates(&self) -> Option<Vec4> {
+        let c = self.coupled.as_ref()?;
+        (c.coupling.tires == Port::External).then_some(c.forces.tires_rate)
+    }
+
+    /// Whether the road heights come from [`Simulator::set_road_inputs`].
+    pub(crate) fn road_is_external(&self) -> bool {
+        self.road.is_none()
     }
 
     /// Mount-point row e_s (z_mount = e_s · q), when the seat is external.

@@ -122,7 +122,7 @@ impl Outputs {
             out.wheel_v[w] = qd[wi];
             out.road_v[w] = road.zdot[w];
         }
-        if let Some(f) = sim.applied_tire_forces() {
+        if let Some(f) = sim.applied_tire_forces(sim.grid_time() + r) {
             out.tire_force = f.into();
         }
         let mount = sim.seat_mount_row();
@@ -147,34 +147,72 @@ impl Outputs {
         out
     }
 
-    /// d/dt of the outputs where the model knows it; zero elsewhere.
+    /// d/dt of the outputs where the model knows it, NaN where it does not (the FMU refuses those
+    /// in fmi2GetRealOutputDerivatives rather than report a made-up 0).
+    ///
+    /// Known: every displacement and velocity (their rates are the next Taylor term), the
+    /// suspension deflections (a fixed combination of q̇) and, where the road's own model between
+    /// samples is linear (external road inputs, ż constant over a step), the road rates' and the
+    /// tire forces' rates kt (żr − żw) + ct (0 − z̈w). With external tires the tire force is the
+    /// input, whose rate is the input derivative. Unknown: accelerations (they would need the
+    /// jerk) and, on the built-in road, whose heights are a cubic spline of the distance, the
+    /// road's second derivative.
     pub(super) fn derivatives(sim: &Simulator) -> Self {
         let now = sim.outputs();
         let road = sim.road_sample();
+        let r = (sim.time() - sim.grid_time()).max(0.0);
+        let k = sim.kinematics();
+        let qd: Vec8 = k.qd + k.qdd * r;
+        let qdd = k.qdd;
+        let p = &sim.config().vehicle;
+        let (_, _, kt, ct) = corner_constants(p);
+        let external_road = sim.road_is_external();
+        let unknown = f64::NAN;
         let mut d = Self {
             seat_z: now.seat_v,
             seat_v: now.seat_a,
+            seat_a: unknown,
             body_z: now.body_v,
             body_v: now.body_a,
+            body_a: unknown,
             pitch: now.pitch_rate,
             pitch_rate: now.pitch_acc,
+            pitch_acc: unknown,
             roll: now.roll_rate,
             roll_rate: now.roll_acc,
-            ..Self::default()
+            roll_acc: unknown,
+            wheel_z: [unknown; 4],
+            road_z: [unknown; 4],
+            suspension_deflection: [unknown; 4],
+            tire_force: [unknown; 4],
+            comfort_a_w: unknown,
+            comfort_aw: unknown,
+            comfort_mtvv: unknown,
+            comfort_vdv: unknown,
+            comfort_crest_factor: unknown,
+            comfort_a8: unknown,
+            comfort_aren: unknown,
+            comfort_vdvr: unknown,
+            seat_mount_z: now.seat_mount_v,
+            seat_mount_v: now.seat_mount_a,
+            seat_mount_a: unknown,
+            wheel_v: [unknown; 4],
+            road_v: [unknown; 4],
         };
-        let qd =
-            sim.kinematics().qd + sim.kinematics().qdd * (sim.time() - sim.grid_time()).max(0.0);
-        for w in 0..4 {
-            d.wheel_z[w] = qd[Dof::WheelFr as usize + w];
+        for (w, &(x, y)) in wheel_positions(p).iter().enumerate() {
+            let wi = Dof::WheelFr as usize + w;
+            d.wheel_z[w] = qd[wi];
+            d.wheel_v[w] = qdd[wi];
             d.road_z[w] = road.zdot[w];
-            d.wheel_v[w] = now_qdd(sim)[Dof::WheelFr as usize + w];
+            d.suspension_deflection[w] = body_point(x, y).dot(&qd) - qd[wi];
+            if external_road {
+                d.road_v[w] = 0.0;
+                d.tire_force[w] = kt[w] * (road.zdot[w] - qd[wi]) - ct[w] * qdd[wi];
+            }
         }
-        d.seat_mount_z = now.seat_mount_v;
-        d.seat_mount_v = now.seat_mount_a;
+        if let Some(rate) = sim.applied_tire_force_rates() {
+            d.tire_force = rate.into();
+        }
         d
     }
-}
-
-fn now_qdd(sim: &Simulator) -> Vec8 {
-    sim.kinematics().qdd
 }
