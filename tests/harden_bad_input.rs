@@ -116,6 +116,28 @@ impl Car {
         assert_eq!(unsafe { (self.api.free_state)(self.c, &mut s) }, OK);
     }
 
+    /// Deserializes a blob of the current state with variable `name`'s stored value patched (a
+    /// corrupted or hand-made blob); returns the status.
+    ///
+    /// # Safety
+    /// A live instance (the Car guarantees it).
+    unsafe fn deserialize_patched(&self, name: &str, patch: impl Fn(f64) -> f64) -> c_int {
+        let s = self.state();
+        let mut b = self.bytes(s);
+        self.free(s);
+        let i = fullcar::fmi2::FULLCAR_INFO
+            .variables
+            .iter()
+            .position(|v| v.name == name)
+            .unwrap();
+        // Layout (fmu_state.rs): 24-byte header, 7 header values, then the variables in order.
+        let at = 24 + 8 * (7 + i);
+        let x = f64::from_le_bytes(b[at..at + 8].try_into().unwrap());
+        b[at..at + 8].copy_from_slice(&patch(x).to_le_bytes());
+        // SAFETY: a live instance; the blob and the out slot outlive the call.
+        unsafe { (self.api.deserialize)(self.c, b.as_ptr(), b.len(), &mut null_mut()) }
+    }
+
     fn bytes(&self, s: St) -> Vec<u8> {
         let mut n = 0;
         // SAFETY: a live state, then a buffer of the size asked for.
@@ -607,19 +629,7 @@ fn stepping_rows() -> Vec<Bad> {
             "DeSerializeFMUstate with speed = NaN inside",
             ERROR,
             ["speed", "NaN"],
-            |c| {
-                let s = c.state();
-                let mut b = c.bytes(s);
-                c.free(s);
-                let i = fullcar::fmi2::FULLCAR_INFO
-                    .variables
-                    .iter()
-                    .position(|v| v.name == "speed")
-                    .unwrap();
-                let at = 24 + 8 * (7 + i);
-                b[at..at + 8].copy_from_slice(&f64::NAN.to_le_bytes());
-                (c.api.deserialize)(c.c, b.as_ptr(), b.len(), &mut null_mut())
-            }
+            |c| c.deserialize_patched("speed", |_| f64::NAN)
         ),
         // Issue 7: one flipped exponent bit made solver.step 2.3e-13 s, and the next 0.01 s step
         // ran 4e10 internal steps (minutes: the host froze). The blob passes the set checks.
@@ -627,20 +637,7 @@ fn stepping_rows() -> Vec<Bad> {
             "DeSerializeFMUstate with solver.step = 2^-32 x 0.001 inside",
             ERROR,
             ["solver.step", ">= 0.000001"],
-            |c| {
-                let s = c.state();
-                let mut b = c.bytes(s);
-                c.free(s);
-                let i = fullcar::fmi2::FULLCAR_INFO
-                    .variables
-                    .iter()
-                    .position(|v| v.name == "solver.step")
-                    .unwrap();
-                let at = 24 + 8 * (7 + i);
-                let h = f64::from_le_bytes(b[at..at + 8].try_into().unwrap());
-                b[at..at + 8].copy_from_slice(&(h * 2f64.powi(-32)).to_le_bytes());
-                (c.api.deserialize)(c.c, b.as_ptr(), b.len(), &mut null_mut())
-            }
+            |c| c.deserialize_patched("solver.step", |h| h * 2f64.powi(-32))
         ),
         // Logging.
         bad!("unknown log category", ERROR, ["logNope"], |c| (c
