@@ -14,8 +14,8 @@ fn names(pattern: &str) -> Vec<Vr> {
 }
 
 /// In Initialization Mode the outputs are those the FMU will start from: on an external road set
-/// 2 cm high the car sits 2 cm higher (K q = Kr zr is a rigid lift for a uniform road), before and
-/// after fmi2ExitInitializationMode alike.
+/// to a warped surface the car sits in the static equilibrium K q = Kr zr of the parameters set so
+/// far (a stiffness set afterwards moves it), before and after fmi2ExitInitializationMode alike.
 #[test]
 fn initialization_mode_outputs_reflect_the_inputs_set_so_far() {
     let fmi = Fmi::load();
@@ -23,23 +23,54 @@ fn initialization_mode_outputs_reflect_the_inputs_set_so_far() {
     assert_eq!(i.set_integer(&[vr("road.source")], &[0]), OK);
     assert_eq!(i.setup(0.0, None), OK);
     assert_eq!(i.enter(), OK);
-    assert_eq!(i.set_real(&names("road.z_XX"), &[0.02; 4]), OK);
+    let road = [0.02, 0.01, 0.0, 0.005];
+    assert_eq!(i.set_real(&names("road.z_XX"), &road), OK);
     let watch = [
         names("wheel_XX.road_z"),
         names("wheel_XX.z"),
-        vec![vr("body.z"), vr("seat.z")],
+        vec![
+            vr("body.z"),
+            vr("body.pitch"),
+            vr("body.roll"),
+            vr("seat.z"),
+        ],
     ]
     .concat();
-    let before = i.get_real(&watch).unwrap();
-    for (k, x) in before.iter().enumerate() {
-        assert!((x - 0.02).abs() < 1e-12, "output {k}: {x}");
+    let soft = i.get_real(&watch).unwrap();
+    assert_eq!(soft[..4], road);
+    // Warped: the body pitches and rolls; the wheels sit between road and body.
+    assert!(soft[9].abs() > 1e-4 && soft[10].abs() > 1e-4, "{soft:?}");
+    for w in 0..4 {
+        assert!(soft[4 + w] != 0.0 && soft[4 + w] != road[w], "{soft:?}");
     }
-    // A parameter set later rebuilds the model; the inputs still apply.
-    assert_eq!(i.set_real(&[vr("body.m")], &[1500.0]), OK);
-    assert!((i.get_real(&[vr("body.z")]).unwrap()[0] - 0.02).abs() < 1e-12);
+    // A parameter set later rebuilds the model; the inputs still apply, in the new equilibrium.
+    assert_eq!(i.set_real(&[vr("front.k_susp")], &[200000.0]), OK);
+    let stiff = i.get_real(&watch).unwrap();
+    assert_eq!(stiff[..4], road);
+    assert!((stiff[10] - soft[10]).abs() > 1e-4, "{soft:?} vs {stiff:?}");
     assert_eq!(i.exit(), OK);
-    let after = i.get_real(&watch).unwrap();
-    assert_eq!(before, after);
+    assert_eq!(stiff, i.get_real(&watch).unwrap());
+}
+
+/// Parameters and inputs stay readable in Initialization Mode while the values set so far do not
+/// form a valid model yet (here Newmark gamma = 0.6 before beta is raised to match it); only the
+/// computed values report why they cannot be computed.
+#[test]
+fn parameters_stay_readable_while_the_model_is_incomplete() {
+    let fmi = Fmi::load();
+    let i = fmi.instantiate("partial");
+    assert_eq!(i.setup(0.0, None), OK);
+    assert_eq!(i.enter(), OK);
+    assert_eq!(i.set_real(&[vr("newmark.gamma")], &[0.6]), OK);
+    assert_eq!(
+        i.get_real(&[vr("newmark.gamma"), vr("speed")]).unwrap(),
+        [0.6, 10.0]
+    );
+    assert_eq!(i.get_real(&[vr("seat.z")]), Err(ERROR));
+    assert!(i.last_error().contains("seat.z"), "{}", i.last_error());
+    assert_eq!(i.set_real(&[vr("newmark.beta")], &[0.31]), OK);
+    assert!(i.get_real(&[vr("seat.z")]).is_ok(), "{}", i.last_error());
+    assert_eq!(i.exit(), OK);
 }
 
 /// With external tires an unconnected car stays where it is: the tire force inputs it has not been
@@ -102,13 +133,16 @@ fn external_tire_forces_default_to_the_static_loads_of_the_parameters_set() {
     assert_eq!(j.get_real(&[vr("wheel_fr.f_z")]).unwrap()[0], 5000.0);
 }
 
-/// Input derivatives the configuration would ignore are refused with the reason; those it uses
-/// are accepted.
+/// Input derivatives the configuration would ignore are not stored, and the host is told why with
+/// fmi2Warning (the computation goes on); those it uses are accepted. The ignored ones change
+/// nothing: the next step equals one without them.
 #[test]
-fn input_derivatives_are_accepted_only_where_they_are_used() {
+fn input_derivatives_are_used_or_ignored_with_a_warning() {
     let fmi = Fmi::load();
     let builtin = fmi.instantiate("builtin");
+    let reference = fmi.instantiate("reference");
     builtin.init();
+    reference.init();
     for (name, why) in [
         ("speed", "held"),
         ("road.z_fr", "road.source = 1"),
@@ -117,13 +151,21 @@ fn input_derivatives_are_accepted_only_where_they_are_used() {
     ] {
         assert_eq!(
             builtin.set_input_derivatives(&[vr(name)], &[1], &[0.1]),
-            ERROR,
+            WARNING,
             "{name}"
         );
-        let e = builtin.last_error();
-        assert!(e.contains(name) && e.contains(why), "{e}");
+        let w = builtin.last_warning();
+        assert!(
+            w.contains(name) && w.contains(why) && w.contains("ignored"),
+            "{w}"
+        );
     }
-    assert_eq!(builtin.do_step(0.0, 0.01), OK, "refusals leave it usable");
+    assert_eq!(builtin.do_step(0.0, 0.5), OK);
+    assert_eq!(reference.do_step(0.0, 0.5), OK);
+    assert_eq!(
+        builtin.get_real(&outputs()).unwrap(),
+        reference.get_real(&outputs()).unwrap()
+    );
 
     let coupled = fmi.instantiate("coupled");
     assert_eq!(
@@ -143,14 +185,14 @@ fn input_derivatives_are_accepted_only_where_they_are_used() {
     assert_eq!(
         coupled.set_input_derivatives(&used, &vec![1; used.len()], &vec![0.1; used.len()]),
         OK,
-        "{}",
-        coupled.last_error()
+        "{:?}",
+        coupled.messages()
     );
 }
 
 /// fmi2GetRealOutputDerivatives gives the rates the model knows, and each agrees with the
-/// output's own change over a short step; an output whose rate it does not know is refused,
-/// naming it, instead of answered with 0.
+/// output's own change over a short step; for an output whose rate it does not know it says so
+/// (fmi2Warning naming it) rather than pass off 0 as a rate.
 #[test]
 fn output_derivatives_are_the_known_rates_and_only_those() {
     let fmi = Fmi::load();
@@ -189,6 +231,8 @@ fn output_derivatives_are_the_known_rates_and_only_those() {
             known[k]
         );
     }
+    // Rates it does not know come as 0 with fmi2Warning naming them; the known ones asked in the
+    // same call are still given.
     for name in [
         "seat.a",
         "body.a",
@@ -196,13 +240,15 @@ fn output_derivatives_are_the_known_rates_and_only_those() {
         "comfort.aw",
         "wheel_fl.road_v",
     ] {
-        assert_eq!(
-            i.output_derivatives(&[vr(name)], &[1]),
-            Err(ERROR),
-            "{name}"
+        let (s, v) = i.output_derivatives_status(&[vr(name), vr("seat.z")], &[1, 1]);
+        assert_eq!(s, WARNING, "{name}");
+        assert_eq!(v[0], 0.0);
+        assert_eq!(v[1], i.get_real(&[vr("seat.v")]).unwrap()[0]);
+        let w = i.last_warning();
+        assert!(
+            w.contains(name) && w.contains("not known") && !w.contains("seat.z"),
+            "{w}"
         );
-        let e = i.last_error();
-        assert!(e.contains(name) && e.contains("not known"), "{e}");
     }
 }
 
@@ -236,4 +282,35 @@ fn tire_force_rate_on_an_external_road() {
             WHEELS[w]
         );
     }
+}
+
+/// Which inputs the host set travels with the FMU state: restored (here after serializing, into a
+/// second instance) a set tire force stays set and an unset one keeps following the parameters.
+/// A state of the older layout is refused by name.
+#[test]
+fn host_set_inputs_survive_state_round_trips() {
+    let fmi = Fmi::load();
+    let a = fmi.instantiate("a");
+    let b = fmi.instantiate("b");
+    for i in [&a, &b] {
+        assert_eq!(i.set_integer(&[vr("tire.coupling")], &[1]), OK);
+        assert_eq!(i.setup(0.0, None), OK);
+        assert_eq!(i.enter(), OK);
+    }
+    assert_eq!(a.set_real(&[vr("wheel_fr.f_z")], &[5000.0]), OK);
+    let s = a.get_state();
+    let bytes = a.serialize(s);
+    a.free_state(s);
+    let t = b.deserialize(&bytes).unwrap();
+    assert_eq!(b.set_state(t), OK);
+    b.free_state(t);
+    assert_eq!(b.set_real(&[vr("body.m")], &[1800.0]), OK);
+    let f = b.get_real(&names("wheel_XX.f_z")).unwrap();
+    let f_static = b.get_real(&names("tire_XX.f_static")).unwrap();
+    assert_eq!(f[0], 5000.0);
+    assert_eq!(f[1..], f_static[1..]);
+    let mut old = bytes.clone();
+    old[..8].copy_from_slice(b"FMI2STAT");
+    assert_eq!(b.deserialize(&old).err(), Some(ERROR));
+    assert!(b.last_error().contains("layout 1"), "{}", b.last_error());
 }

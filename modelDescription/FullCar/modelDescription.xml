@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{c957882e-2725-c943-5856-5beaf5f8e73e}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{8813c5b9-80a2-5fe1-d77f-60fec7f8f4dc}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -228,19 +228,19 @@
       <Real unit="N" start="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="wheel_fr.f_z" valueReference="71" description="Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_fr.f_z" valueReference="71" description="Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1). Start: the default vehicle&apos;s static load; until set, the FMU uses tire_fr.f_static of the parameters set" causality="input" variability="continuous">
       <Real unit="N" start="10215.190084"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="wheel_fl.f_z" valueReference="72" description="Total vertical tire force on the front-left wheel (tire.coupling = 1)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_fl.f_z" valueReference="72" description="Total vertical tire force on the front-left wheel (tire.coupling = 1); until set, tire_fl.f_static" causality="input" variability="continuous">
       <Real unit="N" start="10515.012343"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="wheel_rr.f_z" valueReference="73" description="Total vertical tire force on the rear-right wheel (tire.coupling = 1)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_rr.f_z" valueReference="73" description="Total vertical tire force on the rear-right wheel (tire.coupling = 1); until set, tire_rr.f_static" causality="input" variability="continuous">
       <Real unit="N" start="8054.598866"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="wheel_rl.f_z" valueReference="74" description="Total vertical tire force on the rear-left wheel (tire.coupling = 1)" causality="input" variability="continuous">
+    <ScalarVariable name="wheel_rl.f_z" valueReference="74" description="Total vertical tire force on the rear-left wheel (tire.coupling = 1); until set, tire_rl.f_static" causality="input" variability="continuous">
       <Real unit="N" start="8245.109107"/>
     </ScalarVariable>
     <!-- index 47 -->
@@ -464,7 +464,7 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="solver.cfd_max_step" valueReference="210" description="Stability limit of central differences, 2 / omega_max (paper eq. 8)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="solver.cfd_max_step" valueReference="210" description="Stability limit of central differences (paper eq. 8, damping included) for the equations integrated: without the springs of an external seat or tires when coupled" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 103 -->
@@ -590,7 +590,7 @@
       <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 40 41"/>
       <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>

@@ -128,6 +128,30 @@ fn guard(c: fmi2Component, func: Func, body: impl FnOnce(&mut Handle) -> Res) ->
     }
 }
 
+/// [`guard`] for functions that may succeed with a warning (`Ok(Some(reason))`): the reason is
+/// logged and fmi2Warning returned (FMI 2.0 section 2.1.3: the computation can go on).
+fn guard_warn(
+    c: fmi2Component,
+    func: Func,
+    body: impl FnOnce(&mut Handle) -> Result<Option<String>, String>,
+) -> fmi2Status {
+    let mut warned = false;
+    let status = guard(c, func, |h| {
+        if let Some(w) = body(h)? {
+            h.inner
+                .logger()
+                .status(FMI2_WARNING, &format!("fmi2{func:?}: {w}"));
+            warned = true;
+        }
+        Ok(())
+    });
+    if status == FMI2_OK && warned {
+        FMI2_WARNING
+    } else {
+        status
+    }
+}
+
 /// `"default"`.
 #[no_mangle]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
@@ -731,7 +755,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     order: *const fmi2Integer,
     value: *const fmi2Real,
 ) -> fmi2Status {
-    guard(c, Func::SetRealInputDerivatives, |h| {
+    guard_warn(c, Func::SetRealInputDerivatives, |h| {
         capability(
             h,
             h.inner.info().capabilities.can_interpolate_inputs,
@@ -761,7 +785,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     order: *const fmi2Integer,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(c, Func::GetRealOutputDerivatives, |h| {
+    guard_warn(c, Func::GetRealOutputDerivatives, |h| {
         // SAFETY: nvr elements each by the FMI contract.
         let (vrs, ord, out) = unsafe {
             (

@@ -29,7 +29,10 @@ pub struct SavedState<M: FmuModel> {
     pub inputs_dirty: bool,
 }
 
-const MAGIC: &[u8; 8] = b"FMI2STAT";
+/// Format tag; the last byte is the layout version (2: with the host-set flags).
+const MAGIC: &[u8; 8] = b"FMI2STA2";
+/// The first layout (no host-set flags), refused by name.
+const MAGIC_V1: &[u8; 8] = b"FMI2STAT";
 
 fn guid_hash<M: FmuModel>() -> u64 {
     fnv1a(0xcbf2_9ce4_8422_2325, M::info().guid().as_bytes())
@@ -91,6 +94,11 @@ fn flag(x: f64, what: &str) -> Result<bool, String> {
 /// Parses the byte form written by [`serialize`] for the same model interface.
 pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
     let bad = |m: &str| format!("serialized FMU state rejected: {m}");
+    if bytes.len() >= 8 && &bytes[..8] == MAGIC_V1 {
+        return Err(bad(
+            "it is in layout 1 of an older version of this FMU; this version reads layout 2",
+        ));
+    }
     if bytes.len() < 24 || &bytes[..8] != MAGIC {
         return Err(bad("not an FMU state of this library"));
     }

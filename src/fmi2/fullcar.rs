@@ -271,28 +271,23 @@ impl FmuModel for FullCar {
         }
     }
 
-    fn check_input_derivative(values: &Values, var: &Variable) -> Result<(), String> {
-        let unused = |why: &str| {
-            Err(format!(
-                "{}: an input derivative would be ignored ({why}), so it is refused",
-                var.name
-            ))
-        };
+    fn input_derivative_ignored(values: &Values, var: &Variable) -> Option<String> {
         let road_z = vr::ROAD_Z_FIRST..vr::ROAD_Z_FIRST + 4;
         let tire_f = vr::TIRE_FORCE_FIRST..vr::TIRE_FORCE_FIRST + 4;
-        match var.vr {
-            vr::SPEED => unused("the speed is held over a communication step; set it at every communication point"),
+        let why = match var.vr {
+            vr::SPEED => "the speed is held over a communication step; set it at every communication point",
             r if road_z.contains(&r) && values.integer(vr::ROAD_SOURCE) != 0 => {
-                unused("road.source = 1: the built-in road is used; set road.source = 0 to drive the wheels from the road.z_* inputs")
+                "road.source = 1: the built-in road is used; set road.source = 0 to drive the wheels from the road.z_* inputs"
             }
             vr::SEAT_FORCE if values.integer(vr::SEAT_COUPLING) == 0 => {
-                unused("seat.coupling = 0: the built-in seat is used")
+                "seat.coupling = 0: the built-in seat is used"
             }
             r if tire_f.contains(&r) && values.integer(vr::TIRE_COUPLING) == 0 => {
-                unused("tire.coupling = 0: the built-in tires are used")
+                "tire.coupling = 0: the built-in tires are used"
             }
-            _ => Ok(()),
-        }
+            _ => return None,
+        };
+        Some(format!("{}: input derivative ignored ({why})", var.name))
     }
 
     /// The external tire forces default to the static loads of the vehicle as parameterised, so
@@ -384,6 +379,14 @@ mod tests {
             };
             assert!((x - f[w]).abs() < 1e-5, "{name}: {x} vs {}", f[w]);
         }
+    }
+
+    /// The table's lower bound of solver.step is the library's (the table is plain data for
+    /// build.rs, so it repeats the number).
+    #[test]
+    fn solver_step_minimum_is_the_librarys() {
+        let v = FULLCAR_INFO.variable("solver.step").unwrap();
+        assert_eq!(v.min, Some(crate::solver::MIN_STEP));
     }
 
     #[test]

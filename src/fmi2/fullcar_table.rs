@@ -66,6 +66,14 @@ pub const FULLCAR_VEHICLE_NAMES: &[&str] = &[
 
 const P: Option<f64> = Some(0.0);
 
+/// What solver.cfd_max_step depends on: the vehicle and which elements the couplings remove.
+pub const CFD_LIMIT_DEPS: &[&str] = &[
+    "seat.m", "seat.k", "seat.c", "seat.x", "seat.y", "body.m", "body.I_pitch", "body.I_roll",
+    "geometry.lf", "geometry.lr", "geometry.bl", "geometry.br", "wheel.m", "front.k_susp",
+    "front.c_susp", "rear.k_susp", "rear.c_susp", "front.k_tire", "front.c_tire", "rear.k_tire",
+    "rear.c_tire", "seat.coupling", "tire.coupling",
+];
+
 /// Units used by the FullCar variables (exponents of kg, m, s, A, K, mol, cd, rad).
 pub const FULLCAR_UNITS: &[UnitDef] = &[
     UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
@@ -144,10 +152,10 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     int_param("seat.coupling", vr::SEAT_COUPLING, 0, 0, 1, "Seat: 0 built-in (paper eq. 6), 1 external (the seat DoF is dropped; seat_mount.* ports; seat and comfort outputs are 0)"),
     int_param("tire.coupling", vr::TIRE_COUPLING, 0, 0, 1, "Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)"),
     real_input("seat_mount.f_z", vr::SEAT_FORCE, 0.0, "N", None, "Force of the external seat on the body at the seat mount point, positive up (seat.coupling = 1)"),
-    real_input("wheel_fr.f_z", vr::TIRE_FORCE_FIRST, 10215.190084, "N", None, "Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1)"),
-    real_input("wheel_fl.f_z", vr::TIRE_FORCE_FIRST + 1, 10515.012343, "N", None, "Total vertical tire force on the front-left wheel (tire.coupling = 1)"),
-    real_input("wheel_rr.f_z", vr::TIRE_FORCE_FIRST + 2, 8054.598866, "N", None, "Total vertical tire force on the rear-right wheel (tire.coupling = 1)"),
-    real_input("wheel_rl.f_z", vr::TIRE_FORCE_FIRST + 3, 8245.109107, "N", None, "Total vertical tire force on the rear-left wheel (tire.coupling = 1)"),
+    real_input("wheel_fr.f_z", vr::TIRE_FORCE_FIRST, 10215.190084, "N", None, "Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1). Start: the default vehicle's static load; until set, the FMU uses tire_fr.f_static of the parameters set"),
+    real_input("wheel_fl.f_z", vr::TIRE_FORCE_FIRST + 1, 10515.012343, "N", None, "Total vertical tire force on the front-left wheel (tire.coupling = 1); until set, tire_fl.f_static"),
+    real_input("wheel_rr.f_z", vr::TIRE_FORCE_FIRST + 2, 8054.598866, "N", None, "Total vertical tire force on the rear-right wheel (tire.coupling = 1); until set, tire_rr.f_static"),
+    real_input("wheel_rl.f_z", vr::TIRE_FORCE_FIRST + 3, 8245.109107, "N", None, "Total vertical tire force on the rear-left wheel (tire.coupling = 1); until set, tire_rl.f_static"),
     // Outputs (value reference OUTPUT_FIRST + position).
     real_output("seat.z", 100, "m", "Seat vertical displacement (q1)"),
     real_output("seat.v", 101, "m/s", "Seat vertical velocity"),
@@ -206,7 +214,7 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_calculated("modal.f6", 205, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 6"),
     real_calculated("modal.f7", 206, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 7"),
     real_calculated("modal.f8", 207, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 8 (highest)"),
-    real_calculated("solver.cfd_max_step", vr::CFD_MAX_STEP, "s", FULLCAR_VEHICLE_NAMES, "Stability limit of central differences, 2 / omega_max (paper eq. 8)"),
+    real_calculated("solver.cfd_max_step", vr::CFD_MAX_STEP, "s", CFD_LIMIT_DEPS, "Stability limit of central differences (paper eq. 8, damping included) for the equations integrated: without the springs of an external seat or tires when coupled"),
     real_calculated("tire_fr.f_static", vr::F_STATIC_FIRST, "N", FULLCAR_VEHICLE_NAMES, "Static front-right tire load from the weight distribution (the Tire preload)"),
     real_calculated("tire_fl.f_static", vr::F_STATIC_FIRST + 1, "N", FULLCAR_VEHICLE_NAMES, "Static front-left tire load"),
     real_calculated("tire_rr.f_static", vr::F_STATIC_FIRST + 2, "N", FULLCAR_VEHICLE_NAMES, "Static rear-right tire load"),

@@ -29,18 +29,20 @@ pub trait Component: Send {
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
     fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String>;
+    /// `Ok(Some(warning))`: done, but some derivatives are ignored (the reason).
     fn set_real_input_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> Result<(), String>;
+    ) -> Result<Option<String>, String>;
+    /// `Ok(Some(warning))`: done, but some rates are unknown to the model (given as 0).
     fn get_real_output_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],
         out: &mut [f64],
-    ) -> Result<(), String>;
+    ) -> Result<Option<String>, String>;
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
     fn last_successful_time(&self) -> f64;
     fn save(&self) -> Box<dyn Any + Send>;
@@ -152,8 +154,18 @@ impl<M: FmuModel> Instance<M> {
         let i = self.position(ty, vr)?;
         let var = self.values.variable(i);
         match var.causality {
+            Causality::Input if self.model.is_none() && !self.values.is_host_set(i) => {
+                // An unset input may follow the parameters (FmuModel::input_start): building the
+                // model tells; if the values set so far do not build, the declared start stands.
+                let _ = self.model();
+                Ok(self.values.at(i).clone())
+            }
             Causality::Parameter | Causality::Input => Ok(self.values.at(i).clone()),
             Causality::Output | Causality::CalculatedParameter => {
+                // Only what the model computes needs it built (parameters and inputs stay
+                // readable while the values set so far do not yet form a valid model).
+                self.apply_pending_inputs()
+                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
                 let m = self
                     .model()
                     .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
@@ -248,12 +260,10 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
-        self.apply_pending_inputs()?;
         vrs.iter().map(|&vr| self.read(ty, vr)).collect()
     }
 
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        self.apply_pending_inputs()?;
         for (o, &vr) in out.iter_mut().zip(vrs) {
             match self.read(VarType::Real, vr)? {
                 Value::Real(x) => *o = x,
@@ -296,7 +306,7 @@ impl<M: FmuModel> Component for Instance<M> {
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> Result<(), String> {
+    ) -> Result<Option<String>, String> {
         let mut checked = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &d) in vrs.iter().zip(orders).zip(values) {
             let i = self.position(VarType::Real, vr)?;
@@ -315,14 +325,15 @@ impl<M: FmuModel> Component for Instance<M> {
             }
             checked.push((i, d));
         }
-        for &(i, _) in &checked {
-            M::check_input_derivative(&self.values, self.values.variable(i))?;
-        }
+        let mut ignored = Vec::new();
         for (i, d) in checked {
-            self.values.store_derivative(i, d);
+            match M::input_derivative_ignored(&self.values, self.values.variable(i)) {
+                None => self.values.store_derivative(i, d),
+                Some(why) => ignored.push(why),
+            }
         }
         self.inputs_dirty = true;
-        Ok(())
+        Ok((!ignored.is_empty()).then(|| ignored.join("; ")))
     }
 
     fn get_real_output_derivatives(
@@ -330,7 +341,7 @@ impl<M: FmuModel> Component for Instance<M> {
         vrs: &[u32],
         orders: &[i32],
         out: &mut [f64],
-    ) -> Result<(), String> {
+    ) -> Result<Option<String>, String> {
         for (&vr, &order) in vrs.iter().zip(orders) {
             let i = self.position(VarType::Real, vr)?;
             let var = self.values.variable(i);
@@ -349,14 +360,24 @@ impl<M: FmuModel> Component for Instance<M> {
         }
         self.apply_pending_inputs()?;
         let m = self.model()?;
-        m.real_derivatives(vrs, out).map_err(|vr| {
-            let name = M::info()
-                .variables
-                .iter()
-                .find(|v| v.vr == vr && v.ty == VarType::Real)
-                .map_or("?", |v| v.name);
-            format!("{name}: its time derivative is not known to the model")
-        })
+        let mut unknown = Vec::new();
+        for (o, &vr) in out.iter_mut().zip(vrs) {
+            if m.real_derivatives(&[vr], std::slice::from_mut(o)).is_err() {
+                *o = 0.0;
+                let name = M::info()
+                    .variables
+                    .iter()
+                    .find(|v| v.vr == vr && v.ty == VarType::Real)
+                    .map_or("?", |v| v.name);
+                unknown.push(name);
+            }
+        }
+        Ok((!unknown.is_empty()).then(|| {
+            format!(
+                "the time derivative of {} is not known to the model; 0 returned (a host that extrapolates with it holds the output)",
+                unknown.join(", ")
+            )
+        }))
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {

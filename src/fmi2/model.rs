@@ -247,13 +247,13 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         None
     }
 
-    /// Whether input `var` uses a first time derivative with the parameters in `values` (FMI 2.0
-    /// section 4.2.1: canInterpolateInputs). An input whose derivative would be ignored (held by
-    /// design, or an input the configuration does not read) is refused with the reason, so a host
-    /// does not believe it interpolates what the model holds.
-    fn check_input_derivative(values: &Values, var: &Variable) -> Result<(), String> {
+    /// Why input `var`'s first time derivative would be ignored with the parameters in `values`
+    /// (FMI 2.0 section 4.2.1, canInterpolateInputs), or `None` if it is used. Ignored ones are
+    /// not stored and the host gets fmi2Warning with the reason, so it does not believe the model
+    /// interpolates what it holds.
+    fn input_derivative_ignored(values: &Values, var: &Variable) -> Option<String> {
         let _ = (values, var);
-        Ok(())
+        None
     }
 
     /// A parameter-dependent value for an input the host has not set (a declared start is a

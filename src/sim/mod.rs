@@ -481,7 +481,7 @@ impl Simulator {
     }
 
     /// Time derivatives of the outputs where the model knows them (displacements → velocities,
-    /// velocities → accelerations, road heights → road rates), zero elsewhere.
+    /// velocities → accelerations, road heights → road rates), NaN where it does not.
     pub fn output_derivatives(&self) -> Outputs {
         Outputs::derivatives(self)
     }
@@ -491,7 +491,8 @@ impl Simulator {
         self.natural_frequencies
     }
 
-    /// Central-difference stability limit (s) for the configured vehicle.
+    /// Central-difference stability limit (s) of the equations integrated (the configured vehicle,
+    /// without the elements an external seat or external tires replace).
     pub fn cfd_max_step(&self) -> f64 {
         self.cfd_max_step
     }

@@ -63,7 +63,8 @@ impl CentralDifference {
             return Err(SolverError::new(format!(
                 "solver.step = {h} s exceeds the central difference stability limit {limit:.6} s \
                  for this vehicle (spectral radius of the eq. 8 recursion with damping; undamped \
-                 2/omega_max = {undamped:.6} s); allowed: 0 < solver.step <= {limit:.6} s"
+                 2/omega_max = {undamped:.6} s); allowed: {} s <= solver.step <= {limit:.6} s",
+                super::MIN_STEP
             )));
         }
         let m_h2 = mats.m / (h * h);

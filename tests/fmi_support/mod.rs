@@ -12,6 +12,7 @@ pub mod raw;
 pub type Comp = *mut c_void;
 pub type Vr = c_uint;
 pub const OK: c_int = 0;
+pub const WARNING: c_int = 1;
 pub const DISCARD: c_int = 2;
 pub const ERROR: c_int = 3;
 
@@ -174,6 +175,13 @@ impl Instance<'_> {
             .find(|m| m.starts_with("3|"))
             .unwrap_or_default()
     }
+    pub fn last_warning(&self) -> String {
+        self.messages()
+            .into_iter()
+            .rev()
+            .find(|m| m.starts_with("1|"))
+            .unwrap_or_default()
+    }
     fn f0(&self, name: &[u8]) -> c_int {
         let f = sym!(self.fmi.lib, name, unsafe extern "C" fn(Comp) -> c_int);
         // SAFETY: live instance.
@@ -285,6 +293,13 @@ impl Instance<'_> {
         unsafe { f(self.c, vrs.as_ptr(), vrs.len(), order.as_ptr(), v.as_ptr()) }
     }
     pub fn output_derivatives(&self, vrs: &[Vr], order: &[c_int]) -> Result<Vec<f64>, c_int> {
+        match self.output_derivatives_status(vrs, order) {
+            (OK, out) => Ok(out),
+            (s, _) => Err(s),
+        }
+    }
+    /// The status and the values, whatever the status (warnings come with values).
+    pub fn output_derivatives_status(&self, vrs: &[Vr], order: &[c_int]) -> (c_int, Vec<f64>) {
         let f = sym!(
             self.fmi.lib,
             b"fmi2GetRealOutputDerivatives",
@@ -301,11 +316,7 @@ impl Instance<'_> {
                 out.as_mut_ptr(),
             )
         };
-        if s == OK {
-            Ok(out)
-        } else {
-            Err(s)
-        }
+        (s, out)
     }
     pub fn debug_logging(&self, on: bool, cats: &[&str]) -> c_int {
         let f = sym!(
