@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tire" guid="{f8b4535d-ae80-5474-07be-babcc4018ccd}" description="Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
-  <CoSimulation modelIdentifier="Tire" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="Tire" guid="{c1ec2cf7-f586-e0b2-a49a-c5929e1018c5}" description="Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="Tire" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -53,50 +53,54 @@
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- index 5 -->
+    <ScalarVariable name="tire.extrapolation" valueReference="2" description="1: between communication points the inputs move with their rates (hub.z with hub.v_z, hub.v_z with its input derivative; road likewise), so the force after a step refers to the step end; 0: inputs held as set" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 6 -->
     <ScalarVariable name="hub.z" valueReference="10" description="Wheel hub vertical displacement (FullCar wheel_*.z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 6 -->
-    <ScalarVariable name="hub.v_z" valueReference="11" description="Wheel hub vertical velocity (FullCar wheel_*.v_z)" causality="input" variability="continuous">
+    <!-- index 7 -->
+    <ScalarVariable name="hub.v_z" valueReference="11" description="Wheel hub vertical velocity (FullCar wheel_*.v_z); its input derivative is the hub acceleration (FullCar output derivative of wheel_*.v_z)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 7 -->
+    <!-- index 8 -->
     <ScalarVariable name="road.z" valueReference="12" description="Road height under the wheel (FullCar wheel_*.road_z)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 8 -->
+    <!-- index 9 -->
     <ScalarVariable name="road.v_z" valueReference="13" description="Road rate under the wheel (FullCar wheel_*.road_v)" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 9 -->
+    <!-- index 10 -->
     <ScalarVariable name="hub.f_z" valueReference="20" description="Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 11 -->
     <ScalarVariable name="tire.in_contact" valueReference="21" description="1 while the tire carries load, 0 while the wheel is off the road" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 12 -->
     <ScalarVariable name="tire.lift_off_count" valueReference="22" description="Lift-off episodes since the start" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 13 -->
     <ScalarVariable name="tire.lift_off_time" valueReference="23" description="Total time off the road since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="9" dependencies="5 6 7 8"/>
-      <Unknown index="10" dependencies=""/>
+      <Unknown index="10" dependencies="6 7 8 9"/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
+      <Unknown index="13"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

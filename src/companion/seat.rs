@@ -182,6 +182,25 @@ impl Seat {
         self.force_at(self.t, self.z, self.v)
     }
 
+    /// dF/dt of [`Self::force`] (N/s): k1 ė + c1 ë (+ the end-stop stiffness times ė while
+    /// engaged), with ë = −F/m1 − a_b; for the vehicle's first-order hold of the seat force.
+    pub fn force_rate(&self) -> f64 {
+        let (zb, vb) = self.base_at(self.t);
+        let e = self.z - zb;
+        let de = self.v - vb;
+        let dde = self.acceleration() - self.base[2];
+        let mut k = self.p.k;
+        if self.p.stop_gap > 0.0 && e.abs() > self.p.stop_gap {
+            k += self.p.stop_k;
+        }
+        k * de + self.p.c * dde
+    }
+
+    /// Rate of the deflection ė = ż − ż_b (m/s).
+    pub fn deflection_rate(&self) -> f64 {
+        self.v - self.base_at(self.t).1
+    }
+
     /// Seat acceleration (m/s²): −F / m1.
     pub fn acceleration(&self) -> f64 {
         -self.force() / self.p.m
@@ -275,6 +294,42 @@ mod tests {
             "stopped {} free {}",
             peak[1],
             peak[0]
+        );
+    }
+
+    /// The force rate is the time derivative of the force along the motion (base moving with
+    /// constant acceleration, so the extrapolated base is exact), compared with a central
+    /// difference of the integrated force; with and without an engaged end stop.
+    #[test]
+    fn force_rate_is_the_derivative_of_the_force() {
+        let free = SeatParams {
+            step: 1e-6,
+            ..SeatParams::default()
+        };
+        let stopped = SeatParams {
+            stop_gap: 0.001,
+            stop_k: 10.0 * free.k,
+            ..free
+        };
+        for p in [free, stopped] {
+            let mut s = Seat::new(p).unwrap();
+            s.set_base(0.0, 0.3, 2.0).unwrap();
+            let (t, d) = (0.02, 1e-5);
+            s.advance(t - d).unwrap();
+            let f0 = s.force();
+            s.advance(t).unwrap();
+            let rate = s.force_rate();
+            s.advance(t + d).unwrap();
+            let fd = (s.force() - f0) / (2.0 * d);
+            assert!((rate - fd).abs() < 1e-4 * fd.abs(), "{rate} vs {fd}");
+        }
+        let mut s = Seat::new(stopped).unwrap();
+        s.set_base(0.0, 0.3, 2.0).unwrap();
+        s.advance(0.02).unwrap();
+        assert!(
+            s.deflection().abs() > stopped.stop_gap,
+            "{}",
+            s.deflection()
         );
     }
 }

@@ -9,6 +9,14 @@
 //! The tire has no state of its own besides lift-off statistics: an episode starts when the force
 //! becomes zero at a communication point after being positive, and its duration is accumulated
 //! over the communication steps that start airborne.
+//!
+//! Input extrapolation (on by default): between communication points the kinematic inputs move
+//! with their rates, z(t) = z + v r + a r²/2 and v(t) = v + a r (r = t − t_set, a the accelerations
+//! of [`Tire::set_input_accelerations`], 0 if not given), so that after [`Tire::advance`] the force
+//! refers to the extrapolated inputs at the new time. An algebraic element with direct feedthrough
+//! otherwise reports in a Jacobi exchange the force of the previous communication point, an O(H)
+//! lag with a large constant (stiff tire); with the extrapolation the lag is O(H²) in velocity and
+//! O(H³) in displacement. [`Tire::force_rate`] is dF/dt for a first-order hold on the vehicle side.
 
 use crate::snapshot::{take, Snapshot, SnapshotError};
 
@@ -59,8 +67,12 @@ impl TireParams {
 pub struct Tire {
     p: TireParams,
     t: f64,
-    /// Hub z, hub v, road z, road v.
+    /// Hub z, hub v, road z, road v, as set at `inputs_t`.
     inputs: [f64; 4],
+    /// Hub and road accelerations at `inputs_t` (m/s²).
+    accelerations: [f64; 2],
+    inputs_t: f64,
+    extrapolate: bool,
     in_contact: bool,
     episodes: u64,
     airborne: f64,
@@ -74,6 +86,9 @@ impl Tire {
             p,
             t: 0.0,
             inputs: [0.0; 4],
+            accelerations: [0.0; 2],
+            inputs_t: 0.0,
+            extrapolate: true,
             in_contact: true,
             episodes: 0,
             airborne: 0.0,
@@ -83,12 +98,19 @@ impl Tire {
     /// Restarts at `t0` with the statistics cleared.
     pub fn reset(&mut self, t0: f64) {
         self.t = t0;
+        self.inputs_t = t0;
         self.in_contact = true;
         self.episodes = 0;
         self.airborne = 0.0;
     }
 
-    /// Sets the hub displacement and velocity and the road height and rate under the wheel.
+    /// Whether the inputs are extrapolated over a step (default) or held as set.
+    pub fn set_extrapolation(&mut self, on: bool) {
+        self.extrapolate = on;
+    }
+
+    /// Sets the hub displacement and velocity and the road height and rate under the wheel at the
+    /// current time; the accelerations are reset to 0 (velocities held).
     pub fn set_inputs(
         &mut self,
         hub_z: f64,
@@ -101,13 +123,53 @@ impl Tire {
             return Err(format!("tire inputs {v:?} are invalid: must be finite"));
         }
         self.inputs = v;
+        self.accelerations = [0.0; 2];
+        self.inputs_t = self.t;
         Ok(())
+    }
+
+    /// Sets the hub and road accelerations (m/s²) at the time the inputs were set: the time
+    /// derivatives of hub.v_z and road.v_z (FMI input derivatives), used by the extrapolation.
+    pub fn set_input_accelerations(&mut self, hub_a: f64, road_a: f64) -> Result<(), String> {
+        if !(hub_a.is_finite() && road_a.is_finite()) {
+            return Err(format!(
+                "tire input accelerations ({hub_a}, {road_a}) are invalid: must be finite"
+            ));
+        }
+        self.accelerations = [hub_a, road_a];
+        Ok(())
+    }
+
+    /// Hub z, v, a and road z, v, a at the current time (extrapolated from the last inputs).
+    fn kinematics(&self) -> [[f64; 3]; 2] {
+        let r = if self.extrapolate {
+            self.t - self.inputs_t
+        } else {
+            0.0
+        };
+        let [zw, vw, zr, vr] = self.inputs;
+        let [aw, ar] = if self.extrapolate {
+            self.accelerations
+        } else {
+            [0.0; 2]
+        };
+        let at = |z: f64, v: f64, a: f64| [z + v * r + 0.5 * a * r * r, v + a * r, a];
+        [at(zw, vw, aw), at(zr, vr, ar)]
     }
 
     /// The unclipped linear force F0 + k (zr − zw) + c (żr − żw) (N).
     pub fn linear_force(&self) -> f64 {
-        let [zw, vw, zr, vr] = self.inputs;
+        let [[zw, vw, _], [zr, vr, _]] = self.kinematics();
         self.p.preload + self.p.k * (zr - zw) + self.p.c * (vr - vw)
+    }
+
+    /// dF/dt = k (żr − żw) + c (z̈r − z̈w) while in contact, 0 while airborne (N/s).
+    pub fn force_rate(&self) -> f64 {
+        if !self.in_contact() {
+            return 0.0;
+        }
+        let [[_, vw, aw], [_, vr, ar]] = self.kinematics();
+        self.p.k * (vr - vw) + self.p.c * (ar - aw)
     }
 
     /// Force on the wheel, positive up (N); never negative with lift-off.
@@ -167,11 +229,14 @@ impl Tire {
     }
 }
 
-/// Snapshot: t, the four inputs, contact flag, episodes, airborne time (8 values).
+/// Snapshot: t, the four inputs, two accelerations, input time, extrapolation flag, contact flag,
+/// episodes, airborne time (12 values).
 impl Snapshot for Tire {
     fn save(&self, out: &mut Vec<f64>) {
         out.push(self.t);
         out.extend(self.inputs);
+        out.extend(self.accelerations);
+        out.extend([self.inputs_t, f64::from(u8::from(self.extrapolate))]);
         out.extend([
             f64::from(u8::from(self.in_contact)),
             self.episodes as f64,
@@ -180,12 +245,15 @@ impl Snapshot for Tire {
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let v = take(input, 8, "tire state")?;
+        let v = take(input, 12, "tire state")?;
         self.t = v[0];
         self.inputs = [v[1], v[2], v[3], v[4]];
-        self.in_contact = v[5] != 0.0;
-        self.episodes = v[6] as u64;
-        self.airborne = v[7];
+        self.accelerations = [v[5], v[6]];
+        self.inputs_t = v[7];
+        self.extrapolate = v[8] != 0.0;
+        self.in_contact = v[9] != 0.0;
+        self.episodes = v[10] as u64;
+        self.airborne = v[11];
         Ok(())
     }
 }
@@ -223,5 +291,65 @@ mod tests {
         let mut l = linear;
         l.set_inputs(lift, 0.0, 0.0, 0.0).unwrap();
         assert!(l.force() < 0.0);
+    }
+
+    /// A hub in uniform acceleration (a quadratic, which the extrapolation reproduces exactly):
+    /// after a step the force is that of the hub at the new time; held inputs give the old force.
+    #[test]
+    fn extrapolated_inputs_give_the_force_at_the_step_end() {
+        let p = TireParams {
+            lift_off: false,
+            ..TireParams::default()
+        };
+        let (z0, v0, a) = (0.002, -0.3, 12.0);
+        let (zr, vr, ar) = (0.001, 0.2, -5.0);
+        let h = 1e-3;
+        let exact = |t: f64| {
+            let zw = z0 + v0 * t + 0.5 * a * t * t;
+            let zrt = zr + vr * t + 0.5 * ar * t * t;
+            p.preload + p.k * (zrt - zw) + p.c * ((vr + ar * t) - (v0 + a * t))
+        };
+        let mut t = Tire::new(p).unwrap();
+        t.set_inputs(z0, v0, zr, vr).unwrap();
+        t.set_input_accelerations(a, ar).unwrap();
+        assert!((t.force() - exact(0.0)).abs() < 1e-9);
+        t.advance(h).unwrap();
+        assert!(
+            (t.force() - exact(h)).abs() < 1e-7,
+            "{} vs {}",
+            t.force(),
+            exact(h)
+        );
+        assert!((t.force() - exact(0.0)).abs() > 1.0);
+        // dF/dt against a central difference of the exact force.
+        let fd = (exact(h + 1e-6) - exact(h - 1e-6)) / 2e-6;
+        assert!(
+            (t.force_rate() - fd).abs() < 1e-3 * fd.abs(),
+            "{} vs {fd}",
+            t.force_rate()
+        );
+        let mut held = Tire::new(p).unwrap();
+        held.set_extrapolation(false);
+        held.set_inputs(z0, v0, zr, vr).unwrap();
+        held.set_input_accelerations(a, ar).unwrap();
+        held.advance(h).unwrap();
+        assert_eq!(held.force(), exact(0.0));
+        // Snapshot round trip keeps the extrapolation anchor.
+        let mut buf = Vec::new();
+        t.save(&mut buf);
+        let mut back = Tire::new(p).unwrap();
+        back.load(&mut buf.as_slice()).unwrap();
+        assert_eq!(back, t);
+    }
+
+    #[test]
+    fn force_rate_is_zero_while_airborne() {
+        let p = TireParams::default();
+        let mut t = Tire::new(p).unwrap();
+        t.set_inputs(p.preload / p.k + 0.01, 0.5, 0.0, 0.0).unwrap();
+        assert_eq!(t.force(), 0.0);
+        assert_eq!(t.force_rate(), 0.0);
+        t.set_inputs(0.0, 0.5, 0.0, 0.0).unwrap();
+        assert_eq!(t.force_rate(), -p.k * 0.5);
     }
 }

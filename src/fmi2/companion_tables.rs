@@ -18,6 +18,8 @@ pub mod tire_vr {
     pub const PARAM_FIRST: u32 = 1;
     /// Integer tire.lift_off.
     pub const LIFT_OFF: u32 = 1;
+    /// Integer tire.extrapolation.
+    pub const EXTRAPOLATION: u32 = 2;
     /// hub.z, hub.v_z, road.z, road.v_z (inputs).
     pub const INPUT_FIRST: u32 = 10;
     /// hub.f_z (output); tire.in_contact, tire.lift_off_count, tire.lift_off_time follow.
@@ -43,13 +45,22 @@ const COMPANION_LOG: &[(&str, &str)] = &[
     ("logAll", "Everything"),
 ];
 
-const COMPANION_CAPS: Capabilities = Capabilities {
+/// The Seat extrapolates its base from base.z, base.v_z, base.a_z (no input derivatives needed)
+/// and gives the force rate as an output derivative.
+const SEAT_CAPS: Capabilities = Capabilities {
     can_handle_variable_communication_step_size: true,
     can_interpolate_inputs: false,
-    max_output_derivative_order: 0,
+    max_output_derivative_order: 1,
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
     provides_directional_derivative: false,
+};
+
+/// The Tire uses the input derivatives of hub.v_z and road.v_z (accelerations) to extrapolate
+/// its inputs, and gives the force rate as an output derivative.
+const TIRE_CAPS: Capabilities = Capabilities {
+    can_interpolate_inputs: true,
+    ..SEAT_CAPS
 };
 
 const Z0: Option<f64> = Some(0.0);
@@ -78,7 +89,7 @@ pub const SEAT_INFO: ModelInfo = ModelInfo {
     model_identifier: "Seat",
     description: "Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1",
     version: "0.1.0",
-    capabilities: COMPANION_CAPS,
+    capabilities: SEAT_CAPS,
     units: COMPANION_UNITS,
     log_categories: COMPANION_LOG,
     default_experiment: [0.0, 10.0, 1e-6, 0.001],
@@ -91,8 +102,9 @@ pub const TIRE_VARIABLES: &[Variable] = &[
     real_param("tire.c", 2, 615.0, "N.s/m", Z0, None, "Tire vertical damping (Table 1 c6..c9)"),
     real_param("tire.preload", 3, 10215.190084, "N", Z0, None, "Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)"),
     int_param("tire.lift_off", 1, 1, 0, 1, "1: the force never pulls (max(0, F)), the wheel can leave the road; 0: linear tire"),
+    int_param("tire.extrapolation", 2, 1, 0, 1, "1: between communication points the inputs move with their rates (hub.z with hub.v_z, hub.v_z with its input derivative; road likewise), so the force after a step refers to the step end; 0: inputs held as set"),
     real_input("hub.z", 10, 0.0, "m", None, "Wheel hub vertical displacement (FullCar wheel_*.z)"),
-    real_input("hub.v_z", 11, 0.0, "m/s", None, "Wheel hub vertical velocity (FullCar wheel_*.v_z)"),
+    real_input("hub.v_z", 11, 0.0, "m/s", None, "Wheel hub vertical velocity (FullCar wheel_*.v_z); its input derivative is the hub acceleration (FullCar output derivative of wheel_*.v_z)"),
     real_input("road.z", 12, 0.0, "m", None, "Road height under the wheel (FullCar wheel_*.road_z)"),
     real_input("road.v_z", 13, 0.0, "m/s", None, "Road rate under the wheel (FullCar wheel_*.road_v)"),
     real_output("hub.f_z", 20, "N", "Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)").feedthrough(&["hub.z", "hub.v_z", "road.z", "road.v_z"]),
@@ -107,7 +119,7 @@ pub const TIRE_INFO: ModelInfo = ModelInfo {
     model_identifier: "Tire",
     description: "Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1",
     version: "0.1.0",
-    capabilities: COMPANION_CAPS,
+    capabilities: TIRE_CAPS,
     units: COMPANION_UNITS,
     log_categories: COMPANION_LOG,
     default_experiment: [0.0, 10.0, 1e-6, 0.001],

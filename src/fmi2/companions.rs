@@ -67,8 +67,21 @@ impl FmuModel for SeatFmu {
         })
     }
 
-    fn real_derivatives(&self, vrs: &[u32], _out: &mut [f64]) -> Result<(), u32> {
-        vrs.first().map_or(Ok(()), |&r| Err(r))
+    /// d/dt of base.f_z (the force rate, for the FullCar's first-order hold), seat.z, seat.v,
+    /// seat.a and seat.deflection at the current time.
+    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+        let s = &self.0;
+        for (o, &r) in out.iter_mut().zip(vrs) {
+            *o = match r.checked_sub(seat_vr::OUTPUT_FIRST).ok_or(r)? {
+                0 => s.force_rate(),
+                1 => s.v(),
+                2 => s.acceleration(),
+                3 => -s.force_rate() / s.params().m,
+                4 => s.deflection_rate(),
+                _ => return Err(r),
+            };
+        }
+        Ok(())
     }
 }
 
@@ -98,7 +111,10 @@ impl FmuModel for TireFmu {
             preload: r(2),
             lift_off: values.integer(tire_vr::LIFT_OFF) != 0,
         })
-        .map(Self)
+        .map(|mut t| {
+            t.set_extrapolation(values.integer(tire_vr::EXTRAPOLATION) != 0);
+            Self(t)
+        })
     }
 
     fn reset_time(&mut self, t0: f64) {
@@ -107,7 +123,12 @@ impl FmuModel for TireFmu {
 
     fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
         let u = |i: u32| values.real(tire_vr::INPUT_FIRST + i);
-        self.0.set_inputs(u(0), u(1), u(2), u(3))
+        self.0.set_inputs(u(0), u(1), u(2), u(3))?;
+        // The accelerations are the input derivatives of hub.v_z and road.v_z
+        // (canInterpolateInputs); derivatives of hub.z and road.z are not needed: their rates are
+        // the velocity inputs.
+        let d = |i: u32| values.real_derivative(tire_vr::INPUT_FIRST + i);
+        self.0.set_input_accelerations(d(1), d(3))
     }
 
     fn advance(&mut self, t_end: f64) -> Result<(), String> {
@@ -129,8 +150,20 @@ impl FmuModel for TireFmu {
         })
     }
 
-    fn real_derivatives(&self, vrs: &[u32], _out: &mut [f64]) -> Result<(), u32> {
-        vrs.first().map_or(Ok(()), |&r| Err(r))
+    /// d/dt of hub.f_z (the force rate at the extrapolated inputs, for the FullCar's first-order
+    /// hold); the contact flag and episode count are piecewise constant, the airborne time grows
+    /// at 1 while airborne.
+    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+        let t = &self.0;
+        for (o, &r) in out.iter_mut().zip(vrs) {
+            *o = match r.checked_sub(tire_vr::OUTPUT_FIRST).ok_or(r)? {
+                0 => t.force_rate(),
+                1 | 2 => 0.0,
+                3 => f64::from(u8::from(!t.in_contact())),
+                _ => return Err(r),
+            };
+        }
+        Ok(())
     }
 }
 

@@ -3,6 +3,11 @@ FullCar (external tires) + 4 Tire, fixed communication step H, Jacobi and Gauss-
 
 With the linear companions the coupled result converges to the monolithic FullCar (same internal
 step) as H shrinks; the lift-off tire on an ISO 8608 class G road at 20 m/s never pulls.
+
+Techniques compared (fmu/README-cosim.md has the table): zero- or first-order hold of the force in
+the FullCar (foh: the companion's fmi2GetRealOutputDerivatives passed on with
+fmi2SetRealInputDerivatives) and, for the Tire, held or extrapolated inputs (tire.extrapolation;
+the hub acceleration is the FullCar's output derivative of wheel_*.v_z).
 """
 
 import math
@@ -62,7 +67,12 @@ def car(seat, tires, cls=5):
                  {"seat.coupling": seat, "tire.coupling": tires, "road.class": cls, "road.seed": 3})
 
 
+_mono = {}
+
+
 def monolithic(H, cls=5):
+    if (H, cls) in _mono:
+        return _mono[(H, cls)]
     c = car(0, 0, cls)
     c.s.exitInitializationMode()
     n = round(T_END / H)
@@ -71,16 +81,38 @@ def monolithic(H, cls=5):
         c.s.doStep(i * H, H)
         out.append(c.get("seat.a")[0])
     c.done()
-    return np.array(out)
+    _mono[(H, cls)] = np.array(out)
+    return _mono[(H, cls)]
 
 
-def seat_system(H, scheme):
+def out_deriv(slave, name):
+    """First time derivative of an output (fmi2GetRealOutputDerivatives, order 1)."""
+    return slave.s.getRealOutputDerivatives([slave.vars[name].valueReference], [1])[0]
+
+
+def set_deriv(slave, name, d):
+    """Input derivative (fmi2SetRealInputDerivatives, order 1): the slave ramps the input."""
+    slave.s.setRealInputDerivatives([slave.vars[name].valueReference], [1], [d])
+
+
+def seat_system(H, scheme, hold=0):
+    """hold = 1: the FullCar gets the seat force with its rate (the Seat's output derivative),
+    a first-order hold over the step instead of a zero-order hold."""
     c = car(1, 0)
     s = Slave("Seat", "seat")
 
-    def base_to_seat():
-        for a, b in [("seat_mount.z", "base.z"), ("seat_mount.v_z", "base.v_z"), ("seat_mount.a_z", "base.a_z")]:
-            s.set(b, c.get(a)[0])
+    def base_to_seat(shift=0.0):
+        # Gauss-Seidel: the car has already stepped; its state is Taylor-shifted back by `shift`
+        # to the step start (the Seat extrapolates its base from the step start).
+        z, v, a = c.get("seat_mount.z", "seat_mount.v_z", "seat_mount.a_z")
+        s.set("base.z", z - v * shift + 0.5 * a * shift * shift)
+        s.set("base.v_z", v - a * shift)
+        s.set("base.a_z", a)
+
+    def seat_to_car():
+        c.set("seat_mount.f_z", s.get("base.f_z")[0])
+        if hold:
+            set_deriv(c, "seat_mount.f_z", out_deriv(s, "base.f_z"))
 
     base_to_seat()
     c.s.exitInitializationMode()
@@ -88,17 +120,14 @@ def seat_system(H, scheme):
     out = []
     for i in range(round(T_END / H)):
         t = i * H
-        c.set("seat_mount.f_z", s.get("base.f_z")[0])
+        seat_to_car()  # the Seat's outputs refer to its extrapolated base at t
         if scheme == "jacobi":
             base_to_seat()
             c.s.doStep(t, H)
             s.s.doStep(t, H)
-        else:  # Gauss-Seidel: the car first; the seat gets the car's new state, Taylor-shifted back
-            c.s.doStep(t, H)  # to t (the Seat extrapolates its base from the step start)
-            z, v, a = c.get("seat_mount.z", "seat_mount.v_z", "seat_mount.a_z")
-            s.set("base.z", z - v * H + 0.5 * a * H * H)
-            s.set("base.v_z", v - a * H)
-            s.set("base.a_z", a)
+        else:
+            c.s.doStep(t, H)
+            base_to_seat(shift=H)
             s.s.doStep(t, H)
         out.append(s.get("seat.a")[0])
     c.done()
@@ -106,33 +135,33 @@ def seat_system(H, scheme):
     return np.array(out)
 
 
-def tire_system(H, scheme, cls=5, lift_off=0, hold=0):
+def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1):
+    """hold = 1: first-order hold of the forces in the FullCar from the Tire's output derivative
+    dF/dt; extrapolation = 1: the Tire advances its inputs over the step (hub.z with hub.v_z,
+    hub.v_z with its input derivative, the FullCar's output derivative of wheel_*.v_z)."""
     c = car(0, 1, cls)
     f0 = c.get(*[f"tire_{w}.f_static" for w in WHEELS])
     tires = []
     for w, f in zip(WHEELS, f0):
         k, d = (200000.0, 615.0)
         tires.append(Slave("Tire", f"tire_{w}", {"tire.k": k, "tire.c": d, "tire.preload": f},
-                           {"tire.lift_off": lift_off}))
+                           {"tire.lift_off": lift_off, "tire.extrapolation": extrapolation}))
 
-    def hub_to_tires():
+    def hub_to_tires(initialized=True):
         for w, t in zip(WHEELS, tires):
             for a, b in [(f"wheel_{w}.z", "hub.z"), (f"wheel_{w}.v_z", "hub.v_z"),
                          (f"wheel_{w}.road_z", "road.z"), (f"wheel_{w}.road_v", "road.v_z")]:
                 t.set(b, c.get(a)[0])
+            if initialized:
+                set_deriv(t, "hub.v_z", out_deriv(c, f"wheel_{w}.v_z"))
 
     def tires_to_car(initialized=True):
         for w, t in zip(WHEELS, tires):
-            vr = c.vars[f"wheel_{w}.f_z"].valueReference
             c.set(f"wheel_{w}.f_z", t.get("hub.f_z")[0])
-            if hold == 1 and initialized:
-                # First-order hold: dF/dt = k (vr - vw) - c aw while in contact (master-side).
-                vw, vroad = c.get(f"wheel_{w}.v_z", f"wheel_{w}.road_v")
-                aw = c.s.getRealOutputDerivatives([c.vars[f"wheel_{w}.v_z"].valueReference], [1])[0]
-                rate = (200000.0 * (vroad - vw) - 615.0 * aw) if t.get("tire.in_contact")[0] else 0.0
-                c.s.setRealInputDerivatives([vr], [1], [rate])
+            if hold and initialized:
+                set_deriv(c, f"wheel_{w}.f_z", out_deriv(t, "hub.f_z"))
 
-    hub_to_tires()
+    hub_to_tires(initialized=False)
     tires_to_car(initialized=False)
     c.s.exitInitializationMode()
     for t in tires:
@@ -141,7 +170,7 @@ def tire_system(H, scheme, cls=5, lift_off=0, hold=0):
     for i in range(round(T_END / H)):
         tt = i * H
         if scheme == "jacobi":
-            tires_to_car()  # forces from the previous exchange
+            tires_to_car()  # the Tires' outputs at t, before they see the car's state at t
             hub_to_tires()
         else:  # Gauss-Seidel: tires evaluated on the car's current state, then the car
             hub_to_tires()
@@ -164,25 +193,44 @@ def rel(a, b):
 
 STEPS = [4e-3, 2e-3, 1e-3]
 
+# (system, scheme, options, whether < 1 % at H = 1 ms is claimed). "hold" rows: the Tire keeps
+# its inputs as set (tire.extrapolation = 0), so in Jacobi its force lags a whole step.
+CASES = [
+    ("seat", "jacobi", {"hold": 0}, True),
+    ("seat", "jacobi", {"hold": 1}, True),
+    ("seat", "gauss-seidel", {"hold": 0}, True),
+    ("seat", "gauss-seidel", {"hold": 1}, True),
+    ("tires", "jacobi", {"hold": 0, "extrapolation": 0}, False),
+    ("tires", "jacobi", {"hold": 1, "extrapolation": 0}, False),
+    ("tires", "jacobi", {"hold": 0, "extrapolation": 1}, False),
+    ("tires", "jacobi", {"hold": 1, "extrapolation": 1}, True),
+    ("tires", "gauss-seidel", {"hold": 0, "extrapolation": 1}, False),
+    ("tires", "gauss-seidel", {"hold": 1, "extrapolation": 1}, True),
+]
 
-@pytest.mark.parametrize("system", ["seat", "tires-zoh", "tires-foh"])
-@pytest.mark.parametrize("scheme", ["jacobi", "gauss-seidel"])
-def test_coupled_converges_to_monolithic(system, scheme):
+
+def case_id(case):
+    system, scheme, opts, _ = case
+    return "-".join([system, scheme, "foh" if opts["hold"] else "zoh"]
+                    + ([] if system == "seat" else ["extrap" if opts["extrapolation"] else "held"]))
+
+
+@pytest.mark.parametrize("case", CASES, ids=case_id)
+def test_coupled_converges_to_monolithic(case):
+    system, scheme, opts, claimed = case
     errs = []
     for H in STEPS:
         ref = monolithic(H)
         if system == "seat":
-            got = seat_system(H, scheme)
+            got = seat_system(H, scheme, **opts)
         else:
-            got = tire_system(H, scheme, hold=int(system == "tires-foh"))[0]
+            got = tire_system(H, scheme, **opts)[0]
         errs.append(rel(got, ref))
     orders = [math.log2(errs[i] / errs[i + 1]) for i in range(len(errs) - 1)]
-    print(f"\n{system} {scheme}: " + ", ".join(f"H={H*1e3:g} ms err={e:.3e}" for H, e in zip(STEPS, errs))
+    print(f"\n{case_id(case)}: " + ", ".join(f"H={H*1e3:g} ms err={e:.3e}" for H, e in zip(STEPS, errs))
           + " orders " + ", ".join(f"{p:.2f}" for p in orders))
-    # The < 1 % target at H = 1 ms holds for the seat (both schemes) and for Gauss-Seidel tires with
-    # a first-order hold of the forces; the zero-order hold (~1-3 %) and Jacobi tires (the algebraic
-    # tire force lags a whole step, ~2-3 %) converge at order ~1 but are above 1 % at 1 ms.
-    if system == "seat" or (system == "tires-foh" and scheme == "gauss-seidel"):
+    # < 1 % at H = 1 ms where claimed (fmu/README-cosim.md has the table); every scheme converges.
+    if claimed:
         assert errs[-1] < 0.01, errs
     assert all(errs[i + 1] < errs[i] for i in range(len(errs) - 1)), errs
     assert orders[-1] > 0.7, orders
