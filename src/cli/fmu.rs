@@ -1,6 +1,7 @@
 //! `fullcar fmu`: packages each model as `<modelIdentifier>.fmu` (FMI 2.0 section 2.3): the
 //! generated modelDescription.xml, the shared library as binaries/linux64/<id>.so, an HTML page of
-//! the interface and a reference result of the default experiment.
+//! the interface and a reference result of the default experiment. Packaging every model also
+//! writes the coupled systems as SSP archives ([`super::ssp`]).
 
 use crate::fmi2::instance::Component;
 use crate::fmi2::logger::Logger;
@@ -19,9 +20,15 @@ pub struct Args {
     /// The cdylib to ship (default: libfullcar.so next to this executable, i.e. target/release).
     #[arg(long)]
     pub lib: Option<PathBuf>,
-    /// Only this model (default: every model).
+    /// Only this model (default: every model, and the coupled systems as .ssp files).
     #[arg(long)]
     pub model: Option<String>,
+    /// Communication step of the .ssp files' default experiment (s).
+    #[arg(long, default_value_t = 1e-3)]
+    pub ssp_step: f64,
+    /// Stop time of the .ssp files' default experiment (s).
+    #[arg(long, default_value_t = 2.0)]
+    pub ssp_stop: f64,
 }
 
 /// Whether `needle` occurs in `haystack` (the cdylib embeds its modelDescription.xml verbatim).
@@ -75,6 +82,9 @@ pub fn run(a: &Args) -> Result<(), String> {
         ));
         std::fs::write(&osp, crate::fmi2::osp::osp_model_description(p.info))
             .map_err(|e| format!("{}: {e}", osp.display()))?;
+    }
+    if a.model.is_none() {
+        super::ssp::write_all(&a.out, &a.out, a.ssp_step, a.ssp_stop)?;
     }
     Ok(())
 }

@@ -11,6 +11,7 @@ pub mod paper;
 pub mod plot;
 pub mod progress;
 pub mod simulate;
+pub mod ssp;
 
 use clap::{Parser, Subcommand};
 

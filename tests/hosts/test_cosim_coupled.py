@@ -135,10 +135,11 @@ def seat_system(H, scheme, hold=0):
     return np.array(out)
 
 
-def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1):
+def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1, accelerations=True):
     """hold = 1: first-order hold of the forces in the FullCar from the Tire's output derivative
     dF/dt; extrapolation = 1: the Tire advances its inputs over the step (hub.z with hub.v_z,
-    hub.v_z with its input derivative, the FullCar's output derivative of wheel_*.v_z)."""
+    hub.v_z with its input derivative, the FullCar's output derivative of wheel_*.v_z, unless
+    accelerations is False: then no input derivative is set, as in libcosim and ecos)."""
     c = car(0, 1, cls)
     f0 = c.get(*[f"tire_{w}.f_static" for w in WHEELS])
     tires = []
@@ -152,7 +153,7 @@ def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1):
             for a, b in [(f"wheel_{w}.z", "hub.z"), (f"wheel_{w}.v_z", "hub.v_z"),
                          (f"wheel_{w}.road_z", "road.z"), (f"wheel_{w}.road_v", "road.v_z")]:
                 t.set(b, c.get(a)[0])
-            if initialized:
+            if initialized and accelerations:
                 set_deriv(t, "hub.v_z", out_deriv(c, f"wheel_{w}.v_z"))
 
     def tires_to_car(initialized=True):
