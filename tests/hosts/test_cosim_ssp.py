@@ -9,7 +9,8 @@ to round-off, those of the fmpy master of test_cosim_coupled.py run the same way
 fmpy.ssp 0.3.32 loads and runs the files (the SSD passes fmpy's schema validation) but applies no
 ParameterBinding of the SSD (the test passes them as its `parameter_set`) and does no initial
 exchange: every connector starts at 0.0 and is first exchanged after the first step, so the Seat
-starts below a base that then jumps by the road's initial height: an xfail with that reason.
+starts on a base at 0 that then jumps to the car's initial seat_mount.z: an xfail with that
+reason.
 """
 
 import math
@@ -129,9 +130,9 @@ def test_host_runs_ssp_and_converges_to_monolithic(host, system):
         # H = 0.5 ms for 1 %: asserted below, at 1 ms they are 1.2 %.
         assert errs[-1] < 0.015, errs
     # Same exchange, same FMUs: the hosts reproduce the fmpy master to round-off, except ecos with
-    # the Seat, whose initialization exchanges in another order (its first seat.a is the
-    # monolithic one, the master's and libcosim's ~0): that difference is 3e-3 of the r.m.s. at
-    # H = 4 ms and shrinks at order 2.
+    # the Seat, which starts from another initial exchange (its first seat.a is close to the
+    # monolithic one, the master's and libcosim's ~0; not traced further): that difference is
+    # 3e-3 of the r.m.s. at H = 4 ms and shrinks at order 2.
     if (host, system) == ("ecos", "seat"):
         assert agree[0] < 3e-3 and all(agree[i] > 3.0 * agree[i + 1] for i in range(2)), agree
     else:
@@ -202,8 +203,8 @@ def test_fmpy_ssp_loads_and_runs():
 
 @pytest.mark.xfail(strict=True, reason="fmpy.ssp 0.3.32 simulate_ssp does no initial exchange: "
                    "every connector is 0.0 until after the first step, so the Seat starts in "
-                   "equilibrium on a base at 0 that then jumps to the car's seat_mount.z (the road's "
-                   "initial height), and the FullCar gets zero wheel forces over the first step")
+                   "equilibrium on a base at 0 that then jumps to the car's initial seat_mount.z, "
+                   "and the FullCar gets zero wheel forces over the first step")
 def test_fmpy_ssp_converges_to_monolithic():
     H = 1e-3
     errs = {}
