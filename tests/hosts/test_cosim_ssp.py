@@ -129,10 +129,11 @@ def test_host_runs_ssp_and_converges_to_monolithic(host, system):
         # Without input derivatives (zero-order hold of stiff tire forces) the hosts need
         # H = 0.5 ms for 1 %: asserted below, at 1 ms they are 1.2 %.
         assert errs[-1] < 0.015, errs
-    # Same exchange, same FMUs: the hosts reproduce the fmpy master to round-off, except ecos with
-    # the Seat, which starts from another initial exchange (its first seat.a is close to the
-    # monolithic one, the master's and libcosim's ~0; not traced further): that difference is
-    # 3e-3 of the r.m.s. at H = 4 ms and shrinks at order 2.
+    # Same exchange, same FMUs: the hosts reproduce the fmpy master to round-off, except the
+    # seat.a that ecos reports: ecos reads after the exchange, and seat.a has direct feedthrough
+    # from base.z and base.v_z, so it is re-evaluated on the car's new mount state; the master
+    # and libcosim read it before, on the Seat's extrapolated base. The states agree (below);
+    # the readings differ by 3e-3 of the r.m.s. at H = 4 ms, shrinking at order 2.
     if (host, system) == ("ecos", "seat"):
         assert agree[0] < 3e-3 and all(agree[i] > 3.0 * agree[i + 1] for i in range(2)), agree
     else:
@@ -149,7 +150,7 @@ def test_host_tires_within_one_percent_at_half_a_millisecond(host):
 
 
 def test_libcosim_and_ecos_agree():
-    """The motion agrees to round-off. The hosts read values at different moments of the exchange:
+    """The motion and the exchanged values agree to round-off. The hosts read values at different moments of the exchange:
     libcosim's observer right after the step (the car's force input is the one it just used, the
     Tire's hub.f_z its extrapolated end-of-step force, the value then exchanged), ecos after the
     exchange (the car's input is that value, the Tire's force is re-evaluated on the new hub state);
@@ -169,6 +170,14 @@ def test_libcosim_and_ecos_agree():
         close(a[key], b[key], ".".join(key))
     for w in WHEELS:
         close(a[(f"tire_{w}", "hub.f_z")], b[("car", f"wheel_{w}.f_z")], f"tire_{w}.hub.f_z exchanged")
+    # The seat system: same states; libcosim's base.f_z is the force ecos' car then holds.
+    obs = [("seat", "seat.z"), ("seat", "seat.v"), ("car", "seat_mount.z"), ("seat", "base.f_z"),
+           ("car", "seat_mount.f_z")]
+    a = dict(zip(obs, run_libcosim(ssp("FullCarSeat"), H, obs)))
+    b = dict(zip(obs, run_ecos(ssp("FullCarSeat"), H, obs)))
+    for key in obs[:3]:
+        close(a[key], b[key], ".".join(key))
+    close(a[("seat", "base.f_z")], b[("car", "seat_mount.f_z")], "seat.base.f_z exchanged")
 
 
 @pytest.mark.parametrize("host", list(HOSTS))
