@@ -179,16 +179,29 @@ fn coupled_snapshot_restores_bit_exactly() {
         tires: Port::External,
     };
     let mut a = Simulator::new_coupled(config(1e-3, RoadClass::E), coupling).unwrap();
+    // With the force extrapolation the history of the last exchange is part of the state.
+    a.set_force_extrapolation(true);
     a.set_force_inputs((5.0, 1.0), ([3000.0; 4], [10.0; 4]))
         .unwrap();
     a.advance(0.1).unwrap();
+    a.set_force_inputs((7.0, 0.0), ([3100.0; 4], [0.0; 4]))
+        .unwrap();
     let mut snap = Vec::new();
     a.save(&mut snap);
     let mut b = a.clone();
+    b.set_force_inputs((1.0, 0.0), ([0.0; 4], [0.0; 4]))
+        .unwrap();
     b.advance(0.3).unwrap();
     b.load(&mut snap.as_slice()).unwrap();
-    a.advance(0.2).unwrap();
-    b.advance(0.2).unwrap();
+    for (k, t) in [0.2, 0.3].iter().enumerate() {
+        a.advance(*t).unwrap();
+        b.advance(*t).unwrap();
+        let f = 3200.0 + 50.0 * k as f64;
+        a.set_force_inputs((2.0, 0.0), ([f; 4], [0.0; 4])).unwrap();
+        b.set_force_inputs((2.0, 0.0), ([f; 4], [0.0; 4])).unwrap();
+    }
+    a.advance(0.35).unwrap();
+    b.advance(0.35).unwrap();
     assert_eq!(a.outputs(), b.outputs());
     // A monolithic snapshot does not fit a coupled simulator.
     let mono = Simulator::new(config(1e-3, RoadClass::E)).unwrap();
@@ -264,4 +277,58 @@ fn cfd_limit_follows_the_coupling() {
     assert!(refused.to_string().contains("stability limit"), "{refused}");
     assert!(Simulator::new_coupled(cfd(between), tires).is_ok());
     assert!(Simulator::new_coupled(cfd(free * 1.001), tires).is_err());
+}
+
+/// Tire forces exchanged as values only (no rates, as libcosim and ecos do), every `big` s, held
+/// or continued with the slope of the last two exchanges (`Simulator::set_force_extrapolation`).
+fn tires_values_only(h: f64, big: f64, extrapolate: bool) -> Vec<f64> {
+    let coupling = Coupling {
+        seat: Port::Builtin,
+        tires: Port::External,
+    };
+    let mut car = Simulator::new_coupled(config(h, RoadClass::E), coupling).unwrap();
+    car.set_force_extrapolation(extrapolate);
+    car.set_speed(SPEED).unwrap();
+    let p = VehicleParams::default();
+    let (k, c) = (
+        [p.front_k_tire, p.front_k_tire, p.rear_k_tire, p.rear_k_tire],
+        [p.front_c_tire, p.front_c_tire, p.rear_c_tire, p.rear_c_tire],
+    );
+    let f0 = car.static_tire_loads();
+    let n = (DURATION / big).round() as usize;
+    let mut a = Vec::new();
+    for i in 1..=n {
+        let o = car.outputs();
+        let f: [f64; 4] = std::array::from_fn(|w| {
+            f0[w] + k[w] * (o.road_z[w] - o.wheel_z[w]) + c[w] * (o.road_v[w] - o.wheel_v[w])
+        });
+        car.set_force_inputs((0.0, 0.0), (f, [0.0; 4])).unwrap();
+        car.advance(i as f64 * big).unwrap();
+        a.push(car.outputs().seat_a);
+    }
+    a
+}
+
+/// Held forces converge at order 1 and miss 1 % at H = 1 ms; continued with their last slope
+/// they converge at order 2 and meet it (issue 6 point 6, for hosts without input derivatives).
+#[test]
+fn extrapolated_force_inputs_converge_at_second_order() {
+    let h = 2.5e-4;
+    let steps = [4e-3, 2e-3, 1e-3];
+    let mut held = Vec::new();
+    let mut extrapolated = Vec::new();
+    for big in steps {
+        let (reference, _) = monolithic(h, big, RoadClass::E);
+        held.push(rel_err(&tires_values_only(h, big, false), &reference));
+        extrapolated.push(rel_err(&tires_values_only(h, big, true), &reference));
+    }
+    let order = |e: &[f64]| (e[1] / e[2]).log2();
+    eprintln!(
+        "values-only tires, H = 4, 2, 1 ms: held {held:.3?} (order {:.2}), extrapolated {extrapolated:.3?} (order {:.2})",
+        order(&held),
+        order(&extrapolated)
+    );
+    assert!(held[2] > 0.01 && order(&held) < 1.3, "{held:?}");
+    assert!(extrapolated[2] < 0.01, "{extrapolated:?}");
+    assert!(order(&extrapolated) > 1.6, "{extrapolated:?}");
 }

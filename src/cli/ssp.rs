@@ -19,11 +19,14 @@ pub const PARAMETER_SET: &str = "initialValues";
 /// The FullCar settings of the coupled systems (also those of the fmpy master in
 /// tests/hosts/test_cosim_coupled.py, so that hosts can be compared): paper road class E at
 /// 20 m/s, road seed 3, internal step 0.25 ms (below the smallest communication step tested).
-pub const CAR_SETTINGS: [(&str, Value); 4] = [
+pub const CAR_SETTINGS: [(&str, Value); 5] = [
     ("solver.step", Value::Real(2.5e-4)),
     ("speed", Value::Real(20.0)),
     ("road.class", Value::Integer(5)),
     ("road.seed", Value::Integer(3)),
+    // libcosim and ecos pass values only: the FullCar continues the port forces with the slope
+    // of the last two exchanges (first-order hold) instead of holding them.
+    ("coupling.extrapolation", Value::Integer(1)),
 ];
 
 /// A parameter (or input start) value.

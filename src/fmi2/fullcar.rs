@@ -183,8 +183,9 @@ impl FmuModel for FullCar {
     }
 
     fn build(values: &Values) -> Result<Self, String> {
-        let sim = Simulator::new_coupled(config(values)?, coupling(values)?)
+        let mut sim = Simulator::new_coupled(config(values)?, coupling(values)?)
             .map_err(|e| e.to_string())?;
+        sim.set_force_extrapolation(values.integer(vr::COUPLING_EXTRAPOLATION) == 1);
         let mut m = Self {
             out: Outputs::default(),
             modal: sim.natural_frequencies(),

@@ -48,6 +48,8 @@ pub mod vr {
     pub const SEAT_COUPLING: u32 = 5;
     /// Integer `tire.coupling` (issue 6).
     pub const TIRE_COUPLING: u32 = 6;
+    /// coupling.extrapolation
+    pub const COUPLING_EXTRAPOLATION: u32 = 7;
     /// seat_mount.f_z (input).
     pub const SEAT_FORCE: u32 = 70;
     /// wheel_fr.f_z .. wheel_rl.f_z (inputs) start here.
@@ -151,6 +153,7 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     // Coupling ports (issue 6; OSP linear mechanical ports, axis z up).
     int_param("seat.coupling", vr::SEAT_COUPLING, 0, 0, 1, "Seat: 0 built-in (paper eq. 6), 1 external (the seat DoF is dropped; seat_mount.* ports; seat and comfort outputs are 0)"),
     int_param("tire.coupling", vr::TIRE_COUPLING, 0, 0, 1, "Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)"),
+    int_param("coupling.extrapolation", vr::COUPLING_EXTRAPOLATION, 0, 0, 1, "Port forces between communication points when the host gives no input derivative: 0 held, 1 continued with the slope of the last two values set (first-order hold, for hosts that pass values only, e.g. libcosim, ecos)"),
     real_input("seat_mount.f_z", vr::SEAT_FORCE, 0.0, "N", None, "Force of the external seat on the body at the seat mount point, positive up (seat.coupling = 1)"),
     real_input("wheel_fr.f_z", vr::TIRE_FORCE_FIRST, 10215.190084, "N", None, "Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1). Start: the default vehicle's static load; until set, the FMU uses tire_fr.f_static of the parameters set"),
     real_input("wheel_fl.f_z", vr::TIRE_FORCE_FIRST + 1, 10515.012343, "N", None, "Total vertical tire force on the front-left wheel (tire.coupling = 1); until set, tire_fl.f_static"),

@@ -137,6 +137,9 @@ pub(super) struct ForceInputs {
     pub tires_rate: Vec4,
     /// Time at which they were set (s).
     pub t: f64,
+    /// Seat force, tire forces and time at the communication point before (for
+    /// [`ForceInputs::estimate_rates`]); `None` until two have been seen.
+    pub prev: Option<(f64, Vec4, f64)>,
 }
 
 impl ForceInputs {
@@ -158,12 +161,51 @@ impl ForceInputs {
         }
     }
 
-    /// Flat values for snapshots (11).
+    /// The forces set at time `t` (with the host's rates), keeping the values of the previous
+    /// communication point when `t` is a new one (setting again at the same time is idempotent).
+    pub fn update(&mut self, t: f64, seat: (f64, f64), tires: (Vec4, Vec4)) {
+        if t > self.t {
+            self.prev = Some((self.seat, self.tires, self.t));
+        }
+        self.seat = seat.0;
+        self.seat_rate = seat.1;
+        self.tires = tires.0;
+        self.tires_rate = tires.1;
+        self.t = t;
+    }
+
+    /// Rates the host did not give (zero), estimated from the last two communication points:
+    /// F' ≈ (F_n − F_{n−1}) / (t_n − t_{n−1}), a first-order hold that continues the last
+    /// exchange's slope (the coupling error of a held force is O(H), of this one O(H²)).
+    pub fn estimate_rates(&mut self) {
+        let Some((seat, tires, t)) = self.prev else {
+            return;
+        };
+        let dt = self.t - t;
+        if dt <= 0.0 {
+            return;
+        }
+        if self.seat_rate == 0.0 {
+            self.seat_rate = (self.seat - seat) / dt;
+        }
+        for w in 0..4 {
+            if self.tires_rate[w] == 0.0 {
+                self.tires_rate[w] = (self.tires[w] - tires[w]) / dt;
+            }
+        }
+    }
+
+    /// Flat values for snapshots (18).
     pub fn to_vec(self) -> Vec<f64> {
         let mut v = vec![self.seat, self.seat_rate];
         v.extend(self.tires.iter());
         v.extend(self.tires_rate.iter());
         v.push(self.t);
+        let (seat, tires, t) = self.prev.unwrap_or_default();
+        v.push(f64::from(u8::from(self.prev.is_some())));
+        v.push(seat);
+        v.extend(tires.iter());
+        v.push(t);
         v
     }
 
@@ -175,6 +217,7 @@ impl ForceInputs {
             tires: Vec4::from_column_slice(&v[2..6]),
             tires_rate: Vec4::from_column_slice(&v[6..10]),
             t: v[10],
+            prev: (v[11] != 0.0).then(|| (v[12], Vec4::from_column_slice(&v[13..17]), v[17])),
         }
     }
 }
@@ -194,6 +237,8 @@ pub(super) struct Coupled {
     pub f_static: Vec4,
     /// The forces set at the last communication point.
     pub forces: ForceInputs,
+    /// Whether rates the host does not give are estimated ([`ForceInputs::estimate_rates`]).
+    pub extrapolate: bool,
     /// Sum of the primary and seat solvers' kinematics at the grid point.
     pub kin: Kinematics,
 }

@@ -174,6 +174,7 @@ impl Simulator {
                 seat_solver,
                 f_static: Vec4::from(static_tire_loads(&cfg.vehicle)),
                 forces: coupling::ForceInputs::default(),
+                extrapolate: false,
                 kin: crate::solver::Kinematics::default(),
             };
             let solver = Solver::new(cfg.solver, &cm, cfg.step).map_err(err)?;
@@ -265,6 +266,7 @@ impl Simulator {
             None => self.solver.reset(&q, &Vec8::zeros(), &road),
             Some(c) => {
                 c.forces.t = t0;
+                c.forces.prev = None;
                 let mut q = q;
                 if let Some(s) = c.seat_solver.as_mut() {
                     // The seat spring is unstretched in static equilibrium: the seat DoF is zero in
@@ -408,15 +410,23 @@ impl Simulator {
         }
         let t = self.state.t_comm;
         if let Some(c) = self.coupled.as_mut() {
-            c.forces = coupling::ForceInputs {
-                seat: seat.0,
-                seat_rate: seat.1,
-                tires: Vec4::from(tires.0),
-                tires_rate: Vec4::from(tires.1),
-                t,
-            };
+            c.forces
+                .update(t, seat, (Vec4::from(tires.0), Vec4::from(tires.1)));
+            if c.extrapolate {
+                c.forces.estimate_rates();
+            }
         }
         Ok(())
+    }
+
+    /// With `on`, force rates the host does not give (zero) are estimated from the forces set at
+    /// the last two communication points, a first-order hold for hosts that pass values only
+    /// (libcosim, ecos): the coupling error of a held force is O(H), of the estimate O(H²).
+    /// Off (the default) they are held. No effect without external ports.
+    pub fn set_force_extrapolation(&mut self, on: bool) {
+        if let Some(c) = self.coupled.as_mut() {
+            c.extrapolate = on;
+        }
     }
 
     /// The static tire loads (N) the external tire forces are measured against.

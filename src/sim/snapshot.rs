@@ -131,7 +131,7 @@ impl Snapshot for Simulator {
         let mut coupled = self.coupled.clone();
         if let Some(c) = coupled.as_mut() {
             c.forces =
-                super::coupling::ForceInputs::from_slice(take(&mut cursor, 11, "external forces")?);
+                super::coupling::ForceInputs::from_slice(take(&mut cursor, 18, "external forces")?);
             if let Some(s) = c.seat_solver.as_mut() {
                 s.load(&mut cursor)?;
             }

@@ -61,10 +61,13 @@ class Slave:
         self.s.freeInstance()
 
 
-def car(seat, tires, cls=5):
+def car(seat, tires, cls=5, extrapolation=0):
+    """extrapolation = 1: coupling.extrapolation, the FullCar continues port forces given without
+    a rate with the slope of the last two values set."""
     return Slave("FullCar", f"car{seat}{tires}",
                  {"solver.step": H_INTERNAL, "speed": SPEED},
-                 {"seat.coupling": seat, "tire.coupling": tires, "road.class": cls, "road.seed": 3})
+                 {"seat.coupling": seat, "tire.coupling": tires, "road.class": cls, "road.seed": 3,
+                  "coupling.extrapolation": extrapolation})
 
 
 _mono = {}
@@ -95,10 +98,11 @@ def set_deriv(slave, name, d):
     slave.s.setRealInputDerivatives([slave.vars[name].valueReference], [1], [d])
 
 
-def seat_system(H, scheme, hold=0):
+def seat_system(H, scheme, hold=0, car_extrapolation=0):
     """hold = 1: the FullCar gets the seat force with its rate (the Seat's output derivative),
-    a first-order hold over the step instead of a zero-order hold."""
-    c = car(1, 0)
+    a first-order hold over the step instead of a zero-order hold; car_extrapolation = 1: the
+    FullCar estimates that rate itself from the last two values (coupling.extrapolation)."""
+    c = car(1, 0, extrapolation=car_extrapolation)
     s = Slave("Seat", "seat")
 
     def base_to_seat(shift=0.0):
@@ -135,12 +139,14 @@ def seat_system(H, scheme, hold=0):
     return np.array(out)
 
 
-def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1, accelerations=True):
+def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1, accelerations=True,
+                car_extrapolation=0):
     """hold = 1: first-order hold of the forces in the FullCar from the Tire's output derivative
     dF/dt; extrapolation = 1: the Tire advances its inputs over the step (hub.z with hub.v_z,
     hub.v_z with its input derivative, the FullCar's output derivative of wheel_*.v_z, unless
-    accelerations is False: then no input derivative is set, as in libcosim and ecos)."""
-    c = car(0, 1, cls)
+    accelerations is False: then no input derivative is set, as in libcosim and ecos);
+    car_extrapolation = 1: coupling.extrapolation in the FullCar (values-only first-order hold)."""
+    c = car(0, 1, cls, extrapolation=car_extrapolation)
     f0 = c.get(*[f"tire_{w}.f_static" for w in WHEELS])
     tires = []
     for w, f in zip(WHEELS, f0):
@@ -207,13 +213,19 @@ CASES = [
     ("tires", "jacobi", {"hold": 1, "extrapolation": 1}, True),
     ("tires", "gauss-seidel", {"hold": 0, "extrapolation": 1}, False),
     ("tires", "gauss-seidel", {"hold": 1, "extrapolation": 1}, True),
+    # Values only, as libcosim and ecos exchange, with the FullCar's own first-order hold.
+    ("seat", "jacobi", {"hold": 0, "car_extrapolation": 1}, True),
+    ("tires", "jacobi", {"hold": 0, "extrapolation": 1, "accelerations": False,
+                         "car_extrapolation": 1}, True),
 ]
 
 
 def case_id(case):
     system, scheme, opts, _ = case
-    return "-".join([system, scheme, "foh" if opts["hold"] else "zoh"]
-                    + ([] if system == "seat" else ["extrap" if opts["extrapolation"] else "held"]))
+    hold = "carfoh" if opts.get("car_extrapolation") else "foh" if opts["hold"] else "zoh"
+    return "-".join([system, scheme, hold]
+                    + ([] if system == "seat" else ["extrap" if opts["extrapolation"] else "held"])
+                    + ([] if opts.get("accelerations", True) else ["noacc"]))
 
 
 @pytest.mark.parametrize("case", CASES, ids=case_id)

@@ -102,8 +102,9 @@ HOSTS = {"libcosim": run_libcosim, "ecos": run_ecos}
 def fmpy_master(system, H):
     """The fmpy master exchanging as libcosim and ecos do: Jacobi, values only."""
     if system == "seat":
-        return seat_system(H, "jacobi", hold=0)
-    return tire_system(H, "jacobi", hold=0, extrapolation=1, accelerations=False)[0]
+        return seat_system(H, "jacobi", hold=0, car_extrapolation=1)
+    return tire_system(H, "jacobi", hold=0, extrapolation=1, accelerations=False,
+                       car_extrapolation=1)[0]
 
 
 @pytest.mark.parametrize("system", list(SYSTEMS))
@@ -122,13 +123,9 @@ def test_host_runs_ssp_and_converges_to_monolithic(host, system):
           + "; vs fmpy master " + ", ".join(f"{a:.1e}" for a in agree))
     assert all(errs[i + 1] < errs[i] for i in range(len(errs) - 1)), errs
     assert orders[-1] > 0.7, orders
-    if system == "seat":
-        # Jacobi with a zero-order hold of the seat force is within 1 % at H = 1 ms.
-        assert errs[-1] < 0.01, errs
-    else:
-        # Without input derivatives (zero-order hold of stiff tire forces) the hosts need
-        # H = 0.5 ms for 1 %: asserted below, at 1 ms they are 1.2 %.
-        assert errs[-1] < 0.015, errs
+    # Values only, with the FullCar's first-order hold of the port forces (coupling.extrapolation
+    # = 1 in the SSD): within 1 % at H = 1 ms (held forces: 0.44 % seat, 1.23 % tires).
+    assert errs[-1] < 0.01, errs
     # Same exchange, same FMUs: the hosts reproduce the fmpy master to round-off, except the
     # seat.a that ecos reports: ecos reads after the exchange, and seat.a has direct feedthrough
     # from base.z and base.v_z, so it is re-evaluated on the car's new mount state; the master
