@@ -211,6 +211,8 @@ fn output_derivatives_are_the_known_rates_and_only_those() {
         names("wheel_XX.road_z"),
         names("suspension_XX.deflection"),
         names("wheel_XX.v_z"),
+        names("wheel_XX.road_v"),
+        names("tire_XX.force"),
     ]
     .concat();
     let d = i.output_derivatives(&known, &vec![1; known.len()]).unwrap();
@@ -233,13 +235,7 @@ fn output_derivatives_are_the_known_rates_and_only_those() {
     }
     // Rates it does not know come as 0 with fmi2Warning naming them; the known ones asked in the
     // same call are still given.
-    for name in [
-        "seat.a",
-        "body.a",
-        "tire_fr.force",
-        "comfort.aw",
-        "wheel_fl.road_v",
-    ] {
+    for name in ["seat.a", "body.a", "body.roll_acc", "comfort.aw", "comfort.vdv"] {
         let (s, v) = i.output_derivatives_status(&[vr(name), vr("seat.z")], &[1, 1]);
         assert_eq!(s, WARNING, "{name}");
         assert_eq!(v[0], 0.0);

@@ -258,3 +258,38 @@ fn variance_closed_form_at_waviness_one() {
         .sum();
     assert!((sum / expected - 1.0).abs() < 1e-4);
 }
+
+/// The road's curvature (for the FMU's road-acceleration output derivative) is the derivative of
+/// its slope: central differences of `sample_both` inside grid intervals agree to 1e-6 of the
+/// r.m.s. curvature, and the wheel accelerations are v² times it, rear at x − wheelbase.
+#[test]
+fn curvature_is_the_derivative_of_the_slope() {
+    let mut r = road(7);
+    let dx = r.dx();
+    let mut worst: f64 = 0.0;
+    let mut sum2 = 0.0;
+    let n = 2000;
+    for i in 0..n {
+        // Mid-interval points, well away from the samples where the curvature jumps.
+        let x = (i as f64 * 7.0 + 0.5) * dx;
+        let d = 1e-4 * dx;
+        let c = r.curvature_both(x);
+        let (_, s_hi) = r.sample_both(x + d);
+        let (_, s_lo) = r.sample_both(x - d);
+        for k in 0..2 {
+            let fd = (s_hi[k] - s_lo[k]) / (2.0 * d);
+            worst = worst.max((fd - c[k]).abs());
+            sum2 += c[k] * c[k];
+        }
+    }
+    let rms = (sum2 / (2.0 * n as f64)).sqrt();
+    assert!(rms > 0.0 && worst < 1e-6 * rms, "worst {worst} vs r.m.s. {rms}");
+    let (x, wb, v) = (123.4, 3.53, 12.5);
+    let a = r.wheel_accelerations(x, wb, v);
+    let (cf, cr) = (r.curvature_both(x), r.curvature_both(x - wb));
+    let want = [cf[0], cf[1], cr[0], cr[1]].map(|c| c * v * v);
+    for w in 0..4 {
+        assert!((a[w] - want[w]).abs() <= 1e-14 * want[w].abs(), "{a:?} vs {want:?}");
+    }
+    assert!(r.curvature_both(f64::NAN)[0].is_nan());
+}

@@ -69,7 +69,7 @@ impl FmuModel for SeatFmu {
 
     /// d/dt of base.f_z (the force rate, for the FullCar's first-order hold), seat.z, seat.v,
     /// seat.a and seat.deflection at the current time.
-    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+    fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let s = &self.0;
         for (o, &r) in out.iter_mut().zip(vrs) {
             *o = match r.checked_sub(seat_vr::OUTPUT_FIRST).ok_or(r)? {
@@ -153,7 +153,7 @@ impl FmuModel for TireFmu {
     /// d/dt of hub.f_z (the force rate at the extrapolated inputs, for the FullCar's first-order
     /// hold); the contact flag and episode count are piecewise constant, the airborne time grows
     /// at 1 while airborne.
-    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+    fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let t = &self.0;
         for (o, &r) in out.iter_mut().zip(vrs) {
             *o = match r.checked_sub(tire_vr::OUTPUT_FIRST).ok_or(r)? {

@@ -298,7 +298,7 @@ impl FmuModel for FullCar {
         (i < 4).then(|| self.sim.static_tire_loads()[i])
     }
 
-    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+    fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let d = self.sim.output_derivatives();
         for (o, &r) in out.iter_mut().zip(vrs) {
             *o = output(&d, r).filter(|x| !x.is_nan()).ok_or(r)?;

@@ -359,7 +359,8 @@ impl<M: FmuModel> Component for Instance<M> {
             }
         }
         self.apply_pending_inputs()?;
-        let m = self.model()?;
+        self.model()?;
+        let m = self.model.as_mut().expect("just built");
         let mut unknown = Vec::new();
         for (o, &vr) in out.iter_mut().zip(vrs) {
             if m.real_derivatives(&[vr], std::slice::from_mut(o)).is_err() {

@@ -265,7 +265,7 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
 
     /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one
     /// whose derivative the model does not know.
-    fn real_derivatives(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;
+    fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;
 }
 
 /// Whether the host may set `var` now: parameters before initialization ends, inputs always.

@@ -314,6 +314,36 @@ impl Road {
     }
 }
 
+/// Second derivatives, off the stepping path (FMU output derivatives, diagnostics).
+impl Road {
+    /// Curvatures d²z/dx² (1/m) of both tracks ([right, left]) at `x`: the Catmull-Rom cubic's
+    /// (2 a2 + 6 a3 t) / dx², piecewise linear in x (continuous within a grid interval, jumping
+    /// at the samples). NaN where [`Self::sample_both`] gives NaN.
+    pub fn curvature_both(&mut self, x: f64) -> [f64; 2] {
+        let u = x * self.inv_dx;
+        if !u.is_finite() || u.abs() > MAX_GRID_INDEX {
+            return [f64::NAN; 2];
+        }
+        let base = u.floor();
+        let t = u - base;
+        let p = self.four_points(base as i64 - 1);
+        let inv_dx2 = self.inv_dx * self.inv_dx;
+        std::array::from_fn(|k| {
+            let [_, _, a2, a3] = catmull_rom_coefficients(p[0][k], p[1][k], p[2][k], p[3][k]);
+            (2.0 * a2 + 6.0 * a3 * t) * inv_dx2
+        })
+    }
+
+    /// Vertical accelerations of the road under FR, FL, RR, RL at constant `speed` (m/s²):
+    /// d²z/dt² = v² d²z/dx², the companion of [`Self::wheels`].
+    pub fn wheel_accelerations(&mut self, x_front: f64, wheelbase: f64, speed: f64) -> [f64; 4] {
+        let f = self.curvature_both(x_front);
+        let r = self.curvature_both(x_front - wheelbase);
+        let v2 = speed * speed;
+        [f[0] * v2, f[1] * v2, r[0] * v2, r[1] * v2]
+    }
+}
+
 /// Catmull-Rom cubic through p1 (t = 0) and p2 (t = 1) as p1 + a1 t + a2 t² + a3 t³: [p1, a1, a2, a3].
 #[inline]
 fn catmull_rom_coefficients(p0: f64, p1: f64, p2: f64, p3: f64) -> [f64; 4] {

@@ -447,10 +447,6 @@ impl Simulator {
         (c.coupling.tires == Port::External).then_some(c.forces.tires_rate)
     }
 
-    /// Whether the road heights come from [`Simulator::set_road_inputs`].
-    pub(crate) fn road_is_external(&self) -> bool {
-        self.road.is_none()
-    }
 
     /// Mount-point row e_s (z_mount = e_s · q), when the seat is external.
     pub(crate) fn seat_mount_row(&self) -> Vec8 {
@@ -492,8 +488,20 @@ impl Simulator {
 
     /// Time derivatives of the outputs where the model knows them (displacements → velocities,
     /// velocities → accelerations, road heights → road rates), NaN where it does not.
-    pub fn output_derivatives(&self) -> Outputs {
-        Outputs::derivatives(self)
+    pub fn output_derivatives(&mut self) -> Outputs {
+        let road_acc = self.road_acceleration();
+        Outputs::derivatives(self, road_acc)
+    }
+
+    /// Vertical road accelerations under FR, FL, RR, RL at the current grid point (m/s²): the
+    /// built-in road's v² d²z/dx² (speed constant over a step); 0 for external road inputs, which
+    /// are linear between communication points.
+    pub fn road_acceleration(&mut self) -> Vec4 {
+        let x = self.distance_at(self.state.n);
+        let (wb, v) = (self.cfg.vehicle.wheelbase(), self.state.speed);
+        self.road
+            .as_mut()
+            .map_or(Vec4::zeros(), |r| Vec4::from(r.wheel_accelerations(x, wb, v)))
     }
 
     /// Undamped natural frequencies (Hz) of the configured vehicle.

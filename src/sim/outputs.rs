@@ -2,7 +2,7 @@
 
 use super::Simulator;
 use crate::comfort::exposure::{self, Period};
-use crate::model::matrices::{body_point, corner_constants, wheel_positions, Vec8};
+use crate::model::matrices::{body_point, corner_constants, wheel_positions, Vec4, Vec8};
 use crate::model::Dof;
 
 /// Every output signal at one instant. Wheel arrays are ordered FR, FL, RR, RL.
@@ -147,17 +147,16 @@ impl Outputs {
         out
     }
 
-    /// d/dt of the outputs where the model knows it, NaN where it does not (the FMU refuses those
-    /// in fmi2GetRealOutputDerivatives rather than report a made-up 0).
+    /// d/dt of the outputs where the model knows it, NaN where it does not (the FMU reports those
+    /// in fmi2GetRealOutputDerivatives rather than pass off a made-up 0 as a rate).
     ///
     /// Known: every displacement and velocity (their rates are the next Taylor term), the
-    /// suspension deflections (a fixed combination of q̇) and, where the road's own model between
-    /// samples is linear (external road inputs, ż constant over a step), the road rates' and the
-    /// tire forces' rates kt (żr − żw) + ct (0 − z̈w). With external tires the tire force is the
-    /// input, whose rate is the input derivative. Unknown: accelerations (they would need the
-    /// jerk) and, on the built-in road, whose heights are a cubic spline of the distance, the
-    /// road's second derivative.
-    pub(super) fn derivatives(sim: &Simulator) -> Self {
+    /// suspension deflections (a fixed combination of q̇), the road rates' rates `road_acc` (the
+    /// built-in road's v² d²z/dx²; 0 for external road inputs, linear between communication
+    /// points) and the tire forces' kt (żr − żw) + ct (z̈r − z̈w); with external tires the tire
+    /// force is the input, whose rate is the input derivative. Unknown: the accelerations (they
+    /// would need the jerk) and the comfort metrics.
+    pub(super) fn derivatives(sim: &Simulator, road_acc: Vec4) -> Self {
         let now = sim.outputs();
         let road = sim.road_sample();
         let r = (sim.time() - sim.grid_time()).max(0.0);
@@ -166,7 +165,6 @@ impl Outputs {
         let qdd = k.qdd;
         let p = &sim.config().vehicle;
         let (_, _, kt, ct) = corner_constants(p);
-        let external_road = sim.road_is_external();
         let unknown = f64::NAN;
         let mut d = Self {
             seat_z: now.seat_v,
@@ -205,10 +203,8 @@ impl Outputs {
             d.wheel_v[w] = qdd[wi];
             d.road_z[w] = road.zdot[w];
             d.suspension_deflection[w] = body_point(x, y).dot(&qd) - qd[wi];
-            if external_road {
-                d.road_v[w] = 0.0;
-                d.tire_force[w] = kt[w] * (road.zdot[w] - qd[wi]) - ct[w] * qdd[wi];
-            }
+            d.road_v[w] = road_acc[w];
+            d.tire_force[w] = kt[w] * (road.zdot[w] - qd[wi]) + ct[w] * (road_acc[w] - qdd[wi]);
         }
         if let Some(rate) = sim.applied_tire_force_rates() {
             d.tire_force = rate.into();

@@ -143,7 +143,8 @@ def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1, accelerat
                 car_extrapolation=0):
     """hold = 1: first-order hold of the forces in the FullCar from the Tire's output derivative
     dF/dt; extrapolation = 1: the Tire advances its inputs over the step (hub.z with hub.v_z,
-    hub.v_z with its input derivative, the FullCar's output derivative of wheel_*.v_z, unless
+    hub.v_z and road.v_z with their input derivatives, the FullCar's output derivatives of
+    wheel_*.v_z and wheel_*.road_v (hub and road accelerations), unless
     accelerations is False: then no input derivative is set, as in libcosim and ecos);
     car_extrapolation = 1: coupling.extrapolation in the FullCar (values-only first-order hold)."""
     c = car(0, 1, cls, extrapolation=car_extrapolation)
@@ -161,6 +162,7 @@ def tire_system(H, scheme, cls=5, lift_off=0, hold=0, extrapolation=1, accelerat
                 t.set(b, c.get(a)[0])
             if initialized and accelerations:
                 set_deriv(t, "hub.v_z", out_deriv(c, f"wheel_{w}.v_z"))
+                set_deriv(t, "road.v_z", out_deriv(c, f"wheel_{w}.road_v"))
 
     def tires_to_car(initialized=True):
         for w, t in zip(WHEELS, tires):
