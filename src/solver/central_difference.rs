@@ -19,15 +19,23 @@
 //! q'' is built lazily: the step loop only needs the seat acceleration, so
 //! [`Integrator::dof_acceleration`] evaluates one row of eq. 6 (24 multiply-adds instead of 192),
 //! in the same term order as the full product, so it equals `kinematics().qdd` bit for bit.
+//!
+//! # Modal form
+//!
+//! Eq. 8 is the linear map s_{n+1} = Φ s_n + G0 r_n on s = (q_n, q_{n−1}), r = (zr, zr').
+//! When Φ has a safe real modal basis the solver steps in modal coordinates
+//! ([`super::modal_step`], 160 MAC instead of 192 + 24); the kinematics above are then one row each
+//! on [η_{n+1}; r_{n+1}; r_n], with q_{n−1} = the lower half of Φ⁻¹ (s_{n+1} − G0 r_n).
 
 use super::kernel::{stack, Map};
+use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::stability::cfd_max_step;
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
-use crate::model::state_space::acceleration;
+use crate::model::state_space::{acceleration, Mat16, NSTATE};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 use nalgebra::SMatrix;
 use std::cell::OnceCell;
@@ -51,11 +59,90 @@ pub struct CentralDifference {
     /// The full kinematics, filled on demand after a step.
     kin: OnceCell<Kinematics>,
     road: RoadSample,
+    /// The same recursion in modal coordinates, when safe (then q, q_prev, qd are not used).
+    modal: Option<ModalRecursion<8, 32>>,
 }
 
 impl CentralDifference {
     /// Precomputes eq. 8's maps; refuses a step above the stability limit [`cfd_max_step`].
     pub fn new(mats: &Matrices, h: f64) -> Result<Self, SolverError> {
+        let mut s = Self::dense(mats, h)?;
+        s.modal = s.modal_form();
+        Ok(s)
+    }
+
+    /// Whether the solver steps in modal coordinates (see the module docs).
+    pub fn is_modal(&self) -> bool {
+        self.modal.is_some()
+    }
+
+    /// Eq. 8 and the kinematics as maps on s = (q_n, q_{n−1}) and the road, in modal form if Φ
+    /// allows it.
+    fn modal_form(&self) -> Option<ModalRecursion<8, 32>> {
+        let adv = SMatrix::<f64, NDOF, 24>::from_fn(|i, j| self.advance.entry(i, j));
+        let acc = SMatrix::<f64, NDOF, 24>::from_fn(|i, j| self.accel.entry(i, j));
+        let mut phi = Mat16::zeros();
+        phi.fixed_view_mut::<NDOF, NSTATE>(0, 0)
+            .copy_from(&adv.fixed_view::<NDOF, NSTATE>(0, 0));
+        phi.fixed_view_mut::<NDOF, NDOF>(NDOF, 0)
+            .copy_from(&Mat8::identity());
+        let mut g0 = SMatrix::<f64, NSTATE, 8>::zeros();
+        g0.fixed_view_mut::<NDOF, 8>(0, 0)
+            .copy_from(&adv.fixed_view::<NDOF, 8>(0, NSTATE));
+        let g1 = SMatrix::<f64, NSTATE, 8>::zeros();
+        // q_{n−1} = L s_{n+1} + Lp r_n.
+        let phi_inv = phi.try_inverse()?;
+        let l = phi_inv.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned();
+        let lp = -(l * g0);
+        let h2 = 0.5 / self.h;
+        // q' = (3 q_{n+1} − 4 q_n + q_{n−1}) / 2h.
+        let mut qd_s = l * h2;
+        for i in 0..NDOF {
+            qd_s[(i, i)] += 3.0 * h2;
+            qd_s[(i, NDOF + i)] -= 4.0 * h2;
+        }
+        let qd_p = lp * h2;
+        let (a_q, a_v) = (
+            acc.fixed_view::<NDOF, NDOF>(0, 0).into_owned(),
+            acc.fixed_view::<NDOF, NDOF>(0, NDOF).into_owned(),
+        );
+        let mut out_s = SMatrix::<f64, 24, NSTATE>::zeros();
+        let mut out_r = SMatrix::<f64, 24, 8>::zeros();
+        let mut out_p = SMatrix::<f64, 24, 8>::zeros();
+        out_s
+            .fixed_view_mut::<NDOF, NDOF>(0, 0)
+            .copy_from(&Mat8::identity());
+        out_s
+            .fixed_view_mut::<NDOF, NSTATE>(NDOF, 0)
+            .copy_from(&qd_s);
+        let mut qdd_s = a_v * qd_s;
+        for i in 0..NDOF {
+            for j in 0..NDOF {
+                qdd_s[(i, j)] += a_q[(i, j)];
+            }
+        }
+        out_s
+            .fixed_view_mut::<NDOF, NSTATE>(NSTATE, 0)
+            .copy_from(&qdd_s);
+        out_r
+            .fixed_view_mut::<NDOF, 8>(NSTATE, 0)
+            .copy_from(&acc.fixed_view::<NDOF, 8>(0, NSTATE));
+        out_p.fixed_view_mut::<NDOF, 8>(NDOF, 0).copy_from(&qd_p);
+        out_p
+            .fixed_view_mut::<NDOF, 8>(NSTATE, 0)
+            .copy_from(&(a_v * qd_p));
+        ModalRecursion::new(&LinearStep {
+            phi: &phi,
+            g0: &g0,
+            g1: &g1,
+            out_s: &out_s,
+            out_r: &out_r,
+            out_p: Some(&out_p),
+        })
+    }
+
+    /// The dense form alone.
+    pub(super) fn dense(mats: &Matrices, h: f64) -> Result<Self, SolverError> {
         validate_step(h)?;
         let limit = cfd_max_step(mats);
         if h > limit {
@@ -96,6 +183,7 @@ impl CentralDifference {
             qd: Vec8::zeros(),
             kin: OnceCell::from(Kinematics::default()),
             road: RoadSample::default(),
+            modal: None,
         })
     }
 }
@@ -129,6 +217,12 @@ impl Integrator for CentralDifference {
         let qdd = acceleration(&self.mats, q, qd, &road.z, &road.zdot);
         let h = self.h;
         self.q_prev = q - qd * h + qdd * (0.5 * h * h);
+        if let Some(m) = self.modal.as_mut() {
+            let mut s = nalgebra::SVector::<f64, NSTATE>::zeros();
+            s.fixed_rows_mut::<NDOF>(0).copy_from(q);
+            s.fixed_rows_mut::<NDOF>(NDOF).copy_from(&self.q_prev);
+            m.reset(&s, &road_vector(road));
+        }
         self.q = *q;
         self.qd = *qd;
         self.kin = OnceCell::from(Kinematics {
@@ -141,6 +235,12 @@ impl Integrator for CentralDifference {
 
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
+        if let Some(m) = self.modal.as_mut() {
+            m.step(&road_vector(road_next));
+            self.road = *road_next;
+            self.kin = OnceCell::new();
+            return;
+        }
         let q = self.q;
         let u: [f64; 24] = stack(&[
             q.as_slice(),
@@ -158,10 +258,13 @@ impl Integrator for CentralDifference {
     }
 
     fn kinematics(&self) -> &Kinematics {
-        self.kin.get_or_init(|| Kinematics {
-            q: self.q,
-            qd: self.qd,
-            qdd: Vec8::from(self.accel.apply(&self.accel_input())),
+        self.kin.get_or_init(|| match &self.modal {
+            Some(m) => m.kinematics(),
+            None => Kinematics {
+                q: self.q,
+                qd: self.qd,
+                qdd: Vec8::from(self.accel.apply(&self.accel_input())),
+            },
         })
     }
 
@@ -169,6 +272,9 @@ impl Integrator for CentralDifference {
     fn dof_acceleration(&self, dof: usize) -> f64 {
         if let Some(kin) = self.kin.get() {
             return kin.qdd[dof];
+        }
+        if let Some(m) = &self.modal {
+            return m.output(NSTATE + dof);
         }
         // The same terms in the same order as `Map::apply`, so the value equals kinematics().qdd.
         let u = self.accel_input();
@@ -184,17 +290,27 @@ impl Integrator for CentralDifference {
     }
 }
 
-/// Snapshot: q, q', q'', the stored road, then q_{n−1} (40 values).
+/// Snapshot: q, q', q'', the stored road, then q_{n−1} (40 values); in modal form the modal
+/// coordinates and the previous road instead of q_{n−1} (56 values, restored bit for bit).
 impl Snapshot for CentralDifference {
     fn save(&self, out: &mut Vec<f64>) {
         save_kinematics_road(self.kinematics(), &self.road, out);
-        out.extend_from_slice(self.q_prev.as_slice());
+        match &self.modal {
+            Some(m) => m.save(out),
+            None => out.extend_from_slice(self.q_prev.as_slice()),
+        }
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
         let mut rest = *input;
         let (kin, road) = load_kinematics_road(&mut rest)?;
-        let q_prev = Vec8::from_column_slice(take(&mut rest, 8, "central difference q_prev")?);
+        let q_prev = match self.modal.as_mut() {
+            Some(m) => {
+                m.load(&road_vector(&road), &mut rest)?;
+                self.q_prev
+            }
+            None => Vec8::from_column_slice(take(&mut rest, 8, "central difference q_prev")?),
+        };
         self.q = kin.q;
         self.qd = kin.qd;
         self.kin = OnceCell::from(kin);

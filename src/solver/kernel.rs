@@ -8,8 +8,10 @@
 
 use nalgebra::SMatrix;
 
-/// A constant R×C matrix stored by columns.
+/// A constant R×C matrix stored by columns, 16-byte aligned (with R even every column is), so
+/// that SSE2 multiplies read the matrix straight from memory instead of through a separate load.
 #[derive(Clone, Debug, PartialEq)]
+#[repr(align(16))]
 pub(crate) struct Map<const R: usize, const C: usize> {
     cols: [[f64; R]; C],
 }
@@ -26,11 +28,21 @@ impl<const R: usize, const C: usize> Map<R, C> {
         Self { cols }
     }
 
+    /// Entry (i, j).
+    pub(crate) fn entry(&self, i: usize, j: usize) -> f64 {
+        self.cols[j][i]
+    }
+
     /// y = A u.
     #[inline(always)]
     pub(crate) fn apply(&self, u: &[f64; C]) -> [f64; R] {
-        let mut y = [0.0; R];
-        for (col, &uj) in self.cols.iter().zip(u.iter()) {
+        // Starting from the first column's products instead of zeros saves R adds; it equals
+        // 0 + a u bit for bit (up to the sign of an exact zero).
+        let Some((first, rest)) = self.cols.split_first() else {
+            return [0.0; R];
+        };
+        let mut y: [f64; R] = std::array::from_fn(|i| first[i] * u[0]);
+        for (col, &uj) in rest.iter().zip(u[1..].iter()) {
             for (yi, &a) in y.iter_mut().zip(col.iter()) {
                 *yi += a * uj;
             }
@@ -38,6 +50,11 @@ impl<const R: usize, const C: usize> Map<R, C> {
         y
     }
 }
+
+/// A value stored 16-byte aligned (SSE2 memory operands; see [`Map`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(align(16))]
+pub(crate) struct Aligned<T>(pub(crate) T);
 
 /// Concatenates slices into a fixed array (sizes checked at compile time by the caller's types).
 #[inline(always)]

@@ -350,4 +350,122 @@ mod tests {
         assert!(b.load(&mut snap.as_slice()).is_err());
         assert_eq!(*b.kinematics(), before);
     }
+
+    /// 3 s of an ISO 8608 class E road at 10 m/s (paper section 2.1), sampled at h = 1 ms.
+    fn iso_road() -> Vec<RoadSample> {
+        let p = VehicleParams::default();
+        let mut road =
+            crate::road::Road::new(crate::road::RoadSpec::iso8608(crate::road::RoadClass::E, 1))
+                .unwrap();
+        (0..=3000)
+            .map(|n| {
+                let (z, zdot) = road.wheels(10.0 * n as f64 * 1e-3, p.wheelbase(), 10.0);
+                RoadSample {
+                    z: Vec4::from(z),
+                    zdot: Vec4::from(zdot),
+                }
+            })
+            .collect()
+    }
+
+    /// Largest |a − b| over all kinematics, and the peak |b|, per signal (q, q', q'').
+    fn run_pair(a: &mut Solver, b: &mut Solver, road: &[RoadSample]) -> ([f64; 3], [f64; 3]) {
+        let q0 = Vec8::from_fn(|i, _| 1e-3 * i as f64);
+        a.reset(&q0, &Vec8::zeros(), &road[0]);
+        b.reset(&q0, &Vec8::zeros(), &road[0]);
+        let (mut dev, mut peak) = ([0.0f64; 3], [0.0f64; 3]);
+        for r in &road[1..] {
+            a.step(r);
+            b.step(r);
+            let seat = a.dof_acceleration(0);
+            let (ka, kb) = (a.kinematics(), b.kinematics());
+            assert_eq!(
+                seat, ka.qdd[0],
+                "lazy seat q'' differs from the full kinematics"
+            );
+            for (k, (x, y)) in [(&ka.q, &kb.q), (&ka.qd, &kb.qd), (&ka.qdd, &kb.qdd)]
+                .iter()
+                .enumerate()
+            {
+                peak[k] = peak[k].max(y.amax());
+                dev[k] = dev[k].max((*x - *y).amax());
+            }
+        }
+        (dev, peak)
+    }
+
+    /// Each solver's modal form is chosen for Table 1 at h = 1 ms and follows its dense form
+    /// (the effective-stiffness Newmark, eq. 8, the dense exact step) to round-off: 1e-9 of each
+    /// signal's peak over 3 s of class E road.
+    #[test]
+    fn modal_forms_follow_the_dense_forms_on_an_iso_road() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let h = 1e-3;
+        let road = iso_road();
+        let pairs = [
+            (
+                Solver::new(SolverKind::newmark_default(), &mats, h).unwrap(),
+                Solver::Newmark(Newmark::dense(&mats, h, 0.25, 0.5).unwrap()),
+            ),
+            (
+                Solver::new(SolverKind::CentralDifference, &mats, h).unwrap(),
+                Solver::CentralDifference(CentralDifference::dense(&mats, h).unwrap()),
+            ),
+            (
+                Solver::new(SolverKind::StateSpace, &mats, h).unwrap(),
+                Solver::StateSpace(StateSpace::build(&mats, h, false).unwrap()),
+            ),
+        ];
+        for (mut modal, mut dense) in pairs {
+            let name = modal.kind().name();
+            let is_modal = match &modal {
+                Solver::Newmark(s) => s.is_modal(),
+                Solver::CentralDifference(s) => s.is_modal(),
+                Solver::StateSpace(s) => s.is_modal(),
+            };
+            assert!(is_modal, "{name}: modal form not chosen");
+            let (dev, peak) = run_pair(&mut modal, &mut dense, &road);
+            for k in 0..3 {
+                assert!(peak[k] > 0.0, "{name}: signal {k} never moved");
+                assert!(
+                    dev[k] <= 1e-9 * peak[k],
+                    "{name}: signal {k} deviates {} with peak {}",
+                    dev[k],
+                    peak[k]
+                );
+            }
+        }
+    }
+
+    /// A snapshot taken mid-run (q'' not yet built) restores a solver that continues bit for bit.
+    #[test]
+    fn modal_snapshots_continue_bit_for_bit() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let road = iso_road();
+        for kind in [
+            SolverKind::newmark_default(),
+            SolverKind::CentralDifference,
+            SolverKind::StateSpace,
+        ] {
+            let mut a = Solver::new(kind, &mats, 1e-3).unwrap();
+            a.reset(&Vec8::zeros(), &Vec8::zeros(), &road[0]);
+            for r in &road[1..500] {
+                a.step(r);
+                a.dof_acceleration(0);
+            }
+            let mut snap = Vec::new();
+            a.save(&mut snap);
+            let mut b = Solver::new(kind, &mats, 1e-3).unwrap();
+            b.load(&mut snap.as_slice()).unwrap();
+            for r in &road[500..] {
+                a.step(r);
+                b.step(r);
+                assert_eq!(
+                    a.dof_acceleration(0).to_bits(),
+                    b.dof_acceleration(0).to_bits()
+                );
+            }
+            assert_eq!(a.kinematics(), b.kinematics(), "{}", kind.name());
+        }
+    }
 }

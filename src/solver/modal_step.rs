@@ -1,21 +1,36 @@
-//! Real modal (block-diagonal) form of the exact state-space step.
+//! Real modal (block-diagonal) form of a linear one-step map, shared by the three solvers.
 //!
-//! With the eigenvectors v_k = r_k + i s_k of A for λ_k = σ_k + i ω_k (ω_k > 0, k = 1..8), the real
-//! basis T = [r_1 … r_8, s_1 … s_8] gives A T = T Λ, where Λ couples coordinate k only with 8 + k
-//! through the 2×2 block [[σ, ω], [−ω, σ]]. Φ = e^{Ah} has the same pattern in this basis, so with
-//! ξ = T⁻¹ x the step ξ_{n+1} = (T⁻¹ΦT) ξ_n + T⁻¹G0 zr_n + T⁻¹G1 zr_{n+1} costs 32 + 128
-//! multiply-adds instead of the dense 384, and the loop-carried dependency is one multiply and two
-//! adds per coordinate. Used only when it is safe: eight complex pairs (no overdamped mode), a
-//! well-conditioned T, and T⁻¹ΦT block-diagonal to round-off; otherwise the solver stays dense.
+//! Each solver's step is s_{n+1} = Φ s_n + G0 w_n + G1 w_{n+1} on a 16-vector s (state space:
+//! x, w = zr; Newmark: (q, q'), w = (zr, zr'); central differences: (q_n, q_{n−1}), G1 = 0).
+//! With the eigenvectors v_k = r_k + i s_k of Φ for its eight complex pairs, the real basis
+//! T = [r_1 … r_8, s_1 … s_8] makes T⁻¹ΦT = Λ couple coordinate k only with 8 + k (2×2 blocks).
+//! Carrying η = T⁻¹ s − T⁻¹G1 w instead of s removes the input at t_{n+1} from the recursion:
+//!
+//! η_{n+1} = Λ η_n + H w_n,  H = T⁻¹ (Φ G1 + G0),
+//!
+//! i.e. 32 multiply-adds for Λ plus 16 per input, and the loop-carried dependency is one multiply
+//! and two adds per coordinate. Outputs (q, q', q'') are linear in [η_{n+1}; zr_{n+1}; zr'_{n+1}]
+//! (plus the previous road for central differences), folded into one constant row per output
+//! and evaluated only when asked for ([`ModalRecursion::output`]).
+//!
+//! Used only when it is safe: eight complex pairs (no overdamped or rigid mode), a
+//! well-conditioned T, and T⁻¹ΦT block-diagonal to round-off; otherwise each solver stays dense.
 
-use super::kernel::Map;
-use crate::model::state_space::{Mat16, Mat16x4, NSTATE};
+use super::kernel::{Aligned, Map};
+use super::Kinematics;
+use crate::model::matrices::{Vec8, NDOF};
+use crate::model::state_space::{Mat16, NSTATE};
+use crate::snapshot::{take, SnapshotError};
 use nalgebra::{Complex, SMatrix, SVector};
 
 const NMODE: usize = NSTATE / 2;
+/// Road values per instant: [zr; zr'].
+pub(crate) const NROAD: usize = 8;
+/// Kinematic outputs [q; q'; q''].
+const NOUT: usize = 3 * NDOF;
 
 /// Largest accepted condition number ‖T‖ ‖T⁻¹‖ (Frobenius) of the modal basis: round-off in the
-/// modal coordinates is amplified by at most this factor in x.
+/// modal coordinates is amplified by at most this factor in s.
 const MAX_CONDITION: f64 = 1e6;
 
 /// Largest accepted off-block entry of T⁻¹ΦT relative to its largest entry (dropped as round-off).
@@ -24,13 +39,14 @@ const MAX_OFF_BLOCK: f64 = 1e-12;
 /// The real modal basis T and its inverse.
 #[derive(Clone, Debug)]
 pub(crate) struct ModalBasis {
-    /// x = T ξ.
+    /// s = T ξ.
     pub(crate) t: Mat16,
-    /// ξ = T⁻¹ x.
+    /// ξ = T⁻¹ s.
     pub(crate) t_inv: Mat16,
 }
 
-/// The modal basis of `a`, or `None` if A has a real eigenvalue or the basis is ill-conditioned.
+/// The real modal basis of `a` (A or Φ: the same eigenvectors), or `None` if `a` has a real
+/// eigenvalue or the basis is ill-conditioned.
 pub(crate) fn modal_basis(a: &Mat16) -> Option<ModalBasis> {
     let eig = a.complex_eigenvalues();
     let scale = eig.iter().map(|l| l.norm()).fold(0.0, f64::max);
@@ -38,7 +54,7 @@ pub(crate) fn modal_basis(a: &Mat16) -> Option<ModalBasis> {
     if upper.len() != NMODE || upper.iter().any(|l| l.im <= 1e-9 * scale) {
         return None;
     }
-    upper.sort_by(|p, q| p.norm().total_cmp(&q.norm()));
+    upper.sort_by(|p, q| p.norm().total_cmp(&q.norm()).then(p.im.total_cmp(&q.im)));
     let ac: SMatrix<Complex<f64>, NSTATE, NSTATE> = a.map(|v| Complex::new(v, 0.0));
     let mut t = Mat16::zeros();
     for (k, lambda) in upper.iter().enumerate() {
@@ -78,59 +94,176 @@ fn eigenvector(
     Some(v)
 }
 
-/// ξ_{n+1} from [zr_n; zr_{n+1}; ξ_n] in the modal basis.
-#[derive(Clone, Debug, PartialEq)]
-pub(crate) struct ModalStep {
-    /// [T⁻¹G0 T⁻¹G1] acting on [zr_n; zr_{n+1}].
-    input: Map<NSTATE, 8>,
-    /// Diagonal blocks of T⁻¹ΦT: (k, k), (k, 8 + k), (8 + k, k), (8 + k, 8 + k).
-    d: [f64; NMODE],
-    o: [f64; NMODE],
-    p: [f64; NMODE],
-    e: [f64; NMODE],
+/// A one-step map s_{n+1} = Φ s_n + G0 w_n + G1 w_{n+1} (w the first `NW` road values) and its
+/// kinematic outputs y = Cs s_{n+1} + Cr r_{n+1} + Cp r_n, in physical coordinates; the input of
+/// [`ModalRecursion::new`].
+pub(crate) struct LinearStep<'a, const NW: usize> {
+    /// Φ.
+    pub(crate) phi: &'a Mat16,
+    /// G0 (input at t_n).
+    pub(crate) g0: &'a SMatrix<f64, NSTATE, NW>,
+    /// G1 (input at t_{n+1}).
+    pub(crate) g1: &'a SMatrix<f64, NSTATE, NW>,
+    /// Cs: [q; q'; q''] from s_{n+1}.
+    pub(crate) out_s: &'a SMatrix<f64, NOUT, NSTATE>,
+    /// Cr: from r_{n+1} = [zr; zr']_{n+1}.
+    pub(crate) out_r: &'a SMatrix<f64, NOUT, NROAD>,
+    /// Cp: from r_n, only for NO = 32 (central differences).
+    pub(crate) out_p: Option<&'a SMatrix<f64, NOUT, NROAD>>,
 }
 
-impl ModalStep {
-    /// The modal step for Φ, G0, G1 in `basis`, or `None` if T⁻¹ΦT is not block-diagonal.
-    pub(crate) fn new(basis: &ModalBasis, phi: &Mat16, g0: &Mat16x4, g1: &Mat16x4) -> Option<Self> {
-        let pm = basis.t_inv * phi * basis.t;
-        let biggest = pm.amax();
+/// The step in modal coordinates with the carried vector v = [η; r_{n+1}] (NO = 24) or
+/// [η; r_{n+1}; r_n] (NO = 32), so that a step writes η and the road in place and an output is one
+/// dot product with v.
+#[derive(Clone, Debug)]
+pub(crate) struct ModalRecursion<const NW: usize, const NO: usize> {
+    /// H = T⁻¹ (Φ G1 + G0) acting on w_n.
+    input: Map<NSTATE, NW>,
+    /// Diagonal blocks of Λ: (k, k), (k, 8 + k), (8 + k, k), (8 + k, 8 + k).
+    d: Aligned<[f64; NMODE]>,
+    o: Aligned<[f64; NMODE]>,
+    p: Aligned<[f64; NMODE]>,
+    e: Aligned<[f64; NMODE]>,
+    /// Output rows on v, for q (0..8), q' (8..16), q'' (16..24).
+    rows: Aligned<[[f64; NO]; NOUT]>,
+    /// T and T⁻¹G1 (w), for the initial conditions and the physical state.
+    t: Mat16,
+    t_inv: Mat16,
+    g1_modal: SMatrix<f64, NSTATE, NW>,
+    v: Aligned<[f64; NO]>,
+}
+
+impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
+    /// The modal form of `step`, or `None` if Φ has no safe real modal basis.
+    pub(crate) fn new(step: &LinearStep<'_, NW>) -> Option<Self> {
+        assert!(NW <= NROAD && NO == NSTATE + NROAD * (1 + usize::from(step.out_p.is_some())));
+        let basis = modal_basis(step.phi)?;
+        let lambda = basis.t_inv * step.phi * basis.t;
+        let biggest = lambda.amax();
         for i in 0..NSTATE {
             for j in 0..NSTATE {
                 let in_block = i % NMODE == j % NMODE;
-                if !in_block && pm[(i, j)].abs() > MAX_OFF_BLOCK * biggest {
+                if !in_block && lambda[(i, j)].abs() > MAX_OFF_BLOCK * biggest {
                     return None;
                 }
             }
         }
-        let mut input = SMatrix::<f64, NSTATE, 8>::zeros();
-        input
-            .fixed_view_mut::<NSTATE, 4>(0, 0)
-            .copy_from(&(basis.t_inv * g0));
-        input
-            .fixed_view_mut::<NSTATE, 4>(0, 4)
-            .copy_from(&(basis.t_inv * g1));
-        Some(Self {
-            input: Map::from_matrix(&input),
-            d: std::array::from_fn(|k| pm[(k, k)]),
-            o: std::array::from_fn(|k| pm[(k, NMODE + k)]),
-            p: std::array::from_fn(|k| pm[(NMODE + k, k)]),
-            e: std::array::from_fn(|k| pm[(NMODE + k, NMODE + k)]),
+        let h = basis.t_inv * (step.phi * step.g1 + step.g0);
+        // s = T η + G1 w, so Cs s + Cr r = (Cs T) η + (Cr + Cs G1 [I 0]) r.
+        let out_eta = step.out_s * basis.t;
+        let mut out_r = *step.out_r;
+        let cs_g1 = step.out_s * step.g1;
+        for j in 0..NW {
+            for i in 0..NOUT {
+                out_r[(i, j)] += cs_g1[(i, j)];
+            }
+        }
+        let rows = std::array::from_fn(|i| {
+            std::array::from_fn(|j| match j {
+                j if j < NSTATE => out_eta[(i, j)],
+                j if j < NSTATE + NROAD => out_r[(i, j - NSTATE)],
+                j => step.out_p.map_or(0.0, |p| p[(i, j - NSTATE - NROAD)]),
+            })
+        });
+        let all_finite = rows.iter().flatten().all(|x: &f64| x.is_finite());
+        all_finite.then(|| Self {
+            input: Map::from_matrix(&h),
+            d: Aligned(std::array::from_fn(|k| lambda[(k, k)])),
+            o: Aligned(std::array::from_fn(|k| lambda[(k, NMODE + k)])),
+            p: Aligned(std::array::from_fn(|k| lambda[(NMODE + k, k)])),
+            e: Aligned(std::array::from_fn(|k| lambda[(NMODE + k, NMODE + k)])),
+            rows: Aligned(rows),
+            g1_modal: basis.t_inv * step.g1,
+            t: basis.t,
+            t_inv: basis.t_inv,
+            v: Aligned([0.0; NO]),
         })
     }
 
-    /// ξ_{n+1} for u = [zr_n; zr_{n+1}; ξ_n].
-    #[inline(always)]
-    pub(crate) fn apply(&self, u: &[f64; 24]) -> [f64; NSTATE] {
-        let (road, xi) = u.split_at(8);
-        let road: &[f64; 8] = road.try_into().expect("8 road values");
-        let mut y = self.input.apply(road);
-        let (re, im) = xi.split_at(NMODE);
-        let (y_re, y_im) = y.split_at_mut(NMODE);
-        for k in 0..NMODE {
-            y_re[k] += self.d[k] * re[k] + self.o[k] * im[k];
-            y_im[k] += self.p[k] * re[k] + self.e[k] * im[k];
-        }
-        y
+    /// Starts from the physical state `s` with the road `r` at the same instant.
+    pub(crate) fn reset(&mut self, s: &SVector<f64, NSTATE>, r: &[f64; NROAD]) {
+        let w = SVector::<f64, NW>::from_column_slice(&r[..NW]);
+        let eta = self.t_inv * s - self.g1_modal * w;
+        self.v.0[..NSTATE].copy_from_slice(eta.as_slice());
+        self.v.0[NSTATE..NSTATE + NROAD].copy_from_slice(r);
+        self.v.0[NSTATE + NROAD..].fill(0.0);
     }
+
+    /// One step to the road `r_next` = [zr; zr'] at t_{n+1}.
+    #[inline(always)]
+    pub(crate) fn step(&mut self, r_next: &[f64; NROAD]) {
+        let mut w = [0.0; NW];
+        w.copy_from_slice(&self.v.0[NSTATE..NSTATE + NW]);
+        let mut y = self.input.apply(&w);
+        let (re, im) = self.v.0[..NSTATE].split_at(NMODE);
+        let (y_re, y_im) = y.split_at_mut(NMODE);
+        let (d, o, p, e) = (&self.d.0, &self.o.0, &self.p.0, &self.e.0);
+        for k in 0..NMODE {
+            y_re[k] += d[k] * re[k] + o[k] * im[k];
+            y_im[k] += p[k] * re[k] + e[k] * im[k];
+        }
+        if NO > NSTATE + NROAD {
+            self.v.0.copy_within(NSTATE..NSTATE + NROAD, NSTATE + NROAD);
+        }
+        self.v.0[NSTATE..NSTATE + NROAD].copy_from_slice(r_next);
+        self.v.0[..NSTATE].copy_from_slice(&y);
+    }
+
+    /// Output `i` of [q; q'; q''] at the current time: one dot product with two interleaved
+    /// accumulators (vectorised), the same arithmetic whether called alone or from
+    /// [`Self::kinematics`], so both agree bit for bit.
+    #[inline(always)]
+    pub(crate) fn output(&self, i: usize) -> f64 {
+        let row = &self.rows.0[i];
+        let mut acc = [0.0f64; 2];
+        for (a, v) in row.chunks_exact(2).zip(self.v.0.chunks_exact(2)) {
+            acc[0] += a[0] * v[0];
+            acc[1] += a[1] * v[1];
+        }
+        acc[0] + acc[1]
+    }
+
+    /// All kinematics at the current time.
+    pub(crate) fn kinematics(&self) -> Kinematics {
+        Kinematics {
+            q: Vec8::from_fn(|i, _| self.output(i)),
+            qd: Vec8::from_fn(|i, _| self.output(NDOF + i)),
+            qdd: Vec8::from_fn(|i, _| self.output(2 * NDOF + i)),
+        }
+    }
+
+    /// The physical state s = T η + G1 w at the current time.
+    pub(crate) fn state(&self) -> SVector<f64, NSTATE> {
+        let eta = SVector::<f64, NSTATE>::from_column_slice(&self.v.0[..NSTATE]);
+        let w = SVector::<f64, NW>::from_column_slice(&self.v.0[NSTATE..NSTATE + NW]);
+        self.t * (eta + self.g1_modal * w)
+    }
+
+    /// Saves what the road sample does not hold: η, then the previous road (NO = 32).
+    pub(crate) fn save(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(&self.v.0[..NSTATE]);
+        out.extend_from_slice(&self.v.0[NSTATE + NROAD..]);
+    }
+
+    /// Reads what [`Self::save`] wrote; `r` is the current road (restored separately).
+    pub(crate) fn load(
+        &mut self,
+        r: &[f64; NROAD],
+        input: &mut &[f64],
+    ) -> Result<(), SnapshotError> {
+        let v = take(input, NO - NROAD, "modal state")?;
+        self.v.0[..NSTATE].copy_from_slice(&v[..NSTATE]);
+        self.v.0[NSTATE..NSTATE + NROAD].copy_from_slice(r);
+        self.v.0[NSTATE + NROAD..].copy_from_slice(&v[NSTATE..]);
+        Ok(())
+    }
+}
+
+/// [zr; zr'] of a road sample.
+#[inline(always)]
+pub(crate) fn road_vector(r: &super::RoadSample) -> [f64; NROAD] {
+    let mut v = [0.0; NROAD];
+    v[..4].copy_from_slice(r.z.as_slice());
+    v[4..].copy_from_slice(r.zdot.as_slice());
+    v
 }

@@ -10,16 +10,25 @@
 //! [q; q'; q''; zr_{n+1}; zr'_{n+1}] plus vector updates.
 //! Newmark carries q'' itself and it satisfies eq. 6 at t_{n+1}, so the kinematics are all at the
 //! current time and second-order accurate for γ = 1/2.
+//!
+//! Since q''_n follows from (q_n, q'_n, zr_n, zr'_n) by eq. 6, the step is a linear map
+//! s_{n+1} = Φ s_n + G0 r_n + G1 r_{n+1} on s = (q, q') with r = (zr, zr'). Its columns are read
+//! by applying the step above to unit vectors, and when Φ has a safe real modal basis the solver
+//! steps in modal coordinates ([`super::modal_step`], 160 MAC instead of ≈ 300), building the
+//! kinematics from eq. 6 only when asked for.
 
 use super::kernel::{stack, Map};
+use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError, SolverKind,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
-use crate::model::state_space::acceleration;
+use crate::model::state_space::{acceleration, Mat16, NSTATE};
+use crate::model::Vec4;
 use crate::snapshot::{Snapshot, SnapshotError};
-use nalgebra::SMatrix;
+use nalgebra::{SMatrix, SVector};
+use std::cell::OnceCell;
 
 /// Newmark integrator with precomputed effective-stiffness maps.
 #[derive(Clone, Debug)]
@@ -33,7 +42,10 @@ pub struct Newmark {
     a3: f64,
     /// q_{n+1} = K̂⁻¹ [a0 M + a1 C, a2 M + a4 C, a3 M + a5 C, Kr, Cr] [q; q'; q''; zr_{n+1}; zr'_{n+1}].
     map: Map<NDOF, 32>,
-    kin: Kinematics,
+    /// The same step in modal coordinates, when safe (then `map` is not used in the loop).
+    modal: Option<ModalRecursion<8, 24>>,
+    /// Kinematics at the current time; built on first use after a modal step.
+    kin: OnceCell<Kinematics>,
     road: RoadSample,
 }
 
@@ -58,6 +70,18 @@ pub(crate) fn validate(beta: f64, gamma: f64) -> Result<(), SolverError> {
 impl Newmark {
     /// Precomputes the step maps for step `h` and parameters β, γ (validated, see the module docs).
     pub fn new(mats: &Matrices, h: f64, beta: f64, gamma: f64) -> Result<Self, SolverError> {
+        let mut s = Self::dense(mats, h, beta, gamma)?;
+        s.modal = s.modal_form();
+        Ok(s)
+    }
+
+    /// The dense (effective-stiffness) form alone.
+    pub(super) fn dense(
+        mats: &Matrices,
+        h: f64,
+        beta: f64,
+        gamma: f64,
+    ) -> Result<Self, SolverError> {
         validate_step(h)?;
         validate(beta, gamma)?;
         let a0 = 1.0 / (beta * h * h);
@@ -102,9 +126,92 @@ impl Newmark {
             a2,
             a3,
             map: Map::from_matrix(&map),
-            kin: Kinematics::default(),
+            modal: None,
+            kin: OnceCell::from(Kinematics::default()),
             road: RoadSample::default(),
         })
+    }
+
+    /// The dense step as s_{n+1} = Φ s_n + G0 r_n + G1 r_{n+1} (columns from unit vectors of
+    /// [q; q'; r_n; r_{n+1}]) and eq. 6 as outputs, in modal form if Φ allows it.
+    fn modal_form(&self) -> Option<ModalRecursion<8, 24>> {
+        let mut probe = self.clone();
+        let unit = |j: usize| SVector::<f64, 32>::from_fn(|i, _| f64::from(u8::from(i == j)));
+        let road = |u: &SVector<f64, 32>, at: usize| RoadSample {
+            z: Vec4::from_fn(|i, _| u[at + i]),
+            zdot: Vec4::from_fn(|i, _| u[at + 4 + i]),
+        };
+        let mut step = SMatrix::<f64, NSTATE, 32>::zeros();
+        for j in 0..32 {
+            let u = unit(j);
+            let q = Vec8::from_fn(|i, _| u[i]);
+            let qd = Vec8::from_fn(|i, _| u[NDOF + i]);
+            probe.reset(&q, &qd, &road(&u, 16));
+            probe.step_dense(&road(&u, 24));
+            let k = probe.kin.get()?;
+            step.fixed_view_mut::<NDOF, 1>(0, j).copy_from(&k.q);
+            step.fixed_view_mut::<NDOF, 1>(NDOF, j).copy_from(&k.qd);
+        }
+        let phi: Mat16 = step.fixed_view::<NSTATE, NSTATE>(0, 0).into_owned();
+        let g0: SMatrix<f64, NSTATE, 8> = step.fixed_view::<NSTATE, 8>(0, 16).into_owned();
+        let g1: SMatrix<f64, NSTATE, 8> = step.fixed_view::<NSTATE, 8>(0, 24).into_owned();
+        // [q; q'; q''] from s and r (eq. 6 for q'').
+        let mut out_s = SMatrix::<f64, 24, NSTATE>::zeros();
+        let mut out_r = SMatrix::<f64, 24, 8>::zeros();
+        for j in 0..NSTATE {
+            out_s[(j, j)] = 1.0;
+            let u = unit(j);
+            let qdd = acceleration(
+                &self.mats,
+                &Vec8::from_fn(|i, _| u[i]),
+                &Vec8::from_fn(|i, _| u[NDOF + i]),
+                &Vec4::zeros(),
+                &Vec4::zeros(),
+            );
+            out_s.fixed_view_mut::<NDOF, 1>(NSTATE, j).copy_from(&qdd);
+        }
+        for j in 0..8 {
+            let r = road(&unit(j), 0);
+            let qdd = acceleration(&self.mats, &Vec8::zeros(), &Vec8::zeros(), &r.z, &r.zdot);
+            out_r.fixed_view_mut::<NDOF, 1>(NSTATE, j).copy_from(&qdd);
+        }
+        ModalRecursion::new(&LinearStep {
+            phi: &phi,
+            g0: &g0,
+            g1: &g1,
+            out_s: &out_s,
+            out_r: &out_r,
+            out_p: None,
+        })
+    }
+
+    /// Whether the solver steps in modal coordinates (see the module docs).
+    pub fn is_modal(&self) -> bool {
+        self.modal.is_some()
+    }
+
+    /// One step of the dense effective-stiffness form.
+    #[inline]
+    fn step_dense(&mut self, road_next: &RoadSample) {
+        let Some(&Kinematics { q, qd, qdd }) = self.kin.get() else {
+            return;
+        };
+        let u: [f64; 32] = stack(&[
+            q.as_slice(),
+            qd.as_slice(),
+            qdd.as_slice(),
+            road_next.z.as_slice(),
+            road_next.zdot.as_slice(),
+        ]);
+        let q1 = Vec8::from(self.map.apply(&u));
+        let qdd1 = (q1 - q) * self.a0 - qd * self.a2 - qdd * self.a3;
+        let qd1 = qd + (qdd * (1.0 - self.gamma) + qdd1 * self.gamma) * self.h;
+        self.kin = OnceCell::from(Kinematics {
+            q: q1,
+            qd: qd1,
+            qdd: qdd1,
+        });
+        self.road = *road_next;
     }
 
     /// This solver's kind with its β and γ.
@@ -119,37 +226,47 @@ impl Newmark {
 impl Integrator for Newmark {
     fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
         let qdd = acceleration(&self.mats, q, qd, &road.z, &road.zdot);
-        self.kin = Kinematics {
+        if let Some(m) = self.modal.as_mut() {
+            let mut s = SVector::<f64, NSTATE>::zeros();
+            s.fixed_rows_mut::<NDOF>(0).copy_from(q);
+            s.fixed_rows_mut::<NDOF>(NDOF).copy_from(qd);
+            m.reset(&s, &road_vector(road));
+        }
+        self.kin = OnceCell::from(Kinematics {
             q: *q,
             qd: *qd,
             qdd,
-        };
+        });
         self.road = *road;
     }
 
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
-        let Kinematics { q, qd, qdd } = self.kin;
-        let u: [f64; 32] = stack(&[
-            q.as_slice(),
-            qd.as_slice(),
-            qdd.as_slice(),
-            road_next.z.as_slice(),
-            road_next.zdot.as_slice(),
-        ]);
-        let q1 = Vec8::from(self.map.apply(&u));
-        let qdd1 = (q1 - q) * self.a0 - qd * self.a2 - qdd * self.a3;
-        let qd1 = qd + (qdd * (1.0 - self.gamma) + qdd1 * self.gamma) * self.h;
-        self.kin = Kinematics {
-            q: q1,
-            qd: qd1,
-            qdd: qdd1,
-        };
-        self.road = *road_next;
+        match self.modal.as_mut() {
+            Some(m) => {
+                m.step(&road_vector(road_next));
+                self.road = *road_next;
+                self.kin = OnceCell::new();
+            }
+            None => self.step_dense(road_next),
+        }
     }
 
     fn kinematics(&self) -> &Kinematics {
-        &self.kin
+        self.kin.get_or_init(|| {
+            self.modal
+                .as_ref()
+                .map_or_else(Kinematics::default, |m| m.kinematics())
+        })
+    }
+
+    #[inline]
+    fn dof_acceleration(&self, dof: usize) -> f64 {
+        match (self.kin.get(), &self.modal) {
+            (Some(kin), _) => kin.qdd[dof],
+            (None, Some(m)) => m.output(2 * NDOF + dof),
+            (None, None) => self.kinematics().qdd[dof],
+        }
     }
 
     fn step_size(&self) -> f64 {
@@ -157,16 +274,25 @@ impl Integrator for Newmark {
     }
 }
 
-/// Snapshot: q, q', q'' and the stored road (32 values).
+/// Snapshot: q, q', q'' and the stored road (32 values), then in modal form the carried modal
+/// coordinates (16 more, saved as they are so that a restored run continues bit for bit).
 impl Snapshot for Newmark {
     fn save(&self, out: &mut Vec<f64>) {
-        save_kinematics_road(&self.kin, &self.road, out);
+        save_kinematics_road(self.kinematics(), &self.road, out);
+        if let Some(m) = &self.modal {
+            m.save(out);
+        }
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let (kin, road) = load_kinematics_road(input)?;
-        self.kin = kin;
+        let mut rest = *input;
+        let (kin, road) = load_kinematics_road(&mut rest)?;
+        if let Some(m) = self.modal.as_mut() {
+            m.load(&road_vector(&road), &mut rest)?;
+        }
+        self.kin = OnceCell::from(kin);
         self.road = road;
+        *input = rest;
         Ok(())
     }
 }

@@ -20,7 +20,7 @@
 //! ([`Integrator::dof_acceleration`], e.g. the seat's for the comfort filter) is one 24-term row of
 //! that map, summed in the same order so it equals the full kinematics bit for bit.
 use super::kernel::Map;
-use super::modal_step::{modal_basis, ModalBasis, ModalStep};
+use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
     load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
@@ -36,37 +36,37 @@ const NAUG: usize = NSTATE + 2 * NWHEEL;
 const X: usize = 2 * NWHEEL;
 type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
 
-/// The state update, in the coordinates s that the solver carries. Both variants hold their maps
-/// inline (3-5 KiB, like [`super::Solver`]): no indirection in the step.
+/// The state update and kinematics. Both variants hold their maps inline (5-10 KiB, like
+/// [`super::Solver`]): no indirection in the step.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
-enum Advance {
-    /// s = x: x_{n+1} = [G0 G1 Φ] [zr_n; zr_{n+1}; x_n] (384 MAC).
-    Dense(Map<NSTATE, 24>),
-    /// s = ξ = T⁻¹ x, block-diagonal Φ (160 MAC); see [`super::modal_step`].
-    Modal(ModalStep, ModalBasis),
+enum Engine {
+    /// x_{n+1} = [G0 G1 Φ] [zr_n; zr_{n+1}; x_n] (384 MAC).
+    Dense {
+        advance: Map<NSTATE, 24>,
+        /// [q; q'; q'']_{n+1} = [[I 0 0]; [0 I M⁻¹Cr 0]; [A₂ B₂ M⁻¹Cr]] [x_{n+1}; zr_{n+1}; zr'_{n+1}].
+        kin_map: Map<24, 24>,
+        /// The q'' rows of `kin_map`, for one acceleration alone.
+        accel_rows: [[f64; 24]; NDOF],
+        /// Step input [zr_n; zr_{n+1}; x_n]: the state and stored road live in place.
+        u: [f64; 24],
+    },
+    /// η = T⁻¹x − T⁻¹G1 zr, block-diagonal Φ: 64 + 32 MAC; see [`super::modal_step`].
+    Modal(ModalRecursion<NWHEEL, 24>),
 }
 
 /// Exact (first-order-hold) discrete state-space integrator.
 ///
-/// When A has eight complex pairs and a well-conditioned eigenbasis (Table 1 does), the state is
-/// carried in real modal coordinates, which makes a step 2.4× cheaper; otherwise densely.
+/// When Φ has eight complex pairs and a well-conditioned eigenbasis (Table 1 does), the state is
+/// carried in real modal coordinates, which makes a step 4× cheaper; otherwise densely.
 #[derive(Clone, Debug)]
 pub struct StateSpace {
     h: f64,
     phi: Mat16,
-    advance: Advance,
-    /// [q; q'; q'']_{n+1} = [[T₁ 0 0]; [T₂ M⁻¹Cr 0]; [A₂T B₂ M⁻¹Cr]] [s_{n+1}; zr_{n+1}; zr'_{n+1}]
-    /// with x = T s (T = I in the dense form): the whole kinematics in one fixed-size map.
-    kin_map: Map<24, 24>,
-    /// The q'' rows of `kin_map`, for one acceleration alone.
-    accel_rows: [[f64; 24]; NDOF],
+    engine: Engine,
     minv_cr: Mat8x4,
     a_low: Mat8x16,
     b_low: Mat8x4,
-    /// Step input [zr_n; zr_{n+1}; s_n]: the state and stored road live in place, so a step only
-    /// writes the new road and the new state.
-    u: [f64; 24],
     /// Kinematics at the current time, filled on first use after a step.
     kin: OnceCell<Kinematics>,
     road: RoadSample,
@@ -78,7 +78,7 @@ impl StateSpace {
         Self::build(mats, h, true)
     }
 
-    fn build(mats: &Matrices, h: f64, allow_modal: bool) -> Result<Self, SolverError> {
+    pub(super) fn build(mats: &Matrices, h: f64, allow_modal: bool) -> Result<Self, SolverError> {
         validate_step(h)?;
         let ss = StateSpaceModel::new(mats);
         let mut aug = SMatrix::<f64, NAUG, NAUG>::zeros();
@@ -103,15 +103,38 @@ impl StateSpace {
         let (g0, g1) = (f1 - f2, f2);
         let a_low: Mat8x16 = ss.a.fixed_view::<NDOF, NSTATE>(NDOF, 0).into_owned();
         let b_low: Mat8x4 = ss.b.fixed_view::<NDOF, NWHEEL>(NDOF, 0).into_owned();
+        // [q; q'; q''] = out_x x + out_r [zr; zr'].
+        let mut out_x = SMatrix::<f64, 24, NSTATE>::zeros();
+        out_x
+            .fixed_view_mut::<NSTATE, NSTATE>(0, 0)
+            .copy_from(&Mat16::identity());
+        out_x
+            .fixed_view_mut::<NDOF, NSTATE>(NSTATE, 0)
+            .copy_from(&a_low);
+        let mut out_r = SMatrix::<f64, 24, 8>::zeros();
+        out_r
+            .fixed_view_mut::<NDOF, NWHEEL>(NDOF, 0)
+            .copy_from(&ss.minv_cr);
+        out_r
+            .fixed_view_mut::<NDOF, NWHEEL>(NSTATE, 0)
+            .copy_from(&b_low);
+        out_r
+            .fixed_view_mut::<NDOF, NWHEEL>(NSTATE, NWHEEL)
+            .copy_from(&ss.minv_cr);
         let modal = allow_modal
-            .then(|| modal_basis(&ss.a))
-            .flatten()
-            .and_then(|basis| Some((ModalStep::new(&basis, &phi, &g0, &g1)?, basis)));
-        let (advance, a_low_s) = match modal {
-            Some((step, basis)) => {
-                let a_low_t = a_low * basis.t;
-                (Advance::Modal(step, basis), a_low_t)
-            }
+            .then(|| {
+                ModalRecursion::new(&LinearStep {
+                    phi: &phi,
+                    g0: &g0,
+                    g1: &g1,
+                    out_s: &out_x,
+                    out_r: &out_r,
+                    out_p: None,
+                })
+            })
+            .flatten();
+        let engine = match modal {
+            Some(m) => Engine::Modal(m),
             None => {
                 let mut adv = SMatrix::<f64, NSTATE, 24>::zeros();
                 adv.fixed_view_mut::<NSTATE, NWHEEL>(0, 0).copy_from(&g0);
@@ -119,38 +142,26 @@ impl StateSpace {
                     .copy_from(&g1);
                 adv.fixed_view_mut::<NSTATE, NSTATE>(0, 2 * NWHEEL)
                     .copy_from(&phi);
-                (Advance::Dense(Map::from_matrix(&adv)), a_low)
+                let mut kin_map = SMatrix::<f64, 24, 24>::zeros();
+                kin_map.fixed_view_mut::<24, NSTATE>(0, 0).copy_from(&out_x);
+                kin_map.fixed_view_mut::<24, 8>(0, NSTATE).copy_from(&out_r);
+                Engine::Dense {
+                    advance: Map::from_matrix(&adv),
+                    kin_map: Map::from_matrix(&kin_map),
+                    accel_rows: std::array::from_fn(|i| {
+                        std::array::from_fn(|j| kin_map[(NSTATE + i, j)])
+                    }),
+                    u: [0.0; 24],
+                }
             }
         };
-        let t_s = match &advance {
-            Advance::Dense(_) => Mat16::identity(),
-            Advance::Modal(_, basis) => basis.t,
-        };
-        let mut kin_map = SMatrix::<f64, 24, 24>::zeros();
-        kin_map
-            .fixed_view_mut::<NSTATE, NSTATE>(0, 0)
-            .copy_from(&t_s);
-        kin_map
-            .fixed_view_mut::<NDOF, NWHEEL>(NDOF, NSTATE)
-            .copy_from(&ss.minv_cr);
-        let mut acc = SMatrix::<f64, NDOF, 24>::zeros();
-        acc.fixed_view_mut::<NDOF, NSTATE>(0, 0).copy_from(&a_low_s);
-        acc.fixed_view_mut::<NDOF, NWHEEL>(0, 16).copy_from(&b_low);
-        acc.fixed_view_mut::<NDOF, NWHEEL>(0, 20)
-            .copy_from(&ss.minv_cr);
-        kin_map
-            .fixed_view_mut::<NDOF, 24>(NSTATE, 0)
-            .copy_from(&acc);
         Ok(Self {
             h,
             phi,
-            advance,
-            kin_map: Map::from_matrix(&kin_map),
-            accel_rows: std::array::from_fn(|i| std::array::from_fn(|j| acc[(i, j)])),
+            engine,
             minv_cr: ss.minv_cr,
             a_low,
             b_low,
-            u: [0.0; 24],
             kin: OnceCell::from(Kinematics::default()),
             road: RoadSample::default(),
         })
@@ -163,35 +174,39 @@ impl StateSpace {
 
     /// The current state x = [q; q' − M⁻¹Cr zr].
     pub fn state(&self) -> Vec16 {
-        let s = Vec16::from_column_slice(&self.u[X..]);
-        match &self.advance {
-            Advance::Dense(_) => s,
-            Advance::Modal(_, basis) => basis.t * s,
+        match &self.engine {
+            Engine::Dense { u, .. } => Vec16::from_column_slice(&u[X..]),
+            Engine::Modal(m) => m.state(),
         }
     }
 
     /// Whether the state is carried in modal coordinates (see the type's docs).
     pub fn is_modal(&self) -> bool {
-        matches!(self.advance, Advance::Modal(..))
+        matches!(self.engine, Engine::Modal(..))
     }
 
-    /// [s_{n+1}; zr_{n+1}; zr'_{n+1}], the input of the acceleration map.
+    /// [x_{n+1}; zr_{n+1}; zr'_{n+1}], the input of the dense kinematics map.
     #[inline]
-    fn accel_input(&self) -> [f64; 24] {
+    fn accel_input(u: &[f64; 24], road: &RoadSample) -> [f64; 24] {
         let mut v = [0.0; 24];
-        v[..NSTATE].copy_from_slice(&self.u[X..]);
-        v[NSTATE..NSTATE + NWHEEL].copy_from_slice(self.road.z.as_slice());
-        v[NSTATE + NWHEEL..].copy_from_slice(self.road.zdot.as_slice());
+        v[..NSTATE].copy_from_slice(&u[X..]);
+        v[NSTATE..NSTATE + NWHEEL].copy_from_slice(road.z.as_slice());
+        v[NSTATE + NWHEEL..].copy_from_slice(road.zdot.as_slice());
         v
     }
 
     /// The kinematics after a step, from the state and the stored road.
     fn stepped_kinematics(&self) -> Kinematics {
-        let y = self.kin_map.apply(&self.accel_input());
-        Kinematics {
-            q: Vec8::from_column_slice(&y[..NDOF]),
-            qd: Vec8::from_column_slice(&y[NDOF..NSTATE]),
-            qdd: Vec8::from_column_slice(&y[NSTATE..]),
+        match &self.engine {
+            Engine::Dense { kin_map, u, .. } => {
+                let y = kin_map.apply(&Self::accel_input(u, &self.road));
+                Kinematics {
+                    q: Vec8::from_column_slice(&y[..NDOF]),
+                    qd: Vec8::from_column_slice(&y[NDOF..NSTATE]),
+                    qdd: Vec8::from_column_slice(&y[NSTATE..]),
+                }
+            }
+            Engine::Modal(m) => m.kinematics(),
         }
     }
 
@@ -211,26 +226,29 @@ impl Integrator for StateSpace {
         let mut x = Vec16::zeros();
         x.fixed_rows_mut::<NDOF>(0).copy_from(q);
         x.fixed_rows_mut::<NDOF>(NDOF).copy_from(&x2);
-        let s = match &self.advance {
-            Advance::Dense(_) => x,
-            Advance::Modal(_, basis) => basis.t_inv * x,
-        };
-        self.u[X..].copy_from_slice(s.as_slice());
-        self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
+        match &mut self.engine {
+            Engine::Dense { u, .. } => {
+                u[X..].copy_from_slice(x.as_slice());
+                u[..NWHEEL].copy_from_slice(road.z.as_slice());
+            }
+            Engine::Modal(m) => m.reset(&x, &road_vector(road)),
+        }
         self.kin = OnceCell::from(self.kinematics_from_state(&x, road));
         self.road = *road;
     }
 
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
-        let z1: [f64; NWHEEL] = road_next.z.into();
-        self.u[NWHEEL..2 * NWHEEL].copy_from_slice(&z1);
-        let x1 = match &self.advance {
-            Advance::Dense(map) => map.apply(&self.u),
-            Advance::Modal(step, _) => step.apply(&self.u),
-        };
-        self.u[X..].copy_from_slice(&x1);
-        self.u[..NWHEEL].copy_from_slice(&z1);
+        match &mut self.engine {
+            Engine::Dense { advance, u, .. } => {
+                let z1: [f64; NWHEEL] = road_next.z.into();
+                u[NWHEEL..2 * NWHEEL].copy_from_slice(&z1);
+                let x1 = advance.apply(u);
+                u[X..].copy_from_slice(&x1);
+                u[..NWHEEL].copy_from_slice(&z1);
+            }
+            Engine::Modal(m) => m.step(&road_vector(road_next)),
+        }
         self.road = *road_next;
         self.kin = OnceCell::new();
     }
@@ -244,21 +262,26 @@ impl Integrator for StateSpace {
         if let Some(kin) = self.kin.get() {
             return kin.qdd[dof];
         }
-        // The same terms in the same order as `Map::apply` on `accel_input()` (state, road, road
-        // rate), so the value equals kinematics().qdd bit for bit; read in place, not copied.
-        let (row_s, rest) = self.accel_rows[dof].split_at(NSTATE);
-        let (row_z, row_zd) = rest.split_at(NWHEEL);
-        let mut y = 0.0;
-        for (&a, &v) in row_s.iter().zip(&self.u[X..]) {
-            y += a * v;
+        match &self.engine {
+            Engine::Dense { accel_rows, u, .. } => {
+                // The same terms in the same order as `Map::apply` on `accel_input()` (state,
+                // road, road rate), so the value equals kinematics().qdd bit for bit.
+                let (row_s, rest) = accel_rows[dof].split_at(NSTATE);
+                let (row_z, row_zd) = rest.split_at(NWHEEL);
+                let mut y = 0.0;
+                for (&a, &v) in row_s.iter().zip(&u[X..]) {
+                    y += a * v;
+                }
+                for (&a, &v) in row_z.iter().zip(self.road.z.iter()) {
+                    y += a * v;
+                }
+                for (&a, &v) in row_zd.iter().zip(self.road.zdot.iter()) {
+                    y += a * v;
+                }
+                y
+            }
+            Engine::Modal(m) => m.output(NSTATE + dof),
         }
-        for (&a, &v) in row_z.iter().zip(self.road.z.iter()) {
-            y += a * v;
-        }
-        for (&a, &v) in row_zd.iter().zip(self.road.zdot.iter()) {
-            y += a * v;
-        }
-        y
     }
 
     fn step_size(&self) -> f64 {
@@ -266,22 +289,30 @@ impl Integrator for StateSpace {
     }
 }
 
-/// Snapshot: q, q', q'', the stored road, then the carried state s (x, or its modal coordinates
-/// ξ = T⁻¹ x, saved as they are so that a restored run continues bit for bit; 48 values).
+/// Snapshot: q, q', q'', the stored road, then the carried state (x, or the modal η, saved as it
+/// is so that a restored run continues bit for bit; 48 values).
 impl Snapshot for StateSpace {
     fn save(&self, out: &mut Vec<f64>) {
         save_kinematics_road(self.kinematics(), &self.road, out);
-        out.extend_from_slice(&self.u[X..]);
+        match &self.engine {
+            Engine::Dense { u, .. } => out.extend_from_slice(&u[X..]),
+            Engine::Modal(m) => m.save(out),
+        }
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
         let mut rest = *input;
         let (kin, road) = load_kinematics_road(&mut rest)?;
-        let x = take(&mut rest, NSTATE, "state-space x")?;
+        match &mut self.engine {
+            Engine::Dense { u, .. } => {
+                let x = take(&mut rest, NSTATE, "state-space x")?;
+                u[X..].copy_from_slice(x);
+                u[..NWHEEL].copy_from_slice(road.z.as_slice());
+            }
+            Engine::Modal(m) => m.load(&road_vector(&road), &mut rest)?,
+        }
         self.kin = OnceCell::from(kin);
         self.road = road;
-        self.u[X..].copy_from_slice(x);
-        self.u[..NWHEEL].copy_from_slice(road.z.as_slice());
         *input = rest;
         Ok(())
     }
