@@ -24,6 +24,10 @@ const POINTS_PER_WAVELENGTH: f64 = 8.0;
 /// Largest |x| / dx accepted; beyond it the result is NaN (far beyond any drive).
 const MAX_GRID_INDEX: f64 = (1u64 << 52) as f64;
 
+/// 1.5 * 2^52: for |u| < 2^51, (u + ROUND) - ROUND is u rounded to the nearest integer (in the
+/// default rounding mode), exactly, with no float-to-integer conversion.
+const ROUND: f64 = 6_755_399_441_055_744.0;
+
 /// One cached block: heights of both tracks for grid samples `[b H, (b+1) H)`.
 #[derive(Clone)]
 struct Block {
@@ -59,7 +63,8 @@ pub struct Road {
 /// Catmull-Rom coefficients [p1, a1, a2, a3] of both tracks on grid interval [base, base + 1).
 #[derive(Clone, Copy)]
 struct Span {
-    base: i64,
+    /// The grid index as f64 (exact, |base| <= 2^52); NaN for an empty entry, which never matches.
+    base: f64,
     c: [[f64; 2]; 4],
 }
 
@@ -85,9 +90,8 @@ impl Road {
             blocks: Vec::with_capacity(CACHE_BLOCKS),
             clock: 0,
             hot: [(i64::MIN, 0); 2],
-            // No grid index reaches i64::MIN (|index| <= 2^52), so these never match.
             spans: [Span {
-                base: i64::MIN,
+                base: f64::NAN,
                 c: [[0.0; 2]; 4],
             }; 2],
             span_mru: 0,
@@ -124,15 +128,37 @@ impl Road {
 
     /// Heights and slopes of both tracks ([right, left]) at `x`.
     pub fn sample_both(&mut self, x: f64) -> ([f64; 2], [f64; 2]) {
+        self.eval(x)
+    }
+
+    /// [`Self::sample_both`], inlined into [`Self::wheels`]: the common case (|x| / dx < 2^51, the
+    /// grid interval among the last two) is a rounding, two compares and the cubics.
+    #[inline(always)]
+    fn eval(&mut self, x: f64) -> ([f64; 2], [f64; 2]) {
         let u = x * self.inv_dx;
-        if !u.is_finite() || u.abs() > MAX_GRID_INDEX {
-            return ([f64::NAN; 2], [f64::NAN; 2]);
+        // False for NaN too.
+        if u.abs() < 0.5 * MAX_GRID_INDEX {
+            let r = (u + ROUND) - ROUND;
+            let base = if r > u { r - 1.0 } else { r };
+            self.eval_at(u, base)
+        } else {
+            self.eval_far(u)
         }
-        // floor(u) without a libm call (baseline x86-64 has no SSE4.1 roundsd); exact for |u| <= 2^52.
-        let trunc = u as i64;
-        let base = trunc - i64::from((trunc as f64) > u);
-        let t = u - base as f64;
-        let c = &self.spans[self.span(base)].c;
+    }
+
+    /// The cubics of grid interval `base` = floor(u) at u.
+    #[inline(always)]
+    fn eval_at(&mut self, u: f64, base: f64) -> ([f64; 2], [f64; 2]) {
+        let t = u - base;
+        let k = if self.spans[0].base == base {
+            0
+        } else if self.spans[1].base == base {
+            1
+        } else {
+            self.new_span(base)
+        };
+        self.span_mru = k;
+        let c = &self.spans[k].c;
         let mut z = [0.0; 2];
         let mut slope = [0.0; 2];
         for k in 0..2 {
@@ -143,25 +169,25 @@ impl Road {
         (z, slope)
     }
 
-    /// Index into `spans` of the Catmull-Rom coefficients of grid interval [base, base + 1).
-    #[inline]
-    fn span(&mut self, base: i64) -> usize {
-        let k = if self.spans[0].base == base {
-            0
-        } else if self.spans[1].base == base {
-            1
-        } else {
-            self.new_span(base)
-        };
-        self.span_mru = k;
-        k
+    /// Far from the origin (2^51 <= |x| / dx <= 2^52) or NaN for non-finite or absurd `x`.
+    #[cold]
+    #[inline(never)]
+    fn eval_far(&mut self, u: f64) -> ([f64; 2], [f64; 2]) {
+        if !u.is_finite() || u.abs() > MAX_GRID_INDEX {
+            return ([f64::NAN; 2], [f64::NAN; 2]);
+        }
+        // floor(u) without a libm call (baseline x86-64 has no SSE4.1 roundsd); exact for |u| <= 2^52.
+        let trunc = u as i64;
+        let base = trunc - i64::from((trunc as f64) > u);
+        self.eval_at(u, base as f64)
     }
 
     /// Computes the coefficients of a grid interval not among the last two into the least recently
     /// used entry (kept out of line so that the common path stays small).
+    #[cold]
     #[inline(never)]
-    fn new_span(&mut self, base: i64) -> usize {
-        let p = self.four_points(base - 1);
+    fn new_span(&mut self, base: f64) -> usize {
+        let p = self.four_points(base as i64 - 1);
         let mut c = [[0.0; 2]; 4];
         for k in 0..2 {
             let a = catmull_rom_coefficients(p[0][k], p[1][k], p[2][k], p[3][k]);
@@ -177,9 +203,10 @@ impl Road {
     /// Heights and vertical rates under FR, FL, RR, RL for the front axle at `x_front` moving at
     /// `speed`: rate = slope * speed; the rear wheels see the same spatial profile at
     /// `x_front - wheelbase`, which stays right when the speed varies.
+    #[inline]
     pub fn wheels(&mut self, x_front: f64, wheelbase: f64, speed: f64) -> ([f64; 4], [f64; 4]) {
-        let (zf, sf) = self.sample_both(x_front);
-        let (zr, sr) = self.sample_both(x_front - wheelbase);
+        let (zf, sf) = self.eval(x_front);
+        let (zr, sr) = self.eval(x_front - wheelbase);
         (
             [zf[0], zf[1], zr[0], zr[1]],
             [sf[0] * speed, sf[1] * speed, sr[0] * speed, sr[1] * speed],
