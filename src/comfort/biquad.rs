@@ -38,8 +38,17 @@ impl Biquad {
         }
     }
 
+    /// H(z) = 1: y = 1 x + 0, for padding a cascade to a fixed length.
+    pub fn pass_through() -> Self {
+        Biquad {
+            b: [1.0, 0.0, 0.0],
+            a: [0.0, 0.0],
+            s: [0.0; 2],
+        }
+    }
+
     /// One sample through the section.
-    #[inline]
+    #[inline(always)]
     pub fn process(&mut self, x: f64) -> f64 {
         let y = self.b[0] * x + self.s[0];
         self.s[0] = self.b[1] * x - self.a[0] * y + self.s[1];

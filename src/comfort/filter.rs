@@ -28,12 +28,20 @@ pub const MIN_SAMPLE_RATE_HZ: f64 = 200.0;
 /// the coefficients lose their meaning in f64.
 pub const MAX_SAMPLE_RATE_HZ: f64 = 1.0e6;
 
+/// Most sections of a weighting (Wk: Hh, Hl, Ht, Hs).
+const MAX_SECTIONS: usize = 4;
+
 /// A Wk or Wd weighting filter: a cascade of biquads processing one sample at a time, O(1) state.
+///
+/// The sections sit in a fixed array (unrolled, no bounds checks); a weighting with fewer sections
+/// (Wd) is padded with pass-through sections, y = 1 x + 0, which leave every sample unchanged.
 #[derive(Clone, Debug)]
 pub struct WeightingFilter {
     weighting: Weighting,
     sample_rate_hz: f64,
-    sections: Vec<Biquad>,
+    sections: [Biquad; MAX_SECTIONS],
+    /// Sections in use (the rest pass through).
+    len: usize,
 }
 
 impl WeightingFilter {
@@ -49,22 +57,27 @@ impl WeightingFilter {
                  gain error within 2 %)"
             )));
         }
-        let sections = w
-            .sections()
-            .iter()
-            .map(|s| Biquad::bilinear(s, sample_rate_hz))
-            .collect();
+        let analog = w.sections();
+        let mut sections = [Biquad::pass_through(); MAX_SECTIONS];
+        for (d, a) in sections.iter_mut().zip(&analog) {
+            *d = Biquad::bilinear(a, sample_rate_hz);
+        }
         Ok(WeightingFilter {
             weighting: w,
             sample_rate_hz,
             sections,
+            len: analog.len().min(MAX_SECTIONS),
         })
     }
 
     /// Weights one sample of acceleration (m/s2 in, m/s2 out).
     #[inline]
     pub fn process(&mut self, x: f64) -> f64 {
-        self.sections.iter_mut().fold(x, |v, s| s.process(v))
+        let mut v = x;
+        for s in &mut self.sections {
+            v = s.process(v);
+        }
+        v
     }
 
     /// Clears the filter memory (as at t = 0, all inputs zero before).
@@ -76,7 +89,7 @@ impl WeightingFilter {
 
     /// |H(e^{j 2 pi f / fs})| of the digital filter, computed from its coefficients.
     pub fn digital_gain(&self, f_hz: f64) -> f64 {
-        self.sections
+        self.sections[..self.len]
             .iter()
             .map(|s| s.response(f_hz, self.sample_rate_hz).norm())
             .product()
@@ -95,20 +108,20 @@ impl WeightingFilter {
 
 impl Snapshot for WeightingFilter {
     fn save(&self, out: &mut Vec<f64>) {
-        for s in &self.sections {
+        for s in &self.sections[..self.len] {
             out.extend_from_slice(&s.state());
         }
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let n = 2 * self.sections.len();
+        let n = 2 * self.len;
         let v = take(input, n, "weighting filter")?;
         if let Some(bad) = v.iter().find(|x| !x.is_finite()) {
             return Err(SnapshotError(format!(
                 "weighting filter: non-finite state value {bad}"
             )));
         }
-        for (s, st) in self.sections.iter_mut().zip(v.chunks_exact(2)) {
+        for (s, st) in self.sections[..self.len].iter_mut().zip(v.chunks_exact(2)) {
             s.set_state([st[0], st[1]]);
         }
         Ok(())

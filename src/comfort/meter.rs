@@ -80,12 +80,17 @@ impl VibrationMeter {
     }
 
     /// Adds one weighted sample (m/s2).
+    #[inline]
     pub fn push(&mut self, aw: f64) {
         let a2 = aw * aw;
         self.samples += 1;
         self.sum_sq += a2;
         self.sum_4 += a2 * a2;
-        self.peak = self.peak.max(aw.abs());
+        // Plain compares instead of f64::max (no NaN blending; a NaN sample is ignored either way,
+        // and the stored values are never NaN).
+        if aw.abs() > self.peak {
+            self.peak = aw.abs();
+        }
         self.window_sum += a2 - self.window[self.next];
         self.window[self.next] = a2;
         self.next += 1;
@@ -95,7 +100,9 @@ impl VibrationMeter {
             // per sample on average.
             self.window_sum = self.window.iter().sum();
         }
-        self.max_window_sum = self.max_window_sum.max(self.window_sum);
+        if self.window_sum > self.max_window_sum {
+            self.max_window_sum = self.window_sum;
+        }
     }
 
     /// Clears all metrics (a new measurement with the same time step).
