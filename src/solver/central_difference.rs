@@ -71,6 +71,11 @@ impl CentralDifference {
         Ok(s)
     }
 
+    /// The road at the current time (kept in the carried vector by the modal form).
+    fn current_road(&self) -> RoadSample {
+        self.modal.as_ref().map_or(self.road, |m| m.road())
+    }
+
     /// Whether the solver steps in modal coordinates (see the module docs).
     pub fn is_modal(&self) -> bool {
         self.modal.is_some()
@@ -236,8 +241,7 @@ impl Integrator for CentralDifference {
     #[inline]
     fn step(&mut self, road_next: &RoadSample) {
         if let Some(m) = self.modal.as_mut() {
-            m.step(&road_vector(road_next));
-            self.road = *road_next;
+            m.step(road_next);
             self.kin = OnceCell::new();
             return;
         }
@@ -294,7 +298,7 @@ impl Integrator for CentralDifference {
 /// coordinates and the previous road instead of q_{n−1} (56 values, restored bit for bit).
 impl Snapshot for CentralDifference {
     fn save(&self, out: &mut Vec<f64>) {
-        save_kinematics_road(self.kinematics(), &self.road, out);
+        save_kinematics_road(self.kinematics(), &self.current_road(), out);
         match &self.modal {
             Some(m) => m.save(out),
             None => out.extend_from_slice(self.q_prev.as_slice()),

@@ -14,29 +14,33 @@
 //!
 //! # Cost per step (full car, multiply-adds; 1 MAC = 2 flops)
 //!
-//! Each step is one to three fused constant maps (`kernel::Map`, column-major fixed arrays) applied
-//! to a stacked input vector, plus a few 8-vector updates:
+//! Each solver's step is a linear map on a 16-vector s with road inputs at t_n and t_{n+1}; when
+//! its transition matrix Φ has a safe real modal basis (Table 1 does, for all three at h = 1 ms)
+//! the solver carries modal coordinates η in which Φ is eight 2×2 blocks and the input at t_{n+1}
+//! is folded away (`modal_step.rs`); otherwise it runs the dense form (`kernel::Map`, column-major
+//! fixed arrays) with the same results to round-off. Kinematics are built only when asked for; the
+//! simulator asks for the seat's q'' alone ([`Integrator::dof_acceleration`], one row).
 //!
-//! | solver | maps | MAC | flops | measured (best, SSE2 build) |
+//! | solver | modal step + seat q'' | MAC | dense fallback | MAC |
 //! | --- | --- | --- | --- | --- |
-//! | Newmark | 8×32 on [q; q'; q''; zr_{n+1}; zr'_{n+1}] + 40 vector | ≈ 300 | ≈ 600 | ≈ 48-53 ns |
-//! | central difference | 8×24 (eq. 8) + one 24-term q'' row (all of q'' on demand) + 24 vector | ≈ 240 | ≈ 480 | |
-//! | state space, modal (Table 1) | 16×8 + eight 2×2 blocks (ξ_{n+1}) + one 24-term q'' row | ≈ 184 | ≈ 370 | see below |
-//! | state space, dense fallback | 16×24 (x_{n+1}) + one 24-term q'' row | ≈ 408 | ≈ 820 | |
+//! | Newmark | 16×8 on (zr, zr')_n + blocks + 24-term row | 184 | 8×32 on [q; q'; q''; zr; zr']_{n+1} + 40 vector | ≈ 300 |
+//! | central difference | 16×8 on (zr, zr')_n + blocks + 32-term row | 192 | 8×24 (eq. 8) + 24-term row + 24 vector | ≈ 240 |
+//! | state space | 16×4 on zr_n + blocks + 24-term row | 120 | 16×24 (x_{n+1}) + 24-term row | ≈ 408 |
 //!
-//! The state-space kinematics (q, q', all of q'') are computed only when asked for, at most once per
-//! step (one fixed 24×24 map, 576 MAC); the simulator asks for the seat's q'' alone
-//! ([`Integrator::dof_acceleration`]). Whole loop (road + solver + Wk comfort), callgrind
-//! instructions per step with the state-space solver: ≈ 1890 before this layout, ≈ 815 now
-//! (`cargo bench --bench sim`; scripts/compare_lsim.py times 1 h at 1 kHz against scipy).
+//! Whole loop (`Simulator::advance`: road + solver + seat q'' + Wk filter + meter), callgrind
+//! instructions per step, before → after the modal forms for all three solvers:
+//! state space 792 → 598, central differences 991 → 673, Newmark 1116 → 649
+//! (scripts/bench_loop.sh prints these, the min wall and CPU ns/step of a 1 h run and the limit
+//! below; `cargo bench --bench sim`; scripts/compare_lsim.py times 1 h at 1 kHz against scipy).
 //!
-//! The crate is built for baseline x86-64 (SSE2: two f64 lanes, no FMA). On the project's
-//! Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per cycle (two 2-lane
-//! multiplies and two 2-lane adds), i.e. ≈ 17-25 Gflop/s with turbo, so the state-space step is near
-//! its arithmetic bound and the other two within ~1.5× of it. `-C target-cpu=x86-64-v3` (AVX2 +
-//! FMA, 4 lanes fused) would cut the bound ~4×; the same 24×28 kernel measured alone goes from
-//! ≈ 65 ns to ≈ 40 ns there. Measured figures (criterion, contended machine):
-//! `cargo bench --bench solver`.
+//! The crate is built for baseline x86-64 (SSE2: two f64 lanes, two-operand instructions, no FMA).
+//! On the project's Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per
+//! cycle (two 2-lane multiplies and two 2-lane adds). The whole loop is 350-500 flops per step
+//! (solver as above, road ≈ 66, comfort ≈ 44), so its arithmetic limit is ≈ 21-30 ns per step;
+//! SSE2 spends three instructions (load or broadcast, multiply, add) per two multiply-adds, so the
+//! instruction stream (≈ 600-680) rather than the arithmetic bounds the loop at ≈ 2.5 instructions
+//! per cycle. `-C target-cpu=x86-64-v3` (AVX2, three-operand, 4 lanes; Rust does not fuse a * b + c
+//! on its own, so the results would stay the same) would roughly halve the solver's instructions.
 
 mod central_difference;
 mod kernel;

@@ -189,9 +189,9 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
         self.v.0[NSTATE + NROAD..].fill(0.0);
     }
 
-    /// One step to the road `r_next` = [zr; zr'] at t_{n+1}.
+    /// One step to the road `r_next` at t_{n+1}, which becomes the current road.
     #[inline(always)]
-    pub(crate) fn step(&mut self, r_next: &[f64; NROAD]) {
+    pub(crate) fn step(&mut self, r_next: &super::RoadSample) {
         let mut w = [0.0; NW];
         w.copy_from_slice(&self.v.0[NSTATE..NSTATE + NW]);
         let mut y = self.input.apply(&w);
@@ -205,8 +205,17 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
         if NO > NSTATE + NROAD {
             self.v.0.copy_within(NSTATE..NSTATE + NROAD, NSTATE + NROAD);
         }
-        self.v.0[NSTATE..NSTATE + NROAD].copy_from_slice(r_next);
+        self.v.0[NSTATE..NSTATE + 4].copy_from_slice(r_next.z.as_slice());
+        self.v.0[NSTATE + 4..NSTATE + NROAD].copy_from_slice(r_next.zdot.as_slice());
         self.v.0[..NSTATE].copy_from_slice(&y);
+    }
+
+    /// The current road (the one given to the last step or reset), as stored in v.
+    pub(crate) fn road(&self) -> super::RoadSample {
+        super::RoadSample {
+            z: crate::model::Vec4::from_column_slice(&self.v.0[NSTATE..NSTATE + 4]),
+            zdot: crate::model::Vec4::from_column_slice(&self.v.0[NSTATE + 4..NSTATE + NROAD]),
+        }
     }
 
     /// Output `i` of [q; q'; q''] at the current time: one dot product with two interleaved

@@ -185,6 +185,11 @@ impl Newmark {
         })
     }
 
+    /// The road at the current time (kept in the carried vector by the modal form).
+    fn current_road(&self) -> RoadSample {
+        self.modal.as_ref().map_or(self.road, |m| m.road())
+    }
+
     /// Whether the solver steps in modal coordinates (see the module docs).
     pub fn is_modal(&self) -> bool {
         self.modal.is_some()
@@ -244,8 +249,7 @@ impl Integrator for Newmark {
     fn step(&mut self, road_next: &RoadSample) {
         match self.modal.as_mut() {
             Some(m) => {
-                m.step(&road_vector(road_next));
-                self.road = *road_next;
+                m.step(road_next);
                 self.kin = OnceCell::new();
             }
             None => self.step_dense(road_next),
@@ -278,7 +282,7 @@ impl Integrator for Newmark {
 /// coordinates (16 more, saved as they are so that a restored run continues bit for bit).
 impl Snapshot for Newmark {
     fn save(&self, out: &mut Vec<f64>) {
-        save_kinematics_road(self.kinematics(), &self.road, out);
+        save_kinematics_road(self.kinematics(), &self.current_road(), out);
         if let Some(m) = &self.modal {
             m.save(out);
         }

@@ -12,13 +12,14 @@
 //! road between samples; the exponential itself is nalgebra's Padé-13 scaling and squaring.
 //!
 //! Kinematics at t_{n+1}: q = x₁, q' = x₂ + M⁻¹Cr zr, and q'' = x₂' + M⁻¹Cr zr' with
-//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. A step is one 16×24
-//! map of [zr_n; zr_{n+1}; x_n] (384 MAC; the road columns come first so that the loop-carried
-//! dependency x_n → x_{n+1} is the last 16 multiply-adds of each row, not all 24). The kinematics
-//! (one 24×24 map of [s_{n+1}; zr_{n+1}; zr'_{n+1}], s the carried state, 576 MAC)
-//! are computed only when asked for, once per step at most; a single acceleration
-//! ([`Integrator::dof_acceleration`], e.g. the seat's for the comfort filter) is one 24-term row of
-//! that map, summed in the same order so it equals the full kinematics bit for bit.
+//! x₂' = A₂ x + B₂ zr (lower halves), which is eq. 6 rewritten in the state. In modal coordinates
+//! ([`super::modal_step`], chosen when safe) a step is 64 + 32 multiply-adds; the dense fallback is
+//! one 16×24 map of [zr_n; zr_{n+1}; x_n] (384 MAC; the road columns come first so that the
+//! loop-carried dependency x_n → x_{n+1} is the last 16 multiply-adds of each row, not all 24).
+//! The kinematics (one row each on the carried state and the road, 576 MAC) are computed only
+//! when asked for, once per step at most; a single acceleration ([`Integrator::dof_acceleration`],
+//! e.g. the seat's for the comfort filter) is one row, computed the same way so it equals the full
+//! kinematics bit for bit.
 use super::kernel::Map;
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
@@ -180,6 +181,14 @@ impl StateSpace {
         }
     }
 
+    /// The road at the current time (kept in the carried vector by the modal form).
+    fn current_road(&self) -> RoadSample {
+        match &self.engine {
+            Engine::Dense { .. } => self.road,
+            Engine::Modal(m) => m.road(),
+        }
+    }
+
     /// Whether the state is carried in modal coordinates (see the type's docs).
     pub fn is_modal(&self) -> bool {
         matches!(self.engine, Engine::Modal(..))
@@ -246,10 +255,11 @@ impl Integrator for StateSpace {
                 let x1 = advance.apply(u);
                 u[X..].copy_from_slice(&x1);
                 u[..NWHEEL].copy_from_slice(&z1);
+                self.road = *road_next;
             }
-            Engine::Modal(m) => m.step(&road_vector(road_next)),
+            // The modal form keeps the road in its carried vector.
+            Engine::Modal(m) => m.step(road_next),
         }
-        self.road = *road_next;
         self.kin = OnceCell::new();
     }
 
@@ -293,7 +303,7 @@ impl Integrator for StateSpace {
 /// is so that a restored run continues bit for bit; 48 values).
 impl Snapshot for StateSpace {
     fn save(&self, out: &mut Vec<f64>) {
-        save_kinematics_road(self.kinematics(), &self.road, out);
+        save_kinematics_road(self.kinematics(), &self.current_road(), out);
         match &self.engine {
             Engine::Dense { u, .. } => out.extend_from_slice(&u[X..]),
             Engine::Modal(m) => m.save(out),
