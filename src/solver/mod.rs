@@ -357,13 +357,18 @@ mod tests {
 
     /// 3 s of an ISO 8608 class E road at 10 m/s (paper section 2.1), sampled at h = 1 ms.
     fn iso_road() -> Vec<RoadSample> {
+        iso_road_at(1e-3, 3000)
+    }
+
+    /// `n + 1` samples h apart of the class E road at 10 m/s.
+    fn iso_road_at(h: f64, n: usize) -> Vec<RoadSample> {
         let p = VehicleParams::default();
         let mut road =
             crate::road::Road::new(crate::road::RoadSpec::iso8608(crate::road::RoadClass::E, 1))
                 .unwrap();
-        (0..=3000)
-            .map(|n| {
-                let (z, zdot) = road.wheels(10.0 * n as f64 * 1e-3, p.wheelbase(), 10.0);
+        (0..=n)
+            .map(|k| {
+                let (z, zdot) = road.wheels(10.0 * k as f64 * h, p.wheelbase(), 10.0);
                 RoadSample {
                     z: Vec4::from(z),
                     zdot: Vec4::from(zdot),
@@ -470,6 +475,46 @@ mod tests {
                 );
             }
             assert_eq!(a.kinematics(), b.kinematics(), "{}", kind.name());
+        }
+    }
+
+    /// The safety checks keep the modal forms exact at coarse steps too: the paper's h = 0.08825 s
+    /// (Newmark, state space) and central differences just below their stability limit, where the
+    /// highest mode's eigenvalues approach -1 (1e-9 of peak, or the dense form is used).
+    #[test]
+    fn modal_forms_follow_the_dense_forms_at_coarse_steps() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let paper = 0.08825;
+        let near_limit = 0.999 * cfd_max_step(&mats);
+        let cases = [
+            (
+                Solver::new(SolverKind::newmark_default(), &mats, paper).unwrap(),
+                Solver::Newmark(Newmark::dense(&mats, paper, 0.25, 0.5).unwrap()),
+                paper,
+            ),
+            (
+                Solver::new(SolverKind::StateSpace, &mats, paper).unwrap(),
+                Solver::StateSpace(StateSpace::build(&mats, paper, false).unwrap()),
+                paper,
+            ),
+            (
+                Solver::new(SolverKind::CentralDifference, &mats, near_limit).unwrap(),
+                Solver::CentralDifference(CentralDifference::dense(&mats, near_limit).unwrap()),
+                near_limit,
+            ),
+        ];
+        for (mut a, mut b, h) in cases {
+            let road = iso_road_at(h, (10.0 / h) as usize);
+            let (dev, peak) = run_pair(&mut a, &mut b, &road);
+            for k in 0..3 {
+                assert!(
+                    dev[k] <= 1e-9 * peak[k],
+                    "{} at h = {h}: signal {k} deviates {} with peak {}",
+                    a.kind().name(),
+                    dev[k],
+                    peak[k]
+                );
+            }
         }
     }
 }
