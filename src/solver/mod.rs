@@ -14,29 +14,33 @@
 //!
 //! # Cost per step (full car, multiply-adds; 1 MAC = 2 flops)
 //!
-//! Each step is one to three fused constant maps (`kernel::Map`, column-major fixed arrays) applied
-//! to a stacked input vector, plus a few 8-vector updates:
+//! Each solver's step is a linear map on a 16-vector s with road inputs at t_n and t_{n+1}; when
+//! its transition matrix Φ has a safe real modal basis (Table 1 does, for all three at h = 1 ms)
+//! the solver carries modal coordinates η in which Φ is eight 2×2 blocks and the input at t_{n+1}
+//! is folded away (`modal_step.rs`); otherwise it runs the dense form (`kernel::Map`, column-major
+//! fixed arrays) with the same results to round-off. Kinematics are built only when asked for; the
+//! simulator asks for the seat's q'' alone ([`Integrator::dof_acceleration`], one row).
 //!
-//! | solver | maps | MAC | flops | measured (best, SSE2 build) |
+//! | solver | modal step + seat q'' | MAC | dense fallback | MAC |
 //! | --- | --- | --- | --- | --- |
-//! | Newmark | 8×32 on [q; q'; q''; zr_{n+1}; zr'_{n+1}] + 40 vector | ≈ 300 | ≈ 600 | ≈ 48-53 ns |
-//! | central difference | 8×24 (eq. 8) + one 24-term q'' row (all of q'' on demand) + 24 vector | ≈ 240 | ≈ 480 | |
-//! | state space, modal (Table 1) | 16×8 + eight 2×2 blocks (ξ_{n+1}) + one 24-term q'' row | ≈ 184 | ≈ 370 | see below |
-//! | state space, dense fallback | 16×24 (x_{n+1}) + one 24-term q'' row | ≈ 408 | ≈ 820 | |
+//! | Newmark | 16×8 on (zr, zr')_n + blocks + 24-term row | 184 | 8×32 on [q; q'; q''; zr; zr']_{n+1} + 40 vector | ≈ 300 |
+//! | central difference | 16×8 on (zr, zr')_n + blocks + 32-term row | 192 | 8×24 (eq. 8) + 24-term row + 24 vector | ≈ 240 |
+//! | state space | 16×4 on zr_n + blocks + 24-term row | 120 | 16×24 (x_{n+1}) + 24-term row | ≈ 408 |
 //!
-//! The state-space kinematics (q, q', all of q'') are computed only when asked for, at most once per
-//! step (one fixed 24×24 map, 576 MAC); the simulator asks for the seat's q'' alone
-//! ([`Integrator::dof_acceleration`]). Whole loop (road + solver + Wk comfort), callgrind
-//! instructions per step with the state-space solver: ≈ 1890 before this layout, ≈ 815 now
-//! (`cargo bench --bench sim`; scripts/compare_lsim.py times 1 h at 1 kHz against scipy).
+//! Whole loop (`Simulator::advance`: road + solver + seat q'' + Wk filter + meter), callgrind
+//! instructions per step, before → after the modal forms for all three solvers:
+//! state space 792 → 598, central differences 991 → 673, Newmark 1116 → 649
+//! (scripts/bench_loop.sh prints these, the min wall and CPU ns/step of a 1 h run and the limit
+//! below; `cargo bench --bench sim`; scripts/compare_lsim.py times 1 h at 1 kHz against scipy).
 //!
-//! The crate is built for baseline x86-64 (SSE2: two f64 lanes, no FMA). On the project's
-//! Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per cycle (two 2-lane
-//! multiplies and two 2-lane adds), i.e. ≈ 17-25 Gflop/s with turbo, so the state-space step is near
-//! its arithmetic bound and the other two within ~1.5× of it. `-C target-cpu=x86-64-v3` (AVX2 +
-//! FMA, 4 lanes fused) would cut the bound ~4×; the same 24×28 kernel measured alone goes from
-//! ≈ 65 ns to ≈ 40 ns there. Measured figures (criterion, contended machine):
-//! `cargo bench --bench solver`.
+//! The crate is built for baseline x86-64 (SSE2: two f64 lanes, two-operand instructions, no FMA).
+//! On the project's Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per
+//! cycle (two 2-lane multiplies and two 2-lane adds). The whole loop is 350-500 flops per step
+//! (solver as above, road ≈ 66, comfort ≈ 44), so its arithmetic limit is ≈ 21-30 ns per step;
+//! SSE2 spends three instructions (load or broadcast, multiply, add) per two multiply-adds, so the
+//! instruction stream (≈ 600-680) rather than the arithmetic bounds the loop at ≈ 2.5 instructions
+//! per cycle. `-C target-cpu=x86-64-v3` (AVX2, three-operand, 4 lanes; Rust does not fuse a * b + c
+//! on its own, so the results would stay the same) would roughly halve the solver's instructions.
 
 mod central_difference;
 mod kernel;
@@ -355,5 +359,168 @@ mod tests {
         let before = *b.kinematics();
         assert!(b.load(&mut snap.as_slice()).is_err());
         assert_eq!(*b.kinematics(), before);
+    }
+
+    /// 3 s of an ISO 8608 class E road at 10 m/s (paper section 2.1), sampled at h = 1 ms.
+    fn iso_road() -> Vec<RoadSample> {
+        iso_road_at(1e-3, 3000)
+    }
+
+    /// `n + 1` samples h apart of the class E road at 10 m/s.
+    fn iso_road_at(h: f64, n: usize) -> Vec<RoadSample> {
+        let p = VehicleParams::default();
+        let mut road =
+            crate::road::Road::new(crate::road::RoadSpec::iso8608(crate::road::RoadClass::E, 1))
+                .unwrap();
+        (0..=n)
+            .map(|k| {
+                let (z, zdot) = road.wheels(10.0 * k as f64 * h, p.wheelbase(), 10.0);
+                RoadSample {
+                    z: Vec4::from(z),
+                    zdot: Vec4::from(zdot),
+                }
+            })
+            .collect()
+    }
+
+    /// Largest |a − b| over all kinematics, and the peak |b|, per signal (q, q', q'').
+    fn run_pair(a: &mut Solver, b: &mut Solver, road: &[RoadSample]) -> ([f64; 3], [f64; 3]) {
+        let q0 = Vec8::from_fn(|i, _| 1e-3 * i as f64);
+        a.reset(&q0, &Vec8::zeros(), &road[0]);
+        b.reset(&q0, &Vec8::zeros(), &road[0]);
+        let (mut dev, mut peak) = ([0.0f64; 3], [0.0f64; 3]);
+        for r in &road[1..] {
+            a.step(r);
+            b.step(r);
+            let seat = a.dof_acceleration(0);
+            let (ka, kb) = (a.kinematics(), b.kinematics());
+            assert_eq!(
+                seat, ka.qdd[0],
+                "lazy seat q'' differs from the full kinematics"
+            );
+            for (k, (x, y)) in [(&ka.q, &kb.q), (&ka.qd, &kb.qd), (&ka.qdd, &kb.qdd)]
+                .iter()
+                .enumerate()
+            {
+                peak[k] = peak[k].max(y.amax());
+                dev[k] = dev[k].max((*x - *y).amax());
+            }
+        }
+        (dev, peak)
+    }
+
+    /// Each solver's modal form is chosen for Table 1 at h = 1 ms and follows its dense form
+    /// (the effective-stiffness Newmark, eq. 8, the dense exact step) to round-off: 1e-9 of each
+    /// signal's peak over 3 s of class E road.
+    #[test]
+    fn modal_forms_follow_the_dense_forms_on_an_iso_road() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let h = 1e-3;
+        let road = iso_road();
+        let pairs = [
+            (
+                Solver::new(SolverKind::newmark_default(), &mats, h).unwrap(),
+                Solver::Newmark(Newmark::dense(&mats, h, 0.25, 0.5).unwrap()),
+            ),
+            (
+                Solver::new(SolverKind::CentralDifference, &mats, h).unwrap(),
+                Solver::CentralDifference(CentralDifference::dense(&mats, h).unwrap()),
+            ),
+            (
+                Solver::new(SolverKind::StateSpace, &mats, h).unwrap(),
+                Solver::StateSpace(StateSpace::build(&mats, h, false).unwrap()),
+            ),
+        ];
+        for (mut modal, mut dense) in pairs {
+            let name = modal.kind().name();
+            let is_modal = match &modal {
+                Solver::Newmark(s) => s.is_modal(),
+                Solver::CentralDifference(s) => s.is_modal(),
+                Solver::StateSpace(s) => s.is_modal(),
+            };
+            assert!(is_modal, "{name}: modal form not chosen");
+            let (dev, peak) = run_pair(&mut modal, &mut dense, &road);
+            for k in 0..3 {
+                assert!(peak[k] > 0.0, "{name}: signal {k} never moved");
+                assert!(
+                    dev[k] <= 1e-9 * peak[k],
+                    "{name}: signal {k} deviates {} with peak {}",
+                    dev[k],
+                    peak[k]
+                );
+            }
+        }
+    }
+
+    /// A snapshot taken mid-run (q'' not yet built) restores a solver that continues bit for bit.
+    #[test]
+    fn modal_snapshots_continue_bit_for_bit() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let road = iso_road();
+        for kind in [
+            SolverKind::newmark_default(),
+            SolverKind::CentralDifference,
+            SolverKind::StateSpace,
+        ] {
+            let mut a = Solver::new(kind, &mats, 1e-3).unwrap();
+            a.reset(&Vec8::zeros(), &Vec8::zeros(), &road[0]);
+            for r in &road[1..500] {
+                a.step(r);
+                a.dof_acceleration(0);
+            }
+            let mut snap = Vec::new();
+            a.save(&mut snap);
+            let mut b = Solver::new(kind, &mats, 1e-3).unwrap();
+            b.load(&mut snap.as_slice()).unwrap();
+            for r in &road[500..] {
+                a.step(r);
+                b.step(r);
+                assert_eq!(
+                    a.dof_acceleration(0).to_bits(),
+                    b.dof_acceleration(0).to_bits()
+                );
+            }
+            assert_eq!(a.kinematics(), b.kinematics(), "{}", kind.name());
+        }
+    }
+
+    /// The safety checks keep the modal forms exact at coarse steps too: the paper's h = 0.08825 s
+    /// (Newmark, state space) and central differences just below their stability limit, where the
+    /// highest mode's eigenvalues approach -1 (1e-9 of peak, or the dense form is used).
+    #[test]
+    fn modal_forms_follow_the_dense_forms_at_coarse_steps() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        let paper = 0.08825;
+        let near_limit = 0.999 * cfd_max_step(&mats);
+        let cases = [
+            (
+                Solver::new(SolverKind::newmark_default(), &mats, paper).unwrap(),
+                Solver::Newmark(Newmark::dense(&mats, paper, 0.25, 0.5).unwrap()),
+                paper,
+            ),
+            (
+                Solver::new(SolverKind::StateSpace, &mats, paper).unwrap(),
+                Solver::StateSpace(StateSpace::build(&mats, paper, false).unwrap()),
+                paper,
+            ),
+            (
+                Solver::new(SolverKind::CentralDifference, &mats, near_limit).unwrap(),
+                Solver::CentralDifference(CentralDifference::dense(&mats, near_limit).unwrap()),
+                near_limit,
+            ),
+        ];
+        for (mut a, mut b, h) in cases {
+            let road = iso_road_at(h, (10.0 / h) as usize);
+            let (dev, peak) = run_pair(&mut a, &mut b, &road);
+            for k in 0..3 {
+                assert!(
+                    dev[k] <= 1e-9 * peak[k],
+                    "{} at h = {h}: signal {k} deviates {} with peak {}",
+                    a.kind().name(),
+                    dev[k],
+                    peak[k]
+                );
+            }
+        }
     }
 }
