@@ -235,7 +235,13 @@ fn output_derivatives_are_the_known_rates_and_only_those() {
     }
     // Rates it does not know come as 0 with fmi2Warning naming them; the known ones asked in the
     // same call are still given.
-    for name in ["seat.a", "body.a", "body.roll_acc", "comfort.aw", "comfort.vdv"] {
+    for name in [
+        "seat.a",
+        "body.a",
+        "body.roll_acc",
+        "comfort.aw",
+        "comfort.vdv",
+    ] {
         let (s, v) = i.output_derivatives_status(&[vr(name), vr("seat.z")], &[1, 1]);
         assert_eq!(s, WARNING, "{name}");
         assert_eq!(v[0], 0.0);

@@ -283,13 +283,19 @@ fn curvature_is_the_derivative_of_the_slope() {
         }
     }
     let rms = (sum2 / (2.0 * n as f64)).sqrt();
-    assert!(rms > 0.0 && worst < 1e-6 * rms, "worst {worst} vs r.m.s. {rms}");
+    assert!(
+        rms > 0.0 && worst < 1e-6 * rms,
+        "worst {worst} vs r.m.s. {rms}"
+    );
     let (x, wb, v) = (123.4, 3.53, 12.5);
     let a = r.wheel_accelerations(x, wb, v);
     let (cf, cr) = (r.curvature_both(x), r.curvature_both(x - wb));
     let want = [cf[0], cf[1], cr[0], cr[1]].map(|c| c * v * v);
     for w in 0..4 {
-        assert!((a[w] - want[w]).abs() <= 1e-14 * want[w].abs(), "{a:?} vs {want:?}");
+        assert!(
+            (a[w] - want[w]).abs() <= 1e-14 * want[w].abs(),
+            "{a:?} vs {want:?}"
+        );
     }
     assert!(r.curvature_both(f64::NAN)[0].is_nan());
 }

@@ -113,7 +113,7 @@ fn snapshot_of_another_configuration_is_refused_and_changes_nothing() {
 
 #[test]
 fn starts_in_static_equilibrium_on_the_road() {
-    let s = sim(SolverKind::StateSpace);
+    let mut s = sim(SolverKind::StateSpace);
     let o = s.outputs();
     assert!(
         o.road_z.iter().any(|z| z.abs() > 1e-3),

@@ -447,7 +447,6 @@ impl Simulator {
         (c.coupling.tires == Port::External).then_some(c.forces.tires_rate)
     }
 
-
     /// Mount-point row e_s (z_mount = e_s · q), when the seat is external.
     pub(crate) fn seat_mount_row(&self) -> Vec8 {
         coupling::mount_row(&self.cfg.vehicle)
@@ -499,9 +498,9 @@ impl Simulator {
     pub fn road_acceleration(&mut self) -> Vec4 {
         let x = self.distance_at(self.state.n);
         let (wb, v) = (self.cfg.vehicle.wheelbase(), self.state.speed);
-        self.road
-            .as_mut()
-            .map_or(Vec4::zeros(), |r| Vec4::from(r.wheel_accelerations(x, wb, v)))
+        self.road.as_mut().map_or(Vec4::zeros(), |r| {
+            Vec4::from(r.wheel_accelerations(x, wb, v))
+        })
     }
 
     /// Undamped natural frequencies (Hz) of the configured vehicle.
