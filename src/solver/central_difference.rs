@@ -224,10 +224,7 @@ impl Integrator for CentralDifference {
         let h = self.h;
         self.q_prev = q - qd * h + qdd * (0.5 * h * h);
         if let Some(m) = self.modal.as_mut() {
-            let mut s = nalgebra::SVector::<f64, NSTATE>::zeros();
-            s.fixed_rows_mut::<NDOF>(0).copy_from(q);
-            s.fixed_rows_mut::<NDOF>(NDOF).copy_from(&self.q_prev);
-            m.reset(&s, &road_vector(road));
+            m.reset_halves(q, &self.q_prev, road);
         }
         self.q = *q;
         self.qd = *qd;

@@ -189,6 +189,15 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
         self.v.0[NSTATE + NROAD..].fill(0.0);
     }
 
+    /// [`Self::reset`] from the two halves of the carried state ([q; q'] for Newmark, [q_n; q_{n−1}]
+    /// for central differences) and the road sample at the same instant.
+    pub(crate) fn reset_halves(&mut self, upper: &Vec8, lower: &Vec8, road: &super::RoadSample) {
+        let mut s = SVector::<f64, NSTATE>::zeros();
+        s.fixed_rows_mut::<NDOF>(0).copy_from(upper);
+        s.fixed_rows_mut::<NDOF>(NDOF).copy_from(lower);
+        self.reset(&s, &road_vector(road));
+    }
+
     /// One step to the road `r_next` at t_{n+1}, which becomes the current road.
     #[inline(always)]
     pub(crate) fn step(&mut self, r_next: &super::RoadSample) {

@@ -232,10 +232,7 @@ impl Integrator for Newmark {
     fn reset(&mut self, q: &Vec8, qd: &Vec8, road: &RoadSample) {
         let qdd = acceleration(&self.mats, q, qd, &road.z, &road.zdot);
         if let Some(m) = self.modal.as_mut() {
-            let mut s = SVector::<f64, NSTATE>::zeros();
-            s.fixed_rows_mut::<NDOF>(0).copy_from(q);
-            s.fixed_rows_mut::<NDOF>(NDOF).copy_from(qd);
-            m.reset(&s, &road_vector(road));
+            m.reset_halves(q, qd, road);
         }
         self.kin = OnceCell::from(Kinematics {
             q: *q,
