@@ -260,3 +260,39 @@ fn coarse_paper_step_runs_without_comfort() {
     })
     .is_err());
 }
+
+/// Extreme but accepted parameters (one at a time at 1e-300 and 1e300) give a simulator or an
+/// error for every solver, and return: the eigen-decompositions are bounded (a badly scaled
+/// one-step map once kept nalgebra's unbounded Schur iteration going inside an FMU call).
+#[test]
+fn extreme_parameters_build_or_fail_but_return() {
+    use fullcar::model::PARAMETERS;
+    let mut built = 0;
+    for p in PARAMETERS {
+        for x in [1e-300, 1e300] {
+            let mut vehicle = VehicleParams::default();
+            if vehicle.set(p.name, x).is_err() {
+                continue;
+            }
+            for solver in [
+                SolverKind::Newmark {
+                    beta: 0.25,
+                    gamma: 0.5,
+                },
+                SolverKind::CentralDifference,
+                SolverKind::StateSpace,
+            ] {
+                let cfg = SimConfig {
+                    vehicle,
+                    solver,
+                    ..SimConfig::default()
+                };
+                if let Ok(mut s) = Simulator::new(cfg) {
+                    s.advance(0.01).ok();
+                    built += 1;
+                }
+            }
+        }
+    }
+    assert!(built > 0);
+}

@@ -294,8 +294,12 @@ impl FmuModel for FullCar {
     /// The external tire forces default to the static loads of the vehicle as parameterised, so
     /// an unconnected external-tire car stays in equilibrium whatever its masses and geometry.
     fn input_start(&self, r: u32) -> Option<f64> {
-        let i = r.checked_sub(vr::TIRE_FORCE_FIRST)? as usize;
-        (i < 4).then(|| self.sim.static_tire_loads()[i])
+        Self::has_input_start(r)
+            .then(|| self.sim.static_tire_loads()[(r - vr::TIRE_FORCE_FIRST) as usize])
+    }
+
+    fn has_input_start(r: u32) -> bool {
+        (vr::TIRE_FORCE_FIRST..vr::TIRE_FORCE_FIRST + 4).contains(&r)
     }
 
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {

@@ -154,7 +154,11 @@ impl<M: FmuModel> Instance<M> {
         let i = self.position(ty, vr)?;
         let var = self.values.variable(i);
         match var.causality {
-            Causality::Input if self.model.is_none() && !self.values.is_host_set(i) => {
+            Causality::Input
+                if self.model.is_none()
+                    && !self.values.is_host_set(i)
+                    && M::has_input_start(vr) =>
+            {
                 // An unset input may follow the parameters (FmuModel::input_start): building the
                 // model tells; if the values set so far do not build, the declared start stands.
                 let _ = self.model();

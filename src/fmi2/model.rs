@@ -263,6 +263,12 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         None
     }
 
+    /// Whether input `vr` may have an [`FmuModel::input_start`] (reading it then builds the model).
+    fn has_input_start(vr: u32) -> bool {
+        let _ = vr;
+        false
+    }
+
     /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one
     /// whose derivative the model does not know.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;

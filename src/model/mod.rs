@@ -1,6 +1,7 @@
 //! The paper's 8-DOF full-car model: parameters (Table 1), equations of motion (eq. 6),
 //! state-space form (eq. 10), modal analysis (Table 2) and frequency response (Figure 3).
 
+pub mod eigen;
 pub mod frf;
 pub mod matrices;
 pub mod modal;

@@ -7,7 +7,7 @@
 
 use super::matrices::{Mat8, Matrices, NDOF};
 use super::state_space::StateSpaceModel;
-use nalgebra::Complex;
+
 use std::f64::consts::PI;
 
 /// Undamped natural frequencies and mode shapes.
@@ -38,7 +38,19 @@ impl Modes {
         let d = Mat8::from_diagonal(&inv_sqrt_m);
         let sym = d * mats.k * d;
         let sym = (sym + sym.transpose()) * 0.5;
-        let eig = sym.symmetric_eigen();
+        // Bounded iteration (see `eigen`): parameters whose products overflow give NaN modes
+        // instead of a call that never returns.
+        let Some(eig) = nalgebra::SymmetricEigen::try_new(
+            sym,
+            f64::EPSILON,
+            super::eigen::SCHUR_MAX_ITERATIONS,
+        )
+        .filter(|_| sym.iter().all(|x| x.is_finite())) else {
+            return Self {
+                natural_frequencies_hz: [f64::NAN; NDOF],
+                shapes: Mat8::identity(),
+            };
+        };
 
         let mut order: Vec<usize> = (0..NDOF).collect();
         order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
@@ -73,7 +85,8 @@ impl Modes {
 /// overdamped mode (real eigenvalues) would be dropped, which does not occur for Table 1.
 pub fn damped_modes(mats: &Matrices) -> Vec<DampedMode> {
     let a = StateSpaceModel::new(mats).a;
-    let eigenvalues: Vec<Complex<f64>> = a.complex_eigenvalues().iter().copied().collect();
+    // An unconverged decomposition (extreme parameters) gives no modes.
+    let eigenvalues = super::eigen::eigenvalues(&a).unwrap_or_default();
     let mut modes: Vec<DampedMode> = eigenvalues
         .into_iter()
         .filter(|l| l.im > 0.0)

@@ -48,7 +48,7 @@ pub(crate) struct ModalBasis {
 /// The real modal basis of `a` (A or Φ: the same eigenvectors), or `None` if `a` has a real
 /// eigenvalue or the basis is ill-conditioned.
 pub(crate) fn modal_basis(a: &Mat16) -> Option<ModalBasis> {
-    let eig = a.complex_eigenvalues();
+    let eig = crate::model::eigen::eigenvalues(a)?;
     let scale = eig.iter().map(|l| l.norm()).fold(0.0, f64::max);
     let mut upper: Vec<Complex<f64>> = eig.iter().copied().filter(|l| l.im > 0.0).collect();
     if upper.len() != NMODE || upper.iter().any(|l| l.im <= 1e-9 * scale) {

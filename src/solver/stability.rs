@@ -24,9 +24,6 @@ const RHO_TOL: f64 = 1e-9;
 /// ones) is a double, defective λ = 1 that rounding splits by about √ε ≈ 1e-8, past [`RHO_TOL`].
 const SLOW_MODE_RADIUS: f64 = 1e-6;
 
-/// Iteration bound of the 16x16 Schur decomposition (a converging one takes a few dozen).
-const SCHUR_MAX_ITERATIONS: usize = 10_000;
-
 /// Spectral radius of the one-step amplification matrix of eq. 8 at step `h` (∞ if singular),
 /// over the modes that can go unstable (see [`SLOW_MODE_RADIUS`]).
 pub fn cfd_spectral_radius(mats: &Matrices, h: f64) -> f64 {
@@ -43,20 +40,10 @@ pub fn cfd_spectral_radius(mats: &Matrices, h: f64) -> f64 {
     for i in 0..NDOF {
         t[(NDOF + i, i)] = 1.0;
     }
-    // A non-finite matrix (parameters whose products overflow, e.g. a seat mass of 1e-300 kg),
-    // or a badly scaled one, can keep the Schur iteration from converging: `complex_eigenvalues`
-    // has no iteration limit and would loop forever, so the decomposition is bounded and an
-    // unconverged one counts as unstable. Converging cases give the same eigenvalues (Q is only
-    // accumulated beside T).
-    if !t.iter().all(|x| x.is_finite()) {
-        return f64::INFINITY;
-    }
-    let Some(schur) = nalgebra::Schur::try_new(t, f64::EPSILON, SCHUR_MAX_ITERATIONS) else {
+    let Some(eig) = crate::model::eigen::eigenvalues(&t) else {
         return f64::INFINITY;
     };
-    schur
-        .complex_eigenvalues()
-        .iter()
+    eig.iter()
         .filter(|l| (*l - 1.0).norm() > SLOW_MODE_RADIUS)
         .map(|l| l.norm())
         .fold(0.0, f64::max)
@@ -71,7 +58,12 @@ pub fn cfd_max_step(mats: &Matrices) -> f64 {
     let stable = |h: f64| cfd_spectral_radius(mats, h) <= 1.0 + RHO_TOL;
     let h_undamped = 2.0 / Modes::compute(mats).omega_max();
     let mut hi = h_undamped * 1.01;
-    while stable(hi) {
+    // Bounded: a model whose modes all sit at +1 (see SLOW_MODE_RADIUS) is stable at every step
+    // tried; 64 doublings (a factor 1.8e19) is then the answer, not an endless search.
+    for _ in 0..64 {
+        if !stable(hi) {
+            break;
+        }
         hi *= 2.0;
     }
     let mut lo = 0.0;
