@@ -332,3 +332,51 @@ fn extrapolated_force_inputs_converge_at_second_order() {
     assert!(extrapolated[2] < 0.01, "{extrapolated:?}");
     assert!(order(&extrapolated) > 1.6, "{extrapolated:?}");
 }
+
+/// With force extrapolation, a communication point at which the host sets no force holds the
+/// forces at the values set (as an unset input is held), exactly as setting the same values
+/// again does, instead of ramping on with the last estimated slope; communication points too
+/// close for a finite slope hold the force too.
+#[test]
+fn extrapolated_forces_hold_when_not_set_and_stay_finite() {
+    let coupling = Coupling {
+        seat: Port::Builtin,
+        tires: Port::External,
+    };
+    let f0 = {
+        let s = Simulator::new_coupled(config(1e-3, RoadClass::E), coupling).unwrap();
+        s.static_tire_loads()
+    };
+    let run = |set_again: bool| {
+        let mut car = Simulator::new_coupled(config(1e-3, RoadClass::E), coupling).unwrap();
+        car.set_force_extrapolation(true);
+        car.set_force_inputs((0.0, 0.0), (f0, [0.0; 4])).unwrap();
+        car.advance(0.01).unwrap();
+        let f1 = f0.map(|f| f + 500.0);
+        car.set_force_inputs((0.0, 0.0), (f1, [0.0; 4])).unwrap();
+        car.advance(0.02).unwrap();
+        if set_again {
+            car.set_force_inputs((0.0, 0.0), (f1, [0.0; 4])).unwrap();
+        }
+        car.advance(0.5).unwrap();
+        car.outputs()
+    };
+    let (skipped, again) = (run(false), run(true));
+    assert_eq!(skipped, again);
+    // Held at +500 N: the dynamic tire force reads 500 N, not 500 + 5e4 N/s x 0.48 s.
+    assert!((skipped.tire_force[0] - 500.0).abs() < 1e-9, "{skipped:?}");
+
+    // Two points 1e-15 s apart give a slope of 1e18 N/s; over the next 9 ms step (far longer
+    // than the interval it was taken over) the force is held instead.
+    let mut car = Simulator::new_coupled(config(1e-3, RoadClass::E), coupling).unwrap();
+    car.set_force_extrapolation(true);
+    car.set_force_inputs((0.0, 0.0), (f0, [0.0; 4])).unwrap();
+    car.advance(1e-3).unwrap();
+    car.set_force_inputs((0.0, 0.0), (f0, [0.0; 4])).unwrap();
+    car.advance(1e-3 + 1e-15).unwrap();
+    car.set_force_inputs((0.0, 0.0), (f0.map(|f| f + 1000.0), [0.0; 4]))
+        .unwrap();
+    car.advance(0.01).unwrap();
+    let o = car.outputs();
+    assert!((o.tire_force[0] - 1000.0).abs() < 1e-9, "{o:?}");
+}

@@ -40,12 +40,17 @@ impl Modes {
         let sym = (sym + sym.transpose()) * 0.5;
         // Bounded iteration (see `eigen`): parameters whose products overflow give NaN modes
         // instead of a call that never returns.
-        let Some(eig) = nalgebra::SymmetricEigen::try_new(
-            sym,
-            f64::EPSILON,
-            super::eigen::SCHUR_MAX_ITERATIONS,
-        )
-        .filter(|_| sym.iter().all(|x| x.is_finite())) else {
+        let finite = sym.iter().all(|x| x.is_finite());
+        let eig = finite
+            .then(|| {
+                nalgebra::SymmetricEigen::try_new(
+                    sym,
+                    f64::EPSILON,
+                    super::eigen::SCHUR_MAX_ITERATIONS,
+                )
+            })
+            .flatten();
+        let Some(eig) = eig else {
             return Self {
                 natural_frequencies_hz: [f64::NAN; NDOF],
                 shapes: Mat8::identity(),

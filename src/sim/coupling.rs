@@ -124,6 +124,11 @@ pub(super) fn coupled_matrices(p: &VehicleParams, c: Coupling) -> (Matrices, Mat
     (m, seat_in)
 }
 
+/// Longest step, in units of the interval a force rate was estimated over, that the estimate
+/// is used for ([`ForceInputs::limit_horizon`]); a host with a fixed or slowly varying
+/// communication step is far inside it.
+pub(super) const MAX_EXTRAPOLATION_RATIO: f64 = 4.0;
+
 /// External forces set at a communication point, extrapolated linearly with their rates.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(super) struct ForceInputs {
@@ -140,6 +145,8 @@ pub(super) struct ForceInputs {
     /// Seat force, tire forces and time at the communication point before (for
     /// [`ForceInputs::estimate_rates`]); `None` until two have been seen.
     pub prev: Option<(f64, Vec4, f64)>,
+    /// Which rates (seat, FR, FL, RR, RL) were estimated rather than given.
+    pub estimated: [bool; 5],
 }
 
 impl ForceInputs {
@@ -172,11 +179,13 @@ impl ForceInputs {
         self.tires = tires.0;
         self.tires_rate = tires.1;
         self.t = t;
+        self.estimated = [false; 5];
     }
 
     /// Rates the host did not give (zero), estimated from the last two communication points:
     /// F' ≈ (F_n − F_{n−1}) / (t_n − t_{n−1}), a first-order hold that continues the last
-    /// exchange's slope (the coupling error of a held force is O(H), of this one O(H²)).
+    /// exchange's slope (the coupling error of a held force is O(H), of this one O(H²)). An
+    /// estimate that is not finite (communication points too close) leaves the force held.
     pub fn estimate_rates(&mut self) {
         let Some((seat, tires, t)) = self.prev else {
             return;
@@ -185,17 +194,80 @@ impl ForceInputs {
         if dt <= 0.0 {
             return;
         }
-        if self.seat_rate == 0.0 {
-            self.seat_rate = (self.seat - seat) / dt;
-        }
-        for w in 0..4 {
-            if self.tires_rate[w] == 0.0 {
-                self.tires_rate[w] = (self.tires[w] - tires[w]) / dt;
+        let estimate = |rate: &mut f64, now: f64, before: f64| {
+            let r = (now - before) / dt;
+            let use_it = *rate == 0.0 && r.is_finite();
+            if use_it {
+                *rate = r;
             }
+            use_it
+        };
+        self.estimated[0] = estimate(&mut self.seat_rate, self.seat, seat);
+        for w in 0..4 {
+            self.estimated[w + 1] = estimate(&mut self.tires_rate[w], self.tires[w], tires[w]);
         }
     }
 
-    /// Flat values for snapshots (18).
+    /// A communication point `t` at which the host set no force: estimated rates stop (the
+    /// forces are held at the values set, as an unset input is), rates the host gave go on.
+    pub fn hold_unset(&mut self, t: f64) {
+        if t <= self.t {
+            return;
+        }
+        let dt = t - self.t;
+        let step = |estimated: bool, value: &mut f64, rate: &mut f64| {
+            if estimated {
+                *rate = 0.0;
+            } else {
+                *value += *rate * dt;
+            }
+        };
+        step(self.estimated[0], &mut self.seat, &mut self.seat_rate);
+        for w in 0..4 {
+            step(
+                self.estimated[w + 1],
+                &mut self.tires[w],
+                &mut self.tires_rate[w],
+            );
+        }
+        self.t = t;
+        self.estimated = [false; 5];
+        self.prev = Some((self.seat, self.tires, t));
+    }
+
+    /// Estimated rates are dropped (the forces held) for a step longer than
+    /// [`MAX_EXTRAPOLATION_RATIO`] times the interval they were estimated over: a slope taken
+    /// over a much shorter interval says little about a longer one, and a tiny interval (two
+    /// communication points almost together) would give an enormous slope.
+    pub fn limit_horizon(&mut self, horizon: f64) {
+        let Some((_, _, t_prev)) = self.prev else {
+            return;
+        };
+        if horizon <= MAX_EXTRAPOLATION_RATIO * (self.t - t_prev) {
+            return;
+        }
+        self.forget_history_rates();
+    }
+
+    fn forget_history_rates(&mut self) {
+        if self.estimated[0] {
+            self.seat_rate = 0.0;
+        }
+        for w in 0..4 {
+            if self.estimated[w + 1] {
+                self.tires_rate[w] = 0.0;
+            }
+        }
+        self.estimated = [false; 5];
+    }
+
+    /// Back to the forces as set, with the rates the host gave (a restart forgets the history).
+    pub fn forget_history(&mut self) {
+        self.prev = None;
+        self.forget_history_rates();
+    }
+
+    /// Flat values for snapshots (23).
     pub fn to_vec(self) -> Vec<f64> {
         let mut v = vec![self.seat, self.seat_rate];
         v.extend(self.tires.iter());
@@ -206,6 +278,7 @@ impl ForceInputs {
         v.push(seat);
         v.extend(tires.iter());
         v.push(t);
+        v.extend(self.estimated.map(|e| f64::from(u8::from(e))));
         v
     }
 
@@ -218,6 +291,7 @@ impl ForceInputs {
             tires_rate: Vec4::from_column_slice(&v[6..10]),
             t: v[10],
             prev: (v[11] != 0.0).then(|| (v[12], Vec4::from_column_slice(&v[13..17]), v[17])),
+            estimated: std::array::from_fn(|k| v[18 + k] != 0.0),
         }
     }
 }

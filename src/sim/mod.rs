@@ -266,7 +266,7 @@ impl Simulator {
             None => self.solver.reset(&q, &Vec8::zeros(), &road),
             Some(c) => {
                 c.forces.t = t0;
-                c.forces.prev = None;
+                c.forces.forget_history();
                 let mut q = q;
                 if let Some(s) = c.seat_solver.as_mut() {
                     // The seat spring is unstretched in static equilibrium: the seat DoF is zero in
@@ -339,6 +339,16 @@ impl Simulator {
             return Err(SimError(format!(
                 "cannot advance to t = {t_end} s from t = {t} s: the target must be finite and not earlier"
             )));
+        }
+        if let Some(c) = self.coupled.as_mut() {
+            // No force set at this communication point: with estimated rates the forces are held
+            // (an unset input holds its value) instead of ramping on with an old slope.
+            if c.extrapolate && c.forces.t < t {
+                c.forces.hold_unset(t);
+            }
+            if c.extrapolate {
+                c.forces.limit_horizon(t_end - t);
+            }
         }
         // Grid steps n+1 .. n_end with t0 + n_end h <= t_end (within tolerance).
         let n_end = (((t_end - self.state.t0) / h) * (1.0 + GRID_TOL) + GRID_TOL).floor();

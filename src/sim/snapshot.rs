@@ -9,7 +9,8 @@ use crate::snapshot::{take, Snapshot, SnapshotError};
 use crate::solver::{Integrator, RoadSample};
 
 /// Format version of the snapshot layout.
-const VERSION: f64 = 1.0;
+/// 2: the external forces carry the extrapolation history (23 values, 11 before).
+const VERSION: f64 = 2.0;
 
 impl Simulator {
     /// The configuration as a flat list of numbers (what a snapshot must match).
@@ -130,8 +131,13 @@ impl Snapshot for Simulator {
         }
         let mut coupled = self.coupled.clone();
         if let Some(c) = coupled.as_mut() {
-            c.forces =
-                super::coupling::ForceInputs::from_slice(take(&mut cursor, 18, "external forces")?);
+            let forces = take(&mut cursor, 23, "external forces")?;
+            if let Some(bad) = forces.iter().find(|x| !x.is_finite()) {
+                return Err(SnapshotError(format!(
+                    "external force state {bad} is not finite"
+                )));
+            }
+            c.forces = super::coupling::ForceInputs::from_slice(forces);
             if let Some(s) = c.seat_solver.as_mut() {
                 s.load(&mut cursor)?;
             }
