@@ -1,7 +1,43 @@
-//! Options shared by every subcommand: `--set NAME=VALUE` and `--json`.
+//! Options shared by every subcommand (`--set NAME=VALUE`, `--json`) and by the ones that drive
+//! the car over a road (`--road`, `--speed`, `--step`, `--seed`).
 
 use crate::model::VehicleParams;
+use crate::road::RoadClass;
 use clap::Args as ClapArgs;
+
+/// The drive of `simulate`, `exposure` and `export-system`: road, speed, internal step, seed.
+#[derive(Debug, Clone, ClapArgs)]
+pub struct Drive {
+    /// ISO 8608 road class A-H.
+    #[arg(long, default_value = "E")]
+    pub road: String,
+    /// Vehicle speed (m/s).
+    #[arg(long, default_value_t = 10.0)]
+    pub speed: f64,
+    /// Internal step h (s). The paper used 0.08825 s.
+    #[arg(long, default_value_t = 1e-3)]
+    pub step: f64,
+    /// Road seed (the same seed gives the same road).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+}
+
+impl Drive {
+    /// The road class `--road` names.
+    pub fn class(&self) -> Result<RoadClass, String> {
+        RoadClass::from_letter(&self.road)
+            .ok_or_else(|| format!("--road {}: expected a class letter A-H", self.road))
+    }
+}
+
+/// Checks a `--duration` (s): finite and positive.
+pub fn check_duration(duration: f64) -> Result<(), String> {
+    if duration.is_finite() && duration > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("--duration {duration}: must be finite and > 0 s"))
+    }
+}
 
 /// Vehicle overrides and output format.
 #[derive(Debug, Clone, ClapArgs)]

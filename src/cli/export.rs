@@ -5,9 +5,9 @@
 //! the initial state, and the road heights under FR, FL, RR, RL at every grid point, plus the
 //! crate's own seat displacement for a sample-by-sample comparison.
 
-use super::common::Common;
+use super::common::{check_duration, Common, Drive};
 use crate::model::state_space::StateSpaceModel;
-use crate::road::{RoadClass, RoadSpec};
+use crate::road::RoadSpec;
 use crate::sim::{RoadSource, SimConfig, Simulator};
 use crate::solver::SolverKind;
 use std::fs::File;
@@ -20,21 +20,12 @@ pub struct Args {
     /// Shared options (`--json` is ignored).
     #[command(flatten)]
     pub common: Common,
-    /// ISO 8608 road class A-H.
-    #[arg(long, default_value = "E")]
-    pub road: String,
-    /// Vehicle speed (m/s).
-    #[arg(long, default_value_t = 10.0)]
-    pub speed: f64,
+    /// Road, speed, internal step and seed.
+    #[command(flatten)]
+    pub drive: Drive,
     /// Simulated time (s).
     #[arg(long, default_value_t = 60.0)]
     pub duration: f64,
-    /// Internal step h (s).
-    #[arg(long, default_value_t = 1e-3)]
-    pub step: f64,
-    /// Road seed.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
     /// Directory for system.json, road.f64 ((steps + 1) x 4 little-endian f64, rows FR FL RR RL)
     /// and seat_z.f64 (steps + 1 little-endian f64).
     #[arg(long)]
@@ -69,27 +60,21 @@ fn f64_writer(path: PathBuf) -> Result<BufWriter<File>, String> {
 /// Runs `export-system`.
 pub fn run(a: &Args) -> Result<(), String> {
     let vehicle = a.common.vehicle()?;
-    let class = RoadClass::from_letter(&a.road)
-        .ok_or_else(|| format!("--road {}: expected a class letter A-H", a.road))?;
-    if !(a.duration.is_finite() && a.duration > 0.0) {
-        return Err(format!(
-            "--duration {}: must be finite and > 0 s",
-            a.duration
-        ));
-    }
+    let class = a.drive.class()?;
+    check_duration(a.duration)?;
     let cfg = SimConfig {
         vehicle,
         solver: SolverKind::StateSpace,
-        step: a.step,
-        road: RoadSource::Builtin(RoadSpec::iso8608(class, a.seed)),
+        step: a.drive.step,
+        road: RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
         ..SimConfig::default()
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
-    sim.set_speed(a.speed).map_err(|e| e.to_string())?;
+    sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
     let ss = StateSpaceModel::new(sim.matrices());
     let k0 = *sim.kinematics();
     let x0 = ss.state_from(&k0.q, &k0.qd, &sim.road_sample().z);
-    let steps = (a.duration / a.step).round() as u64;
+    let steps = (a.duration / a.drive.step).round() as u64;
     std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
 
     let mut road = f64_writer(a.out.join("road.f64"))?;
@@ -97,7 +82,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     let io = |e: std::io::Error| e.to_string();
     for n in 0..=steps {
         if n > 0 {
-            sim.advance(n as f64 * a.step).map_err(|e| e.to_string())?;
+            sim.advance(n as f64 * a.drive.step)
+                .map_err(|e| e.to_string())?;
         }
         for z in sim.road_sample().z.iter() {
             road.write_all(&z.to_le_bytes()).map_err(io)?;
@@ -115,11 +101,11 @@ pub fn run(a: &Args) -> Result<(), String> {
         a: rows(&|i, j| ss.a[(i, j)], 16),
         b: rows(&|i, j| ss.b[(i, j)], 4),
         x0: x0.iter().copied().collect(),
-        step: a.step,
+        step: a.drive.step,
         steps,
         road: class.letter(),
-        speed: a.speed,
-        seed: a.seed,
+        speed: a.drive.speed,
+        seed: a.drive.seed,
     };
     let json = serde_json::to_string_pretty(&system).map_err(|e| e.to_string())?;
     std::fs::write(a.out.join("system.json"), json)

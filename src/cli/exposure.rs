@@ -1,7 +1,7 @@
 //! `fullcar exposure`: the paper's section 3.3 (NHO-09 verdict) and the EU A(8), made honest:
 //! the verdict for the class's lower bound, geometric mean and upper bound, over several seeds.
 
-use super::common::Common;
+use super::common::{check_duration, Common, Drive};
 use crate::comfort::exposure::{self, DailyExposure, Verdict};
 use crate::road::{Bound, RoadClass, RoadSpec};
 use crate::sim::{RoadSource, SimConfig, Simulator};
@@ -18,27 +18,18 @@ pub struct Args {
     /// Shared options.
     #[command(flatten)]
     pub common: Common,
-    /// ISO 8608 road class A-H.
-    #[arg(long, default_value = "E")]
-    pub road: String,
-    /// Vehicle speed (m/s).
-    #[arg(long, default_value_t = 10.0)]
-    pub speed: f64,
+    /// Road, speed, internal step and seed.
+    #[command(flatten)]
+    pub drive: Drive,
     /// Simulated (measured) time per run (s).
     #[arg(long, default_value_t = 600.0)]
     pub duration: f64,
     /// Daily exposure periods: `4x1h`, or a comma list such as `1h,30min,2.5h,900s`.
     #[arg(long, default_value = "4x1h")]
     pub periods: String,
-    /// Road seed of the main run; the spread uses seeds 1..=seeds.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Number of seeds for the spread.
+    /// Number of seeds for the spread (seeds 1..=seeds; --seed is the main run's).
     #[arg(long, default_value_t = 8)]
     pub seeds: u64,
-    /// Internal step h (s).
-    #[arg(long, default_value_t = 1e-3)]
-    pub step: f64,
 }
 
 /// Parses `4x1h` or `1h,30min,900s` into durations in seconds.
@@ -145,17 +136,17 @@ fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, Str
     let cfg = SimConfig {
         vehicle: a.common.vehicle()?,
         solver: SolverKind::StateSpace,
-        step: a.step,
+        step: a.drive.step,
         road: RoadSource::Builtin(spec.clone()),
         exposure_duration: periods.iter().sum(),
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
-    sim.set_speed(a.speed).map_err(|e| e.to_string())?;
+    sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
     sim.advance(a.duration).map_err(|e| e.to_string())?;
     let comfort = sim.comfort().ok_or_else(|| {
         format!(
             "--step {}: too coarse for the ISO 2631-1 Wk filter (the sample rate must exceed 200 Hz)",
-            a.step
+            a.drive.step
         )
     })?;
     let list: Vec<_> = periods
@@ -187,19 +178,13 @@ pub fn describe(v: Verdict) -> &'static str {
 
 /// Runs `exposure`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let class = RoadClass::from_letter(&a.road)
-        .ok_or_else(|| format!("--road {}: expected a class letter A-H", a.road))?;
-    if !(a.duration.is_finite() && a.duration > 0.0) {
-        return Err(format!(
-            "--duration {}: must be finite and > 0 s",
-            a.duration
-        ));
-    }
+    let class = a.drive.class()?;
+    check_duration(a.duration)?;
     if a.seeds == 0 {
         return Err("--seeds 0: at least one seed is needed".into());
     }
     let periods = parse_periods(&a.periods)?;
-    let run = simulate(a, RoadSpec::iso8608(class, a.seed), &periods)?;
+    let run = simulate(a, RoadSpec::iso8608(class, a.drive.seed), &periods)?;
     let mut spread = Vec::new();
     for (bound, name) in [
         (Bound::Lower, "lower"),
@@ -239,7 +224,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let equivalent = mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2);
     let report = Report {
         road: class.letter(),
-        speed: a.speed,
+        speed: a.drive.speed,
         duration: a.duration,
         periods_s: periods,
         run,

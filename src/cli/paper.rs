@@ -2,7 +2,7 @@
 //! Table 2 (as printed and with the erratum lf = 1.50 m), Figure 3, Figure 2 at h = 1 ms and at the
 //! paper's h = 0.08825 s, and the section 3.3 exposure verdict.
 
-use super::common::Common;
+use super::common::{Common, Drive};
 use super::{exposure, frf, modes, simulate};
 use std::path::PathBuf;
 
@@ -48,14 +48,18 @@ pub fn run(a: &Args) -> Result<(), String> {
         points: 600,
         out: a.out.join("figure3"),
     })?;
+    // The paper's drive: class E at 10 m/s.
+    let drive = |step: f64| Drive {
+        road: "E".into(),
+        speed: 10.0,
+        step,
+        seed: a.seed,
+    };
     let sim = |step: f64, duration: f64, dir: &str| simulate::Args {
         common: common(&[]),
         solver: "all".into(),
-        road: "E".into(),
-        speed: 10.0,
+        drive: drive(step),
         duration,
-        step,
-        seed: a.seed,
         out: Some(a.out.join(dir)),
         output_interval: Some(if step < 0.01 { 0.01 } else { step }),
     };
@@ -66,13 +70,10 @@ pub fn run(a: &Args) -> Result<(), String> {
     section("Section 3.3: whole-body vibration exposure (four periods of 1 h)");
     exposure::run(&exposure::Args {
         common: common(&[]),
-        road: "E".into(),
-        speed: 10.0,
+        drive: drive(1e-3),
         duration: 600.0,
         periods: "4x1h".into(),
-        seed: a.seed,
         seeds: 8,
-        step: 1e-3,
     })?;
     println!("\nFigures and CSV files are in {}", a.out.display());
     Ok(())

@@ -1,7 +1,7 @@
 //! `fullcar simulate`: the paper's Figure 2 — the three integrators on the same road.
 
-use super::common::Common;
-use crate::road::{RoadClass, RoadSpec};
+use super::common::{check_duration, Common, Drive};
+use crate::road::RoadSpec;
 use crate::sim::{RoadSource, SimConfig, Simulator};
 use crate::solver::SolverKind;
 use serde::Serialize;
@@ -15,24 +15,15 @@ pub struct Args {
     /// Shared options.
     #[command(flatten)]
     pub common: Common,
+    /// Road, speed, internal step and seed.
+    #[command(flatten)]
+    pub drive: Drive,
     /// Integrator: newmark, cfd, state-space or all.
     #[arg(long, default_value = "all")]
     pub solver: String,
-    /// ISO 8608 road class A-H.
-    #[arg(long, default_value = "E")]
-    pub road: String,
-    /// Vehicle speed (m/s).
-    #[arg(long, default_value_t = 10.0)]
-    pub speed: f64,
     /// Simulated time (s).
     #[arg(long, default_value_t = 60.0)]
     pub duration: f64,
-    /// Internal step h (s). The paper used 0.08825 s.
-    #[arg(long, default_value_t = 1e-3)]
-    pub step: f64,
-    /// Road seed.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
     /// Directory for simulate.csv and simulate.svg; nothing is written without it.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -107,16 +98,10 @@ fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
 /// Runs `simulate`.
 pub fn run(a: &Args) -> Result<(), String> {
     let vehicle = a.common.vehicle()?;
-    let class = RoadClass::from_letter(&a.road)
-        .ok_or_else(|| format!("--road {}: expected a class letter A-H", a.road))?;
-    if !(a.duration.is_finite() && a.duration > 0.0) {
-        return Err(format!(
-            "--duration {}: must be finite and > 0 s",
-            a.duration
-        ));
-    }
+    let class = a.drive.class()?;
+    check_duration(a.duration)?;
     let kinds = parse_solvers(&a.solver)?;
-    let interval = a.output_interval.unwrap_or(a.step);
+    let interval = a.output_interval.unwrap_or(a.drive.step);
     if !(interval.is_finite() && interval > 0.0) {
         return Err(format!(
             "--output-interval {interval}: must be finite and > 0 s"
@@ -124,8 +109,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let base = SimConfig {
         vehicle,
-        step: a.step,
-        road: RoadSource::Builtin(RoadSpec::iso8608(class, a.seed)),
+        step: a.drive.step,
+        road: RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
         ..SimConfig::default()
     };
 
@@ -138,7 +123,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         };
         match Simulator::new(cfg) {
             Ok(mut sim) => {
-                sim.set_speed(a.speed).map_err(|e| e.to_string())?;
+                sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
                 sims.push(sim);
                 methods.push(MethodResult {
                     solver: kind.name().to_string(),
@@ -175,7 +160,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         .unwrap_or(0);
 
     let n_out = (a.duration / interval).round() as u64;
-    let every_step = (interval - a.step).abs() < 1e-12 * a.step;
+    let every_step = (interval - a.drive.step).abs() < 1e-12 * a.drive.step;
     let mut sumsq = vec![[0.0f64; 4]; sims.len()];
     let mut maxdev = vec![[0.0f64; 4]; sims.len()];
     let mut rows: Vec<Vec<[f64; 4]>> = vec![Vec::new(); sims.len()];
@@ -184,7 +169,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let start = Instant::now();
     for k in 1..=n_out {
         let t = if every_step {
-            k as f64 * a.step
+            k as f64 * a.drive.step
         } else {
             k as f64 * interval
         };
@@ -231,10 +216,10 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let report = Report {
         road: class.letter(),
-        speed: a.speed,
+        speed: a.drive.speed,
         duration: a.duration,
-        step: a.step,
-        seed: a.seed,
+        step: a.drive.step,
+        seed: a.drive.seed,
         signals: SIGNALS,
         reference: (sims.len() > 1).then(|| sims[reference].config().solver.name().to_string()),
         methods,
