@@ -9,17 +9,6 @@ mod fmi_support;
 use fmi_support::fuzz::Driver;
 use std::time::Duration;
 
-fn rss_kib() -> u64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmRSS:"))
-                .and_then(|l| l.split_whitespace().nth(1)?.parse().ok())
-        })
-        .unwrap_or(0)
-}
-
 fn main() {
     let mut args = std::env::args().skip(1);
     let calls: u64 = args.next().map_or(1_000_000, |a| a.parse().expect("CALLS"));
@@ -34,7 +23,7 @@ fn main() {
         println!(
             "{done:>9} calls  {:>7.1} s  RSS {:>7} KiB  steps ok {:>8}  instances {:>6}  states {:>7}",
             d.elapsed().as_secs_f64(),
-            rss_kib(),
+            fmi_support::rss_kib(),
             d.stats.steps_ok,
             d.stats.instances,
             d.stats.states

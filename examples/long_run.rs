@@ -16,17 +16,6 @@ use fullcar::comfort::{VibrationMeter, Weighting, WeightingFilter};
 
 const H: f64 = 1e-3;
 
-fn rss_kib() -> u64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmRSS:"))
-                .and_then(|l| l.split_whitespace().nth(1)?.parse().ok())
-        })
-        .unwrap_or(0)
-}
-
 fn main() {
     let mut args = std::env::args().skip(1);
     let hours: f64 = args.next().map_or(8.0, |a| a.parse().expect("HOURS"));
@@ -52,8 +41,12 @@ fn main() {
             i.free_state(s);
         }
         if (k + 1) % tenth == 0 {
-            samples.push(rss_kib());
-            println!("RSS after {:>8} DoSteps: {:>7} KiB", k + 1, rss_kib());
+            samples.push(fmi_support::rss_kib());
+            println!(
+                "RSS after {:>8} DoSteps: {:>7} KiB",
+                k + 1,
+                fmi_support::rss_kib()
+            );
         }
     }
     let steady = &samples[samples.len() / 2..];

@@ -326,19 +326,9 @@ impl Snapshot for CentralDifference {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Vec4, VehicleParams};
+    use crate::model::VehicleParams;
 
-    fn road(n: usize) -> RoadSample {
-        let t = n as f64 * 1e-3;
-        let f = |k: f64| 0.01 * (2.0 * std::f64::consts::PI * k * t + k).sin();
-        let fd = |k: f64| {
-            0.02 * std::f64::consts::PI * k * (2.0 * std::f64::consts::PI * k * t + k).cos()
-        };
-        RoadSample {
-            z: Vec4::new(f(1.1), f(2.3), f(5.7), f(11.0)),
-            zdot: Vec4::new(fd(1.1), fd(2.3), fd(5.7), fd(11.0)),
-        }
-    }
+    use super::super::sine_road as road;
 
     /// The lazy one-row acceleration equals the full eq. 6 product bit for bit, and a snapshot
     /// taken with q'' not yet built restores a solver that continues identically.

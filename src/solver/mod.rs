@@ -316,6 +316,19 @@ pub(crate) fn load_kinematics_road(
     ))
 }
 
+/// A smooth four-wheel test road at step n of 1 ms: sines of 1.1, 2.3, 5.7 and 11 Hz, 1 cm.
+#[cfg(test)]
+pub(crate) fn sine_road(n: usize) -> RoadSample {
+    let t = n as f64 * 1e-3;
+    let w = |k: f64| 2.0 * std::f64::consts::PI * k;
+    let f = |k: f64| 0.01 * (w(k) * t + k).sin();
+    let fd = |k: f64| 0.01 * w(k) * (w(k) * t + k).cos();
+    RoadSample {
+        z: Vec4::new(f(1.1), f(2.3), f(5.7), f(11.0)),
+        zdot: Vec4::new(fd(1.1), fd(2.3), fd(5.7), fd(11.0)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

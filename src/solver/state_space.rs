@@ -331,7 +331,7 @@ impl Snapshot for StateSpace {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Vec4, VehicleParams};
+    use crate::model::VehicleParams;
 
     /// The modal form is chosen for Table 1 and follows the dense form to round-off over 5 s of a
     /// multi-sine road (all kinematics, relative to each signal's peak).
@@ -341,17 +341,7 @@ mod tests {
         let mut modal = StateSpace::build(&mats, 1e-3, true).unwrap();
         let mut dense = StateSpace::build(&mats, 1e-3, false).unwrap();
         assert!(modal.is_modal() && !dense.is_modal());
-        let road = |n: usize| {
-            let t = n as f64 * 1e-3;
-            let f = |k: f64| 0.01 * (2.0 * std::f64::consts::PI * k * t + k).sin();
-            let fd = |k: f64| {
-                0.02 * std::f64::consts::PI * k * (2.0 * std::f64::consts::PI * k * t + k).cos()
-            };
-            RoadSample {
-                z: Vec4::new(f(1.1), f(2.3), f(5.7), f(11.0)),
-                zdot: Vec4::new(fd(1.1), fd(2.3), fd(5.7), fd(11.0)),
-            }
-        };
+        let road = super::super::sine_road;
         let q0 = Vec8::from_fn(|i, _| 1e-3 * i as f64);
         modal.reset(&q0, &Vec8::zeros(), &road(0));
         dense.reset(&q0, &Vec8::zeros(), &road(0));

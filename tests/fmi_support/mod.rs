@@ -9,6 +9,18 @@ use std::sync::Mutex;
 pub mod fuzz;
 pub mod raw;
 
+/// Resident memory of this process (KiB), 0 where /proc is not available.
+pub fn rss_kib() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmRSS:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse().ok())
+        })
+        .unwrap_or(0)
+}
+
 pub type Comp = *mut c_void;
 pub type Vr = c_uint;
 pub const OK: c_int = 0;
