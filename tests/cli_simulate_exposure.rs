@@ -38,7 +38,9 @@ fn simulate_json_reports_three_agreeing_methods_and_writes_csv_and_svg() {
     assert!(largest > 0.0 && largest < 0.01, "{largest}");
     let csv = std::fs::read_to_string(dir.join("simulate.csv")).unwrap();
     assert_eq!(csv.lines().count(), 501, "header + 500 rows at 10 ms");
-    assert!(csv.starts_with("time,newmark.seat_z,newmark.body_z"));
+    assert!(csv.starts_with(
+        "time,newmark.seat.z,newmark.body.z,newmark.seat.a,newmark.body.a,cfd.seat.z"
+    ));
     assert!(std::fs::read_to_string(dir.join("simulate.svg"))
         .unwrap()
         .contains("<svg"));

@@ -62,6 +62,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         duration,
         out: Some(a.out.join(dir)),
         output_interval: Some(if step < 0.01 { 0.01 } else { step }),
+        outputs: None,
     };
     section("Figure 2: the three integrators, class E road, 10 m/s, h = 1 ms");
     simulate::run(&sim(1e-3, 20.0, "figure2"))?;

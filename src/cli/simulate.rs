@@ -1,8 +1,9 @@
 //! `fullcar simulate`: the paper's Figure 2 — the three integrators on the same road.
 
 use super::common::{check_duration, Common, Drive};
+use super::select::Column;
 use crate::road::RoadSpec;
-use crate::sim::{RoadSource, SimConfig, Simulator};
+use crate::sim::{Comparison, RoadSource, Signal, SimConfig, Simulator};
 use crate::solver::SolverKind;
 use serde::Serialize;
 use std::io::Write;
@@ -30,6 +31,10 @@ pub struct Args {
     /// Time between CSV rows (s); default: every step.
     #[arg(long)]
     pub output_interval: Option<f64>,
+    /// FMU outputs written to simulate.csv per method: `all` or a comma list of names
+    /// (e.g. `seat.a,tire_fl.force`); default the paper's seat.z,body.z,seat.a,body.a.
+    #[arg(long, value_name = "all|NAME,...")]
+    pub outputs: Option<String>,
 }
 
 /// Signals compared between methods, in this order.
@@ -101,6 +106,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let class = a.drive.class()?;
     check_duration(a.duration)?;
     let kinds = parse_solvers(&a.solver)?;
+    let columns = super::select::parse(a.outputs.as_deref().unwrap_or(super::select::DEFAULT))?;
     let interval = a.output_interval.unwrap_or(a.drive.step);
     if !(interval.is_finite() && interval > 0.0) {
         return Err(format!(
@@ -142,7 +148,11 @@ pub fn run(a: &Args) -> Result<(), String> {
             }),
         }
     }
-    let cfd_max_step = crate::solver::cfd_max_step(&crate::model::Matrices::assemble(&vehicle));
+    // The built simulators know the limit; only when every method was refused is it computed here.
+    let cfd_max_step = match sims.first() {
+        Some(s) => s.cfd_max_step(),
+        None => crate::solver::cfd_max_step(&crate::model::Matrices::assemble(&vehicle)),
+    };
     if sims.is_empty() {
         return Err(methods
             .iter()
@@ -158,59 +168,64 @@ pub fn run(a: &Args) -> Result<(), String> {
         .iter()
         .position(|s| s.config().solver == SolverKind::StateSpace)
         .unwrap_or(0);
+    let names: Vec<&str> = running.iter().map(|&i| kinds[i].name()).collect();
+    let mut cmp = Comparison::new(sims, Signal::PAPER, reference).map_err(|e| e.to_string())?;
 
+    // The statistics cover every internal step (the library's Comparison); the rows of the CSV
+    // and the figure are taken only with --out, at the output interval.
     let n_out = (a.duration / interval).round() as u64;
     let every_step = (interval - a.drive.step).abs() < 1e-12 * a.drive.step;
-    let mut sumsq = vec![[0.0f64; 4]; sims.len()];
-    let mut maxdev = vec![[0.0f64; 4]; sims.len()];
-    let mut rows: Vec<Vec<[f64; 4]>> = vec![Vec::new(); sims.len()];
+    let mut csv = match &a.out {
+        Some(dir) => Some(CsvOut::create(dir, &names, &columns)?),
+        None => None,
+    };
+    let mut rows: Vec<Vec<[f64; 4]>> = vec![Vec::new(); names.len()];
     let mut times = Vec::new();
-    let bar = super::progress::Progress::new(n_out);
     let start = Instant::now();
-    for k in 1..=n_out {
-        let t = if every_step {
-            k as f64 * a.drive.step
-        } else {
-            k as f64 * interval
-        };
-        let mut values = [[0.0f64; 4]; 8];
-        for (i, sim) in sims.iter_mut().enumerate() {
-            sim.advance(t).map_err(|e| e.to_string())?;
-            // On the grid the outputs are the kinematics themselves; no need for the full Outputs.
-            let k = sim.kinematics();
-            values[i] = [k.q[0], k.q[1], k.qdd[0], k.qdd[1]];
-            for s in 0..4 {
-                sumsq[i][s] += values[i][s] * values[i][s];
+    if csv.is_some() {
+        let bar = super::progress::Progress::new(n_out);
+        for k in 1..=n_out {
+            let t = if every_step {
+                k as f64 * a.drive.step
+            } else {
+                k as f64 * interval
+            };
+            cmp.advance(t).map_err(|e| e.to_string())?;
+            if let Some(w) = csv.as_mut() {
+                w.row(t, cmp.simulators(), &columns)?;
             }
-        }
-        for i in 0..sims.len() {
-            for s in 0..4 {
-                maxdev[i][s] = maxdev[i][s].max((values[i][s] - values[reference][s]).abs());
+            times.push(t);
+            for (i, r) in rows.iter_mut().enumerate() {
+                r.push(*cmp.values(i));
             }
+            bar.tick(k);
         }
-        if a.out.is_some() {
-            times.push(sims[0].grid_time());
-            for i in 0..sims.len() {
-                rows[i].push(values[i]);
-            }
+        bar.finish();
+    } else {
+        // Nothing to write: advance in chunks (for the progress bar) straight to the end.
+        const CHUNKS: u64 = 256;
+        let bar = super::progress::Progress::new(CHUNKS * 4096);
+        let end = n_out as f64 * if every_step { a.drive.step } else { interval };
+        for c in 1..=CHUNKS {
+            cmp.advance(end * c as f64 / CHUNKS as f64)
+                .map_err(|e| e.to_string())?;
+            bar.tick(c * 4096);
         }
-        bar.tick(k);
+        bar.finish();
     }
-    bar.finish();
     let elapsed_s = start.elapsed().as_secs_f64();
 
-    let rms: Vec<[f64; 4]> = sumsq
-        .iter()
-        .map(|s| s.map(|v| (v / n_out.max(1) as f64).sqrt()))
-        .collect();
     let mut largest: Option<f64> = None;
+    let many = cmp.simulators().len() > 1;
     for (j, &mi) in running.iter().enumerate() {
         let m = &mut methods[mi];
-        m.rms = Some(rms[j]);
-        if sims.len() > 1 && j != reference {
-            let rel = [0, 1, 2, 3].map(|s| maxdev[j][s] / rms[reference][s].max(f64::MIN_POSITIVE));
+        m.rms = Some(cmp.stats(j).map(|s| s.rms().unwrap_or(0.0)));
+        if many && j != reference {
+            let rel = cmp
+                .relative_deviation(j)
+                .ok_or("a reference signal is identically zero: no relative deviation")?;
             largest = Some(rel.iter().copied().fold(largest.unwrap_or(0.0), f64::max));
-            m.max_abs_deviation = Some(maxdev[j]);
+            m.max_abs_deviation = Some(*cmp.max_abs_deviation(j));
             m.relative_deviation = Some(rel);
         }
     }
@@ -221,17 +236,71 @@ pub fn run(a: &Args) -> Result<(), String> {
         step: a.drive.step,
         seed: a.drive.seed,
         signals: SIGNALS,
-        reference: (sims.len() > 1).then(|| sims[reference].config().solver.name().to_string()),
+        reference: many.then(|| {
+            cmp.simulators()[reference]
+                .config()
+                .solver
+                .name()
+                .to_string()
+        }),
         methods,
         largest_relative_deviation: largest,
         cfd_max_step,
-        steps: sims[0].grid_steps(),
+        steps: cmp.simulators()[0].grid_steps(),
         elapsed_s,
     };
-    if let Some(dir) = &a.out {
-        write_outputs(dir, &report, &times, &rows, &running)?;
+    if let (Some(dir), Some(w)) = (&a.out, csv) {
+        w.finish()?;
+        super::figure2::plot(&dir.join("simulate.svg"), &report, &names, &times, &rows)?;
     }
     a.common.emit(&report, || print_report(&report))
+}
+
+/// simulate.csv, written row by row: time, then per method the selected FMU outputs.
+struct CsvOut {
+    path: PathBuf,
+    w: std::io::BufWriter<std::fs::File>,
+}
+
+impl CsvOut {
+    fn create(dir: &Path, names: &[&str], columns: &[Column]) -> Result<Self, String> {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        let path = dir.join("simulate.csv");
+        let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let mut out = Self {
+            w: std::io::BufWriter::new(file),
+            path,
+        };
+        let mut header = vec!["time".to_string()];
+        for n in names {
+            for c in columns {
+                header.push(format!("{n}.{}", c.name));
+            }
+        }
+        let line = header.join(",");
+        writeln!(out.w, "{line}").map_err(|e| out.io(e))?;
+        Ok(out)
+    }
+
+    fn io(&self, e: std::io::Error) -> String {
+        format!("{}: {e}", self.path.display())
+    }
+
+    fn row(&mut self, t: f64, sims: &[Simulator], columns: &[Column]) -> Result<(), String> {
+        let mut line = format!("{t}");
+        for sim in sims {
+            let o = sim.outputs();
+            for c in columns {
+                line.push(',');
+                line.push_str(&c.value(&o).to_string());
+            }
+        }
+        writeln!(self.w, "{line}").map_err(|e| self.io(e))
+    }
+
+    fn finish(mut self) -> Result<(), String> {
+        self.w.flush().map_err(|e| self.io(e))
+    }
 }
 
 fn print_report(r: &Report) {
@@ -278,40 +347,4 @@ fn print_report(r: &Report) {
         );
     }
     println!("{} steps per method in {:.3} s", r.steps, r.elapsed_s);
-}
-
-fn write_outputs(
-    dir: &Path,
-    report: &Report,
-    times: &[f64],
-    rows: &[Vec<[f64; 4]>],
-    running: &[usize],
-) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let names: Vec<&str> = running
-        .iter()
-        .map(|&i| report.methods[i].solver.as_str())
-        .collect();
-    let path = dir.join("simulate.csv");
-    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mut w = std::io::BufWriter::new(file);
-    let mut header = vec!["time".to_string()];
-    for n in &names {
-        for s in SIGNALS {
-            header.push(format!("{n}.{s}"));
-        }
-    }
-    let io = |e: std::io::Error| format!("{}: {e}", path.display());
-    writeln!(w, "{}", header.join(",")).map_err(io)?;
-    for (k, t) in times.iter().enumerate() {
-        write!(w, "{t}").map_err(io)?;
-        for r in rows {
-            for v in r[k] {
-                write!(w, ",{v}").map_err(io)?;
-            }
-        }
-        writeln!(w).map_err(io)?;
-    }
-    w.flush().map_err(io)?;
-    super::figure2::plot(&dir.join("simulate.svg"), report, &names, times, rows)
 }

@@ -91,8 +91,9 @@ impl FullCar {
     }
 }
 
-/// The value of output `vr` in `o` (value references OUTPUT_FIRST.. in table order).
-fn output(o: &Outputs, vr: u32) -> Option<f64> {
+/// The value of output `vr` in `o` (value references OUTPUT_FIRST.. in table order); also the
+/// CLI's CSV columns, so both name the same signals.
+pub(crate) fn output(o: &Outputs, vr: u32) -> Option<f64> {
     let i = vr.checked_sub(vr::OUTPUT_FIRST)? as usize;
     let scalars = o.motion_scalars();
     let comfort = [

@@ -19,9 +19,11 @@
 mod coupling;
 mod outputs;
 mod snapshot;
+mod stats;
 
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
 pub use outputs::Outputs;
+pub use stats::{Comparison, Running, Signal};
 
 use crate::comfort::SeatComfort;
 use crate::model::{Dof, Matrices, Modes, Vec4, Vec8, VehicleParams};

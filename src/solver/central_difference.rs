@@ -287,6 +287,23 @@ impl Integrator for CentralDifference {
         y
     }
 
+    #[inline]
+    fn kinematic(&self, i: usize) -> f64 {
+        match (self.kin.get(), &self.modal) {
+            (Some(kin), _) => kin.element(i),
+            (None, Some(m)) => m.output(i),
+            (None, None) => self.kinematics().element(i),
+        }
+    }
+
+    #[inline]
+    fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
+        match (self.kin.get(), &self.modal) {
+            (None, Some(m)) => m.outputs(idx),
+            _ => idx.map(|i| self.kinematic(i)),
+        }
+    }
+
     fn step_size(&self) -> f64 {
         self.h
     }

@@ -54,7 +54,7 @@ pub use newmark::Newmark;
 pub use stability::{cfd_max_step, cfd_spectral_radius};
 pub use state_space::StateSpace;
 
-use crate::model::matrices::{Matrices, Vec4, Vec8};
+use crate::model::matrices::{Matrices, Vec4, Vec8, NDOF};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 
 /// Road height and rate under the four wheels (FR, FL, RR, RL) at one instant.
@@ -75,6 +75,18 @@ pub struct Kinematics {
     pub qd: Vec8,
     /// Generalised accelerations q''.
     pub qdd: Vec8,
+}
+
+impl Kinematics {
+    /// Element `i` of [q; q'; q''] (0..24).
+    #[inline]
+    pub fn element(&self, i: usize) -> f64 {
+        match i / NDOF {
+            0 => self.q[i],
+            1 => self.qd[i - NDOF],
+            _ => self.qdd[i - 2 * NDOF],
+        }
+    }
 }
 
 /// Which integrator, with its parameters.
@@ -150,6 +162,19 @@ pub trait Integrator: Snapshot {
     fn dof_acceleration(&self, dof: usize) -> f64 {
         self.kinematics().qdd[dof]
     }
+    /// Element `i` of [q; q'; q''] (0..24) at the current time, equal to
+    /// `kinematics().element(i)` bit for bit; the modal forms compute just this one row (24
+    /// multiply-adds instead of 576 for all 24), so a caller reporting a few signals stays cheap.
+    #[inline]
+    fn kinematic(&self, i: usize) -> f64 {
+        self.kinematics().element(i)
+    }
+    /// Elements `idx` of [q; q'; q''], each equal to [`Integrator::kinematic`]; the modal forms
+    /// read their carried vector once for all of them.
+    #[inline]
+    fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
+        idx.map(|i| self.kinematic(i))
+    }
     /// The fixed step h, s.
     fn step_size(&self) -> f64;
 }
@@ -218,6 +243,14 @@ impl Integrator for Solver {
     #[inline]
     fn dof_acceleration(&self, dof: usize) -> f64 {
         dispatch!(self, s => s.dof_acceleration(dof))
+    }
+    #[inline]
+    fn kinematic(&self, i: usize) -> f64 {
+        dispatch!(self, s => s.kinematic(i))
+    }
+    #[inline]
+    fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
+        dispatch!(self, s => s.kinematic_set(idx))
     }
     fn step_size(&self) -> f64 {
         dispatch!(self, s => s.step_size())
@@ -406,10 +439,23 @@ mod tests {
             a.step(r);
             b.step(r);
             let seat = a.dof_acceleration(0);
+            let lazy: [f64; 24] = std::array::from_fn(|i| a.kinematic(i));
+            let set = a.kinematic_set([2, 16, 0, 9]);
             let (ka, kb) = (a.kinematics(), b.kinematics());
             assert_eq!(
                 seat, ka.qdd[0],
                 "lazy seat q'' differs from the full kinematics"
+            );
+            for (i, v) in lazy.iter().enumerate() {
+                assert_eq!(
+                    v.to_bits(),
+                    ka.element(i).to_bits(),
+                    "lazy kinematic {i} differs from the full kinematics"
+                );
+            }
+            assert_eq!(
+                set.map(f64::to_bits),
+                [2, 16, 0, 9].map(|i| lazy[i].to_bits())
             );
             for (k, (x, y)) in [(&ka.q, &kb.q), (&ka.qd, &kb.qd), (&ka.qdd, &kb.qdd)]
                 .iter()

@@ -241,6 +241,17 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
         acc[0] + acc[1]
     }
 
+    /// Outputs `idx` of [q; q'; q''], each by [`Self::output`] (so bit for bit the same values),
+    /// with one dispatch for all of them.
+    #[inline(always)]
+    pub(crate) fn outputs<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
+        let mut out = [0.0; K];
+        for k in 0..K {
+            out[k] = self.output(idx[k]);
+        }
+        out
+    }
+
     /// All kinematics at the current time.
     pub(crate) fn kinematics(&self) -> Kinematics {
         Kinematics {

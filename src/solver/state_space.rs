@@ -294,6 +294,23 @@ impl Integrator for StateSpace {
         }
     }
 
+    #[inline]
+    fn kinematic(&self, i: usize) -> f64 {
+        match (self.kin.get(), &self.engine) {
+            (Some(kin), _) => kin.element(i),
+            (None, Engine::Modal(m)) => m.output(i),
+            (None, Engine::Dense { .. }) => self.kinematics().element(i),
+        }
+    }
+
+    #[inline]
+    fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
+        match (self.kin.get(), &self.engine) {
+            (None, Engine::Modal(m)) => m.outputs(idx),
+            _ => idx.map(|i| self.kinematic(i)),
+        }
+    }
+
     fn step_size(&self) -> f64 {
         self.h
     }

@@ -1,0 +1,99 @@
+//! `simulate --outputs`: which of the FMU's outputs go into the CSV, by the names of the one
+//! variable table (`src/fmi2/fullcar_table.rs`), valued from the library's [`Outputs`].
+
+use crate::fmi2::fullcar::output;
+use crate::fmi2::schema::Causality;
+use crate::fmi2::{vr, FULLCAR_VARIABLES};
+use crate::sim::Outputs;
+
+/// The paper's Figure 2 signals, the default selection.
+pub const DEFAULT: &str = "seat.z,body.z,seat.a,body.a";
+
+/// One CSV column: an FMU output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Column {
+    /// The FMU output name, e.g. `seat.a`.
+    pub name: &'static str,
+    /// Its unit ("" for none).
+    pub unit: &'static str,
+    vr: u32,
+}
+
+impl Column {
+    /// The column's value in `o`.
+    pub fn value(&self, o: &Outputs) -> f64 {
+        // Every output of the table maps to an Outputs field (tested in the FMI layer).
+        output(o, self.vr).unwrap_or(f64::NAN)
+    }
+}
+
+/// Every FMU output, in table order.
+pub fn all() -> Vec<Column> {
+    FULLCAR_VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.vr >= vr::OUTPUT_FIRST)
+        .map(|v| Column {
+            name: v.name,
+            unit: v.unit,
+            vr: v.vr,
+        })
+        .collect()
+}
+
+/// Parses `--outputs`: `all` or a comma-separated list of FMU output names (in the order given,
+/// each once); an unknown name is an error listing the valid ones.
+pub fn parse(spec: &str) -> Result<Vec<Column>, String> {
+    let table = all();
+    if spec.trim() == "all" {
+        return Ok(table);
+    }
+    let mut cols: Vec<Column> = Vec::new();
+    for name in spec.split(',').map(str::trim) {
+        let Some(c) = table.iter().find(|c| c.name == name) else {
+            let valid: Vec<&str> = table.iter().map(|c| c.name).collect();
+            return Err(format!(
+                "--outputs: '{name}' is not an output of FullCar; valid: all or a comma list of {}",
+                valid.join(", ")
+            ));
+        };
+        if cols.contains(c) {
+            return Err(format!("--outputs: '{name}' is given twice"));
+        }
+        cols.push(*c);
+    }
+    Ok(cols)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_is_the_table_and_lists_parse_in_order() {
+        let a = parse("all").unwrap();
+        assert_eq!(a.len(), 47);
+        assert_eq!(a[0].name, "seat.z");
+        let d = parse(DEFAULT).unwrap();
+        let names: Vec<&str> = d.iter().map(|c| c.name).collect();
+        assert_eq!(names, ["seat.z", "body.z", "seat.a", "body.a"]);
+        let o = Outputs {
+            body_a: 2.5,
+            tire_force: [0.0, 7.0, 0.0, 0.0],
+            ..Outputs::default()
+        };
+        let c = parse("tire_fl.force, body.a").unwrap();
+        assert_eq!((c[0].value(&o), c[1].value(&o)), (7.0, 2.5));
+        assert_eq!(c[0].unit, "N");
+    }
+
+    #[test]
+    fn unknown_and_repeated_names_are_refused() {
+        let e = parse("seat.z,seat_a").unwrap_err();
+        assert!(
+            e.contains("'seat_a'") && e.contains("seat.a, body.z"),
+            "{e}"
+        );
+        assert!(parse("seat.z,seat.z").is_err());
+        assert!(parse("").is_err());
+    }
+}

@@ -1,0 +1,187 @@
+//! `fullcar simulate`: statistics over every internal step and the CSV's choice of FMU outputs,
+//! through the built binary.
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn fullcar(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_fullcar"))
+        .args(args)
+        .output()
+        .expect("run fullcar");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn json(args: &[&str]) -> Value {
+    let (ok, out, err) = fullcar(args);
+    assert!(ok, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("fullcar-{name}-{}", std::process::id()));
+    std::fs::remove_dir_all(&d).ok();
+    d
+}
+
+/// The r.m.s. values and deviations describe the signals, not the CSV's decimation: the same run
+/// reported every 0.5 s gives the statistics of every 1 ms step.
+#[test]
+fn statistics_do_not_depend_on_the_output_interval() {
+    let every = json(&["simulate", "--duration", "3", "--json"]);
+    let coarse = json(&[
+        "simulate",
+        "--duration",
+        "3",
+        "--output-interval",
+        "0.5",
+        "--json",
+    ]);
+    assert_eq!(every["steps"], 3000);
+    for (m, n) in every["methods"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(coarse["methods"].as_array().unwrap())
+    {
+        for key in ["rms", "max_abs_deviation", "relative_deviation"] {
+            if m[key].is_null() {
+                continue;
+            }
+            let (a, b) = (m[key].as_array().unwrap(), n[key].as_array().unwrap());
+            for (x, y) in a.iter().zip(b) {
+                let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+                assert!(x > 0.0, "{key} of {} is {x}", m["solver"]);
+                assert!(
+                    (x - y).abs() <= 1e-12 * x,
+                    "{key} of {}: {x} vs {y}",
+                    m["solver"]
+                );
+            }
+        }
+    }
+    assert_eq!(
+        every["largest_relative_deviation"],
+        coarse["largest_relative_deviation"]
+    );
+}
+
+fn csv(dir: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(dir.join("simulate.csv")).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+/// `--outputs all` writes every output of the FMU's table, named as in modelDescription.xml; the
+/// default stays the paper's four signals; the values are the run's (tire forces balance the
+/// body's motion: a moving car has non-zero forces and suspension deflections).
+#[test]
+fn outputs_all_writes_every_fmu_output_and_the_default_is_the_papers_four() {
+    let dir = tmp("outputs-all");
+    let d = dir.to_str().unwrap();
+    let common = [
+        "simulate",
+        "--solver",
+        "state-space",
+        "--duration",
+        "1",
+        "--output-interval",
+        "0.1",
+        "--out",
+        d,
+    ];
+    let (ok, _, err) = fullcar(&[&common[..], &["--outputs", "all"]].concat());
+    assert!(ok, "{err}");
+    let (header, rows) = csv(&dir);
+    let md = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("modelDescription/FullCar/modelDescription.xml"),
+    )
+    .unwrap();
+    let outputs: Vec<&str> = md
+        .split("<ScalarVariable")
+        .filter(|v| v.contains("causality=\"output\""))
+        .map(|v| {
+            v.split("name=\"")
+                .nth(1)
+                .unwrap()
+                .split('"')
+                .next()
+                .unwrap()
+        })
+        .collect();
+    assert_eq!(outputs.len(), 47);
+    assert_eq!(header.len(), 1 + outputs.len());
+    for (h, o) in header[1..].iter().zip(&outputs) {
+        assert_eq!(h, &format!("state-space.{o}"));
+    }
+    assert_eq!(rows.len(), 10);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let last = &rows[9];
+    assert!((last[0] - 1.0).abs() < 1e-12);
+    for name in [
+        "tire_fl.force",
+        "suspension_rr.deflection",
+        "wheel_fr.road_z",
+        "comfort.aw",
+    ] {
+        let v = last[col(&format!("state-space.{name}"))];
+        assert!(v.is_finite() && v != 0.0, "{name} = {v}");
+    }
+
+    let (ok, _, err) = fullcar(&common);
+    assert!(ok, "{err}");
+    let (header, _) = csv(&dir);
+    assert_eq!(
+        header,
+        [
+            "time",
+            "state-space.seat.z",
+            "state-space.body.z",
+            "state-space.seat.a",
+            "state-space.body.a"
+        ]
+    );
+
+    let (ok, _, err) =
+        fullcar(&[&common[..], &["--outputs", "body.pitch, tire_fl.force"]].concat());
+    assert!(ok, "{err}");
+    let (header, rows) = csv(&dir);
+    assert_eq!(
+        header,
+        [
+            "time",
+            "state-space.body.pitch",
+            "state-space.tire_fl.force"
+        ]
+    );
+    assert!(rows[9][2] != 0.0);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn unknown_output_names_are_refused_with_the_valid_ones() {
+    let (ok, _, err) = fullcar(&[
+        "simulate",
+        "--duration",
+        "1",
+        "--outputs",
+        "seat.z,seat_acc",
+    ]);
+    assert!(!ok);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("'seat_acc'"), "{err}");
+    assert!(
+        err.contains("comfort.vdv") && err.contains("tire_rl.force"),
+        "{err}"
+    );
+}
