@@ -1,24 +1,31 @@
 #!/usr/bin/env python3
 """Times `fullcar simulate` against scipy.signal.lsim on the same 16-state system and road.
 
-Issue 3, points 12-13: one run on one machine times
+One run on one machine times
 
-  * `fullcar simulate --solver state-space --duration D --output-interval D --json`
-    (1 h at 1 kHz by default: the whole process, road synthesis and set-up included), and
+  * the user's command `fullcar simulate --solver state-space --duration D --step H` as a whole
+    process (1 h at 1 kHz by default: start-up, road synthesis, set-up, the loop and the report
+    of the four r.m.s. values over every step), wall time (time.perf_counter) and CPU time
+    (user + system of the child, os.wait4), and
   * scipy.signal.lsim on x' = A x + B zr with A, B, x0 and the road heights under the four
     wheels at every grid point exported by `fullcar export-system` (same class E road, seed 1,
     10 m/s, h = 1 ms), with the default first-order-hold input (interp=True), which is exactly
     the crate's discretisation,
 
-checks that the seat displacements agree sample by sample, and prints the ratio.
+checks that the seat displacements agree sample by sample and that the r.m.s. the command
+reports is lsim's, and prints medians over the repeats (and the best) with the ratio. Targets:
+<= 100 ns/step for the whole command and >= 30x lsim (both on the medians).
 
-Usage: python scripts/compare_lsim.py [--duration 3600] [--repeat 3] [--bin target/release/fullcar]
-(needs numpy and scipy; build first with `cargo build --release`).
+Usage: python scripts/compare_lsim.py [--duration 3600] [--repeat 7] [--lsim-repeat 3]
+       [--bin target/release/fullcar] [--check]
+(needs numpy and scipy; build first with `cargo build --release`; --check exits 1 when a target
+is missed, otherwise only a disagreement of the solutions fails).
 """
 
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -33,20 +40,35 @@ from scipy import signal
 REL_TOL = 1e-6
 
 
-def run_fullcar(binary, duration, step):
+TARGET_NS_PER_STEP = 100.0
+TARGET_RATIO = 30.0
+
+
+def report_of(binary, duration, step):
+    """The command's --json report (the same run as the timed one, with a JSON report)."""
     cmd = [binary, "simulate", "--solver", "state-space", "--duration", str(duration),
-           "--step", str(step), "--output-interval", str(duration), "--json"]
+           "--step", str(step), "--json"]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def cpu_of(cmd):
+    """Wall and CPU (user + system) seconds of one child process."""
     t0 = time.perf_counter()
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, ru = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
-    return wall, json.loads(out)
+    if status != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed: {p.stderr.read().decode()}")
+    return wall, ru.ru_utime + ru.ru_stime
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=3600.0, help="simulated time (s)")
     ap.add_argument("--step", type=float, default=1e-3, help="time step (s)")
-    ap.add_argument("--repeat", type=int, default=3, help="fullcar runs (best is kept)")
+    ap.add_argument("--repeat", type=int, default=7, help="fullcar runs (median and best shown)")
+    ap.add_argument("--lsim-repeat", type=int, default=3, help="lsim runs")
+    ap.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
     ap.add_argument("--bin", default=os.path.join("target", "release", "fullcar"))
     args = ap.parse_args()
 
@@ -68,32 +90,48 @@ def main():
     d = np.zeros((1, 4))
     t = np.arange(steps + 1) * sysd["step"]
 
-    runs = [run_fullcar(args.bin, args.duration, args.step) for _ in range(max(1, args.repeat))]
-    wall, report = min(runs, key=lambda r: r[0])
-    loop = min(r[1]["elapsed_s"] for r in runs)
+    cmd = [args.bin, "simulate", "--solver", "state-space", "--duration", str(args.duration),
+           "--step", str(args.step)]
+    times = [cpu_of(cmd) for _ in range(max(1, args.repeat))]
+    walls = [w for w, _ in times]
+    cpus = [c for _, c in times]
+    report = report_of(args.bin, args.duration, args.step)
     assert report["steps"] == steps, (report["steps"], steps)
 
-    t0 = time.perf_counter()
-    _, y, _ = signal.lsim((a, b, c, d), road, t, X0=x0, interp=True)
-    t_lsim = time.perf_counter() - t0
+    lsims = []
+    for _ in range(max(1, args.lsim_repeat)):
+        t0 = time.perf_counter()
+        _, y, _ = signal.lsim((a, b, c, d), road, t, X0=x0, interp=True)
+        lsims.append(time.perf_counter() - t0)
 
     rms = np.sqrt(np.mean(seat_crate ** 2))
     max_dev = np.max(np.abs(y - seat_crate)) / rms
-    rms_dev = abs(np.sqrt(np.mean(y ** 2)) - rms) / rms
+    # The command's r.m.s. covers the steps t_1 .. t_n (not the initial equilibrium).
+    rms_lsim = np.sqrt(np.mean(y[1:] ** 2))
+    rms_dev = abs(report["methods"][0]["rms"][0] - rms_lsim) / rms_lsim
+    med = statistics.median
+    ns = lambda s: 1e9 * s / steps
     print(f"system: 16 states, 4 road inputs, {steps} steps of {sysd['step']} s "
           f"(class {sysd['road']}, {sysd['speed']} m/s, seed {sysd['seed']})")
-    print(f"fullcar simulate (whole process, best of {len(runs)}): {wall:.3f} s "
-          f"({1e9 * wall / steps:.1f} ns/step); integration loop alone {loop:.3f} s "
-          f"({1e9 * loop / steps:.1f} ns/step)")
-    print(f"scipy.signal.lsim: {t_lsim:.3f} s ({1e9 * t_lsim / steps:.1f} ns/step)")
-    print(f"seat displacement: max |lsim - fullcar| / rms = {max_dev:.2e}, "
-          f"rms relative difference = {rms_dev:.2e} (tolerance {REL_TOL:g})")
-    print(f"ratio lsim/fullcar loop = {t_lsim / loop:.1f}x")
-    print(f"ratio lsim/fullcar = {t_lsim / wall:.1f}x")
+    print(f"command: {' '.join(cmd[1:])}")
+    print(f"fullcar (whole process, {len(walls)} runs): wall median {med(walls):.3f} s "
+          f"({ns(med(walls)):.1f} ns/step), best {min(walls):.3f} s ({ns(min(walls)):.1f} ns/step); "
+          f"CPU median {med(cpus):.3f} s ({ns(med(cpus)):.1f} ns/step)")
+    print(f"scipy.signal.lsim ({len(lsims)} runs): median {med(lsims):.3f} s "
+          f"({ns(med(lsims)):.1f} ns/step), best {min(lsims):.3f} s")
+    print(f"seat displacement: max |lsim - fullcar| / rms = {max_dev:.2e}; the command's seat r.m.s. "
+          f"vs lsim's: relative difference {rms_dev:.2e} (tolerance {REL_TOL:g})")
+    ratio = med(lsims) / med(walls)
+    print(f"ratio lsim / fullcar (medians, wall) = {ratio:.1f}x (best/best "
+          f"{min(lsims) / min(walls):.1f}x)")
+    hit = ns(med(walls)) <= TARGET_NS_PER_STEP and ratio >= TARGET_RATIO
+    print(f"targets <= {TARGET_NS_PER_STEP:g} ns/step and >= {TARGET_RATIO:g}x: "
+          f"{'met' if hit else 'MISSED'} (wall medians; load average {os.getloadavg()[0]:.1f} "
+          f"on {os.cpu_count()} cores)")
     if not (max_dev <= REL_TOL and rms_dev <= REL_TOL):
         print("FAIL: the two solutions disagree", file=sys.stderr)
         return 1
-    return 0
+    return 1 if args.check and not hit else 0
 
 
 if __name__ == "__main__":
