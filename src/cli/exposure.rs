@@ -2,9 +2,10 @@
 //! the verdict for the class's lower bound, geometric mean and upper bound, over several seeds.
 
 use super::common::{check_duration, Common, Drive};
+use super::road_file::DriveFiles;
 use crate::comfort::exposure::{self, DailyExposure, Verdict};
 use crate::road::{Bound, RoadClass, RoadSpec};
-use crate::sim::{RoadSource, SimConfig, Simulator};
+use crate::sim::{RoadSource, SimConfig, Simulator, SpeedProfile};
 
 use crate::solver::SolverKind;
 use serde::Serialize;
@@ -30,6 +31,9 @@ pub struct Args {
     /// Number of seeds for the spread (seeds 1..=seeds; --seed is the main run's).
     #[arg(long, default_value_t = 8)]
     pub seeds: u64,
+    /// Measured road and speed profile (a measured road has no class, seeds or spread).
+    #[command(flatten)]
+    pub files: DriveFiles,
 }
 
 /// Parses `4x1h` or `1h,30min,900s` into durations in seconds.
@@ -71,10 +75,10 @@ pub fn parse_periods(s: &str) -> Result<Vec<f64>, String> {
 /// Metrics of one simulated run.
 #[derive(Debug, Clone, Serialize)]
 pub struct RunMetrics {
-    /// Road seed.
-    pub seed: u64,
-    /// Gd(n0) used (m³).
-    pub gd_n0: f64,
+    /// Road seed (none for a measured road).
+    pub seed: Option<u64>,
+    /// Gd(n0) used (m³; none for a measured road).
+    pub gd_n0: Option<f64>,
     /// Weighted r.m.s. aw (m/s²).
     pub aw: f64,
     /// MTVV (m/s²).
@@ -111,10 +115,14 @@ pub struct Spread {
 /// The report.
 #[derive(Debug, Serialize)]
 pub struct Report {
-    /// Road class letter.
+    /// Road class letter (ignored with a road file).
     pub road: char,
-    /// Speed (m/s).
+    /// The measured road driven instead of the class, if any.
+    pub road_file: Option<String>,
+    /// Speed (m/s); with a speed file, the mean speed over the run.
     pub speed: f64,
+    /// The speed profile driven, if any.
+    pub speed_file: Option<String>,
     /// Measured time per run (s).
     pub duration: f64,
     /// Exposure periods (s).
@@ -126,23 +134,36 @@ pub struct Report {
     /// The paper's aren.
     pub paper_aren: f64,
     /// Gd(n0) (m³) at which the seed-mean aren equals the paper's: the model is linear, so aren
-    /// scales exactly with sqrt(Gd(n0)).
-    pub paper_equivalent_gd_n0: f64,
+    /// scales exactly with sqrt(Gd(n0)). None for a measured road.
+    pub paper_equivalent_gd_n0: Option<f64>,
     /// The ISO 8608 class whose [lower, upper] range holds that Gd(n0).
     pub paper_equivalent_class: Option<char>,
 }
 
-fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, String> {
+/// One run on `road` with the speed of `--speed` or of `profile`; also gives the mean speed.
+fn simulate(
+    a: &Args,
+    road: RoadSource,
+    periods: &[f64],
+    profile: Option<&SpeedProfile>,
+) -> Result<(RunMetrics, f64), String> {
+    let spec = match &road {
+        RoadSource::Builtin(spec) => Some(spec.clone()),
+        _ => None,
+    };
     let cfg = SimConfig {
         vehicle: a.common.vehicle()?,
         solver: SolverKind::StateSpace,
         step: a.drive.step,
-        road: RoadSource::Builtin(spec.clone()),
+        road,
         exposure_duration: periods.iter().sum(),
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
-    sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
-    sim.advance(a.duration).map_err(|e| e.to_string())?;
+    let v0 = profile.map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
+    sim.set_speed(v0).map_err(|e| e.to_string())?;
+    sim.advance_driven(a.duration, profile)
+        .map_err(|e| e.to_string())?;
+    let mean_speed = sim.distance() / sim.grid_time();
     let comfort = sim.comfort().ok_or_else(|| {
         format!(
             "--step {}: too coarse for the ISO 2631-1 Wk filter (the sample rate must exceed 200 Hz)",
@@ -155,16 +176,17 @@ fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, Str
         .map(|(i, &t)| comfort.period(&format!("period {}", i + 1), t))
         .collect();
     let m = comfort.meter();
-    Ok(RunMetrics {
-        seed: spec.seed,
-        gd_n0: spec.gd_n0,
+    let metrics = RunMetrics {
+        seed: spec.as_ref().map(|s| s.seed),
+        gd_n0: spec.as_ref().map(|s| s.gd_n0),
         aw: m.aw(),
         mtvv: m.mtvv(),
         vdv: m.vdv(),
         crest_factor: m.crest_factor(),
         additional_methods_needed: m.flags().any(),
         daily: exposure::assess(&list),
-    })
+    };
+    Ok((metrics, mean_speed))
 }
 
 /// Text for a verdict.
@@ -184,13 +206,27 @@ pub fn run(a: &Args) -> Result<(), String> {
         return Err("--seeds 0: at least one seed is needed".into());
     }
     let periods = parse_periods(&a.periods)?;
-    let run = simulate(a, RoadSpec::iso8608(class, a.drive.seed), &periods)?;
+    let wheelbase = a.common.vehicle()?.wheelbase();
+    let files = a
+        .files
+        .load(a.drive.speed, a.duration, a.drive.step, wheelbase)?;
+    let profile = files.speed.as_ref();
+    let main_road = match &files.road {
+        Some(m) => RoadSource::Measured(m.clone()),
+        None => RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
+    };
+    let (run, mean_speed) = simulate(a, main_road, &periods, profile)?;
     let mut spread = Vec::new();
-    for (bound, name) in [
-        (Bound::Lower, "lower"),
-        (Bound::Mean, "mean"),
-        (Bound::Upper, "upper"),
-    ] {
+    // A measured road is one road: no class bounds, no seeds.
+    let bounds: &[(Bound, &str)] = match files.road {
+        Some(_) => &[],
+        None => &[
+            (Bound::Lower, "lower"),
+            (Bound::Mean, "mean"),
+            (Bound::Upper, "upper"),
+        ],
+    };
+    for &(bound, name) in bounds {
         let gd = class.gd_n0(bound);
         let mut arens = Vec::new();
         for seed in 1..=a.seeds {
@@ -198,7 +234,8 @@ pub fn run(a: &Args) -> Result<(), String> {
                 gd_n0: gd,
                 ..RoadSpec::iso8608(class, seed)
             };
-            arens.push(simulate(a, spec, &periods)?.daily.nho09_aren.value);
+            let (m, _) = simulate(a, RoadSource::Builtin(spec), &periods, profile)?;
+            arens.push(m.daily.nho09_aren.value);
         }
         let n = arens.len() as f64;
         let mean = arens.iter().sum::<f64>() / n;
@@ -217,33 +254,52 @@ pub fn run(a: &Args) -> Result<(), String> {
             verdict: exposure::NHO09_AREN.verdict(mean),
         });
     }
-    let mean = spread
+    let equivalent = spread
         .iter()
         .find(|s| s.bound == "mean")
-        .expect("the mean bound is always evaluated");
-    let equivalent = mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2);
+        .map(|mean| mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2));
     let report = Report {
         road: class.letter(),
-        speed: a.drive.speed,
+        road_file: a.files.road_file.as_ref().map(|p| p.display().to_string()),
+        speed: if profile.is_some() {
+            mean_speed
+        } else {
+            a.drive.speed
+        },
+        speed_file: a.files.speed_file.as_ref().map(|p| p.display().to_string()),
         duration: a.duration,
         periods_s: periods,
         run,
         spread,
         paper_aren: PAPER_AREN,
         paper_equivalent_gd_n0: equivalent,
-        paper_equivalent_class: RoadClass::ALL
-            .iter()
-            .find(|c| equivalent >= c.gd_n0(Bound::Lower) && equivalent < c.gd_n0(Bound::Upper))
-            .map(|c| c.letter()),
+        paper_equivalent_class: equivalent.and_then(|e| {
+            RoadClass::ALL
+                .iter()
+                .find(|c| e >= c.gd_n0(Bound::Lower) && e < c.gd_n0(Bound::Upper))
+                .map(|c| c.letter())
+        }),
     };
     a.common.emit(&report, || print_report(&report))
 }
 
 fn print_report(r: &Report) {
     let total_h: f64 = r.periods_s.iter().sum::<f64>() / 3600.0;
+    let road = match (&r.road_file, r.run.seed) {
+        (Some(f), _) => format!("measured road {f}"),
+        (None, seed) => format!(
+            "class {} road (seed {})",
+            r.road,
+            seed.map_or("-".into(), |s| s.to_string())
+        ),
+    };
+    let speed = match &r.speed_file {
+        Some(f) => format!("speed profile {f} (mean {:.3} m/s)", r.speed),
+        None => format!("{} m/s", r.speed),
+    };
     println!(
-        "Whole-body vibration at the seat (ISO 2631-1 Wk, z axis, kz = 1): class {} road, {} m/s, {} s simulated, seed {}",
-        r.road, r.speed, r.duration, r.run.seed
+        "Whole-body vibration at the seat (ISO 2631-1 Wk, z axis, kz = 1): {road}, {speed}, {} s simulated",
+        r.duration
     );
     println!(
         "  aw    = {:.3} m/s2   MTVV = {:.3} m/s2   VDV = {:.2} m/s^1.75   crest factor = {:.2}",
@@ -273,6 +329,9 @@ fn print_report(r: &Report) {
             describe(j.verdict)
         );
     }
+    if r.spread.is_empty() {
+        return;
+    }
     println!("The paper reports aren = {} m/s2 (above the 1.1 m/s2 limit) for one unpublished road realisation,", r.paper_aren);
     println!("computed with h = 0.08825 s. aren over seeds for the class's bounds:");
     for s in &r.spread {
@@ -287,7 +346,10 @@ fn print_report(r: &Report) {
             describe(s.verdict)
         );
     }
-    if let Some(mean) = r.spread.iter().find(|s| s.bound == "mean") {
+    if let (Some(mean), Some(equivalent)) = (
+        r.spread.iter().find(|s| s.bound == "mean"),
+        r.paper_equivalent_gd_n0,
+    ) {
         println!(
             "The seed-to-seed spread ({:.1} % of the mean) cannot explain the paper's value: the model is linear, so aren \
              scales with sqrt(Gd(n0)), and aren = {} needs Gd(n0) = {:.3e} m3 (class {}), {:.2} times the class E value. \
@@ -296,9 +358,9 @@ fn print_report(r: &Report) {
              resonance at 5.2 Hz lives, cannot be represented at all.",
             100.0 * mean.aren_std / mean.aren_mean,
             r.paper_aren,
-            r.paper_equivalent_gd_n0,
+            equivalent,
             r.paper_equivalent_class.map_or("-".to_string(), |c| c.to_string()),
-            r.paper_equivalent_gd_n0 / mean.gd_n0
+            equivalent / mean.gd_n0
         );
     }
 }

@@ -33,7 +33,10 @@ pub fn plot(
     let mut panels = Vec::new();
     for (s, (title, unit)) in TITLES.iter().enumerate() {
         panels.push(Panel {
-            title: format!("{title} (class {} road, {} m/s)", report.road, report.speed),
+            title: match &report.road_file {
+                Some(_) => format!("{title} (measured road, {:.3} m/s)", report.speed),
+                None => format!("{title} (class {} road, {} m/s)", report.road, report.speed),
+            },
             x_label: "time (s)".into(),
             y_label: unit.to_string(),
             log_x: false,

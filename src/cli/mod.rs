@@ -10,6 +10,7 @@ pub mod modes;
 pub mod paper;
 pub mod plot;
 pub mod progress;
+pub mod road_file;
 pub mod select;
 pub mod simulate;
 pub mod ssp;

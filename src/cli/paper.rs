@@ -63,6 +63,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         out: Some(a.out.join(dir)),
         output_interval: Some(if step < 0.01 { 0.01 } else { step }),
         outputs: None,
+        files: Default::default(),
     };
     section("Figure 2: the three integrators, class E road, 10 m/s, h = 1 ms");
     simulate::run(&sim(1e-3, 20.0, "figure2"))?;
@@ -75,6 +76,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         duration: 600.0,
         periods: "4x1h".into(),
         seeds: 8,
+        files: Default::default(),
     })?;
     println!("\nFigures and CSV files are in {}", a.out.display());
     Ok(())

@@ -1,6 +1,7 @@
 //! `fullcar simulate`: the paper's Figure 2 — the three integrators on the same road.
 
 use super::common::{check_duration, Common, Drive};
+use super::road_file::DriveFiles;
 use super::select::Column;
 use crate::road::RoadSpec;
 use crate::sim::{Comparison, RoadSource, Signal, SimConfig, Simulator};
@@ -19,6 +20,9 @@ pub struct Args {
     /// Road, speed, internal step and seed.
     #[command(flatten)]
     pub drive: Drive,
+    /// Measured road and speed profile.
+    #[command(flatten)]
+    pub files: DriveFiles,
     /// Integrator: newmark, cfd, state-space or all.
     #[arg(long, default_value = "all")]
     pub solver: String,
@@ -58,10 +62,14 @@ pub struct MethodResult {
 /// The whole report.
 #[derive(Debug, Serialize)]
 pub struct Report {
-    /// Road class letter.
+    /// Road class letter (ignored with a road file).
     pub road: char,
-    /// Speed (m/s).
+    /// The measured road driven instead of the class, if any.
+    pub road_file: Option<String>,
+    /// Speed (m/s); with a speed file, the mean speed over the run.
     pub speed: f64,
+    /// The speed profile driven, if any.
+    pub speed_file: Option<String>,
     /// Duration (s).
     pub duration: f64,
     /// Step (s).
@@ -113,10 +121,16 @@ pub fn run(a: &Args) -> Result<(), String> {
             "--output-interval {interval}: must be finite and > 0 s"
         ));
     }
+    let files = a
+        .files
+        .load(a.drive.speed, a.duration, a.drive.step, vehicle.wheelbase())?;
     let base = SimConfig {
         vehicle,
         step: a.drive.step,
-        road: RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
+        road: match &files.road {
+            Some(m) => RoadSource::Measured(m.clone()),
+            None => RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
+        },
         ..SimConfig::default()
     };
 
@@ -129,7 +143,11 @@ pub fn run(a: &Args) -> Result<(), String> {
         };
         match Simulator::new(cfg) {
             Ok(mut sim) => {
-                sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
+                let v0 = files
+                    .speed
+                    .as_ref()
+                    .map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
+                sim.set_speed(v0).map_err(|e| e.to_string())?;
                 sims.push(sim);
                 methods.push(MethodResult {
                     solver: kind.name().to_string(),
@@ -170,6 +188,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         .unwrap_or(0);
     let names: Vec<&str> = running.iter().map(|&i| kinds[i].name()).collect();
     let mut cmp = Comparison::new(sims, Signal::PAPER, reference).map_err(|e| e.to_string())?;
+    cmp.set_speed_profile(files.speed.clone());
 
     // The statistics cover every internal step (the library's Comparison); the rows of the CSV
     // and the figure are taken only with --out, at the output interval.
@@ -221,17 +240,22 @@ pub fn run(a: &Args) -> Result<(), String> {
         let m = &mut methods[mi];
         m.rms = Some(cmp.stats(j).map(|s| s.rms().unwrap_or(0.0)));
         if many && j != reference {
-            let rel = cmp
-                .relative_deviation(j)
-                .ok_or("a reference signal is identically zero: no relative deviation")?;
-            largest = Some(rel.iter().copied().fold(largest.unwrap_or(0.0), f64::max));
             m.max_abs_deviation = Some(*cmp.max_abs_deviation(j));
-            m.relative_deviation = Some(rel);
+            // None when a reference signal is identically zero (a flat road): no ratio exists.
+            m.relative_deviation = cmp.relative_deviation(j);
+            if let Some(rel) = m.relative_deviation {
+                largest = Some(rel.iter().copied().fold(largest.unwrap_or(0.0), f64::max));
+            }
         }
     }
     let report = Report {
         road: class.letter(),
-        speed: a.drive.speed,
+        road_file: a.files.road_file.as_ref().map(|p| p.display().to_string()),
+        speed: match &files.speed {
+            Some(_) => cmp.simulators()[0].distance() / cmp.simulators()[0].grid_time(),
+            None => a.drive.speed,
+        },
+        speed_file: a.files.speed_file.as_ref().map(|p| p.display().to_string()),
         duration: a.duration,
         step: a.drive.step,
         seed: a.drive.seed,
@@ -304,9 +328,17 @@ impl CsvOut {
 }
 
 fn print_report(r: &Report) {
+    let road = match &r.road_file {
+        Some(f) => format!("Measured road {f}"),
+        None => format!("Class {} road (seed {})", r.road, r.seed),
+    };
+    let speed = match &r.speed_file {
+        Some(f) => format!("speed profile {f} (mean {:.3} m/s)", r.speed),
+        None => format!("{} m/s", r.speed),
+    };
     println!(
-        "Class {} road, {} m/s, {} s, h = {} s, seed {} (central-difference limit {:.5} s)",
-        r.road, r.speed, r.duration, r.step, r.seed, r.cfd_max_step
+        "{road}, {speed}, {} s, h = {} s (central-difference limit {:.5} s)",
+        r.duration, r.step, r.cfd_max_step
     );
     println!(
         "{:<12} {:>12} {:>12} {:>12} {:>12}",

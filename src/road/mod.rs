@@ -41,12 +41,14 @@
 //! drive as for any other.
 
 mod class;
+mod measured;
 mod profile;
 pub mod psd;
 mod spec;
 mod synth;
 
 pub use class::{Bound, RoadClass, N0};
+pub use measured::{MeasuredError, MeasuredRoad, Terrain};
 pub use profile::{Road, Track};
 pub use spec::{
     RoadError, RoadSpec, DEFAULT_COHERENCE_CUTOFF, DEFAULT_N_MAX, DEFAULT_N_MIN, MAX_BAND_RATIO,

@@ -17,17 +17,19 @@
 //! values and time derivatives set at the last communication point (held when no derivative is set).
 
 mod coupling;
+mod drive;
 mod outputs;
 mod snapshot;
 mod stats;
 
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
+pub use drive::{SpeedAxis, SpeedProfile};
 pub use outputs::Outputs;
 pub use stats::{Comparison, Running, Signal};
 
 use crate::comfort::SeatComfort;
 use crate::model::{Dof, Matrices, Modes, Vec4, Vec8, VehicleParams};
-use crate::road::{Road, RoadClass, RoadSpec};
+use crate::road::{MeasuredRoad, Road, RoadClass, RoadSpec, Terrain};
 use crate::solver::{cfd_max_step, Integrator, RoadSample, Solver, SolverKind};
 use std::fmt;
 
@@ -38,6 +40,8 @@ pub enum RoadSource {
     External,
     /// The built-in two-track ISO 8608 road.
     Builtin(RoadSpec),
+    /// A measured two-track profile (see [`MeasuredRoad`] for its placement and interpolation).
+    Measured(std::sync::Arc<MeasuredRoad>),
 }
 
 /// Everything fixed for one run.
@@ -96,7 +100,7 @@ pub struct Simulator {
     natural_frequencies: [f64; 8],
     cfd_max_step: f64,
     solver: Solver,
-    road: Option<Road>,
+    road: Option<Terrain>,
     /// Seat comfort evaluation; `None` when the step is too coarse for the Wk filter (> 5 ms).
     comfort: Option<SeatComfort>,
     state: Dynamic,
@@ -184,7 +188,10 @@ impl Simulator {
         };
         let road = match &cfg.road {
             RoadSource::External => None,
-            RoadSource::Builtin(spec) => Some(Road::new(spec.clone()).map_err(err)?),
+            RoadSource::Builtin(spec) => {
+                Some(Terrain::Synthetic(Road::new(spec.clone()).map_err(err)?))
+            }
+            RoadSource::Measured(m) => Some(Terrain::Measured(m.clone())),
         };
         // Too coarse a step for the Wk filter (the paper's 0.08825 s) runs without comfort metrics.
         let comfort = SeatComfort::new(1.0 / cfg.step)

@@ -36,6 +36,13 @@ impl Simulator {
                 s.coherence_cutoff,
                 f64::from_bits(s.seed),
             ]),
+            RoadSource::Measured(m) => f.extend([
+                3.0,
+                m.len() as f64,
+                m.span().0,
+                m.span().1,
+                f64::from_bits(m.digest()),
+            ]),
         }
         if let Some(c) = &self.coupled {
             f.extend([

@@ -10,7 +10,7 @@
 //! equilibrium), whatever the host's reporting interval: decimating the output does not change
 //! an r.m.s. or a deviation.
 
-use super::{SimError, Simulator};
+use super::{SimError, Simulator, SpeedProfile};
 use crate::model::matrices::NDOF;
 use crate::model::Dof;
 use crate::solver::Integrator;
@@ -122,6 +122,8 @@ pub struct Comparison<const N: usize> {
     max_dev: Vec<[f64; N]>,
     /// Current values per run.
     values: Vec<[f64; N]>,
+    /// Speed along the drive, when not constant.
+    profile: Option<SpeedProfile>,
 }
 
 impl<const N: usize> Comparison<N> {
@@ -163,7 +165,14 @@ impl<const N: usize> Comparison<N> {
             signals,
             reference,
             sims,
+            profile: None,
         })
+    }
+
+    /// Drives every run with `profile` from now on (see [`Simulator::advance_driven`]); `None`
+    /// holds the speed.
+    pub fn set_speed_profile(&mut self, profile: Option<SpeedProfile>) {
+        self.profile = profile;
     }
 
     /// The runs.
@@ -185,17 +194,31 @@ impl<const N: usize> Comparison<N> {
     /// [`Simulator::advance`]), updating the statistics at each; the runs' communication time
     /// becomes `t_end`, so [`Simulator::outputs`] gives the outputs there. On error nothing
     /// changes.
+    ///
+    /// With a speed profile or a measured road every step goes through
+    /// [`Simulator::advance_driven`]'s checks; an error there (the end of a measured road) stops
+    /// the runs at the step reached.
     pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
-        let first = &self.sims[0];
-        let (h, t0, t) = (first.config().step, first.state.t0, first.state.t_comm);
-        if !t_end.is_finite() || t_end < t - super::GRID_TOL * h.max(t.abs()) {
-            return Err(SimError(format!(
-                "cannot advance to t = {t_end} s from t = {t} s: the target must be finite and not earlier"
-            )));
-        }
-        let n_end = grid_end(t_end, t0, h);
+        let n_end = checked_grid_end(&self.sims[0], t_end)?;
         let signals = self.signals;
-        if let ([sim], [stats], [values]) = (
+        let driven = self.profile.is_some() || self.sims.iter().any(|s| s.road_limit().is_some());
+        if driven {
+            while self.sims[0].state.n < n_end {
+                for ((sim, stats), values) in self
+                    .sims
+                    .iter_mut()
+                    .zip(&mut self.stats)
+                    .zip(&mut self.values)
+                {
+                    sim.driven_step(self.profile.as_ref())?;
+                    *values = sim.kinematic_set(signals);
+                    for (st, v) in stats.iter_mut().zip(*values) {
+                        st.push(v);
+                    }
+                }
+                self.update_deviations();
+            }
+        } else if let ([sim], [stats], [values]) = (
             &mut self.sims[..],
             &mut self.stats[..],
             &mut self.values[..],
@@ -226,18 +249,25 @@ impl<const N: usize> Comparison<N> {
                         st.push(v);
                     }
                 }
-                let r = self.values[self.reference];
-                for (dev, values) in self.max_dev.iter_mut().zip(&self.values) {
-                    for ((d, v), r) in dev.iter_mut().zip(values).zip(r) {
-                        *d = d.max((v - r).abs());
-                    }
-                }
+                self.update_deviations();
             }
         }
         for sim in &mut self.sims {
             sim.state.t_comm = t_end;
         }
         Ok(())
+    }
+
+    fn update_deviations(&mut self) {
+        if self.sims.len() < 2 {
+            return;
+        }
+        let r = self.values[self.reference];
+        for (dev, values) in self.max_dev.iter_mut().zip(&self.values) {
+            for ((d, v), r) in dev.iter_mut().zip(values).zip(r) {
+                *d = d.max((v - r).abs());
+            }
+        }
     }
 
     /// The signals' values of run `run` at the current grid point (zeros before the first step).
@@ -268,6 +298,17 @@ impl<const N: usize> Comparison<N> {
         }
         Some(out)
     }
+}
+
+/// The grid end of [`Simulator::advance`] for `t_end`, after its check of the target.
+pub(super) fn checked_grid_end(sim: &Simulator, t_end: f64) -> Result<u64, SimError> {
+    let (h, t0, t) = (sim.config().step, sim.state.t0, sim.state.t_comm);
+    if !t_end.is_finite() || t_end < t - super::GRID_TOL * h.max(t.abs()) {
+        return Err(SimError(format!(
+            "cannot advance to t = {t_end} s from t = {t} s: the target must be finite and not earlier"
+        )));
+    }
+    Ok(grid_end(t_end, t0, h))
 }
 
 /// The last grid index n with t0 + n h <= t_end, within the relative tolerance of
