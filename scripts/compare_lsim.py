@@ -124,10 +124,16 @@ def main():
     ratio = med(lsims) / med(walls)
     print(f"ratio lsim / fullcar (medians, wall) = {ratio:.1f}x (best/best "
           f"{min(lsims) / min(walls):.1f}x)")
+    # On a machine busier than its cores the wall time also counts waiting for a core; the CPU
+    # time (charged only while the process runs) is then the figure that describes the program.
+    load = os.getloadavg()[0]
     hit = ns(med(walls)) <= TARGET_NS_PER_STEP and ratio >= TARGET_RATIO
-    print(f"targets <= {TARGET_NS_PER_STEP:g} ns/step and >= {TARGET_RATIO:g}x: "
-          f"{'met' if hit else 'MISSED'} (wall medians; load average {os.getloadavg()[0]:.1f} "
-          f"on {os.cpu_count()} cores)")
+    cpu_ratio = med(lsims) / med(cpus)
+    hit_cpu = ns(med(cpus)) <= TARGET_NS_PER_STEP and cpu_ratio >= TARGET_RATIO
+    print(f"targets <= {TARGET_NS_PER_STEP:g} ns/step and >= {TARGET_RATIO:g}x: wall "
+          f"{'met' if hit else 'MISSED'}; CPU {'met' if hit_cpu else 'MISSED'} "
+          f"({ns(med(cpus)):.1f} ns/step, lsim / fullcar CPU {cpu_ratio:.1f}x); load average "
+          f"{load:.1f} on {os.cpu_count()} cores{' (busy: wall times inflated)' if load > os.cpu_count() else ''}")
     if not (max_dev <= REL_TOL and rms_dev <= REL_TOL):
         print("FAIL: the two solutions disagree", file=sys.stderr)
         return 1
