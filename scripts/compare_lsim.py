@@ -98,11 +98,12 @@ def main():
     report = report_of(args.bin, args.duration, args.step)
     assert report["steps"] == steps, (report["steps"], steps)
 
-    lsims = []
+    lsims, lsim_cpus = [], []
     for _ in range(max(1, args.lsim_repeat)):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         _, y, _ = signal.lsim((a, b, c, d), road, t, X0=x0, interp=True)
         lsims.append(time.perf_counter() - t0)
+        lsim_cpus.append(time.process_time() - c0)
 
     rms = np.sqrt(np.mean(seat_crate ** 2))
     max_dev = np.max(np.abs(y - seat_crate)) / rms
@@ -117,8 +118,9 @@ def main():
     print(f"fullcar (whole process, {len(walls)} runs): wall median {med(walls):.3f} s "
           f"({ns(med(walls)):.1f} ns/step), best {min(walls):.3f} s ({ns(min(walls)):.1f} ns/step); "
           f"CPU median {med(cpus):.3f} s ({ns(med(cpus)):.1f} ns/step)")
-    print(f"scipy.signal.lsim ({len(lsims)} runs): median {med(lsims):.3f} s "
-          f"({ns(med(lsims)):.1f} ns/step), best {min(lsims):.3f} s")
+    print(f"scipy.signal.lsim ({len(lsims)} runs): wall median {med(lsims):.3f} s "
+          f"({ns(med(lsims)):.1f} ns/step), best {min(lsims):.3f} s; CPU median "
+          f"{med(lsim_cpus):.3f} s")
     print(f"seat displacement: max |lsim - fullcar| / rms = {max_dev:.2e}; the command's seat r.m.s. "
           f"vs lsim's: relative difference {rms_dev:.2e} (tolerance {REL_TOL:g})")
     ratio = med(lsims) / med(walls)
@@ -128,7 +130,7 @@ def main():
     # time (charged only while the process runs) is then the figure that describes the program.
     load = os.getloadavg()[0]
     hit = ns(med(walls)) <= TARGET_NS_PER_STEP and ratio >= TARGET_RATIO
-    cpu_ratio = med(lsims) / med(cpus)
+    cpu_ratio = med(lsim_cpus) / med(cpus)
     hit_cpu = ns(med(cpus)) <= TARGET_NS_PER_STEP and cpu_ratio >= TARGET_RATIO
     print(f"targets <= {TARGET_NS_PER_STEP:g} ns/step and >= {TARGET_RATIO:g}x: wall "
           f"{'met' if hit else 'MISSED'}; CPU {'met' if hit_cpu else 'MISSED'} "
