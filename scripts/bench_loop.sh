@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Whole simulation loop cost per step, per solver, measured two load-independent ways (issue 3
-# point 13): `Simulator::advance` = road sampling + solver step + lazy seat q'' + Wk filter and
-# comfort meter, on the full car (Table 1), class E road, 10 m/s, h = 1 ms.
+# Whole simulation loop cost per step, per solver, measured two load-independent ways: the loop of
+# `fullcar simulate --solver S` = road sampling + solver step + lazy seat q'' + Wk filter and
+# comfort meter (the library's `Simulator::advance`) + the statistics the command reports (the
+# four signals' rows, 4 x 24 multiply-adds, and their running sums; `sim::Comparison`), on the
+# full car (Table 1), class E road, 10 m/s, h = 1 ms.
 #
 #  1. callgrind instructions per step: Ir(--duration 61) - Ir(--duration 1), divided by the 60 000
 #     steps in between, so set-up (matrix exponential, eigenvectors, first road blocks) cancels.
@@ -42,8 +44,9 @@ GHZ=$(lscpu | awk -F: '/CPU max MHz/ {printf "%.3f", $2 / 1000; found = 1}
 #   Newmark 16x8 + blocks + 24-term row = 184 MAC; central differences 16x8 + blocks + 32 = 192 MAC;
 #   road: two axles x two tracks x (cubic + slope, 13 flops) + new intervals (0.45/step x 30) = 66;
 #   Wk filter 4 biquads x 9 + meter 8 = 44.
+#   statistics: 4 signal rows x 24 MAC = 96 MAC, running sums 4 x 3 flops = 204 flops.
 declare -A MAC=([state-space]=120 [newmark]=184 [cfd]=192)
-OTHER_FLOPS=110
+OTHER_FLOPS=$((110 + 204))
 
 # Prints "min wall ns/step" and "min CPU ns/step" for solver $1: wall from the reported loop time,
 # CPU from the child's user + system time of a 3601 s run minus that of a 1 s run (set-up cancels;

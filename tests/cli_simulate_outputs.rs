@@ -185,3 +185,21 @@ fn unknown_output_names_are_refused_with_the_valid_ones() {
         "{err}"
     );
 }
+
+/// A run shorter than one internal step has no samples: refused, not reported as zeros.
+#[test]
+fn a_run_without_a_step_is_refused() {
+    let (ok, out, err) = fullcar(&[
+        "simulate",
+        "--duration",
+        "0.0004",
+        "--step",
+        "0.001",
+        "--json",
+    ]);
+    assert!(!ok, "{out}");
+    assert!(
+        err.contains("--duration 0.0004") && err.contains("one internal step"),
+        "{err}"
+    );
+}

@@ -233,12 +233,19 @@ pub fn run(a: &Args) -> Result<(), String> {
         bar.finish();
     }
     let elapsed_s = start.elapsed().as_secs_f64();
+    if cmp.simulators()[0].grid_steps() == 0 {
+        return Err(format!(
+            "--duration {}: shorter than one internal step (--step {} s), nothing to report",
+            a.duration, a.drive.step
+        ));
+    }
 
     let mut largest: Option<f64> = None;
     let many = cmp.simulators().len() > 1;
     for (j, &mi) in running.iter().enumerate() {
         let m = &mut methods[mi];
-        m.rms = Some(cmp.stats(j).map(|s| s.rms().unwrap_or(0.0)));
+        // At least one step was taken (checked above), so every r.m.s. exists.
+        m.rms = Some(cmp.stats(j).map(|s| s.rms().unwrap_or(f64::NAN)));
         if many && j != reference {
             m.max_abs_deviation = Some(*cmp.max_abs_deviation(j));
             // None when a reference signal is identically zero (a flat road): no ratio exists.
