@@ -5,8 +5,9 @@
 //! at every internal grid point: over the step from t_n to t_n + h the speed is the profile's at
 //! t_n (or at the distance reached at t_n) and the road rates are slope × that speed. With h = 1 ms
 //! this resolves any profile a vehicle can drive (a 1 m/s change takes hundreds of steps).
-//! A drive on a [`crate::road::MeasuredRoad`] stops with an error when the front axle would pass
-//! the last sample, instead of continuing on held end heights.
+//! A drive on a [`crate::road::MeasuredRoad`] stops with an error when an axle would leave the
+//! samples (the front axle past the last, or the rear axle back before the first), instead of
+//! continuing on held end heights.
 
 use super::{SimError, Simulator};
 use crate::road::{MeasuredError, Terrain};
@@ -133,6 +134,13 @@ impl Simulator {
         }
         if let Some(limit) = self.road_limit() {
             let next = self.distance() + self.state.speed * self.cfg.step;
+            if next < 0.0 {
+                return Err(SimError(format!(
+                    "the measured road starts at the rear axle's first position: at t = {} s the \
+                     front axle would be at {next:.3} m from the start",
+                    self.grid_time() + self.cfg.step
+                )));
+            }
             if next > limit + 1e-9 * limit.abs().max(1.0) {
                 return Err(SimError(format!(
                     "the measured road ends: at t = {} s the front axle would reach {next:.3} m, \
@@ -152,6 +160,9 @@ impl Simulator {
         t_end: f64,
         profile: Option<&SpeedProfile>,
     ) -> Result<(), SimError> {
+        if profile.is_none() && self.road_limit().is_none() {
+            return self.advance(t_end);
+        }
         let n_end = super::stats::checked_grid_end(self, t_end)?;
         while self.state.n < n_end {
             self.driven_step(profile)?;
