@@ -13,6 +13,7 @@ pub mod comfort;
 pub mod companion;
 pub mod fmi2;
 pub mod model;
+pub mod num;
 pub mod road;
 pub mod sim;
 pub mod snapshot;

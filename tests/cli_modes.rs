@@ -87,7 +87,7 @@ fn bad_set_fails_with_one_line_naming_parameter_value_and_range() {
     let err = String::from_utf8(out.stderr).unwrap();
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     assert!(
-        err.contains("seat.k") && err.contains("-5") && err.contains("> 0"),
+        err.contains("seat.k") && err.contains("-5") && err.contains("in [1, 1e9]"),
         "{err}"
     );
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{b7320f8c-2d40-550a-08cd-87be80adc47d}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{2369b2f3-2e61-162b-27a9-73e0f304a16a}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -61,87 +61,87 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="seat.m" valueReference="1" description="Mass of the driver&apos;s seat with its occupant (m1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="100"/>
+      <Real unit="kg" min="1" max="2000" start="100"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="seat.k" valueReference="2" description="Seat stiffness (k1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="98935"/>
+      <Real unit="N/m" min="1" max="1000000000" start="98935"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="seat.c" valueReference="3" description="Seat damping (c1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="615"/>
+      <Real unit="N.s/m" min="0" max="10000000" start="615"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="seat.x" valueReference="4" description="Longitudinal position of the seat ahead of the CG (ls)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.234"/>
+      <Real unit="m" min="-50" max="50" start="0.234"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="seat.y" valueReference="5" description="Lateral position of the seat, positive to the left of the CG (bs)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.52"/>
+      <Real unit="m" min="-50" max="50" start="0.52"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="body.m" valueReference="6" description="Sprung (body) mass (m2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="3500"/>
+      <Real unit="kg" min="10" max="1000000" start="3500"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="body.I_pitch" valueReference="7" description="Body pitch moment of inertia (Ip)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="4140"/>
+      <Real unit="kg.m2" min="0.1" max="100000000" start="4140"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="body.I_roll" valueReference="8" description="Body roll moment of inertia (Ir)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" start="700.7"/>
+      <Real unit="kg.m2" min="0.1" max="100000000" start="700.7"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="geometry.lf" valueReference="9" description="Distance from the CG forward to the front axle (lf)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1.55"/>
+      <Real unit="m" min="0.01" max="50" start="1.55"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="geometry.lr" valueReference="10" description="Distance from the CG back to the rear axle (lr)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1.98"/>
+      <Real unit="m" min="0.01" max="50" start="1.98"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="geometry.bl" valueReference="11" description="Lateral distance from the CG to the left wheels (bl)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1.04"/>
+      <Real unit="m" min="0.01" max="50" start="1.04"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="geometry.br" valueReference="12" description="Lateral distance from the CG to the right wheels (br)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="1.04"/>
+      <Real unit="m" min="0.01" max="50" start="1.04"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="wheel.m" valueReference="13" description="Unsprung mass of each wheel (m3..m6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="44"/>
+      <Real unit="kg" min="0.1" max="100000" start="44"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="front.k_susp" valueReference="14" description="Front suspension stiffness (k2, k3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="96861"/>
+      <Real unit="N/m" min="1" max="1000000000" start="96861"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="front.c_susp" valueReference="15" description="Front suspension damping (c2, c3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="2460"/>
+      <Real unit="N.s/m" min="0" max="10000000" start="2460"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="rear.k_susp" valueReference="16" description="Rear suspension stiffness (k4, k5; printed &apos;front&apos; in Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="52310"/>
+      <Real unit="N/m" min="1" max="1000000000" start="52310"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="rear.c_susp" valueReference="17" description="Rear suspension damping (c4, c5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="2500"/>
+      <Real unit="N.s/m" min="0" max="10000000" start="2500"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="front.k_tire" valueReference="18" description="Front tire stiffness (k6, k7)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="200000"/>
+      <Real unit="N/m" min="1" max="1000000000" start="200000"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="front.c_tire" valueReference="19" description="Front tire damping (c6, c7)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="615"/>
+      <Real unit="N.s/m" min="0" max="10000000" start="615"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="rear.k_tire" valueReference="20" description="Rear tire stiffness (k8, k9)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="200000"/>
+      <Real unit="N/m" min="1" max="1000000000" start="200000"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="rear.c_tire" valueReference="21" description="Rear tire damping (c8, c9)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="615"/>
+      <Real unit="N.s/m" min="0" max="10000000" start="615"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="solver" valueReference="1" description="Integrator: 1 Newmark (paper eq. 9), 2 central differences (eqs. 7-8), 3 exact state-space discretisation (eq. 10)" causality="parameter" variability="fixed" initial="exact">
@@ -149,7 +149,7 @@
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="solver.step" valueReference="30" description="Internal integration step h; the communication step need not be a multiple of it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.000001" start="0.001"/>
+      <Real unit="s" min="0.000001" max="1" start="0.001"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="newmark.beta" valueReference="31" description="Newmark beta (1/4 = average acceleration, after Bathe)" causality="parameter" variability="fixed" initial="exact">
@@ -169,7 +169,7 @@
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="road.Gd_n0" valueReference="40" description="Displacement PSD Gd(n0) at n0 = 0.1 cycles/m; 0 = the class&apos;s geometric mean" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" min="0" start="0"/>
+      <Real unit="m3" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="road.seed" valueReference="4" description="Seed of the built-in road&apos;s random phases (same seed, same road)" causality="parameter" variability="fixed" initial="exact">
@@ -177,23 +177,23 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="road.coherence_cutoff" valueReference="41" description="Left/right coherence cut-off nl, cycles/m (paper, after Fossati et al.)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" min="0" start="0.2"/>
+      <Real unit="1/m" min="0" max="100" start="0.2"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="road.n_min" valueReference="42" description="Lowest spatial frequency of the built-in road, cycles/m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" min="0" start="0.011"/>
+    <ScalarVariable name="road.n_min" valueReference="42" description="Lowest spatial frequency of the built-in road, cycles/m (&lt; road.n_max, &gt;= road.n_max / 4096)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0.000001" max="100" start="0.011"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="road.n_max" valueReference="43" description="Highest spatial frequency of the built-in road, cycles/m" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" min="0" start="2.83"/>
+      <Real unit="1/m" min="0.000001" max="100" start="2.83"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="road.waviness" valueReference="44" description="Exponent w of the road PSD Gd(n) = Gd(n0) (n / n0)^-w (ISO 8608: 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="2"/>
+      <Real min="0.5" max="5" start="2"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="exposure.duration" valueReference="50" description="Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="14400"/>
+    <ScalarVariable name="exposure.duration" valueReference="50" description="Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h; at most one day)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1" max="86400" start="14400"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="speed" valueReference="60" description="Forward speed; held constant within a communication step" causality="input" variability="continuous">

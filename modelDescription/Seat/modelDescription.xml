@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Seat" guid="{09b828f2-80b1-65dc-0764-8d84e717637d}" description="Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Seat" guid="{d18be019-ce9b-e351-e158-7f6a2daefdc4}" description="Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Seat" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -38,27 +38,27 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="seat.m" valueReference="1" description="Mass of seat and occupant (paper Table 1 m1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" start="100"/>
+      <Real unit="kg" min="1" max="2000" start="100"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="seat.k" valueReference="2" description="Seat stiffness (Table 1 k1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="98935"/>
+      <Real unit="N/m" min="1" max="1000000000" start="98935"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="seat.c" valueReference="3" description="Seat damping (Table 1 c1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="615"/>
+      <Real unit="N.s/m" min="0" max="10000000" start="615"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="seat.stop_gap" valueReference="4" description="Free travel |z - z_base| before the end stop engages; 0 = no end stop" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0"/>
+      <Real unit="m" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="seat.stop_k" valueReference="5" description="End-stop stiffness beyond the gap" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="0"/>
+      <Real unit="N/m" min="0" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="seat.step" valueReference="6" description="Runge-Kutta 4 substep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" start="0.0001"/>
+    <ScalarVariable name="seat.step" valueReference="6" description="Runge-Kutta 4 substep; at most the RK4 stability limit of the seat (checked at fmi2ExitInitializationMode, the limit in the message)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.000001" max="1" start="0.0001"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="base.z" valueReference="10" description="Vertical displacement of the seat mount point (FullCar seat_mount.z)" causality="input" variability="continuous">

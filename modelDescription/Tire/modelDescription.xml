@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tire" guid="{c1ec2cf7-f586-e0b2-a49a-c5929e1018c5}" description="Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Tire" guid="{45e52cec-8fd9-7be1-a44a-c66086544caa}" description="Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Tire" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -38,15 +38,15 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="tire.k" valueReference="1" description="Tire vertical stiffness (Table 1 k6..k9)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="0" start="200000"/>
+      <Real unit="N/m" min="1" max="1000000000" start="200000"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="tire.c" valueReference="2" description="Tire vertical damping (Table 1 c6..c9)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="0" start="615"/>
+      <Real unit="N.s/m" min="0" max="10000000" start="615"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="tire.preload" valueReference="3" description="Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0" start="10215.190084"/>
+      <Real unit="N" min="0" max="10000000" start="10215.190084"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="tire.lift_off" valueReference="1" description="1: the force never pulls (max(0, F)), the wheel can leave the road; 0: linear tire" causality="parameter" variability="fixed" initial="exact">

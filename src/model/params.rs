@@ -5,35 +5,69 @@
 
 use std::fmt;
 
-/// Which values a parameter accepts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Range {
-    /// Finite and strictly positive (masses, inertias, stiffnesses, lengths).
-    Positive,
-    /// Finite and zero or positive (dampings).
-    NonNegative,
-    /// Any finite value (signed seat offsets).
-    Finite,
+/// Which values a parameter accepts: a closed interval [min, max] of finite values.
+///
+/// The bounds are physical, not numerical: they comfortably contain every road vehicle (from a
+/// kart to a loaded mining haul truck of ~600 t on ~4 m tyres) and every seat, and keep the
+/// products the model forms (k/m, c/m, k h^2/m up to the largest step) far from overflow, so the
+/// modal analysis and the matrix exponential stay well within f64. A value outside (a tire
+/// stiffness of 1e150 N/m, a mass of 1e-300 kg) is an input error, refused when it is set.
+/// Quantities that must be strictly positive have the smallest accepted value as `min` (FMI 2.0
+/// has no exclusive bound), so the modelDescription, the set-time check and the exit-time check
+/// say the same thing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Smallest accepted value.
+    pub min: f64,
+    /// Largest accepted value.
+    pub max: f64,
 }
 
+/// Masses of seat plus occupant (kg).
+pub const SEAT_MASS: Range = Range {
+    min: 1.0,
+    max: 2000.0,
+};
+/// Sprung masses (kg): a 10 kg trailer body up to a loaded 1000 t haul truck.
+pub const BODY_MASS: Range = Range {
+    min: 10.0,
+    max: 1e6,
+};
+/// Unsprung mass per wheel (kg).
+pub const WHEEL_MASS: Range = Range { min: 0.1, max: 1e5 };
+/// Body moments of inertia (kg.m2).
+pub const INERTIA: Range = Range { min: 0.1, max: 1e8 };
+/// Spring stiffnesses (N/m): from a soft seat cushion to a steel mount; road tires are 1e5-1e7.
+pub const STIFFNESS: Range = Range { min: 1.0, max: 1e9 };
+/// Viscous dampings (N.s/m); 0 = undamped.
+pub const DAMPING: Range = Range { min: 0.0, max: 1e7 };
+/// CG-to-axle and CG-to-wheel distances (m).
+pub const LENGTH: Range = Range {
+    min: 0.01,
+    max: 50.0,
+};
+/// Signed seat offsets from the CG (m).
+pub const OFFSET: Range = Range {
+    min: -50.0,
+    max: 50.0,
+};
+
+/// Daily exposure duration (s) the A(8), aren and VDVR outputs assume: at most one day.
+pub const EXPOSURE_DURATION: Range = Range {
+    min: 1.0,
+    max: 86400.0,
+};
+
 impl Range {
-    /// Whether `v` lies in the range.
+    /// Whether `v` lies in the range (NaN never does).
     pub fn contains(self, v: f64) -> bool {
-        v.is_finite()
-            && match self {
-                Range::Positive => v > 0.0,
-                Range::NonNegative => v >= 0.0,
-                Range::Finite => true,
-            }
+        v >= self.min && v <= self.max
     }
 
     /// Human-readable description, used in error messages.
-    pub fn describe(self) -> &'static str {
-        match self {
-            Range::Positive => "finite and > 0",
-            Range::NonNegative => "finite and >= 0",
-            Range::Finite => "finite",
-        }
+    pub fn describe(self) -> String {
+        use crate::num::Num;
+        format!("in [{}, {}]", Num(self.min), Num(self.max))
     }
 }
 
@@ -68,7 +102,7 @@ macro_rules! vehicle_params {
         /// Every vehicle parameter, in declaration order.
         pub const PARAMETERS: &[ParamInfo] = &[
             $( ParamInfo { name: $name, symbol: $sym, unit: $unit, description: $desc,
-                           default: $default, range: Range::$range }, )*
+                           default: $default, range: $range }, )*
         ];
 
         impl Default for VehicleParams {
@@ -98,27 +132,27 @@ macro_rules! vehicle_params {
 }
 
 vehicle_params! {
-    seat_m,        "seat.m",         "m1",     "kg",     100.0,   Positive,    "Mass of the driver's seat with its occupant (m1)";
-    seat_k,        "seat.k",         "k1",     "N/m",    98935.0, Positive,    "Seat stiffness (k1)";
-    seat_c,        "seat.c",         "c1",     "N.s/m",  615.0,   NonNegative, "Seat damping (c1)";
-    seat_x,        "seat.x",         "ls",     "m",      0.234,   Finite,      "Longitudinal position of the seat ahead of the CG (ls)";
-    seat_y,        "seat.y",         "bs",     "m",      0.520,   Finite,      "Lateral position of the seat, positive to the left of the CG (bs)";
-    body_m,        "body.m",         "m2",     "kg",     3500.0,  Positive,    "Sprung (body) mass (m2)";
-    body_i_pitch,  "body.I_pitch",   "Ip",     "kg.m2",  4140.0,  Positive,    "Body pitch moment of inertia (Ip)";
-    body_i_roll,   "body.I_roll",    "Ir",     "kg.m2",  700.7,   Positive,    "Body roll moment of inertia (Ir)";
-    lf,            "geometry.lf",    "lf",     "m",      1.55,    Positive,    "Distance from the CG forward to the front axle (lf)";
-    lr,            "geometry.lr",    "lr",     "m",      1.98,    Positive,    "Distance from the CG back to the rear axle (lr)";
-    bl,            "geometry.bl",    "bl",     "m",      1.04,    Positive,    "Lateral distance from the CG to the left wheels (bl)";
-    br,            "geometry.br",    "br",     "m",      1.04,    Positive,    "Lateral distance from the CG to the right wheels (br)";
-    wheel_m,       "wheel.m",        "m3..m6", "kg",     44.0,    Positive,    "Unsprung mass of each wheel (m3..m6)";
-    front_k_susp,  "front.k_susp",   "k2,k3",  "N/m",    96861.0, Positive,    "Front suspension stiffness (k2, k3)";
-    front_c_susp,  "front.c_susp",   "c2,c3",  "N.s/m",  2460.0,  NonNegative, "Front suspension damping (c2, c3)";
-    rear_k_susp,   "rear.k_susp",    "k4,k5",  "N/m",    52310.0, Positive,    "Rear suspension stiffness (k4, k5; printed 'front' in Table 1)";
-    rear_c_susp,   "rear.c_susp",    "c4,c5",  "N.s/m",  2500.0,  NonNegative, "Rear suspension damping (c4, c5)";
-    front_k_tire,  "front.k_tire",   "k6,k7",  "N/m",    200000.0, Positive,   "Front tire stiffness (k6, k7)";
-    front_c_tire,  "front.c_tire",   "c6,c7",  "N.s/m",  615.0,   NonNegative, "Front tire damping (c6, c7)";
-    rear_k_tire,   "rear.k_tire",    "k8,k9",  "N/m",    200000.0, Positive,   "Rear tire stiffness (k8, k9)";
-    rear_c_tire,   "rear.c_tire",    "c8,c9",  "N.s/m",  615.0,   NonNegative, "Rear tire damping (c8, c9)";
+    seat_m, "seat.m", "m1", "kg", 100.0, SEAT_MASS, "Mass of the driver's seat with its occupant (m1)";
+    seat_k, "seat.k", "k1", "N/m", 98935.0, STIFFNESS, "Seat stiffness (k1)";
+    seat_c, "seat.c", "c1", "N.s/m", 615.0, DAMPING, "Seat damping (c1)";
+    seat_x, "seat.x", "ls", "m", 0.234, OFFSET, "Longitudinal position of the seat ahead of the CG (ls)";
+    seat_y, "seat.y", "bs", "m", 0.520, OFFSET, "Lateral position of the seat, positive to the left of the CG (bs)";
+    body_m, "body.m", "m2", "kg", 3500.0, BODY_MASS, "Sprung (body) mass (m2)";
+    body_i_pitch, "body.I_pitch", "Ip", "kg.m2", 4140.0, INERTIA, "Body pitch moment of inertia (Ip)";
+    body_i_roll, "body.I_roll", "Ir", "kg.m2", 700.7, INERTIA, "Body roll moment of inertia (Ir)";
+    lf, "geometry.lf", "lf", "m", 1.55, LENGTH, "Distance from the CG forward to the front axle (lf)";
+    lr, "geometry.lr", "lr", "m", 1.98, LENGTH, "Distance from the CG back to the rear axle (lr)";
+    bl, "geometry.bl", "bl", "m", 1.04, LENGTH, "Lateral distance from the CG to the left wheels (bl)";
+    br, "geometry.br", "br", "m", 1.04, LENGTH, "Lateral distance from the CG to the right wheels (br)";
+    wheel_m, "wheel.m", "m3..m6", "kg", 44.0, WHEEL_MASS, "Unsprung mass of each wheel (m3..m6)";
+    front_k_susp, "front.k_susp", "k2,k3", "N/m", 96861.0, STIFFNESS, "Front suspension stiffness (k2, k3)";
+    front_c_susp, "front.c_susp", "c2,c3", "N.s/m", 2460.0, DAMPING, "Front suspension damping (c2, c3)";
+    rear_k_susp, "rear.k_susp", "k4,k5", "N/m", 52310.0, STIFFNESS, "Rear suspension stiffness (k4, k5; printed 'front' in Table 1)";
+    rear_c_susp, "rear.c_susp", "c4,c5", "N.s/m", 2500.0, DAMPING, "Rear suspension damping (c4, c5)";
+    front_k_tire, "front.k_tire", "k6,k7", "N/m", 200000.0, STIFFNESS, "Front tire stiffness (k6, k7)";
+    front_c_tire, "front.c_tire", "c6,c7", "N.s/m", 615.0, DAMPING, "Front tire damping (c6, c7)";
+    rear_k_tire, "rear.k_tire", "k8,k9", "N/m", 200000.0, STIFFNESS, "Rear tire stiffness (k8, k9)";
+    rear_c_tire, "rear.c_tire", "c8,c9", "N.s/m", 615.0, DAMPING, "Rear tire damping (c8, c9)";
 }
 
 /// A rejected parameter value: names the parameter, the value and the allowed range.
@@ -150,7 +184,8 @@ impl fmt::Display for ParamError {
             }
             ParamError::OutOfRange { name, value, range } => write!(
                 f,
-                "parameter {name} = {value} is invalid: must be {}",
+                "parameter {name} = {} is invalid: must be {}",
+                crate::num::Num(*value),
                 range.describe()
             ),
         }
@@ -233,7 +268,7 @@ mod tests {
         for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             let err = p.set("seat.k", bad).unwrap_err();
             let msg = err.to_string();
-            assert!(msg.contains("seat.k") && msg.contains("> 0"), "{msg}");
+            assert!(msg.contains("seat.k") && msg.contains("[1, 1e9]"), "{msg}");
         }
         assert_eq!(p.seat_k, 98935.0);
         assert!(p.set("seat.c", 0.0).is_ok());
@@ -241,7 +276,7 @@ mod tests {
             .set("seat.c", -0.1)
             .unwrap_err()
             .to_string()
-            .contains(">= 0"));
+            .contains("[0, 1e7]"));
         assert!(p.set("seat.y", -0.52).is_ok());
         assert!(matches!(p.set("nope", 1.0), Err(ParamError::Unknown(_))));
         p.set("geometry.lf", 1.5).unwrap();

@@ -12,6 +12,9 @@ pub const DEFAULT_COHERENCE_CUTOFF: f64 = 0.2;
 pub const MAX_BAND_RATIO: f64 = 4096.0;
 /// Largest accepted n_max, cycles/m (1 cm wavelength): it sets the sample spacing.
 pub const MAX_N_MAX: f64 = 100.0;
+/// Smallest accepted spatial frequency bound, cycles/m (a 1000 km wavelength): the FMU's
+/// modelDescription min of road.n_min and road.n_max.
+pub const MIN_N: f64 = 1e-6;
 
 /// Everything that defines a road: same spec, same profile, bit for bit.
 #[derive(Clone, Debug, PartialEq)]
@@ -101,18 +104,18 @@ impl RoadSpec {
                 "finite and in [0.5, 5] (ISO 8608: 2)",
             ));
         }
-        if !ok(self.n_max, 0.0, MAX_N_MAX) {
+        if !(self.n_max.is_finite() && (MIN_N..=MAX_N_MAX).contains(&self.n_max)) {
             return Err(RoadError::new(
                 "road.n_max",
                 self.n_max,
-                format!("finite, > 0 and <= {MAX_N_MAX} cycles/m"),
+                format!("finite, >= {MIN_N:e} and <= {MAX_N_MAX} cycles/m"),
             ));
         }
-        if !(self.n_min.is_finite() && self.n_min > 0.0 && self.n_min < self.n_max) {
+        if !(self.n_min.is_finite() && self.n_min >= MIN_N && self.n_min < self.n_max) {
             return Err(RoadError::new(
                 "road.n_min",
                 self.n_min,
-                format!("finite, > 0 and < road.n_max (= {})", self.n_max),
+                format!("finite, >= {MIN_N:e} and < road.n_max (= {})", self.n_max),
             ));
         }
         if self.n_max / self.n_min > MAX_BAND_RATIO {

@@ -17,10 +17,12 @@
 //! values and time derivatives set at the last communication point (held when no derivative is set).
 
 mod coupling;
+mod limits;
 mod outputs;
 mod snapshot;
 
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
+pub use limits::MAX_STEPS_PER_CALL;
 pub use outputs::Outputs;
 
 use crate::comfort::SeatComfort;
@@ -139,10 +141,12 @@ impl Simulator {
     /// design: 8×8 matrices with the elements removed, forces as extra load terms).
     pub fn new_coupled(cfg: SimConfig, coupling: Coupling) -> Result<Self, SimError> {
         cfg.vehicle.validate().map_err(err)?;
-        if !(cfg.exposure_duration.is_finite() && cfg.exposure_duration > 0.0) {
+        let exposure = crate::model::params::EXPOSURE_DURATION;
+        if !exposure.contains(cfg.exposure_duration) {
             return Err(SimError(format!(
-                "exposure.duration = {} is invalid: must be finite and > 0 s",
-                cfg.exposure_duration
+                "exposure.duration = {} s is invalid: must be {} s",
+                crate::num::Num(cfg.exposure_duration),
+                exposure.describe()
             )));
         }
         let mats = Matrices::assemble(&cfg.vehicle);

@@ -278,13 +278,22 @@ impl std::error::Error for SolverError {}
 /// FMU state) that would freeze the host, not a finer result.
 pub const MIN_STEP: f64 = 1e-6;
 
-/// Checks that the step is finite and at least [`MIN_STEP`] (common to all solvers).
+/// Largest internal step (s): 1 s is 11 times the paper's coarsest (0.08825 s) and already far
+/// beyond what resolves the body modes (~1-2 Hz); it also bounds A h in the state-space
+/// exponential for every vehicle in the parameter ranges.
+pub const MAX_STEP: f64 = 1.0;
+
+/// Checks that the step is finite and in [`MIN_STEP`, `MAX_STEP`] (common to all solvers).
 pub(crate) fn validate_step(h: f64) -> Result<(), SolverError> {
-    if h.is_finite() && h >= MIN_STEP {
+    if (MIN_STEP..=MAX_STEP).contains(&h) {
         Ok(())
     } else {
+        use crate::num::Num;
         Err(SolverError::new(format!(
-            "solver.step = {h} s is not allowed; it must be finite and >= {MIN_STEP} s"
+            "solver.step = {} s is not allowed; it must be in [{}, {}] s",
+            Num(h),
+            Num(MIN_STEP),
+            Num(MAX_STEP)
         )))
     }
 }
