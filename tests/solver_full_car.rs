@@ -122,7 +122,10 @@ fn paper_step_is_refused_by_central_differences_and_ruins_newmark() {
         .unwrap_err()
         .to_string();
     println!("{msg}");
-    assert!(msg.contains("solver.step = 0.08825 s") && msg.contains(&format!("{limit:.6}")));
+    assert!(
+        msg.contains("solver.step = 0.08825 s")
+            && msg.contains(&fullcar::num::Num(limit).to_string())
+    );
     // Just inside the limit it is accepted, just outside refused.
     assert!(Solver::new(SolverKind::CentralDifference, &mats, limit).is_ok());
     assert!(Solver::new(SolverKind::CentralDifference, &mats, limit * 1.001).is_err());

@@ -151,13 +151,31 @@ impl CentralDifference {
         validate_step(h)?;
         let limit = cfd_max_step(mats);
         if h > limit {
+            use crate::num::Num;
             let undamped = 2.0 / crate::model::Modes::compute(mats).omega_max();
-            return Err(SolverError::new(format!(
-                "solver.step = {h} s exceeds the central difference stability limit {limit:.6} s \
-                 for this vehicle (spectral radius of the eq. 8 recursion with damping; undamped \
-                 2/omega_max = {undamped:.6} s); allowed: {} s <= solver.step <= {limit:.6} s",
-                super::MIN_STEP
-            )));
+            let why = format!(
+                "the central difference stability limit {} s for this vehicle (spectral radius \
+                 of the eq. 8 recursion with damping; undamped 2/omega_max = {} s)",
+                Num(limit),
+                Num(undamped)
+            );
+            // Never offer an empty range: below the smallest step there is no stable choice.
+            return Err(SolverError::new(if limit < super::MIN_STEP {
+                format!(
+                    "solver.step = {} s: no step is stable with central differences for these \
+                     parameters: {why} is below the smallest step {} s (stiff springs on light \
+                     masses); use solver = 1 (Newmark) or 3 (state space), stable at any step",
+                    Num(h),
+                    Num(super::MIN_STEP)
+                )
+            } else {
+                format!(
+                    "solver.step = {} s exceeds {why}; allowed: {} s <= solver.step <= {} s",
+                    Num(h),
+                    Num(super::MIN_STEP),
+                    Num(limit)
+                )
+            }));
         }
         let m_h2 = mats.m / (h * h);
         let c_2h = mats.c / (2.0 * h);

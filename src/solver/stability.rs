@@ -67,7 +67,12 @@ pub fn cfd_max_step(mats: &Matrices) -> f64 {
         hi *= 2.0;
     }
     let mut lo = 0.0;
-    while (hi - lo) > 1e-12 * hi {
+    // 64 halvings reach 1e-12 relative from any finite bracket; the bound also ends the search
+    // for a non-finite one (an eigenvalue search that does not converge counts as unstable).
+    for _ in 0..64 {
+        if (hi - lo) <= 1e-12 * hi {
+            break;
+        }
         let mid = 0.5 * (lo + hi);
         if stable(mid) {
             lo = mid;

@@ -33,6 +33,9 @@ use nalgebra::SMatrix;
 use std::cell::OnceCell;
 
 const NAUG: usize = NSTATE + 2 * NWHEEL;
+/// Largest 1-norm of the augmented matrix accepted by the exponential: 2^60 squarings' worth.
+/// Every vehicle in the parameter ranges at every allowed step stays many decades below it.
+const MAX_EXP_NORM: f64 = 1e18;
 /// Offset of the state x in the step input [zr_n; zr_{n+1}; x_n].
 const X: usize = 2 * NWHEEL;
 type Mat8x16 = SMatrix<f64, NDOF, NSTATE>;
@@ -90,10 +93,28 @@ impl StateSpace {
         for i in 0..NWHEEL {
             aug[(NSTATE + i, NSTATE + NWHEEL + i)] = 1.0;
         }
+        // nalgebra's Padé scaling and squaring squares ceil(log2(|A h|_1 / 5.37)) times, with no
+        // bound: a norm that overflows (parameters out of every physical range, or a corrupted
+        // state) makes that 2^64 squarings. Checked first, so the count is at most ~60.
+        let norm = aug
+            .column_iter()
+            .map(|c| c.iter().map(|x| x.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
+        if norm.is_nan() || norm > MAX_EXP_NORM {
+            return Err(SolverError::new(format!(
+                "solver.step = {} s: the matrix exponential e^(A h) is not computable for these \
+                 parameters (|A h|_1 = {}, more than {}: the stiffness/mass and damping/mass \
+                 ratios times the step are out of any physical range)",
+                crate::num::Num(h),
+                crate::num::Num(norm),
+                crate::num::Num(MAX_EXP_NORM)
+            )));
+        }
         let e = aug.exp();
         if !e.iter().all(|v| v.is_finite()) {
             return Err(SolverError::new(format!(
-                "solver.step = {h} s: the matrix exponential e^(A h) overflowed; use a smaller step"
+                "solver.step = {} s: the matrix exponential e^(A h) overflowed; use a smaller step",
+                crate::num::Num(h)
             )));
         }
         let phi: Mat16 = e.fixed_view::<NSTATE, NSTATE>(0, 0).into_owned();
