@@ -6,5 +6,5 @@
 mod seat;
 mod tire;
 
-pub use seat::{Seat, SeatParams};
-pub use tire::{Tire, TireParams};
+pub use seat::{Seat, SeatParams, MAX_SUBSTEPS, SEAT_RANGES};
+pub use tire::{Tire, TireParams, TIRE_RANGES};

@@ -18,6 +18,8 @@
 //! lag with a large constant (stiff tire); with the extrapolation the lag is O(H²) in velocity and
 //! O(H³) in displacement. [`Tire::force_rate`] is dF/dt for a first-order hold on the vehicle side.
 
+use crate::model::params::{self, Range};
+use crate::num::Num;
 use crate::snapshot::{take, Snapshot, SnapshotError};
 
 /// Tire parameters.
@@ -46,16 +48,26 @@ impl Default for TireParams {
     }
 }
 
+/// Accepted values of each tire parameter (the FullCar's physical ranges; a preload up to the
+/// static wheel load of a 1000 t vehicle), in [`TireParams`] field order. The Tire FMU's
+/// modelDescription min/max repeat them (a test checks it).
+pub const TIRE_RANGES: [(&str, &str, Range); 3] = [
+    ("tire.k", "N/m", params::STIFFNESS),
+    ("tire.c", "N.s/m", params::DAMPING),
+    ("tire.preload", "N", Range { min: 0.0, max: 1e7 }),
+];
+
 impl TireParams {
-    /// Checks every value; the message names the parameter.
+    /// Checks every value against [`TIRE_RANGES`]; the message names the parameter, the value
+    /// and the range.
     pub fn validate(&self) -> Result<(), String> {
-        for (name, v, ok) in [
-            ("tire.k", self.k, self.k > 0.0),
-            ("tire.c", self.c, self.c >= 0.0),
-            ("tire.preload", self.preload, self.preload >= 0.0),
-        ] {
-            if !(v.is_finite() && ok) {
-                return Err(format!("{name} = {v} is invalid"));
+        for ((name, unit, range), v) in TIRE_RANGES.iter().zip([self.k, self.c, self.preload]) {
+            if !range.contains(v) {
+                return Err(format!(
+                    "{name} = {} {unit} is invalid: must be {} {unit}",
+                    Num(v),
+                    range.describe()
+                ));
             }
         }
         Ok(())
@@ -119,13 +131,46 @@ impl Tire {
         road_v: f64,
     ) -> Result<(), String> {
         let v = [hub_z, hub_v, road_z, road_v];
+        let names = ["hub.z", "hub.v_z", "road.z", "road.v_z"];
+        let listed = || {
+            names
+                .iter()
+                .zip(v)
+                .map(|(n, x)| format!("{n} = {}", Num(x)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
         if v.iter().any(|x| !x.is_finite()) {
-            return Err(format!("tire inputs {v:?} are invalid: must be finite"));
+            return Err(format!(
+                "tire inputs ({}) are invalid: must be finite",
+                listed()
+            ));
         }
+        let old = (self.inputs, self.accelerations, self.inputs_t);
         self.inputs = v;
         self.accelerations = [0.0; 2];
         self.inputs_t = self.t;
+        if let Some(bad) = self.first_non_finite() {
+            (self.inputs, self.accelerations, self.inputs_t) = old;
+            return Err(format!(
+                "tire inputs ({}): {bad} is not finite (the inputs are out of any physical range \
+                 for this tire)",
+                listed()
+            ));
+        }
         Ok(())
+    }
+
+    /// The first output (by FMU name) that is not finite.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        [
+            ("hub.f_z", self.force()),
+            ("d(hub.f_z)/dt", self.force_rate()),
+            ("tire.lift_off_time", self.airborne),
+        ]
+        .into_iter()
+        .find(|(_, x)| !x.is_finite())
+        .map(|(n, _)| n)
     }
 
     /// Sets the hub and road accelerations (m/s²) at the time the inputs were set: the time
@@ -133,10 +178,23 @@ impl Tire {
     pub fn set_input_accelerations(&mut self, hub_a: f64, road_a: f64) -> Result<(), String> {
         if !(hub_a.is_finite() && road_a.is_finite()) {
             return Err(format!(
-                "tire input accelerations ({hub_a}, {road_a}) are invalid: must be finite"
+                "tire input accelerations (d(hub.v_z)/dt = {}, d(road.v_z)/dt = {}) are invalid: \
+                 must be finite",
+                Num(hub_a),
+                Num(road_a)
             ));
         }
+        let old = self.accelerations;
         self.accelerations = [hub_a, road_a];
+        if let Some(bad) = self.first_non_finite() {
+            self.accelerations = old;
+            return Err(format!(
+                "tire input accelerations (d(hub.v_z)/dt = {}, d(road.v_z)/dt = {}): {bad} is not \
+                 finite",
+                Num(hub_a),
+                Num(road_a)
+            ));
+        }
         Ok(())
     }
 
@@ -188,23 +246,34 @@ impl Tire {
     }
 
     /// Advances to `t_end`, updating the lift-off statistics from the state at the step start.
+    /// On error (a target that is not finite or earlier, or outputs at the new time that are not
+    /// finite: inputs extrapolated out of range) nothing changes.
     pub fn advance(&mut self, t_end: f64) -> Result<(), String> {
-        if !(t_end.is_finite() && t_end >= self.t - 1e-12) {
+        if !(t_end.is_finite() && t_end >= self.t - 1e-12 * self.t.abs().max(1.0)) {
             return Err(format!(
-                "cannot advance the tire to t = {t_end} s from {} s",
-                self.t
+                "cannot advance the tire to t = {} s from {} s",
+                Num(t_end),
+                Num(self.t)
             ));
         }
-        if self.in_contact() {
-            self.in_contact = true;
+        let mut next = self.clone();
+        if next.in_contact() {
+            next.in_contact = true;
         } else {
-            if self.in_contact {
-                self.episodes += 1;
+            if next.in_contact {
+                next.episodes += 1;
             }
-            self.in_contact = false;
-            self.airborne += t_end - self.t;
+            next.in_contact = false;
+            next.airborne += (t_end - next.t).max(0.0);
         }
-        self.t = t_end;
+        next.t = t_end;
+        if let Some(bad) = next.first_non_finite() {
+            return Err(format!(
+                "{bad} is not finite at t = {} s (inputs extrapolated out of any physical range)",
+                Num(t_end)
+            ));
+        }
+        *self = next;
         Ok(())
     }
 
@@ -244,16 +313,62 @@ impl Snapshot for Tire {
         ]);
     }
 
+    /// A snapshot is untrusted input: values finite, flags 0 or 1, the episode count a whole
+    /// number in [0, 2^53], the airborne time >= 0, inputs set at or before the current time and
+    /// a finite force; otherwise nothing changes.
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let v = take(input, 12, "tire state")?;
-        self.t = v[0];
-        self.inputs = [v[1], v[2], v[3], v[4]];
-        self.accelerations = [v[5], v[6]];
-        self.inputs_t = v[7];
-        self.extrapolate = v[8] != 0.0;
-        self.in_contact = v[9] != 0.0;
-        self.episodes = v[10] as u64;
-        self.airborne = v[11];
+        let mut rest = *input;
+        let v = take(&mut rest, 12, "tire state")?;
+        let bad = |m: String| Err(SnapshotError(m));
+        if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+            return bad(format!(
+                "tire state value {i} = {} is not finite",
+                Num(v[i])
+            ));
+        }
+        let flag = |x: f64, what: &str| match x {
+            0.0 => Ok(false),
+            1.0 => Ok(true),
+            _ => Err(SnapshotError(format!(
+                "tire {what} = {} is not 0 or 1",
+                Num(x)
+            ))),
+        };
+        if !(v[10] >= 0.0 && v[10] <= 9_007_199_254_740_992.0 && v[10].fract() == 0.0) {
+            return bad(format!(
+                "tire lift-off count {} is not a whole number in [0, 2^53]",
+                Num(v[10])
+            ));
+        }
+        if v[11] < 0.0 {
+            return bad(format!("tire airborne time {} s is negative", Num(v[11])));
+        }
+        if v[7] > v[0] {
+            return bad(format!(
+                "tire inputs set at t = {} s, after the tire time {} s",
+                Num(v[7]),
+                Num(v[0])
+            ));
+        }
+        if flag(v[8], "extrapolation flag")? != self.extrapolate {
+            return bad("tire extrapolation flag differs from tire.extrapolation".into());
+        }
+        let next = Self {
+            p: self.p,
+            t: v[0],
+            inputs: [v[1], v[2], v[3], v[4]],
+            accelerations: [v[5], v[6]],
+            inputs_t: v[7],
+            extrapolate: flag(v[8], "extrapolation flag")?,
+            in_contact: flag(v[9], "contact flag")?,
+            episodes: v[10] as u64,
+            airborne: v[11],
+        };
+        if let Some(out) = next.first_non_finite() {
+            return bad(format!("tire state gives {out} not finite"));
+        }
+        *self = next;
+        *input = rest;
         Ok(())
     }
 }

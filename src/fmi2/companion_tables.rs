@@ -63,16 +63,14 @@ const TIRE_CAPS: Capabilities = Capabilities {
     ..SEAT_CAPS
 };
 
-const Z0: Option<f64> = Some(0.0);
-
 /// The Seat variables.
 pub const SEAT_VARIABLES: &[Variable] = &[
-    real_param("seat.m", 1, 100.0, "kg", Z0, None, "Mass of seat and occupant (paper Table 1 m1)"),
-    real_param("seat.k", 2, 98935.0, "N/m", Z0, None, "Seat stiffness (Table 1 k1)"),
-    real_param("seat.c", 3, 615.0, "N.s/m", Z0, None, "Seat damping (Table 1 c1)"),
-    real_param("seat.stop_gap", 4, 0.0, "m", Z0, None, "Free travel |z - z_base| before the end stop engages; 0 = no end stop"),
-    real_param("seat.stop_k", 5, 0.0, "N/m", Z0, None, "End-stop stiffness beyond the gap"),
-    real_param("seat.step", 6, 0.0001, "s", Z0, None, "Runge-Kutta 4 substep"),
+    real_param("seat.m", 1, 100.0, "kg", Some(1.0), Some(2000.0), "Mass of seat and occupant (paper Table 1 m1)"),
+    real_param("seat.k", 2, 98935.0, "N/m", Some(1.0), Some(1e9), "Seat stiffness (Table 1 k1)"),
+    real_param("seat.c", 3, 615.0, "N.s/m", Some(0.0), Some(1e7), "Seat damping (Table 1 c1)"),
+    real_param("seat.stop_gap", 4, 0.0, "m", Some(0.0), Some(1.0), "Free travel |z - z_base| before the end stop engages; 0 = no end stop"),
+    real_param("seat.stop_k", 5, 0.0, "N/m", Some(0.0), Some(1e9), "End-stop stiffness beyond the gap"),
+    real_param("seat.step", 6, 0.0001, "s", Some(1e-6), Some(1.0), "Runge-Kutta 4 substep; at most the RK4 stability limit of the seat (checked at fmi2ExitInitializationMode, the limit in the message)"),
     real_input("base.z", 10, 0.0, "m", None, "Vertical displacement of the seat mount point (FullCar seat_mount.z)"),
     real_input("base.v_z", 11, 0.0, "m/s", None, "Vertical velocity of the mount point (FullCar seat_mount.v_z)"),
     real_input("base.a_z", 12, 0.0, "m/s2", None, "Vertical acceleration of the mount point (FullCar seat_mount.a_z), for quadratic extrapolation"),
@@ -98,9 +96,9 @@ pub const SEAT_INFO: ModelInfo = ModelInfo {
 
 /// The Tire variables.
 pub const TIRE_VARIABLES: &[Variable] = &[
-    real_param("tire.k", 1, 200000.0, "N/m", Z0, None, "Tire vertical stiffness (Table 1 k6..k9)"),
-    real_param("tire.c", 2, 615.0, "N.s/m", Z0, None, "Tire vertical damping (Table 1 c6..c9)"),
-    real_param("tire.preload", 3, 10215.190084, "N", Z0, None, "Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)"),
+    real_param("tire.k", 1, 200000.0, "N/m", Some(1.0), Some(1e9), "Tire vertical stiffness (Table 1 k6..k9)"),
+    real_param("tire.c", 2, 615.0, "N.s/m", Some(0.0), Some(1e7), "Tire vertical damping (Table 1 c6..c9)"),
+    real_param("tire.preload", 3, 10215.190084, "N", Some(0.0), Some(1e7), "Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)"),
     int_param("tire.lift_off", 1, 1, 0, 1, "1: the force never pulls (max(0, F)), the wheel can leave the road; 0: linear tire"),
     int_param("tire.extrapolation", 2, 1, 0, 1, "1: between communication points the inputs move with their rates (hub.z with hub.v_z, hub.v_z with its input derivative; road likewise), so the force after a step refers to the step end; 0: inputs held as set"),
     real_input("hub.z", 10, 0.0, "m", None, "Wheel hub vertical displacement (FullCar wheel_*.z)"),

@@ -3,8 +3,10 @@
 
 use super::companion_tables::{seat_vr, tire_vr, SEAT_INFO, TIRE_INFO};
 use super::model::{FmuModel, Values};
-use super::schema::ModelInfo;
+use super::schema::{ModelInfo, Variable};
 use crate::companion::{Seat, SeatParams, Tire, TireParams};
+use crate::num::Num;
+use crate::sim::MAX_STEPS_PER_CALL;
 use crate::snapshot::{Snapshot, SnapshotError};
 
 /// The Seat FMU model.
@@ -45,6 +47,22 @@ impl FmuModel for SeatFmu {
     fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
         let b = |i: u32| values.real(seat_vr::BASE_FIRST + i);
         self.0.set_base(b(0), b(1), b(2))
+    }
+
+    /// The per-call bound on substeps, checked before anything changes.
+    fn check_step(&self, t_end: f64) -> Result<(), String> {
+        let n = self.0.substeps_to(t_end);
+        if n > MAX_STEPS_PER_CALL {
+            return Err(format!(
+                "a step to t = {} s needs {} Runge-Kutta substeps of seat.step = {} s, more than \
+                 the {} one fmi2DoStep may take: use a shorter communication step",
+                Num(t_end),
+                Num(n),
+                Num(self.0.params().step),
+                Num(MAX_STEPS_PER_CALL)
+            ));
+        }
+        Ok(())
     }
 
     fn advance(&mut self, t_end: f64) -> Result<(), String> {
@@ -139,6 +157,21 @@ impl FmuModel for TireFmu {
         self.0.time()
     }
 
+    /// hub.z and road.z need no derivative: their rates are the velocity inputs hub.v_z and
+    /// road.v_z (the host gets fmi2Warning, as from the FullCar).
+    fn input_derivative_ignored(_values: &Values, var: &Variable) -> Option<String> {
+        let rate = match var.vr {
+            r if r == tire_vr::INPUT_FIRST => "hub.v_z",
+            r if r == tire_vr::INPUT_FIRST + 2 => "road.v_z",
+            _ => return None,
+        };
+        Some(format!(
+            "{}: input derivative ignored (its rate is the input {rate}; the derivatives of \
+             hub.v_z and road.v_z are used)",
+            var.name
+        ))
+    }
+
     fn real(&self, vr: u32) -> Option<f64> {
         let t = &self.0;
         Some(match vr.checked_sub(tire_vr::OUTPUT_FIRST)? {
@@ -171,6 +204,22 @@ impl FmuModel for TireFmu {
 mod tests {
     use super::*;
     use crate::fmi2::schema::Causality;
+
+    /// The tables' min/max are the companions' parameter ranges (one statement of each range).
+    #[test]
+    fn companion_bounds_are_the_models() {
+        use crate::companion::{SEAT_RANGES, TIRE_RANGES};
+        for (info, ranges) in [
+            (&SEAT_INFO, &SEAT_RANGES[..]),
+            (&TIRE_INFO, &TIRE_RANGES[..]),
+        ] {
+            for (name, unit, r) in ranges {
+                let v = info.variable(name).unwrap();
+                assert_eq!((v.min, v.max), (Some(r.min), Some(r.max)), "{name}");
+                assert_eq!(v.unit, *unit, "{name}");
+            }
+        }
+    }
 
     /// Every output of both tables is dispatched.
     #[test]
