@@ -185,14 +185,17 @@ pub unsafe extern "C" fn fmi2Instantiate(
     let cb = unsafe { *functions };
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: NUL-terminated strings by the FMI contract (NULL is rejected).
-        let name = unsafe { string(instance_name, "instanceName") }.unwrap_or_default();
+        let named = unsafe { string(instance_name, "instanceName") };
+        let name = named.clone().unwrap_or_default();
         let early = Logger::new(cb.logger, cb.component_environment, &name, &[], false);
         let fail = |m: String| {
             early.status(FMI2_ERROR, &format!("fmi2Instantiate: {m}"));
             None
         };
-        if name.is_empty() {
-            return fail("instanceName is NULL or empty".into());
+        match named {
+            Err(e) => return fail(e),
+            Ok(n) if n.is_empty() => return fail("instanceName is empty".into()),
+            Ok(_) => {}
         }
         if fmu_type != FMI2_COSIMULATION {
             return fail(format!(
@@ -347,7 +350,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(c, Func::GetVariable, |h| {
+    guard(c, Func::GetReal, |h| {
         // SAFETY: nvr elements each, by the FMI contract.
         let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
         h.inner.get_reals(vrs, out)
@@ -362,7 +365,13 @@ fn get_values<T>(
     value: *mut T,
     conv: impl Fn(Value) -> T,
 ) -> fmi2Status {
-    guard(c, Func::GetVariable, |h| {
+    let func = match ty {
+        VarType::Real => Func::GetReal,
+        VarType::Integer => Func::GetInteger,
+        VarType::Boolean => Func::GetBoolean,
+        VarType::String => Func::GetString,
+    };
+    guard(c, func, |h| {
         // SAFETY: nvr elements each, by the FMI contract (checked for NULL).
         let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
         let vals = h.inner.get(ty, vrs)?;
@@ -418,7 +427,7 @@ pub unsafe extern "C" fn fmi2GetString(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    guard(c, Func::GetVariable, |h| {
+    guard(c, Func::GetString, |h| {
         // SAFETY: nvr elements each, by the FMI contract.
         let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
         let vals = h.inner.get(VarType::String, vrs)?;
@@ -444,12 +453,33 @@ fn set_values<T: Copy>(
     value: *const T,
     conv: impl Fn(T) -> Result<Value, String>,
 ) -> fmi2Status {
-    guard(c, Func::SetVariable, |h| {
+    let func = match ty {
+        VarType::Real => Func::SetReal,
+        VarType::Integer => Func::SetInteger,
+        VarType::Boolean => Func::SetBoolean,
+        VarType::String => Func::SetString,
+    };
+    guard(c, func, |h| {
         // SAFETY: nvr elements each, by the FMI contract (checked for NULL).
         let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        let info = h.inner.info();
         let vals = vals
             .iter()
-            .map(|&v| conv(v))
+            .zip(vrs)
+            .map(|(&v, &r)| {
+                conv(v).map_err(|e| {
+                    // Name the variable the bad value was meant for.
+                    let name = info
+                        .variables
+                        .iter()
+                        .find(|var| var.vr == r && var.ty == ty)
+                        .map_or_else(
+                            || format!("value reference {r}"),
+                            |var| var.name.to_string(),
+                        );
+                    format!("{name}: {e}")
+                })
+            })
             .collect::<Result<Vec<_>, _>>()?;
         h.inner.set(ty, vrs, vals)
     })
@@ -535,7 +565,7 @@ fn capability(h: &Handle, ok: bool, what: &str) -> Res {
 /// `state` points to NULL or to a state this instance returned.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    guard(c, Func::GetFmuState, |h| {
+    guard(c, Func::GetFMUstate, |h| {
         capability(
             h,
             h.inner.info().capabilities.can_get_and_set_fmu_state,
@@ -582,7 +612,7 @@ unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
 /// `state` a state returned by fmi2GetFMUstate or fmi2DeSerializeFMUstate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    guard(c, Func::SetFmuState, |h| {
+    guard(c, Func::SetFMUstate, |h| {
         capability(
             h,
             h.inner.info().capabilities.can_get_and_set_fmu_state,
@@ -603,7 +633,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, Func::FreeFmuState, |_| {
+    guard(c, Func::FreeFMUstate, |_| {
         if state.is_null() {
             return Ok(());
         }
@@ -633,7 +663,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    guard(c, Func::SerializedFmuStateSize, |h| {
+    guard(c, Func::SerializedFMUstateSize, |h| {
         capability(
             h,
             h.inner.info().capabilities.can_serialize_fmu_state,
@@ -659,7 +689,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    guard(c, Func::SerializeFmuState, |h| {
+    guard(c, Func::SerializeFMUstate, |h| {
         capability(
             h,
             h.inner.info().capabilities.can_serialize_fmu_state,
@@ -692,7 +722,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    guard(c, Func::DeSerializeFmuState, |h| {
+    guard(c, Func::DeSerializeFMUstate, |h| {
         capability(
             h,
             h.inner.info().capabilities.can_serialize_fmu_state,
@@ -828,12 +858,13 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
 
 fn status_query<T>(
     c: fmi2Component,
+    func: Func,
     kind: fmi2StatusKind,
     value: *mut T,
     f: impl FnOnce(&Handle) -> Option<T>,
 ) -> fmi2Status {
     let mut discard = false;
-    let s = guard(c, Func::GetStatus, |h| {
+    let s = guard(c, func, |h| {
         // SAFETY: one writable value by the FMI contract.
         let out = unsafe { slice_mut(value, 1, "value") }?;
         if !(FMI2_DO_STEP_STATUS..=FMI2_TERMINATED).contains(&kind) {
@@ -862,7 +893,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Status,
 ) -> fmi2Status {
-    status_query(c, s, value, |_| None)
+    status_query(c, Func::GetStatus, s, value, |_| None)
 }
 
 /// fmi2LastSuccessfulTime: the current communication point; other kinds fmi2Discard.
@@ -875,7 +906,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    status_query(c, s, value, |h| {
+    status_query(c, Func::GetRealStatus, s, value, |h| {
         (s == FMI2_LAST_SUCCESSFUL_TIME).then(|| h.inner.last_successful_time())
     })
 }
@@ -890,7 +921,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Integer,
 ) -> fmi2Status {
-    status_query(c, s, value, |_| None)
+    status_query(c, Func::GetIntegerStatus, s, value, |_| None)
 }
 
 /// fmi2Terminated: false (the model never asks to stop); other kinds fmi2Discard.
@@ -903,7 +934,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     s: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    status_query(c, s, value, |_| {
+    status_query(c, Func::GetBooleanStatus, s, value, |_| {
         (s == FMI2_TERMINATED).then_some(FMI2_FALSE)
     })
 }
@@ -918,7 +949,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     s: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    status_query(c, s, value, |_| None)
+    status_query(c, Func::GetStringStatus, s, value, |_| None)
 }
 
 #[cfg(test)]

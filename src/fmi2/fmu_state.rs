@@ -8,6 +8,7 @@
 use super::model::{check_table_range, FmuModel, Value, Values};
 use super::schema::{fnv1a, Causality};
 use super::state::State;
+use crate::num::Num;
 use crate::snapshot::take;
 
 /// Everything an instance needs to continue from a saved point.
@@ -92,7 +93,15 @@ fn flag(x: f64, what: &str) -> Result<bool, String> {
 }
 
 /// Parses the byte form written by [`serialize`] for the same model interface.
-pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
+///
+/// `template`: the instance's own values and model, if built. When the blob's parameters equal
+/// its parameters bit for bit, the model is cloned from it (sharing what never changes during a
+/// run) instead of being built again; its dynamic state is then replaced by the blob's all the
+/// same.
+pub fn deserialize<M: FmuModel>(
+    bytes: &[u8],
+    template: Option<(&Values, &M)>,
+) -> Result<SavedState<M>, String> {
     let bad = |m: &str| format!("serialized FMU state rejected: {m}");
     if bytes.len() >= 8 && &bytes[..8] == MAGIC_V1 {
         return Err(bad(
@@ -125,7 +134,15 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
     let mut input: &[f64] = &f;
     let e = |e: crate::snapshot::SnapshotError| bad(&e.to_string());
     let head = take(&mut input, 7, "header").map_err(e)?;
-    let state = State::from_code(head[0] as u32).ok_or_else(|| bad("unknown FMI state"))?;
+    let state = Some(head[0])
+        .filter(|c| c.fract() == 0.0 && (0.0..=255.0).contains(c))
+        .and_then(|c| State::reachable_from_code(c as u32))
+        .ok_or_else(|| {
+            bad(&format!(
+                "FMI state code {} is not a state this FMU can be in (1, 2, 4, 64 or 128)",
+                Num(head[0])
+            ))
+        })?;
     let (comm_time, start_time) = (head[1], head[2]);
     if !(comm_time.is_finite() && start_time.is_finite() && head[3].is_finite()) {
         return Err(bad("a time is not finite"));
@@ -133,14 +150,47 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
     let stop_time = flag(head[4], "stop flag")?.then_some(head[3]);
     let inputs_dirty = flag(head[5], "inputs flag")?;
     let has_model = flag(head[6], "model flag")?;
+    // The times relate as in a live instance: start <= communication point <= stop.
+    let tol = 1e-8 * comm_time.abs().max(1.0);
+    if comm_time < start_time - tol {
+        return Err(bad(&format!(
+            "communication time {} s is before the start time {} s",
+            Num(comm_time),
+            Num(start_time)
+        )));
+    }
+    if let Some(stop) = stop_time {
+        if stop < start_time || comm_time > stop + tol {
+            return Err(bad(&format!(
+                "stop time {} s is not after start {} s and communication time {} s",
+                Num(stop),
+                Num(start_time),
+                Num(comm_time)
+            )));
+        }
+    }
+    let initialized = matches!(state, State::StepComplete | State::Terminated);
+    if initialized && !has_model {
+        return Err(bad(&format!("state {state:?} without a model")));
+    }
     let mut values = Values::new(M::info());
     for i in 0..M::info().variables.len() {
         let x = take(&mut input, 1, "values").map_err(e)?[0];
+        let whole = |x: f64, lo: f64, hi: f64| x.fract() == 0.0 && x >= lo && x <= hi;
+        let name = values.variable(i).name;
         let v = match values.at(i) {
             Value::Real(_) => Value::Real(x),
-            Value::Integer(_) => Value::Integer(x as i32),
+            Value::Integer(_) if whole(x, f64::from(i32::MIN), f64::from(i32::MAX)) => {
+                Value::Integer(x as i32)
+            }
+            Value::Integer(_) => {
+                return Err(bad(&format!("{name} = {} is not an Integer", Num(x))));
+            }
             Value::Boolean(_) => Value::Boolean(flag(x, "boolean")?),
             Value::String(_) => {
+                if !whole(x, 0.0, input.len() as f64) {
+                    return Err(bad(&format!("{name}: string length {} is invalid", Num(x))));
+                }
                 let chars = take(&mut input, x as usize, "string").map_err(e)?;
                 let s: Vec<u8> = chars.iter().map(|&c| c as u8).collect();
                 Value::String(String::from_utf8(s).map_err(|_| bad("string not UTF-8"))?)
@@ -161,7 +211,8 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
         if !d.is_finite() {
             let name = values.variable(i).name;
             return Err(bad(&format!(
-                "input derivative of {name} = {d} is not finite"
+                "input derivative of {name} = {} is not finite",
+                Num(d)
             )));
         }
         values.store_derivative(i, d);
@@ -171,8 +222,28 @@ pub fn deserialize<M: FmuModel>(bytes: &[u8]) -> Result<SavedState<M>, String> {
         values.mark_host_set(i, flag(x, "host-set flag")?);
     }
     let model = if has_model {
-        let mut m = M::build(&values).map_err(|m| bad(&m))?;
+        let same_parameters = |own: &Values| {
+            (0..M::info().variables.len()).all(|i| {
+                values.variable(i).causality != Causality::Parameter
+                    || match (own.at(i), values.at(i)) {
+                        (Value::Real(a), Value::Real(b)) => a.to_bits() == b.to_bits(),
+                        (a, b) => a == b,
+                    }
+            })
+        };
+        let mut m = match template {
+            Some((own, m)) if same_parameters(own) => m.clone(),
+            _ => M::build(&values).map_err(|m| bad(&m))?,
+        };
         m.load(&mut input).map_err(e)?;
+        // An initialized model is at the communication point.
+        if initialized && m.time().to_bits() != comm_time.to_bits() {
+            return Err(bad(&format!(
+                "the model is at t = {} s, the communication point at {} s",
+                Num(m.time()),
+                Num(comm_time)
+            )));
+        }
         Some(m)
     } else {
         None

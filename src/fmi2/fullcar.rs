@@ -6,8 +6,9 @@ use super::vr;
 use super::FULLCAR_INFO;
 use crate::model::params::param_info;
 use crate::model::{VehicleParams, PARAMETERS};
+use crate::num::Num;
 use crate::road::{RoadClass, RoadSpec};
-use crate::sim::{Coupling, Outputs, Port, RoadSource, SimConfig, Simulator};
+use crate::sim::{Coupling, Outputs, Port, RoadSource, SimConfig, Simulator, MAX_STEPS_PER_CALL};
 use crate::snapshot::{Snapshot, SnapshotError};
 use crate::solver::SolverKind;
 
@@ -124,17 +125,14 @@ fn output(o: &Outputs, vr: u32) -> Option<f64> {
 /// 2^53: the largest grid step count for which t0 + n h is exact.
 const MAX_GRID_STEPS: f64 = 9_007_199_254_740_992.0;
 
-/// Value reference of the first motion output (everything but the ratios of the comfort metrics)
-/// that is not finite: after a step it means the motion itself diverged.
+/// Value reference of the first output that is not finite (motion, forces and every comfort
+/// metric, the cumulative ones included): after a step it means the motion or an accumulator
+/// diverged.
 fn first_non_finite(o: &Outputs) -> Option<u32> {
-    let motion = o.motion_scalars();
-    let groups = [o.wheel_z, o.road_z, o.suspension_deflection, o.tire_force];
-    motion
-        .iter()
-        .chain(groups.iter().flatten())
-        .chain(std::iter::once(&o.comfort_a_w))
-        .position(|x| !x.is_finite())
-        .map(|i| vr::OUTPUT_FIRST + i as u32)
+    (vr::OUTPUT_FIRST..)
+        .map_while(|r| output(o, r).map(|x| (r, x)))
+        .find(|(_, x)| !x.is_finite())
+        .map(|(r, _)| r)
 }
 
 impl Snapshot for FullCar {
@@ -142,9 +140,19 @@ impl Snapshot for FullCar {
         self.sim.save(out);
     }
 
+    /// On a snapshot whose outputs are not all finite (a corrupted accumulator) nothing changes.
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        self.sim.load(input)?;
-        self.refresh();
+        let mut sim = self.sim.clone();
+        sim.load(input)?;
+        let out = sim.outputs();
+        if let Some(r) = first_non_finite(&out) {
+            return Err(SnapshotError(format!(
+                "output with value reference {r} would be {}",
+                Num(output(&out, r).unwrap_or(f64::NAN))
+            )));
+        }
+        self.sim = sim;
+        self.out = out;
         Ok(())
     }
 }
@@ -161,8 +169,9 @@ impl FmuModel for FullCar {
         if let Some(p) = param_info(var.name) {
             if !p.range.contains(x) {
                 return Err(format!(
-                    "{} = {x} is invalid: must be {} ({})",
+                    "{} = {} is invalid: must be {} ({})",
                     var.name,
+                    Num(x),
                     p.range.describe(),
                     p.symbol
                 ));
@@ -177,7 +186,7 @@ impl FmuModel for FullCar {
             vr::EXPOSURE,
         ];
         if strictly_positive.contains(&var.vr) && x <= 0.0 {
-            return Err(format!("{} = {x} is invalid: must be > 0", var.name));
+            return Err(format!("{} = {} is invalid: must be > 0", var.name, Num(x)));
         }
         Ok(())
     }
@@ -230,13 +239,27 @@ impl FmuModel for FullCar {
 
     fn check_step(&self, t_end: f64) -> Result<(), String> {
         let h = self.sim.config().step;
-        let steps = (t_end - self.sim.time()) / h;
-        // Past 2^53 grid steps the grid time t0 + n h is no longer exact in f64 (and the step
-        // would run for years): refused instead of looping on a saturated step count.
-        let total = self.sim.grid_steps() as f64 + steps;
-        if total.is_nan() || total > MAX_GRID_STEPS {
+        let steps = ((t_end - self.sim.time()) / h).ceil();
+        // One call takes at most MAX_STEPS_PER_CALL internal steps (a host splits longer
+        // communication steps); in total at most 2^53, beyond which the grid time t0 + n h is no
+        // longer exact in f64.
+        if steps.is_nan() || steps > MAX_STEPS_PER_CALL {
             return Err(format!(
-                "a step to t = {t_end} s needs {steps:.3e} internal steps of {h} s: more than 2^53 in total, beyond which the internal time grid is not exact"
+                "a step to t = {} s needs {} internal steps of solver.step = {} s, more than the \
+                 {} one fmi2DoStep may take: use a shorter communication step",
+                Num(t_end),
+                Num(steps),
+                Num(h),
+                Num(MAX_STEPS_PER_CALL)
+            ));
+        }
+        let total = self.sim.grid_steps() as f64 + steps;
+        if total > MAX_GRID_STEPS {
+            return Err(format!(
+                "a step to t = {} s would take the run past 2^53 internal steps of {} s in total, \
+                 beyond which the internal time grid is not exact",
+                Num(t_end),
+                Num(h)
             ));
         }
         Ok(())
@@ -252,8 +275,9 @@ impl FmuModel for FullCar {
                 .find(|v| v.vr == r && v.ty == VarType::Real)
                 .map_or("?", |v| v.name);
             return Err(format!(
-                "{name} = {} at t = {t_end} s: the motion is no longer finite (integrator unstable at this solver.step, or an input such as speed or an input derivative out of any physical range)",
-                self.real(r).unwrap_or(f64::NAN)
+                "{name} = {} at t = {} s is not finite: the motion or a comfort accumulator diverged (integrator unstable at this solver.step, or an input such as speed or an input derivative out of any physical range)",
+                Num(self.real(r).unwrap_or(f64::NAN)),
+                Num(t_end)
             ));
         }
         Ok(())
@@ -392,6 +416,25 @@ mod tests {
     fn solver_step_minimum_is_the_librarys() {
         let v = FULLCAR_INFO.variable("solver.step").unwrap();
         assert_eq!(v.min, Some(crate::solver::MIN_STEP));
+        assert_eq!(v.max, Some(crate::solver::MAX_STEP));
+        let e = FULLCAR_INFO.variable("exposure.duration").unwrap();
+        let r = crate::model::params::EXPOSURE_DURATION;
+        assert_eq!((e.min, e.max), (Some(r.min), Some(r.max)));
+    }
+
+    /// The table's bounds of the vehicle parameters are the library's physical ranges (the
+    /// modelDescription, the set-time check and the exit-time check say the same).
+    #[test]
+    fn vehicle_parameter_bounds_are_the_librarys() {
+        for p in PARAMETERS {
+            let v = FULLCAR_INFO.variable(p.name).unwrap();
+            assert_eq!(
+                (v.min, v.max),
+                (Some(p.range.min), Some(p.range.max)),
+                "{}",
+                p.name
+            );
+        }
     }
 
     #[test]

@@ -8,8 +8,15 @@ use super::logger::Logger;
 use super::model::{check_table_range, settable, FmuModel, Value, Values};
 use super::schema::{Causality, ModelInfo, VarType};
 use super::state::State;
+use crate::num::Num;
 use std::any::Any;
 use std::path::PathBuf;
+
+/// Spacing of f64 values at `t` (the smallest step that changes it).
+fn ulp(t: f64) -> f64 {
+    let a = t.abs();
+    f64::from_bits(a.to_bits() + 1) - a
+}
 
 /// What every instance offers the exports, whatever the model (object safe, so one set of exports
 /// serves every model in the library).
@@ -207,12 +214,14 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
         if !start.is_finite() {
-            return Err(format!("startTime = {start} is not finite"));
+            return Err(format!("startTime = {} is not finite", Num(start)));
         }
         if let Some(s) = stop {
             if !(s.is_finite() && s >= start) {
                 return Err(format!(
-                    "stopTime = {s} is invalid: must be finite and >= startTime = {start}"
+                    "stopTime = {} is invalid: must be finite and >= startTime = {}",
+                    Num(s),
+                    Num(start)
                 ));
             }
         }
@@ -389,21 +398,38 @@ impl<M: FmuModel> Component for Instance<M> {
         let tol = TIME_TOLERANCE * t.abs().max(1.0);
         if !(t.is_finite() && (t - self.comm_time).abs() <= tol) {
             return Err(format!(
-                "currentCommunicationPoint = {t} differs from the FMU's time {} (tolerance {tol})",
-                self.comm_time
+                "currentCommunicationPoint = {} differs from the FMU's time {} (tolerance {})",
+                Num(t),
+                Num(self.comm_time),
+                Num(tol)
             ));
         }
         // FMI 2.0 section 4.2.2: a communication step has a positive size.
         if !(h.is_finite() && h > 0.0) {
             return Err(format!(
-                "communicationStepSize = {h} is invalid: must be finite and > 0"
+                "communicationStepSize = {} is invalid: must be finite and > 0",
+                Num(h)
             ));
         }
-        let t_end = t + h;
+        // A point accepted within the tolerance stands for the FMU's own: the step ends at the
+        // host's t + h, but never before the FMU's time (a point accepted early never asks the
+        // model to step backwards).
+        if t + h <= t {
+            return Err(format!(
+                "communicationStepSize = {} s is below the resolution of f64 time at t = {} s \
+                 (t + h == t; spacing {} s): the FMU cannot advance by it",
+                Num(h),
+                Num(t),
+                Num(ulp(t))
+            ));
+        }
+        let t_end = (t + h).max(self.comm_time);
         if let Some(stop) = self.stop_time {
             if t_end > stop + tol {
                 return Err(format!(
-                    "step to {t_end} passes stopTime = {stop} set in fmi2SetupExperiment"
+                    "step to {} passes stopTime = {} set in fmi2SetupExperiment",
+                    Num(t_end),
+                    Num(stop)
                 ));
             }
         }
@@ -419,7 +445,7 @@ impl<M: FmuModel> Component for Instance<M> {
         }
         if let Err(e) = m.advance(t_end) {
             self.state = State::Error;
-            return Err(format!("step {t} -> {t_end} failed: {e}"));
+            return Err(format!("step {} -> {} failed: {e}", Num(t), Num(t_end)));
         }
         self.inputs_dirty = false;
         self.comm_time = t_end;
@@ -466,7 +492,8 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
-        Ok(Box::new(fmu_state::deserialize::<M>(bytes)?))
+        let template = self.model.as_ref().map(|m| (&self.values, m));
+        Ok(Box::new(fmu_state::deserialize::<M>(bytes, template)?))
     }
 
     fn resource_dir(&self) -> Option<&PathBuf> {

@@ -23,7 +23,7 @@ pub enum Value {
 impl std::fmt::Display for Value {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Value::Real(x) => write!(f, "{x}"),
+            Value::Real(x) => write!(f, "{}", crate::num::Num(*x)),
             Value::Integer(x) => write!(f, "{x}"),
             Value::Boolean(x) => write!(f, "{x}"),
             Value::String(x) => write!(f, "\"{x}\""),
@@ -36,7 +36,8 @@ impl std::fmt::Display for Value {
 #[derive(Clone, Debug)]
 pub struct Values {
     info: &'static ModelInfo,
-    index: HashMap<(VarTypeKey, u32), usize>,
+    /// Shared by clones (saved FMU states): it never changes.
+    index: std::sync::Arc<HashMap<(VarTypeKey, u32), usize>>,
     values: Vec<Value>,
     derivatives: Vec<f64>,
     /// Which values the host has set (the others may follow the parameters: [`FmuModel::input_start`]).
@@ -71,7 +72,8 @@ impl Values {
             .iter()
             .enumerate()
             .map(|(i, v)| ((key(v.ty), v.vr), i))
-            .collect();
+            .collect::<HashMap<_, _>>()
+            .into();
         Self {
             info,
             index,
@@ -185,10 +187,11 @@ pub fn check_table_range(var: &Variable, value: &Value) -> Result<(), String> {
         Value::Integer(i) => f64::from(*i),
         _ => return Ok(()),
     };
+    use crate::num::Num;
     let range = match (var.min, var.max) {
-        (Some(lo), Some(hi)) => format!("in [{lo}, {hi}]"),
-        (Some(lo), None) => format!(">= {lo}"),
-        (None, Some(hi)) => format!("<= {hi}"),
+        (Some(lo), Some(hi)) => format!("in [{}, {}]", Num(lo), Num(hi)),
+        (Some(lo), None) => format!(">= {}", Num(lo)),
+        (None, Some(hi)) => format!("<= {}", Num(hi)),
         (None, None) => "finite".to_string(),
     };
     let ok =

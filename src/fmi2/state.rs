@@ -28,6 +28,18 @@ impl State {
         self as u32
     }
 
+    /// The state with code `c` among those an instance can be in (a saved state can hold): this
+    /// FMU never enters StepInProgress, StepFailed or StepCanceled (steps are synchronous and
+    /// never discarded), so a state blob claiming one is corrupt.
+    pub fn reachable_from_code(c: u32) -> Option<Self> {
+        Self::from_code(c).filter(|s| {
+            !matches!(
+                s,
+                State::StepInProgress | State::StepFailed | State::StepCanceled
+            )
+        })
+    }
+
     /// Inverse of [`State::code`].
     pub fn from_code(c: u32) -> Option<Self> {
         use State::*;
@@ -46,9 +58,10 @@ impl State {
     }
 }
 
-/// The FMI functions that take an instance.
+/// The FMI functions that take an instance, named as in the standard (`fmi2` + the variant's
+/// name is the C function's name, used in every message).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[allow(missing_docs)]
+#[allow(missing_docs, non_camel_case_types)]
 pub enum Func {
     SetDebugLogging,
     FreeInstance,
@@ -57,20 +70,30 @@ pub enum Func {
     ExitInitializationMode,
     Terminate,
     Reset,
-    GetVariable,
-    SetVariable,
-    GetFmuState,
-    SetFmuState,
-    FreeFmuState,
-    SerializedFmuStateSize,
-    SerializeFmuState,
-    DeSerializeFmuState,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
     GetDirectionalDerivative,
     SetRealInputDerivatives,
     GetRealOutputDerivatives,
     DoStep,
     CancelStep,
     GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
 }
 
 const INST: u32 = State::Instantiated as u32;
@@ -85,25 +108,38 @@ const ERR: u32 = State::Error as u32;
 /// Bit mask of the states in which `f` may be called (FMI 2.0.4 table in section 4.2.4).
 pub const fn allowed(f: Func) -> u32 {
     match f {
-        Func::SetDebugLogging => INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR,
-        Func::FreeInstance | Func::Reset => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+        // Freeing is always possible: an instance the host can no longer free is a leak.
+        Func::SetDebugLogging | Func::FreeInstance => {
+            INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR
+        }
+        Func::Reset => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
         Func::SetupExperiment | Func::EnterInitializationMode => INST,
         Func::ExitInitializationMode => INIT,
         Func::Terminate => DONE | FAIL,
-        Func::GetVariable | Func::GetDirectionalDerivative => {
-            INIT | DONE | FAIL | CANC | TERM | ERR
-        }
-        Func::SetVariable | Func::SetRealInputDerivatives => INST | INIT | DONE,
-        Func::GetFmuState
-        | Func::SetFmuState
-        | Func::FreeFmuState
-        | Func::SerializedFmuStateSize
-        | Func::SerializeFmuState
-        | Func::DeSerializeFmuState => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+        Func::GetReal
+        | Func::GetInteger
+        | Func::GetBoolean
+        | Func::GetString
+        | Func::GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR,
+        Func::SetReal
+        | Func::SetInteger
+        | Func::SetBoolean
+        | Func::SetString
+        | Func::SetRealInputDerivatives => INST | INIT | DONE,
+        Func::GetFMUstate
+        | Func::SetFMUstate
+        | Func::FreeFMUstate
+        | Func::SerializedFMUstateSize
+        | Func::SerializeFMUstate
+        | Func::DeSerializeFMUstate => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
         Func::GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
         Func::DoStep => DONE,
         Func::CancelStep => BUSY,
-        Func::GetStatus => DONE | BUSY | FAIL | TERM,
+        Func::GetStatus
+        | Func::GetRealStatus
+        | Func::GetIntegerStatus
+        | Func::GetBooleanStatus
+        | Func::GetStringStatus => DONE | BUSY | FAIL | TERM,
     }
 }
 
@@ -129,7 +165,10 @@ mod tests {
         assert!(check(Func::DoStep, State::InitializationMode).is_err());
         assert!(check(Func::ExitInitializationMode, State::Instantiated).is_err());
         assert!(check(Func::SetupExperiment, State::InitializationMode).is_err());
-        assert!(check(Func::GetVariable, State::Instantiated).is_err());
+        assert!(check(Func::GetReal, State::Instantiated).is_err());
+        assert!(check(Func::FreeInstance, State::StepInProgress).is_ok());
+        assert!(check(Func::SetFMUstate, State::Error)
+            .is_ok_and(|()| format!("fmi2{:?}", Func::SetFMUstate) == "fmi2SetFMUstate"));
         assert!(check(Func::CancelStep, State::StepComplete).is_err());
         assert!(check(Func::Reset, State::Error).is_ok());
         let msg = check(Func::DoStep, State::Terminated).unwrap_err();

@@ -5,6 +5,7 @@
 
 use super::{Dynamic, RoadSource, Simulator};
 use crate::model::{Vec4, PARAMETERS};
+use crate::num::Num;
 use crate::snapshot::{take, Snapshot, SnapshotError};
 use crate::solver::{Integrator, RoadSample};
 
@@ -47,6 +48,78 @@ impl Simulator {
         f
     }
 }
+
+/// 2^53: counts above it are not exact in f64.
+const MAX_COUNT: f64 = 9_007_199_254_740_992.0;
+
+/// A snapshot is untrusted input (a host may hand over any bytes): the time and road state must
+/// satisfy what a live run keeps true, or the next step would run for minutes or silently give
+/// wrong outputs. `v` = [t0, n, t_comm, speed, x_base, n_base, ext_t, a_w]; `h` the step.
+fn check_dynamic(v: &[f64], h: f64) -> Result<(), SnapshotError> {
+    let bad = |m: String| Err(SnapshotError(m));
+    let names = [
+        "grid origin t0",
+        "step count n",
+        "communication time",
+        "speed",
+        "distance at the last speed change",
+        "step of the last speed change",
+        "external road time",
+        "weighted seat acceleration",
+    ];
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        return bad(format!("{} = {} is not finite", names[i], Num(v[i])));
+    }
+    let [t0, n, t_comm, speed, _x_base, n_base, ext_t, _a_w] = v.try_into().expect("8 values");
+    for (what, x) in [
+        ("step count n", n),
+        ("step of the last speed change", n_base),
+    ] {
+        if !((0.0..=MAX_COUNT).contains(&x) && x.fract() == 0.0) {
+            return bad(format!(
+                "{what} = {} is not a whole number in [0, 2^53]",
+                Num(x)
+            ));
+        }
+    }
+    if n_base > n {
+        return bad(format!(
+            "the speed changed at step {}, after the current step {}",
+            Num(n_base),
+            Num(n)
+        ));
+    }
+    // The same check as Simulator::set_speed.
+    if speed < 0.0 {
+        return bad(format!("speed = {} m/s is negative", Num(speed)));
+    }
+    // The communication point lies on or after the current grid point, less than a step later
+    // (Simulator::advance), up to rounding of t0 + n h.
+    let grid = t0 + n * h;
+    let tol = 1e-9 * h + 4.0 * f64::EPSILON * t0.abs().max(t_comm.abs()).max(grid.abs());
+    if !(t_comm >= grid - tol - GRID_SLACK * h && t_comm <= grid + h + tol) {
+        return bad(format!(
+            "communication time {} s is not within one step of {} s of the grid time t0 + n h = {} s (t0 = {} s, n = {})",
+            Num(t_comm),
+            Num(h),
+            Num(grid),
+            Num(t0),
+            Num(n)
+        ));
+    }
+    if !(ext_t >= t0 - tol && ext_t <= t_comm + tol) {
+        return bad(format!(
+            "external road time {} s is outside the run [{} s, {} s]",
+            Num(ext_t),
+            Num(t0),
+            Num(t_comm)
+        ));
+    }
+    Ok(())
+}
+
+/// Simulator::advance lands a grid point up to GRID_TOL (1e-9) of a step past the target.
+const GRID_SLACK: f64 = 1e-6;
 
 fn push4(out: &mut Vec<f64>, v: &Vec4) {
     out.extend(v.iter());
@@ -106,6 +179,7 @@ impl Snapshot for Simulator {
             ));
         }
         let v = take(&mut cursor, 8, "time and road state")?;
+        check_dynamic(v, self.cfg.step)?;
         let dynamic = Dynamic {
             t0: v[0],
             n: v[1] as u64,
@@ -122,9 +196,27 @@ impl Snapshot for Simulator {
                 zdot: read4(&mut cursor, "road rate")?,
             },
         };
+        for (what, x) in [
+            ("external road", &dynamic.ext_z),
+            ("external road rate", &dynamic.ext_zdot),
+            ("road", &dynamic.road.z),
+            ("road rate", &dynamic.road.zdot),
+        ] {
+            if let Some(bad) = x.iter().find(|x| !x.is_finite()) {
+                return Err(SnapshotError(format!("{what} {} is not finite", Num(*bad))));
+            }
+        }
         // Load into copies first so that a failure leaves `self` untouched.
         let mut solver = self.solver.clone();
+        let solver_state = cursor;
         solver.load(&mut cursor)?;
+        let used = solver_state.len() - cursor.len();
+        if let Some(bad) = solver_state[..used].iter().find(|x| !x.is_finite()) {
+            return Err(SnapshotError(format!(
+                "integrator state {} is not finite",
+                Num(*bad)
+            )));
+        }
         let mut comfort = self.comfort.clone();
         if let Some(c) = comfort.as_mut() {
             c.load(&mut cursor)?;
