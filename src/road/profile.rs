@@ -1,6 +1,7 @@
 //! The streamed two-track profile: overlapped blocks, a small LRU cache and cubic interpolation.
 
 use rustfft::num_complex::Complex;
+use std::sync::Arc;
 
 use super::spec::{RoadError, RoadSpec};
 use super::synth::{block_len, segment_len, Synth};
@@ -28,15 +29,20 @@ const MAX_GRID_INDEX: f64 = (1u64 << 52) as f64;
 /// default rounding mode), exactly, with no float-to-integer conversion.
 const ROUND: f64 = 6_755_399_441_055_744.0;
 
-/// One cached block: heights of both tracks for grid samples `[b H, (b+1) H)`.
+/// One cached block: heights of both tracks for grid samples `[b H, (b+1) H)`. Immutable once
+/// synthesised, so clones of the road (FMU states) share it.
 #[derive(Clone)]
 struct Block {
     index: i64,
     last_use: u64,
-    z: Vec<[f64; 2]>,
+    z: Arc<[[f64; 2]]>,
 }
 
 /// An ISO 8608 two-track road of unbounded length; see the [module docs](super).
+///
+/// A clone is cheap (a few hundred bytes): the line table, the crossfade window, the synthesised
+/// segments and the cached blocks never change once made and are shared (`Arc`) between clones,
+/// so an FMU state costs no copy of them; a clone that synthesises a new block makes its own.
 #[derive(Clone)]
 pub struct Road {
     spec: RoadSpec,
@@ -45,9 +51,9 @@ pub struct Road {
     synth: Synth,
     /// sin(pi j / 2T), j = 0..=T: crossfade weights over the first T = H / 4 samples of a block
     /// (the cos weight is window[T - j]).
-    window: Vec<f64>,
+    window: Arc<[f64]>,
     /// The last two segments synthesised, by index (one FFT per block when driving forward).
-    segments: [(i64, Vec<Complex<f64>>); 2],
+    segments: [(i64, Arc<Vec<Complex<f64>>>); 2],
     blocks: Vec<Block>,
     clock: u64,
     /// (block index, cache slot) of the last two blocks read, most recent first: a monotonic walk of
@@ -86,7 +92,7 @@ impl Road {
             log2_h: h.trailing_zeros(),
             synth,
             window,
-            segments: [(i64::MIN, Vec::new()), (i64::MIN, Vec::new())],
+            segments: [(i64::MIN, Arc::default()), (i64::MIN, Arc::default())],
             blocks: Vec::with_capacity(CACHE_BLOCKS),
             clock: 0,
             hot: [(i64::MIN, 0); 2],
@@ -224,7 +230,7 @@ impl Road {
         std::mem::size_of::<Self>()
             + CACHE_BLOCKS * (std::mem::size_of::<Block>() + h * std::mem::size_of::<[f64; 2]>())
             + 2 * m * complex
-            + self.window.capacity() * std::mem::size_of::<f64>()
+            + self.window.len() * std::mem::size_of::<f64>()
             + self.synth.heap_bytes()
             // rustfft's radix plans keep about one twiddle per sample.
             + m * complex
@@ -285,7 +291,7 @@ impl Road {
         let block = Block {
             index: b,
             last_use: clock,
-            z,
+            z: z.into(),
         };
         let k = if self.blocks.len() < CACHE_BLOCKS {
             self.blocks.push(block);
@@ -334,8 +340,10 @@ impl Road {
         let k = if keep == Some(0) { 1 } else { 0 };
         let m = segment_len(1usize << self.log2_h);
         let slot = &mut self.segments[k];
-        slot.1.resize(m, Complex::default());
-        self.synth.segment(s, &mut slot.1);
+        // Reused in place unless a clone still shares it.
+        let seg = Arc::make_mut(&mut slot.1);
+        seg.resize(m, Complex::default());
+        self.synth.segment(s, seg);
         slot.0 = s;
         k
     }

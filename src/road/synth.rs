@@ -23,14 +23,26 @@ struct Line {
     indep: f64,
 }
 
-/// Precomputed lines and the inverse FFT plan for one spec.
-#[derive(Clone)]
+/// Precomputed lines and the inverse FFT plan for one spec (shared by clones; the scratch
+/// buffer is each clone's own and made on first use).
 pub(super) struct Synth {
     seed: u64,
     m: usize,
-    lines: Vec<Line>,
+    lines: Arc<[Line]>,
     ifft: Arc<dyn Fft<f64>>,
     scratch: Vec<Complex<f64>>,
+}
+
+impl Clone for Synth {
+    fn clone(&self) -> Self {
+        Synth {
+            seed: self.seed,
+            m: self.m,
+            lines: Arc::clone(&self.lines),
+            ifft: Arc::clone(&self.ifft),
+            scratch: Vec::new(),
+        }
+    }
 }
 
 /// Smallest block length H in samples.
@@ -66,7 +78,8 @@ impl Synth {
                     }
                 })
             })
-            .collect();
+            .collect::<Vec<_>>()
+            .into();
         let ifft = FftPlannerScalar::new().plan_fft_inverse(m);
         let scratch = vec![Complex::default(); ifft.get_inplace_scratch_len()];
         Synth {
@@ -85,7 +98,7 @@ impl Synth {
 
     /// Heap bytes held (line table and FFT scratch; the plan's twiddles are counted by the caller).
     pub(super) fn heap_bytes(&self) -> usize {
-        self.lines.capacity() * std::mem::size_of::<Line>()
+        self.lines.len() * std::mem::size_of::<Line>()
             + self.scratch.capacity() * std::mem::size_of::<Complex<f64>>()
     }
 
@@ -102,7 +115,7 @@ impl Synth {
         out.fill(Complex::default());
         let m = self.m;
         let i = Complex::new(0.0, 1.0);
-        for line in &self.lines {
+        for line in self.lines.iter() {
             let left = unit_phasor(&mut rng) * line.amp;
             let right = left * line.gamma + unit_phasor(&mut rng) * (line.amp * line.indep);
             // Hermitian halves of two real spectra packed as X_right + i X_left: one inverse FFT
@@ -110,7 +123,12 @@ impl Synth {
             out[line.bin] = (right + i * left) * 0.5;
             out[m - line.bin] = (right.conj() + i * left.conj()) * 0.5;
         }
-        self.ifft.process_with_scratch(out, &mut self.scratch);
+        let need = self.ifft.get_inplace_scratch_len();
+        if self.scratch.len() < need {
+            self.scratch.resize(need, Complex::default());
+        }
+        self.ifft
+            .process_with_scratch(out, &mut self.scratch[..need]);
     }
 }
 
