@@ -1,5 +1,6 @@
 //! Issue 7 point 2, the long run of the random-call driver: `cargo run --release --example
-//! fuzz_calls -- [CALLS] [SEED] [extremes]` (default 10^6 calls from seed 1). Exits non-zero (or aborts,
+//! fuzz_calls -- [CALLS] [SEED] [extremes|plain] [FullCar|Seat|Tire]` (default 10^6 calls from
+//! seed 1 on the FullCar). Exits non-zero (or aborts,
 //! naming the call) on any crash, hang (> 60 s in one call) or broken invariant; prints what the
 //! driver did and how resident memory moved.
 
@@ -14,7 +15,12 @@ fn main() {
     let calls: u64 = args.next().map_or(1_000_000, |a| a.parse().expect("CALLS"));
     let seed: u64 = args.next().map_or(1, |a| a.parse().expect("SEED"));
     let extremes = args.next().is_some_and(|a| a == "extremes");
-    let mut d = Driver::new(seed, Duration::from_secs(60), extremes);
+    let model = args.next().unwrap_or_else(|| "FullCar".into());
+    let info = fmi_support::cases::MODELS
+        .iter()
+        .find(|m| m.model_name == model)
+        .unwrap_or_else(|| panic!("no model {model}"));
+    let mut d = Driver::for_model(info, seed, Duration::from_secs(60), extremes);
     let chunk = (calls / 10).max(1);
     let mut done = 0;
     while done < calls {
@@ -31,7 +37,7 @@ fn main() {
     }
     let s = &d.stats;
     println!(
-        "seed {seed}: {} calls, statuses OK/Warning/Discard/Error = {:?}, slowest call {:?} (fmi2{}), zero crashes, zero hangs",
+        "{model} seed {seed}: {} calls, statuses OK/Warning/Discard/Error = {:?}, slowest call {:?} (fmi2{}), zero crashes, zero hangs",
         s.calls, s.status, s.slowest, s.slowest_call
     );
 }

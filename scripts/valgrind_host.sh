@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Issue 7 point 3: valgrind memcheck of the C host's full lifecycle (tests/c_host/host.c:
-# instantiate with a wrong and a right GUID, set/get, steps, get/set/serialize/deserialize/free of
-# FMU states, terminate, Reset, free). Fails on any memory error or definite/indirect leak.
+# Valgrind memcheck of the C host's full lifecycle (tests/c_host/host.c) for FullCar, Seat and
+# Tire: instantiate with a wrong and a right GUID, set/get, steps, get/set/serialize/deserialize/free
+# of FMU states, a corrupted state refused, terminate, Reset, an instance freed from the Error
+# state, free. Fails on any memory error or definite/indirect leak.
 # Needs: cargo build --release (libfullcar.so), fmpy's fmi2 headers in .venv (scripts/setup_python.sh)
 # or FMI2_HEADERS, valgrind.
 set -euo pipefail
@@ -14,9 +15,10 @@ OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 cc -std=c99 -g -O0 -Wall -Wextra -Werror -Wno-unused-parameter -I "$HDR" -I include \
     tests/c_host/host.c -o "$OUT/host" "$LIB" -Wl,-rpath,"$PWD/target/release" -lm
-GUID=$(grep -o 'guid="[^"]*"' modelDescription/FullCar/modelDescription.xml | head -1 | cut -d'"' -f2)
+guid() { grep -o 'guid="[^"]*"' "modelDescription/$1/modelDescription.xml" | head -1 | cut -d'"' -f2; }
+GUIDS="$(guid FullCar) $(guid Seat) $(guid Tire)"
 valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect \
     --errors-for-leak-kinds=definite,indirect --error-exitcode=1 --track-origins=yes \
-    "$OUT/host" "$GUID" 2>&1 | tee "$OUT/vg.log" | grep -E "lifecycle OK|ERROR SUMMARY|definitely|indirectly|in use at exit|total heap"
+    "$OUT/host" $GUIDS 2>&1 | tee "$OUT/vg.log" | grep -E "lifecycle OK|ERROR SUMMARY|definitely|indirectly|in use at exit|total heap"
 grep -q "ERROR SUMMARY: 0 errors" "$OUT/vg.log"
 echo "valgrind: C host lifecycle clean"

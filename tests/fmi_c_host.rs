@@ -58,6 +58,8 @@ fn c_host_runs_a_full_lifecycle() {
     );
     let run = Command::new(&out)
         .arg(fullcar::fmi2::FULLCAR_INFO.guid())
+        .arg(fullcar::fmi2::companion_tables::SEAT_INFO.guid())
+        .arg(fullcar::fmi2::companion_tables::TIRE_INFO.guid())
         .output()
         .expect("run host");
     let stdout = String::from_utf8_lossy(&run.stdout);

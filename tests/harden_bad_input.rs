@@ -6,6 +6,7 @@
 mod fmi_support;
 use fmi_support::raw::{api, Api, Env, St};
 use fmi_support::*;
+use fullcar::num::Num;
 use std::ffi::{c_int, CString};
 use std::ptr::{null, null_mut};
 
@@ -432,7 +433,9 @@ fn stepping_rows() -> Vec<Bad> {
         bad!("step of inf", ERROR, ["communicationStepSize = inf"], |c| {
             (c.api.do_step)(c.c, c.t, f64::INFINITY, 1)
         }),
-        bad!("step of 1e300 s", ERROR, ["2^53"], |c| (c.api.do_step)(
+        bad!("step of 1e300 s", ERROR, ["1e7", "internal steps"], |c| (c
+            .api
+            .do_step)(
             c.c, c.t, 1e300, 1
         )),
         bad!(
@@ -636,7 +639,7 @@ fn stepping_rows() -> Vec<Bad> {
         bad!(
             "DeSerializeFMUstate with solver.step = 2^-32 x 0.001 inside",
             ERROR,
-            ["solver.step", ">= 0.000001"],
+            ["solver.step", "[1e-6, 1]"],
             |c| c.deserialize_patched("solver.step", |h| h * 2f64.powi(-32))
         ),
         // Logging.
@@ -805,13 +808,23 @@ fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
             (f64::INFINITY, false),
             (f64::NEG_INFINITY, false),
         ];
-        let (zero_ok, negative_ok) = (!POSITIVE.contains(&name), ANY_FINITE.contains(&name));
-        cases.extend([
-            (0.0, zero_ok),
-            (-1.0, negative_ok),
-            (-1e-300, negative_ok),
-            (-1e300, negative_ok),
-        ]);
+        // The table's inclusive bounds decide (the physical ranges): the classification above
+        // must agree with them, and every bound is probed from both sides.
+        let var = fullcar::fmi2::FULLCAR_INFO.variable(name).unwrap();
+        let (lo, hi) = (var.min, var.max);
+        let class_ok = match lo {
+            Some(l) if POSITIVE.contains(&name) => l > 0.0,
+            Some(l) if NON_NEGATIVE.contains(&name) => l == 0.0,
+            Some(l) => l < 0.0,
+            None => ANY_FINITE.contains(&name),
+        };
+        assert!(class_ok, "{name}: min {lo:?} disagrees with its class");
+        let inside = |v: f64| lo.is_none_or(|l| v >= l) && hi.is_none_or(|h| v <= h);
+        let mut probes = vec![0.0, -1.0, -1e-300, -1e300, 1e300, 1e150];
+        for b in [lo, hi].into_iter().flatten() {
+            probes.extend([b, b * (1.0 + 1e-9) + 1e-300, b * (1.0 - 1e-9) - 1e-300]);
+        }
+        cases.extend(probes.into_iter().map(|v| (v, inside(v))));
         for (v, accept) in cases {
             rows += 1;
             let before = car.env.count();
@@ -825,7 +838,7 @@ fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
                 status == ERROR
                     && now.to_bits() == start.to_bits()
                     && log.iter().any(|m| {
-                        m.starts_with("3|") && m.contains(name) && m.contains(&format!("{v}"))
+                        m.starts_with("3|") && m.contains(name) && m.contains(&Num(v).to_string())
                     })
             };
             if !ok {
@@ -893,8 +906,8 @@ fn internal_steps_below_a_microsecond_are_refused() {
             assert!(
                 log.iter().any(|m| m.starts_with("3|")
                     && m.contains("solver.step")
-                    && m.contains(&format!("{h}"))
-                    && m.contains(">= 0.000001")),
+                    && m.contains(&Num(h).to_string())
+                    && m.contains("[1e-6, 1]")),
                 "{log:?}"
             );
             assert_eq!(car.real("solver.step"), 0.001);
@@ -1117,7 +1130,7 @@ fn a_step_that_diverges_is_reported_and_recoverable() {
     let s = unsafe { (api.do_step)(car.c, car.t, H, 1) };
     let log = car.env.since(before);
     assert!(
-        s == ERROR && log.iter().any(|m| m.contains("no longer finite")),
+        s == ERROR && log.iter().any(|m| m.contains("is not finite")),
         "{s} {log:?}"
     );
     // SAFETY: a live instance.
@@ -1149,4 +1162,169 @@ fn every_iso_8608_class_initializes_and_steps() {
             "class {class}"
         );
     }
+}
+
+/// The bad-call table for every model (FullCar, Seat, Tire; a new model is one more entry of
+/// `cases::MODELS`): each bad call returns fmi2Error with a message naming what was wrong, and
+/// leaves the instance as it was: the next valid step equals, bit for bit, that of a twin that
+/// never saw it.
+#[test]
+fn every_model_refuses_bad_calls_and_stays_as_it_was() {
+    use fmi_support::cases::{outputs_of, Unit, MODELS};
+    type Row = (
+        &'static str,
+        &'static [&'static str],
+        fn(&mut Unit) -> c_int,
+    );
+    let rows: &[Row] = &[
+        ("step of 0", &["communicationStepSize = 0"], |u| u.step(0.0)),
+        ("step of NaN", &["communicationStepSize = NaN"], |u| {
+            u.step(f64::NAN)
+        }),
+        ("step of -1", &["communicationStepSize = -1"], |u| {
+            u.step(-1.0)
+        }),
+        ("step of 1e300 s", &["1e7", "fmi2DoStep"], |u| u.step(1e300)),
+        (
+            "communication point ahead",
+            &["currentCommunicationPoint", "differs"],
+            |u| {
+                let t = u.t;
+                u.t = t + 0.5;
+                let s = u.step(0.01);
+                u.t = t;
+                s
+            },
+        ),
+        ("GetReal unknown vr", &["fmi2GetReal", "12345"], |u| {
+            // SAFETY: one vr, one slot.
+            unsafe { (u.api.get_real)(u.c, &12345, 1, &mut 0.0) }
+        }),
+        ("SetReal vr NULL", &["fmi2SetReal", "vr", "NULL"], |u| {
+            // SAFETY: NULL is refused before use.
+            unsafe { (u.api.set_real)(u.c, null(), 1, &1.0) }
+        }),
+        ("SetReal NaN input", &["NaN"], |u| {
+            let input = u
+                .info
+                .variables
+                .iter()
+                .find(|v| v.causality == fullcar::fmi2::schema::Causality::Input)
+                .unwrap();
+            u.set(input.name, f64::NAN)
+        }),
+        (
+            "SetReal fixed parameter after init",
+            &["fixed parameter"],
+            |u| {
+                let p = u.info.variables[0].name;
+                u.set(p, 1.0)
+            },
+        ),
+        ("SetInteger unknown vr", &["fmi2SetInteger", "999"], |u| {
+            u.set_int_vr(999, 1)
+        }),
+        ("SetFMUstate(NULL)", &["fmi2SetFMUstate", "NULL"], |u| {
+            u.set_state(null_mut())
+        }),
+        (
+            "FreeFMUstate(foreign)",
+            &["fmi2FreeFMUstate", "not a state"],
+            |u| {
+                // SAFETY: the FMU checks the magic word before use.
+                unsafe { (u.api.free_state)(u.c, &mut foreign()) }
+            },
+        ),
+        (
+            "DeSerializeFMUstate garbage",
+            &["fmi2DeSerializeFMUstate", "rejected"],
+            |u| u.deserialize(&[7u8; 64]).err().unwrap_or(OK),
+        ),
+        ("DeSerializeFMUstate truncated", &["rejected"], |u| {
+            let b = u.blob();
+            u.deserialize(&b[..b.len() - 8]).err().unwrap_or(OK)
+        }),
+        (
+            "DeSerializeFMUstate with state code 8",
+            &["state code 8"],
+            |u| {
+                let mut b = u.blob();
+                fmi_support::cases::set_word(&mut b, 0, 8.0);
+                u.deserialize(&b).err().unwrap_or(OK)
+            },
+        ),
+        ("DeSerializeFMUstate with a time NaN", &["rejected"], |u| {
+            let mut b = u.blob();
+            fmi_support::cases::set_word(&mut b, 1, f64::NAN);
+            u.deserialize(&b).err().unwrap_or(OK)
+        }),
+        (
+            "DeSerializeFMUstate with the model time bit-flipped",
+            &["rejected"],
+            |u| {
+                let mut b = u.blob();
+                let k = fmi_support::cases::model_word(u.info);
+                fmi_support::cases::flip(&mut b, k, 1 << 62);
+                u.deserialize(&b).err().unwrap_or(OK)
+            },
+        ),
+        (
+            "SetupExperiment while stepping",
+            &["fmi2SetupExperiment", "StepComplete"],
+            |u| {
+                // SAFETY: a live instance.
+                unsafe { (u.api.setup_experiment)(u.c, 0, 0.0, 0.0, 0, 0.0) }
+            },
+        ),
+        ("CancelStep", &["fmi2CancelStep"], |u| {
+            // SAFETY: a live instance.
+            unsafe { (u.api.cancel_step)(u.c) }
+        }),
+    ];
+    let mut failures = Vec::new();
+    let mut n = 0;
+    for model in MODELS {
+        let (mut good, mut bad) = (Unit::new(model), Unit::new(model));
+        good.init(0.0).unwrap();
+        bad.init(0.0).unwrap();
+        let outs = outputs_of(model);
+        for (what, names, call) in rows {
+            // The Tire is algebraic (no internal steps): any finite step is one evaluation.
+            if model.model_name == "Tire" && what.starts_with("step of 1e300") {
+                continue;
+            }
+            n += 1;
+            if let Err(e) = bad.expect(what, ERROR, names, call) {
+                failures.push(format!("{}: {e}", model.model_name));
+            }
+            assert_eq!(good.step(H), OK);
+            assert_eq!(
+                bad.step(H),
+                OK,
+                "{} after {what}: {:?}",
+                model.model_name,
+                bad.env.since(0)
+            );
+            let bits = |u: &Unit| {
+                u.outputs()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.to_bits())
+                    .collect::<Vec<_>>()
+            };
+            if bits(&good) != bits(&bad) {
+                failures.push(format!(
+                    "{} {what}: the next step differs ({} outputs)",
+                    model.model_name,
+                    outs.len()
+                ));
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {n} rows failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }

@@ -38,3 +38,59 @@ fn eight_threads_are_bit_identical_to_sequential_runs() {
         );
     }
 }
+
+/// The same for every companion model (and any further one in `cases::MODELS`): eight instances
+/// with distinct parameters on eight threads, bit-identical to the sequential runs.
+#[test]
+fn every_model_is_bit_identical_on_eight_threads() {
+    use fmi_support::cases::{Unit, MODELS};
+    use fullcar::fmi2::schema::{Causality, VarType};
+    for info in MODELS {
+        let info: &'static fullcar::fmi2::schema::ModelInfo = info;
+        // The first Real parameter varies per instance; the first Real input is driven by a sine.
+        let param = info
+            .variables
+            .iter()
+            .find(|v| v.ty == VarType::Real && v.causality == Causality::Parameter)
+            .unwrap();
+        let input = info
+            .variables
+            .iter()
+            .find(|v| v.ty == VarType::Real && v.causality == Causality::Input)
+            .unwrap();
+        let one = move |k: i32| -> Vec<u64> {
+            let mut u = Unit::new(info);
+            let fullcar::fmi2::schema::Start::Real(p0) = param.start else {
+                unreachable!()
+            };
+            assert_eq!(u.set(param.name, p0 * (1.0 + 0.01 * f64::from(k))), OK);
+            u.init(0.0).unwrap();
+            let mut bits = Vec::new();
+            for n in 0..STEPS {
+                let fullcar::fmi2::schema::Start::Real(x0) = input.start else {
+                    unreachable!()
+                };
+                let x = x0 + 0.01 * (7.0 * n as f64 * H + f64::from(k)).sin();
+                assert_eq!(u.set(input.name, x), OK);
+                assert_eq!(u.step(H), OK, "{:?}", u.env.since(0));
+                bits.extend(u.outputs().unwrap().into_iter().map(f64::to_bits));
+            }
+            bits
+        };
+        let sequential: Vec<Vec<u64>> = (0..8).map(one).collect();
+        assert!(
+            sequential.windows(2).all(|w| w[0] != w[1]),
+            "{}",
+            info.model_name
+        );
+        let concurrent: Vec<Vec<u64>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..8).map(|k| s.spawn(move || one(k))).collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        assert!(
+            sequential == concurrent,
+            "{} differs on its threads",
+            info.model_name
+        );
+    }
+}

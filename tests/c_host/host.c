@@ -1,6 +1,8 @@
 /* A minimal FMI 2.0 Co-Simulation host in C: compiled against the standard fmi2Functions.h (fmpy's
  * copy) plus the FMU's own header, linked with libfullcar.so, and run through a full lifecycle.
- * Usage: host GUID. Exit status 0 when every call behaved as the standard says. */
+ * Usage: host GUID [SEAT_GUID TIRE_GUID]. Exit status 0 when every call behaved as the standard
+ * says. With the companions' GUIDs their lifecycles run too (each: steps, states, a corrupted
+ * state refused, an instance freed from the Error state), so valgrind sees every model. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -29,8 +31,50 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
 
 #define CHECK(cond) do { if (!(cond)) { fprintf(stderr, "FAILED line %d: %s\n", __LINE__, #cond); return 1; } } while (0)
 
+/* Serialized state with its FMI state code (the first f64 after the 24-byte header) set to 8
+ * (StepInProgress, never entered): must be refused, and nothing may leak. */
+static int corrupt_state_code_refused(fmi2Component c, fmi2FMUstate s) {
+    size_t n = 0;
+    CHECK(fmi2SerializedFMUstateSize(c, s, &n) == fmi2OK && n > 32);
+    fmi2Byte *bytes = malloc(n);
+    CHECK(fmi2SerializeFMUstate(c, s, bytes, n) == fmi2OK);
+    double code = 8.0;
+    memcpy(bytes + 24, &code, sizeof code);
+    fmi2FMUstate bad = NULL;
+    CHECK(fmi2DeSerializeFMUstate(c, bytes, n, &bad) == fmi2Error && bad == NULL);
+    free(bytes);
+    return 0;
+}
+
+/* A companion (Seat or Tire: input 10 = base.z / hub.z, output 20 = base.f_z / hub.f_z). */
+static int companion(const char *guid, fmi2CallbackFunctions *cb) {
+    fmi2Component c = fmi2Instantiate("companion", fmi2CoSimulation, guid, NULL, cb, fmi2False, fmi2False);
+    CHECK(c != NULL);
+    const fmi2ValueReference in = 10, out = 20;
+    CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
+    CHECK(fmi2EnterInitializationMode(c) == fmi2OK);
+    CHECK(fmi2ExitInitializationMode(c) == fmi2OK);
+    double t = 0, h = 0.01;
+    fmi2FMUstate s = NULL;
+    for (int k = 0; k < 50; k++) {
+        fmi2Real z = 0.01 * sin(7.0 * t);
+        CHECK(fmi2SetReal(c, &in, 1, &z) == fmi2OK);
+        if (k == 25) CHECK(fmi2GetFMUstate(c, &s) == fmi2OK);
+        CHECK(fmi2DoStep(c, t, h, fmi2True) == fmi2OK);
+        t += h;
+        fmi2Real f;
+        CHECK(fmi2GetReal(c, &out, 1, &f) == fmi2OK && isfinite(f));
+    }
+    CHECK(fmi2SetFMUstate(c, s) == fmi2OK);
+    CHECK(corrupt_state_code_refused(c, s) == 0);
+    CHECK(fmi2FreeFMUstate(c, &s) == fmi2OK && s == NULL);
+    CHECK(fmi2Terminate(c) == fmi2OK);
+    fmi2FreeInstance(c);
+    return 0;
+}
+
 int main(int argc, char **argv) {
-    CHECK(argc == 2);
+    CHECK(argc == 2 || argc == 4);
     const char *guid = argv[1];
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, &errors_logged};
     CHECK(strcmp(fmi2GetVersion(), "2.0") == 0);
@@ -86,6 +130,7 @@ int main(int argc, char **argv) {
     fmi2FMUstate s2 = NULL;
     CHECK(fmi2DeSerializeFMUstate(c, bytes, n, &s2) == fmi2OK);
     free(bytes);
+    CHECK(corrupt_state_code_refused(c, s) == 0);
     CHECK(fmi2FreeFMUstate(c, &s) == fmi2OK && s == NULL);
     CHECK(fmi2FreeFMUstate(c, &s2) == fmi2OK && s2 == NULL);
 
@@ -95,6 +140,25 @@ int main(int argc, char **argv) {
     CHECK(fmi2Terminate(c) == fmi2OK);
     CHECK(fmi2Reset(c) == fmi2OK);
     fmi2FreeInstance(c);
+
+    /* An instance in the Error state (a step whose motion is not finite) is freed all the same. */
+    c = fmi2Instantiate("err", fmi2CoSimulation, guid, NULL, &cb, fmi2False, fmi2False);
+    CHECK(c != NULL);
+    CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
+    CHECK(fmi2EnterInitializationMode(c) == fmi2OK);
+    CHECK(fmi2ExitInitializationMode(c) == fmi2OK);
+    const fmi2ValueReference speed = 60;
+    fmi2Real fast = 1e300;
+    CHECK(fmi2SetReal(c, &speed, 1, &fast) == fmi2OK);
+    CHECK(fmi2DoStep(c, 0.0, h, fmi2True) == fmi2Error);
+    CHECK(fmi2DoStep(c, 0.0, h, fmi2True) == fmi2Error); /* Error state */
+    fmi2FreeInstance(c);
+    int expected = 6;
+    if (argc == 4) {
+        CHECK(companion(argv[2], &cb) == 0);
+        CHECK(companion(argv[3], &cb) == 0);
+        expected += 2;
+    }
     printf("C host: full lifecycle OK (%d errors logged as expected)\n", errors_logged);
-    return errors_logged == 3 ? 0 : 1;
+    return errors_logged == expected ? 0 : 1;
 }

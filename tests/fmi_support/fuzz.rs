@@ -10,7 +10,7 @@
 #![allow(dead_code)]
 
 use super::raw::{api, Api, Env, St};
-use super::{outputs, Comp, Fmi, Vr};
+use super::{Comp, Vr};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::ffi::{c_char, c_int, CString};
@@ -125,8 +125,17 @@ impl Driver {
     /// `extremes` adds finite but absurd values (1e300, 1e-300, random bit patterns): accepted by
     /// design, they can make fmi2ExitInitializationMode take tens of seconds.
     pub fn new(seed: u64, hang: Duration, extremes: bool) -> Self {
+        Self::for_model(&fullcar::fmi2::FULLCAR_INFO, seed, hang, extremes)
+    }
+
+    /// The driver on model `info` (any of `cases::MODELS`).
+    pub fn for_model(
+        info: &'static fullcar::fmi2::schema::ModelInfo,
+        seed: u64,
+        hang: Duration,
+        extremes: bool,
+    ) -> Self {
         use fullcar::fmi2::schema::{Start, VarType};
-        let info = &fullcar::fmi2::FULLCAR_INFO;
         let mut reals: Vec<Vr> = Vec::new();
         let mut defaults = Vec::new();
         let mut ints: Vec<Vr> = Vec::new();
@@ -174,8 +183,8 @@ impl Driver {
             rng: ChaCha8Rng::seed_from_u64(seed),
             insts: Vec::new(),
             blobs: Vec::new(),
-            guid: CString::new(Fmi::guid()).unwrap(),
-            outs: outputs(),
+            guid: CString::new(info.guid()).unwrap(),
+            outs: super::cases::outputs_of(info),
             reals,
             ints,
             defaults,
@@ -287,7 +296,11 @@ impl Driver {
                 1 => self.rng.random_range(0..300),
                 _ => {
                     let pool = if real { &self.reals } else { &self.ints };
-                    pool[self.rng.random_range(0..pool.len())]
+                    if pool.is_empty() {
+                        self.rng.random_range(0..30)
+                    } else {
+                        pool[self.rng.random_range(0..pool.len())]
+                    }
                 }
             })
             .collect()
@@ -477,10 +490,29 @@ impl Driver {
                     } else {
                         self.blobs[self.rng.random_range(0..self.blobs.len())].clone()
                     };
-                    match self.rng.random_range(0..6) {
+                    match self.rng.random_range(0..8) {
                         0 if !b.is_empty() => {
                             let k = self.rng.random_range(0..b.len());
                             b[k] ^= 1 << self.rng.random_range(0..8);
+                        }
+                        // One field (an aligned f64 word) replaced by a special or random value.
+                        4 | 5 if b.len() >= 32 => {
+                            let k = self.rng.random_range(0..(b.len() - 24) / 8);
+                            let x =
+                                f64::from_le_bytes(b[24 + 8 * k..32 + 8 * k].try_into().unwrap());
+                            let v = [
+                                f64::NAN,
+                                f64::INFINITY,
+                                -x,
+                                2.0 * x,
+                                x * 1e40,
+                                1e300,
+                                0.0,
+                                x + 1.0,
+                                8.0,
+                                f64::from_bits(self.rng.random()),
+                            ][self.rng.random_range(0..10)];
+                            b[24 + 8 * k..32 + 8 * k].copy_from_slice(&v.to_le_bytes());
                         }
                         1 if b.len() > 24 => {
                             let k = self.rng.random_range(24..b.len());
@@ -551,10 +583,9 @@ impl Driver {
                         self.stats.steps_ok += 1;
                         let mut y = vec![0.0; self.outs.len()];
                         let r = (api.get_real)(c, self.outs.as_ptr(), y.len(), y.as_mut_ptr());
-                        // The motion outputs (comfort ratios such as the crest factor are 0/0
-                        // before any vibration).
+                        // Every output, the cumulative comfort metrics included.
                         assert!(
-                            r == 0 && y[..29].iter().all(|v| v.is_finite()),
+                            r == 0 && y.iter().all(|v| v.is_finite()),
                             "call {}: outputs after an fmi2OK step: {r} {y:?}",
                             self.stats.calls
                         );

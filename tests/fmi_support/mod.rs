@@ -6,6 +6,7 @@ use std::ffi::{c_char, c_int, c_uint, c_void, CStr, CString};
 use std::path::PathBuf;
 use std::sync::Mutex;
 
+pub mod cases;
 pub mod fuzz;
 pub mod raw;
 
