@@ -18,12 +18,14 @@
 
 mod coupling;
 mod drive;
+mod limits;
 mod outputs;
 mod snapshot;
 mod stats;
 
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
 pub use drive::{SpeedAxis, SpeedProfile};
+pub use limits::MAX_STEPS_PER_CALL;
 pub use outputs::Outputs;
 pub use stats::{Comparison, Running, Signal};
 
@@ -145,10 +147,12 @@ impl Simulator {
     /// design: 8×8 matrices with the elements removed, forces as extra load terms).
     pub fn new_coupled(cfg: SimConfig, coupling: Coupling) -> Result<Self, SimError> {
         cfg.vehicle.validate().map_err(err)?;
-        if !(cfg.exposure_duration.is_finite() && cfg.exposure_duration > 0.0) {
+        let exposure = crate::model::params::EXPOSURE_DURATION;
+        if !exposure.contains(cfg.exposure_duration) {
             return Err(SimError(format!(
-                "exposure.duration = {} is invalid: must be finite and > 0 s",
-                cfg.exposure_duration
+                "exposure.duration = {} s is invalid: must be {} s",
+                crate::num::Num(cfg.exposure_duration),
+                exposure.describe()
             )));
         }
         let mats = Matrices::assemble(&cfg.vehicle);
