@@ -96,7 +96,7 @@ fn bad_values_are_rejected_and_leave_the_instance_unchanged() {
         ("seat.k", 0.0),
         ("body.m", f64::NAN),
         ("solver.step", 0.0),
-        ("speed", -3.0),
+        ("speed", -300.0),
     ] {
         assert_eq!(i.set_real(&[vr(name)], &[v]), ERROR, "{name} = {v}");
         let e = i.last_error();

@@ -223,8 +223,8 @@ fn stepping_rows() -> Vec<Bad> {
             "speed",
             f64::NEG_INFINITY
         )),
-        bad!("speed = -1", ERROR, ["speed", "-1"], |c| set1(
-            c, "speed", -1.0
+        bad!("speed = -300", ERROR, ["speed", "-300"], |c| set1(
+            c, "speed", -300.0
         )),
         bad!("road.z_fr = NaN", ERROR, ["road.z_fr", "NaN"], |c| set1(
             c,
@@ -1099,19 +1099,19 @@ fn bad_experiment_setup_is_refused_and_a_good_one_still_works() {
     }
 }
 
-/// A step whose motion stops being finite (here: a speed far beyond any road vehicle's, which
-/// takes the built-in road outside its sampled range) is an fmi2Error with the reason, never NaN
-/// outputs with fmi2OK; the instance is then in the Error state until fmi2Reset or a saved state.
+/// A step whose motion stops being finite (here: a road input so high that the tire forces
+/// overflow) is an fmi2Error with the reason, never NaN outputs with fmi2OK; the instance is then
+/// in the Error state until fmi2Reset or a saved state.
 #[test]
 fn a_step_that_diverges_is_reported_and_recoverable() {
     let api = api();
-    let mut car = Car::new(api, "diverge", &[]);
+    let mut car = Car::new(api, "diverge", &[("road.source", 0)]);
     car.init();
     car.step();
     let saved = car.state();
     // SAFETY: a live instance.
-    let s = unsafe { set1(&car, "speed", 1e300) };
-    assert_eq!(s, OK, "finite and >= 0: accepted when set");
+    let s = unsafe { set1(&car, "road.z_fr", 1e307) };
+    assert_eq!(s, OK, "finite: accepted when set");
     let before = car.env.count();
     // SAFETY: a live instance.
     let s = unsafe { (api.do_step)(car.c, car.t, H, 1) };
@@ -1129,7 +1129,7 @@ fn a_step_that_diverges_is_reported_and_recoverable() {
     // SAFETY: a state of this instance; setting it is allowed in the Error state.
     assert_eq!(unsafe { (api.set_state)(car.c, saved) }, OK);
     car.free(saved);
-    let mut fresh = Car::new(api, "fresh", &[]);
+    let mut fresh = Car::new(api, "fresh", &[("road.source", 0)]);
     fresh.init();
     fresh.step();
     assert_eq!(car.step(), fresh.step(), "recovered from the saved state");

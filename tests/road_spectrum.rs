@@ -3,7 +3,7 @@
 //! starting at negative x) so the interpolation is part of what is checked.
 
 use fullcar::road::psd::{welch, Spectra};
-use fullcar::road::{Road, RoadClass, RoadSpec};
+use fullcar::road::{CoherenceModel, Road, RoadClass, RoadSpec};
 
 const LENGTH: f64 = 10_000.0;
 const DX: f64 = 0.04;
@@ -113,4 +113,84 @@ fn variance_is_integral_of_gd() {
             "{name} track: variance {var:.4e} m^2, integral of Gd {expected:.4e} m^2"
         );
     }
+}
+
+/// Measured magnitude coherence |Gxy| / sqrt(Gxx Gyy) per octave, and the Gd-weighted model value
+/// `model(n)` over the octave's lines.
+fn octave_coherence(spec: &RoadSpec, model: impl Fn(f64) -> f64) -> Vec<(f64, f64, f64)> {
+    let s = estimate(spec);
+    octaves(spec)
+        .into_iter()
+        .map(|(a, b)| {
+            let gxy: rustfft::num_complex::Complex<f64> = s.band(a, b).map(|k| s.gxy[k]).sum();
+            let gxx: f64 = s.band(a, b).map(|k| s.gxx[k]).sum();
+            let gyy: f64 = s.band(a, b).map(|k| s.gyy[k]).sum();
+            let weight: f64 = s.band(a, b).map(|k| spec.psd(s.n[k])).sum();
+            let want: f64 = s
+                .band(a, b)
+                .map(|k| model(s.n[k]) * spec.psd(s.n[k]))
+                .sum::<f64>()
+                / weight;
+            (a, gxy.norm() / (gxx * gyy).sqrt(), want)
+        })
+        .collect()
+}
+
+/// `road.coherence_model = 1`: gamma of eq. 2 read as the squared coherence, so the measured
+/// magnitude coherence is sqrt(gamma) (within 0.1 per octave) and not gamma: around the cut-off
+/// nl = 0.2 cycles/m the two readings differ by more than 0.2, which the estimate resolves.
+#[test]
+fn squared_coherence_model_gives_sqrt_gamma() {
+    let spec = RoadSpec {
+        coherence_model: CoherenceModel::Squared,
+        ..RoadSpec::iso8608(RoadClass::E, 7)
+    };
+    let mut separated = 0;
+    for (a, coh, want) in octave_coherence(&spec, |n| spec.coherence(n).sqrt()) {
+        let ordinary = octave_coherence_point(&spec, a);
+        println!("{a:.4}: coherence {coh:.3}, sqrt(gamma) {want:.3}, gamma {ordinary:.3}");
+        assert!(
+            (coh - want).abs() <= 0.1,
+            "octave from {a:.4}: {coh:.3} vs {want:.3}"
+        );
+        if want - ordinary > 0.2 {
+            separated += 1;
+            assert!(
+                (coh - ordinary).abs() > 0.1,
+                "octave from {a:.4}: reads as gamma"
+            );
+        }
+    }
+    assert!(
+        separated >= 2,
+        "the two models must differ somewhere in the band"
+    );
+    // Per line the right track keeps Gd: a^2 + b^2 = 1 for both models.
+    for model in [CoherenceModel::Ordinary, CoherenceModel::Squared] {
+        let spec = RoadSpec {
+            coherence_model: model,
+            ..RoadSpec::iso8608(RoadClass::E, 7)
+        };
+        for n in [0.011, 0.1, 0.2, 1.0, 2.83] {
+            let (a, b) = spec.track_mixing(n);
+            assert!((a * a + b * b - 1.0).abs() < 1e-12);
+        }
+    }
+}
+
+/// gamma at the geometric centre of the octave starting at `a` (for the printout and the check
+/// that the two models are apart there).
+fn octave_coherence_point(spec: &RoadSpec, a: f64) -> f64 {
+    let r = (spec.n_max / spec.n_min).powf(1.0 / 8.0);
+    spec.coherence(a * r.sqrt())
+}
+
+#[test]
+fn coherence_model_codes_round_trip_and_bad_codes_name_the_variable() {
+    for m in [CoherenceModel::Ordinary, CoherenceModel::Squared] {
+        assert_eq!(CoherenceModel::from_code(m.code()), Ok(m));
+    }
+    assert_eq!(CoherenceModel::default(), CoherenceModel::Ordinary);
+    let e = CoherenceModel::from_code(2).unwrap_err().to_string();
+    assert!(e.contains("road.coherence_model = 2"), "{e}");
 }

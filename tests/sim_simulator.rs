@@ -134,7 +134,7 @@ fn advance_refuses_going_back_in_time_and_keeps_state() {
     let before = state_bits(&s);
     assert!(s.advance(0.5).is_err());
     assert!(s.advance(f64::NAN).is_err());
-    assert!(s.set_speed(-1.0).is_err());
+    assert!(s.set_speed(-300.0).is_err() && s.set_speed(f64::NAN).is_err());
     assert!(s
         .set_road_inputs([f64::NAN, 0.0, 0.0, 0.0], [0.0; 4])
         .is_err());
@@ -245,14 +245,22 @@ fn live_comfort_equals_offline_evaluation() {
     let _ = SeatComfort::new(1000.0).unwrap();
 }
 
+/// At the paper's h = 0.08825 s the meter still samples the seat at >= 1 kHz (89 samples per
+/// step, from the solver's between-step interpolant), and the step is flagged as too coarse.
 #[test]
-fn coarse_paper_step_runs_without_comfort() {
+fn coarse_paper_step_keeps_a_1_khz_meter_and_warns() {
     let s = Simulator::new(SimConfig {
         step: 0.08825,
         ..SimConfig::default()
     })
     .unwrap();
-    assert!(s.comfort().is_none());
+    let m = s.seat_meter().unwrap();
+    assert_eq!(m.substeps(), 89);
+    assert!(m.comfort().meter().dt() <= 1e-3);
+    let w = s.step_warning().unwrap();
+    assert!(w.contains("solver.step = 0.08825"), "{w}");
+    let fine = Simulator::new(SimConfig::default()).unwrap();
+    assert!(fine.step_warning().is_none());
     assert!(Simulator::new(SimConfig {
         step: 0.08825,
         solver: SolverKind::CentralDifference,

@@ -11,8 +11,8 @@ pub struct Drive {
     /// ISO 8608 road class A-H.
     #[arg(long, default_value = "E")]
     pub road: String,
-    /// Vehicle speed (m/s).
-    #[arg(long, default_value_t = 10.0)]
+    /// Vehicle speed (m/s); 0 is a standing car, negative drives backwards along the road.
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
     pub speed: f64,
     /// Internal step h (s). The paper used 0.08825 s.
     #[arg(long, default_value_t = 1e-3)]

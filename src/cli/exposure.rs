@@ -142,13 +142,13 @@ fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, Str
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
     sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
+    if let Some(w) = sim.step_warning().filter(|_| spec.seed == a.drive.seed) {
+        eprintln!("warning: {w}");
+    }
     sim.advance(a.duration).map_err(|e| e.to_string())?;
-    let comfort = sim.comfort().ok_or_else(|| {
-        format!(
-            "--step {}: too coarse for the ISO 2631-1 Wk filter (the sample rate must exceed 200 Hz)",
-            a.drive.step
-        )
-    })?;
+    let comfort = sim
+        .comfort()
+        .ok_or("the built-in seat has a comfort meter")?;
     let list: Vec<_> = periods
         .iter()
         .enumerate()

@@ -75,6 +75,50 @@ pub fn run(a: &Args) -> Result<(), String> {
         periods: "4x1h".into(),
         seeds: 8,
     })?;
+    section(
+        "Left/right coherence: gamma(n) of eq. 2 read as ordinary (default) or squared coherence",
+    );
+    coherence_models(&common(&[]), a.seed)?;
     println!("\nFigures and CSV files are in {}", a.out.display());
     Ok(())
+}
+
+/// aw on the paper's drive (class E, 10 m/s, 600 s, exact state space) for each reading of the
+/// coherence (`road.coherence_model`), a modelling assumption the paper leaves open.
+#[derive(Debug, serde::Serialize)]
+struct CoherenceModels {
+    /// aw (m/s²) with gamma as the ordinary coherence (cross-spectrum gamma Gd; the default).
+    ordinary_aw: f64,
+    /// aw (m/s²) with gamma as the squared coherence (right = sqrt(gamma) left + ...).
+    squared_aw: f64,
+}
+
+fn coherence_models(common: &Common, seed: u64) -> Result<(), String> {
+    use crate::road::{CoherenceModel, RoadClass, RoadSpec};
+    use crate::sim::{RoadSource, SimConfig, Simulator};
+    let aw = |model: CoherenceModel| -> Result<f64, String> {
+        let cfg = SimConfig {
+            vehicle: common.vehicle()?,
+            solver: crate::solver::SolverKind::StateSpace,
+            road: RoadSource::Builtin(RoadSpec {
+                coherence_model: model,
+                ..RoadSpec::iso8608(RoadClass::E, seed)
+            }),
+            ..SimConfig::default()
+        };
+        let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
+        sim.advance(600.0).map_err(|e| e.to_string())?;
+        Ok(sim.comfort().map_or(f64::NAN, |c| c.meter().aw()))
+    };
+    let r = CoherenceModels {
+        ordinary_aw: aw(CoherenceModel::Ordinary)?,
+        squared_aw: aw(CoherenceModel::Squared)?,
+    };
+    common.emit(&serde_json::json!({ "coherence_models": &r }), || {
+        println!(
+            "class E, 10 m/s, 600 s: aw = {:.3} m/s2 (road.coherence_model = 0, ordinary, the \
+             default) vs {:.3} m/s2 (1, squared: tracks more alike, less roll)",
+            r.ordinary_aw, r.squared_aw
+        )
+    })
 }

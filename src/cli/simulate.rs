@@ -124,6 +124,9 @@ pub fn run(a: &Args) -> Result<(), String> {
         match Simulator::new(cfg) {
             Ok(mut sim) => {
                 sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
+                if let Some(w) = sim.step_warning() {
+                    eprintln!("warning: {w}");
+                }
                 sims.push(sim);
                 methods.push(MethodResult {
                     solver: kind.name().to_string(),
@@ -275,6 +278,12 @@ fn print_report(r: &Report) {
             r.step,
             r.cfd_max_step,
             0.5 / r.step
+        );
+    }
+    if r.speed == 0.0 {
+        println!(
+            "speed 0: the car stands in its static equilibrium on the road (no excitation, no \
+             vibration: accelerations and deviations are 0)"
         );
     }
     println!("{} steps per method in {:.3} s", r.steps, r.elapsed_s);

@@ -313,7 +313,7 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 /// `c` a live instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guard(c, Func::ExitInitializationMode, |h| {
+    guard_warn(c, Func::ExitInitializationMode, |h| {
         h.inner.exit_initialization_mode()
     })
 }

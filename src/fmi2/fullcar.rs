@@ -6,7 +6,7 @@ use super::vr;
 use super::FULLCAR_INFO;
 use crate::model::params::param_info;
 use crate::model::{VehicleParams, PARAMETERS};
-use crate::road::{RoadClass, RoadSpec};
+use crate::road::{CoherenceModel, RoadClass, RoadSpec};
 use crate::sim::{Coupling, Outputs, Port, RoadSource, SimConfig, Simulator};
 use crate::snapshot::{Snapshot, SnapshotError};
 use crate::solver::SolverKind;
@@ -63,6 +63,9 @@ pub fn config(values: &Values) -> Result<SimConfig, String> {
             spec.n_min = values.real(vr::ROAD_N_MIN);
             spec.n_max = values.real(vr::ROAD_N_MAX);
             spec.waviness = values.real(vr::ROAD_WAVINESS);
+            spec.coherence_model =
+                CoherenceModel::from_code(i64::from(values.integer(vr::ROAD_COHERENCE_MODEL)))
+                    .map_err(|e| e.to_string())?;
             RoadSource::Builtin(spec)
         }
         s => {
@@ -240,6 +243,10 @@ impl FmuModel for FullCar {
             ));
         }
         Ok(())
+    }
+
+    fn init_warning(&self) -> Option<String> {
+        self.sim.step_warning()
     }
 
     fn advance(&mut self, t_end: f64) -> Result<(), String> {

@@ -50,6 +50,8 @@ pub mod vr {
     pub const TIRE_COUPLING: u32 = 6;
     /// coupling.extrapolation
     pub const COUPLING_EXTRAPOLATION: u32 = 7;
+    /// Integer `road.coherence_model`.
+    pub const ROAD_COHERENCE_MODEL: u32 = 8;
     /// seat_mount.f_z (input).
     pub const SEAT_FORCE: u32 = 70;
     /// wheel_fr.f_z .. wheel_rl.f_z (inputs) start here.
@@ -130,6 +132,7 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     int_param("road.class", vr::ROAD_CLASS, 5, 1, 8, "ISO 8608 road class 1..8 = A..H (5 = E, the paper's road)"),
     real_param("road.Gd_n0", vr::ROAD_GD_N0, 0.0, "m3", P, None, "Displacement PSD Gd(n0) at n0 = 0.1 cycles/m; 0 = the class's geometric mean"),
     int_param("road.seed", vr::ROAD_SEED, 1, 0, 2147483647, "Seed of the built-in road's random phases (same seed, same road)"),
+    int_param("road.coherence_model", vr::ROAD_COHERENCE_MODEL, 0, 0, 1, "How the left/right coherence gamma(n) of paper eq. 2 is read (a modelling assumption): 0 ordinary coherence, cross-spectrum gamma Gd (right = gamma left + sqrt(1 - gamma^2) independent); 1 squared coherence, right = sqrt(gamma) left + sqrt(1 - gamma) independent (tracks more alike, less roll)"),
     real_param("road.coherence_cutoff", vr::ROAD_COHERENCE, 0.2, "1/m", P, None, "Left/right coherence cut-off nl, cycles/m (paper, after Fossati et al.)"),
     real_param("road.n_min", vr::ROAD_N_MIN, 0.011, "1/m", P, None, "Lowest spatial frequency of the built-in road, cycles/m"),
     real_param("road.n_max", vr::ROAD_N_MAX, 2.83, "1/m", P, None, "Highest spatial frequency of the built-in road, cycles/m"),
@@ -145,7 +148,10 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     // Exposure.
     real_param("exposure.duration", vr::EXPOSURE, 14400.0, "s", P, None, "Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h)"),
     // Inputs.
-    real_input("speed", vr::SPEED, 10.0, "m/s", P, "Forward speed; held constant within a communication step"),
+    Variable {
+        max: Some(277.0),
+        ..real_input("speed", vr::SPEED, 10.0, "m/s", Some(-277.0), "Forward speed, |speed| <= 277 m/s; negative drives backwards (x decreases, the rear wheels lead); 0 on the built-in road from the start: a standing car; held constant within a communication step")
+    },
     real_input("road.z_fr", vr::ROAD_Z_FIRST, 0.0, "m", None, "Road height under the front-right wheel (used when road.source = 0)"),
     real_input("road.z_fl", vr::ROAD_Z_FIRST + 1, 0.0, "m", None, "Road height under the front-left wheel (used when road.source = 0)"),
     real_input("road.z_rr", vr::ROAD_Z_FIRST + 2, 0.0, "m", None, "Road height under the rear-right wheel (used when road.source = 0)"),

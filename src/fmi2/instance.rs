@@ -23,7 +23,8 @@ pub trait Component: Send {
     fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String>;
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String>;
     fn enter_initialization_mode(&mut self) -> Result<(), String>;
-    fn exit_initialization_mode(&mut self) -> Result<(), String>;
+    /// `Ok(Some(warning))`: initialized, but the model has a warning about its configuration.
+    fn exit_initialization_mode(&mut self) -> Result<Option<String>, String>;
     fn terminate(&mut self) -> Result<(), String>;
     fn reset(&mut self) -> Result<(), String>;
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
@@ -227,7 +228,7 @@ impl<M: FmuModel> Component for Instance<M> {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<(), String> {
+    fn exit_initialization_mode(&mut self) -> Result<Option<String>, String> {
         let mut m = match self.model.take() {
             Some(m) => m,
             None => {
@@ -249,7 +250,7 @@ impl<M: FmuModel> Component for Instance<M> {
         self.log.debug("logSolver", || {
             format!("initialized at t = {}", self.start_time)
         });
-        Ok(())
+        Ok(self.model.as_ref().and_then(M::init_warning))
     }
 
     fn terminate(&mut self) -> Result<(), String> {

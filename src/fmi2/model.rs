@@ -232,6 +232,12 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         Ok(())
     }
 
+    /// A warning about the configuration, logged with fmi2Warning by fmi2ExitInitializationMode
+    /// (the model runs, but e.g. its step is too coarse for an accurate result).
+    fn init_warning(&self) -> Option<String> {
+        None
+    }
+
     /// Integrates to `t_end`; `Err` if it could not (the instance then enters the Error state).
     fn advance(&mut self, t_end: f64) -> Result<(), String>;
 

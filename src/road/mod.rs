@@ -15,6 +15,10 @@
 //! right_k = gamma_k left_k + sqrt(1 - gamma_k^2) independent_k, with left_k and independent_k of
 //! equal amplitude A_k and independent phases: both tracks keep the PSD Gd (the right one in
 //! expectation) and their coherence is gamma, near 1 for long waves, near 0 for short ones.
+//! That reading is a modelling assumption: [`CoherenceModel::Squared`] (`road.coherence_model = 1`)
+//! reads gamma as the squared coherence instead, right_k = sqrt(gamma_k) left_k +
+//! sqrt(1 - gamma_k) independent_k, so the tracks are more alike (on the paper's case, class E at
+//! 10 m/s, aw drops from about 4.7 to 4.15 m/s²).
 //!
 //! **Streaming.** The profile lives on a grid dx = 1 / (8 n_max) (0.044 m by default) and is a
 //! function of any real x, negative included (rear wheels start behind x = 0). Grid samples are
@@ -49,6 +53,6 @@ mod synth;
 pub use class::{Bound, RoadClass, N0};
 pub use profile::{Road, Track};
 pub use spec::{
-    RoadError, RoadSpec, DEFAULT_COHERENCE_CUTOFF, DEFAULT_N_MAX, DEFAULT_N_MIN, MAX_BAND_RATIO,
-    MAX_N_MAX,
+    CoherenceModel, RoadError, RoadSpec, DEFAULT_COHERENCE_CUTOFF, DEFAULT_N_MAX, DEFAULT_N_MIN,
+    MAX_BAND_RATIO, MAX_N_MAX,
 };

@@ -13,6 +13,43 @@ pub const MAX_BAND_RATIO: f64 = 4096.0;
 /// Largest accepted n_max, cycles/m (1 cm wavelength): it sets the sample spacing.
 pub const MAX_N_MAX: f64 = 100.0;
 
+/// How the paper's left/right coherence gamma(n) (eq. 2) is read; a modelling assumption, since
+/// the paper's eq. 3 admits both (`road.coherence_model`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum CoherenceModel {
+    /// gamma is the ordinary coherence |Gxy| / sqrt(Gxx Gyy): the cross-spectrum is gamma Gd, and
+    /// per line right = gamma left + sqrt(1 − gamma²) independent (code 0, the default).
+    #[default]
+    Ordinary,
+    /// gamma is the squared coherence |Gxy|² / (Gxx Gyy), as several road generators use: the
+    /// cross-spectrum is sqrt(gamma) Gd, and right = sqrt(gamma) left + sqrt(1 − gamma)
+    /// independent. The tracks are more alike, the car rolls less (code 1).
+    Squared,
+}
+
+impl CoherenceModel {
+    /// The FMU/CLI code: 0 ordinary, 1 squared.
+    pub fn code(self) -> i64 {
+        match self {
+            Self::Ordinary => 0,
+            Self::Squared => 1,
+        }
+    }
+
+    /// Inverse of [`Self::code`]; the error names `road.coherence_model` and the allowed codes.
+    pub fn from_code(code: i64) -> Result<Self, RoadError> {
+        match code {
+            0 => Ok(Self::Ordinary),
+            1 => Ok(Self::Squared),
+            _ => Err(RoadError::new(
+                "road.coherence_model",
+                code as f64,
+                "0 (ordinary coherence: cross-spectrum gamma Gd) or 1 (squared coherence: sqrt(gamma) Gd)",
+            )),
+        }
+    }
+}
+
 /// Everything that defines a road: same spec, same profile, bit for bit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RoadSpec {
@@ -28,6 +65,8 @@ pub struct RoadSpec {
     pub coherence_cutoff: f64,
     /// Seed of the ChaCha20 phase streams (`road.seed`).
     pub seed: u64,
+    /// How gamma(n) is read (`road.coherence_model`).
+    pub coherence_model: CoherenceModel,
 }
 
 /// A road spec value outside its allowed range, named by its FMU variable.
@@ -80,6 +119,7 @@ impl RoadSpec {
             n_max: DEFAULT_N_MAX,
             coherence_cutoff: DEFAULT_COHERENCE_CUTOFF,
             seed,
+            coherence_model: CoherenceModel::Ordinary,
         }
     }
 
@@ -153,6 +193,17 @@ impl RoadSpec {
             0.0
         } else {
             nl2 / (nl2 + n * n)
+        }
+    }
+
+    /// Per spectral line at `n`, the weights (a, b) of right = a left + b independent (equal
+    /// amplitudes, independent phases, a² + b² = 1 so the right track keeps Gd): the magnitude
+    /// coherence of the tracks is a, which is gamma (ordinary) or sqrt(gamma) (squared).
+    pub fn track_mixing(&self, n: f64) -> (f64, f64) {
+        let gamma = self.coherence(n);
+        match self.coherence_model {
+            CoherenceModel::Ordinary => (gamma, (1.0 - gamma * gamma).sqrt()),
+            CoherenceModel::Squared => (gamma.sqrt(), (1.0 - gamma).sqrt()),
         }
     }
 

@@ -19,7 +19,9 @@ use super::spec::RoadSpec;
 struct Line {
     bin: usize,
     amp: f64,
+    /// Weight of the left line in the right one ([`RoadSpec::track_mixing`]).
     gamma: f64,
+    /// Weight of the independent line.
     indep: f64,
 }
 
@@ -57,12 +59,12 @@ impl Synth {
                 let n = bin as f64 * dn;
                 let power = spec.band_power(n - 0.5 * dn, n + 0.5 * dn);
                 (power > 0.0).then(|| {
-                    let gamma = spec.coherence(n);
+                    let (gamma, indep) = spec.track_mixing(n);
                     Line {
                         bin,
                         amp: (2.0 * power).sqrt(),
                         gamma,
-                        indep: (1.0 - gamma * gamma).sqrt(),
+                        indep,
                     }
                 })
             })

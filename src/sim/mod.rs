@@ -17,11 +17,15 @@
 //! values and time derivatives set at the last communication point (held when no derivative is set).
 
 mod coupling;
+mod meter;
 mod outputs;
+mod resolution;
 mod snapshot;
 
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
+pub use meter::{meter_substeps, SeatMeter, METER_MAX_PERIOD};
 pub use outputs::Outputs;
+pub use resolution::{resolution_warning, MAX_ROAD_FRACTION, MAX_STEPS_FRACTION};
 
 use crate::comfort::SeatComfort;
 use crate::model::{Dof, Matrices, Modes, Vec4, Vec8, VehicleParams};
@@ -83,6 +87,10 @@ fn err(e: impl fmt::Display) -> SimError {
     SimError(e.to_string())
 }
 
+/// Largest accepted |speed| (m/s): 1000 km/h, far past any road vehicle; beyond it the road rate
+/// and the distance travelled per step lose their meaning.
+pub const MAX_SPEED: f64 = 277.0;
+
 /// Relative tolerance for deciding that a requested time lies on the internal grid.
 const GRID_TOL: f64 = 1e-9;
 
@@ -95,8 +103,10 @@ pub struct Simulator {
     cfd_max_step: f64,
     solver: Solver,
     road: Option<Road>,
-    /// Seat comfort evaluation; `None` when the step is too coarse for the Wk filter (> 5 ms).
-    comfort: Option<SeatComfort>,
+    /// Seat comfort evaluation at its own sample rate (`meter`); `None` with an external seat.
+    comfort: Option<SeatMeter>,
+    /// The kinematics of a standing car (static equilibrium, q' = q'' = 0), see [`Self::at_rest`].
+    rest: crate::solver::Kinematics,
     state: Dynamic,
     /// Seat and/or tires external (issue 6); `None` for the monolithic model.
     coupled: Option<Box<coupling::Coupled>>,
@@ -121,6 +131,8 @@ struct Dynamic {
     ext_z: Vec4,
     ext_zdot: Vec4,
     ext_t: f64,
+    /// External road heights as set (extrapolated to the current grid point, before smoothing).
+    ext_raw: Vec4,
     /// Road under the wheels at the current grid point.
     road: RoadSample,
     /// Wk-weighted seat acceleration at the current grid point.
@@ -184,10 +196,19 @@ impl Simulator {
             RoadSource::External => None,
             RoadSource::Builtin(spec) => Some(Road::new(spec.clone()).map_err(err)?),
         };
-        // Too coarse a step for the Wk filter (the paper's 0.08825 s) runs without comfort metrics.
-        let comfort = SeatComfort::new(1.0 / cfg.step)
-            .ok()
-            .filter(|_| coupling.seat == Port::Builtin);
+        // The meter runs at >= 1 kHz whatever h is (meter.rs); exact sub-steps for the
+        // state-space form driven by the road, the Hermite interpolant otherwise.
+        let comfort = match coupling.seat {
+            Port::Builtin => Some(
+                SeatMeter::new(
+                    &mats,
+                    cfg.step,
+                    cfg.solver == SolverKind::StateSpace && coupling.is_builtin(),
+                )
+                .map_err(SimError)?,
+            ),
+            Port::External => None,
+        };
         let mut sim = Self {
             natural_frequencies: modes.natural_frequencies_hz,
             cfd_max_step: cfd_limit,
@@ -195,6 +216,7 @@ impl Simulator {
             solver,
             road,
             comfort,
+            rest: crate::solver::Kinematics::default(),
             state: Dynamic {
                 t0: 0.0,
                 n: 0,
@@ -205,6 +227,7 @@ impl Simulator {
                 ext_z: Vec4::zeros(),
                 ext_zdot: Vec4::zeros(),
                 ext_t: 0.0,
+                ext_raw: Vec4::zeros(),
                 road: RoadSample::default(),
                 a_w: 0.0,
             },
@@ -254,6 +277,7 @@ impl Simulator {
         s.x_base = 0.0;
         s.n_base = 0;
         s.ext_t = t0;
+        self.state.ext_raw = self.external_heights(0);
         let road = self.road_at(0);
         // Static equilibrium K q = Kr zr: no start-up transient from a road that is not flat at x = 0.
         let q = self
@@ -280,23 +304,43 @@ impl Simulator {
             }
         }
         if let Some(c) = self.comfort.as_mut() {
-            c.reset();
+            c.comfort_mut().reset();
         }
         self.state.road = road;
         self.state.a_w = 0.0;
+        self.rest = crate::solver::Kinematics {
+            q: self.solver.kinematics().q,
+            ..Default::default()
+        };
     }
 
-    /// Sets the vehicle speed (m/s) from the current grid point on.
+    /// Whether the car stands: built-in road, speed 0 since the start, monolithic model. Then
+    /// nothing excites it, and it stays exactly in the static equilibrium it started in (q' = q''
+    /// = 0, comfort metrics 0; the solvers are not stepped, so no round-off accumulates).
+    pub fn at_rest(&self) -> bool {
+        let s = &self.state;
+        s.speed == 0.0 && s.n_base == 0 && self.road.is_some() && self.coupled.is_none()
+    }
+
+    /// Sets the vehicle speed (m/s) from the current grid point on. Negative speeds drive the car
+    /// backwards along the road (the front axle's distance x decreases; the rear wheels meet the
+    /// road first); the speed may change sign during a run.
     pub fn set_speed(&mut self, v: f64) -> Result<(), SimError> {
-        if !(v.is_finite() && v >= 0.0) {
+        if !(v.is_finite() && v.abs() <= MAX_SPEED) {
             return Err(SimError(format!(
-                "speed = {v} is invalid: must be finite and >= 0 m/s"
+                "speed = {v} is invalid: must be finite and in [-{MAX_SPEED}, {MAX_SPEED}] m/s \
+                 (negative: driving backwards)"
             )));
         }
         if v != self.state.speed {
             self.state.x_base = self.distance_at(self.state.n);
             self.state.n_base = self.state.n;
             self.state.speed = v;
+            // Set before the first step: the run starts in equilibrium with this speed's road rate.
+            let s = &self.state;
+            if s.n == 0 && s.t_comm == s.t0 && self.road.is_some() {
+                self.restart(s.t0);
+            }
         }
         Ok(())
     }
@@ -365,13 +409,39 @@ impl Simulator {
         if self.coupled.is_some() {
             return self.coupled_step();
         }
+        if self.at_rest() {
+            return self.rest_step();
+        }
         let n_next = self.state.n + 1;
         let road = self.road_at(n_next);
-        self.solver.step(&road);
+        match self.comfort.as_mut() {
+            Some(c) if c.substeps() > 1 => {
+                let k0 = *self.solver.kinematics();
+                self.solver.step(&road);
+                self.state.a_w =
+                    c.push_step(&k0, self.solver.kinematics(), &self.state.road, &road);
+            }
+            comfort => {
+                self.solver.step(&road);
+                if let Some(c) = comfort {
+                    self.state.a_w = c.push(self.solver.dof_acceleration(Dof::Seat as usize));
+                }
+            }
+        }
         self.state.n = n_next;
         self.state.road = road;
+        if self.road.is_none() {
+            self.state.ext_raw = self.external_heights(n_next);
+        }
+    }
+
+    /// A grid step of the standing car: nothing moves, the meter records zeros.
+    fn rest_step(&mut self) {
+        self.state.n += 1;
         if let Some(c) = self.comfort.as_mut() {
-            self.state.a_w = c.push(self.solver.dof_acceleration(Dof::Seat as usize));
+            for _ in 0..c.substeps() {
+                self.state.a_w = c.push(0.0);
+            }
         }
     }
 
@@ -384,15 +454,23 @@ impl Simulator {
         let Some(c) = self.coupled.as_mut() else {
             return;
         };
+        let k0 = c.kin;
         self.solver.step(&c.primary_input(&road, t));
         if let Some(s) = c.seat_solver.as_mut() {
             s.step(&c.forces.seat_sample(t));
         }
         c.combine(self.solver.kinematics());
+        if let Some(cm) = self.comfort.as_mut() {
+            self.state.a_w = if cm.substeps() > 1 {
+                cm.push_step(&k0, &c.kin, &self.state.road, &road)
+            } else {
+                cm.push(c.kin.qdd[Dof::Seat as usize])
+            };
+        }
         self.state.n = n_next;
         self.state.road = road;
-        if let Some(cm) = self.comfort.as_mut() {
-            self.state.a_w = cm.push(c.kin.qdd[Dof::Seat as usize]);
+        if self.road.is_none() {
+            self.state.ext_raw = self.external_heights(n_next);
         }
     }
 
@@ -480,13 +558,34 @@ impl Simulator {
                 }
             }
             None => {
-                let t = s.t0 + n as f64 * self.cfg.step;
-                RoadSample {
-                    z: s.ext_z + s.ext_zdot * (t - s.ext_t),
+                // A height with a rate is used as given. A held height (no rate) is a staircase
+                // S(t); every solver sees it smoothed by two box filters of one step h (a 2h
+                // triangle), whose value and rate at t_n are exactly (S_{n-1} + S_n) / 2 and
+                // (S_n - S_{n-1}) / h: consistent with each other (both delayed by h), so the tire
+                // damping acts on each jump of S as the impulse c_t dz it is, in all three solvers
+                // (README-fmu.md, "Road inputs").
+                let raw = self.external_heights(n);
+                let (prev, h) = (s.ext_raw, self.cfg.step);
+                let mut road = RoadSample {
+                    z: raw,
                     zdot: s.ext_zdot,
+                };
+                for i in 0..4 {
+                    if s.ext_zdot[i] == 0.0 {
+                        road.z[i] = 0.5 * (prev[i] + raw[i]);
+                        road.zdot[i] = (raw[i] - prev[i]) / h;
+                    }
                 }
+                road
             }
         }
+    }
+
+    /// The external road heights set, extrapolated with their rates to grid step `n`.
+    fn external_heights(&self, n: u64) -> Vec4 {
+        let s = &self.state;
+        let t = s.t0 + n as f64 * self.cfg.step;
+        s.ext_z + s.ext_zdot * (t - s.ext_t)
     }
 
     /// Outputs at the last communication point.
@@ -513,6 +612,17 @@ impl Simulator {
         })
     }
 
+    /// Why the internal step is too coarse for this run (see [`resolution_warning`]: the solver's
+    /// resolution of the fastest mode, the road's sampling at the current speed), or `None`.
+    pub fn step_warning(&self) -> Option<String> {
+        let f_max = self.natural_frequencies.iter().copied().fold(0.0, f64::max);
+        let road_f = match &self.cfg.road {
+            RoadSource::Builtin(spec) => spec.n_max * self.state.speed.abs(),
+            RoadSource::External => 0.0,
+        };
+        resolution_warning(self.cfg.solver, self.cfg.step, f_max, road_f)
+    }
+
     /// Undamped natural frequencies (Hz) of the configured vehicle.
     pub fn natural_frequencies(&self) -> [f64; 8] {
         self.natural_frequencies
@@ -527,6 +637,11 @@ impl Simulator {
     /// The comfort evaluation of the seat acceleration so far; `None` when the internal step is too
     /// coarse for the ISO 2631-1 Wk filter (sample rate <= 200 Hz).
     pub fn comfort(&self) -> Option<&SeatComfort> {
+        self.comfort.as_ref().map(SeatMeter::comfort)
+    }
+
+    /// The seat meter (its sample rate and between-step evaluation); `None` with an external seat.
+    pub fn seat_meter(&self) -> Option<&SeatMeter> {
         self.comfort.as_ref()
     }
 
@@ -538,6 +653,7 @@ impl Simulator {
     /// Current kinematics at the grid point.
     pub fn kinematics(&self) -> &crate::solver::Kinematics {
         match &self.coupled {
+            None if self.at_rest() => &self.rest,
             None => self.solver.kinematics(),
             Some(c) => &c.kin,
         }

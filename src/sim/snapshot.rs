@@ -10,7 +10,8 @@ use crate::solver::{Integrator, RoadSample};
 
 /// Format version of the snapshot layout.
 /// 2: the external forces carry the extrapolation history (23 values, 11 before).
-const VERSION: f64 = 2.0;
+/// 3: the external road heights as set at the current grid point (4 values) follow the road.
+const VERSION: f64 = 3.0;
 
 impl Simulator {
     /// The configuration as a flat list of numbers (what a snapshot must match).
@@ -35,6 +36,7 @@ impl Simulator {
                 s.n_max,
                 s.coherence_cutoff,
                 f64::from_bits(s.seed),
+                s.coherence_model.code() as f64,
             ]),
         }
         if let Some(c) = &self.coupled {
@@ -77,9 +79,10 @@ impl Snapshot for Simulator {
         push4(out, &s.ext_zdot);
         push4(out, &s.road.z);
         push4(out, &s.road.zdot);
+        push4(out, &s.ext_raw);
         self.solver.save(out);
         if let Some(c) = &self.comfort {
-            c.save(out);
+            c.comfort().save(out);
         }
         if let Some(c) = &self.coupled {
             out.extend(c.forces.to_vec());
@@ -121,13 +124,14 @@ impl Snapshot for Simulator {
                 z: read4(&mut cursor, "road")?,
                 zdot: read4(&mut cursor, "road rate")?,
             },
+            ext_raw: read4(&mut cursor, "external road heights")?,
         };
         // Load into copies first so that a failure leaves `self` untouched.
         let mut solver = self.solver.clone();
         solver.load(&mut cursor)?;
         let mut comfort = self.comfort.clone();
         if let Some(c) = comfort.as_mut() {
-            c.load(&mut cursor)?;
+            c.comfort_mut().load(&mut cursor)?;
         }
         let mut coupled = self.coupled.clone();
         if let Some(c) = coupled.as_mut() {
@@ -147,6 +151,11 @@ impl Snapshot for Simulator {
         self.comfort = comfort;
         self.coupled = coupled;
         self.state = dynamic;
+        // A standing car's solver has not moved since its reset: its q is the equilibrium.
+        self.rest = crate::solver::Kinematics {
+            q: self.solver.kinematics().q,
+            ..Default::default()
+        };
         *input = cursor;
         Ok(())
     }
