@@ -755,9 +755,11 @@ const NON_NEGATIVE: &[&str] = &[
     "rear.c_tire",
     "road.Gd_n0",
     "road.coherence_cutoff",
-    "speed",
 ];
 /// Signed positions, road heights and the coupling ports' forces.
+/// Finite within a symmetric range: speed, |speed| <= 277 m/s (negative drives backwards).
+const SYMMETRIC: &[&str] = &["speed"];
+
 const ANY_FINITE: &[&str] = &[
     "seat.x",
     "seat.y",
@@ -783,7 +785,7 @@ fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
         })
         .map(|v| v.name)
         .collect();
-    let mut classified: Vec<&str> = [POSITIVE, NON_NEGATIVE, ANY_FINITE].concat();
+    let mut classified: Vec<&str> = [POSITIVE, NON_NEGATIVE, ANY_FINITE, SYMMETRIC].concat();
     classified.sort();
     let mut all = settable.clone();
     all.sort();
@@ -806,10 +808,11 @@ fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
             (f64::NEG_INFINITY, false),
         ];
         let (zero_ok, negative_ok) = (!POSITIVE.contains(&name), ANY_FINITE.contains(&name));
+        let small_negative_ok = negative_ok || SYMMETRIC.contains(&name);
         cases.extend([
             (0.0, zero_ok),
-            (-1.0, negative_ok),
-            (-1e-300, negative_ok),
+            (-1.0, small_negative_ok),
+            (-1e-300, small_negative_ok),
             (-1e300, negative_ok),
         ]);
         for (v, accept) in cases {

@@ -405,10 +405,32 @@ impl Simulator {
     }
 
     /// One internal step of size h.
+    #[inline]
     fn grid_step(&mut self) {
         if self.coupled.is_some() {
             return self.coupled_step();
         }
+        let substeps = self.comfort.as_ref().is_some_and(|c| c.substeps() > 1);
+        if substeps || self.state.speed == 0.0 {
+            return self.special_step();
+        }
+        let n_next = self.state.n + 1;
+        let road = self.road_at(n_next);
+        self.solver.step(&road);
+        self.state.n = n_next;
+        self.state.road = road;
+        if let Some(c) = self.comfort.as_mut() {
+            self.state.a_w = c.push(self.solver.dof_acceleration(Dof::Seat as usize));
+        }
+        if self.road.is_none() {
+            self.state.ext_raw = self.external_heights(n_next);
+        }
+    }
+
+    /// A grid step off the default path, kept out of line so that the per-step loop stays as
+    /// small as before: the standing car, or a meter sampling between grid points (h > 1 ms).
+    #[inline(never)]
+    fn special_step(&mut self) {
         if self.at_rest() {
             return self.rest_step();
         }
