@@ -304,3 +304,79 @@ fn extreme_parameters_build_or_fail_but_return() {
     }
     assert!(built > 0);
 }
+
+/// The state-space meter's between-step samples are exact: on a road that is linear between
+/// communication points 5 ms apart, h = 5 ms (four exact sub-steps per step) and h = 1 ms (every
+/// sample a grid point) give the same seat signal to the meter, so the same aw, MTVV and VDV to
+/// round-off. (Before, h = 5 ms had no comfort at all: a 200 Hz Wk filter is refused.)
+#[test]
+fn state_space_meter_between_steps_is_exact_for_its_input_hold() {
+    let run = |h: f64| {
+        let mut s = Simulator::new(SimConfig {
+            solver: SolverKind::StateSpace,
+            step: h,
+            road: RoadSource::External,
+            ..SimConfig::default()
+        })
+        .unwrap();
+        let big_h = 5e-3;
+        let w = |f: f64| 2.0 * std::f64::consts::PI * f;
+        let z = |t: f64| {
+            [
+                0.01 * (w(1.3) * t).sin(),
+                0.008 * (w(4.1) * t).sin(),
+                0.005 * (w(7.7) * t).sin(),
+                0.003 * (w(11.0) * t).sin(),
+            ]
+        };
+        for k in 0..2000 {
+            let t = k as f64 * big_h;
+            let (z0, z1) = (z(t), z(t + big_h));
+            let rate = std::array::from_fn(|i| (z1[i] - z0[i]) / big_h);
+            s.set_road_inputs(z0, rate).unwrap();
+            s.advance(t + big_h).unwrap();
+        }
+        assert_eq!(s.seat_meter().unwrap().comfort().meter().dt(), 1e-3);
+        let m = s.comfort().unwrap().meter();
+        [m.aw(), m.mtvv(), m.vdv()]
+    };
+    let (fine, coarse) = (run(1e-3), run(5e-3));
+    assert!(fine[0] > 0.1, "{fine:?}");
+    for (a, b) in fine.iter().zip(&coarse) {
+        assert!((a / b - 1.0).abs() < 1e-9, "{fine:?} vs {coarse:?}");
+    }
+}
+
+/// Speed 0 from the start: the car stands exactly still (outputs bit for bit constant, q'' = 0),
+/// comfort 0, also across a snapshot; driving off later starts from that equilibrium.
+#[test]
+fn a_standing_car_stays_exactly_in_equilibrium() {
+    for solver in [
+        SolverKind::newmark_default(),
+        SolverKind::CentralDifference,
+        SolverKind::StateSpace,
+    ] {
+        let mut s = sim(solver);
+        s.set_speed(0.0).unwrap();
+        assert!(s.at_rest());
+        let start = s.outputs();
+        s.advance(1.0).unwrap();
+        let mut snap = Vec::new();
+        s.save(&mut snap);
+        let mut t = sim(solver);
+        t.load(&mut snap.as_slice()).unwrap();
+        t.advance(2.0).unwrap();
+        let o = t.outputs();
+        assert_eq!(o.seat_z.to_bits(), start.seat_z.to_bits());
+        assert_eq!(o.wheel_z, start.wheel_z);
+        assert_eq!((o.seat_a, o.body_a, o.seat_v), (0.0, 0.0, 0.0));
+        assert_eq!(
+            (o.comfort_aw, o.comfort_vdv, o.comfort_a_w),
+            (0.0, 0.0, 0.0)
+        );
+        t.set_speed(10.0).unwrap();
+        assert!(!t.at_rest());
+        t.advance(3.0).unwrap();
+        assert!(t.outputs().comfort_aw > 0.1);
+    }
+}

@@ -12,9 +12,17 @@
 //!
 //! # Road
 //!
-//! With the built-in road the front axle travels x = x_base + v (n − n_base) h; the speed is held
-//! between calls to [`Simulator::set_speed`]. External road heights are extrapolated linearly from the
-//! values and time derivatives set at the last communication point (held when no derivative is set).
+//! With the built-in road the front axle travels x = x_base + v (n − n_base) h (v < 0: backwards);
+//! the speed is held between calls to [`Simulator::set_speed`]. External road heights are
+//! extrapolated linearly from the values and time derivatives set at the last communication point;
+//! a height set without a derivative is a staircase that every solver sees smoothed over 2h
+//! (value and rate consistent, so the tire damping acts on its jumps; see `road_at`).
+//!
+//! # Comfort
+//!
+//! The seat's ISO 2631-1 meter samples at h / k <= 1 ms, between grid points from the solver's
+//! own interpolant (`meter.rs`); [`Simulator::step_warning`] says when h is too coarse for the
+//! solver to resolve the vehicle's modes or the road.
 
 mod coupling;
 mod meter;
@@ -656,8 +664,8 @@ impl Simulator {
         self.cfd_max_step
     }
 
-    /// The comfort evaluation of the seat acceleration so far; `None` when the internal step is too
-    /// coarse for the ISO 2631-1 Wk filter (sample rate <= 200 Hz).
+    /// The comfort evaluation of the seat acceleration so far, at the meter's own rate (h / k <=
+    /// 1 ms, see [`SeatMeter`]); `None` with an external seat.
     pub fn comfort(&self) -> Option<&SeatComfort> {
         self.comfort.as_ref().map(SeatMeter::comfort)
     }
