@@ -142,8 +142,10 @@ fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, Str
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
     sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
-    if let Some(w) = sim.step_warning().filter(|_| spec.seed == a.drive.seed) {
-        eprintln!("warning: {w}");
+    // The same step and speed for every run of the command: say it once.
+    static WARNED: std::sync::Once = std::sync::Once::new();
+    if let Some(w) = sim.step_warning() {
+        WARNED.call_once(|| eprintln!("warning: {w}"));
     }
     sim.advance(a.duration).map_err(|e| e.to_string())?;
     let comfort = sim
