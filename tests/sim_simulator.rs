@@ -134,7 +134,7 @@ fn advance_refuses_going_back_in_time_and_keeps_state() {
     let before = state_bits(&s);
     assert!(s.advance(0.5).is_err());
     assert!(s.advance(f64::NAN).is_err());
-    assert!(s.set_speed(-1.0).is_err());
+    assert!(s.set_speed(-300.0).is_err() && s.set_speed(f64::NAN).is_err());
     assert!(s
         .set_road_inputs([f64::NAN, 0.0, 0.0, 0.0], [0.0; 4])
         .is_err());
@@ -245,14 +245,22 @@ fn live_comfort_equals_offline_evaluation() {
     let _ = SeatComfort::new(1000.0).unwrap();
 }
 
+/// At the paper's h = 0.08825 s the meter still samples the seat at >= 1 kHz (89 samples per
+/// step, from the solver's between-step interpolant), and the step is flagged as too coarse.
 #[test]
-fn coarse_paper_step_runs_without_comfort() {
+fn coarse_paper_step_keeps_a_1_khz_meter_and_warns() {
     let s = Simulator::new(SimConfig {
         step: 0.08825,
         ..SimConfig::default()
     })
     .unwrap();
-    assert!(s.comfort().is_none());
+    let m = s.seat_meter().unwrap();
+    assert_eq!(m.substeps(), 89);
+    assert!(m.comfort().meter().dt() <= 1e-3);
+    let w = s.step_warning().unwrap();
+    assert!(w.contains("solver.step = 0.08825"), "{w}");
+    let fine = Simulator::new(SimConfig::default()).unwrap();
+    assert!(fine.step_warning().is_none());
     assert!(Simulator::new(SimConfig {
         step: 0.08825,
         solver: SolverKind::CentralDifference,
@@ -295,4 +303,80 @@ fn extreme_parameters_build_or_fail_but_return() {
         }
     }
     assert!(built > 0);
+}
+
+/// The state-space meter's between-step samples are exact: on a road that is linear between
+/// communication points 5 ms apart, h = 5 ms (four exact sub-steps per step) and h = 1 ms (every
+/// sample a grid point) give the same seat signal to the meter, so the same aw, MTVV and VDV to
+/// round-off. (Before, h = 5 ms had no comfort at all: a 200 Hz Wk filter is refused.)
+#[test]
+fn state_space_meter_between_steps_is_exact_for_its_input_hold() {
+    let run = |h: f64| {
+        let mut s = Simulator::new(SimConfig {
+            solver: SolverKind::StateSpace,
+            step: h,
+            road: RoadSource::External,
+            ..SimConfig::default()
+        })
+        .unwrap();
+        let big_h = 5e-3;
+        let w = |f: f64| 2.0 * std::f64::consts::PI * f;
+        let z = |t: f64| {
+            [
+                0.01 * (w(1.3) * t).sin(),
+                0.008 * (w(4.1) * t).sin(),
+                0.005 * (w(7.7) * t).sin(),
+                0.003 * (w(11.0) * t).sin(),
+            ]
+        };
+        for k in 0..2000 {
+            let t = k as f64 * big_h;
+            let (z0, z1) = (z(t), z(t + big_h));
+            let rate = std::array::from_fn(|i| (z1[i] - z0[i]) / big_h);
+            s.set_road_inputs(z0, rate).unwrap();
+            s.advance(t + big_h).unwrap();
+        }
+        assert_eq!(s.seat_meter().unwrap().comfort().meter().dt(), 1e-3);
+        let m = s.comfort().unwrap().meter();
+        [m.aw(), m.mtvv(), m.vdv()]
+    };
+    let (fine, coarse) = (run(1e-3), run(5e-3));
+    assert!(fine[0] > 0.1, "{fine:?}");
+    for (a, b) in fine.iter().zip(&coarse) {
+        assert!((a / b - 1.0).abs() < 1e-9, "{fine:?} vs {coarse:?}");
+    }
+}
+
+/// Speed 0 from the start: the car stands exactly still (outputs bit for bit constant, q'' = 0),
+/// comfort 0, also across a snapshot; driving off later starts from that equilibrium.
+#[test]
+fn a_standing_car_stays_exactly_in_equilibrium() {
+    for solver in [
+        SolverKind::newmark_default(),
+        SolverKind::CentralDifference,
+        SolverKind::StateSpace,
+    ] {
+        let mut s = sim(solver);
+        s.set_speed(0.0).unwrap();
+        assert!(s.at_rest());
+        let start = s.outputs();
+        s.advance(1.0).unwrap();
+        let mut snap = Vec::new();
+        s.save(&mut snap);
+        let mut t = sim(solver);
+        t.load(&mut snap.as_slice()).unwrap();
+        t.advance(2.0).unwrap();
+        let o = t.outputs();
+        assert_eq!(o.seat_z.to_bits(), start.seat_z.to_bits());
+        assert_eq!(o.wheel_z, start.wheel_z);
+        assert_eq!((o.seat_a, o.body_a, o.seat_v), (0.0, 0.0, 0.0));
+        assert_eq!(
+            (o.comfort_aw, o.comfort_vdv, o.comfort_a_w),
+            (0.0, 0.0, 0.0)
+        );
+        t.set_speed(10.0).unwrap();
+        assert!(!t.at_rest());
+        t.advance(3.0).unwrap();
+        assert!(t.outputs().comfort_aw > 0.1);
+    }
 }

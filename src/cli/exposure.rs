@@ -161,15 +161,17 @@ fn simulate(
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
     let v0 = profile.map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
     sim.set_speed(v0).map_err(|e| e.to_string())?;
+    // The same step and speed for every run of the command: say it once.
+    static WARNED: std::sync::Once = std::sync::Once::new();
+    if let Some(w) = sim.step_warning() {
+        WARNED.call_once(|| eprintln!("warning: {w}"));
+    }
     sim.advance_driven(a.duration, profile)
         .map_err(|e| e.to_string())?;
     let mean_speed = sim.distance() / sim.grid_time();
-    let comfort = sim.comfort().ok_or_else(|| {
-        format!(
-            "--step {}: too coarse for the ISO 2631-1 Wk filter (the sample rate must exceed 200 Hz)",
-            a.drive.step
-        )
-    })?;
+    let comfort = sim
+        .comfort()
+        .ok_or("the built-in seat has a comfort meter")?;
     let list: Vec<_> = periods
         .iter()
         .enumerate()

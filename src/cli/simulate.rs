@@ -148,6 +148,9 @@ pub fn run(a: &Args) -> Result<(), String> {
                     .as_ref()
                     .map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
                 sim.set_speed(v0).map_err(|e| e.to_string())?;
+                if let Some(w) = sim.step_warning() {
+                    eprintln!("warning: {w}");
+                }
                 sims.push(sim);
                 methods.push(MethodResult {
                     solver: kind.name().to_string(),
@@ -383,6 +386,12 @@ fn print_report(r: &Report) {
             r.step,
             r.cfd_max_step,
             0.5 / r.step
+        );
+    }
+    if r.speed == 0.0 {
+        println!(
+            "speed 0: the car stands in its static equilibrium on the road (no excitation, no \
+             vibration: accelerations and deviations are 0)"
         );
     }
     println!("{} steps per method in {:.3} s", r.steps, r.elapsed_s);

@@ -11,7 +11,8 @@ use crate::solver::{Integrator, RoadSample};
 
 /// Format version of the snapshot layout.
 /// 2: the external forces carry the extrapolation history (23 values, 11 before).
-const VERSION: f64 = 2.0;
+/// 3: the external road heights as set at the current grid point (4 values) follow the road.
+const VERSION: f64 = 3.0;
 
 impl Simulator {
     /// The configuration as a flat list of numbers (what a snapshot must match).
@@ -36,6 +37,7 @@ impl Simulator {
                 s.n_max,
                 s.coherence_cutoff,
                 f64::from_bits(s.seed),
+                s.coherence_model.code() as f64,
             ]),
             RoadSource::Measured(m) => f.extend([
                 3.0,
@@ -97,8 +99,12 @@ fn check_dynamic(v: &[f64], h: f64) -> Result<(), SnapshotError> {
         ));
     }
     // The same check as Simulator::set_speed.
-    if speed < 0.0 {
-        return bad(format!("speed = {} m/s is negative", Num(speed)));
+    if speed.abs() > super::MAX_SPEED {
+        return bad(format!(
+            "speed = {} m/s is outside [-{m}, {m}] m/s",
+            Num(speed),
+            m = super::MAX_SPEED
+        ));
     }
     // The communication point lies on or after the current grid point, less than a step later
     // (Simulator::advance), up to rounding of t0 + n h.
@@ -157,9 +163,10 @@ impl Snapshot for Simulator {
         push4(out, &s.ext_zdot);
         push4(out, &s.road.z);
         push4(out, &s.road.zdot);
+        push4(out, &s.ext_raw);
         self.solver.save(out);
         if let Some(c) = &self.comfort {
-            c.save(out);
+            c.comfort().save(out);
         }
         if let Some(c) = &self.coupled {
             out.extend(c.forces.to_vec());
@@ -202,6 +209,7 @@ impl Snapshot for Simulator {
                 z: read4(&mut cursor, "road")?,
                 zdot: read4(&mut cursor, "road rate")?,
             },
+            ext_raw: read4(&mut cursor, "external road heights")?,
         };
         for (what, x) in [
             ("external road", &dynamic.ext_z),
@@ -226,7 +234,7 @@ impl Snapshot for Simulator {
         }
         let mut comfort = self.comfort.clone();
         if let Some(c) = comfort.as_mut() {
-            c.load(&mut cursor)?;
+            c.comfort_mut().load(&mut cursor)?;
         }
         let mut coupled = self.coupled.clone();
         if let Some(c) = coupled.as_mut() {
@@ -246,6 +254,11 @@ impl Snapshot for Simulator {
         self.comfort = comfort;
         self.coupled = coupled;
         self.state = dynamic;
+        // A standing car's solver has not moved since its reset: its q is the equilibrium.
+        self.rest = crate::solver::Kinematics {
+            q: self.solver.kinematics().q,
+            ..Default::default()
+        };
         *input = cursor;
         Ok(())
     }

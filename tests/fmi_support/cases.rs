@@ -684,7 +684,10 @@ pub fn issue_cases() -> Vec<Case> {
             },
         ));
     }
-    for (what, off, x) in [("negative speed", 3usize, -10.0), ("n_base > n", 5, 1e6)] {
+    for (what, off, x) in [
+        ("speed beyond -277 m/s", 3usize, -300.0),
+        ("n_base > n", 5, 1e6),
+    ] {
         v.push(Case::new(
             format!("FullCar blob with {what} refused"),
             move || {
