@@ -89,6 +89,7 @@ impl Simulator {
     #[inline]
     pub fn kinematic(&self, signal: Signal) -> f64 {
         match &self.coupled {
+            None if self.at_rest() => self.rest.element(signal.index()),
             None => self.solver.kinematic(signal.index()),
             Some(c) => c.kin.element(signal.index()),
         }
@@ -102,6 +103,8 @@ impl Simulator {
             idx[k] = signals[k].index();
         }
         match &self.coupled {
+            // A standing car is not stepped: its kinematics are the static equilibrium.
+            None if self.at_rest() => idx.map(|i| self.rest.element(i)),
             None => self.solver.kinematic_set(idx),
             Some(c) => idx.map(|i| c.kin.element(i)),
         }
@@ -285,8 +288,9 @@ impl<const N: usize> Comparison<N> {
         &self.max_dev[run]
     }
 
-    /// [`Self::max_abs_deviation`] relative to the reference run's r.m.s., per signal; `None`
-    /// before the first step or when a reference signal is identically zero (no ratio exists).
+    /// [`Self::max_abs_deviation`] relative to the reference run's r.m.s., per signal (0 where
+    /// the deviation is 0); `None` before the first step or when a signal deviates from a
+    /// reference that is identically zero (no ratio exists).
     pub fn relative_deviation(&self, run: usize) -> Option<[f64; N]> {
         let mut out = [0.0; N];
         for ((o, d), r) in out
@@ -294,7 +298,12 @@ impl<const N: usize> Comparison<N> {
             .zip(&self.max_dev[run])
             .zip(&self.stats[self.reference])
         {
-            *o = d / r.rms().filter(|&x| x > 0.0)?;
+            // No deviation is exact agreement, whatever the reference's r.m.s. (a standing car).
+            *o = if *d == 0.0 {
+                0.0
+            } else {
+                d / r.rms().filter(|&x| x > 0.0)?
+            };
         }
         Some(out)
     }

@@ -145,11 +145,14 @@ int main(int argc, char **argv) {
     c = fmi2Instantiate("err", fmi2CoSimulation, guid, NULL, &cb, fmi2False, fmi2False);
     CHECK(c != NULL);
     CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
+    /* Road inputs (road.source = 0) with a height whose tire force overflows. */
+    const fmi2ValueReference road_source = 2, road_z_fr = 61;
+    const fmi2Integer external = 0;
+    CHECK(fmi2SetInteger(c, &road_source, 1, &external) == fmi2OK);
     CHECK(fmi2EnterInitializationMode(c) == fmi2OK);
     CHECK(fmi2ExitInitializationMode(c) == fmi2OK);
-    const fmi2ValueReference speed = 60;
-    fmi2Real fast = 1e300;
-    CHECK(fmi2SetReal(c, &speed, 1, &fast) == fmi2OK);
+    fmi2Real huge = 1e307;
+    CHECK(fmi2SetReal(c, &road_z_fr, 1, &huge) == fmi2OK);
     CHECK(fmi2DoStep(c, 0.0, h, fmi2True) == fmi2Error);
     CHECK(fmi2DoStep(c, 0.0, h, fmi2True) == fmi2Error); /* Error state */
     fmi2FreeInstance(c);
