@@ -66,7 +66,7 @@ def main():
     c = np.zeros((1, 16))
     c[0, 0] = 1.0  # seat displacement q1 = x1
     d = np.zeros((1, 4))
-    t = np.arange(steps + 1) * sysd["step"]
+    t = np.arange(steps + 1) * sysd["step_s"]
 
     runs = [run_fullcar(args.bin, args.duration, args.step) for _ in range(max(1, args.repeat))]
     wall, report = min(runs, key=lambda r: r[0])
@@ -80,8 +80,8 @@ def main():
     rms = np.sqrt(np.mean(seat_crate ** 2))
     max_dev = np.max(np.abs(y - seat_crate)) / rms
     rms_dev = abs(np.sqrt(np.mean(y ** 2)) - rms) / rms
-    print(f"system: 16 states, 4 road inputs, {steps} steps of {sysd['step']} s "
-          f"(class {sysd['road']}, {sysd['speed']} m/s, seed {sysd['seed']})")
+    print(f"system: 16 states, 4 road inputs, {steps} steps of {sysd['step_s']} s "
+          f"(class {sysd['road']}, {sysd['speed_m_s']} m/s, seed {sysd['seed']})")
     print(f"fullcar simulate (whole process, best of {len(runs)}): {wall:.3f} s "
           f"({1e9 * wall / steps:.1f} ns/step); integration loop alone {loop:.3f} s "
           f"({1e9 * loop / steps:.1f} ns/step)")

@@ -3,6 +3,7 @@
 use clap::Parser;
 
 fn main() {
+    fullcar::cli::stdout::install();
     let cli = fullcar::cli::Cli::parse();
     if let Err(e) = fullcar::cli::run(cli) {
         eprintln!("error: {e}");

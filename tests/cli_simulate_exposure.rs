@@ -37,8 +37,12 @@ fn simulate_json_reports_three_agreeing_methods_and_writes_csv_and_svg() {
     let largest = v["largest_relative_deviation"].as_f64().unwrap();
     assert!(largest > 0.0 && largest < 0.01, "{largest}");
     let csv = std::fs::read_to_string(dir.join("simulate.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 501, "header + 500 rows at 10 ms");
-    assert!(csv.starts_with("time,newmark.seat_z,newmark.body_z"));
+    assert_eq!(
+        csv.lines().count(),
+        502,
+        "header + t = 0 + 500 rows at 10 ms"
+    );
+    assert!(csv.starts_with("time [s],newmark.seat_z [m],newmark.body_z [m],newmark.seat_a [m/s2]"));
     assert!(std::fs::read_to_string(dir.join("simulate.svg"))
         .unwrap()
         .contains("<svg"));
@@ -91,7 +95,7 @@ fn exposure_json_gives_the_daily_verdicts_and_the_spread_over_bounds() {
     let (ok, out, err) = fullcar(&["exposure", "--duration", "60", "--seeds", "2", "--json"]);
     assert!(ok, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
-    let aw = v["run"]["aw"].as_f64().unwrap();
+    let aw = v["run"]["aw_m_s2"].as_f64().unwrap();
     let aren = v["run"]["daily"]["nho09_aren"]["value"].as_f64().unwrap();
     // Four periods of 1 h: aren = aw sqrt(4 h / 8 h).
     assert!((aren - aw * 0.5f64.sqrt()).abs() < 1e-9 * aw);
@@ -100,7 +104,7 @@ fn exposure_json_gives_the_daily_verdicts_and_the_spread_over_bounds() {
     assert_eq!(spread.len(), 3);
     let means: Vec<f64> = spread
         .iter()
-        .map(|s| s["aren_mean"].as_f64().unwrap())
+        .map(|s| s["aren_mean_m_s2"].as_f64().unwrap())
         .collect();
     // Gd doubles from bound to bound and aren scales with sqrt(Gd) in a linear model.
     assert!(

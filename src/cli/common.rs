@@ -12,10 +12,10 @@ pub struct Drive {
     #[arg(long, default_value = "E")]
     pub road: String,
     /// Vehicle speed (m/s).
-    #[arg(long, default_value_t = 10.0)]
+    #[arg(long, default_value_t = 10.0, allow_negative_numbers = true)]
     pub speed: f64,
-    /// Internal step h (s). The paper used 0.08825 s.
-    #[arg(long, default_value_t = 1e-3)]
+    /// Internal step h (s), the FMU's solver.step. The paper used 0.08825 s.
+    #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
     pub step: f64,
     /// Road seed (the same seed gives the same road).
     #[arg(long, default_value_t = 1)]
@@ -27,6 +27,25 @@ impl Drive {
     pub fn class(&self) -> Result<RoadClass, String> {
         RoadClass::from_letter(&self.road)
             .ok_or_else(|| format!("--road {}: expected a class letter A-H", self.road))
+    }
+
+    /// The simulator configuration of this drive for `command`, which takes the FMU parameters in
+    /// `uses` (see [`super::params`]); the step, class and seed are this drive's flags.
+    pub fn config(
+        &self,
+        common: &Common,
+        command: &str,
+        uses: &[super::params::Uses],
+    ) -> Result<crate::sim::SimConfig, String> {
+        super::params::check_step(self.step)?;
+        let class = self.class()?;
+        let flags = [
+            ("solver.step", self.step, "--step"),
+            ("road.class", class.index() as f64, "--road"),
+            ("road.seed", self.seed as f64, "--seed"),
+        ];
+        super::params::Parameters::resolve(common, command, uses, &flags)?
+            .config(class, self.seed, self.step)
     }
 }
 
@@ -42,9 +61,14 @@ pub fn check_duration(duration: f64) -> Result<(), String> {
 /// Vehicle overrides and output format.
 #[derive(Debug, Clone, ClapArgs)]
 pub struct Common {
-    /// Override a parameter, e.g. `--set geometry.lf=1.5` (repeatable; same names as the FMU).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
+    /// Override an FMU parameter, e.g. `--set geometry.lf=1.5` (repeatable; the FMU's names,
+    /// ranges and checks; `fullcar params` lists them).
+    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
     pub set: Vec<String>,
+    /// Read parameters from an SSP parameter set (.ssv, e.g. from `fullcar params --out`);
+    /// `--set` overrides it.
+    #[arg(long = "params", value_name = "FILE")]
+    pub params: Option<std::path::PathBuf>,
     /// Print a machine-readable JSON result on stdout instead of the text report.
     #[arg(long)]
     pub json: bool,
@@ -54,41 +78,25 @@ impl Common {
     /// Prints `report` as JSON with `--json`, else runs the text report.
     pub fn emit<T: serde::Serialize>(&self, report: &T, text: impl FnOnce()) -> Result<(), String> {
         if self.json {
-            let json = serde_json::to_string_pretty(report).map_err(|e| e.to_string())?;
-            println!("{json}");
+            super::json::emit(report)?;
         } else {
             text();
         }
         Ok(())
     }
 
-    /// Table 1 defaults with every `--set` applied; the first bad one is the error.
-    pub fn vehicle(&self) -> Result<VehicleParams, String> {
-        let mut p = VehicleParams::default();
-        for (name, value) in self.overrides()? {
-            if p.get(&name).is_some() {
-                p.set(&name, value).map_err(|e| e.to_string())?;
-            } else {
-                return Err(crate::model::ParamError::Unknown(name).to_string());
-            }
-        }
-        Ok(p)
+    /// The vehicle for `command`, which takes only the vehicle parameters: Table 1 with the
+    /// `--params` file and every `--set` applied; the first bad one is the error.
+    pub fn vehicle(&self, command: &str) -> Result<VehicleParams, String> {
+        super::params::Parameters::resolve(self, command, super::params::VEHICLE, &[])
+            .map(|p| p.vehicle())
     }
 
-    /// The `--set` pairs, parsed.
-    pub fn overrides(&self) -> Result<Vec<(String, f64)>, String> {
-        self.set.iter().map(|s| parse_assignment(s)).collect()
+    /// These options with only the `--set` entries a command taking `uses` accepts (for the
+    /// sections of `paper`).
+    pub fn only(&self, uses: &[super::params::Uses]) -> Self {
+        let mut c = self.clone();
+        c.set.retain(|s| super::params::takes(uses, s));
+        c
     }
-}
-
-/// Parses `NAME=VALUE` with a numeric value.
-pub fn parse_assignment(s: &str) -> Result<(String, f64), String> {
-    let (name, value) = s
-        .split_once('=')
-        .ok_or_else(|| format!("--set expects NAME=VALUE, got '{s}'"))?;
-    let v: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("--set {name}: '{value}' is not a number"))?;
-    Ok((name.trim().to_string(), v))
 }

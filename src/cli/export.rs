@@ -7,8 +7,7 @@
 
 use super::common::{check_duration, Common, Drive};
 use crate::model::state_space::StateSpaceModel;
-use crate::road::RoadSpec;
-use crate::sim::{RoadSource, SimConfig, Simulator};
+use crate::sim::{SimConfig, Simulator};
 use crate::solver::SolverKind;
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -17,7 +16,7 @@ use std::path::PathBuf;
 /// Arguments of `export-system` (road and timing as for `simulate`).
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Shared options (`--json` is ignored).
+    /// Shared options (`--json` prints the files written and the run as JSON).
     #[command(flatten)]
     pub common: Common,
     /// Road, speed, internal step and seed.
@@ -42,11 +41,13 @@ struct System {
     /// State at t = 0 (static equilibrium on the road).
     x0: Vec<f64>,
     /// Step h (s).
+    #[serde(rename = "step_s")]
     step: f64,
     /// Number of steps; the binary files hold steps + 1 rows (t = 0 .. steps h).
     steps: u64,
     /// Road class, speed and seed, for the record.
     road: char,
+    #[serde(rename = "speed_m_s")]
     speed: f64,
     seed: u64,
 }
@@ -59,15 +60,12 @@ fn f64_writer(path: PathBuf) -> Result<BufWriter<File>, String> {
 
 /// Runs `export-system`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let vehicle = a.common.vehicle()?;
     let class = a.drive.class()?;
     check_duration(a.duration)?;
     let cfg = SimConfig {
-        vehicle,
         solver: SolverKind::StateSpace,
-        step: a.drive.step,
-        road: RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
-        ..SimConfig::default()
+        ..a.drive
+            .config(&a.common, "export-system", super::params::DRIVE)?
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
     sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
@@ -110,6 +108,20 @@ pub fn run(a: &Args) -> Result<(), String> {
     let json = serde_json::to_string_pretty(&system).map_err(|e| e.to_string())?;
     std::fs::write(a.out.join("system.json"), json)
         .map_err(|e| format!("{}: {e}", a.out.display()))?;
+    if a.common.json {
+        let files: Vec<_> = ["system.json", "road.f64", "seat_z.f64"]
+            .iter()
+            .map(|f| a.out.join(f))
+            .collect();
+        return super::json::emit(&serde_json::json!({
+            "files": files,
+            "steps": steps,
+            "step_s": a.drive.step,
+            "speed_m_s": a.drive.speed,
+            "road": class.letter(),
+            "seed": a.drive.seed,
+        }));
+    }
     println!(
         "wrote system.json, road.f64 and seat_z.f64 ({} steps) to {}",
         steps,

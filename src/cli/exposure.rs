@@ -74,18 +74,23 @@ pub struct RunMetrics {
     /// Road seed.
     pub seed: u64,
     /// Gd(n0) used (m³).
+    #[serde(rename = "gd_n0_m3")]
     pub gd_n0: f64,
     /// Weighted r.m.s. aw (m/s²).
+    #[serde(rename = "aw_m_s2")]
     pub aw: f64,
     /// MTVV (m/s²).
+    #[serde(rename = "mtvv_m_s2")]
     pub mtvv: f64,
     /// VDV over the run (m/s^1.75).
+    #[serde(rename = "vdv_m_s1_75")]
     pub vdv: f64,
     /// Crest factor.
     pub crest_factor: f64,
     /// Whether ISO 2631-1's additional methods are called for.
     pub additional_methods_needed: bool,
     /// The working day: EU A(8) and VDV, NHO-09 aren and VDVR, with verdicts.
+    #[serde(serialize_with = "super::json::daily")]
     pub daily: DailyExposure,
 }
 
@@ -95,14 +100,19 @@ pub struct Spread {
     /// lower, mean or upper.
     pub bound: &'static str,
     /// Gd(n0) (m³).
+    #[serde(rename = "gd_n0_m3")]
     pub gd_n0: f64,
-    /// Mean aren over the seeds.
+    /// Mean aren over the seeds (m/s²).
+    #[serde(rename = "aren_mean_m_s2")]
     pub aren_mean: f64,
-    /// Sample standard deviation of aren.
+    /// Sample standard deviation of aren (m/s²).
+    #[serde(rename = "aren_std_m_s2")]
     pub aren_std: f64,
-    /// Smallest and largest aren.
+    /// Smallest aren (m/s²).
+    #[serde(rename = "aren_min_m_s2")]
     pub aren_min: f64,
-    /// Largest aren.
+    /// Largest aren (m/s²).
+    #[serde(rename = "aren_max_m_s2")]
     pub aren_max: f64,
     /// NHO-09 verdict of the mean.
     pub verdict: Verdict,
@@ -114,8 +124,10 @@ pub struct Report {
     /// Road class letter.
     pub road: char,
     /// Speed (m/s).
+    #[serde(rename = "speed_m_s")]
     pub speed: f64,
     /// Measured time per run (s).
+    #[serde(rename = "duration_s")]
     pub duration: f64,
     /// Exposure periods (s).
     pub periods_s: Vec<f64>,
@@ -123,18 +135,25 @@ pub struct Report {
     pub run: RunMetrics,
     /// aren over seeds for the class's lower bound, geometric mean and upper bound.
     pub spread: Vec<Spread>,
-    /// The paper's aren.
+    /// The paper's aren (m/s²).
+    #[serde(rename = "paper_aren_m_s2")]
     pub paper_aren: f64,
     /// Gd(n0) (m³) at which the seed-mean aren equals the paper's: the model is linear, so aren
     /// scales exactly with sqrt(Gd(n0)).
+    #[serde(rename = "paper_equivalent_gd_n0_m3")]
     pub paper_equivalent_gd_n0: f64,
     /// The ISO 8608 class whose [lower, upper] range holds that Gd(n0).
     pub paper_equivalent_class: Option<char>,
 }
 
-fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, String> {
+fn simulate(
+    a: &Args,
+    base: &SimConfig,
+    spec: RoadSpec,
+    periods: &[f64],
+) -> Result<RunMetrics, String> {
     let cfg = SimConfig {
-        vehicle: a.common.vehicle()?,
+        vehicle: base.vehicle,
         solver: SolverKind::StateSpace,
         step: a.drive.step,
         road: RoadSource::Builtin(spec.clone()),
@@ -184,7 +203,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         return Err("--seeds 0: at least one seed is needed".into());
     }
     let periods = parse_periods(&a.periods)?;
-    let run = simulate(a, RoadSpec::iso8608(class, a.drive.seed), &periods)?;
+    let base = a
+        .drive
+        .config(&a.common, "exposure", super::params::DRIVE)?;
+    // The road as the parameters describe it (Gd(n0), band, coherence, waviness set with --set).
+    let RoadSource::Builtin(road) = base.road.clone() else {
+        return Err("internal: the drive's road is the built-in one".into());
+    };
+    let run = simulate(a, &base, road.clone(), &periods)?;
     let mut spread = Vec::new();
     for (bound, name) in [
         (Bound::Lower, "lower"),
@@ -196,9 +222,10 @@ pub fn run(a: &Args) -> Result<(), String> {
         for seed in 1..=a.seeds {
             let spec = RoadSpec {
                 gd_n0: gd,
-                ..RoadSpec::iso8608(class, seed)
+                seed,
+                ..road.clone()
             };
-            arens.push(simulate(a, spec, &periods)?.daily.nho09_aren.value);
+            arens.push(simulate(a, &base, spec, &periods)?.daily.nho09_aren.value);
         }
         let n = arens.len() as f64;
         let mean = arens.iter().sum::<f64>() / n;

@@ -66,7 +66,7 @@ fn check(a: &Args) -> Result<(), String> {
 /// Runs `frf`.
 pub fn run(a: &Args) -> Result<(), String> {
     check(a)?;
-    let p = a.common.vehicle()?;
+    let p = a.common.vehicle("frf")?;
     let mats = Matrices::assemble(&p);
     let delay = rear_delay(p.wheelbase(), a.speed);
     let freqs = log_frequencies(a.fmin, a.fmax, a.points);
@@ -122,11 +122,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                     .collect::<serde_json::Map<_, _>>(),
             },
         });
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-        );
-        return Ok(());
+        return super::json::emit(&out);
     }
 
     println!(

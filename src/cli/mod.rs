@@ -6,12 +6,16 @@ pub mod exposure;
 pub mod figure2;
 pub mod fmu;
 pub mod frf;
+pub mod json;
 pub mod modes;
+pub mod output;
 pub mod paper;
+pub mod params;
 pub mod plot;
 pub mod progress;
 pub mod simulate;
 pub mod ssp;
+pub mod stdout;
 
 use clap::{Parser, Subcommand};
 
@@ -41,6 +45,9 @@ pub enum Command {
     Fmu(fmu::Args),
     /// Writes A, B, the road under the wheels and the state-space seat response for scipy.
     ExportSystem(export::Args),
+    /// The FMU parameters `--set` and `--params` take; `--out FILE.ssv` writes them as an SSP
+    /// parameter set with every default, unit and description.
+    Params(params::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -53,5 +60,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Paper(a) => paper::run(&a),
         Command::Fmu(a) => fmu::run(&a),
         Command::ExportSystem(a) => export::run(&a),
+        Command::Params(a) => params::run(&a),
     }
 }

@@ -70,9 +70,13 @@ pub const PAPER_MISPRINTS: [(usize, usize, f64, f64, &str); 4] = [
     ),
 ];
 
+/// How the JSON's `mode_shapes` are laid out (the JSON says it too, so no reader has to guess).
+pub const MODE_SHAPES_LAYOUT: &str =
+    "rows are modes: mode_shapes[j][i] is mode j + 1 at coordinate dof_names[i] (unit length)";
+
 /// Runs `modes`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let p = a.common.vehicle()?;
+    let p = a.common.vehicle("modes")?;
     let mats = Matrices::assemble(&p);
     let modes = Modes::compute(&mats);
     let damped = damped_modes(&mats);
@@ -90,6 +94,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             "dof_names": DOF_NAMES,
             "natural_frequencies_hz": modes.natural_frequencies_hz,
             "mode_shapes": shapes,
+            "mode_shapes_layout": MODE_SHAPES_LAYOUT,
             "damped_modes": damped.iter().map(|d| json!({
                 "natural_frequency_hz": d.natural_frequency_hz,
                 "damped_frequency_hz": d.damped_frequency_hz,
@@ -98,6 +103,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             "paper": {
                 "natural_frequencies_hz": PAPER_FREQUENCIES_HZ,
                 "mode_shapes": paper_shapes,
+                "mode_shapes_layout": MODE_SHAPES_LAYOUT,
                 "note": "Table 2 as printed, rows reordered to dof_names (paper z7/z8 = our RL/RR)",
                 "misprints": PAPER_MISPRINTS.iter().map(|(m, d, printed, likely, why)| json!({
                     "mode": m + 1, "dof": DOF_NAMES[*d], "printed": printed,
@@ -105,11 +111,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 })).collect::<Vec<_>>(),
             },
         });
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-        );
-        return Ok(());
+        return super::json::emit(&out);
     }
 
     println!("Natural frequencies (Hz), lf = {} m; paper Table 2", p.lf);

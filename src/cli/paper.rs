@@ -20,34 +20,88 @@ pub struct Args {
     pub seed: u64,
 }
 
-fn section(title: &str) {
-    println!("\n=== {title} ===\n");
+/// The sections in order: (JSON member, heading). With `--json` the command prints one object with
+/// one member per section (each section's own `--json` document), else the text reports under
+/// the headings.
+struct Sections {
+    json: bool,
+    docs: serde_json::Map<String, serde_json::Value>,
+}
+
+impl Sections {
+    fn run(
+        &mut self,
+        key: &str,
+        title: &str,
+        f: impl FnOnce() -> Result<(), String>,
+    ) -> Result<(), String> {
+        if self.json {
+            let doc = super::json::capture_one(f)?;
+            self.docs.insert(key.to_string(), doc);
+            Ok(())
+        } else {
+            println!("\n=== {title} ===\n");
+            f()
+        }
+    }
 }
 
 /// Runs every section; the first error stops the run.
 pub fn run(a: &Args) -> Result<(), String> {
-    let common = |extra: &[&str]| {
-        let mut c = a.common.clone();
+    use super::params::{Uses, DRIVE, SIMULATE, VEHICLE};
+    // Each section gets the --set entries it takes (and the whole --params file, of which each
+    // command applies its part); --json goes to every section.
+    let common = |uses: &[Uses], extra: &[&str]| {
+        let mut c = a.common.only(uses);
         c.set.extend(extra.iter().map(|s| s.to_string()));
         c
     };
-    section("Table 2: natural frequencies and mode shapes, Table 1 as printed (lf = 1.55 m)");
-    modes::run(&modes::Args {
-        common: common(&[]),
+    let mut s = Sections {
+        json: a.common.json,
+        docs: serde_json::Map::new(),
+    };
+    // Say which vehicle the first Table 2 is for: Table 1 as printed only when nothing was set.
+    let vehicle = a.common.only(VEHICLE).vehicle("paper")?;
+    let table1 = vehicle == crate::model::VehicleParams::default();
+    let title = if table1 {
+        "Table 2: natural frequencies and mode shapes, Table 1 as printed (lf = 1.55 m)".to_string()
+    } else {
+        format!(
+            "Table 2: natural frequencies and mode shapes, the vehicle as set (lf = {} m)",
+            vehicle.lf
+        )
+    };
+    s.run("table2", &title, || {
+        modes::run(&modes::Args {
+            common: common(VEHICLE, &[]),
+        })
     })?;
-    section("Table 2 with lf = 1.50 m (the value the paper's Table 2 was computed with)");
-    modes::run(&modes::Args {
-        common: common(&["geometry.lf=1.5"]),
-    })?;
-    section("Figure 3: seat transmissibility at 10 m/s");
-    frf::run(&frf::Args {
-        common: common(&[]),
-        speed: 10.0,
-        fmin: 0.1,
-        fmax: 30.0,
-        points: 600,
-        out: a.out.join("figure3"),
-    })?;
+    if (vehicle.lf - 1.5).abs() > 1e-12 {
+        let title = if table1 {
+            "Table 2 with lf = 1.50 m (the value the paper's Table 2 was computed with)"
+        } else {
+            "Table 2 with lf = 1.50 m (the value the paper's Table 2 was computed with), the other parameters as set"
+        };
+        s.run("table2_lf_1_50", title, || {
+            modes::run(&modes::Args {
+                common: common(VEHICLE, &["geometry.lf=1.5"]),
+            })
+        })?;
+    }
+    s.run(
+        "figure3",
+        "Figure 3: seat transmissibility at 10 m/s",
+        || {
+            frf::run(&frf::Args {
+                common: common(VEHICLE, &[]),
+                speed: 10.0,
+                fmin: 0.1,
+                fmax: 30.0,
+                points: 600,
+                out: a.out.join("figure3"),
+            })
+        },
+    )?;
     // The paper's drive: class E at 10 m/s.
     let drive = |step: f64| Drive {
         road: "E".into(),
@@ -56,25 +110,43 @@ pub fn run(a: &Args) -> Result<(), String> {
         seed: a.seed,
     };
     let sim = |step: f64, duration: f64, dir: &str| simulate::Args {
-        common: common(&[]),
+        common: common(SIMULATE, &[]),
         solver: "all".into(),
         drive: drive(step),
         duration,
         out: Some(a.out.join(dir)),
         output_interval: Some(if step < 0.01 { 0.01 } else { step }),
     };
-    section("Figure 2: the three integrators, class E road, 10 m/s, h = 1 ms");
-    simulate::run(&sim(1e-3, 20.0, "figure2"))?;
-    section("Figure 2 at the paper's step h = 0.08825 s");
-    simulate::run(&sim(0.08825, 20.0, "figure2_paper_step"))?;
-    section("Section 3.3: whole-body vibration exposure (four periods of 1 h)");
-    exposure::run(&exposure::Args {
-        common: common(&[]),
-        drive: drive(1e-3),
-        duration: 600.0,
-        periods: "4x1h".into(),
-        seeds: 8,
-    })?;
+    s.run(
+        "figure2",
+        "Figure 2: the three integrators, class E road, 10 m/s, h = 1 ms",
+        || simulate::run(&sim(1e-3, 20.0, "figure2")),
+    )?;
+    s.run(
+        "figure2_paper_step",
+        "Figure 2 at the paper's step h = 0.08825 s",
+        || simulate::run(&sim(0.08825, 20.0, "figure2_paper_step")),
+    )?;
+    s.run(
+        "exposure",
+        "Section 3.3: whole-body vibration exposure (four periods of 1 h)",
+        || {
+            exposure::run(&exposure::Args {
+                common: common(DRIVE, &[]),
+                drive: drive(1e-3),
+                duration: 600.0,
+                periods: "4x1h".into(),
+                seeds: 8,
+            })
+        },
+    )?;
+    if s.json {
+        s.docs.insert(
+            "out_dir".into(),
+            serde_json::json!(a.out.display().to_string()),
+        );
+        return super::json::emit(&serde_json::Value::Object(s.docs));
+    }
     println!("\nFigures and CSV files are in {}", a.out.display());
     Ok(())
 }

@@ -1,8 +1,7 @@
 //! `fullcar simulate`: the paper's Figure 2 — the three integrators on the same road.
 
 use super::common::{check_duration, Common, Drive};
-use crate::road::RoadSpec;
-use crate::sim::{RoadSource, SimConfig, Simulator};
+use crate::sim::{SimConfig, Simulator};
 use crate::solver::SolverKind;
 use serde::Serialize;
 use std::io::Write;
@@ -34,6 +33,8 @@ pub struct Args {
 
 /// Signals compared between methods, in this order.
 const SIGNALS: [&str; 4] = ["seat_z", "body_z", "seat_a", "body_a"];
+/// Their units (CSV headers).
+const UNITS: [&str; 4] = ["m", "m", "m/s2", "m/s2"];
 
 /// One method's result.
 #[derive(Debug, Serialize)]
@@ -42,11 +43,14 @@ pub struct MethodResult {
     pub solver: String,
     /// Why the method did not run, if it did not.
     pub refused: Option<String>,
-    /// R.m.s. of seat_z (m), body_z (m), seat_a, body_a (m/s²).
+    /// R.m.s. of seat_z (m), body_z (m), seat_a, body_a (m/s²) over the rows after t = 0.
+    #[serde(serialize_with = "super::json::signals")]
     pub rms: Option<[f64; 4]>,
     /// Largest |difference| from the reference method per signal.
+    #[serde(serialize_with = "super::json::signals")]
     pub max_abs_deviation: Option<[f64; 4]>,
     /// That deviation relative to the reference's r.m.s.
+    #[serde(serialize_with = "super::json::ratios")]
     pub relative_deviation: Option<[f64; 4]>,
 }
 
@@ -56,10 +60,13 @@ pub struct Report {
     /// Road class letter.
     pub road: char,
     /// Speed (m/s).
+    #[serde(rename = "speed_m_s")]
     pub speed: f64,
     /// Duration (s).
+    #[serde(rename = "duration_s")]
     pub duration: f64,
     /// Step (s).
+    #[serde(rename = "step_s")]
     pub step: f64,
     /// Seed.
     pub seed: u64,
@@ -72,11 +79,19 @@ pub struct Report {
     /// Largest relative deviation of any method from the reference over the four signals.
     pub largest_relative_deviation: Option<f64>,
     /// Central-difference stability limit for this vehicle (s).
+    #[serde(rename = "cfd_max_step_s")]
     pub cfd_max_step: f64,
     /// Internal steps per method.
     pub steps: u64,
     /// Wall time of the integration loop (s).
     pub elapsed_s: f64,
+    /// Time of the last row (s): the duration, or the first row after it when the duration is
+    /// not a multiple of the output interval.
+    pub end_s: f64,
+    /// Time between rows (s).
+    pub output_interval_s: f64,
+    /// Files written (`--out`).
+    pub files: Vec<PathBuf>,
 }
 
 fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
@@ -97,22 +112,21 @@ fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
 
 /// Runs `simulate`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let vehicle = a.common.vehicle()?;
     let class = a.drive.class()?;
     check_duration(a.duration)?;
-    let kinds = parse_solvers(&a.solver)?;
-    let interval = a.output_interval.unwrap_or(a.drive.step);
-    if !(interval.is_finite() && interval > 0.0) {
-        return Err(format!(
-            "--output-interval {interval}: must be finite and > 0 s"
-        ));
-    }
-    let base = SimConfig {
-        vehicle,
-        step: a.drive.step,
-        road: RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
-        ..SimConfig::default()
-    };
+    let base = a
+        .drive
+        .config(&a.common, "simulate", super::params::SIMULATE)?;
+    let vehicle = base.vehicle;
+    // Newmark with the --set newmark.beta / newmark.gamma the configuration carries.
+    let kinds: Vec<SolverKind> = parse_solvers(&a.solver)?
+        .into_iter()
+        .map(|k| match k {
+            SolverKind::Newmark { .. } => base.solver,
+            k => k,
+        })
+        .collect();
+    let grid = super::output::Grid::new(a.duration, a.drive.step, a.output_interval)?;
 
     let mut sims = Vec::new();
     let mut methods = Vec::new();
@@ -159,20 +173,23 @@ pub fn run(a: &Args) -> Result<(), String> {
         .position(|s| s.config().solver == SolverKind::StateSpace)
         .unwrap_or(0);
 
-    let n_out = (a.duration / interval).round() as u64;
-    let every_step = (interval - a.drive.step).abs() < 1e-12 * a.drive.step;
+    let n_out = grid.rows;
     let mut sumsq = vec![[0.0f64; 4]; sims.len()];
     let mut maxdev = vec![[0.0f64; 4]; sims.len()];
     let mut rows: Vec<Vec<[f64; 4]>> = vec![Vec::new(); sims.len()];
     let mut times = Vec::new();
+    if a.out.is_some() {
+        // The t = 0 row: the static equilibrium every method starts from.
+        times.push(grid.label(0));
+        for (i, sim) in sims.iter().enumerate() {
+            let k = sim.kinematics();
+            rows[i].push([k.q[0], k.q[1], k.qdd[0], k.qdd[1]]);
+        }
+    }
     let bar = super::progress::Progress::new(n_out);
     let start = Instant::now();
     for k in 1..=n_out {
-        let t = if every_step {
-            k as f64 * a.drive.step
-        } else {
-            k as f64 * interval
-        };
+        let t = grid.time(k);
         let mut values = [[0.0f64; 4]; 8];
         for (i, sim) in sims.iter_mut().enumerate() {
             sim.advance(t).map_err(|e| e.to_string())?;
@@ -189,7 +206,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             }
         }
         if a.out.is_some() {
-            times.push(sims[0].grid_time());
+            times.push(grid.label(k));
             for i in 0..sims.len() {
                 rows[i].push(values[i]);
             }
@@ -214,7 +231,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             m.relative_deviation = Some(rel);
         }
     }
-    let report = Report {
+    let mut report = Report {
         road: class.letter(),
         speed: a.drive.speed,
         duration: a.duration,
@@ -227,9 +244,12 @@ pub fn run(a: &Args) -> Result<(), String> {
         cfd_max_step,
         steps: sims[0].grid_steps(),
         elapsed_s,
+        end_s: grid.end(),
+        output_interval_s: grid.time(1),
+        files: Vec::new(),
     };
     if let Some(dir) = &a.out {
-        write_outputs(dir, &report, &times, &rows, &running)?;
+        report.files = write_outputs(dir, &report, &times, &rows, &running)?;
     }
     a.common.emit(&report, || print_report(&report))
 }
@@ -283,10 +303,10 @@ fn print_report(r: &Report) {
 fn write_outputs(
     dir: &Path,
     report: &Report,
-    times: &[f64],
+    times: &[String],
     rows: &[Vec<[f64; 4]>],
     running: &[usize],
-) -> Result<(), String> {
+) -> Result<Vec<PathBuf>, String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let names: Vec<&str> = running
         .iter()
@@ -295,14 +315,17 @@ fn write_outputs(
     let path = dir.join("simulate.csv");
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut w = std::io::BufWriter::new(file);
-    let mut header = vec!["time".to_string()];
-    for n in &names {
-        for s in SIGNALS {
-            header.push(format!("{n}.{s}"));
-        }
-    }
+    let columns: Vec<(String, &str)> = names
+        .iter()
+        .flat_map(|n| {
+            SIGNALS
+                .iter()
+                .zip(UNITS)
+                .map(move |(s, u)| (format!("{n}.{s}"), u))
+        })
+        .collect();
     let io = |e: std::io::Error| format!("{}: {e}", path.display());
-    writeln!(w, "{}", header.join(",")).map_err(io)?;
+    writeln!(w, "{}", super::output::header(&columns)).map_err(io)?;
     for (k, t) in times.iter().enumerate() {
         write!(w, "{t}").map_err(io)?;
         for r in rows {
@@ -313,5 +336,11 @@ fn write_outputs(
         writeln!(w).map_err(io)?;
     }
     w.flush().map_err(io)?;
-    super::figure2::plot(&dir.join("simulate.svg"), report, &names, times, rows)
+    let t: Vec<f64> = times
+        .iter()
+        .map(|t| t.parse().unwrap_or(f64::NAN))
+        .collect();
+    let svg = dir.join("simulate.svg");
+    super::figure2::plot(&svg, report, &names, &t, rows)?;
+    Ok(vec![path, svg])
 }

@@ -1,0 +1,541 @@
+//! The FMU's parameters on the command line: `--set NAME=VALUE`, `--params FILE.ssv` and
+//! `fullcar params --out FILE.ssv`.
+//!
+//! There is one list of parameters, the FMU's variable table (`src/fmi2/fullcar_table.rs`), and one
+//! check, the FMU's set-time check (table range, then the model's own); the values then go through
+//! the FMU's own `config()` to the simulator configuration. So a name, a range and a message are
+//! the same on the command line, in an SSP and in fmpy, and a parameter added to the FMU is
+//! settable here without a second list.
+//!
+//! Which parameters a command takes: the vehicle (`modes`, `frf`, every command), the Newmark
+//! parameters (`simulate`, the only command running Newmark), the built-in road's spectrum
+//! (`simulate`, `exposure`, `export-system`). The parameters a command has its own flag for
+//! (`solver.step` = `--step`, `road.class` = `--road`, `road.seed` = `--seed`, `solver` =
+//! `--solver`, `exposure.duration` = `--periods`) are set with that flag. Co-simulation settings
+//! (`road.source`, the couplings) have no meaning for the whole car the CLI simulates.
+//!
+//! A parameter file may hold every parameter (the file `fullcar params --out` writes does): a
+//! command applies the values it uses, checks the others and ignores them, and refuses a file whose
+//! value for a flag's parameter differs from the flag (say which one wins) or that sets a
+//! co-simulation setting away from its default.
+
+use super::common::Common;
+use crate::fmi2::fullcar::{config, FullCar};
+use crate::fmi2::model::{check_table_range, FmuModel, Value, Values};
+use crate::fmi2::schema::{Causality, Start, VarType, Variable};
+use crate::fmi2::{FULLCAR_INFO, FULLCAR_UNITS, FULLCAR_VEHICLE_NAMES};
+use crate::model::VehicleParams;
+use crate::road::RoadClass;
+use crate::sim::SimConfig;
+use std::path::Path;
+
+/// A group of parameters a command may take.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Uses {
+    /// The 21 vehicle parameters of paper Table 1.
+    Vehicle,
+    /// `newmark.beta`, `newmark.gamma`.
+    Newmark,
+    /// The built-in road's spectrum and coherence (`road.*` but class, seed and source).
+    RoadSpectrum,
+}
+
+/// What `modes` and `frf` take.
+pub const VEHICLE: &[Uses] = &[Uses::Vehicle];
+/// What `simulate` takes.
+pub const SIMULATE: &[Uses] = &[Uses::Vehicle, Uses::Newmark, Uses::RoadSpectrum];
+/// What `exposure` and `export-system` take (they run the exact state-space solution).
+pub const DRIVE: &[Uses] = &[Uses::Vehicle, Uses::RoadSpectrum];
+/// What `paper` takes: everything any of its sections takes (each section gets its part).
+pub const PAPER: &[Uses] = SIMULATE;
+
+/// How the command line treats one FMU parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Role {
+    /// Settable with `--set` by the commands that use the group.
+    Used(Uses),
+    /// Set by this command-line flag instead.
+    Flag(&'static str),
+    /// Not meaningful on the command line, for this reason.
+    NotCli(&'static str),
+}
+
+fn role(name: &str) -> Role {
+    match name {
+        n if FULLCAR_VEHICLE_NAMES.contains(&n) => Role::Used(Uses::Vehicle),
+        "newmark.beta" | "newmark.gamma" => Role::Used(Uses::Newmark),
+        "solver" => Role::Flag("--solver"),
+        "solver.step" => Role::Flag("--step"),
+        "road.class" => Role::Flag("--road"),
+        "road.seed" => Role::Flag("--seed"),
+        "exposure.duration" => Role::Flag("--periods"),
+        "road.source" => Role::NotCli("the command line drives the car over the built-in road"),
+        "seat.coupling" | "tire.coupling" | "coupling.extrapolation" => Role::NotCli(
+            "a co-simulation setting: the command line simulates the whole car with its own seat and tires",
+        ),
+        n if n.starts_with("road.") => Role::Used(Uses::RoadSpectrum),
+        _ => Role::NotCli("not used by the command line"),
+    }
+}
+
+/// Whether a command taking `uses` accepts the `--set` entry `assignment` (`NAME=VALUE`).
+pub fn takes(uses: &[Uses], assignment: &str) -> bool {
+    let name = assignment
+        .split_once('=')
+        .map_or(assignment, |(n, _)| n)
+        .trim();
+    match role(name) {
+        Role::Used(g) => uses.contains(&g),
+        _ => true,
+    }
+}
+
+fn group_text(g: Uses) -> &'static str {
+    match g {
+        Uses::Vehicle => "the vehicle parameters",
+        Uses::Newmark => "the Newmark parameters",
+        Uses::RoadSpectrum => "the road spectrum parameters",
+    }
+}
+
+/// The settable FMU parameters (causality parameter), in table order.
+pub fn table() -> impl Iterator<Item = (usize, &'static Variable)> {
+    FULLCAR_INFO
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Parameter)
+}
+
+fn find(name: &str) -> Option<(usize, &'static Variable)> {
+    table().find(|(_, v)| v.name == name)
+}
+
+/// Parses `text` as a value of `var`'s type and runs the FMU's set-time check on it.
+fn checked(var: &Variable, text: &str) -> Result<Value, String> {
+    let t = text.trim();
+    let value = match var.ty {
+        VarType::Real => Value::Real(
+            t.parse()
+                .map_err(|_| format!("{}: '{t}' is not a number", var.name))?,
+        ),
+        VarType::Integer => Value::Integer(
+            t.parse()
+                .map_err(|_| format!("{}: '{t}' is not an integer", var.name))?,
+        ),
+        VarType::Boolean => Value::Boolean(
+            t.parse()
+                .map_err(|_| format!("{}: '{t}' is not true or false", var.name))?,
+        ),
+        VarType::String => Value::String(t.to_string()),
+    };
+    // The model's check first: its message carries the exact bound and the paper's symbol
+    // ("must be > 0 (k1)"), the table's only the declared min/max.
+    FullCar::check(var, &value)?;
+    check_table_range(var, &value)?;
+    Ok(value)
+}
+
+fn start_value(var: &Variable) -> Value {
+    match var.start {
+        Start::Real(x) => Value::Real(x),
+        Start::Integer(x) => Value::Integer(x),
+        Start::Boolean(x) => Value::Boolean(x),
+        Start::String(x) => Value::String(x.to_string()),
+        Start::None => Value::Real(f64::NAN),
+    }
+}
+
+fn numeric(v: &Value) -> Option<f64> {
+    match v {
+        Value::Real(x) => Some(*x),
+        Value::Integer(i) => Some(f64::from(*i)),
+        _ => None,
+    }
+}
+
+/// The FMU parameter values of one command run: defaults, then the `--params` file, then `--set`.
+#[derive(Clone, Debug)]
+pub struct Parameters {
+    values: Values,
+}
+
+impl Parameters {
+    /// Resolves `common`'s file and `--set` for a command named `command` taking `uses`; `flags`
+    /// are the values of the command's own flags for the parameters they set (name, value, flag).
+    pub fn resolve(
+        common: &Common,
+        command: &str,
+        uses: &[Uses],
+        flags: &[(&str, f64, &str)],
+    ) -> Result<Self, String> {
+        let mut values = Values::new(&FULLCAR_INFO);
+        if let Some(file) = &common.params {
+            for (name, text) in read_ssv(file)? {
+                let at = |msg: String| format!("{}: {msg}", file.display());
+                let (i, var) = find(&name).ok_or_else(|| {
+                    at(format!(
+                        "unknown parameter '{name}' (`fullcar params` lists the FullCar parameters)"
+                    ))
+                })?;
+                let value = checked(var, &text).map_err(at)?;
+                match role(&name) {
+                    Role::Used(g) if uses.contains(&g) => values.store(i, value),
+                    Role::Used(_) => {}
+                    Role::Flag(flag) => {
+                        if let Some((_, v, f)) = flags.iter().find(|(n, _, _)| *n == name) {
+                            if numeric(&value) != Some(*v) {
+                                return Err(at(format!(
+                                    "{name} = {value} but {f} is {v}: the flag decides; pass {f} {value} or remove {name} from the file"
+                                )));
+                            }
+                        } else {
+                            let _ = flag;
+                        }
+                    }
+                    Role::NotCli(why) => {
+                        if value != start_value(var) {
+                            return Err(at(format!(
+                                "{name} = {value}: {why} (only the default {} is accepted)",
+                                start_value(var)
+                            )));
+                        }
+                    }
+                }
+            }
+        }
+        for s in &common.set {
+            let (name, text) = s
+                .split_once('=')
+                .ok_or_else(|| format!("--set expects NAME=VALUE, got '{s}'"))?;
+            let name = name.trim();
+            let (i, var) = find(name).ok_or_else(|| {
+                format!(
+                    "--set {name}: unknown parameter '{name}' (`fullcar params` lists the FullCar parameters)"
+                )
+            })?;
+            match role(name) {
+                Role::Used(g) if uses.contains(&g) => {}
+                Role::Used(g) => {
+                    let takes: Vec<&str> = uses.iter().map(|&u| group_text(u)).collect();
+                    return Err(format!(
+                        "--set {name}: `{command}` does not use {} (it takes {})",
+                        group_text(g),
+                        takes.join(", ")
+                    ));
+                }
+                Role::Flag(flag) => {
+                    return Err(format!(
+                        "--set {name}: set it with `{command} {flag}` (the command's own option)"
+                    ))
+                }
+                Role::NotCli(why) => return Err(format!("--set {name}: {why}")),
+            }
+            let value = checked(var, text).map_err(|e| format!("--set {e}"))?;
+            values.store(i, value);
+        }
+        let p = Self { values };
+        // Combinations (e.g. Newmark beta with gamma) and the vehicle as a whole, as the FMU
+        // checks them at fmi2ExitInitializationMode.
+        p.config_unchecked()?;
+        Ok(p)
+    }
+
+    fn config_unchecked(&self) -> Result<SimConfig, String> {
+        config(&self.values)
+    }
+
+    /// The vehicle (Table 1 with the values set).
+    pub fn vehicle(&self) -> VehicleParams {
+        self.config_unchecked().expect("checked in resolve").vehicle
+    }
+
+    /// The simulator configuration for a drive over the built-in road of `class` with `seed` and
+    /// internal step `step` (flags of the command), the Newmark solver unless the caller replaces
+    /// it.
+    pub fn config(&self, class: RoadClass, seed: u64, step: f64) -> Result<SimConfig, String> {
+        let mut v = self.values.clone();
+        let mut put = |name: &str, value: Value| {
+            if let Some((i, _)) = find(name) {
+                v.store(i, value);
+            }
+        };
+        put("road.class", Value::Integer(class.index() as i32));
+        put(
+            "road.seed",
+            Value::Integer(
+                i32::try_from(seed).map_err(|_| {
+                    format!("--seed {seed} is invalid: must be in [0, {}]", i32::MAX)
+                })?,
+            ),
+        );
+        put("solver.step", Value::Real(step));
+        config(&v)
+    }
+}
+
+/// Checks `--step` against the FMU's `solver.step` range, naming the flag.
+pub fn check_step(step: f64) -> Result<(), String> {
+    let (_, var) = find("solver.step").expect("solver.step is in the table");
+    checked(var, &step.to_string()).map(|_| ()).map_err(|_| {
+        format!(
+            "--step {step} is invalid: must be finite and >= {} s",
+            var.min.unwrap_or(0.0)
+        )
+    })
+}
+
+/// Reads the parameters of an SSP 1.0 parameter set (`ssv:ParameterSet`) as (name, value text);
+/// the value's element must match the variable's type.
+pub fn read_ssv(path: &Path) -> Result<Vec<(String, String)>, String> {
+    use quick_xml::events::Event;
+    let at = |m: String| format!("{}: {m}", path.display());
+    let text = std::fs::read_to_string(path).map_err(|e| at(e.to_string()))?;
+    let mut reader = quick_xml::Reader::from_str(&text);
+    let mut out = Vec::new();
+    let mut current: Option<String> = None;
+    let mut root_seen = false;
+    loop {
+        let pos = reader.buffer_position();
+        let line = 1 + text[..(pos as usize).min(text.len())].matches('\n').count();
+        let ev = reader
+            .read_event()
+            .map_err(|e| at(format!("line {line}: not well-formed XML: {e}")))?;
+        let (e, empty) = match &ev {
+            Event::Start(e) => (e, false),
+            Event::Empty(e) => (e, true),
+            Event::End(e) => {
+                if AsRef::<str>::as_ref(&e.local_name()) == "Parameter" {
+                    current = None;
+                }
+                continue;
+            }
+            Event::Eof => break,
+            _ => continue,
+        };
+        let local = AsRef::<str>::as_ref(&e.local_name()).to_string();
+        let attr = |key: &str| -> Result<Option<String>, String> {
+            for a in e.attributes() {
+                let a = a.map_err(|e| at(format!("line {line}: {e}")))?;
+                if AsRef::<str>::as_ref(&a.key) == key {
+                    let v = a
+                        .normalized_value(quick_xml::XmlVersion::Implicit1_0)
+                        .map_err(|e| at(format!("line {line}: {e}")))?;
+                    return Ok(Some(v.into_owned()));
+                }
+            }
+            Ok(None)
+        };
+        if !root_seen {
+            if local != "ParameterSet" {
+                return Err(at(format!(
+                    "line {line}: the root element is <{local}>, not an SSP parameter set <ssv:ParameterSet>"
+                )));
+            }
+            root_seen = true;
+            continue;
+        }
+        match local.as_str() {
+            "Parameter" => {
+                let name = attr("name")?
+                    .ok_or_else(|| at(format!("line {line}: <ssv:Parameter> without a name")))?;
+                if !empty {
+                    current = Some(name);
+                }
+            }
+            "Real" | "Integer" | "Boolean" | "String" | "Enumeration" | "Binary" => {
+                let Some(name) = current.clone() else {
+                    continue;
+                };
+                let value = attr("value")?.ok_or_else(|| {
+                    at(format!(
+                        "line {line}: {name}: <ssv:{local}> without a value"
+                    ))
+                })?;
+                let var = find(&name).map(|(_, v)| v);
+                let expected = var.map(|v| format!("{:?}", v.ty));
+                if let Some(ty) = expected.filter(|ty| *ty != local) {
+                    return Err(at(format!(
+                        "line {line}: {name} is a FullCar {ty}, the file gives <ssv:{local}>"
+                    )));
+                }
+                if local == "Real" {
+                    if let (Some(unit), Some(v)) = (attr("unit")?, var) {
+                        if unit != v.unit {
+                            return Err(at(format!(
+                                "line {line}: {name} is in {}, the file gives unit=\"{unit}\" (no conversion is done)",
+                                if v.unit.is_empty() { "no unit" } else { v.unit }
+                            )));
+                        }
+                    }
+                }
+                if out.iter().any(|(n, _): &(String, String)| *n == name) {
+                    return Err(at(format!("line {line}: {name} is given twice")));
+                }
+                out.push((name, value));
+            }
+            _ => {}
+        }
+    }
+    if !root_seen {
+        return Err(at("empty file: expected an SSP parameter set".into()));
+    }
+    Ok(out)
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// An SSP 1.0 parameter set (.ssv) with every FullCar parameter at its default, its unit and its
+/// description (SSP 1.0 section 7, SystemStructureParameterValues).
+pub fn default_ssv() -> String {
+    let mut s = String::from(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssv:ParameterSet \
+         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
+         xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" version=\"1.0\" \
+         name=\"FullCar\" generationTool=\"fullcar params\" \
+         description=\"Every parameter of the FullCar FMU at its default (paper Table 1 for the vehicle)\">\n  <ssv:Parameters>\n",
+    );
+    let mut units: Vec<&str> = Vec::new();
+    for (_, v) in table() {
+        let body = match v.start {
+            Start::Real(x) if v.unit.is_empty() => format!("<ssv:Real value=\"{x}\"/>"),
+            Start::Real(x) => {
+                if !units.contains(&v.unit) {
+                    units.push(v.unit);
+                }
+                format!("<ssv:Real value=\"{x}\" unit=\"{}\"/>", esc(v.unit))
+            }
+            Start::Integer(x) => format!("<ssv:Integer value=\"{x}\"/>"),
+            Start::Boolean(x) => format!("<ssv:Boolean value=\"{x}\"/>"),
+            Start::String(x) => format!("<ssv:String value=\"{}\"/>", esc(x)),
+            Start::None => continue,
+        };
+        s.push_str(&format!(
+            "    <ssv:Parameter name=\"{}\" description=\"{}\">{body}</ssv:Parameter>\n",
+            esc(v.name),
+            esc(v.description)
+        ));
+    }
+    s.push_str("  </ssv:Parameters>\n  <ssv:Units>\n");
+    const BASE: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+    for u in FULLCAR_UNITS.iter().filter(|u| units.contains(&u.name)) {
+        let exps: String = u
+            .base
+            .iter()
+            .flat_map(|b| b.iter().zip(BASE))
+            .filter(|(e, _)| **e != 0)
+            .map(|(e, n)| format!(" {n}=\"{e}\""))
+            .collect();
+        s.push_str(&format!(
+            "    <ssc:Unit name=\"{}\"><ssc:BaseUnit{exps}/></ssc:Unit>\n",
+            esc(u.name)
+        ));
+    }
+    s.push_str("  </ssv:Units>\n</ssv:ParameterSet>\n");
+    s
+}
+
+/// Arguments of `params`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Write every parameter's default, unit and description as an SSP parameter set (.ssv).
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
+    /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One row of `fullcar params`.
+#[derive(serde::Serialize)]
+struct Row {
+    name: &'static str,
+    #[serde(rename = "type")]
+    ty: String,
+    default: serde_json::Value,
+    unit: &'static str,
+    min: Option<f64>,
+    max: Option<f64>,
+    /// How the command line sets it: `--set` (with the commands) or the flag.
+    cli: String,
+    description: &'static str,
+}
+
+fn cli_text(name: &str) -> String {
+    match role(name) {
+        Role::Used(Uses::Vehicle) => "--set (every command)".into(),
+        Role::Used(Uses::Newmark) => "--set (simulate, paper)".into(),
+        Role::Used(Uses::RoadSpectrum) => "--set (simulate, exposure, export-system, paper)".into(),
+        Role::Flag(f) => f.to_string(),
+        Role::NotCli(_) => "FMU only".into(),
+    }
+}
+
+/// Runs `params`: the table on stdout, the .ssv file with `--out`.
+pub fn run(a: &Args) -> Result<(), String> {
+    if let Some(path) = &a.out {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        std::fs::write(path, default_ssv()).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    let rows: Vec<Row> = table()
+        .map(|(_, v)| Row {
+            name: v.name,
+            ty: format!("{:?}", v.ty),
+            default: match start_value(v) {
+                Value::Real(x) => serde_json::json!(x),
+                Value::Integer(x) => serde_json::json!(x),
+                Value::Boolean(x) => serde_json::json!(x),
+                Value::String(x) => serde_json::json!(x),
+            },
+            unit: v.unit,
+            min: v.min,
+            max: v.max,
+            cli: cli_text(v.name),
+            description: v.description,
+        })
+        .collect();
+    if a.json {
+        return super::json::emit(&serde_json::json!({
+            "parameters": rows,
+            "file": a.out,
+        }));
+    }
+    let mut text = String::new();
+    for r in &rows {
+        text.push_str(&format!(
+            "{:<24} {:>10} {:<6} {:<40} {}\n",
+            r.name, r.default, r.unit, r.cli, r.description
+        ));
+    }
+    if let Some(p) = &a.out {
+        text.push_str(&format!("wrote {}\n", p.display()));
+    }
+    super::stdout::write_all(&text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_table_parameter_has_a_role_and_the_written_file_reads_back() {
+        let dir = std::env::temp_dir().join(format!("fullcar-ssv-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("car.ssv");
+        std::fs::write(&path, default_ssv()).unwrap();
+        let read = read_ssv(&path).unwrap();
+        assert_eq!(read.len(), table().count());
+        for (name, text) in &read {
+            let (_, var) = find(name).unwrap();
+            assert_eq!(checked(var, text).unwrap(), start_value(var), "{name}");
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
