@@ -1,0 +1,135 @@
+"""The command line's machine-readable outputs, read by the tools an engineer would use: every
+command's --json validates against its committed JSON Schema (docs/schema/), follows the one key
+rule of README "Machine-readable output", and `fullcar params --out` writes an SSP 1.0 parameter
+set that validates against the SSP schema (the copy fmpy ships)."""
+
+import json
+import pathlib
+import re
+import subprocess
+
+import fmpy
+import jsonschema
+import pytest
+from lxml import etree
+from referencing import Registry, Resource
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = ROOT / "target" / "release" / "fullcar"
+SCHEMAS = ROOT / "docs" / "schema"
+SSP_SCHEMA = pathlib.Path(fmpy.__file__).parent / "ssp" / "schema"
+
+# Keys holding dimensional numbers end in their SI unit (README "Machine-readable output").
+UNIT_SUFFIX = re.compile(r"_(m|s|m_s|m_s2|m3|hz|db|m_s1_75)$")
+# Numbers without a unit: counts, seeds, ratios, and values inside an object that names its unit.
+DIMENSIONLESS = {
+    "seed", "steps", "mode", "largest_relative_deviation", "damping_ratio", "crest_factor",
+    "seat_z", "body_z", "seat_a", "body_a", "printed", "likely", "a", "b", "x0",
+}
+
+
+def fullcar(*args):
+    if not BIN.exists():
+        pytest.fail(f"{BIN} missing: run `cargo build --release` first")
+    r = subprocess.run([str(BIN), *args], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    return r.stdout
+
+
+def registry():
+    resources = []
+    for p in SCHEMAS.glob("*.schema.json"):
+        resources.append((p.name, Resource.from_contents(json.loads(p.read_text()))))
+    return Registry().with_resources(resources)
+
+
+def validate(doc, name):
+    schema = json.loads((SCHEMAS / f"{name}.schema.json").read_text())
+    jsonschema.Draft202012Validator(schema, registry=registry()).validate(doc)
+
+
+def numeric_keys(v, path=""):
+    """(path, key) of every number (or list of numbers) outside an object carrying a `unit`."""
+    if isinstance(v, dict):
+        with_unit = "unit" in v
+        for k, x in v.items():
+            numbers = isinstance(x, (int, float)) and not isinstance(x, bool)
+            numbers |= isinstance(x, list) and bool(x) and all(
+                isinstance(y, (int, float)) and not isinstance(y, bool) for y in x)
+            if numbers and not with_unit:
+                yield path, k
+            yield from numeric_keys(x, f"{path}.{k}")
+    elif isinstance(v, list):
+        for x in v:
+            yield from numeric_keys(x, path + "[]")
+
+
+def check_key_rule(doc):
+    bad = [f"{p}.{k}" for p, k in numeric_keys(doc)
+           if not UNIT_SUFFIX.search(k) and k not in DIMENSIONLESS
+           and not p.endswith("seat_displacement_db") and not p.endswith("seat_acceleration_db")
+           and "mode_shapes" not in k and "limits" not in p]
+    assert not bad, f"numbers without a unit in their key: {bad}"
+
+
+@pytest.fixture(scope="module")
+def out(tmp_path_factory):
+    return tmp_path_factory.mktemp("cli")
+
+
+def cases(out):
+    return {
+        "modes": ["modes", "--json"],
+        "frf": ["frf", "--json", "--points", "40", "--out", str(out / "frf")],
+        "simulate": ["simulate", "--json", "--duration", "2", "--out", str(out / "sim")],
+        "exposure": ["exposure", "--json", "--duration", "10", "--seeds", "2"],
+        "params": ["params", "--json"],
+        "export-system": ["export-system", "--json", "--duration", "1", "--out", str(out / "ex")],
+    }
+
+
+@pytest.mark.parametrize("name", ["modes", "frf", "simulate", "exposure", "params", "export-system"])
+def test_each_command_json_matches_its_schema_and_the_key_rule(name, out):
+    doc = json.loads(fullcar(*cases(out)[name]))
+    validate(doc, name)
+    if name != "params":  # the parameter table gives each row's unit in its `unit` member
+        check_key_rule(doc)
+
+
+def test_simulate_at_the_paper_step_matches_the_schema(out):
+    doc = json.loads(fullcar("simulate", "--json", "--duration", "2", "--step", "0.08825"))
+    validate(doc, "simulate")
+    assert [m["refused"] is not None for m in doc["methods"]] == [False, True, False]
+
+
+def test_paper_json_is_one_document_matching_its_schema(out):
+    doc = json.loads(fullcar("paper", "--json", "--out", str(out / "paper")))
+    validate(doc, "paper")
+    check_key_rule(doc)
+
+
+def test_a_renamed_key_fails_the_schema(out):
+    doc = json.loads(fullcar("simulate", "--json", "--duration", "1", "--solver", "newmark"))
+    doc["speed"] = doc.pop("speed_m_s")
+    with pytest.raises(jsonschema.ValidationError):
+        validate(doc, "simulate")
+
+
+def test_params_writes_a_parameter_set_valid_under_the_ssp_schema(out):
+    path = out / "car.ssv"
+    fullcar("params", "--out", str(path))
+    schema = etree.XMLSchema(etree.parse(str(SSP_SCHEMA / "SystemStructureParameterValues.xsd")))
+    doc = etree.parse(str(path))
+    assert schema.validate(doc), schema.error_log
+    ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+          "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon"}
+    params = doc.findall(".//ssv:Parameter", ns)
+    table = json.loads(fullcar("params", "--json"))["parameters"]
+    assert [p.get("name") for p in params] == [r["name"] for r in table]
+    for p, r in zip(params, table):
+        assert p.get("description") == r["description"]
+        value = p[0]
+        assert float(value.get("value")) == r["default"], r["name"]
+        assert (value.get("unit") or "") == r["unit"], r["name"]
+    units = {u.get("name") for u in doc.findall(".//ssc:Unit", ns)}
+    assert {r["unit"] for r in table if r["unit"]} <= units
