@@ -72,6 +72,9 @@ pub struct Common {
     /// Print a machine-readable JSON result on stdout instead of the text report.
     #[arg(long)]
     pub json: bool,
+    /// No progress bar on stderr (it is drawn only on a terminal, for runs over a second).
+    #[arg(long, short)]
+    pub quiet: bool,
 }
 
 impl Common {

@@ -151,6 +151,7 @@ fn simulate(
     base: &SimConfig,
     spec: RoadSpec,
     periods: &[f64],
+    bar: &super::progress::Progress,
 ) -> Result<RunMetrics, String> {
     let cfg = SimConfig {
         vehicle: base.vehicle,
@@ -161,7 +162,7 @@ fn simulate(
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
     sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
-    sim.advance(a.duration).map_err(|e| e.to_string())?;
+    super::progress::advance(&mut sim, a.duration, bar)?;
     let comfort = sim.comfort().ok_or_else(|| {
         format!(
             "--step {}: too coarse for the ISO 2631-1 Wk filter (the sample rate must exceed 200 Hz)",
@@ -210,7 +211,10 @@ pub fn run(a: &Args) -> Result<(), String> {
     let RoadSource::Builtin(road) = base.road.clone() else {
         return Err("internal: the drive's road is the built-in one".into());
     };
-    let run = simulate(a, &base, road.clone(), &periods)?;
+    let runs = 1 + 3 * a.seeds;
+    let bar = super::progress::Progress::new(runs * a.duration.ceil().max(1.0) as u64)
+        .quiet(a.common.quiet);
+    let run = simulate(a, &base, road.clone(), &periods, &bar)?;
     let mut spread = Vec::new();
     for (bound, name) in [
         (Bound::Lower, "lower"),
@@ -225,7 +229,12 @@ pub fn run(a: &Args) -> Result<(), String> {
                 seed,
                 ..road.clone()
             };
-            arens.push(simulate(a, &base, spec, &periods)?.daily.nho09_aren.value);
+            arens.push(
+                simulate(a, &base, spec, &periods, &bar)?
+                    .daily
+                    .nho09_aren
+                    .value,
+            );
         }
         let n = arens.len() as f64;
         let mean = arens.iter().sum::<f64>() / n;
@@ -244,6 +253,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             verdict: exposure::NHO09_AREN.verdict(mean),
         });
     }
+    bar.finish();
     let mean = spread
         .iter()
         .find(|s| s.bound == "mean")

@@ -186,7 +186,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             rows[i].push([k.q[0], k.q[1], k.qdd[0], k.qdd[1]]);
         }
     }
-    let bar = super::progress::Progress::new(n_out);
+    let bar = super::progress::Progress::new(n_out).quiet(a.common.quiet);
     let start = Instant::now();
     for k in 1..=n_out {
         let t = grid.time(k);
