@@ -819,8 +819,13 @@ fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
             let status = unsafe { set1(&car, name, v) };
             let log = car.env.since(before);
             let now = car.real(name);
+            // A nonzero road height under the built-in road (road.source = 1) is stored and
+            // answered with fmi2Warning naming road.source (once per instance).
+            let warned = status == WARNING
+                && name.starts_with("road.z_")
+                && log.iter().any(|m| m.contains("road.source = 1"));
             let ok = if accept {
-                status == OK && now.to_bits() == v.to_bits()
+                (status == OK || warned) && now.to_bits() == v.to_bits()
             } else {
                 status == ERROR
                     && now.to_bits() == start.to_bits()

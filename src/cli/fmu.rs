@@ -174,6 +174,10 @@ pub fn documentation(info: &ModelInfo) -> String {
             &format!("From {t0} s to {t1} s with communication step {h} s, default parameters."),
         )
         .replace("{{ROWS}}", &rows)
+        .replace(
+            "{{FEEDTHROUGH}}",
+            &esc(&super::fmudoc::feedthrough_sentence(info)),
+        )
 }
 
 /// The default experiment run through the FMI layer (same code path as a host, minus the C ABI):

@@ -5,6 +5,7 @@ pub mod export;
 pub mod exposure;
 pub mod figure2;
 pub mod fmu;
+pub mod fmudoc;
 pub mod frf;
 pub mod json;
 pub mod modes;

@@ -444,7 +444,7 @@ fn set_values<T: Copy>(
     value: *const T,
     conv: impl Fn(T) -> Result<Value, String>,
 ) -> fmi2Status {
-    guard(c, Func::SetVariable, |h| {
+    guard_warn(c, Func::SetVariable, |h| {
         // SAFETY: nvr elements each, by the FMI contract (checked for NULL).
         let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
         let vals = vals

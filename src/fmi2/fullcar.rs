@@ -272,6 +272,18 @@ impl FmuModel for FullCar {
         }
     }
 
+    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String> {
+        let road_z = vr::ROAD_Z_FIRST..vr::ROAD_Z_FIRST + 4;
+        let nonzero = matches!(value, Value::Real(x) if *x != 0.0);
+        (road_z.contains(&var.vr) && nonzero && values.integer(vr::ROAD_SOURCE) != 0).then(|| {
+            format!(
+                "{} = {value} is ignored: road.source = 1, the built-in road drives the wheels; \
+                 set road.source = 0 to drive them from the road.z_* inputs (warned once per instance)",
+                var.name
+            )
+        })
+    }
+
     fn input_derivative_ignored(values: &Values, var: &Variable) -> Option<String> {
         let road_z = vr::ROAD_Z_FIRST..vr::ROAD_Z_FIRST + 4;
         let tire_f = vr::TIRE_FORCE_FIRST..vr::TIRE_FORCE_FIRST + 4;

@@ -28,7 +28,13 @@ pub trait Component: Send {
     fn reset(&mut self) -> Result<(), String>;
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
-    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String>;
+    /// `Ok(Some(warning))`: done, but a value set has no effect (the reason, once per instance).
+    fn set(
+        &mut self,
+        ty: VarType,
+        vrs: &[u32],
+        values: Vec<Value>,
+    ) -> Result<Option<String>, String>;
     /// `Ok(Some(warning))`: done, but some derivatives are ignored (the reason).
     fn set_real_input_derivatives(
         &mut self,
@@ -63,6 +69,8 @@ pub struct Instance<M: FmuModel> {
     stop_time: Option<f64>,
     inputs_dirty: bool,
     resources: Option<PathBuf>,
+    /// Whether the host was told that an input it set has no effect ([`FmuModel::input_ignored`]).
+    warned_ignored_input: bool,
 }
 
 /// Two communication points closer than this (relative to max(1, |t|)) are the same point, so a
@@ -123,6 +131,7 @@ impl<M: FmuModel> Instance<M> {
             stop_time: None,
             inputs_dirty: true,
             resources,
+            warned_ignored_input: false,
         }
     }
 
@@ -277,7 +286,12 @@ impl<M: FmuModel> Component for Instance<M> {
         Ok(())
     }
 
-    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
+    fn set(
+        &mut self,
+        ty: VarType,
+        vrs: &[u32],
+        values: Vec<Value>,
+    ) -> Result<Option<String>, String> {
         // Check all first: on error nothing changes.
         let mut checked = Vec::with_capacity(vrs.len());
         for (&vr, v) in vrs.iter().zip(values) {
@@ -288,7 +302,14 @@ impl<M: FmuModel> Component for Instance<M> {
             M::check(var, &v)?;
             checked.push((i, v));
         }
+        let mut warning = None;
         for (i, v) in checked {
+            if !self.warned_ignored_input {
+                if let Some(why) = M::input_ignored(&self.values, self.values.variable(i), &v) {
+                    self.warned_ignored_input = true;
+                    warning = Some(why);
+                }
+            }
             let var = self.values.variable(i);
             if var.causality == Causality::Parameter && !self.initialized() {
                 // The cached model (built for calculated parameters) no longer fits; the next
@@ -302,7 +323,7 @@ impl<M: FmuModel> Component for Instance<M> {
             self.inputs_dirty = true;
             self.values.store_from_host(i, v);
         }
-        Ok(())
+        Ok(warning)
     }
 
     fn set_real_input_derivatives(

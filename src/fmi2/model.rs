@@ -256,6 +256,15 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         None
     }
 
+    /// Why setting input `var` to `value` has no effect with the parameters in `values` (e.g. a
+    /// road height while the built-in road drives the wheels), or `None`. The value is stored all
+    /// the same; the host gets fmi2Warning with the reason once per instance, so a signal it
+    /// believes it is feeding is not silently ignored.
+    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String> {
+        let _ = (values, var, value);
+        None
+    }
+
     /// A parameter-dependent value for an input the host has not set (a declared start is a
     /// constant): the value the model assumes instead, or `None` to keep the declared start.
     fn input_start(&self, vr: u32) -> Option<f64> {

@@ -1,0 +1,62 @@
+//! fmu/README-fmu.md's interface tables are generated from the FMU's variable table, like the
+//! packaged documentation/index.html, so the three cannot drift. Regenerate after an interface
+//! change with `FULLCAR_BLESS=1 cargo test --release --test doc_generated_interface`.
+
+use fullcar::cli::fmudoc::{self, BEGIN, END};
+use fullcar::fmi2::schema::Causality;
+use fullcar::fmi2::FULLCAR_INFO;
+use std::path::Path;
+
+#[test]
+fn readme_fmu_interface_is_generated_from_the_table() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("fmu/README-fmu.md");
+    let mut have = std::fs::read_to_string(&path).unwrap();
+    assert!(
+        have.contains(BEGIN) && have.contains(END),
+        "markers missing"
+    );
+    let want = fmudoc::splice(&have, &FULLCAR_INFO).expect("README-fmu has the generated markers");
+    if std::env::var_os("FULLCAR_BLESS").is_some() {
+        std::fs::write(&path, &want).unwrap();
+        have = want.clone();
+    }
+    assert!(
+        have == want,
+        "fmu/README-fmu.md's interface is stale: regenerate with FULLCAR_BLESS=1 cargo test --release --test doc_generated_interface"
+    );
+    // Every variable of the table is in it, the road's waviness included.
+    for v in FULLCAR_INFO.variables {
+        assert!(have.contains(&format!("| `{}` |", v.name)), "{}", v.name);
+    }
+    assert!(have.contains("| `road.waviness` |"));
+}
+
+#[test]
+fn index_html_states_the_tables_feedthrough_and_no_stale_advice() {
+    let html = fullcar::cli::fmu::documentation(&FULLCAR_INFO);
+    for v in FULLCAR_INFO.variables {
+        assert!(
+            html.contains(&format!("<code>{}</code>", v.name)),
+            "{}",
+            v.name
+        );
+    }
+    // ModelStructure declares the tire forces' dependence on the wheel force inputs.
+    assert!(!html.contains("Outputs have no direct feedthrough"));
+    for (o, deps) in fmudoc::feedthrough(&FULLCAR_INFO) {
+        assert!(html.contains(o), "{o}");
+        for d in deps {
+            assert!(html.contains(d), "{d}");
+        }
+    }
+    assert!(fmudoc::feedthrough(&FULLCAR_INFO)
+        .iter()
+        .any(|(o, _)| *o == "tire_fr.force"));
+    // fmpy 0.3.32's set_input_derivatives=True fails with this FMU: not recommended.
+    assert!(!html.contains("pass\n<code>set_input_derivatives=True</code>"));
+    assert!(html.contains("does not work with this FMU"));
+    assert!(FULLCAR_INFO
+        .variables
+        .iter()
+        .any(|v| v.causality == Causality::Output));
+}
