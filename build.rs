@@ -275,7 +275,29 @@ fn model_description(info: &ModelInfo) -> io::Result<String> {
     Ok(s)
 }
 
+/// The font the CLI's figures embed (PNG text needs the glyphs; SVG layout measures with them).
+/// DejaVu Sans from Debian's fonts-dejavu-core, or the file FULLCAR_FONT names.
+fn figure_font() {
+    println!("cargo:rerun-if-env-changed=FULLCAR_FONT");
+    let candidates = [
+        std::env::var("FULLCAR_FONT").unwrap_or_default(),
+        "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf".to_string(),
+    ];
+    let font = candidates
+        .iter()
+        .find(|p| !p.is_empty() && std::path::Path::new(p).is_file())
+        .unwrap_or_else(|| {
+            panic!(
+                "no font for the CLI's figures: install Debian's fonts-dejavu-core \
+                 (apt-get install fonts-dejavu-core) or set FULLCAR_FONT to a .ttf file"
+            )
+        });
+    println!("cargo:rerun-if-changed={font}");
+    println!("cargo:rustc-env=FULLCAR_FONT_FILE={font}");
+}
+
 fn main() {
+    figure_font();
     let out = PathBuf::from(std::env::var_os("OUT_DIR").expect("OUT_DIR"));
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=src/fmi2/schema.rs");

@@ -21,7 +21,7 @@ fi
 if ! "$VPY" -c "import ecospy" 2>/dev/null; then
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
         apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libtbb12
+        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libtbb12 fonts-dejavu-core
     else
         echo "setup_python.sh: ecospy cannot import and apt-get is unavailable (not root); ecos tests will be skipped" >&2
     fi

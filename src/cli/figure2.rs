@@ -1,7 +1,7 @@
 //! The paper's Figure 2: seat and body displacement and acceleration, the methods overlaid, and each
 //! method's difference from the reference.
 
-use super::plot::{write_svg, Panel, Series};
+use super::plot::{write_svg_with_notes, Panel, Series};
 use super::simulate::Report;
 use std::path::Path;
 
@@ -61,5 +61,35 @@ pub fn plot(
             }
         }
     }
-    write_svg(path, &panels, (1000, 260 * panels.len() as u32))
+    // Say in the figure which methods are missing and why (e.g. central differences above their
+    // stability limit at the paper's step), so the figure cannot be read as "all three agree".
+    let notes: Vec<String> = report
+        .methods
+        .iter()
+        .filter_map(|m| {
+            m.refused
+                .as_ref()
+                .map(|why| format!("{} refused, not drawn: {}", m.solver, short(why)))
+        })
+        .collect();
+    write_svg_with_notes(
+        path,
+        &panels,
+        (1000, 260 * panels.len() as u32 + 20 * notes.len() as u32),
+        &notes,
+    )
+}
+
+/// The first clause of a refusal (the figure's width holds about 130 characters).
+fn short(why: &str) -> String {
+    let first = why.split(';').next().unwrap_or(why);
+    let first = match first.find(" (") {
+        Some(i) => &first[..i],
+        None => first,
+    };
+    if first.chars().count() > 120 {
+        first.chars().take(117).collect::<String>() + "..."
+    } else {
+        first.to_string()
+    }
 }

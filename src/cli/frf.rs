@@ -1,6 +1,7 @@
 //! `fullcar frf`: seat transmissibility like paper Figure 3 — CSV, two-panel SVG and the peaks.
 
 use super::common::Common;
+use super::frf_channels::phase_deg;
 use super::plot::{write_svg, Panel, Series};
 use crate::model::frf::{
     db, log_frequencies, rear_delay, seat_peak, sweep, Excitation, FrfPoint, Peak, SeatQuantity,
@@ -28,9 +29,13 @@ pub struct Args {
     /// Number of log-spaced frequencies.
     #[arg(long, default_value_t = 600)]
     pub points: usize,
-    /// Directory for frf.csv and frf.svg (created if missing).
+    /// Directory for frf.csv, frf.svg and frf.png (created if missing).
     #[arg(long, default_value = ".")]
     pub out: PathBuf,
+    /// Other responses to tabulate and plot (frf_channels.csv/.svg/.png): `all` or a list of
+    /// seat, body, pitch, roll, wheel_fr .. wheel_rl, suspension_fr .. suspension_rl.
+    #[arg(long)]
+    pub channels: Option<String>,
 }
 
 /// The curves drawn and tabulated: Figure 3's six plus both tracks in phase.
@@ -45,6 +50,9 @@ const CURVES: [Excitation; 7] = [
 ];
 
 fn check(a: &Args) -> Result<(), String> {
+    if let Some(c) = &a.channels {
+        super::frf_channels::parse(c)?;
+    }
     if !(a.speed.is_finite() && a.speed > 0.0) {
         return Err(format!(
             "--speed {} is invalid: must be finite and > 0",
@@ -98,14 +106,25 @@ pub fn run(a: &Args) -> Result<(), String> {
     let svg_path = a.out.join("frf.svg");
     std::fs::write(&csv_path, csv(&freqs, &curves))
         .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
-    write_svg(&svg_path, &panels(&curves, a.speed), (900, 1000))?;
+    write_svg(&svg_path, &panels(&curves, a.speed, &freqs), (900, 1900))?;
+    let png_path = svg_path.with_extension("png");
+    let mut files = vec![csv_path.clone(), svg_path.clone(), png_path.clone()];
+    let channels = match &a.channels {
+        Some(list) => {
+            let (json, written) = channels(a, &p, &mats, delay, &freqs, list)?;
+            files.extend(written);
+            Some(json)
+        }
+        None => None,
+    };
 
     if a.common.json {
         let out = json!({
             "speed_m_s": a.speed,
             "lf_m": p.lf,
             "rear_delay_s": delay,
-            "files": { "csv": csv_path, "svg": svg_path },
+            "files": files,
+            "channels": channels,
             "same_track_notches_hz": notches,
             "peaks": CURVES.iter().zip(&peaks).map(|(e, (d, acc))| json!({
                 "excitation": e.label(),
@@ -119,6 +138,12 @@ pub fn run(a: &Args) -> Result<(), String> {
                     .collect::<serde_json::Map<_, _>>(),
                 "seat_acceleration_db": CURVES.iter().zip(&curves).map(|(e, c)|
                     (e.label(), json!(c.iter().map(|q| db(q.seat_acc)).collect::<Vec<_>>())))
+                    .collect::<serde_json::Map<_, _>>(),
+                "seat_displacement_phase_deg": CURVES.iter().zip(&curves).map(|(e, c)|
+                    (e.label(), json!(c.iter().map(|q| phase_deg(q.seat_disp)).collect::<Vec<_>>())))
+                    .collect::<serde_json::Map<_, _>>(),
+                "seat_acceleration_phase_deg": CURVES.iter().zip(&curves).map(|(e, c)|
+                    (e.label(), json!(c.iter().map(|q| phase_deg(q.seat_acc)).collect::<Vec<_>>())))
                     .collect::<serde_json::Map<_, _>>(),
             },
         });
@@ -145,7 +170,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let list: Vec<String> = notches.iter().map(|f| format!("{f:.3}")).collect();
     println!("same-track notches (2k+1) v / 2L: {} Hz", list.join(", "));
-    println!("wrote {} and {}", csv_path.display(), svg_path.display());
+    let list: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+    println!("wrote {}", list.join(", "));
     Ok(())
 }
 
@@ -154,19 +180,116 @@ fn csv(freqs: &[f64], curves: &[Vec<FrfPoint>]) -> String {
     for e in CURVES {
         let _ = write!(s, ",disp_db_{0},acc_db_{0}", e.label());
     }
+    for e in CURVES {
+        let _ = write!(s, ",disp_phase_deg_{0},acc_phase_deg_{0}", e.label());
+    }
     s.push('\n');
     for (i, f) in freqs.iter().enumerate() {
         let _ = write!(s, "{f:.6}");
         for c in curves {
             let _ = write!(s, ",{:.6},{:.6}", db(c[i].seat_disp), db(c[i].seat_acc));
         }
+        for c in curves {
+            let _ = write!(
+                s,
+                ",{:.4},{:.4}",
+                phase_deg(c[i].seat_disp),
+                phase_deg(c[i].seat_acc)
+            );
+        }
         s.push('\n');
     }
     s
 }
 
+/// `--channels`: frf_channels.csv (dB and phase per channel and excitation) and one panel of
+/// magnitudes per channel; returns the JSON member and the files written.
+fn channels(
+    a: &Args,
+    p: &crate::model::VehicleParams,
+    mats: &Matrices,
+    delay: f64,
+    freqs: &[f64],
+    list: &str,
+) -> Result<(serde_json::Value, Vec<PathBuf>), String> {
+    use super::frf_channels::{db_curve, parse, value};
+    let chans = parse(list)?;
+    let mut csv = String::from("f_hz");
+    let mut table: Vec<Vec<nalgebra::Complex<f64>>> = Vec::new();
+    let mut json = serde_json::Map::new();
+    let mut panels = Vec::new();
+    for &ch in &chans {
+        let mut member = serde_json::Map::new();
+        let mut series = Vec::new();
+        for e in CURVES {
+            let z: Vec<_> = freqs
+                .iter()
+                .map(|&f| value(mats, p, ch, e, delay, f))
+                .collect();
+            let _ = write!(csv, ",{0}_db_{1},{0}_phase_deg_{1}", ch.name(), e.label());
+            member.insert(
+                e.label(),
+                json!({ "db": db_curve(&z), "phase_deg": z.iter().map(|&v| phase_deg(v)).collect::<Vec<_>>() }),
+            );
+            let pts: Vec<(f64, f64)> = freqs.iter().copied().zip(db_curve(&z)).collect();
+            series.push(match e {
+                Excitation::Wheel(_) => Series::dashed(e.label(), pts),
+                _ => Series::solid(e.label(), pts),
+            });
+            table.push(z);
+        }
+        json.insert(
+            ch.name().to_string(),
+            json!({ "unit": ch.unit(), "by_excitation": member }),
+        );
+        panels.push(Panel {
+            title: format!("{} displacement per road input, {} m/s", ch.name(), a.speed),
+            x_label: "frequency (Hz)".into(),
+            y_label: format!("magnitude (dB, {})", ch.unit()),
+            log_x: true,
+            series,
+        });
+    }
+    csv.push('\n');
+    for (i, f) in freqs.iter().enumerate() {
+        let _ = write!(csv, "{f:.6}");
+        for z in &table {
+            let _ = write!(csv, ",{:.6},{:.4}", db(z[i]), phase_deg(z[i]));
+        }
+        csv.push('\n');
+    }
+    let csv_path = a.out.join("frf_channels.csv");
+    let svg_path = a.out.join("frf_channels.svg");
+    std::fs::write(&csv_path, csv)
+        .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    write_svg(&svg_path, &panels, (900, 420 * panels.len() as u32))?;
+    let png = svg_path.with_extension("png");
+    Ok((
+        serde_json::Value::Object(json),
+        vec![csv_path, svg_path, png],
+    ))
+}
+
 /// Figure 3's two panels: single wheels dashed, same-track solid (both tracks is CSV/JSON only).
-fn panels(curves: &[Vec<FrfPoint>], speed: f64) -> [Panel; 2] {
+fn panels(curves: &[Vec<FrfPoint>], speed: f64, freqs: &[f64]) -> [Panel; 4] {
+    let phase = |acc: bool| -> Vec<Series> {
+        CURVES
+            .iter()
+            .zip(curves)
+            .filter(|(e, _)| !matches!(e, Excitation::BothTracks))
+            .map(|(e, c)| {
+                let z: Vec<_> = c
+                    .iter()
+                    .map(|q| if acc { q.seat_acc } else { q.seat_disp })
+                    .collect();
+                let pts = super::frf_channels::phase_curve(freqs, &z);
+                match e {
+                    Excitation::Wheel(_) => Series::dashed(e.label(), pts),
+                    _ => Series::solid(e.label(), pts),
+                }
+            })
+            .collect()
+    };
     let series = |acc: bool| -> Vec<Series> {
         CURVES
             .iter()
@@ -198,6 +321,20 @@ fn panels(curves: &[Vec<FrfPoint>], speed: f64) -> [Panel; 2] {
             y_label: "magnitude (dB, (m/s2)/m)".into(),
             log_x: true,
             series: series(true),
+        },
+        Panel {
+            title: format!("(c) Seat displacement phase, {speed} m/s"),
+            x_label: "frequency (Hz)".into(),
+            y_label: "phase (degrees)".into(),
+            log_x: true,
+            series: phase(false),
+        },
+        Panel {
+            title: format!("(d) Seat vertical acceleration phase, {speed} m/s"),
+            x_label: "frequency (Hz)".into(),
+            y_label: "phase (degrees)".into(),
+            log_x: true,
+            series: phase(true),
         },
     ]
 }

@@ -7,6 +7,7 @@ pub mod figure2;
 pub mod fmu;
 pub mod fmudoc;
 pub mod frf;
+pub mod frf_channels;
 pub mod json;
 pub mod modes;
 pub mod output;

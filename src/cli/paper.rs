@@ -99,6 +99,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 fmax: 30.0,
                 points: 600,
                 out: a.out.join("figure3"),
+                channels: None,
             })
         },
     )?;

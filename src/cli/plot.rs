@@ -3,6 +3,21 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use std::path::Path;
+
+/// DejaVu Sans (Debian fonts-dejavu-core; Bitstream Vera licence, free to embed), embedded at
+/// build time (build.rs), so figures need no font installed where they are drawn.
+static FONT: &[u8] = include_bytes!(env!("FULLCAR_FONT_FILE"));
+
+/// Registers [`FONT`] as plotters' "sans-serif" (text layout and the PNG's glyphs), once.
+fn register_font() -> Result<(), String> {
+    static DONE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ok = *DONE.get_or_init(|| {
+        plotters::style::register_font("sans-serif", FontStyle::Normal, FONT).is_ok()
+    });
+    ok.then_some(())
+        .ok_or_else(|| "the embedded figure font cannot be read".to_string())
+}
 
 /// One named curve.
 #[derive(Debug, Clone)]
@@ -51,23 +66,97 @@ pub struct Panel {
 
 /// Renders `panels` stacked top to bottom into an SVG document of `size` pixels.
 pub fn render_svg(panels: &[Panel], size: (u32, u32)) -> Result<String, String> {
+    render_svg_with_notes(panels, size, &[])
+}
+
+/// [`render_svg`] with lines of text at the top of the figure (e.g. which methods were refused).
+pub fn render_svg_with_notes(
+    panels: &[Panel],
+    size: (u32, u32),
+    notes: &[String],
+) -> Result<String, String> {
+    register_font()?;
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let areas = root.split_evenly((panels.len().max(1), 1));
-        for (panel, area) in panels.iter().zip(areas.iter()) {
-            draw_panel(area, panel)?;
-        }
+        draw_figure(&root, panels, notes)?;
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(svg)
 }
 
+/// Height of one line of figure notes (px).
+const NOTE_LINE: u32 = 20;
+
+fn draw_figure<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    panels: &[Panel],
+    notes: &[String],
+) -> Result<(), String> {
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    let top = if notes.is_empty() {
+        0
+    } else {
+        NOTE_LINE * notes.len() as u32 + 10
+    };
+    let (note_area, body) = root.split_vertically(top);
+    for (i, n) in notes.iter().enumerate() {
+        note_area
+            .draw(&Text::new(
+                n.clone(),
+                (10, 6 + (i as u32 * NOTE_LINE) as i32),
+                ("sans-serif", 15).into_font().color(&RGBColor(160, 0, 0)),
+            ))
+            .map_err(|e| e.to_string())?;
+    }
+    // One legend column width for the whole figure, so stacked panels share their x axis.
+    let lw = panels.iter().map(legend_width).max().unwrap_or(0);
+    let areas = body.split_evenly((panels.len().max(1), 1));
+    for (panel, area) in panels.iter().zip(areas.iter()) {
+        draw_panel(area, panel, lw)?;
+    }
+    Ok(())
+}
+
 /// Renders and writes the SVG to `path`.
 pub fn write_svg(path: &std::path::Path, panels: &[Panel], size: (u32, u32)) -> Result<(), String> {
-    let svg = render_svg(panels, size)?;
-    std::fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    write_svg_with_notes(path, panels, size, &[])
+}
+
+/// Renders and writes the SVG with figure notes to `path`.
+pub fn write_svg_with_notes(
+    path: &std::path::Path,
+    panels: &[Panel],
+    size: (u32, u32),
+    notes: &[String],
+) -> Result<(), String> {
+    let svg = render_svg_with_notes(panels, size, notes)?;
+    std::fs::write(path, svg).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    write_png(&path.with_extension("png"), panels, size, notes)
+}
+
+/// Renders the same figure into a PNG (RGB, 8 bit) at `path`.
+pub fn write_png(
+    path: &Path,
+    panels: &[Panel],
+    size: (u32, u32),
+    notes: &[String],
+) -> Result<(), String> {
+    register_font()?;
+    let mut rgb = vec![0u8; size.0 as usize * size.1 as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, size).into_drawing_area();
+        draw_figure(&root, panels, notes)?;
+        root.present().map_err(|e| e.to_string())?;
+    }
+    let err = |e: &dyn std::fmt::Display| format!("cannot write {}: {e}", path.display());
+    let file = std::fs::File::create(path).map_err(|e| err(&e))?;
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), size.0, size.1);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut w = enc.write_header().map_err(|e| err(&e))?;
+    w.write_image_data(&rgb).map_err(|e| err(&e))?;
+    w.finish().map_err(|e| err(&e))
 }
 
 /// Bounds of the finite data, padded a little in y; `None` if there is nothing to draw.
@@ -94,6 +183,54 @@ fn bounds(panel: &Panel) -> Option<((f64, f64), (f64, f64))> {
     Some(((x0, x1), (y0 - pad, y1 + pad)))
 }
 
+/// The points a line through `points` needs at `columns` pixel columns over [x0, x1]: where a
+/// column holds more than four points, its first, smallest, largest and last (in their order),
+/// so the envelope and the joins to the next columns are exact and the file is bounded by the
+/// width, not the length of the trace. `log_x`: columns are equal in log x.
+pub fn decimate(
+    points: &[(f64, f64)],
+    x0: f64,
+    x1: f64,
+    columns: usize,
+    log_x: bool,
+) -> Vec<(f64, f64)> {
+    if points.len() <= 4 * columns.max(1)
+        || x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater)
+    {
+        return points.to_vec();
+    }
+    let map = |x: f64| if log_x { x.ln() } else { x };
+    let (a, b) = (map(x0), map(x1));
+    let col = |x: f64| (((map(x) - a) / (b - a)) * columns as f64).floor() as i64;
+    let mut out = Vec::with_capacity(4 * columns + 4);
+    let mut i = 0;
+    while i < points.len() {
+        let c = col(points[i].0);
+        let mut j = i;
+        let (mut lo, mut hi) = (i, i);
+        while j < points.len() && col(points[j].0) == c {
+            if points[j].1 < points[lo].1 {
+                lo = j;
+            }
+            if points[j].1 > points[hi].1 {
+                hi = j;
+            }
+            j += 1;
+        }
+        let mut keep = [i, lo, hi, j - 1];
+        keep.sort_unstable();
+        let mut last = usize::MAX;
+        for k in keep {
+            if k != last {
+                out.push(points[k]);
+                last = k;
+            }
+        }
+        i = j;
+    }
+    out
+}
+
 const PALETTE: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -105,9 +242,72 @@ const PALETTE: [RGBColor; 8] = [
     RGBColor(127, 127, 127),
 ];
 
+/// The drawable runs of a series: finite points (x > 0 on a log axis), split where a point is not
+/// finite (a wrapped phase, a gap), each decimated to the plot's width.
+fn segments(s: &Series, panel: &Panel, x: (f64, f64), columns: usize) -> Vec<Vec<(f64, f64)>> {
+    let mut out = Vec::new();
+    let mut cur = Vec::new();
+    for &(px, py) in &s.points {
+        if px.is_finite() && py.is_finite() && (!panel.log_x || px > 0.0) {
+            cur.push((px, py));
+        } else if !cur.is_empty() {
+            out.push(std::mem::take(&mut cur));
+        }
+    }
+    if !cur.is_empty() {
+        out.push(cur);
+    }
+    out.into_iter()
+        .map(|seg| decimate(&seg, x.0, x.1, columns, panel.log_x))
+        .collect()
+}
+
+/// Tick values 1, 2, 5 times the powers of ten inside [x0, x1] (readable log-axis labels).
+pub fn log_ticks(x0: f64, x1: f64) -> Vec<f64> {
+    let mut t = Vec::new();
+    if !(x0 > 0.0 && x1 >= x0 && x1.is_finite()) {
+        return t;
+    }
+    for k in (x0.log10().floor() as i32 - 1)..=(x1.log10().ceil() as i32) {
+        for m in [1.0, 2.0, 5.0] {
+            // m / 10^-k rather than m * 10^k: 0.1, 0.2, 0.5 come out as their shortest decimals.
+            let v = if k < 0 {
+                m / 10f64.powi(-k)
+            } else {
+                m * 10f64.powi(k)
+            };
+            if v >= x0 * (1.0 - 1e-9) && v <= x1 * (1.0 + 1e-9) {
+                t.push(v);
+            }
+        }
+    }
+    t
+}
+
+/// A tick label of a 1-2-5 log axis: 0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50.
+fn log_label(v: f64) -> String {
+    let s = format!("{:.6}", v);
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// Legend column width (px) for a panel's names.
+fn legend_width(panel: &Panel) -> u32 {
+    let longest = panel
+        .series
+        .iter()
+        .map(|s| s.name.chars().count())
+        .max()
+        .unwrap_or(0);
+    if longest == 0 {
+        0
+    } else {
+        (longest as u32 * 7 + 45).min(260)
+    }
+}
+
 /// Draws one panel; the x coordinate type differs between linear and log axes, hence the macro.
 macro_rules! draw_with_x {
-    ($area:expr, $panel:expr, $xrange:expr, $yrange:expr) => {{
+    ($area:expr, $panel:expr, $xrange:expr, $yrange:expr, $x:expr, $fmt:expr) => {{
         let mut chart = ChartBuilder::on($area)
             .caption(&$panel.title, ("sans-serif", 18))
             .margin(10)
@@ -119,55 +319,74 @@ macro_rules! draw_with_x {
             .configure_mesh()
             .x_desc($panel.x_label.as_str())
             .y_desc($panel.y_label.as_str())
+            .x_label_formatter($fmt)
             .y_label_formatter(&|v| tick_label(*v))
             .draw()
             .map_err(|e| e.to_string())?;
+        let columns = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
         for (i, s) in $panel.series.iter().enumerate() {
             let color = PALETTE[i % PALETTE.len()];
-            let style = ShapeStyle::from(&color).stroke_width(if s.dashed { 1 } else { 2 });
-            let pts: Vec<(f64, f64)> = s
-                .points
-                .iter()
-                .copied()
-                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!$panel.log_x || *x > 0.0))
-                .collect();
-            let legend =
-                move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 20, y)], style);
-            if s.dashed {
-                chart
-                    .draw_series(DashedLineSeries::new(pts, 6, 4, style))
-                    .map_err(|e| e.to_string())?
-                    .label(s.name.as_str())
-                    .legend(legend);
-            } else {
-                chart
-                    .draw_series(LineSeries::new(pts, style))
-                    .map_err(|e| e.to_string())?
-                    .label(s.name.as_str())
-                    .legend(legend);
+            // Dense traces (more points than pixel columns) at 1 px: a thick line through
+            // near-vertical envelope segments gets miter spikes in the bitmap backend.
+            let dense = s.points.len() > columns;
+            let width = if s.dashed || dense { 1 } else { 2 };
+            let style = ShapeStyle::from(&color).stroke_width(width);
+            for seg in segments(s, $panel, $x, columns) {
+                if s.dashed {
+                    chart
+                        .draw_series(DashedLineSeries::new(seg, 6, 4, style))
+                        .map_err(|e| e.to_string())?;
+                } else {
+                    chart
+                        .draw_series(LineSeries::new(seg, style))
+                        .map_err(|e| e.to_string())?;
+                }
             }
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(|e| e.to_string())?;
     }};
 }
 
 fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
+    legend: u32,
 ) -> Result<(), String> {
     let Some(((x0, x1), (y0, y1))) = bounds(panel) else {
         return Ok(());
     };
+    // The legend has its own column right of the axes, so it never covers a curve.
+    let (w, _) = area.dim_in_pixel();
+    let lw = legend.min(w / 2);
+    let (plot_area, legend_area) = area.split_horizontally(w - lw);
     if panel.log_x {
-        draw_with_x!(area, panel, (x0..x1).log_scale(), y0..y1);
+        let ticks = log_ticks(x0, x1);
+        let fmt = |v: &f64| log_label(*v);
+        draw_with_x!(
+            &plot_area,
+            panel,
+            (x0..x1).log_scale().with_key_points(ticks),
+            y0..y1,
+            (x0, x1),
+            &fmt
+        );
     } else {
-        draw_with_x!(area, panel, x0..x1, y0..y1);
+        let fmt = |v: &f64| tick_label(*v);
+        draw_with_x!(&plot_area, panel, x0..x1, y0..y1, (x0, x1), &fmt);
+    }
+    for (i, s) in panel.series.iter().enumerate() {
+        let color = PALETTE[i % PALETTE.len()];
+        let style = ShapeStyle::from(&color).stroke_width(if s.dashed { 1 } else { 2 });
+        let y = 40 + 18 * i as i32;
+        legend_area
+            .draw(&PathElement::new(vec![(4, y), (26, y)], style))
+            .map_err(|e| e.to_string())?;
+        legend_area
+            .draw(&Text::new(
+                s.name.clone(),
+                (32, y - 7),
+                ("sans-serif", 13).into_font(),
+            ))
+            .map_err(|e| e.to_string())?;
     }
     Ok(())
 }
@@ -214,6 +433,36 @@ mod tests {
         for text in ["top", "bottom", "alpha", "beta"] {
             assert!(svg.contains(text), "{text} missing");
         }
+    }
+
+    #[test]
+    fn decimation_keeps_the_envelope_and_bounds_the_size() {
+        let pts: Vec<(f64, f64)> = (0..100_000)
+            .map(|i| (i as f64 * 1e-3, (i as f64 * 0.37).sin()))
+            .collect();
+        let d = decimate(&pts, 0.0, 100.0, 800, false);
+        assert!(d.len() <= 4 * 800 + 4, "{}", d.len());
+        let max = |v: &[(f64, f64)]| v.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        let min = |v: &[(f64, f64)]| v.iter().map(|p| p.1).fold(f64::MAX, f64::min);
+        assert_eq!(max(&d), max(&pts));
+        assert_eq!(min(&d), min(&pts));
+        assert_eq!(d.first(), pts.first());
+        assert_eq!(d.last(), pts.last());
+        // Short traces are drawn as they are.
+        assert_eq!(
+            decimate(&pts[..100], 0.0, 1.0, 800, false),
+            pts[..100].to_vec()
+        );
+    }
+
+    #[test]
+    fn log_axis_ticks_are_one_two_five() {
+        assert_eq!(
+            log_ticks(0.1, 50.0),
+            vec![0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0]
+        );
+        let labels: Vec<String> = log_ticks(0.1, 30.0).iter().map(|v| log_label(*v)).collect();
+        assert_eq!(labels, ["0.1", "0.2", "0.5", "1", "2", "5", "10", "20"]);
     }
 
     #[test]

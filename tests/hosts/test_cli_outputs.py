@@ -20,7 +20,8 @@ SCHEMAS = ROOT / "docs" / "schema"
 SSP_SCHEMA = pathlib.Path(fmpy.__file__).parent / "ssp" / "schema"
 
 # Keys holding dimensional numbers end in their SI unit (README "Machine-readable output").
-UNIT_SUFFIX = re.compile(r"_(m|s|m_s|m_s2|m3|hz|db|m_s1_75)$")
+# dB and degrees are allowed as the units of gains and phases.
+UNIT_SUFFIX = re.compile(r"(^|_)(m|s|m_s|m_s2|m3|hz|db|deg|m_s1_75)$")
 # Numbers without a unit: counts, seeds, ratios, and values inside an object that names its unit.
 DIMENSIONLESS = {
     "seed", "steps", "mode", "largest_relative_deviation", "damping_ratio", "crest_factor",
@@ -65,9 +66,10 @@ def numeric_keys(v, path=""):
 
 
 def check_key_rule(doc):
+    # A map keyed by names (e.g. excitations) whose own key carries the unit passes its unit on.
     bad = [f"{p}.{k}" for p, k in numeric_keys(doc)
            if not UNIT_SUFFIX.search(k) and k not in DIMENSIONLESS
-           and not p.endswith("seat_displacement_db") and not p.endswith("seat_acceleration_db")
+           and not UNIT_SUFFIX.search(p.rsplit(".", 1)[-1])
            and "mode_shapes" not in k and "limits" not in p]
     assert not bad, f"numbers without a unit in their key: {bad}"
 
@@ -80,7 +82,8 @@ def out(tmp_path_factory):
 def cases(out):
     return {
         "modes": ["modes", "--json"],
-        "frf": ["frf", "--json", "--points", "40", "--out", str(out / "frf")],
+        "frf": ["frf", "--json", "--points", "40", "--channels", "body,suspension_rl",
+                "--out", str(out / "frf")],
         "simulate": ["simulate", "--json", "--duration", "2", "--out", str(out / "sim")],
         "exposure": ["exposure", "--json", "--duration", "10", "--seeds", "2"],
         "params": ["params", "--json"],
