@@ -223,6 +223,9 @@ fn errors_name_the_flag_given_once_and_negative_values_parse() {
     let e = error(&["simulate", "--step", "1e-7", "--duration", "1"]);
     assert!(e.contains("--step") && e.contains(">= 0.000001"), "{e}");
     assert_eq!(e.matches("must be").count(), 1, "said once: {e}");
+    let e = error(&["simulate", "--set", "road.n_min=3", "--duration", "1"]);
+    assert!(e.contains("road.n_min = 3"), "{e}");
+    assert_eq!(e.matches("road.n_min = 3").count(), 1, "said once: {e}");
     // A negative number is a value, and reaches the validation that names it.
     for args in [
         &["simulate", "--speed", "-10", "--duration", "1"][..],

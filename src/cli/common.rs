@@ -44,8 +44,13 @@ impl Drive {
             ("road.class", class.index() as f64, "--road"),
             ("road.seed", self.seed as f64, "--seed"),
         ];
-        super::params::Parameters::resolve(common, command, uses, &flags)?
-            .config(class, self.seed, self.step)
+        let cfg = super::params::Parameters::resolve(common, command, uses, &flags)?
+            .config(class, self.seed, self.step)?;
+        // The road as a whole (e.g. n_min < n_max) once, before any solver is built with it.
+        if let crate::sim::RoadSource::Builtin(spec) = &cfg.road {
+            spec.validate().map_err(|e| e.to_string())?;
+        }
+        Ok(cfg)
     }
 }
 
@@ -63,7 +68,7 @@ pub fn check_duration(duration: f64) -> Result<(), String> {
 pub struct Common {
     /// Override an FMU parameter, e.g. `--set geometry.lf=1.5` (repeatable; the FMU's names,
     /// ranges and checks; `fullcar params` lists them).
-    #[arg(long = "set", value_name = "NAME=VALUE", allow_hyphen_values = true)]
+    #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
     /// Read parameters from an SSP parameter set (.ssv, e.g. from `fullcar params --out`);
     /// `--set` overrides it.

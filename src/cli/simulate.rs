@@ -158,11 +158,14 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let cfd_max_step = crate::solver::cfd_max_step(&crate::model::Matrices::assemble(&vehicle));
     if sims.is_empty() {
-        return Err(methods
-            .iter()
-            .filter_map(|m| m.refused.clone())
-            .collect::<Vec<_>>()
-            .join("; "));
+        // One reason once, however many methods gave it.
+        let mut reasons: Vec<String> = Vec::new();
+        for r in methods.iter().filter_map(|m| m.refused.clone()) {
+            if !reasons.contains(&r) {
+                reasons.push(r);
+            }
+        }
+        return Err(reasons.join("; "));
     }
     let running: Vec<usize> = (0..methods.len())
         .filter(|&i| methods[i].refused.is_none())
