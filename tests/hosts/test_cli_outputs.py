@@ -136,3 +136,26 @@ def test_params_writes_a_parameter_set_valid_under_the_ssp_schema(out):
         assert (value.get("unit") or "") == r["unit"], r["name"]
     units = {u.get("name") for u in doc.findall(".//ssc:Unit", ns)}
     assert {r["unit"] for r in table if r["unit"]} <= units
+
+
+def test_one_parameter_file_sets_the_cli_and_the_fmu_alike(out, fmu_path):
+    """The .ssv `params --out` writes, edited, gives the FMU (through fmpy's own SSP reader) and
+    the CLI the same car: the FMU's modal.f* equal `modes --params`."""
+    from fmpy import simulate_fmu
+    from fmpy.ssp.ssd import read_ssv
+
+    path = out / "lf.ssv"
+    fullcar("params", "--out", str(path))
+    text = path.read_text().replace('<ssv:Real value="1.55" unit="m"/>',
+                                    '<ssv:Real value="1.5" unit="m"/>')
+    path.write_text(text)
+    casts = {"Real": float, "Integer": int, "Boolean": lambda v: v == "true"}
+    start = {p.name: casts[p.type](p.value) for p in read_ssv(str(path)).parameters}
+    assert start["geometry.lf"] == 1.5
+    r = simulate_fmu(fmu_path, stop_time=0.02, output_interval=0.01, start_values=start,
+                     output=[f"modal.f{i}" for i in range(1, 9)])
+    fmu = [float(r[f"modal.f{i}"][-1]) for i in range(1, 9)]
+    cli = json.loads(fullcar("modes", "--json", "--params", str(path)))["natural_frequencies_hz"]
+    assert cli == pytest.approx(fmu, rel=1e-12)
+    # Table 2 of the paper, computed with lf = 1.50 m: f2 = 1.9389 Hz.
+    assert cli[1] == pytest.approx(1.9389, abs=1e-4)
