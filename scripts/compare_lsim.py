@@ -88,7 +88,7 @@ def main():
     c = np.zeros((1, 16))
     c[0, 0] = 1.0  # seat displacement q1 = x1
     d = np.zeros((1, 4))
-    t = np.arange(steps + 1) * sysd["step"]
+    t = np.arange(steps + 1) * sysd["step_s"]
 
     cmd = [args.bin, "simulate", "--solver", "state-space", "--duration", str(args.duration),
            "--step", str(args.step)]
@@ -109,11 +109,11 @@ def main():
     max_dev = np.max(np.abs(y - seat_crate)) / rms
     # The command's r.m.s. covers the steps t_1 .. t_n (not the initial equilibrium).
     rms_lsim = np.sqrt(np.mean(y[1:] ** 2))
-    rms_dev = abs(report["methods"][0]["rms"][0] - rms_lsim) / rms_lsim
+    rms_dev = abs(report["methods"][0]["rms"]["seat_z_m"] - rms_lsim) / rms_lsim
     med = statistics.median
     ns = lambda s: 1e9 * s / steps
-    print(f"system: 16 states, 4 road inputs, {steps} steps of {sysd['step']} s "
-          f"(class {sysd['road']}, {sysd['speed']} m/s, seed {sysd['seed']})")
+    print(f"system: 16 states, 4 road inputs, {steps} steps of {sysd['step_s']} s "
+          f"(class {sysd['road']}, {sysd['speed_m_s']} m/s, seed {sysd['seed']})")
     print(f"command: {' '.join(cmd[1:])}")
     print(f"fullcar (whole process, {len(walls)} runs): wall median {med(walls):.3f} s "
           f"({ns(med(walls)):.1f} ns/step), best {min(walls):.3f} s ({ns(min(walls)):.1f} ns/step); "

@@ -78,18 +78,23 @@ pub struct RunMetrics {
     /// Road seed (none for a measured road).
     pub seed: Option<u64>,
     /// Gd(n0) used (m³; none for a measured road).
+    #[serde(rename = "gd_n0_m3")]
     pub gd_n0: Option<f64>,
     /// Weighted r.m.s. aw (m/s²).
+    #[serde(rename = "aw_m_s2")]
     pub aw: f64,
     /// MTVV (m/s²).
+    #[serde(rename = "mtvv_m_s2")]
     pub mtvv: f64,
     /// VDV over the run (m/s^1.75).
+    #[serde(rename = "vdv_m_s1_75")]
     pub vdv: f64,
     /// Crest factor.
     pub crest_factor: f64,
     /// Whether ISO 2631-1's additional methods are called for.
     pub additional_methods_needed: bool,
     /// The working day: EU A(8) and VDV, NHO-09 aren and VDVR, with verdicts.
+    #[serde(serialize_with = "super::json::daily")]
     pub daily: DailyExposure,
 }
 
@@ -99,14 +104,19 @@ pub struct Spread {
     /// lower, mean or upper.
     pub bound: &'static str,
     /// Gd(n0) (m³).
+    #[serde(rename = "gd_n0_m3")]
     pub gd_n0: f64,
-    /// Mean aren over the seeds.
+    /// Mean aren over the seeds (m/s²).
+    #[serde(rename = "aren_mean_m_s2")]
     pub aren_mean: f64,
-    /// Sample standard deviation of aren.
+    /// Sample standard deviation of aren (m/s²).
+    #[serde(rename = "aren_std_m_s2")]
     pub aren_std: f64,
-    /// Smallest and largest aren.
+    /// Smallest aren (m/s²).
+    #[serde(rename = "aren_min_m_s2")]
     pub aren_min: f64,
-    /// Largest aren.
+    /// Largest aren (m/s²).
+    #[serde(rename = "aren_max_m_s2")]
     pub aren_max: f64,
     /// NHO-09 verdict of the mean.
     pub verdict: Verdict,
@@ -120,10 +130,12 @@ pub struct Report {
     /// The measured road driven instead of the class, if any.
     pub road_file: Option<String>,
     /// Speed (m/s); with a speed file, the mean speed over the run.
+    #[serde(rename = "speed_m_s")]
     pub speed: f64,
     /// The speed profile driven, if any.
     pub speed_file: Option<String>,
     /// Measured time per run (s).
+    #[serde(rename = "duration_s")]
     pub duration: f64,
     /// Exposure periods (s).
     pub periods_s: Vec<f64>,
@@ -131,10 +143,12 @@ pub struct Report {
     pub run: RunMetrics,
     /// aren over seeds for the class's lower bound, geometric mean and upper bound.
     pub spread: Vec<Spread>,
-    /// The paper's aren.
+    /// The paper's aren (m/s²).
+    #[serde(rename = "paper_aren_m_s2")]
     pub paper_aren: f64,
     /// Gd(n0) (m³) at which the seed-mean aren equals the paper's: the model is linear, so aren
     /// scales exactly with sqrt(Gd(n0)). None for a measured road.
+    #[serde(rename = "paper_equivalent_gd_n0_m3")]
     pub paper_equivalent_gd_n0: Option<f64>,
     /// The ISO 8608 class whose [lower, upper] range holds that Gd(n0).
     pub paper_equivalent_class: Option<char>,
@@ -143,16 +157,18 @@ pub struct Report {
 /// One run on `road` with the speed of `--speed` or of `profile`; also gives the mean speed.
 fn simulate(
     a: &Args,
+    base: &SimConfig,
     road: RoadSource,
     periods: &[f64],
     profile: Option<&SpeedProfile>,
+    bar: &super::progress::Progress,
 ) -> Result<(RunMetrics, f64), String> {
     let spec = match &road {
         RoadSource::Builtin(spec) => Some(spec.clone()),
         _ => None,
     };
     let cfg = SimConfig {
-        vehicle: a.common.vehicle()?,
+        vehicle: base.vehicle,
         solver: SolverKind::StateSpace,
         step: a.drive.step,
         road,
@@ -166,8 +182,7 @@ fn simulate(
     if let Some(w) = sim.step_warning() {
         WARNED.call_once(|| eprintln!("warning: {w}"));
     }
-    sim.advance_driven(a.duration, profile)
-        .map_err(|e| e.to_string())?;
+    super::progress::advance(&mut sim, a.duration, profile, bar)?;
     let mean_speed = sim.distance() / sim.grid_time();
     let comfort = sim
         .comfort()
@@ -208,17 +223,20 @@ pub fn run(a: &Args) -> Result<(), String> {
         return Err("--seeds 0: at least one seed is needed".into());
     }
     let periods = parse_periods(&a.periods)?;
-    let wheelbase = a.common.vehicle()?.wheelbase();
-    let files = a
-        .files
-        .load(a.drive.speed, a.duration, a.drive.step, wheelbase)?;
-    let profile = files.speed.as_ref();
-    let main_road = match &files.road {
-        Some(m) => RoadSource::Measured(m.clone()),
-        None => RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
+    let base = a
+        .drive
+        .config(&a.common, "exposure", super::params::DRIVE)?;
+    // The road as the parameters describe it (Gd(n0), band, coherence, waviness set with --set).
+    let RoadSource::Builtin(road) = base.road.clone() else {
+        return Err("internal: the drive's road is the built-in one".into());
     };
-    let (run, mean_speed) = simulate(a, main_road, &periods, profile)?;
-    let mut spread = Vec::new();
+    let files = a.files.load(
+        a.drive.speed,
+        a.duration,
+        a.drive.step,
+        base.vehicle.wheelbase(),
+    )?;
+    let profile = files.speed.as_ref();
     // A measured road is one road: no class bounds, no seeds.
     let bounds: &[(Bound, &str)] = match files.road {
         Some(_) => &[],
@@ -228,15 +246,25 @@ pub fn run(a: &Args) -> Result<(), String> {
             (Bound::Upper, "upper"),
         ],
     };
+    let runs = 1 + bounds.len() as u64 * a.seeds;
+    let bar = super::progress::Progress::new(runs * a.duration.ceil().max(1.0) as u64)
+        .quiet(a.common.quiet);
+    let main_road = match &files.road {
+        Some(m) => RoadSource::Measured(m.clone()),
+        None => RoadSource::Builtin(road.clone()),
+    };
+    let (run, mean_speed) = simulate(a, &base, main_road, &periods, profile, &bar)?;
+    let mut spread = Vec::new();
     for &(bound, name) in bounds {
         let gd = class.gd_n0(bound);
         let mut arens = Vec::new();
         for seed in 1..=a.seeds {
             let spec = RoadSpec {
                 gd_n0: gd,
-                ..RoadSpec::iso8608(class, seed)
+                seed,
+                ..road.clone()
             };
-            let (m, _) = simulate(a, RoadSource::Builtin(spec), &periods, profile)?;
+            let (m, _) = simulate(a, &base, RoadSource::Builtin(spec), &periods, profile, &bar)?;
             arens.push(m.daily.nho09_aren.value);
         }
         let n = arens.len() as f64;
@@ -256,6 +284,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             verdict: exposure::NHO09_AREN.verdict(mean),
         });
     }
+    bar.finish();
     let equivalent = spread
         .iter()
         .find(|s| s.bound == "mean")

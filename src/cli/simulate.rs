@@ -2,8 +2,8 @@
 
 use super::common::{check_duration, Common, Drive};
 use super::road_file::DriveFiles;
+use super::output::Grid;
 use super::select::Column;
-use crate::road::RoadSpec;
 use crate::sim::{Comparison, RoadSource, Signal, SimConfig, Simulator};
 use crate::solver::SolverKind;
 use serde::Serialize;
@@ -51,11 +51,14 @@ pub struct MethodResult {
     pub solver: String,
     /// Why the method did not run, if it did not.
     pub refused: Option<String>,
-    /// R.m.s. of seat_z (m), body_z (m), seat_a, body_a (m/s²).
+    /// R.m.s. of seat_z (m), body_z (m), seat_a, body_a (m/s²) over every internal step.
+    #[serde(serialize_with = "super::json::signals")]
     pub rms: Option<[f64; 4]>,
-    /// Largest |difference| from the reference method per signal.
+    /// Largest |difference| from the reference method per signal, over every internal step.
+    #[serde(serialize_with = "super::json::signals")]
     pub max_abs_deviation: Option<[f64; 4]>,
     /// That deviation relative to the reference's r.m.s.
+    #[serde(serialize_with = "super::json::ratios")]
     pub relative_deviation: Option<[f64; 4]>,
 }
 
@@ -67,12 +70,15 @@ pub struct Report {
     /// The measured road driven instead of the class, if any.
     pub road_file: Option<String>,
     /// Speed (m/s); with a speed file, the mean speed over the run.
+    #[serde(rename = "speed_m_s")]
     pub speed: f64,
     /// The speed profile driven, if any.
     pub speed_file: Option<String>,
     /// Duration (s).
+    #[serde(rename = "duration_s")]
     pub duration: f64,
     /// Step (s).
+    #[serde(rename = "step_s")]
     pub step: f64,
     /// Seed.
     pub seed: u64,
@@ -85,11 +91,19 @@ pub struct Report {
     /// Largest relative deviation of any method from the reference over the four signals.
     pub largest_relative_deviation: Option<f64>,
     /// Central-difference stability limit for this vehicle (s).
+    #[serde(rename = "cfd_max_step_s")]
     pub cfd_max_step: f64,
     /// Internal steps per method.
     pub steps: u64,
     /// Wall time of the integration loop (s).
     pub elapsed_s: f64,
+    /// Time of the last row (s): the duration, or the first row after it when the duration is
+    /// not a multiple of the output interval.
+    pub end_s: f64,
+    /// Time between rows (s).
+    pub output_interval_s: f64,
+    /// Files written (`--out`).
+    pub files: Vec<PathBuf>,
 }
 
 fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
@@ -110,29 +124,28 @@ fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
 
 /// Runs `simulate`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let vehicle = a.common.vehicle()?;
     let class = a.drive.class()?;
     check_duration(a.duration)?;
-    let kinds = parse_solvers(&a.solver)?;
+    let mut base = a
+        .drive
+        .config(&a.common, "simulate", super::params::SIMULATE)?;
+    let vehicle = base.vehicle;
+    // Newmark with the --set newmark.beta / newmark.gamma the configuration carries.
+    let kinds: Vec<SolverKind> = parse_solvers(&a.solver)?
+        .into_iter()
+        .map(|k| match k {
+            SolverKind::Newmark { .. } => base.solver,
+            k => k,
+        })
+        .collect();
     let columns = super::select::parse(a.outputs.as_deref().unwrap_or(super::select::DEFAULT))?;
-    let interval = a.output_interval.unwrap_or(a.drive.step);
-    if !(interval.is_finite() && interval > 0.0) {
-        return Err(format!(
-            "--output-interval {interval}: must be finite and > 0 s"
-        ));
-    }
+    let grid = Grid::new(a.duration, a.drive.step, a.output_interval)?;
     let files = a
         .files
-        .load(a.drive.speed, a.duration, a.drive.step, vehicle.wheelbase())?;
-    let base = SimConfig {
-        vehicle,
-        step: a.drive.step,
-        road: match &files.road {
-            Some(m) => RoadSource::Measured(m.clone()),
-            None => RoadSource::Builtin(RoadSpec::iso8608(class, a.drive.seed)),
-        },
-        ..SimConfig::default()
-    };
+        .load(a.drive.speed, grid.end(), a.drive.step, vehicle.wheelbase())?;
+    if let Some(m) = &files.road {
+        base.road = RoadSource::Measured(m.clone());
+    }
 
     let mut sims = Vec::new();
     let mut methods = Vec::new();
@@ -175,11 +188,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         None => crate::solver::cfd_max_step(&crate::model::Matrices::assemble(&vehicle)),
     };
     if sims.is_empty() {
-        return Err(methods
-            .iter()
-            .filter_map(|m| m.refused.clone())
-            .collect::<Vec<_>>()
-            .join("; "));
+        // One reason once, however many methods gave it.
+        let mut reasons: Vec<String> = Vec::new();
+        for r in methods.iter().filter_map(|m| m.refused.clone()) {
+            if !reasons.contains(&r) {
+                reasons.push(r);
+            }
+        }
+        return Err(reasons.join("; "));
     }
     let running: Vec<usize> = (0..methods.len())
         .filter(|&i| methods[i].refused.is_none())
@@ -194,9 +210,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     cmp.set_speed_profile(files.speed.clone());
 
     // The statistics cover every internal step (the library's Comparison); the rows of the CSV
-    // and the figure are taken only with --out, at the output interval.
-    let n_out = (a.duration / interval).round() as u64;
-    let every_step = (interval - a.drive.step).abs() < 1e-12 * a.drive.step;
+    // and the figure are taken only with --out, on the output grid, from t = 0.
+    let n_out = grid.rows;
     let mut csv = match &a.out {
         Some(dir) => Some(CsvOut::create(dir, &names, &columns)?),
         None => None,
@@ -204,18 +219,18 @@ pub fn run(a: &Args) -> Result<(), String> {
     let mut rows: Vec<Vec<[f64; 4]>> = vec![Vec::new(); names.len()];
     let mut times = Vec::new();
     let start = Instant::now();
-    if csv.is_some() {
-        let bar = super::progress::Progress::new(n_out);
+    if let Some(w) = csv.as_mut() {
+        // The t = 0 row: the static equilibrium every method starts from.
+        w.row(&grid.label(0), cmp.simulators(), &columns)?;
+        times.push(0.0);
+        for (r, sim) in rows.iter_mut().zip(cmp.simulators()) {
+            r.push(sim.kinematic_set(Signal::PAPER));
+        }
+        let bar = super::progress::Progress::new(n_out).quiet(a.common.quiet);
         for k in 1..=n_out {
-            let t = if every_step {
-                k as f64 * a.drive.step
-            } else {
-                k as f64 * interval
-            };
+            let t = grid.time(k);
             cmp.advance(t).map_err(|e| e.to_string())?;
-            if let Some(w) = csv.as_mut() {
-                w.row(t, cmp.simulators(), &columns)?;
-            }
+            w.row(&grid.label(k), cmp.simulators(), &columns)?;
             times.push(t);
             for (i, r) in rows.iter_mut().enumerate() {
                 r.push(*cmp.values(i));
@@ -226,8 +241,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     } else {
         // Nothing to write: advance in chunks (for the progress bar) straight to the end.
         const CHUNKS: u64 = 256;
-        let bar = super::progress::Progress::new(CHUNKS * 4096);
-        let end = n_out as f64 * if every_step { a.drive.step } else { interval };
+        let bar = super::progress::Progress::new(CHUNKS * 4096).quiet(a.common.quiet);
+        let end = grid.end();
         for c in 1..=CHUNKS {
             cmp.advance(end * c as f64 / CHUNKS as f64)
                 .map_err(|e| e.to_string())?;
@@ -251,14 +266,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         m.rms = Some(cmp.stats(j).map(|s| s.rms().unwrap_or(f64::NAN)));
         if many && j != reference {
             m.max_abs_deviation = Some(*cmp.max_abs_deviation(j));
-            // None when a reference signal is identically zero (a flat road): no ratio exists.
+            // None when a signal deviates from a reference that is identically zero.
             m.relative_deviation = cmp.relative_deviation(j);
             if let Some(rel) = m.relative_deviation {
                 largest = Some(rel.iter().copied().fold(largest.unwrap_or(0.0), f64::max));
             }
         }
     }
-    let report = Report {
+    let mut report = Report {
         road: class.letter(),
         road_file: a.files.road_file.as_ref().map(|p| p.display().to_string()),
         speed: match &files.speed {
@@ -282,10 +297,16 @@ pub fn run(a: &Args) -> Result<(), String> {
         cfd_max_step,
         steps: cmp.simulators()[0].grid_steps(),
         elapsed_s,
+        end_s: grid.end(),
+        output_interval_s: grid.time(1),
+        files: Vec::new(),
     };
     if let (Some(dir), Some(w)) = (&a.out, csv) {
-        w.finish()?;
-        super::figure2::plot(&dir.join("simulate.svg"), &report, &names, &times, &rows)?;
+        let csv_path = w.finish()?;
+        let svg = dir.join("simulate.svg");
+        super::figure2::plot(&svg, &report, &names, &times, &rows)?;
+        let png = svg.with_extension("png");
+        report.files = [csv_path, svg, png].into_iter().filter(|p| p.exists()).collect();
     }
     a.common.emit(&report, || print_report(&report))
 }
@@ -305,13 +326,11 @@ impl CsvOut {
             w: std::io::BufWriter::new(file),
             path,
         };
-        let mut header = vec!["time".to_string()];
-        for n in names {
-            for c in columns {
-                header.push(format!("{n}.{}", c.name));
-            }
-        }
-        let line = header.join(",");
+        let header: Vec<(String, &str)> = names
+            .iter()
+            .flat_map(|n| columns.iter().map(move |c| (format!("{n}.{}", c.name), c.unit)))
+            .collect();
+        let line = super::output::header(&header);
         writeln!(out.w, "{line}").map_err(|e| out.io(e))?;
         Ok(out)
     }
@@ -320,8 +339,9 @@ impl CsvOut {
         format!("{}: {e}", self.path.display())
     }
 
-    fn row(&mut self, t: f64, sims: &[Simulator], columns: &[Column]) -> Result<(), String> {
-        let mut line = format!("{t}");
+    /// One row at time `t`, printed as given (the grid's label, no float noise).
+    fn row(&mut self, t: &str, sims: &[Simulator], columns: &[Column]) -> Result<(), String> {
+        let mut line = t.to_string();
         for sim in sims {
             let o = sim.outputs();
             for c in columns {
@@ -332,8 +352,10 @@ impl CsvOut {
         writeln!(self.w, "{line}").map_err(|e| self.io(e))
     }
 
-    fn finish(mut self) -> Result<(), String> {
-        self.w.flush().map_err(|e| self.io(e))
+    /// Flushes the file and gives its path.
+    fn finish(mut self) -> Result<PathBuf, String> {
+        self.w.flush().map_err(|e| self.io(e))?;
+        Ok(self.path)
     }
 }
 

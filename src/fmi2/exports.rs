@@ -459,7 +459,7 @@ fn set_values<T: Copy>(
         VarType::Boolean => Func::SetBoolean,
         VarType::String => Func::SetString,
     };
-    guard(c, func, |h| {
+    guard_warn(c, func, |h| {
         // SAFETY: nvr elements each, by the FMI contract (checked for NULL).
         let (vrs, vals) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
         let info = h.inner.info();
