@@ -40,7 +40,7 @@ fn rows_lie_on_an_exact_grid_from_zero_to_the_full_duration() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "time [s],state-space.seat_z [m],state-space.body_z [m],state-space.seat_a [m/s2],state-space.body_a [m/s2]"
+        "time [s],state-space.seat.z [m],state-space.body.z [m],state-space.seat.a [m/s2],state-space.body.a [m/s2]"
     );
     let times: Vec<&str> = lines.map(|l| l.split(',').next().unwrap()).collect();
     // 5 / 0.003 = 1666.7: rows 0 .. 1667, the last at or after the duration.

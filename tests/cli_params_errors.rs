@@ -118,7 +118,7 @@ fn set_takes_the_fmu_parameters_a_command_uses() {
     );
     let e = error(&["modes", "--set", "seat.k=-5"]);
     assert!(
-        e.contains("seat.k") && e.contains("-5") && e.contains("> 0"),
+        e.contains("seat.k") && e.contains("-5") && e.contains("[1, 1e9]"),
         "{e}"
     );
     // A parameter the command does not use, and one the command has a flag for.

@@ -49,7 +49,13 @@ impl Drop for Tmp {
 fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    // Column names without their unit suffix (`seat.z [m]` -> `seat.z`).
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|h| h.split(" [").next().unwrap().to_string())
+        .collect();
     let rows = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
@@ -166,7 +172,8 @@ fn speed_files_drive_the_car_by_time_and_by_distance() {
     let (_, rows) = csv(&out.join("simulate.csv"));
     let h = 1e-3;
     for r in &rows {
-        let ts = r[0] - h;
+        // Each step runs at the speed of its start; the t = 0 row at the first sample's.
+        let ts = (r[0] - h).max(0.0);
         let v = if ts < 4.0 { 2.0 + 2.0 * ts } else { 10.0 };
         assert!(
             (r[1] - 0.01 * v).abs() < 1e-9,
@@ -179,7 +186,7 @@ fn speed_files_drive_the_car_by_time_and_by_distance() {
     }
     let v: Value = serde_json::from_str(&stdout).unwrap();
     // Distance: 4 s of ramp (24 m) + 1 s at 10 m/s, within 2 cm (speed held over each 1 ms step).
-    let mean = v["speed"].as_f64().unwrap();
+    let mean = v["speed_m_s"].as_f64().unwrap();
     assert!((mean * 5.0 - 34.0).abs() < 0.02, "{mean}");
     assert!(v["speed_file"].as_str().unwrap().ends_with("ramp.csv"));
 
@@ -198,7 +205,7 @@ fn speed_files_drive_the_car_by_time_and_by_distance() {
     ]);
     assert!(ok, "{err}");
     let v: Value = serde_json::from_str(&stdout).unwrap();
-    let x = v["speed"].as_f64().unwrap() * 10.0;
+    let x = v["speed_m_s"].as_f64().unwrap() * 10.0;
     let exact = 50.0 * (1f64.exp() - 1.0);
     assert!((x - exact).abs() < 1e-3 * exact, "{x} vs {exact}");
 }
@@ -283,7 +290,7 @@ fn exposure_on_a_measured_road_reports_that_road_only() {
     let v: Value = serde_json::from_str(&stdout).unwrap();
     assert!(v["road_file"].as_str().unwrap().ends_with("road.csv"));
     assert!(v["spread"].as_array().unwrap().is_empty());
-    assert!(v["paper_equivalent_gd_n0"].is_null());
+    assert!(v["paper_equivalent_gd_n0_m3"].is_null());
     assert!(v["run"]["seed"].is_null());
-    assert!(v["run"]["aw"].as_f64().unwrap() > 0.01);
+    assert!(v["run"]["aw_m_s2"].as_f64().unwrap() > 0.01);
 }

@@ -53,8 +53,9 @@ fn statistics_do_not_depend_on_the_output_interval() {
             if m[key].is_null() {
                 continue;
             }
-            let (a, b) = (m[key].as_array().unwrap(), n[key].as_array().unwrap());
-            for (x, y) in a.iter().zip(b) {
+            let (a, b) = (m[key].as_object().unwrap(), n[key].as_object().unwrap());
+            assert_eq!(a.len(), 4, "{key}");
+            for (x, y) in a.values().zip(b.values()) {
                 let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
                 assert!(x > 0.0, "{key} of {} is {x}", m["solver"]);
                 assert!(
@@ -74,7 +75,13 @@ fn statistics_do_not_depend_on_the_output_interval() {
 fn csv(dir: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(dir.join("simulate.csv")).unwrap();
     let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    // Column names without their unit suffix (`seat.z [m]` -> `seat.z`).
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|h| h.split(" [").next().unwrap().to_string())
+        .collect();
     let rows = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
@@ -124,9 +131,9 @@ fn outputs_all_writes_every_fmu_output_and_the_default_is_the_papers_four() {
     for (h, o) in header[1..].iter().zip(&outputs) {
         assert_eq!(h, &format!("state-space.{o}"));
     }
-    assert_eq!(rows.len(), 10);
+    assert_eq!(rows.len(), 11, "t = 0 and ten rows");
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
-    let last = &rows[9];
+    let last = &rows[10];
     assert!((last[0] - 1.0).abs() < 1e-12);
     for name in [
         "tire_fl.force",

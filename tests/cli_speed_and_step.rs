@@ -31,19 +31,17 @@ fn simulate_json(extra: &[&str]) -> Value {
 fn a_standing_car_prints_its_static_equilibrium() {
     let v = simulate_json(&["--speed", "0"]);
     for m in v["methods"].as_array().unwrap() {
-        let rms: Vec<f64> = m["rms"]
-            .as_array()
-            .unwrap()
+        let rms: Vec<f64> = ["seat_z_m", "body_z_m", "seat_a_m_s2", "body_a_m_s2"]
             .iter()
-            .map(|x| x.as_f64().unwrap())
+            .map(|k| m["rms"][k].as_f64().unwrap())
             .collect();
         assert!(
             rms[0] > 1e-3 && rms[1] > 1e-3,
             "static displacement on the road: {rms:?}"
         );
         assert_eq!((rms[2], rms[3]), (0.0, 0.0), "{}", m["solver"]);
-        if let Some(rel) = m["relative_deviation"].as_array() {
-            assert!(rel.iter().all(|x| x.as_f64() == Some(0.0)), "{rel:?}");
+        if let Some(rel) = m["relative_deviation"].as_object() {
+            assert!(rel.values().all(|x| x.as_f64() == Some(0.0)), "{rel:?}");
         }
     }
     assert_eq!(v["largest_relative_deviation"].as_f64(), Some(0.0));
@@ -57,7 +55,7 @@ fn a_standing_car_prints_its_static_equilibrium() {
 fn a_negative_speed_drives_backwards() {
     let back = simulate_json(&["--speed", "-10"]);
     let fwd = simulate_json(&["--speed", "10"]);
-    let seat_a = |v: &Value| v["methods"][2]["rms"][2].as_f64().unwrap();
+    let seat_a = |v: &Value| v["methods"][2]["rms"]["seat_a_m_s2"].as_f64().unwrap();
     let ratio = seat_a(&back) / seat_a(&fwd);
     assert!(ratio > 0.5 && ratio < 2.0, "{ratio}");
     let largest = back["largest_relative_deviation"].as_f64().unwrap();
@@ -99,7 +97,7 @@ fn exposure_at_a_coarse_step_gives_comfort_metrics() {
         ]);
         assert!(ok, "{err}");
         let v: Value = serde_json::from_str(&out).unwrap();
-        v["run"]["aw"].as_f64().unwrap()
+        v["run"]["aw_m_s2"].as_f64().unwrap()
     };
     let (fine, coarse) = (aw("0.001"), aw("0.005"));
     assert!(

@@ -1,8 +1,8 @@
 //! `fullcar simulate`: the paper's Figure 2 — the three integrators on the same road.
 
 use super::common::{check_duration, Common, Drive};
-use super::road_file::DriveFiles;
 use super::output::Grid;
+use super::road_file::DriveFiles;
 use super::select::Column;
 use crate::sim::{Comparison, RoadSource, Signal, SimConfig, Simulator};
 use crate::solver::SolverKind;
@@ -139,6 +139,12 @@ pub fn run(a: &Args) -> Result<(), String> {
         })
         .collect();
     let columns = super::select::parse(a.outputs.as_deref().unwrap_or(super::select::DEFAULT))?;
+    if a.duration < a.drive.step {
+        return Err(format!(
+            "--duration {}: shorter than one internal step (--step {} s), nothing to report",
+            a.duration, a.drive.step
+        ));
+    }
     let grid = Grid::new(a.duration, a.drive.step, a.output_interval)?;
     let files = a
         .files
@@ -306,7 +312,10 @@ pub fn run(a: &Args) -> Result<(), String> {
         let svg = dir.join("simulate.svg");
         super::figure2::plot(&svg, &report, &names, &times, &rows)?;
         let png = svg.with_extension("png");
-        report.files = [csv_path, svg, png].into_iter().filter(|p| p.exists()).collect();
+        report.files = [csv_path, svg, png]
+            .into_iter()
+            .filter(|p| p.exists())
+            .collect();
     }
     a.common.emit(&report, || print_report(&report))
 }
@@ -328,7 +337,11 @@ impl CsvOut {
         };
         let header: Vec<(String, &str)> = names
             .iter()
-            .flat_map(|n| columns.iter().map(move |c| (format!("{n}.{}", c.name), c.unit)))
+            .flat_map(|n| {
+                columns
+                    .iter()
+                    .map(move |c| (format!("{n}.{}", c.name), c.unit))
+            })
             .collect();
         let line = super::output::header(&header);
         writeln!(out.w, "{line}").map_err(|e| out.io(e))?;

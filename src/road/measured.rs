@@ -158,12 +158,13 @@ impl MeasuredRoad {
         }
     }
 
-    /// Heights [right, left] and slopes d z/dx at profile distance `d` (m): linear between samples,
-    /// end heights held outside.
+    /// Heights [right, left] and slopes d z/dx at profile distance `d` (m): linear between samples
+    /// (at a sample, the slope of the segment that starts there, so the rear axle on the first
+    /// sample already sees the first segment), end heights held outside.
     #[inline]
     fn eval(&self, d: f64) -> ([f64; 2], [f64; 2]) {
         let n = self.x.len();
-        if d.is_nan() || d <= self.x[0] {
+        if d.is_nan() || d < self.x[0] {
             return (self.z[0], [0.0; 2]);
         }
         if d >= self.x[n - 1] {
