@@ -196,6 +196,7 @@ fn model_description(info: &ModelInfo) -> io::Result<String> {
                 "variability",
                 match v.variability {
                     Variability::Fixed => "fixed",
+                    Variability::Discrete => "discrete",
                     Variability::Continuous => "continuous",
                 }
                 .into(),
@@ -281,6 +282,7 @@ fn main() {
     println!("cargo:rerun-if-changed=src/fmi2/schema.rs");
     println!("cargo:rerun-if-changed=src/fmi2/fullcar_table.rs");
     println!("cargo:rerun-if-changed=src/fmi2/companion_tables.rs");
+    println!("cargo:rerun-if-changed=src/fmi2/comfort_table.rs");
     println!("cargo:rerun-if-changed=src/fmi2/exports.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{b7320f8c-2d40-550a-08cd-87be80adc47d}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{667cf4ef-003a-391c-e6d1-c3ea4f6da6cd}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -360,35 +360,35 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="comfort.a_w" valueReference="128" description="Wk-weighted seat acceleration now (ISO 2631-1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.a_w" valueReference="128" description="Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="comfort.aw" valueReference="129" description="r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.aw" valueReference="129" description="r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="comfort.mtvv" valueReference="130" description="Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.mtvv" valueReference="130" description="Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="comfort.vdv" valueReference="131" description="Vibration dose value since the start (ISO 2631-1 eq. 5)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.vdv" valueReference="131" description="Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="comfort.crest_factor" valueReference="132" description="Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.crest_factor" valueReference="132" description="Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="comfort.A8" valueReference="133" description="Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.A8" valueReference="133" description="Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="comfort.aren" valueReference="134" description="Normalised exposure aren (NHO-09), T = exposure.duration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.aren" valueReference="134" description="Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="comfort.vdvr" valueReference="135" description="Resulting vibration dose value VDVR (NHO-09), T = exposure.duration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="comfort.vdvr" valueReference="135" description="Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
     <!-- index 84 -->
@@ -436,54 +436,66 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 95 -->
+    <ScalarVariable name="tire.lift_off_time" valueReference="147" description="Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="tire.min_force" valueReference="148" description="Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="tire.lift_off_count" valueReference="10" description="Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 98 -->
     <ScalarVariable name="modal.f1" valueReference="200" description="Undamped natural frequency 1 (lowest) for the parameters set" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 99 -->
     <ScalarVariable name="modal.f2" valueReference="201" description="Undamped natural frequency 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 100 -->
     <ScalarVariable name="modal.f3" valueReference="202" description="Undamped natural frequency 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 101 -->
     <ScalarVariable name="modal.f4" valueReference="203" description="Undamped natural frequency 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 102 -->
     <ScalarVariable name="modal.f5" valueReference="204" description="Undamped natural frequency 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 103 -->
     <ScalarVariable name="modal.f6" valueReference="205" description="Undamped natural frequency 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 104 -->
     <ScalarVariable name="modal.f7" valueReference="206" description="Undamped natural frequency 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 105 -->
     <ScalarVariable name="modal.f8" valueReference="207" description="Undamped natural frequency 8 (highest)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 106 -->
     <ScalarVariable name="solver.cfd_max_step" valueReference="210" description="Stability limit of central differences (paper eq. 8, damping included) for the equations integrated: without the springs of an external seat or tires when coupled" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 107 -->
     <ScalarVariable name="tire_fr.f_static" valueReference="220" description="Static front-right tire load from the weight distribution (the Tire preload)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 108 -->
     <ScalarVariable name="tire_fl.f_static" valueReference="221" description="Static front-left tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 109 -->
     <ScalarVariable name="tire_rr.f_static" valueReference="222" description="Static rear-right tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 110 -->
     <ScalarVariable name="tire_rl.f_static" valueReference="223" description="Static rear-left tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
@@ -537,6 +549,9 @@
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="48"/>
@@ -586,19 +601,22 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
       <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 40 41"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
       <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 40 41"/>
       <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

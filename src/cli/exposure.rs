@@ -130,9 +130,19 @@ pub struct Report {
     pub paper_equivalent_gd_n0: f64,
     /// The ISO 8608 class whose [lower, upper] range holds that Gd(n0).
     pub paper_equivalent_class: Option<char>,
+    /// Tire lift-off of the main run (total tire force below zero).
+    pub tire_lift_off: super::lift_off::TireLiftOff,
 }
 
 fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, String> {
+    simulate_with_lift_off(a, spec, periods).map(|(m, _)| m)
+}
+
+fn simulate_with_lift_off(
+    a: &Args,
+    spec: RoadSpec,
+    periods: &[f64],
+) -> Result<(RunMetrics, super::lift_off::TireLiftOff), String> {
     let cfg = SimConfig {
         vehicle: a.common.vehicle()?,
         solver: SolverKind::StateSpace,
@@ -155,7 +165,8 @@ fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, Str
         .map(|(i, &t)| comfort.period(&format!("period {}", i + 1), t))
         .collect();
     let m = comfort.meter();
-    Ok(RunMetrics {
+    let lift_off = super::lift_off::TireLiftOff::of(&sim);
+    let metrics = RunMetrics {
         seed: spec.seed,
         gd_n0: spec.gd_n0,
         aw: m.aw(),
@@ -164,7 +175,8 @@ fn simulate(a: &Args, spec: RoadSpec, periods: &[f64]) -> Result<RunMetrics, Str
         crest_factor: m.crest_factor(),
         additional_methods_needed: m.flags().any(),
         daily: exposure::assess(&list),
-    })
+    };
+    Ok((metrics, lift_off))
 }
 
 /// Text for a verdict.
@@ -184,7 +196,8 @@ pub fn run(a: &Args) -> Result<(), String> {
         return Err("--seeds 0: at least one seed is needed".into());
     }
     let periods = parse_periods(&a.periods)?;
-    let run = simulate(a, RoadSpec::iso8608(class, a.drive.seed), &periods)?;
+    let (run, tire_lift_off) =
+        simulate_with_lift_off(a, RoadSpec::iso8608(class, a.drive.seed), &periods)?;
     let mut spread = Vec::new();
     for (bound, name) in [
         (Bound::Lower, "lower"),
@@ -235,6 +248,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             .iter()
             .find(|c| equivalent >= c.gd_n0(Bound::Lower) && equivalent < c.gd_n0(Bound::Upper))
             .map(|c| c.letter()),
+        tire_lift_off,
     };
     a.common.emit(&report, || print_report(&report))
 }
@@ -252,6 +266,7 @@ fn print_report(r: &Report) {
     if r.run.additional_methods_needed {
         println!("  ISO 2631-1: the basic method may underestimate; see MTVV and VDV");
     }
+    println!("{}", r.tire_lift_off.line());
     println!(
         "Daily exposure: {} periods, {:.2} h in all",
         r.periods_s.len(),

@@ -6,6 +6,7 @@ pub mod exposure;
 pub mod figure2;
 pub mod fmu;
 pub mod frf;
+pub mod lift_off;
 pub mod modes;
 pub mod paper;
 pub mod plot;

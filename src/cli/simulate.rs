@@ -77,6 +77,8 @@ pub struct Report {
     pub steps: u64,
     /// Wall time of the integration loop (s).
     pub elapsed_s: f64,
+    /// Tire lift-off of each method that ran (total tire force below zero).
+    pub tire_lift_off: Vec<super::lift_off::TireLiftOff>,
 }
 
 fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
@@ -227,6 +229,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         cfd_max_step,
         steps: sims[0].grid_steps(),
         elapsed_s,
+        tire_lift_off: sims.iter().map(super::lift_off::TireLiftOff::of).collect(),
     };
     if let Some(dir) = &a.out {
         write_outputs(dir, &report, &times, &rows, &running)?;
@@ -278,6 +281,9 @@ fn print_report(r: &Report) {
         );
     }
     println!("{} steps per method in {:.3} s", r.steps, r.elapsed_s);
+    for l in &r.tire_lift_off {
+        println!("{}", l.line());
+    }
 }
 
 fn write_outputs(

@@ -313,8 +313,9 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 /// `c` a live instance.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    guard(c, Func::ExitInitializationMode, |h| {
-        h.inner.exit_initialization_mode()
+    guard_warn(c, Func::ExitInitializationMode, |h| {
+        h.inner.exit_initialization_mode()?;
+        Ok(h.inner.take_warning())
     })
 }
 
@@ -809,9 +810,10 @@ pub unsafe extern "C" fn fmi2DoStep(
     communication_step_size: fmi2Real,
     _no_set_fmu_state_prior_to_current_point: fmi2Boolean,
 ) -> fmi2Status {
-    guard(c, Func::DoStep, |h| {
+    guard_warn(c, Func::DoStep, |h| {
         h.inner
-            .do_step(current_communication_point, communication_step_size)
+            .do_step(current_communication_point, communication_step_size)?;
+        Ok(h.inner.take_warning())
     })
 }
 

@@ -18,7 +18,13 @@ pub struct FullCar {
     out: Outputs,
     modal: [f64; 8],
     cfd_max_step: f64,
+    /// Whether the initialization warnings and the first lift-off have been reported.
+    warned_init: bool,
+    warned_lift_off: bool,
 }
+
+/// Why FullCar's comfort outputs stay 0 with an external seat (logged at initialization).
+const EXTERNAL_SEAT_COMFORT: &str = "seat.coupling = 1: the seat is external, so FullCar has no seat acceleration and its seat.z/v/a and comfort.* outputs (aw, MTVV, VDV, A8, aren, VDVR) are 0, not a verdict; the ISO 2631-1 metrics are computed by the external seat (Seat.fmu's comfort.* outputs) or by Comfort.fmu fed with your seat's acceleration";
 
 /// The coupling the FMU variables seat.coupling and tire.coupling describe.
 pub fn coupling(values: &Values) -> Result<Coupling, String> {
@@ -191,6 +197,8 @@ impl FmuModel for FullCar {
             modal: sim.natural_frequencies(),
             cfd_max_step: sim.cfd_max_step(),
             sim,
+            warned_init: false,
+            warned_lift_off: false,
         };
         m.refresh();
         Ok(m)
@@ -268,8 +276,32 @@ impl FmuModel for FullCar {
             vr::MODAL_FIRST..=207 => Some(self.modal[(r - vr::MODAL_FIRST) as usize]),
             vr::CFD_MAX_STEP => Some(self.cfd_max_step),
             220..=223 => Some(self.sim.static_tire_loads()[(r - vr::F_STATIC_FIRST) as usize]),
+            vr::LIFT_OFF_TIME => Some(self.sim.lift_off().time_s),
+            vr::MIN_TIRE_FORCE => Some(self.sim.lift_off().min_force_n),
             _ => output(&self.out, r),
         }
+    }
+
+    fn integer(&self, r: u32) -> Option<i32> {
+        (r == vr::LIFT_OFF_COUNT)
+            .then(|| i32::try_from(self.sim.lift_off().events).unwrap_or(i32::MAX))
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        let mut w = Vec::new();
+        if !self.warned_init {
+            self.warned_init = true;
+            if self.sim.coupling().seat == Port::External {
+                w.push(EXTERNAL_SEAT_COMFORT.to_string());
+            }
+        }
+        if !self.warned_lift_off {
+            if let Some(m) = self.sim.lift_off().warning() {
+                self.warned_lift_off = true;
+                w.push(m);
+            }
+        }
+        (!w.is_empty()).then(|| w.join("; "))
     }
 
     fn input_derivative_ignored(values: &Values, var: &Variable) -> Option<String> {
@@ -305,7 +337,11 @@ impl FmuModel for FullCar {
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let d = self.sim.output_derivatives();
         for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = output(&d, r).filter(|x| !x.is_nan()).ok_or(r)?;
+            *o = if r == vr::LIFT_OFF_TIME {
+                f64::from(u8::from(self.sim.lift_off().any_pulling()))
+            } else {
+                output(&d, r).filter(|x| !x.is_nan()).ok_or(r)?
+            };
         }
         Ok(())
     }
@@ -346,12 +382,17 @@ mod tests {
             .iter()
             .filter(|v| v.causality == Causality::Output)
             .collect();
-        assert_eq!(outputs.len(), 47);
-        for (k, v) in outputs.iter().enumerate() {
+        let reals: Vec<_> = outputs.iter().filter(|v| v.ty == VarType::Real).collect();
+        assert_eq!(reals.len(), 49);
+        let car = FullCar::build(&Values::new(&FULLCAR_INFO)).unwrap();
+        for (k, v) in reals.iter().enumerate() {
             assert_eq!(v.vr, vr::OUTPUT_FIRST + k as u32, "{}", v.name);
-            assert!(output(&Outputs::default(), v.vr).is_some(), "{}", v.name);
+            assert!(car.real(v.vr).is_some(), "{}", v.name);
         }
         assert!(output(&Outputs::default(), vr::OUTPUT_FIRST + 47).is_none());
+        for v in outputs.iter().filter(|v| v.ty == VarType::Integer) {
+            assert!(car.integer(v.vr).is_some(), "{}", v.name);
+        }
         let mut o = Outputs::default();
         o.tire_force[3] = 7.0;
         o.comfort_vdvr = 9.0;

@@ -50,6 +50,12 @@ pub mod vr {
     pub const TIRE_COUPLING: u32 = 6;
     /// coupling.extrapolation
     pub const COUPLING_EXTRAPOLATION: u32 = 7;
+    /// Integer output `tire.lift_off_count`.
+    pub const LIFT_OFF_COUNT: u32 = 10;
+    /// Real output `tire.lift_off_time`.
+    pub const LIFT_OFF_TIME: u32 = 147;
+    /// Real output `tire.min_force`.
+    pub const MIN_TIRE_FORCE: u32 = 148;
     /// seat_mount.f_z (input).
     pub const SEAT_FORCE: u32 = 70;
     /// wheel_fr.f_z .. wheel_rl.f_z (inputs) start here.
@@ -189,14 +195,14 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]),
     real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]),
     real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]),
-    real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1)"),
-    real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)"),
-    real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)"),
-    real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)"),
-    real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)"),
-    real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)"),
-    real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration"),
-    real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration"),
+    real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
+    real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
+    real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
+    real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
+    real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
+    real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
+    real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
+    real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)"),
     real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)"),
     real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity"),
     real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration"),
@@ -208,6 +214,10 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel"),
     real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel"),
     real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel"),
+    // The linear tires' range: total force = static load tire_*.f_static + tire_*.force.
+    real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens"),
+    real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range"),
+    int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero"),
     // Calculated parameters.
     real_calculated("modal.f1", 200, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
     real_calculated("modal.f2", 201, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 2"),

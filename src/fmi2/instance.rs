@@ -44,6 +44,9 @@ pub trait Component: Send {
         out: &mut [f64],
     ) -> Result<Option<String>, String>;
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
+    /// A warning the model raised in the last fmi2ExitInitializationMode or fmi2DoStep (logged
+    /// with fmi2Warning by the caller), taken once.
+    fn take_warning(&mut self) -> Option<String>;
     fn last_successful_time(&self) -> f64;
     fn save(&self) -> Box<dyn Any + Send>;
     fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String>;
@@ -430,6 +433,10 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn last_successful_time(&self) -> f64 {
         self.comm_time
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.model.as_mut().and_then(M::take_warning)
     }
 
     fn save(&self) -> Box<dyn Any + Send> {

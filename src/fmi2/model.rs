@@ -269,6 +269,13 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         false
     }
 
+    /// A warning about the results raised since the last call (the model leaving its range, an
+    /// output it cannot compute in this configuration), once; the instance logs it with
+    /// fmi2Warning after fmi2ExitInitializationMode or fmi2DoStep.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
+
     /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one
     /// whose derivative the model does not know.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;

@@ -34,6 +34,8 @@ pub enum Causality {
 pub enum Variability {
     /// Changes only before initialization ends.
     Fixed,
+    /// Changes only at discrete instants (counters).
+    Discrete,
     /// Changes at any communication point.
     Continuous,
 }
@@ -345,5 +347,24 @@ pub const fn real_calculated(
         description,
         output_deps: Deps::All,
         initial_deps: Deps::On(deps),
+    }
+}
+
+/// A discrete Integer output (a counter) without direct feedthrough.
+pub const fn int_output(name: &'static str, vr: u32, description: &'static str) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Integer,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Initial::Calculated,
+        start: Start::None,
+        unit: "",
+        min: None,
+        max: None,
+        description,
+        output_deps: Deps::None,
+        initial_deps: Deps::All,
     }
 }

@@ -17,10 +17,12 @@
 //! values and time derivatives set at the last communication point (held when no derivative is set).
 
 mod coupling;
+pub mod lift_off;
 mod outputs;
 mod snapshot;
 
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
+pub use lift_off::LiftOff;
 pub use outputs::Outputs;
 
 use crate::comfort::SeatComfort;
@@ -100,6 +102,10 @@ pub struct Simulator {
     state: Dynamic,
     /// Seat and/or tires external (issue 6); `None` for the monolithic model.
     coupled: Option<Box<coupling::Coupled>>,
+    /// Tire forces below zero so far (the linear tire's range).
+    lift_off: LiftOff,
+    /// Tire stiffness, damping and static load per wheel (FR, FL, RR, RL) for the total force.
+    tire_kcf: [[f64; 4]; 3],
 }
 
 /// The dynamic state besides the solver's and the comfort meter's (saved by snapshots).
@@ -208,6 +214,11 @@ impl Simulator {
                 road: RoadSample::default(),
                 a_w: 0.0,
             },
+            lift_off: LiftOff::default(),
+            tire_kcf: {
+                let (_, _, kt, ct) = crate::model::matrices::corner_constants(&cfg.vehicle);
+                [kt, ct, static_tire_loads(&cfg.vehicle)]
+            },
             cfg,
             coupled,
         };
@@ -284,6 +295,8 @@ impl Simulator {
         }
         self.state.road = road;
         self.state.a_w = 0.0;
+        self.lift_off = LiftOff::default();
+        self.lift_off.record(self.total_tire_forces(), t0, 0.0);
     }
 
     /// Sets the vehicle speed (m/s) from the current grid point on.
@@ -373,6 +386,33 @@ impl Simulator {
         if let Some(c) = self.comfort.as_mut() {
             self.state.a_w = c.push(self.solver.dof_acceleration(Dof::Seat as usize));
         }
+        self.record_lift_off();
+    }
+
+    /// Total tire forces F0 + dynamic force (N, FR, FL, RR, RL) at the current grid point: the
+    /// built-in linear tires', or the external ones set.
+    pub fn total_tire_forces(&self) -> [f64; 4] {
+        let [kt, ct, f0] = &self.tire_kcf;
+        if let Some(f) = self.applied_tire_forces(self.grid_time()) {
+            return std::array::from_fn(|w| f0[w] + f[w]);
+        }
+        let k = self.kinematics();
+        let road = &self.state.road;
+        std::array::from_fn(|w| {
+            let wi = Dof::WheelFr as usize + w;
+            f0[w] + kt[w] * (road.z[w] - k.q[wi]) + ct[w] * (road.zdot[w] - k.qd[wi])
+        })
+    }
+
+    fn record_lift_off(&mut self) {
+        let f = self.total_tire_forces();
+        let t = self.grid_time();
+        self.lift_off.record(f, t, self.cfg.step);
+    }
+
+    /// Lift-off statistics of the tires since the start (total force below zero).
+    pub fn lift_off(&self) -> &LiftOff {
+        &self.lift_off
     }
 
     /// One internal step of a coupled run: the primary solver on its input (road or tire forces),
@@ -394,6 +434,7 @@ impl Simulator {
         if let Some(cm) = self.comfort.as_mut() {
             self.state.a_w = cm.push(c.kin.qdd[Dof::Seat as usize]);
         }
+        self.record_lift_off();
     }
 
     /// Which subsystems are external.

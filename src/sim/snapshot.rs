@@ -10,7 +10,8 @@ use crate::solver::{Integrator, RoadSample};
 
 /// Format version of the snapshot layout.
 /// 2: the external forces carry the extrapolation history (23 values, 11 before).
-const VERSION: f64 = 2.0;
+/// 3: the tire lift-off statistics follow (9 values).
+const VERSION: f64 = 3.0;
 
 impl Simulator {
     /// The configuration as a flat list of numbers (what a snapshot must match).
@@ -87,6 +88,7 @@ impl Snapshot for Simulator {
                 s.save(out);
             }
         }
+        out.extend(self.lift_off.to_vec());
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
@@ -143,6 +145,9 @@ impl Snapshot for Simulator {
             }
             c.combine(solver.kinematics());
         }
+        let lift_off = super::LiftOff::from_slice(take(&mut cursor, 9, "tire lift-off")?)
+            .ok_or_else(|| SnapshotError("tire lift-off statistics are invalid".to_string()))?;
+        self.lift_off = lift_off;
         self.solver = solver;
         self.comfort = comfort;
         self.coupled = coupled;

@@ -232,11 +232,13 @@ impl Instance<'_> {
     pub fn cancel(&self) -> c_int {
         self.f0(b"fmi2CancelStep")
     }
-    /// Setup (t0 = 0, no stop), enter and exit initialization; panics on error.
+    /// Setup (t0 = 0, no stop), enter and exit initialization; panics on error. Exit may warn
+    /// (e.g. that an external seat leaves FullCar's comfort outputs to the seat model).
     pub fn init(&self) {
         assert_eq!(self.setup(0.0, None), OK);
         assert_eq!(self.enter(), OK);
-        assert_eq!(self.exit(), OK, "{:?}", self.messages());
+        let s = self.exit();
+        assert!(s == OK || s == WARNING, "{s}: {:?}", self.messages());
     }
     pub fn do_step(&self, t: f64, h: f64) -> c_int {
         let f = sym!(

@@ -43,7 +43,7 @@ def vrs(md):
 
 @pytest.fixture(scope="session")
 def output_names(md):
-    return [v.name for v in md.modelVariables if v.causality == "output"]
+    return [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
 
 
 class Host:
@@ -60,7 +60,9 @@ class Host:
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.outputs = [v.valueReference for v in md.modelVariables if v.causality == "output"]
+        self.outputs = [
+            v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"
+        ]
         self.fmu = FMU2Slave(
             guid=guid or md.guid,
             unzipDirectory=unzipdir,
