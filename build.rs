@@ -12,6 +12,7 @@ mod schema {
     include!("src/fmi2/schema.rs");
     include!("src/fmi2/fullcar_table.rs");
     include!("src/fmi2/companion_tables.rs");
+    include!("src/fmi2/comfort_table.rs");
 }
 use schema::*;
 
@@ -287,7 +288,7 @@ fn main() {
     println!("cargo:rerun-if-changed=cbindgen.toml");
 
     // One entry per packaged model (the Seat and Tire companions of issue 6 join here).
-    const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO];
+    const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO, &COMFORT_INFO];
     for info in MODELS {
         let xml = model_description(info).expect("writing modelDescription.xml");
         std::fs::write(out.join(format!("{}.xml", info.model_identifier)), xml).expect("write XML");

@@ -1,11 +1,18 @@
-//! SSP 1.0 archives (.ssp) of the coupled systems of issue 6, FullCar
-//! (external seat) + Seat and FullCar (external tires) + 4 Tire, for libcosim, ecos and fmpy;
-//! written by `fullcar fmu` beside the FMUs.
+//! SSP 1.0 archives (.ssp) of the coupled systems, FullCar (external seat) + Seat (+ Comfort) and
+//! FullCar (external tires) + 4 Tire, for libcosim, ecos, fmpy and OMSimulator; written by
+//! `fullcar fmu` beside the FMUs.
 //!
 //! Each archive holds `SystemStructure.ssd` and the FMUs under `resources/`. Parameter values are
 //! inline ParameterBindings (one `ssv:ParameterSet` named [`PARAMETER_SET`] per component), the
 //! form libcosim, ecos and fmpy all read; component-relative names. The default experiment carries
 //! the OSP `FixedStepAlgorithm` annotation (libcosim's step when the host gives none).
+//!
+//! For OMSimulator: every component states `type="application/x-fmu-sharedlibrary"` (the SSP 1.0
+//! default, which its importer does not assume), the system carries its `org.openmodelica`
+//! annotation (a fixed-step master with the same step; other hosts ignore foreign annotations),
+//! and no instance name is the first segment of any variable name of the system (OMSimulator
+//! strips such a segment: an instance `seat` would make `seat.m` unknown), see
+//! [`instance_names_are_not_variable_prefixes`].
 
 use crate::fmi2::registry;
 use crate::fmi2::schema::{Causality, ModelInfo, VarType};
@@ -83,16 +90,45 @@ fn car(seat: i32, tires: i32) -> Element {
     element("car", "FullCar", p)
 }
 
+/// Instance name of the Seat (not `seat`: FullCar's and the Seat's `seat.*` variables).
+pub const SEAT: &str = "Seat1";
+/// Instance name of the Comfort meter (not `comfort`: the `comfort.*` outputs).
+pub const COMFORT: &str = "Comfort1";
+/// Instance names of the four Tires (not `tire_fr`..: FullCar's `tire_fr.force`..).
+pub const TIRES: [&str; 4] = ["TireFR", "TireFL", "TireRR", "TireRL"];
+
+/// The comfort outputs of the Seat and Comfort FMUs (and of the monolithic FullCar).
+const COMFORT_OUTPUTS: [&str; 8] = [
+    "comfort.a_w",
+    "comfort.aw",
+    "comfort.mtvv",
+    "comfort.vdv",
+    "comfort.crest_factor",
+    "comfort.A8",
+    "comfort.aren",
+    "comfort.vdvr",
+];
+
+/// The comfort meters' sample rate in these systems: FullCar's own meter rate 1 / solver.step,
+/// so that the Seat's and Comfort's metrics compare with the monolithic FullCar's.
+fn meter_rate() -> f64 {
+    match CAR_SETTINGS[0] {
+        (_, Value::Real(h)) => 1.0 / h,
+        _ => unreachable!("solver.step is Real"),
+    }
+}
+
 /// FullCar (seat.coupling = 1) + Seat with Table 1's m1, k1, c1 and no end stops.
 pub fn seat_system() -> System {
     let v = VehicleParams::default();
     let mut seat = element(
-        "seat",
+        SEAT,
         "Seat",
         vec![
             ("seat.m".into(), Value::Real(v.seat_m)),
             ("seat.k".into(), Value::Real(v.seat_k)),
             ("seat.c".into(), Value::Real(v.seat_c)),
+            ("comfort.sample_rate".into(), Value::Real(meter_rate())),
         ],
     );
     seat.observed = vec!["seat.a"];
@@ -102,12 +138,40 @@ pub fn seat_system() -> System {
         description: "FullCar (external seat) + Seat: seat_mount port (Mondin et al. Table 1)",
         elements: vec![car(1, 0), seat],
         connections: vec![
-            c("car", "seat_mount.z", "seat", "base.z"),
-            c("car", "seat_mount.v_z", "seat", "base.v_z"),
-            c("car", "seat_mount.a_z", "seat", "base.a_z"),
-            c("seat", "base.f_z", "car", "seat_mount.f_z"),
+            c("car", "seat_mount.z", SEAT, "base.z"),
+            c("car", "seat_mount.v_z", SEAT, "base.v_z"),
+            c("car", "seat_mount.a_z", SEAT, "base.a_z"),
+            c(SEAT, "base.f_z", "car", "seat_mount.f_z"),
         ],
     }
+}
+
+/// The seat system + Comfort (Wk, k = 1) fed with the Seat's acceleration: the ISO 2631-1 verdict
+/// of an external seat, twice (the Seat's own comfort outputs and Comfort's).
+pub fn seat_comfort_system() -> System {
+    let mut sys = seat_system();
+    sys.name = "FullCarSeatComfort";
+    sys.description =
+        "FullCar (external seat) + Seat + Comfort (ISO 2631-1 meter of the seat acceleration)";
+    sys.elements[1].observed.extend(COMFORT_OUTPUTS);
+    let mut meter = element(
+        COMFORT,
+        "Comfort",
+        vec![
+            ("comfort.weighting".into(), Value::Integer(1)),
+            ("comfort.k".into(), Value::Real(1.0)),
+            ("comfort.sample_rate".into(), Value::Real(meter_rate())),
+        ],
+    );
+    meter.observed = COMFORT_OUTPUTS.to_vec();
+    sys.elements.push(meter);
+    sys.connections.push((
+        SEAT.into(),
+        "seat.a".into(),
+        COMFORT.into(),
+        "acceleration".into(),
+    ));
+    sys
 }
 
 /// FullCar (tire.coupling = 1) + 4 Tire with Table 1's k, c per axle and the static loads as
@@ -126,7 +190,7 @@ pub fn tire_system(lift_off: bool) -> System {
     let mut elements = vec![car];
     let mut connections = Vec::new();
     for (w, wheel) in ["fr", "fl", "rr", "rl"].iter().enumerate() {
-        let name = format!("tire_{wheel}");
+        let name = TIRES[w].to_string();
         let mut tire = element(
             &name,
             "Tire",
@@ -175,7 +239,12 @@ pub fn tire_system(lift_off: bool) -> System {
 
 /// The systems `fullcar fmu` writes.
 pub fn systems() -> Vec<System> {
-    vec![seat_system(), tire_system(false), tire_system(true)]
+    vec![
+        seat_system(),
+        seat_comfort_system(),
+        tire_system(false),
+        tire_system(true),
+    ]
 }
 
 fn info(model: &str) -> Result<&'static ModelInfo, String> {
@@ -232,6 +301,7 @@ pub fn ssd_xml(sys: &System, step: f64, stop: f64) -> Result<String, String> {
          xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
          xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
          xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" \
+         xmlns:oms=\"https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd\" \
          name=\"{0}\" version=\"1.0\" generationTool=\"fullcar {1}\">\n\
          \x20 <ssd:System name=\"{0}\" description=\"{2}\">\n\
          \x20   <ssd:Elements>\n",
@@ -241,7 +311,7 @@ pub fn ssd_xml(sys: &System, step: f64, stop: f64) -> Result<String, String> {
     );
     for e in &sys.elements {
         x.push_str(&format!(
-            "      <ssd:Component name=\"{}\" source=\"resources/{}.fmu\">\n        <ssd:Connectors>\n",
+            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n        <ssd:Connectors>\n",
             e.name, e.model
         ));
         for (n, kind, ty) in connectors(sys, e)? {
@@ -282,7 +352,17 @@ pub fn ssd_xml(sys: &System, step: f64, stop: f64) -> Result<String, String> {
         ));
     }
     x.push_str(&format!(
-        "    </ssd:Connections>\n  </ssd:System>\n\
+        "    </ssd:Connections>\n\
+         \x20   <ssd:Annotations>\n\
+         \x20     <ssc:Annotation type=\"org.openmodelica\">\n\
+         \x20       <oms:Annotations>\n\
+         \x20         <oms:SimulationInformation>\n\
+         \x20           <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{step}\" absoluteTolerance=\"0.0001\" relativeTolerance=\"0.0001\"/>\n\
+         \x20         </oms:SimulationInformation>\n\
+         \x20       </oms:Annotations>\n\
+         \x20     </ssc:Annotation>\n\
+         \x20   </ssd:Annotations>\n\
+         \x20 </ssd:System>\n\
          \x20 <ssd:DefaultExperiment startTime=\"0\" stopTime=\"{stop}\">\n\
          \x20   <ssd:Annotations>\n\
          \x20     <ssc:Annotation type=\"com.opensimulationplatform\">\n\
@@ -396,12 +476,42 @@ mod tests {
         assert!((f - 10215.19).abs() < 0.01, "{f}");
     }
 
+    /// No instance name, compared without case, is the first segment of a variable name of any
+    /// FMU of its system (OMSimulator strips such a segment and loses the variable); every
+    /// component states its type.
+    #[test]
+    fn instance_names_are_not_variable_prefixes() {
+        for sys in systems() {
+            let xml = ssd_xml(&sys, 1e-3, 2.0).unwrap();
+            for e in &sys.elements {
+                let prefix = format!("{}.", e.name.to_lowercase());
+                for other in &sys.elements {
+                    for v in info(other.model).unwrap().variables {
+                        assert!(
+                            !v.name.to_lowercase().starts_with(&prefix),
+                            "{}: instance {} prefixes {}.{}",
+                            sys.name,
+                            e.name,
+                            other.name,
+                            v.name
+                        );
+                    }
+                }
+                assert!(xml.contains(&format!(
+                    "<ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\"",
+                    e.name
+                )));
+            }
+            assert!(xml.contains("<ssc:Annotation type=\"org.openmodelica\">"));
+        }
+    }
+
     #[test]
     fn a_parameter_of_the_wrong_type_is_refused() {
         let mut sys = seat_system();
         sys.elements[1].parameters[0].1 = Value::Integer(100);
         let e = ssd_xml(&sys, 1e-3, 2.0).unwrap_err();
-        assert!(e.contains("seat.seat.m"), "{e}");
+        assert!(e.contains("Seat1.seat.m"), "{e}");
         let mut sys = seat_system();
         sys.elements[1].observed.push("seat.nope");
         assert!(ssd_xml(&sys, 1e-3, 2.0).unwrap_err().contains("seat.nope"));

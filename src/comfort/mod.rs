@@ -9,10 +9,12 @@
 mod biquad;
 pub mod exposure;
 mod filter;
+mod live;
 mod meter;
 mod weighting;
 
 pub use filter::{WeightingFilter, MAX_SAMPLE_RATE_HZ, MIN_SAMPLE_RATE_HZ};
+pub use live::{ComfortMetrics, LiveMeter, SampleClock};
 pub use meter::{
     BasicMethodFlags, VibrationMeter, CREST_FACTOR_LIMIT, MTVV_RATIO_LIMIT, RUNNING_RMS_TAU_S,
     VDV_RATIO_LIMIT,

@@ -3,8 +3,12 @@
 //! the sign conventions of [`crate::sim::Simulator::set_force_inputs`] (z up, forces on the vehicle
 //! positive up). No FMI types: `crate::fmi2` wraps them as the Seat and Tire FMUs.
 
+mod comfort_meter;
 mod seat;
+mod seat_comfort;
 mod tire;
 
+pub use comfort_meter::AccelerationMeter;
 pub use seat::{Seat, SeatParams};
+pub use seat_comfort::{SeatWithComfort, SEAT_COMFORT_RATE_HZ};
 pub use tire::{Tire, TireParams};

@@ -81,16 +81,27 @@ pub const SEAT_VARIABLES: &[Variable] = &[
     real_output("seat.v", 22, "m/s", "Seat vertical velocity"),
     real_output("seat.a", 23, "m/s2", "Seat vertical acceleration (unweighted; ISO 2631-1 input)").feedthrough(&["base.z", "base.v_z"]),
     real_output("seat.deflection", 24, "m", "Seat deflection z - z_base").feedthrough(&["base.z"]),
+    // ISO 2631-1 of the seat's own acceleration (comfort_table.rs has the value references).
+    real_param("exposure.duration", seat_comfort_vr::EXPOSURE, 14400.0, "s", POSITIVE, None, "Daily exposure time the comfort.A8, comfort.aren and comfort.vdvr outputs assume (Mondin et al.: 4 x 1 h)"),
+    real_param("comfort.sample_rate", seat_comfort_vr::SAMPLE_RATE, 1000.0, "Hz", Some(200.0), Some(1.0e6), "Fixed rate at which the comfort meter samples seat.a, on the seat's own time grid t0 + k / fs, independent of seat.step and of the communication step"),
+    real_output("comfort.a_w", seat_comfort_vr::OUTPUT_FIRST, "m/s2", "Wk-weighted seat acceleration at the last meter sample (ISO 2631-1, kz = 1)"),
+    real_output("comfort.aw", seat_comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)"),
+    real_output("comfort.mtvv", seat_comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)"),
+    real_output("comfort.vdv", seat_comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)"),
+    real_output("comfort.crest_factor", seat_comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)"),
+    real_output("comfort.A8", seat_comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)"),
+    real_output("comfort.aren", seat_comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration"),
+    real_output("comfort.vdvr", seat_comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration"),
 ];
 
 /// The Seat FMU (modelIdentifier Seat).
 pub const SEAT_INFO: ModelInfo = ModelInfo {
     model_name: "Seat",
     model_identifier: "Seat",
-    description: "Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops: companion of FullCar with seat.coupling = 1",
+    description: "Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops, ISO 2631-1 comfort of its acceleration: companion of FullCar with seat.coupling = 1",
     version: "0.1.0",
     capabilities: SEAT_CAPS,
-    units: COMPANION_UNITS,
+    units: COMFORT_UNITS,
     log_categories: COMPANION_LOG,
     default_experiment: [0.0, 10.0, 1e-6, 0.001],
     variables: SEAT_VARIABLES,

@@ -1,15 +1,33 @@
 //! The Seat and Tire companion FMUs (issue 6): the variable tables of `companion_tables.rs` mapped
 //! onto [`crate::companion`]. No physics here.
 
-use super::companion_tables::{seat_vr, tire_vr, SEAT_INFO, TIRE_INFO};
+use super::companion_tables::{
+    comfort_vr, seat_comfort_vr, seat_vr, tire_vr, COMFORT_INFO, SEAT_INFO, TIRE_INFO,
+};
 use super::model::{FmuModel, Values};
 use super::schema::ModelInfo;
-use crate::companion::{Seat, SeatParams, Tire, TireParams};
+use crate::comfort::{ComfortMetrics, Weighting};
+use crate::companion::{AccelerationMeter, SeatParams, SeatWithComfort, Tire, TireParams};
 use crate::snapshot::{Snapshot, SnapshotError};
 
-/// The Seat FMU model.
+/// The Seat FMU model (the seat with the meter of its acceleration).
 #[derive(Clone)]
-pub struct SeatFmu(Seat);
+pub struct SeatFmu(SeatWithComfort);
+
+/// The eight comfort.* outputs in table order (comfort.a_w first).
+fn comfort_output(m: &ComfortMetrics, i: u32) -> Option<f64> {
+    Some(match i {
+        0 => m.a_w,
+        1 => m.aw,
+        2 => m.mtvv,
+        3 => m.vdv,
+        4 => m.crest_factor,
+        5 => m.a8,
+        6 => m.aren,
+        7 => m.vdvr,
+        _ => return None,
+    })
+}
 
 impl Snapshot for SeatFmu {
     fn save(&self, out: &mut Vec<f64>) {
@@ -27,14 +45,18 @@ impl FmuModel for SeatFmu {
 
     fn build(values: &Values) -> Result<Self, String> {
         let r = |i: u32| values.real(seat_vr::PARAM_FIRST + i);
-        Seat::new(SeatParams {
-            m: r(0),
-            k: r(1),
-            c: r(2),
-            stop_gap: r(3),
-            stop_k: r(4),
-            step: r(5),
-        })
+        SeatWithComfort::new(
+            SeatParams {
+                m: r(0),
+                k: r(1),
+                c: r(2),
+                stop_gap: r(3),
+                stop_k: r(4),
+                step: r(5),
+            },
+            values.real(seat_comfort_vr::EXPOSURE),
+            values.real(seat_comfort_vr::SAMPLE_RATE),
+        )
         .map(Self)
     }
 
@@ -52,11 +74,14 @@ impl FmuModel for SeatFmu {
     }
 
     fn time(&self) -> f64 {
-        self.0.time()
+        self.0.seat().time()
     }
 
     fn real(&self, vr: u32) -> Option<f64> {
-        let s = &self.0;
+        if let Some(i) = vr.checked_sub(seat_comfort_vr::OUTPUT_FIRST) {
+            return comfort_output(&self.0.comfort(), i);
+        }
+        let s = self.0.seat();
         Some(match vr.checked_sub(seat_vr::OUTPUT_FIRST)? {
             0 => s.force(),
             1 => s.z(),
@@ -70,7 +95,7 @@ impl FmuModel for SeatFmu {
     /// d/dt of base.f_z (the force rate, for the FullCar's first-order hold), seat.z, seat.v,
     /// seat.a and seat.deflection at the current time.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
-        let s = &self.0;
+        let s = self.0.seat();
         for (o, &r) in out.iter_mut().zip(vrs) {
             *o = match r.checked_sub(seat_vr::OUTPUT_FIRST).ok_or(r)? {
                 0 => s.force_rate(),
@@ -167,6 +192,73 @@ impl FmuModel for TireFmu {
     }
 }
 
+/// The Comfort FMU model.
+#[derive(Clone)]
+pub struct ComfortFmu(AccelerationMeter);
+
+impl Snapshot for ComfortFmu {
+    fn save(&self, out: &mut Vec<f64>) {
+        self.0.save(out)
+    }
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        self.0.load(input)
+    }
+}
+
+impl FmuModel for ComfortFmu {
+    fn info() -> &'static ModelInfo {
+        &COMFORT_INFO
+    }
+
+    fn build(values: &Values) -> Result<Self, String> {
+        let weighting = match values.integer(comfort_vr::WEIGHTING) {
+            0 => None,
+            1 => Some(Weighting::Wk),
+            2 => Some(Weighting::Wd),
+            w => {
+                return Err(format!(
+                    "comfort.weighting = {w} is invalid: must be 0 (none), 1 (Wk) or 2 (Wd)"
+                ))
+            }
+        };
+        AccelerationMeter::new(
+            weighting,
+            values.real(comfort_vr::K),
+            values.real(comfort_vr::SAMPLE_RATE),
+            values.real(comfort_vr::EXPOSURE),
+        )
+        .map(Self)
+    }
+
+    fn reset_time(&mut self, t0: f64) {
+        self.0.reset(t0);
+    }
+
+    fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
+        self.0.set_input(
+            values.real(comfort_vr::INPUT),
+            values.real_derivative(comfort_vr::INPUT),
+        )
+    }
+
+    fn advance(&mut self, t_end: f64) -> Result<(), String> {
+        self.0.advance(t_end)
+    }
+
+    fn time(&self) -> f64 {
+        self.0.time()
+    }
+
+    fn real(&self, vr: u32) -> Option<f64> {
+        comfort_output(&self.0.comfort(), vr.checked_sub(comfort_vr::OUTPUT_FIRST)?)
+    }
+
+    /// maxOutputDerivativeOrder = 0: no rates.
+    fn real_derivatives(&mut self, vrs: &[u32], _out: &mut [f64]) -> Result<(), u32> {
+        vrs.first().map_or(Ok(()), |&r| Err(r))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -177,6 +269,14 @@ mod tests {
     fn every_companion_output_is_dispatched() {
         let seat = SeatFmu::build(&Values::new(&SEAT_INFO)).unwrap();
         let tire = TireFmu::build(&Values::new(&TIRE_INFO)).unwrap();
+        let comfort = ComfortFmu::build(&Values::new(&COMFORT_INFO)).unwrap();
+        for v in COMFORT_INFO
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            assert!(comfort.real(v.vr).is_some(), "{}", v.name);
+        }
         for v in SEAT_INFO
             .variables
             .iter()

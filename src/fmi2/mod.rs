@@ -33,6 +33,7 @@ pub mod fullcar_table {
 pub mod companion_tables {
     use super::schema::*;
     include!("companion_tables.rs");
+    include!("comfort_table.rs");
 }
 /// The Seat and Tire companion FMU models.
 pub mod companions;

@@ -38,6 +38,11 @@ pub const MODELS: &[Packaged] = &[
         model_description: include_str!(concat!(env!("OUT_DIR"), "/Tire.xml")),
         new: boxed::<super::companions::TireFmu>,
     },
+    Packaged {
+        info: &super::companion_tables::COMFORT_INFO,
+        model_description: include_str!(concat!(env!("OUT_DIR"), "/Comfort.xml")),
+        new: boxed::<super::companions::ComfortFmu>,
+    },
 ];
 
 /// The model whose GUID is `guid`.

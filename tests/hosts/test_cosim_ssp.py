@@ -26,7 +26,10 @@ FMUS = ROOT / "target" / "fmu"
 STEPS = [4e-3, 2e-3, 1e-3]
 WHEELS = ["fr", "fl", "rr", "rl"]
 # (ssp, observed instance, observed variable)
-SYSTEMS = {"seat": ("FullCarSeat", "seat", "seat.a"), "tires": ("FullCarTires", "car", "seat.a")}
+SYSTEMS = {"seat": ("FullCarSeat", "Seat1", "seat.a"), "tires": ("FullCarTires", "car", "seat.a")}
+# Instance names of the Tires (not tire_fr..: FullCar has tire_fr.force, and OMSimulator strips a
+# leading segment equal to the instance name).
+TIRE = {w: f"Tire{w.upper()}" for w in WHEELS}
 
 
 def ssp(name):
@@ -154,7 +157,7 @@ def test_libcosim_and_ecos_agree():
     so libcosim's hub.f_z equals ecos' wheel_*.f_z."""
     H = 1e-3
     obs = ([("car", "seat.a")] + [("car", f"wheel_{w}.z") for w in WHEELS]
-           + [("car", f"wheel_{w}.f_z") for w in WHEELS] + [(f"tire_{w}", "hub.f_z") for w in WHEELS])
+           + [("car", f"wheel_{w}.f_z") for w in WHEELS] + [(TIRE[w], "hub.f_z") for w in WHEELS])
     a = dict(zip(obs, run_libcosim(ssp("FullCarTires"), H, obs)))
     b = dict(zip(obs, run_ecos(ssp("FullCarTires"), H, obs)))
 
@@ -166,15 +169,15 @@ def test_libcosim_and_ecos_agree():
     for key in obs[:5]:
         close(a[key], b[key], ".".join(key))
     for w in WHEELS:
-        close(a[(f"tire_{w}", "hub.f_z")], b[("car", f"wheel_{w}.f_z")], f"tire_{w}.hub.f_z exchanged")
+        close(a[(TIRE[w], "hub.f_z")], b[("car", f"wheel_{w}.f_z")], f"{TIRE[w]}.hub.f_z exchanged")
     # The seat system: same states; libcosim's base.f_z is the force ecos' car then holds.
-    obs = [("seat", "seat.z"), ("seat", "seat.v"), ("car", "seat_mount.z"), ("seat", "base.f_z"),
+    obs = [("Seat1", "seat.z"), ("Seat1", "seat.v"), ("car", "seat_mount.z"), ("Seat1", "base.f_z"),
            ("car", "seat_mount.f_z")]
     a = dict(zip(obs, run_libcosim(ssp("FullCarSeat"), H, obs)))
     b = dict(zip(obs, run_ecos(ssp("FullCarSeat"), H, obs)))
     for key in obs[:3]:
         close(a[key], b[key], ".".join(key))
-    close(a[("seat", "base.f_z")], b[("car", "seat_mount.f_z")], "seat.base.f_z exchanged")
+    close(a[("Seat1", "base.f_z")], b[("car", "seat_mount.f_z")], "Seat1.base.f_z exchanged")
 
 
 @pytest.mark.parametrize("host", list(HOSTS))
@@ -182,8 +185,8 @@ def test_lift_off_ssp_never_pulls(host):
     """Class E at 20 m/s: the linear model's tire forces go negative (README-cosim); the lift-off
     tires' never do, and the wheels leave the road."""
     H = 1e-3
-    obs = ([(f"tire_{w}", "hub.f_z") for w in WHEELS]
-           + [(f"tire_{w}", "tire.lift_off_count") for w in WHEELS])
+    obs = ([(TIRE[w], "hub.f_z") for w in WHEELS]
+           + [(TIRE[w], "tire.lift_off_count") for w in WHEELS])
     out = HOSTS[host](ssp("FullCarTiresLiftOff"), H, obs)
     lin = HOSTS[host](ssp("FullCarTires"), H, obs[:4])
     forces, counts = np.array(out[:4]), [int(o[-1]) for o in out[4:]]
@@ -200,7 +203,7 @@ def test_fmpy_ssp_loads_and_runs():
     # Why it does not converge (below): no initial exchange. The Seat starts at 0 on a base that
     # fmpy sets to the car's seat_mount.z = z0 after the first step, so the seat spring then pulls
     # with k1 z0 (~1.6 kN for the road's initial height): seat.a ~ k1 z0 / m1, not ~1e-3 m/s2.
-    a, z = run_fmpy(ssp("FullCarSeat"), 1e-3, [("seat", "seat.a"), ("car", "seat_mount.z")])
+    a, z = run_fmpy(ssp("FullCarSeat"), 1e-3, [("Seat1", "seat.a"), ("car", "seat_mount.z")])
     jump = 98935.0 * z[0] / 100.0
     print(f"\nfmpy.ssp: seat.a after step 2 = {a[1]:.3f} m/s2, k1 z0 / m1 = {jump:.3f} m/s2")
     assert abs(z[0]) > 1e-3

@@ -1,0 +1,137 @@
+//! The Seat with a live ISO 2631-1 meter on its own acceleration: the same metrics FullCar gives
+//! for its built-in seat, for a seat that is a separate model.
+//!
+//! The meter samples the seat acceleration −F / m1 at fixed instants t0 + k / fs of the seat's own
+//! time (fs = `sample_rate_hz`, 1 kHz by default), independent of the Runge-Kutta substep and of
+//! the communication steps: the integration is stopped exactly at each sample instant (the substep
+//! before it is shortened, as at a communication point), so each sample is the seat's state there
+//! with the base extrapolated from its last kinematics, not an interpolation.
+
+use super::{Seat, SeatParams};
+use crate::comfort::{ComfortMetrics, LiveMeter, SampleClock, Weighting};
+use crate::snapshot::{take, Snapshot, SnapshotError};
+
+/// Default sample rate of the seat's meter (Hz): the rate of FullCar's meter at h = 1 ms, where
+/// the digital Wk is within 1.4 % of ISO 2631-1 Annex A up to 80 Hz.
+pub const SEAT_COMFORT_RATE_HZ: f64 = 1000.0;
+
+/// A [`Seat`] with Wk weighting (kz = 1) and the ISO 2631-1 / exposure metrics of its acceleration.
+#[derive(Debug, Clone)]
+pub struct SeatWithComfort {
+    seat: Seat,
+    meter: LiveMeter,
+    clock: SampleClock,
+}
+
+impl SeatWithComfort {
+    /// The seat of `p` with a meter at `sample_rate_hz` and a daily exposure of `exposure_s` s.
+    pub fn new(p: SeatParams, exposure_s: f64, sample_rate_hz: f64) -> Result<Self, String> {
+        let seat = Seat::new(p)?;
+        let meter = LiveMeter::new(
+            Some(Weighting::Wk),
+            crate::comfort::exposure::K_Z,
+            sample_rate_hz,
+            exposure_s,
+        )
+        .map_err(|e| e.to_string())?;
+        let clock = SampleClock::new(0.0, meter.dt());
+        Ok(Self { seat, meter, clock })
+    }
+
+    /// The seat.
+    pub fn seat(&self) -> &Seat {
+        &self.seat
+    }
+
+    /// Restarts seat and meter at `t0` (see [`Seat::reset`]).
+    pub fn reset(&mut self, t0: f64) {
+        self.seat.reset(t0);
+        self.meter.reset();
+        self.clock.reset(t0);
+    }
+
+    /// See [`Seat::set_base`].
+    pub fn set_base(&mut self, z: f64, v: f64, a: f64) -> Result<(), String> {
+        self.seat.set_base(z, v, a)
+    }
+
+    /// Integrates to `t_end`, sampling the acceleration at every meter instant on the way.
+    pub fn advance(&mut self, t_end: f64) -> Result<(), String> {
+        // Validates t_end before anything changes.
+        if !(t_end.is_finite() && t_end >= self.seat.time() - 1e-12) {
+            return self.seat.advance(t_end);
+        }
+        while self.clock.due(t_end) {
+            self.seat.advance(self.clock.next_time().min(t_end))?;
+            self.meter.push(self.seat.acceleration());
+            self.clock.tick();
+        }
+        self.seat.advance(t_end)
+    }
+
+    /// ISO 2631-1 metrics of the seat acceleration so far.
+    pub fn comfort(&self) -> ComfortMetrics {
+        self.meter.metrics()
+    }
+}
+
+/// Snapshot: the seat's, then clock (2 values), then the meter's.
+impl Snapshot for SeatWithComfort {
+    fn save(&self, out: &mut Vec<f64>) {
+        self.seat.save(out);
+        out.extend(self.clock.to_array());
+        self.meter.save(out);
+    }
+
+    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        let mut copy = self.clone();
+        copy.seat.load(input)?;
+        copy.clock = self
+            .clock
+            .with_array(take(input, 2, "seat comfort clock")?)
+            .ok_or_else(|| SnapshotError("seat comfort clock is invalid".into()))?;
+        copy.meter.load(input)?;
+        *self = copy;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The metrics do not depend on how the host splits time, and equal a meter fed with the
+    /// seat's acceleration at the sample instants.
+    #[test]
+    fn samples_on_its_own_grid_whatever_the_steps() {
+        let p = SeatParams::default();
+        let drive = |steps: &[f64]| {
+            let mut s = SeatWithComfort::new(p, 3600.0, 1000.0).unwrap();
+            let mut t = 0.0;
+            let mut i = 0;
+            while t < 0.5 {
+                let h = steps[i % steps.len()];
+                // Base moving as a 3 Hz sine, set at every communication point.
+                let w = 2.0 * std::f64::consts::PI * 3.0;
+                s.set_base(
+                    0.01 * (w * t).sin(),
+                    0.01 * w * (w * t).cos(),
+                    -0.01 * w * w * (w * t).sin(),
+                )
+                .unwrap();
+                t = (t + h).min(0.5);
+                s.advance(t).unwrap();
+                i += 1;
+            }
+            s.comfort()
+        };
+        let a = drive(&[1e-3]);
+        let b = drive(&[1e-3]);
+        assert_eq!(a, b);
+        let c = drive(&[0.25e-3]);
+        // Other communication points give other base updates; the meter grid is the same, so the
+        // metrics agree to the coupling error, not bit for bit.
+        assert!((a.aw - c.aw).abs() < 1e-3 * a.aw, "{} {}", a.aw, c.aw);
+        assert!(a.aw > 0.0 && a.vdv > 0.0 && a.a8 > 0.0);
+    }
+}

@@ -1,0 +1,87 @@
+// The Comfort FMU's interface and the Seat's comfort outputs, as plain data.
+//
+// `include!`d by build.rs and by the crate beside companion_tables.rs: no `use`, no inner attributes.
+
+/// Value references of the Seat's comfort variables.
+pub mod seat_comfort_vr {
+    /// Real exposure.duration.
+    pub const EXPOSURE: u32 = 30;
+    /// Real comfort.sample_rate.
+    pub const SAMPLE_RATE: u32 = 31;
+    /// comfort.a_w, comfort.aw, comfort.mtvv, comfort.vdv, comfort.crest_factor, comfort.A8,
+    /// comfort.aren, comfort.vdvr (outputs) from here.
+    pub const OUTPUT_FIRST: u32 = 40;
+}
+
+/// Value references of the Comfort variables.
+pub mod comfort_vr {
+    /// Integer comfort.weighting.
+    pub const WEIGHTING: u32 = 1;
+    /// Real comfort.k.
+    pub const K: u32 = 1;
+    /// Real exposure.duration.
+    pub const EXPOSURE: u32 = 2;
+    /// Real comfort.sample_rate.
+    pub const SAMPLE_RATE: u32 = 3;
+    /// Real input acceleration.
+    pub const INPUT: u32 = 10;
+    /// The eight comfort.* outputs from here (same order as the Seat's).
+    pub const OUTPUT_FIRST: u32 = 20;
+}
+
+/// The companion units plus those of the comfort metrics.
+const COMFORT_UNITS: &[UnitDef] = &[
+    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s1.75", base: None },
+];
+
+/// The Comfort meter evaluates nothing between its samples it could give a rate of, and takes the
+/// acceleration's rate (first-order hold) when the host gives one.
+const COMFORT_CAPS: Capabilities = Capabilities {
+    can_handle_variable_communication_step_size: true,
+    can_interpolate_inputs: true,
+    max_output_derivative_order: 0,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: false,
+};
+
+const POSITIVE: Option<f64> = Some(1e-300);
+
+/// The Comfort variables.
+pub const COMFORT_VARIABLES: &[Variable] = &[
+    int_param("comfort.weighting", comfort_vr::WEIGHTING, 1, 0, 2, "ISO 2631-1 Annex A frequency weighting of the input: 0 none (the input is taken as already weighted), 1 Wk (vertical, seated, health and comfort), 2 Wd (horizontal x/y, seated). Wf (motion sickness) is not provided"),
+    real_param("comfort.k", comfort_vr::K, 1.0, "", POSITIVE, None, "Axis multiplying factor k applied to the weighted acceleration (ISO 2631-1 7.2.3, health, seated: 1 for z, 1.4 for x and y)"),
+    real_param("exposure.duration", comfort_vr::EXPOSURE, 14400.0, "s", POSITIVE, None, "Daily exposure time the comfort.A8, comfort.aren and comfort.vdvr outputs assume (Mondin et al.: 4 x 1 h)"),
+    real_param("comfort.sample_rate", comfort_vr::SAMPLE_RATE, 1000.0, "Hz", Some(200.0), Some(1.0e6), "Fixed rate at which the meter samples the input, on its own time grid t0 + k / fs (> 200 Hz; at 1 kHz the digital Wk is within 1.4 % of Annex A up to 80 Hz)"),
+    real_input("acceleration", comfort_vr::INPUT, 0.0, "m/s2", None, "Acceleration to evaluate (unweighted unless comfort.weighting = 0), e.g. a seat model's seat acceleration. Between communication points: the value set plus its input derivative times the elapsed time if the host gives one, else held; sampled at comfort.sample_rate"),
+    real_output("comfort.a_w", comfort_vr::OUTPUT_FIRST, "m/s2", "Weighted acceleration times comfort.k at the last sample"),
+    real_output("comfort.aw", comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted acceleration since the start (ISO 2631-1 eq. 1)"),
+    real_output("comfort.mtvv", comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)"),
+    real_output("comfort.vdv", comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)"),
+    real_output("comfort.crest_factor", comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 while aw is 0"),
+    real_output("comfort.A8", comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)"),
+    real_output("comfort.aren", comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration"),
+    real_output("comfort.vdvr", comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), the dose extrapolated to T = exposure.duration"),
+];
+
+/// The Comfort FMU (modelIdentifier Comfort).
+pub const COMFORT_INFO: ModelInfo = ModelInfo {
+    model_name: "Comfort",
+    model_identifier: "Comfort",
+    description: "ISO 2631-1 whole-body vibration meter (Wk / Wd weighting, aw, MTVV, VDV, crest factor) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model's acceleration",
+    version: "0.1.0",
+    capabilities: COMFORT_CAPS,
+    units: COMFORT_UNITS,
+    log_categories: COMPANION_LOG,
+    default_experiment: [0.0, 10.0, 1e-6, 0.001],
+    variables: COMFORT_VARIABLES,
+};
