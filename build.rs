@@ -62,6 +62,20 @@ fn deps_attr(info: &ModelInfo, d: Deps) -> Vec<(&'static str, String)> {
                 .collect();
             vec![("dependencies", idx.join(" "))]
         }
+        Deps::ParametersAnd(names) => {
+            let mut idx: Vec<usize> = info
+                .variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Parameter)
+                .map(|(i, _)| i + 1)
+                .chain(names.iter().map(|n| index_of(info, n)))
+                .collect();
+            idx.sort_unstable();
+            idx.dedup();
+            let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+            vec![("dependencies", idx.join(" "))]
+        }
     }
 }
 

@@ -63,14 +63,14 @@ pub const COMFORT_VARIABLES: &[Variable] = &[
     real_param("exposure.duration", comfort_vr::EXPOSURE, 14400.0, "s", POSITIVE, None, "Daily exposure time the comfort.A8, comfort.aren and comfort.vdvr outputs assume (Mondin et al.: 4 x 1 h)"),
     real_param("comfort.sample_rate", comfort_vr::SAMPLE_RATE, 1000.0, "Hz", Some(200.0), Some(1.0e6), "Fixed rate at which the meter samples the input, on its own time grid t0 + k / fs (> 200 Hz; at 1 kHz the digital Wk is within 1.4 % of Annex A up to 80 Hz)"),
     real_input("acceleration", comfort_vr::INPUT, 0.0, "m/s2", None, "Acceleration to evaluate (unweighted unless comfort.weighting = 0), e.g. a seat model's seat acceleration. Between communication points: the value set plus its input derivative times the elapsed time if the host gives one, else held; sampled at comfort.sample_rate"),
-    real_output("comfort.a_w", comfort_vr::OUTPUT_FIRST, "m/s2", "Weighted acceleration times comfort.k at the last sample"),
-    real_output("comfort.aw", comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted acceleration since the start (ISO 2631-1 eq. 1)"),
-    real_output("comfort.mtvv", comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)"),
-    real_output("comfort.vdv", comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)"),
-    real_output("comfort.crest_factor", comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 while aw is 0"),
-    real_output("comfort.A8", comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)"),
-    real_output("comfort.aren", comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration"),
-    real_output("comfort.vdvr", comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), the dose extrapolated to T = exposure.duration"),
+    real_output("comfort.a_w", comfort_vr::OUTPUT_FIRST, "m/s2", "Weighted acceleration times comfort.k at the last sample").initial(Deps::None),
+    real_output("comfort.aw", comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted acceleration since the start (ISO 2631-1 eq. 1)").initial(Deps::None),
+    real_output("comfort.mtvv", comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)").initial(Deps::None),
+    real_output("comfort.vdv", comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)").initial(Deps::None),
+    real_output("comfort.crest_factor", comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 while aw is 0").initial(Deps::None),
+    real_output("comfort.A8", comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)").initial(Deps::None),
+    real_output("comfort.aren", comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration").initial(Deps::None),
+    real_output("comfort.vdvr", comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), the dose extrapolated to T = exposure.duration").initial(Deps::None),
 ];
 
 /// The Comfort FMU (modelIdentifier Comfort).

@@ -75,6 +75,9 @@ pub enum Deps {
     None,
     /// On exactly these variables (by name).
     On(&'static [&'static str]),
+    /// On every parameter (causality parameter) and these variables (by name): for initial
+    /// unknowns, whose value follows the parameters and, of the inputs, only these.
+    ParametersAnd(&'static [&'static str]),
 }
 
 /// One scalar variable: the single source of truth for modelDescription.xml and get/set dispatch.
@@ -296,6 +299,13 @@ impl Variable {
     /// `dependencies`): its value changes as soon as one of them is set.
     pub const fn feedthrough(mut self, inputs: &'static [&'static str]) -> Self {
         self.output_deps = Deps::On(inputs);
+        self
+    }
+
+    /// The same output with these dependencies at initialization (ModelStructure/InitialUnknowns),
+    /// instead of "every known".
+    pub const fn initial(mut self, deps: Deps) -> Self {
+        self.initial_deps = deps;
         self
     }
 }
