@@ -71,7 +71,14 @@ impl Car {
         }
         // SAFETY: a live instance.
         let s = unsafe { (self.api.do_step)(self.c, self.t, H, 1) };
-        assert_eq!(s, OK, "{:?}", self.env.since(0));
+        // A rough road lifts a linear tire: a valid step that warns once.
+        let lift_off = s == WARNING
+            && self
+                .env
+                .since(0)
+                .last()
+                .is_some_and(|m| m.contains("wheel lift-off"));
+        assert!(s == OK || lift_off, "{s}: {:?}", self.env.since(0));
         self.t += H;
         let outs = outputs();
         let mut y = vec![0.0; outs.len()];

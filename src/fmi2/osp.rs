@@ -8,7 +8,7 @@ use super::schema::{Causality, ModelInfo};
 /// One linear mechanical port: (port name, force variable, velocity variable).
 pub type Port = (&'static str, &'static str, &'static str);
 
-/// The ports of the model `id` (FullCar, Seat, Tire).
+/// The ports of the model `id` (FullCar, Seat, Tire; Comfort has none).
 pub fn ports(id: &str) -> &'static [Port] {
     match id {
         "FullCar" => &[
@@ -71,7 +71,9 @@ mod tests {
     #[test]
     fn every_port_is_a_force_velocity_pair_of_opposite_causality() {
         for p in MODELS {
-            assert!(!ports(p.info.model_identifier).is_empty());
+            // Comfort is a signal model: an acceleration in, metrics out, no mechanical port.
+            let id = p.info.model_identifier;
+            assert_eq!(ports(id).is_empty(), id == "Comfort", "{id}");
             check_ports(p.info).unwrap();
             let xml = osp_model_description(p.info);
             for (_, f, v) in ports(p.info.model_identifier) {

@@ -9,8 +9,14 @@ import pathlib
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMUS = ROOT / "target" / "fmu"
@@ -36,27 +42,57 @@ def declared(md):
     return out
 
 
+_slaves = {}
+MESSAGES = []
+
+
+def _log(env, instance, status, category, message):
+    MESSAGES.append((status, message.decode()))
+
+
+# Own callbacks, alive for the whole module (the FMU calls the logger at initialization). With
+# fmpy 0.3.32's default callbacks (its C logger proxy) the interpreter crashed in that call when
+# libcosim, ecos and fmpy.ssp had run earlier in the same process; it ran clean in isolation.
+CALLBACKS = fmi2CallbackFunctions()
+CALLBACKS.logger = fmi2CallbackLoggerTYPE(_log)
+CALLBACKS.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+CALLBACKS.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+
+
+def slave(md, unz):
+    """One loaded library per model, instances created and freed on it (fmpy's freeInstance would
+    unload and reload the library for each of the hundreds of instances)."""
+    if md.guid not in _slaves:
+        _slaves[md.guid] = FMU2Slave(guid=md.guid, unzipDirectory=unz,
+                                     modelIdentifier=md.coSimulation.modelIdentifier,
+                                     instanceName="deps")
+    return _slaves[md.guid]
+
+
 def initial_outputs(md, unz, ints, reals, inputs):
     vr = {v.name: v for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=unz, modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="deps")
-    s.instantiate()
+    s = slave(md, unz)
+    s.instantiate(callbacks=CALLBACKS)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     for k, v in ints.items():
         s.setInteger([vr[k].valueReference], [v])
     for k, v in {**reals, **inputs}.items():
         s.setReal([vr[k].valueReference], [v])
+    MESSAGES.clear()
     outs = [v for v in md.modelVariables if v.causality == "output"]
     vals = {}
     for v in outs:
         get = s.getReal if v.type == "Real" else s.getInteger
         vals[v.name] = get([v.valueReference])[0]
     s.exitInitializationMode()
+    # With an external seat FullCar says at initialization that its comfort outputs are 0.
+    external_seat = [m for st, m in MESSAGES if st == 1 and "seat.coupling = 1" in m]
+    assert len(external_seat) == int(ints.get("seat.coupling", 0) == 1), MESSAGES
     vals_after = {v.name: (s.getReal if v.type == "Real" else s.getInteger)([v.valueReference])[0]
                   for v in outs}
     s.terminate()
-    s.freeInstance()
+    s.fmi2FreeInstance(s.component)  # keeps the library loaded (freeInstance would unload it)
     assert vals == vals_after  # Initialization Mode shows what the run starts from
     return vals
 
