@@ -396,11 +396,17 @@ impl Simulator {
         if let Some(f) = self.applied_tire_forces(self.grid_time()) {
             return std::array::from_fn(|w| f0[w] + f[w]);
         }
-        let k = self.kinematics();
         let road = &self.state.road;
+        // Two lazily computed values per wheel instead of the whole kinematics (the check runs at
+        // every internal step); with external ports the combined kinematics are at hand.
+        let coupled = self.coupled.as_ref().map(|c| &c.kin);
         std::array::from_fn(|w| {
             let wi = Dof::WheelFr as usize + w;
-            f0[w] + kt[w] * (road.z[w] - k.q[wi]) + ct[w] * (road.zdot[w] - k.qd[wi])
+            let (q, qd) = match coupled {
+                Some(k) => (k.q[wi], k.qd[wi]),
+                None => self.solver.dof_displacement_velocity(wi),
+            };
+            f0[w] + kt[w] * (road.z[w] - q) + ct[w] * (road.zdot[w] - qd)
         })
     }
 

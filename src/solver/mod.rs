@@ -150,6 +150,14 @@ pub trait Integrator: Snapshot {
     fn dof_acceleration(&self, dof: usize) -> f64 {
         self.kinematics().qdd[dof]
     }
+    /// `(q[dof], q'[dof])` at the current time, equal to `kinematics()`'s; solvers that build
+    /// their kinematics lazily compute just these two values (per-step checks such as the tire
+    /// lift-off count then cost two dot products per wheel, not the whole kinematics).
+    #[inline]
+    fn dof_displacement_velocity(&self, dof: usize) -> (f64, f64) {
+        let k = self.kinematics();
+        (k.q[dof], k.qd[dof])
+    }
     /// The fixed step h, s.
     fn step_size(&self) -> f64;
 }
@@ -218,6 +226,10 @@ impl Integrator for Solver {
     #[inline]
     fn dof_acceleration(&self, dof: usize) -> f64 {
         dispatch!(self, s => s.dof_acceleration(dof))
+    }
+    #[inline]
+    fn dof_displacement_velocity(&self, dof: usize) -> (f64, f64) {
+        dispatch!(self, s => s.dof_displacement_velocity(dof))
     }
     fn step_size(&self) -> f64 {
         dispatch!(self, s => s.step_size())
@@ -333,6 +345,33 @@ pub(crate) fn sine_road(n: usize) -> RoadSample {
 mod tests {
     use super::*;
     use crate::model::VehicleParams;
+
+    /// The lazily computed q[dof], q'[dof] equal the full kinematics bit for bit, for every solver
+    /// at a fine step (modal forms) and at the paper's coarse one (dense fallbacks where they apply).
+    #[test]
+    fn dof_displacement_velocity_is_the_kinematics() {
+        let mats = Matrices::assemble(&VehicleParams::default());
+        for h in [1e-3, 0.02] {
+            for kind in [
+                SolverKind::newmark_default(),
+                SolverKind::CentralDifference,
+                SolverKind::StateSpace,
+            ] {
+                let mut s = Solver::new(kind, &mats, h).unwrap();
+                s.reset(&Vec8::zeros(), &Vec8::zeros(), &sine_road(0));
+                for n in 1..200 {
+                    s.step(&sine_road(n));
+                    let lazy: Vec<(f64, f64)> =
+                        (0..8).map(|d| s.dof_displacement_velocity(d)).collect();
+                    let k = s.kinematics();
+                    for (d, (q, qd)) in lazy.into_iter().enumerate() {
+                        assert_eq!(q.to_bits(), k.q[d].to_bits(), "{kind:?} h {h} dof {d}");
+                        assert_eq!(qd.to_bits(), k.qd[d].to_bits(), "{kind:?} h {h} dof {d}");
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn codes_and_names_round_trip() {

@@ -270,6 +270,18 @@ impl Integrator for Newmark {
         }
     }
 
+    #[inline]
+    fn dof_displacement_velocity(&self, dof: usize) -> (f64, f64) {
+        match (self.kin.get(), &self.modal) {
+            (Some(kin), _) => (kin.q[dof], kin.qd[dof]),
+            (None, Some(m)) => (m.output(dof), m.output(NDOF + dof)),
+            (None, None) => {
+                let k = self.kinematics();
+                (k.q[dof], k.qd[dof])
+            }
+        }
+    }
+
     fn step_size(&self) -> f64 {
         self.h
     }

@@ -294,6 +294,20 @@ impl Integrator for StateSpace {
         }
     }
 
+    #[inline]
+    fn dof_displacement_velocity(&self, dof: usize) -> (f64, f64) {
+        if let Some(kin) = self.kin.get() {
+            return (kin.q[dof], kin.qd[dof]);
+        }
+        match &self.engine {
+            Engine::Modal(m) => (m.output(dof), m.output(NDOF + dof)),
+            Engine::Dense { .. } => {
+                let k = self.kinematics();
+                (k.q[dof], k.qd[dof])
+            }
+        }
+    }
+
     fn step_size(&self) -> f64 {
         self.h
     }
