@@ -12,6 +12,7 @@ mod schema {
     include!("src/fmi2/schema.rs");
     include!("src/fmi2/fullcar_table.rs");
     include!("src/fmi2/companion_tables.rs");
+    include!("src/fmi2/comfort_table.rs");
 }
 use schema::*;
 
@@ -59,6 +60,20 @@ fn deps_attr(info: &ModelInfo, d: Deps) -> Vec<(&'static str, String)> {
                 .iter()
                 .map(|n| index_of(info, n).to_string())
                 .collect();
+            vec![("dependencies", idx.join(" "))]
+        }
+        Deps::ParametersAnd(names) => {
+            let mut idx: Vec<usize> = info
+                .variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Parameter)
+                .map(|(i, _)| i + 1)
+                .chain(names.iter().map(|n| index_of(info, n)))
+                .collect();
+            idx.sort_unstable();
+            idx.dedup();
+            let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
             vec![("dependencies", idx.join(" "))]
         }
     }
@@ -196,6 +211,7 @@ fn model_description(info: &ModelInfo) -> io::Result<String> {
                 "variability",
                 match v.variability {
                     Variability::Fixed => "fixed",
+                    Variability::Discrete => "discrete",
                     Variability::Continuous => "continuous",
                 }
                 .into(),
@@ -303,11 +319,12 @@ fn main() {
     println!("cargo:rerun-if-changed=src/fmi2/schema.rs");
     println!("cargo:rerun-if-changed=src/fmi2/fullcar_table.rs");
     println!("cargo:rerun-if-changed=src/fmi2/companion_tables.rs");
+    println!("cargo:rerun-if-changed=src/fmi2/comfort_table.rs");
     println!("cargo:rerun-if-changed=src/fmi2/exports.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
 
     // One entry per packaged model (the Seat and Tire companions of issue 6 join here).
-    const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO];
+    const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO, &COMFORT_INFO];
     for info in MODELS {
         let xml = model_description(info).expect("writing modelDescription.xml");
         std::fs::write(out.join(format!("{}.xml", info.model_identifier)), xml).expect("write XML");

@@ -152,9 +152,12 @@ pub struct Report {
     pub paper_equivalent_gd_n0: Option<f64>,
     /// The ISO 8608 class whose [lower, upper] range holds that Gd(n0).
     pub paper_equivalent_class: Option<char>,
+    /// Tire lift-off of the main run (total tire force below zero).
+    pub tire_lift_off: super::lift_off::TireLiftOff,
 }
 
-/// One run on `road` with the speed of `--speed` or of `profile`; also gives the mean speed.
+/// One run on `road` with the speed of `--speed` or of `profile`; also gives the mean speed and the
+/// tires' lift-off.
 fn simulate(
     a: &Args,
     base: &SimConfig,
@@ -162,7 +165,7 @@ fn simulate(
     periods: &[f64],
     profile: Option<&SpeedProfile>,
     bar: &super::progress::Progress,
-) -> Result<(RunMetrics, f64), String> {
+) -> Result<(RunMetrics, f64, super::lift_off::TireLiftOff), String> {
     let spec = match &road {
         RoadSource::Builtin(spec) => Some(spec.clone()),
         _ => None,
@@ -193,6 +196,7 @@ fn simulate(
         .map(|(i, &t)| comfort.period(&format!("period {}", i + 1), t))
         .collect();
     let m = comfort.meter();
+    let lift_off = super::lift_off::TireLiftOff::of(&sim);
     let metrics = RunMetrics {
         seed: spec.as_ref().map(|s| s.seed),
         gd_n0: spec.as_ref().map(|s| s.gd_n0),
@@ -203,7 +207,7 @@ fn simulate(
         additional_methods_needed: m.flags().any(),
         daily: exposure::assess(&list),
     };
-    Ok((metrics, mean_speed))
+    Ok((metrics, mean_speed, lift_off))
 }
 
 /// Text for a verdict.
@@ -253,7 +257,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         Some(m) => RoadSource::Measured(m.clone()),
         None => RoadSource::Builtin(road.clone()),
     };
-    let (run, mean_speed) = simulate(a, &base, main_road, &periods, profile, &bar)?;
+    let (run, mean_speed, tire_lift_off) = simulate(a, &base, main_road, &periods, profile, &bar)?;
     let mut spread = Vec::new();
     for &(bound, name) in bounds {
         let gd = class.gd_n0(bound);
@@ -264,7 +268,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 seed,
                 ..road.clone()
             };
-            let (m, _) = simulate(a, &base, RoadSource::Builtin(spec), &periods, profile, &bar)?;
+            let (m, _, _) = simulate(a, &base, RoadSource::Builtin(spec), &periods, profile, &bar)?;
             arens.push(m.daily.nho09_aren.value);
         }
         let n = arens.len() as f64;
@@ -310,6 +314,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 .find(|c| e >= c.gd_n0(Bound::Lower) && e < c.gd_n0(Bound::Upper))
                 .map(|c| c.letter())
         }),
+        tire_lift_off,
     };
     a.common.emit(&report, || print_report(&report))
 }
@@ -339,6 +344,7 @@ fn print_report(r: &Report) {
     if r.run.additional_methods_needed {
         println!("  ISO 2631-1: the basic method may underestimate; see MTVV and VDV");
     }
+    println!("{}", r.tire_lift_off.line());
     println!(
         "Daily exposure: {} periods, {:.2} h in all",
         r.periods_s.len(),

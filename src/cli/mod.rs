@@ -9,6 +9,7 @@ pub mod fmudoc;
 pub mod frf;
 pub mod frf_channels;
 pub mod json;
+pub mod lift_off;
 pub mod modes;
 pub mod output;
 pub mod paper;

@@ -71,7 +71,7 @@ mod tests {
     #[test]
     fn all_is_the_table_and_lists_parse_in_order() {
         let a = parse("all").unwrap();
-        assert_eq!(a.len(), 47);
+        assert_eq!(a.len(), 49, "every Real output of the table");
         assert_eq!(a[0].name, "seat.z");
         let d = parse(DEFAULT).unwrap();
         let names: Vec<&str> = d.iter().map(|c| c.name).collect();

@@ -104,6 +104,8 @@ pub struct Report {
     pub output_interval_s: f64,
     /// Files written (`--out`).
     pub files: Vec<PathBuf>,
+    /// Tire lift-off of each method that ran (total tire force below zero).
+    pub tire_lift_off: Vec<super::lift_off::TireLiftOff>,
 }
 
 fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
@@ -306,6 +308,11 @@ pub fn run(a: &Args) -> Result<(), String> {
         end_s: grid.end(),
         output_interval_s: grid.time(1),
         files: Vec::new(),
+        tire_lift_off: cmp
+            .simulators()
+            .iter()
+            .map(super::lift_off::TireLiftOff::of)
+            .collect(),
     };
     if let (Some(dir), Some(w)) = (&a.out, csv) {
         let csv_path = w.finish()?;
@@ -430,4 +437,7 @@ fn print_report(r: &Report) {
         );
     }
     println!("{} steps per method in {:.3} s", r.steps, r.elapsed_s);
+    for l in &r.tire_lift_off {
+        println!("{}", l.line());
+    }
 }

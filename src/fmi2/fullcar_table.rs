@@ -52,6 +52,12 @@ pub mod vr {
     pub const COUPLING_EXTRAPOLATION: u32 = 7;
     /// Integer `road.coherence_model`.
     pub const ROAD_COHERENCE_MODEL: u32 = 8;
+    /// Integer output `tire.lift_off_count`.
+    pub const LIFT_OFF_COUNT: u32 = 10;
+    /// Real output `tire.lift_off_time`.
+    pub const LIFT_OFF_TIME: u32 = 147;
+    /// Real output `tire.min_force`.
+    pub const MIN_TIRE_FORCE: u32 = 148;
     /// seat_mount.f_z (input).
     pub const SEAT_FORCE: u32 = 70;
     /// wheel_fr.f_z .. wheel_rl.f_z (inputs) start here.
@@ -96,6 +102,21 @@ pub const FULLCAR_UNITS: &[UnitDef] = &[
     UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
     UnitDef { name: "m/s1.75", base: None },
 ];
+
+/// What FullCar's outputs depend on at initialization (static equilibrium K q = Kr zr on the road
+/// at t0, at rest). Displacements: the parameters and the road heights (the road.z_* inputs with
+/// road.source = 0); not the speed (x = 0) and not the port forces.
+const INIT_DISPLACEMENT: Deps = Deps::ParametersAnd(&["road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"]);
+/// Accelerations M⁻¹ (Cr żr + F − K q): the road rate (speed × slope of the built-in road), the
+/// road heights (with external ports K q ≠ Kr zr) and the external seat and tire forces.
+const INIT_ACCELERATION: Deps = Deps::ParametersAnd(&[
+    "speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "seat_mount.f_z",
+    "wheel_fr.f_z", "wheel_fl.f_z", "wheel_rr.f_z", "wheel_rl.f_z",
+]);
+/// Velocities start at 0 and the comfort metrics have no sample yet: constants.
+const INIT_CONSTANT: Deps = Deps::None;
+/// Road rates: speed times the built-in road's slope (external road rates are input derivatives).
+const INIT_ROAD_RATE: Deps = Deps::ParametersAnd(&["speed"]);
 
 /// The FullCar variables: parameters, inputs, outputs, calculated parameters.
 pub const FULLCAR_VARIABLES: &[Variable] = &[
@@ -165,54 +186,58 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_input("wheel_rr.f_z", vr::TIRE_FORCE_FIRST + 2, 8054.598866, "N", None, "Total vertical tire force on the rear-right wheel (tire.coupling = 1); until set, tire_rr.f_static"),
     real_input("wheel_rl.f_z", vr::TIRE_FORCE_FIRST + 3, 8245.109107, "N", None, "Total vertical tire force on the rear-left wheel (tire.coupling = 1); until set, tire_rl.f_static"),
     // Outputs (value reference OUTPUT_FIRST + position).
-    real_output("seat.z", 100, "m", "Seat vertical displacement (q1)"),
-    real_output("seat.v", 101, "m/s", "Seat vertical velocity"),
-    real_output("seat.a", 102, "m/s2", "Seat vertical acceleration (unweighted)"),
-    real_output("body.z", 103, "m", "Body (CG) vertical displacement (q2)"),
-    real_output("body.v", 104, "m/s", "Body vertical velocity"),
-    real_output("body.a", 105, "m/s2", "Body vertical acceleration"),
-    real_output("body.pitch", 106, "rad", "Body pitch angle (q3)"),
-    real_output("body.pitch_rate", 107, "rad/s", "Body pitch rate"),
-    real_output("body.pitch_acc", 108, "rad/s2", "Body pitch acceleration"),
-    real_output("body.roll", 109, "rad", "Body roll angle (q4)"),
-    real_output("body.roll_rate", 110, "rad/s", "Body roll rate"),
-    real_output("body.roll_acc", 111, "rad/s2", "Body roll acceleration"),
-    real_output("wheel_fr.z", 112, "m", "Front-right wheel vertical displacement (q5)"),
-    real_output("wheel_fl.z", 113, "m", "Front-left wheel vertical displacement (q6)"),
-    real_output("wheel_rr.z", 114, "m", "Rear-right wheel vertical displacement (q7)"),
-    real_output("wheel_rl.z", 115, "m", "Rear-left wheel vertical displacement (q8)"),
-    real_output("wheel_fr.road_z", 116, "m", "Road height applied under the front-right wheel"),
-    real_output("wheel_fl.road_z", 117, "m", "Road height applied under the front-left wheel"),
-    real_output("wheel_rr.road_z", 118, "m", "Road height applied under the rear-right wheel"),
-    real_output("wheel_rl.road_z", 119, "m", "Road height applied under the rear-left wheel"),
-    real_output("suspension_fr.deflection", 120, "m", "Front-right suspension deflection"),
-    real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection"),
-    real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection"),
-    real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection"),
+    real_output("seat.z", 100, "m", "Seat vertical displacement (q1)").initial(INIT_DISPLACEMENT),
+    real_output("seat.v", 101, "m/s", "Seat vertical velocity").initial(INIT_CONSTANT),
+    real_output("seat.a", 102, "m/s2", "Seat vertical acceleration (unweighted)").initial(INIT_ACCELERATION),
+    real_output("body.z", 103, "m", "Body (CG) vertical displacement (q2)").initial(INIT_DISPLACEMENT),
+    real_output("body.v", 104, "m/s", "Body vertical velocity").initial(INIT_CONSTANT),
+    real_output("body.a", 105, "m/s2", "Body vertical acceleration").initial(INIT_ACCELERATION),
+    real_output("body.pitch", 106, "rad", "Body pitch angle (q3)").initial(INIT_DISPLACEMENT),
+    real_output("body.pitch_rate", 107, "rad/s", "Body pitch rate").initial(INIT_CONSTANT),
+    real_output("body.pitch_acc", 108, "rad/s2", "Body pitch acceleration").initial(INIT_ACCELERATION),
+    real_output("body.roll", 109, "rad", "Body roll angle (q4)").initial(INIT_DISPLACEMENT),
+    real_output("body.roll_rate", 110, "rad/s", "Body roll rate").initial(INIT_CONSTANT),
+    real_output("body.roll_acc", 111, "rad/s2", "Body roll acceleration").initial(INIT_ACCELERATION),
+    real_output("wheel_fr.z", 112, "m", "Front-right wheel vertical displacement (q5)").initial(INIT_DISPLACEMENT),
+    real_output("wheel_fl.z", 113, "m", "Front-left wheel vertical displacement (q6)").initial(INIT_DISPLACEMENT),
+    real_output("wheel_rr.z", 114, "m", "Rear-right wheel vertical displacement (q7)").initial(INIT_DISPLACEMENT),
+    real_output("wheel_rl.z", 115, "m", "Rear-left wheel vertical displacement (q8)").initial(INIT_DISPLACEMENT),
+    real_output("wheel_fr.road_z", 116, "m", "Road height applied under the front-right wheel").initial(INIT_DISPLACEMENT),
+    real_output("wheel_fl.road_z", 117, "m", "Road height applied under the front-left wheel").initial(INIT_DISPLACEMENT),
+    real_output("wheel_rr.road_z", 118, "m", "Road height applied under the rear-right wheel").initial(INIT_DISPLACEMENT),
+    real_output("wheel_rl.road_z", 119, "m", "Road height applied under the rear-left wheel").initial(INIT_DISPLACEMENT),
+    real_output("suspension_fr.deflection", 120, "m", "Front-right suspension deflection").initial(INIT_DISPLACEMENT),
+    real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection").initial(INIT_DISPLACEMENT),
+    real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection").initial(INIT_DISPLACEMENT),
+    real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection").initial(INIT_DISPLACEMENT),
     // With tire.coupling = 1 the tire force is the external input itself (minus the static load).
-    real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]),
-    real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]),
-    real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]),
-    real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]),
-    real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1)"),
-    real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)"),
-    real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)"),
-    real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)"),
-    real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)"),
-    real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)"),
-    real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration"),
-    real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration"),
-    real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)"),
-    real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity"),
-    real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration"),
-    real_output("wheel_fr.v_z", 139, "m/s", "Front-right wheel hub vertical velocity"),
-    real_output("wheel_fl.v_z", 140, "m/s", "Front-left wheel hub vertical velocity"),
-    real_output("wheel_rr.v_z", 141, "m/s", "Rear-right wheel hub vertical velocity"),
-    real_output("wheel_rl.v_z", 142, "m/s", "Rear-left wheel hub vertical velocity"),
-    real_output("wheel_fr.road_v", 143, "m/s", "Road rate under the front-right wheel"),
-    real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel"),
-    real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel"),
-    real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel"),
+    real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fr.f_z"])),
+    real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fl.f_z"])),
+    real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rr.f_z"])),
+    real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rl.f_z"])),
+    real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
+    real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)").initial(INIT_DISPLACEMENT),
+    real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity").initial(INIT_CONSTANT),
+    real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration").initial(INIT_ACCELERATION),
+    real_output("wheel_fr.v_z", 139, "m/s", "Front-right wheel hub vertical velocity").initial(INIT_CONSTANT),
+    real_output("wheel_fl.v_z", 140, "m/s", "Front-left wheel hub vertical velocity").initial(INIT_CONSTANT),
+    real_output("wheel_rr.v_z", 141, "m/s", "Rear-right wheel hub vertical velocity").initial(INIT_CONSTANT),
+    real_output("wheel_rl.v_z", 142, "m/s", "Rear-left wheel hub vertical velocity").initial(INIT_CONSTANT),
+    real_output("wheel_fr.road_v", 143, "m/s", "Road rate under the front-right wheel").initial(INIT_ROAD_RATE),
+    real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel").initial(INIT_ROAD_RATE),
+    real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel").initial(INIT_ROAD_RATE),
+    real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel").initial(INIT_ROAD_RATE),
+    // The linear tires' range: total force = static load tire_*.f_static + tire_*.force.
+    real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens").initial(INIT_CONSTANT),
+    real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range").initial(INIT_ACCELERATION),
+    int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero").initial(INIT_ACCELERATION),
     // Calculated parameters.
     real_calculated("modal.f1", 200, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
     real_calculated("modal.f2", 201, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 2"),

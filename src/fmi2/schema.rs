@@ -34,6 +34,8 @@ pub enum Causality {
 pub enum Variability {
     /// Changes only before initialization ends.
     Fixed,
+    /// Changes only at discrete instants (counters).
+    Discrete,
     /// Changes at any communication point.
     Continuous,
 }
@@ -73,6 +75,9 @@ pub enum Deps {
     None,
     /// On exactly these variables (by name).
     On(&'static [&'static str]),
+    /// On every parameter (causality parameter) and these variables (by name): for initial
+    /// unknowns, whose value follows the parameters and, of the inputs, only these.
+    ParametersAnd(&'static [&'static str]),
 }
 
 /// One scalar variable: the single source of truth for modelDescription.xml and get/set dispatch.
@@ -296,6 +301,13 @@ impl Variable {
         self.output_deps = Deps::On(inputs);
         self
     }
+
+    /// The same output with these dependencies at initialization (ModelStructure/InitialUnknowns),
+    /// instead of "every known".
+    pub const fn initial(mut self, deps: Deps) -> Self {
+        self.initial_deps = deps;
+        self
+    }
 }
 
 /// A continuous Real output without direct feedthrough (it changes only in fmi2DoStep); see
@@ -345,5 +357,24 @@ pub const fn real_calculated(
         description,
         output_deps: Deps::All,
         initial_deps: Deps::On(deps),
+    }
+}
+
+/// A discrete Integer output (a counter) without direct feedthrough.
+pub const fn int_output(name: &'static str, vr: u32, description: &'static str) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Integer,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Initial::Calculated,
+        start: Start::None,
+        unit: "",
+        min: None,
+        max: None,
+        description,
+        output_deps: Deps::None,
+        initial_deps: Deps::All,
     }
 }

@@ -26,6 +26,7 @@
 
 mod coupling;
 mod drive;
+pub mod lift_off;
 mod limits;
 mod meter;
 mod outputs;
@@ -35,6 +36,7 @@ mod stats;
 
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
 pub use drive::{SpeedAxis, SpeedProfile};
+pub use lift_off::LiftOff;
 pub use limits::MAX_STEPS_PER_CALL;
 pub use meter::{meter_substeps, SeatMeter, METER_MAX_PERIOD};
 pub use outputs::Outputs;
@@ -126,6 +128,10 @@ pub struct Simulator {
     state: Dynamic,
     /// Seat and/or tires external (issue 6); `None` for the monolithic model.
     coupled: Option<Box<coupling::Coupled>>,
+    /// Tire forces below zero so far (the linear tire's range).
+    lift_off: LiftOff,
+    /// Tire stiffness, damping and static load per wheel (FR, FL, RR, RL) for the total force.
+    tire_kcf: [[f64; 4]; 3],
 }
 
 /// The dynamic state besides the solver's and the comfort meter's (saved by snapshots).
@@ -252,6 +258,11 @@ impl Simulator {
                 road: RoadSample::default(),
                 a_w: 0.0,
             },
+            lift_off: LiftOff::default(),
+            tire_kcf: {
+                let (_, _, kt, ct) = crate::model::matrices::corner_constants(&cfg.vehicle);
+                [kt, ct, static_tire_loads(&cfg.vehicle)]
+            },
             cfg,
             coupled,
         };
@@ -333,6 +344,8 @@ impl Simulator {
             q: self.solver.kinematics().q,
             ..Default::default()
         };
+        self.lift_off = LiftOff::default();
+        self.lift_off.record(self.total_tire_forces(), t0, 0.0);
     }
 
     /// Whether the car stands: built-in road, speed 0 since the start, monolithic model. Then
@@ -446,6 +459,7 @@ impl Simulator {
         if self.road.is_none() {
             self.state.ext_raw = self.external_heights(n_next);
         }
+        self.record_lift_off();
     }
 
     /// A grid step off the default path, kept out of line so that the per-step loop stays as
@@ -476,6 +490,7 @@ impl Simulator {
         if self.road.is_none() {
             self.state.ext_raw = self.external_heights(n_next);
         }
+        self.record_lift_off();
     }
 
     /// A grid step of the standing car: nothing moves, the meter records zeros.
@@ -486,6 +501,50 @@ impl Simulator {
                 self.state.a_w = c.push(0.0);
             }
         }
+        self.record_lift_off();
+    }
+
+    /// Total tire forces F0 + dynamic force (N, FR, FL, RR, RL) at the current grid point: the
+    /// built-in linear tires', or the external ones set.
+    pub fn total_tire_forces(&self) -> [f64; 4] {
+        let [kt, ct, f0] = &self.tire_kcf;
+        if let Some(f) = self.applied_tire_forces(self.grid_time()) {
+            return std::array::from_fn(|w| f0[w] + f[w]);
+        }
+        let road = &self.state.road;
+        // The wheels' q and q' alone (eight rows, one pass over the solver's carried vector)
+        // instead of the whole kinematics: the check runs at every internal step.
+        let w0 = Dof::WheelFr as usize;
+        let v = match self.coupled.as_ref() {
+            Some(c) => std::array::from_fn(|i| c.kin.element(w0 + i % 4 + 8 * (i / 4))),
+            None if self.at_rest() => {
+                std::array::from_fn(|i| self.rest.element(w0 + i % 4 + 8 * (i / 4)))
+            }
+            None => self.solver.kinematic_set([
+                w0,
+                w0 + 1,
+                w0 + 2,
+                w0 + 3,
+                8 + w0,
+                9 + w0,
+                10 + w0,
+                11 + w0,
+            ]),
+        };
+        std::array::from_fn(|w| {
+            f0[w] + kt[w] * (road.z[w] - v[w]) + ct[w] * (road.zdot[w] - v[4 + w])
+        })
+    }
+
+    fn record_lift_off(&mut self) {
+        let f = self.total_tire_forces();
+        let t = self.grid_time();
+        self.lift_off.record(f, t, self.cfg.step);
+    }
+
+    /// Lift-off statistics of the tires since the start (total force below zero).
+    pub fn lift_off(&self) -> &LiftOff {
+        &self.lift_off
     }
 
     /// One internal step of a coupled run: the primary solver on its input (road or tire forces),
@@ -515,6 +574,7 @@ impl Simulator {
         if self.road.is_none() {
             self.state.ext_raw = self.external_heights(n_next);
         }
+        self.record_lift_off();
     }
 
     /// Which subsystems are external.

@@ -7,7 +7,7 @@
 
 use super::raw::{api, Api, Env, St};
 use super::{Comp, Vr, ERROR, OK, WARNING};
-use fullcar::fmi2::companion_tables::{SEAT_INFO, TIRE_INFO};
+use fullcar::fmi2::companion_tables::{COMFORT_INFO, SEAT_INFO, TIRE_INFO};
 use fullcar::fmi2::schema::{Causality, ModelInfo, VarType};
 use fullcar::fmi2::FULLCAR_INFO;
 use fullcar::num::Num;
@@ -17,7 +17,7 @@ use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 /// Every model of the library.
-pub const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO];
+pub const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO, &COMFORT_INFO];
 
 /// What a case returns: `Err` names the broken expectation.
 pub type Outcome = Result<(), String>;
@@ -432,7 +432,8 @@ pub fn issue_cases() -> Vec<Case> {
             u.enter(0.0)?;
             let _ = u.get("seat.z");
             let s = u.exit();
-            if s == OK {
+            // A warning (the step cannot resolve such stiff modes) still initializes.
+            if s == OK || s == WARNING {
                 if u.step(0.01) == OK {
                     u.outputs_finite()?;
                 }
