@@ -143,6 +143,29 @@ impl Snapshot for AccelerationMeter {
         if !(v.iter().all(|x| x.is_finite()) && v[1] >= 0.0 && v[1].fract() == 0.0) {
             return Err(SnapshotError("comfort meter state is invalid".into()));
         }
+        // What a live meter keeps true: its samples are exactly those of [t0, t) on its grid, and
+        // the input was set within the run.
+        let (t0, k, t, ts) = (v[0], v[1], v[2], v[5]);
+        let dt = self.meter.dt();
+        let tol = 1e-9 * dt + 4.0 * f64::EPSILON * t0.abs().max(t.abs());
+        let next = t0 + k * dt;
+        let last = t0 + (k - 1.0) * dt;
+        if !(t0 <= t + tol
+            && next >= t - 1e-9 * dt - tol
+            && (k == 0.0 || last < t + tol)
+            && ts >= t0 - tol
+            && ts <= t + tol)
+        {
+            return Err(SnapshotError(format!(
+                "comfort meter: start {} s, {} samples of {} s, time {} s and input time {} s are \
+                 inconsistent",
+                Num(t0),
+                Num(k),
+                Num(dt),
+                Num(t),
+                Num(ts)
+            )));
+        }
         let mut copy = self.clone();
         copy.t0 = v[0];
         copy.k = v[1] as u64;
