@@ -3,6 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/paper}
+bash scripts/setup_system.sh
 cargo build --release
 cargo run --release --quiet -- fmu
 cargo run --release --quiet -- paper --out "$out"

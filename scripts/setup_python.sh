@@ -11,20 +11,13 @@ if [ ! -x .venv/bin/python ]; then
 fi
 VPY=.venv/bin/python
 
+# ecospy's native library links against oneTBB (Debian's libtbb12); the build embeds a font.
+bash scripts/setup_system.sh --tests
+
 # Quiet when everything is already there.
-if ! "$VPY" -c "import fmpy, lxml, pytest, numpy, scipy, libcosimpy, ecospy" 2>/dev/null; then
+if ! "$VPY" -c "import fmpy, lxml, pytest, numpy, scipy, jsonschema, libcosimpy, ecospy" 2>/dev/null; then
     "$VPY" -m pip install --quiet --upgrade pip
     "$VPY" -m pip install --quiet -r scripts/requirements.txt
-fi
-
-# ecospy's native library links against oneTBB; Debian ships it as libtbb12.
-if ! "$VPY" -c "import ecospy" 2>/dev/null; then
-    if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-        apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libtbb12 fonts-dejavu-core
-    else
-        echo "setup_python.sh: ecospy cannot import and apt-get is unavailable (not root); ecos tests will be skipped" >&2
-    fi
 fi
 
 "$VPY" -c "import fmpy, lxml, pytest, numpy, scipy; print('fmpy', fmpy.__version__)"

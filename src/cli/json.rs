@@ -3,7 +3,7 @@
 //!
 //! Key rule (README "Machine-readable output"): a key holding a dimensional number ends in its SI
 //! unit, `_` for `/` and the power spelled as a digit (`speed_m_s`, `step_s`, `gd_n0_m3`,
-//! `aw_m_s2`, `vdv_m_s1_75`, `f_hz`); dimensionless numbers, counts, names and objects have no
+//! `aw_m_s2`, `vdv_m_s1_75`, `f_hz`, `min_total_force_n`); dimensionless numbers, counts, names and objects have no
 //! suffix. Each command's document is described by a JSON Schema in docs/schema/.
 
 use serde::Serialize;

@@ -15,6 +15,25 @@ from fmpy.fmi2 import (
 )
 from fmpy import calloc, free
 
+import fmpy.simulation as _fmpy_simulation
+
+# fmpy's native logger proxy keeps ONE process-wide pointer to the last logger passed to
+# simulate_fmu(logger=...), whose ctypes thunk simulate_fmu creates locally and drops on return.
+# Every later FMU using fmpy's default callbacks then logs through a freed thunk and the
+# interpreter crashes at the first message (seen with FullCar's initialization warnings after a
+# test that passed logger=). Keeping every logger thunk alive for the session avoids that.
+_logger_thunks = []
+_fmi2_logger_type = _fmpy_simulation.fmi2CallbackLoggerTYPE
+
+
+def _kept_logger(fn):
+    thunk = _fmi2_logger_type(fn)
+    _logger_thunks.append(thunk)
+    return thunk
+
+
+_fmpy_simulation.fmi2CallbackLoggerTYPE = _kept_logger
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "FullCar.fmu"
 
