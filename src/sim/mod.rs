@@ -266,6 +266,10 @@ impl Simulator {
             cfg,
             coupled,
         };
+        if sim.coupled.is_none() {
+            let [kt, ct, _] = sim.tire_kcf;
+            sim.solver.set_tires(kt, ct);
+        }
         sim.restart(0.0);
         Ok(sim)
     }
@@ -512,8 +516,13 @@ impl Simulator {
             return std::array::from_fn(|w| f0[w] + f[w]);
         }
         let road = &self.state.road;
-        // The wheels' q and q' alone (eight rows, one pass over the solver's carried vector)
-        // instead of the whole kinematics: the check runs at every internal step.
+        // The check runs at every internal step: the modal forms give the four forces as four
+        // dot products ([`Integrator::tire_forces`]); otherwise the wheels' q and q' alone.
+        if self.coupled.is_none() && !self.at_rest() {
+            if let Some(f) = self.solver.tire_forces() {
+                return std::array::from_fn(|w| f0[w] + f[w]);
+            }
+        }
         let w0 = Dof::WheelFr as usize;
         let v = match self.coupled.as_ref() {
             Some(c) => std::array::from_fn(|i| c.kin.element(w0 + i % 4 + 8 * (i / 4))),

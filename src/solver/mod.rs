@@ -177,6 +177,17 @@ pub trait Integrator: Snapshot {
     }
     /// The fixed step h, s.
     fn step_size(&self) -> f64;
+    /// Prepares [`Integrator::tire_forces`] for tires of stiffness `kt` and damping `ct` (FR, FL,
+    /// RR, RL); solvers without a modal form ignore it.
+    fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
+        let _ = (kt, ct);
+    }
+    /// The dynamic tire forces kt (zr − zw) + ct (zr' − zw') at the current time, one dot product
+    /// per wheel, when the modal form has them ([`Integrator::set_tires`]); else `None`.
+    #[inline]
+    fn tire_forces(&self) -> Option<[f64; 4]> {
+        None
+    }
 }
 
 /// Any of the three integrators; dispatch by `match`, cloneable for FMU state snapshots.
@@ -254,6 +265,13 @@ impl Integrator for Solver {
     }
     fn step_size(&self) -> f64 {
         dispatch!(self, s => s.step_size())
+    }
+    fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
+        dispatch!(self, s => s.set_tires(kt, ct))
+    }
+    #[inline]
+    fn tire_forces(&self) -> Option<[f64; 4]> {
+        dispatch!(self, s => s.tire_forces())
     }
 }
 
@@ -375,6 +393,44 @@ pub(crate) fn sine_road(n: usize) -> RoadSample {
 mod tests {
     use super::*;
     use crate::model::VehicleParams;
+
+    /// The modal forms' tire-force rows give kt (zr − zw) + ct (zr' − zw') of the kinematics, to
+    /// round-off, for every solver (the lift-off check relies on them at every step).
+    #[test]
+    fn tire_force_rows_are_the_tire_elements_of_the_kinematics() {
+        let p = VehicleParams::default();
+        let mats = Matrices::assemble(&p);
+        let (_, _, kt, ct) = crate::model::matrices::corner_constants(&p);
+        for kind in [
+            SolverKind::newmark_default(),
+            SolverKind::CentralDifference,
+            SolverKind::StateSpace,
+        ] {
+            let mut s = Solver::new(kind, &mats, 1e-3).unwrap();
+            assert!(
+                s.tire_forces().is_none(),
+                "{kind:?}: no rows before set_tires"
+            );
+            s.set_tires(kt, ct);
+            s.reset(&Vec8::zeros(), &Vec8::zeros(), &sine_road(0));
+            for n in 1..300 {
+                let road = sine_road(n);
+                s.step(&road);
+                let f = s.tire_forces().expect("Table 1 has modal forms at 1 ms");
+                let k = *s.kinematics();
+                for w in 0..4 {
+                    let want =
+                        kt[w] * (road.z[w] - k.q[4 + w]) + ct[w] * (road.zdot[w] - k.qd[4 + w]);
+                    let scale = kt[w] * road.z[w].abs().max(1e-3);
+                    assert!(
+                        (f[w] - want).abs() <= 1e-9 * scale,
+                        "{kind:?} step {n} wheel {w}: {} vs {want}",
+                        f[w]
+                    );
+                }
+            }
+        }
+    }
 
     #[test]
     fn codes_and_names_round_trip() {

@@ -130,6 +130,9 @@ pub(crate) struct ModalRecursion<const NW: usize, const NO: usize> {
     t: Mat16,
     t_inv: Mat16,
     g1_modal: SMatrix<f64, NSTATE, NW>,
+    /// Rows on v for the four dynamic tire forces kt (zr − zw) + ct (zr' − zw') of eq. 6 (one dot
+    /// product per wheel instead of two outputs), once [`Self::set_tires`] gave kt and ct.
+    tire_rows: Option<Aligned<[[f64; NO]; 4]>>,
     v: Aligned<[f64; NO]>,
 }
 
@@ -176,8 +179,38 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
             g1_modal: basis.t_inv * step.g1,
             t: basis.t,
             t_inv: basis.t_inv,
+            tire_rows: None,
             v: Aligned([0.0; NO]),
         })
+    }
+
+    /// Folds the tire elements (stiffness `kt`, damping `ct` per wheel FR, FL, RR, RL) into one
+    /// row per wheel: −kt row(q_w) − ct row(q'_w), plus kt and ct on the road entries of v.
+    pub(crate) fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
+        const WHEEL: usize = 4;
+        let rows = std::array::from_fn(|w| {
+            let (q, qd) = (&self.rows.0[WHEEL + w], &self.rows.0[NDOF + WHEEL + w]);
+            let mut r: [f64; NO] = std::array::from_fn(|j| -kt[w] * q[j] - ct[w] * qd[j]);
+            r[NSTATE + w] += kt[w];
+            r[NSTATE + 4 + w] += ct[w];
+            r
+        });
+        self.tire_rows = Some(Aligned(rows));
+    }
+
+    /// The dynamic tire forces at the current time from the rows of [`Self::set_tires`] (equal
+    /// to kt (zr − zw) + ct (zr' − zw') from the outputs up to round-off); `None` before it.
+    #[inline(always)]
+    pub(crate) fn tire_forces(&self) -> Option<[f64; 4]> {
+        let rows = &self.tire_rows.as_ref()?.0;
+        Some(std::array::from_fn(|w| {
+            let mut acc = [0.0f64; 2];
+            for (a, v) in rows[w].chunks_exact(2).zip(self.v.0.chunks_exact(2)) {
+                acc[0] += a[0] * v[0];
+                acc[1] += a[1] * v[1];
+            }
+            acc[0] + acc[1]
+        }))
     }
 
     /// Starts from the physical state `s` with the road `r` at the same instant.

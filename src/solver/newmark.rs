@@ -290,6 +290,17 @@ impl Integrator for Newmark {
     fn step_size(&self) -> f64 {
         self.h
     }
+
+    fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
+        if let Some(m) = self.modal.as_mut() {
+            m.set_tires(kt, ct);
+        }
+    }
+
+    #[inline]
+    fn tire_forces(&self) -> Option<[f64; 4]> {
+        self.modal.as_ref()?.tire_forces()
+    }
 }
 
 /// Snapshot: q, q', q'' and the stored road (32 values), then in modal form the carried modal

@@ -335,6 +335,20 @@ impl Integrator for StateSpace {
     fn step_size(&self) -> f64 {
         self.h
     }
+
+    fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
+        if let Engine::Modal(m) = &mut self.engine {
+            m.set_tires(kt, ct);
+        }
+    }
+
+    #[inline]
+    fn tire_forces(&self) -> Option<[f64; 4]> {
+        match &self.engine {
+            Engine::Modal(m) => m.tire_forces(),
+            Engine::Dense { .. } => None,
+        }
+    }
 }
 
 /// Snapshot: q, q', q'', the stored road, then the carried state (x, or the modal η, saved as it
