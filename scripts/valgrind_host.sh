@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Valgrind memcheck of the C host's full lifecycle (tests/c_host/host.c) for FullCar, Seat and
-# Tire: instantiate with a wrong and a right GUID, set/get, steps, get/set/serialize/deserialize/free
+# Valgrind memcheck of the C host's full lifecycle (tests/c_host/host.c) for FullCar, Seat, Tire
+# and Comfort: instantiate with a wrong and a right GUID, set/get, steps, get/set/serialize/deserialize/free
 # of FMU states, a corrupted state refused, terminate, Reset, an instance freed from the Error
 # state, free. Fails on any memory error or definite/indirect leak.
 # Needs: cargo build --release (libfullcar.so), fmpy's fmi2 headers in .venv (scripts/setup_python.sh)
@@ -16,7 +16,7 @@ trap 'rm -rf "$OUT"' EXIT
 cc -std=c99 -g -O0 -Wall -Wextra -Werror -Wno-unused-parameter -I "$HDR" -I include \
     tests/c_host/host.c -o "$OUT/host" "$LIB" -Wl,-rpath,"$PWD/target/release" -lm
 guid() { grep -o 'guid="[^"]*"' "modelDescription/$1/modelDescription.xml" | head -1 | cut -d'"' -f2; }
-GUIDS="$(guid FullCar) $(guid Seat) $(guid Tire)"
+GUIDS="$(guid FullCar) $(guid Seat) $(guid Tire) $(guid Comfort)"
 valgrind --tool=memcheck --leak-check=full --show-leak-kinds=definite,indirect \
     --errors-for-leak-kinds=definite,indirect --error-exitcode=1 --track-origins=yes \
     "$OUT/host" $GUIDS 2>&1 | tee "$OUT/vg.log" | grep -E "lifecycle OK|ERROR SUMMARY|definitely|indirectly|in use at exit|total heap"

@@ -74,7 +74,9 @@ static int companion(const char *guid, fmi2CallbackFunctions *cb) {
 }
 
 int main(int argc, char **argv) {
-    CHECK(argc == 2 || argc == 4);
+    /* FullCar's GUID, then optionally the Seat's and the Tire's, then optionally Comfort's (all
+       companions read input 10 and output 20). */
+    CHECK(argc == 2 || argc == 4 || argc == 5);
     const char *guid = argv[1];
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, &errors_logged};
     CHECK(strcmp(fmi2GetVersion(), "2.0") == 0);
@@ -157,10 +159,9 @@ int main(int argc, char **argv) {
     CHECK(fmi2DoStep(c, 0.0, h, fmi2True) == fmi2Error); /* Error state */
     fmi2FreeInstance(c);
     int expected = 6;
-    if (argc == 4) {
-        CHECK(companion(argv[2], &cb) == 0);
-        CHECK(companion(argv[3], &cb) == 0);
-        expected += 2;
+    for (int i = 2; i < argc; i++) {
+        CHECK(companion(argv[i], &cb) == 0);
+        expected += 1;
     }
     printf("C host: full lifecycle OK (%d errors logged as expected)\n", errors_logged);
     return errors_logged == expected ? 0 : 1;
