@@ -116,7 +116,7 @@ fn outputs_all_writes_every_fmu_output_and_the_default_is_the_papers_four() {
     .unwrap();
     let outputs: Vec<&str> = md
         .split("<ScalarVariable")
-        .filter(|v| v.contains("causality=\"output\"") && v.contains("<Real"))
+        .filter(|v| v.contains("causality=\"output\""))
         .map(|v| {
             v.split("name=\"")
                 .nth(1)
@@ -126,7 +126,7 @@ fn outputs_all_writes_every_fmu_output_and_the_default_is_the_papers_four() {
                 .unwrap()
         })
         .collect();
-    assert_eq!(outputs.len(), 49, "the Real outputs");
+    assert_eq!(outputs.len(), 50, "49 Real outputs and tire.lift_off_count");
     assert_eq!(header.len(), 1 + outputs.len());
     for (h, o) in header[1..].iter().zip(&outputs) {
         assert_eq!(h, &format!("state-space.{o}"));

@@ -1,10 +1,10 @@
 //! `simulate --outputs`: which of the FMU's outputs go into the CSV, by the names of the one
 //! variable table (`src/fmi2/fullcar_table.rs`), valued from the library's [`Outputs`].
 
-use crate::fmi2::fullcar::output;
-use crate::fmi2::schema::Causality;
+use crate::fmi2::fullcar::{integer_output, output};
+use crate::fmi2::schema::{Causality, VarType};
 use crate::fmi2::{vr, FULLCAR_VARIABLES};
-use crate::sim::Outputs;
+use crate::sim::{Outputs, Simulator};
 
 /// The paper's Figure 2 signals, the default selection.
 pub const DEFAULT: &str = "seat.z,body.z,seat.a,body.a";
@@ -17,13 +17,18 @@ pub struct Column {
     /// Its unit ("" for none).
     pub unit: &'static str,
     vr: u32,
+    ty: VarType,
 }
 
 impl Column {
-    /// The column's value in `o`.
-    pub fn value(&self, o: &Outputs) -> f64 {
-        // Every output of the table maps to an Outputs field (tested in the FMI layer).
-        output(o, self.vr).unwrap_or(f64::NAN)
+    /// The column's value in `o`, the outputs of `sim` (Integer outputs come from `sim`).
+    pub fn value(&self, o: &Outputs, sim: &Simulator) -> f64 {
+        // Every output of the table maps to an Outputs field or an Integer of the simulator
+        // (tested in the FMI layer).
+        match self.ty {
+            VarType::Integer => integer_output(sim, self.vr).map_or(f64::NAN, f64::from),
+            _ => output(o, self.vr).unwrap_or(f64::NAN),
+        }
     }
 }
 
@@ -31,11 +36,15 @@ impl Column {
 pub fn all() -> Vec<Column> {
     FULLCAR_VARIABLES
         .iter()
-        .filter(|v| v.causality == Causality::Output && v.vr >= vr::OUTPUT_FIRST)
+        .filter(|v| {
+            v.causality == Causality::Output
+                && (v.ty == VarType::Integer || v.vr >= vr::OUTPUT_FIRST)
+        })
         .map(|v| Column {
             name: v.name,
             unit: v.unit,
             vr: v.vr,
+            ty: v.ty,
         })
         .collect()
 }
@@ -71,7 +80,11 @@ mod tests {
     #[test]
     fn all_is_the_table_and_lists_parse_in_order() {
         let a = parse("all").unwrap();
-        assert_eq!(a.len(), 49, "every Real output of the table");
+        assert_eq!(
+            a.len(),
+            50,
+            "every output of the table, the Integer one too"
+        );
         assert_eq!(a[0].name, "seat.z");
         let d = parse(DEFAULT).unwrap();
         let names: Vec<&str> = d.iter().map(|c| c.name).collect();
@@ -81,8 +94,16 @@ mod tests {
             tire_force: [0.0, 7.0, 0.0, 0.0],
             ..Outputs::default()
         };
-        let c = parse("tire_fl.force, body.a").unwrap();
-        assert_eq!((c[0].value(&o), c[1].value(&o)), (7.0, 2.5));
+        let sim = Simulator::new(crate::sim::SimConfig::default()).unwrap();
+        let c = parse("tire_fl.force, body.a, tire.lift_off_count").unwrap();
+        assert_eq!(
+            (
+                c[0].value(&o, &sim),
+                c[1].value(&o, &sim),
+                c[2].value(&o, &sim)
+            ),
+            (7.0, 2.5, 0.0)
+        );
         assert_eq!(c[0].unit, "N");
     }
 

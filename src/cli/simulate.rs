@@ -366,7 +366,7 @@ impl CsvOut {
             let o = sim.outputs();
             for c in columns {
                 line.push(',');
-                line.push_str(&c.value(&o).to_string());
+                line.push_str(&c.value(&o, sim).to_string());
             }
         }
         writeln!(self.w, "{line}").map_err(|e| self.io(e))

@@ -101,6 +101,11 @@ impl FullCar {
     }
 }
 
+/// The value of Integer output `r` of `sim` (tire.lift_off_count); also the CLI's CSV column.
+pub(crate) fn integer_output(sim: &Simulator, r: u32) -> Option<i32> {
+    (r == vr::LIFT_OFF_COUNT).then(|| i32::try_from(sim.lift_off().events).unwrap_or(i32::MAX))
+}
+
 /// The value of output `vr` in `o` (value references OUTPUT_FIRST.. in table order); also the
 /// CLI's CSV columns, so both name the same signals.
 pub(crate) fn output(o: &Outputs, vr: u32) -> Option<f64> {
@@ -327,8 +332,7 @@ impl FmuModel for FullCar {
     }
 
     fn integer(&self, r: u32) -> Option<i32> {
-        (r == vr::LIFT_OFF_COUNT)
-            .then(|| i32::try_from(self.sim.lift_off().events).unwrap_or(i32::MAX))
+        integer_output(&self.sim, r)
     }
 
     fn take_warning(&mut self) -> Option<String> {
