@@ -323,7 +323,7 @@ fn main() {
     println!("cargo:rerun-if-changed=src/fmi2/exports.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
 
-    // One entry per packaged model (the Seat and Tire companions of issue 6 join here).
+    // One entry per packaged model (the Seat and Tire companions join here).
     const MODELS: &[&ModelInfo] = &[&FULLCAR_INFO, &SEAT_INFO, &TIRE_INFO, &COMFORT_INFO];
     for info in MODELS {
         let xml = model_description(info).expect("writing modelDescription.xml");

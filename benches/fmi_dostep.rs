@@ -1,4 +1,4 @@
-//! Cost of fmi2DoStep through the exported C functions (issue 5 point 10): per call at H = 10 ms
+//! Cost of fmi2DoStep through the exported C functions: per call at H = 10 ms
 //! with h = 1 ms (10 internal steps), per call at H = h = 1 ms, and per internal step (H = 100 ms).
 //! Output reads are included in the "with outputs" case, as libcosim reads every output per step.
 

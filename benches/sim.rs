@@ -1,7 +1,7 @@
 //! Nanoseconds per internal step of the whole simulation loop (built-in ISO 8608 road + solver +
 //! Wk comfort filter and meter), per solver, on the full car (paper Table 1) at h = 1 ms, 10 m/s.
 //!
-//! Target (issue 3, point 13): <= 100 ns per step for the whole loop. Each iteration advances one
+//! Target: <= 100 ns per step for the whole loop. Each iteration advances one
 //! grid step through the public `Simulator::advance`, exactly as the CLI and the FMU drive it;
 //! road block synthesis is amortised in (one FFT per 724 m, i.e. every 72 400 steps). The
 //! components alone are in benches/road.rs, benches/solver.rs and benches/comfort.rs.

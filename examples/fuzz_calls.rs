@@ -1,4 +1,4 @@
-//! Issue 7 point 2, the long run of the random-call driver: `cargo run --release --example
+//! The long run of the random-call driver: `cargo run --release --example
 //! fuzz_calls -- [CALLS] [SEED] [extremes|plain] [FullCar|Seat|Tire]` (default 10^6 calls from
 //! seed 1 on the FullCar). Exits non-zero (or aborts,
 //! naming the call) on any crash, hang (> 60 s in one call) or broken invariant; prints what the

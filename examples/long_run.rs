@@ -1,4 +1,4 @@
-//! Issue 7 points 3 and 6 through the FMU's C API, run locally:
+//! Through the FMU's C API, run locally:
 //! `cargo run --release --example long_run -- [HOURS] [RSS_STEPS]` (defaults 8 and 10^6).
 //! 1. Resident memory over RSS_STEPS fmi2DoStep calls (with an FMU state saved, serialized and
 //!    freed every 1000 steps): printed every tenth, with the spread over the second half.

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A 1 h drive through fmpy (issue 5 point 10): FullCar.fmu, communication step H = 10 ms, internal
+"""A 1 h drive through fmpy: FullCar.fmu, communication step H = 10 ms, internal
 step h = 1 ms, default road (ISO 8608 class E at 10 m/s), outputs recorded every step.
 
 Usage: .venv/bin/python scripts/bench_fmpy.py [--duration 3600] [--fmu target/fmu/FullCar.fmu]

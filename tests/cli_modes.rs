@@ -70,7 +70,7 @@ fn modes_default_is_table1_as_printed_and_says_how_to_get_table2() {
     let f2 = floats(&v["natural_frequencies_hz"])[1];
     assert!(
         (f2 - 1.971).abs() < 5e-4,
-        "DOMAIN.md: lf = 1.55 m gives f2 = 1.971 Hz, got {f2}"
+        "docs/domain.md section 1: lf = 1.55 m gives f2 = 1.971 Hz, got {f2}"
     );
 
     let out = fullcar(&["modes"]);

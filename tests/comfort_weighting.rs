@@ -10,7 +10,7 @@ const CENTRES: [f64; 23] = [
 
 /// ISO 2631-1:1997 Table 3, Wk factors x 1000 at `CENTRES`. The printed 3-digit factors agree with
 /// the Annex A formula within one unit of the last digit, not half a unit (1.25 Hz: formula 0.48455,
-/// Table 3 484), so the table tests allow 1e-3; the 4-decimal DOMAIN.md values are held to 0.5e-4.
+/// Table 3 484), so the table tests allow 1e-3; the 4-decimal values of docs/domain.md section 3 are held to 0.5e-4.
 const TABLE3_TOL: f64 = 1e-3;
 const WK_TABLE3: [f64; 23] = [
     418.0, 459.0, 477.0, 482.0, 484.0, 494.0, 531.0, 631.0, 804.0, 967.0, 1039.0, 1054.0, 1036.0,
@@ -19,7 +19,7 @@ const WK_TABLE3: [f64; 23] = [
 
 #[test]
 fn wk_analog_matches_domain_table_to_four_decimals() {
-    // DOMAIN.md section 3: |Wk| to 4 decimals at ten centres.
+    // docs/domain.md section 3: |Wk| to 4 decimals at ten centres.
     let table = [
         (0.5, 0.4182),
         (1.0, 0.4825),
@@ -51,7 +51,7 @@ fn wk_analog_matches_iso_table3_to_three_decimals() {
 
 #[test]
 fn wd_analog_matches_iso_table3_to_three_decimals() {
-    // ISO 2631-1:1997 Table 3, Wd column (x 1000) at selected centres; DOMAIN.md does not list Wd.
+    // ISO 2631-1:1997 Table 3, Wd column (x 1000) at selected centres; docs/domain.md lists Wk only.
     let table = [
         (0.5, 853.0),
         (1.0, 1011.0),
@@ -117,7 +117,7 @@ fn digital_gain_within_two_percent_from_1khz() {
 
 #[test]
 fn prewarping_beats_the_plain_bilinear_error_at_80_hz() {
-    // DOMAIN.md: the plain bilinear transform is 3.4 % low at 80 Hz at 1 kHz, 0.8 % at 2 kHz.
+    // docs/domain.md section 3: the plain bilinear transform is 3.4 % low at 80 Hz at 1 kHz, 0.8 % at 2 kHz.
     for (fs, plain) in [(1000.0, 0.034), (2000.0, 0.008)] {
         let filt = WeightingFilter::new(Weighting::Wk, fs).unwrap();
         let e = (filt.digital_gain(80.0) / Weighting::Wk.analog_gain(80.0) - 1.0).abs();

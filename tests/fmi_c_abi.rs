@@ -1,4 +1,4 @@
-//! The FMU through its C ABI, loaded with dlopen like a host (issue 5, points 1-5 and 8).
+//! The FMU through its C ABI, loaded with dlopen like a host.
 
 mod fmi_support;
 use fmi_support::*;

@@ -1,6 +1,6 @@
 //! Builds tests/c_host/host.c against the standard fmi2 headers (fmpy's copy in .venv, or the
 //! directory in FMI2_HEADERS) and the committed include/fullcar_fmi2.h, links it with the cdylib and
-//! runs it (issue 5 points 6 and 8: the header compiles with fmi2Functions.h; a C host's lifecycle).
+//! runs it: the header compiles with fmi2Functions.h, and a C host goes through a whole lifecycle.
 
 mod fmi_support;
 use std::path::{Path, PathBuf};

@@ -1,4 +1,4 @@
-//! The committed modelDescription.xml and C header are what the build generates (issue 5 point 6);
+//! The committed modelDescription.xml and C header are what the build generates;
 //! the GUID is a hash of the interface. Regenerate after an interface change with
 //! `FULLCAR_BLESS=1 cargo test --test fmi_generated_files`.
 

@@ -1,5 +1,5 @@
 //! Values read in Initialization Mode, parameter-dependent input starts, and the input / output
-//! derivatives the FMU accepts and gives (issue 5, points 4 and 6; FMI 2.0 sections 4.2.1-4.2.2).
+//! derivatives the FMU accepts and gives (FMI 2.0 sections 4.2.1-4.2.2).
 
 mod fmi_support;
 use fmi_support::*;

@@ -1,4 +1,4 @@
-//! Issue 7 point 1, the bad-input table: every bad argument the C API can receive gets fmi2Error
+//! The bad-input table: every bad argument the C API can receive gets fmi2Error
 //! (fmi2Discard where FMI 2.0 section 4.2.3 says so) and a logged message naming what was wrong,
 //! and a rejected call leaves the instance exactly as it was: the next valid step gives, bit for
 //! bit, what an instance that never saw the bad call gives.
@@ -641,7 +641,7 @@ fn stepping_rows() -> Vec<Bad> {
             ["speed", "NaN"],
             |c| c.deserialize_patched("speed", |_| f64::NAN)
         ),
-        // Issue 7: one flipped exponent bit made solver.step 2.3e-13 s, and the next 0.01 s step
+        // One flipped exponent bit made solver.step 2.3e-13 s, and the next 0.01 s step
         // ran 4e10 internal steps (minutes: the host froze). The blob passes the set checks.
         bad!(
             "DeSerializeFMUstate with solver.step = 2^-32 x 0.001 inside",
@@ -903,7 +903,7 @@ fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
     eprintln!("{rows} bad parameter values refused with the variable and value named");
 }
 
-/// Issue 7: a positive but absurdly small internal step is refused when set (with the allowed
+/// A positive but absurdly small internal step is refused when set (with the allowed
 /// range), so no fmi2DoStep can turn into billions of internal steps; the smallest allowed works.
 #[test]
 fn internal_steps_below_a_microsecond_are_refused() {

@@ -1,4 +1,4 @@
-//! Issue 7 point 4: eight instances stepped concurrently on eight threads give, bit for bit, what
+//! Eight instances stepped concurrently on eight threads give, bit for bit, what
 //! the same eight runs give one after another (no shared mutable state in the FMU).
 
 mod fmi_support;

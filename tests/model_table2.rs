@@ -1,6 +1,6 @@
 //! Paper Table 2 (natural frequencies and mode shapes) against our modal analysis.
 //!
-//! Findings pinned here (Mondin et al., CILAMCE 2024, Table 2; DOMAIN.md section 1):
+//! Findings pinned here (Mondin et al., CILAMCE 2024, Table 2; docs/domain.md section 1):
 //! * Table 2 was computed with lf = 1.50 m, not Table 1's printed 1.55 m.
 //! * The paper's rows z7, z8 are our RL, RR (our q order is FR, FL, RR, RL): the paper's rear wheel
 //!   labels are mirrored. Shown by the row-mapping test below.
@@ -110,7 +110,7 @@ fn table2_frequencies_are_reproduced_with_lf_1_50() {
 
 #[test]
 fn table1_as_printed_gives_pitch_mode_1_971_hz() {
-    // DOMAIN.md section 1: lf = 1.55 m moves f2 to 1.971 Hz, 0.032 Hz off Table 2.
+    // docs/domain.md section 1: lf = 1.55 m moves f2 to 1.971 Hz, 0.032 Hz off Table 2.
     let f = Modes::compute(&Matrices::assemble(&VehicleParams::default())).natural_frequencies_hz;
     assert!((f[1] - 1.971).abs() < 5e-4, "f2 = {}", f[1]);
     assert!((f[1] - PAPER_F[1]).abs() > 0.03);

@@ -1,4 +1,4 @@
-//! Issue 4 point 4: the live weighted r.m.s. of a simulated seat acceleration (time-domain Wk
+//! The live weighted r.m.s. of a simulated seat acceleration (time-domain Wk
 //! filter inside the simulator) against an independent frequency-domain weighting of the recorded
 //! signal with the analogue |Wk| of ISO 2631-1 Annex A (rustfft, Parseval).
 

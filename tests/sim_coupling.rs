@@ -1,4 +1,4 @@
-//! Coupling variants (issue 6): with linear companions exchanging values at every step the coupled
+//! Coupling variants: with linear companions exchanging values at every step the coupled
 //! systems converge to the monolithic FullCar of paper eq. 6.
 
 use fullcar::companion::{Seat, SeatParams, Tire, TireParams};
@@ -310,7 +310,7 @@ fn tires_values_only(h: f64, big: f64, extrapolate: bool) -> Vec<f64> {
 }
 
 /// Held forces converge at order 1 and miss 1 % at H = 1 ms; continued with their last slope
-/// they converge at order 2 and meet it (issue 6 point 6, for hosts without input derivatives).
+/// they converge at order 2 and meet it (for hosts without input derivatives).
 #[test]
 fn extrapolated_force_inputs_converge_at_second_order() {
     let h = 2.5e-4;

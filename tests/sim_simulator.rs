@@ -1,5 +1,5 @@
-//! The simulator: grid time keeping, snapshots, external road, the three solvers on the ISO road
-//! (issue 3 point 9), and live comfort against an offline evaluation.
+//! The simulator: grid time keeping, snapshots, external road, the three solvers on the ISO road,
+//! and live comfort against an offline evaluation.
 
 use fullcar::comfort::{SeatComfort, VibrationMeter, Weighting, WeightingFilter};
 use fullcar::model::VehicleParams;
@@ -179,7 +179,7 @@ fn external_road_with_derivatives_follows_an_analytic_sine() {
     assert!(max_err < 0.01 * rms, "max error {max_err} vs rms {rms}");
 }
 
-/// Issue 3 point 9: the three solvers on 60 s of class E road at 10 m/s, h = 1 ms, agree within
+/// The three solvers on 60 s of class E road at 10 m/s, h = 1 ms, agree within
 /// 1 % of the r.m.s. in seat and body acceleration.
 #[test]
 fn three_solvers_agree_on_the_iso_road() {

@@ -108,7 +108,7 @@ fn three_solvers_agree_on_the_full_car_at_one_millisecond() {
 fn paper_step_is_refused_by_central_differences_and_ruins_newmark() {
     let (mats, wb) = car();
     let h = 0.08825;
-    // DOMAIN.md: h = wheelbase / (4 v) at 10 m/s.
+    // docs/domain.md section 1: h = wheelbase / (4 v) at 10 m/s.
     assert!((wb / (4.0 * SPEED) - h).abs() < 1e-12);
 
     let limit = cfd_max_step(&mats);

@@ -1,4 +1,4 @@
-// The Seat and Tire companion FMUs' interfaces (issue 6), as plain data.
+// The Seat and Tire companion FMUs' interfaces, as plain data.
 //
 // `include!`d by build.rs and by the crate (after schema.rs): no `use`, no inner attributes.
 

@@ -1,4 +1,4 @@
-//! The Seat and Tire companion FMUs (issue 6): the variable tables of `companion_tables.rs` mapped
+//! The Seat and Tire companion FMUs: the variable tables of `companion_tables.rs` mapped
 //! onto [`crate::companion`]. No physics here.
 
 use super::companion_tables::{

@@ -1,4 +1,4 @@
-// The FullCar FMU's interface (issue 5, "The public interface"), as plain data.
+// The FullCar FMU's interface, as plain data.
 //
 // `include!`d by build.rs and by the crate (after schema.rs): no `use`, no inner attributes.
 
@@ -44,9 +44,9 @@ pub mod vr {
     pub const ROAD_CLASS: u32 = 3;
     /// Integer `road.seed`.
     pub const ROAD_SEED: u32 = 4;
-    /// Integer `seat.coupling` (issue 6).
+    /// Integer `seat.coupling`.
     pub const SEAT_COUPLING: u32 = 5;
-    /// Integer `tire.coupling` (issue 6).
+    /// Integer `tire.coupling`.
     pub const TIRE_COUPLING: u32 = 6;
     /// coupling.extrapolation
     pub const COUPLING_EXTRAPOLATION: u32 = 7;
@@ -176,7 +176,7 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_input("road.z_fl", vr::ROAD_Z_FIRST + 1, 0.0, "m", None, "Road height under the front-left wheel (used when road.source = 0)"),
     real_input("road.z_rr", vr::ROAD_Z_FIRST + 2, 0.0, "m", None, "Road height under the rear-right wheel (used when road.source = 0)"),
     real_input("road.z_rl", vr::ROAD_Z_FIRST + 3, 0.0, "m", None, "Road height under the rear-left wheel (used when road.source = 0)"),
-    // Coupling ports (issue 6; OSP linear mechanical ports, axis z up).
+    // Coupling ports (OSP linear mechanical ports, axis z up).
     int_param("seat.coupling", vr::SEAT_COUPLING, 0, 0, 1, "Seat: 0 built-in (paper eq. 6), 1 external (the seat DoF is dropped; seat_mount.* ports; seat and comfort outputs are 0)"),
     int_param("tire.coupling", vr::TIRE_COUPLING, 0, 0, 1, "Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)"),
     int_param("coupling.extrapolation", vr::COUPLING_EXTRAPOLATION, 0, 0, 1, "Port forces between communication points when the host gives no input derivative: 0 held, 1 continued with the slope of the last two values set (first-order hold, for hosts that pass values only, e.g. libcosim, ecos)"),

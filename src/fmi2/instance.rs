@@ -90,7 +90,7 @@ const TIME_TOLERANCE: f64 = 1e-8;
 
 impl<M: FmuModel> Instance<M> {
     /// Direct feedthrough: outputs read after new inputs reflect them (the Tire's force is an
-    /// algebraic function of its inputs; issue 6). Applying inputs at the current time is
+    /// algebraic function of its inputs). Applying inputs at the current time is
     /// idempotent, so the next fmi2DoStep sees the same model. In initialization mode the outputs
     /// are those the model will start from: built from the parameters set so far, with the
     /// inputs set so far, restarted at the start time (e.g. in equilibrium on an external road),

@@ -1,7 +1,7 @@
 //! The one trait a model implements to become an FMU, and the values the host has set.
 //!
 //! The FMI layer is generic over [`FmuModel`]: FullCar implements it today, the companion Seat and
-//! Tire models (issue 6) implement it the same way and reuse every export unchanged.
+//! Tire models implement it the same way and reuse every export unchanged.
 
 use super::schema::{Causality, ModelInfo, Start, VarType, Variable};
 use crate::snapshot::Snapshot;

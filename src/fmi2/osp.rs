@@ -1,6 +1,6 @@
 //! OSP Interface Specification (OSP-IS 1.0) port descriptions: `<id>_OspModelDescription.xml`,
-//! shipped beside each FMU so that libcosim/ecos can connect linear mechanical ports as a whole
-//! (issue 6). Each port pairs a Force group with a LinearVelocity group of opposite causality,
+//! shipped beside each FMU so that libcosim/ecos can connect linear mechanical ports as a whole.
+//! Each port pairs a Force group with a LinearVelocity group of opposite causality,
 //! axis z (up).
 
 use super::schema::{Causality, ModelInfo};

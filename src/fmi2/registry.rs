@@ -1,5 +1,5 @@
 //! The models this binary serves. fmi2Instantiate picks one by GUID, so one shared library can be
-//! packaged as several FMUs (FullCar now; the Seat and Tire companions of issue 6 are one line each).
+//! packaged as several FMUs (FullCar now; the Seat and Tire companions are one line each).
 
 use super::fullcar::FullCar;
 use super::instance::{Component, Instance};

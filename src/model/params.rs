@@ -201,7 +201,7 @@ pub fn param_info(name: &str) -> Option<&'static ParamInfo> {
 
 impl VehicleParams {
     /// Table 1 with lf = 1.50 m: the vehicle the paper's Table 2 was computed for
-    /// (see the erratum in DOMAIN.md section 1).
+    /// (see the erratum in docs/domain.md section 1).
     pub fn paper_table2() -> Self {
         Self {
             lf: 1.50,

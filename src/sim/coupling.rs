@@ -1,4 +1,4 @@
-//! Coupling variants: the seat and/or the four tires replaced by external models (issue 6).
+//! Coupling variants: the seat and/or the four tires replaced by external models.
 //!
 //! # Design
 //!

@@ -126,7 +126,7 @@ pub struct Simulator {
     /// The kinematics of a standing car (static equilibrium, q' = q'' = 0), see [`Self::at_rest`].
     rest: crate::solver::Kinematics,
     state: Dynamic,
-    /// Seat and/or tires external (issue 6); `None` for the monolithic model.
+    /// Seat and/or tires external; `None` for the monolithic model.
     coupled: Option<Box<coupling::Coupled>>,
     /// Tire forces below zero so far (the linear tire's range).
     lift_off: LiftOff,

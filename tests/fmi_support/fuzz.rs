@@ -1,4 +1,4 @@
-//! A seeded random-call driver over the FMU's C API (issue 7 point 2): random fmi2 functions with
+//! A seeded random-call driver over the FMU's C API: random fmi2 functions with
 //! random arguments on up to four live instances, NULL and foreign pointers, corrupted serialized
 //! states, extreme and non-finite numbers. It never breaks the C contract itself (arrays hold nvr
 //! elements or are NULL, states are passed only to the instance that made them or were made by

@@ -1,4 +1,4 @@
-"""Coupled systems (issue 6) driven by a small fmpy master: FullCar (external seat) + Seat and
+"""Coupled systems driven by a small fmpy master: FullCar (external seat) + Seat and
 FullCar (external tires) + 4 Tire, fixed communication step H, Jacobi and Gauss-Seidel.
 
 With the linear companions the coupled result converges to the monolithic FullCar (same internal

@@ -1,5 +1,5 @@
 """The default experiment through libcosim (libcosimpy) and ecos (ecospy) gives what fmpy gives
-(issue 5 point 9). libcosim sets start values before fmi2SetupExperiment and reads every variable;
+to round-off. libcosim sets start values before fmi2SetupExperiment and reads every variable;
 ecos sets parameters after fmi2EnterInitializationMode."""
 
 import numpy as np

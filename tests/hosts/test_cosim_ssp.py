@@ -1,4 +1,4 @@
-"""The coupled systems of issue 6 as SSP 1.0 archives (written by `fullcar fmu`: FullCarSeat.ssp,
+"""The coupled systems as SSP 1.0 archives (written by `fullcar fmu`: FullCarSeat.ssp,
 FullCarTires.ssp, FullCarTiresLiftOff.ssp) run by libcosim (libcosimpy), ecos (ecospy) and fmpy.ssp.
 
 libcosim and ecos exchange in parallel after every step (Jacobi) and pass values only (no input

@@ -1,4 +1,4 @@
-"""Issue 7 point 5: the same parameters and seed give bit-identical outputs across runs and
+"""The same parameters and seed give bit-identical outputs across runs and
 across hosts (fmpy, libcosim; ecos: see its test). Bits are compared (float64 viewed as uint64), not values
 within a tolerance. The FMU keeps its own step counter, so differently rounded communication
 times cannot change the internal grid (the state)."""

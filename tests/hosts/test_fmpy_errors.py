@@ -1,4 +1,4 @@
-"""Error paths (issue 5 point 8): an error status and a logged message, never a crash."""
+"""Error paths: an error status and a logged message, never a crash."""
 
 import pytest
 from fmpy import simulate_fmu

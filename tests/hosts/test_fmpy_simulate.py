@@ -1,4 +1,4 @@
-"""Simulations through fmpy (issue 5 points 4 and 8)."""
+"""Simulations through fmpy."""
 
 import io
 import zipfile
@@ -43,7 +43,7 @@ def test_the_three_solvers_agree(fmu_path):
 
 
 def test_geometry_lf_gives_paper_table_2_frequency(fmu_path):
-    # Paper Table 2 (computed with lf = 1.50 m, see DOMAIN.md section 1): f2 = 1.9389 Hz.
+    # Paper Table 2 (computed with lf = 1.50 m, see docs/domain.md section 1): f2 = 1.9389 Hz.
     r = simulate_fmu(fmu_path, stop_time=0.02, output_interval=H, start_values={"geometry.lf": 1.5},
                      output=["modal.f2"])
     assert abs(r["modal.f2"][-1] - 1.9389) < 1e-3
@@ -85,7 +85,7 @@ def _drive(h, dt, t_end, derivatives):
 
 
 def test_external_sine_road_matches_the_analytic_road_within_1_percent(host):
-    """Issue 5 point 4: the road set from fmpy at H = 10 ms against the same road given at every
+    """The road set from fmpy at H = 10 ms against the same road given at every
     internal step (H = h = 1 ms, from the formula): seat acceleration r.m.s. within 1 %."""
     t_end = 10.0
     _, a_ref = _drive(host("ref"), 0.001, t_end, True)

@@ -1,4 +1,4 @@
-"""FMU state, several instances and reset through fmpy (issue 5 points 5 and 8)."""
+"""FMU state, several instances and reset through fmpy."""
 
 import numpy as np
 

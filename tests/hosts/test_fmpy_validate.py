@@ -1,4 +1,4 @@
-"""The archive and its model description (issue 5 points 6-7): fmpy finds no problem, the XML is
+"""The archive and its model description: fmpy finds no problem, the XML is
 valid against the FMI 2.0 XSD that fmpy ships, and the archive holds what a host needs."""
 
 import pathlib
