@@ -1,20 +1,10 @@
 //! `simulate`'s rows and JSON through the built binary: an exact time grid with a t = 0 row, units
 //! in the CSV header, a refused interval that is not a multiple of the step, the files listed.
 
-use serde_json::Value;
-use std::process::Command;
+mod cli_support;
+use cli_support::fullcar;
 
-fn fullcar(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fullcar"))
-        .args(args)
-        .output()
-        .expect("run fullcar");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use serde_json::Value;
 
 #[test]
 fn rows_lie_on_an_exact_grid_from_zero_to_the_full_duration() {

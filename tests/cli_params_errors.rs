@@ -3,22 +3,13 @@
 //! parameter set, errors name the flag the user gave, negative values parse, and a closed pipe
 //! ends a command quietly.
 
+mod cli_support;
+use cli_support::fullcar;
+
 use serde_json::Value;
 use std::io::{BufRead, BufReader};
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
-
-fn fullcar(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fullcar"))
-        .args(args)
-        .output()
-        .expect("run fullcar");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn json(args: &[&str]) -> Value {
     let (ok, out, err) = fullcar(args);

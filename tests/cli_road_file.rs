@@ -1,24 +1,14 @@
 //! `--road-file` and `--speed-file` for `simulate` and `exposure`, through the built binary, on
 //! small generated files.
 
+mod cli_support;
+use cli_support::{csv, fullcar};
+
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 /// Table 1: lf + lr (m).
 const WHEELBASE: f64 = 1.55 + 1.98;
-
-fn fullcar(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fullcar"))
-        .args(args)
-        .output()
-        .expect("run fullcar");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 struct Tmp(PathBuf);
 
@@ -44,22 +34,6 @@ impl Drop for Tmp {
     fn drop(&mut self) {
         std::fs::remove_dir_all(&self.0).ok();
     }
-}
-
-fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    // Column names without their unit suffix (`seat.z [m]` -> `seat.z`).
-    let header = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(|h| h.split(" [").next().unwrap().to_string())
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
 }
 
 /// Right track: a triangle 0 → 5 cm over 10-20 m and back to 0 at 30 m (samples every 5 m, so

@@ -1,19 +1,9 @@
 //! `fullcar simulate` and `fullcar exposure` through the built binary.
 
-use serde_json::Value;
-use std::process::Command;
+mod cli_support;
+use cli_support::fullcar;
 
-fn fullcar(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fullcar"))
-        .args(args)
-        .output()
-        .expect("run fullcar");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use serde_json::Value;
 
 #[test]
 fn simulate_json_reports_three_agreeing_methods_and_writes_csv_and_svg() {

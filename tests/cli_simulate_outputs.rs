@@ -1,21 +1,11 @@
 //! `fullcar simulate`: statistics over every internal step and the CSV's choice of FMU outputs,
 //! through the built binary.
 
+mod cli_support;
+use cli_support::fullcar;
+
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::Command;
-
-fn fullcar(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fullcar"))
-        .args(args)
-        .output()
-        .expect("run fullcar");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn json(args: &[&str]) -> Value {
     let (ok, out, err) = fullcar(args);
@@ -73,19 +63,7 @@ fn statistics_do_not_depend_on_the_output_interval() {
 }
 
 fn csv(dir: &std::path::Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(dir.join("simulate.csv")).unwrap();
-    let mut lines = text.lines();
-    // Column names without their unit suffix (`seat.z [m]` -> `seat.z`).
-    let header = lines
-        .next()
-        .unwrap()
-        .split(',')
-        .map(|h| h.split(" [").next().unwrap().to_string())
-        .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
+    cli_support::csv(&dir.join("simulate.csv"))
 }
 
 /// `--outputs all` writes every output of the FMU's table, named as in modelDescription.xml; the

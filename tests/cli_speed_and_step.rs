@@ -1,20 +1,10 @@
 //! `fullcar simulate`, `exposure` and `paper` off the paper's path, through the built binary: a
 //! standing car, driving backwards, coarse internal steps, and the coherence model figure.
 
-use serde_json::Value;
-use std::process::Command;
+mod cli_support;
+use cli_support::fullcar;
 
-fn fullcar(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_fullcar"))
-        .args(args)
-        .output()
-        .expect("run fullcar");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use serde_json::Value;
 
 fn simulate_json(extra: &[&str]) -> Value {
     let mut args = vec!["simulate", "--duration", "3", "--json"];
