@@ -124,6 +124,15 @@ pub(crate) struct ModalRecursion<const NW: usize, const NO: usize> {
     o: Aligned<[f64; NMODE]>,
     p: Aligned<[f64; NMODE]>,
     e: Aligned<[f64; NMODE]>,
+    /// What never changes during a run, shared by every copy (an FMU state copies the carried
+    /// vector, not the 14 KiB of rows and bases).
+    fixed: std::sync::Arc<Fixed<NW, NO>>,
+    v: Aligned<[f64; NO]>,
+}
+
+/// The constant part of a [`ModalRecursion`].
+#[derive(Clone, Debug)]
+struct Fixed<const NW: usize, const NO: usize> {
     /// Output rows on v, for q (0..8), q' (8..16), q'' (16..24).
     rows: Aligned<[[f64; NO]; NOUT]>,
     /// T and T⁻¹G1 (w), for the initial conditions and the physical state.
@@ -131,9 +140,8 @@ pub(crate) struct ModalRecursion<const NW: usize, const NO: usize> {
     t_inv: Mat16,
     g1_modal: SMatrix<f64, NSTATE, NW>,
     /// Rows on v for the four dynamic tire forces kt (zr − zw) + ct (zr' − zw') of eq. 6 (one dot
-    /// product per wheel instead of two outputs), once [`Self::set_tires`] gave kt and ct.
+    /// product per wheel instead of two outputs), once [`ModalRecursion::set_tires`] gave kt and ct.
     tire_rows: Option<Aligned<[[f64; NO]; 4]>>,
-    v: Aligned<[f64; NO]>,
 }
 
 impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
@@ -175,11 +183,13 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
             o: Aligned(std::array::from_fn(|k| lambda[(k, NMODE + k)])),
             p: Aligned(std::array::from_fn(|k| lambda[(NMODE + k, k)])),
             e: Aligned(std::array::from_fn(|k| lambda[(NMODE + k, NMODE + k)])),
-            rows: Aligned(rows),
-            g1_modal: basis.t_inv * step.g1,
-            t: basis.t,
-            t_inv: basis.t_inv,
-            tire_rows: None,
+            fixed: std::sync::Arc::new(Fixed {
+                rows: Aligned(rows),
+                g1_modal: basis.t_inv * step.g1,
+                t: basis.t,
+                t_inv: basis.t_inv,
+                tire_rows: None,
+            }),
             v: Aligned([0.0; NO]),
         })
     }
@@ -189,20 +199,23 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     pub(crate) fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
         const WHEEL: usize = 4;
         let rows = std::array::from_fn(|w| {
-            let (q, qd) = (&self.rows.0[WHEEL + w], &self.rows.0[NDOF + WHEEL + w]);
+            let (q, qd) = (
+                &self.fixed.rows.0[WHEEL + w],
+                &self.fixed.rows.0[NDOF + WHEEL + w],
+            );
             let mut r: [f64; NO] = std::array::from_fn(|j| -kt[w] * q[j] - ct[w] * qd[j]);
             r[NSTATE + w] += kt[w];
             r[NSTATE + 4 + w] += ct[w];
             r
         });
-        self.tire_rows = Some(Aligned(rows));
+        std::sync::Arc::make_mut(&mut self.fixed).tire_rows = Some(Aligned(rows));
     }
 
     /// The dynamic tire forces at the current time from the rows of [`Self::set_tires`] (equal
     /// to kt (zr − zw) + ct (zr' − zw') from the outputs up to round-off); `None` before it.
     #[inline(always)]
     pub(crate) fn tire_forces(&self) -> Option<[f64; 4]> {
-        let rows = &self.tire_rows.as_ref()?.0;
+        let rows = &self.fixed.tire_rows.as_ref()?.0;
         Some(std::array::from_fn(|w| {
             let mut acc = [0.0f64; 2];
             for (a, v) in rows[w].chunks_exact(2).zip(self.v.0.chunks_exact(2)) {
@@ -216,7 +229,7 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     /// Starts from the physical state `s` with the road `r` at the same instant.
     pub(crate) fn reset(&mut self, s: &SVector<f64, NSTATE>, r: &[f64; NROAD]) {
         let w = SVector::<f64, NW>::from_column_slice(&r[..NW]);
-        let eta = self.t_inv * s - self.g1_modal * w;
+        let eta = self.fixed.t_inv * s - self.fixed.g1_modal * w;
         self.v.0[..NSTATE].copy_from_slice(eta.as_slice());
         self.v.0[NSTATE..NSTATE + NROAD].copy_from_slice(r);
         self.v.0[NSTATE + NROAD..].fill(0.0);
@@ -265,7 +278,7 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     /// [`Self::kinematics`], so both agree bit for bit.
     #[inline(always)]
     pub(crate) fn output(&self, i: usize) -> f64 {
-        let row = &self.rows.0[i];
+        let row = &self.fixed.rows.0[i];
         let mut acc = [0.0f64; 2];
         for (a, v) in row.chunks_exact(2).zip(self.v.0.chunks_exact(2)) {
             acc[0] += a[0] * v[0];
@@ -298,7 +311,7 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     pub(crate) fn state(&self) -> SVector<f64, NSTATE> {
         let eta = SVector::<f64, NSTATE>::from_column_slice(&self.v.0[..NSTATE]);
         let w = SVector::<f64, NW>::from_column_slice(&self.v.0[NSTATE..NSTATE + NW]);
-        self.t * (eta + self.g1_modal * w)
+        self.fixed.t * (eta + self.fixed.g1_modal * w)
     }
 
     /// Saves what the road sample does not hold: η, then the previous road (NO = 32).
