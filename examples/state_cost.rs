@@ -4,7 +4,7 @@
 //! cheap in time and memory. Printed per model (FullCar, Seat, Tire): heap bytes held by an
 //! initialized instance (and how much of it is the road's, which the road needs whatever the
 //! states), mean time and heap bytes per fmi2GetFMUstate (1000 states kept alive, one step apart),
-//! fmi2SetFMUstate, fmi2SerializeFMUstate size and fmi2DeSerializeFMUstate time. The heap is
+//! (and median) fmi2SetFMUstate, fmi2SerializeFMUstate size and fmi2DeSerializeFMUstate time. The heap is
 //! counted by a global allocator wrapper (exact live bytes, not RSS). Targets: GetFMUstate
 //! <= 20 us and <= 64 KiB per state, instance <= 256 KiB plus the road's memory.
 
@@ -84,6 +84,7 @@ fn measure(info: &'static ModelInfo, road_bytes: Option<usize>) {
         let mut states = Vec::with_capacity(STATES);
         let mut get_time = 0.0;
         let mut get_min = f64::INFINITY;
+        let mut get_all = Vec::with_capacity(STATES);
         let held = live();
         for _ in 0..STATES {
             let mut s: fmi2FMUstate = std::ptr::null_mut();
@@ -92,6 +93,7 @@ fn measure(info: &'static ModelInfo, road_bytes: Option<usize>) {
             let dt = t0.elapsed().as_secs_f64();
             get_time += dt;
             get_min = get_min.min(dt);
+            get_all.push(dt);
             states.push(s);
             assert_eq!(fmi2DoStep(c, t, H, 1), FMI2_OK);
             t += H;
@@ -132,10 +134,11 @@ fn measure(info: &'static ModelInfo, road_bytes: Option<usize>) {
             )
         });
         println!(
-            "{:<8} instance {:>7.1} KiB{road}\n         GetFMUstate mean {:>7.2} us (min {:>6.2} us), {:>7.1} KiB/state; SetFMUstate {:>7.2} us; serialized {:>5.1} KiB; DeSerialize {:>8.2} us",
+            "{:<8} instance {:>7.1} KiB{road}\n         GetFMUstate mean {:>7.2} us (median {:>6.2} us, min {:>6.2} us), {:>7.1} KiB/state; SetFMUstate {:>7.2} us; serialized {:>5.1} KiB; DeSerialize {:>8.2} us",
             info.model_name,
             instance as f64 / 1024.0,
             get_time / STATES as f64 * 1e6,
+            median(&mut get_all) * 1e6,
             get_min * 1e6,
             per_state / 1024.0,
             set_time * 1e6,
@@ -161,4 +164,10 @@ fn main() {
     measure(&fullcar::fmi2::companion_tables::SEAT_INFO, None);
     measure(&fullcar::fmi2::companion_tables::TIRE_INFO, None);
     println!("targets: GetFMUstate <= 20 us and <= 64 KiB per state; instance <= 256 KiB + road");
+}
+
+/// The middle value (a machine's other load shows in the mean; the median is the call's cost).
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
 }
