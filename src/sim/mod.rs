@@ -415,13 +415,8 @@ impl Simulator {
 
     /// Integrates from [`Self::time`] to `t_end` (s). On error nothing changes.
     pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
-        let h = self.cfg.step;
         let t = self.state.t_comm;
-        if !t_end.is_finite() || t_end < t - GRID_TOL * h.max(t.abs()) {
-            return Err(SimError(format!(
-                "cannot advance to t = {t_end} s from t = {t} s: the target must be finite and not earlier"
-            )));
-        }
+        let n_end = stats::checked_grid_end(self, t_end)?;
         if let Some(c) = self.coupled.as_mut() {
             // No force set at this communication point: with estimated rates the forces are held
             // (an unset input holds its value) instead of ramping on with an old slope.
@@ -433,8 +428,6 @@ impl Simulator {
             }
         }
         // Grid steps n+1 .. n_end with t0 + n_end h <= t_end (within tolerance).
-        let n_end = (((t_end - self.state.t0) / h) * (1.0 + GRID_TOL) + GRID_TOL).floor();
-        let n_end = if n_end < 0.0 { 0 } else { n_end as u64 };
         while self.state.n < n_end {
             self.grid_step();
         }

@@ -205,26 +205,11 @@ impl<const N: usize> Comparison<N> {
         let n_end = checked_grid_end(&self.sims[0], t_end)?;
         let signals = self.signals;
         let driven = self.profile.is_some() || self.sims.iter().any(|s| s.road_limit().is_some());
-        if driven {
-            while self.sims[0].state.n < n_end {
-                for ((sim, stats), values) in self
-                    .sims
-                    .iter_mut()
-                    .zip(&mut self.stats)
-                    .zip(&mut self.values)
-                {
-                    sim.driven_step(self.profile.as_ref())?;
-                    *values = sim.kinematic_set(signals);
-                    for (st, v) in stats.iter_mut().zip(*values) {
-                        st.push(v);
-                    }
-                }
-                self.update_deviations();
-            }
-        } else if let ([sim], [stats], [values]) = (
+        if let ([sim], [stats], [values], false) = (
             &mut self.sims[..],
             &mut self.stats[..],
             &mut self.values[..],
+            driven,
         ) {
             // One run: no deviations, and the values are needed only at the end.
             let steps = n_end.saturating_sub(sim.state.n);
@@ -246,7 +231,11 @@ impl<const N: usize> Comparison<N> {
                     .zip(&mut self.stats)
                     .zip(&mut self.values)
                 {
-                    sim.grid_step();
+                    if driven {
+                        sim.driven_step(self.profile.as_ref())?;
+                    } else {
+                        sim.grid_step();
+                    }
                     *values = sim.kinematic_set(signals);
                     for (st, v) in stats.iter_mut().zip(*values) {
                         st.push(v);
