@@ -255,3 +255,50 @@ fn a_closed_stdout_ends_the_command_quietly() {
         "{err}"
     );
 }
+
+#[test]
+fn paper_refuses_a_step_it_does_not_take_and_names_the_commands_that_do() {
+    // `paper` has no --step: pointing to one would send the user to an option that does not exist.
+    let dir = TempDir::new("paper-step");
+    let (ok, _, err) = fullcar(&[
+        "paper",
+        "--set",
+        "solver.step=0.002",
+        "--out",
+        &dir.path("p"),
+    ]);
+    assert!(!ok);
+    assert!(err.contains("solver.step"), "{err}");
+    assert!(!err.contains("paper --step"), "{err}");
+    assert!(err.contains("fullcar simulate"), "{err}");
+    // The seed is the one such parameter `paper` takes, with its own flag.
+    let (ok, _, err) = fullcar(&["paper", "--set", "road.seed=3", "--out", &dir.path("p")]);
+    assert!(!ok);
+    assert!(err.contains("paper --seed"), "{err}");
+}
+
+#[test]
+fn a_parameter_file_at_its_defaults_runs_paper_and_a_changed_step_is_refused() {
+    // `fullcar params --out` lists solver.step = 0.001 s; `paper` also runs the paper's 0.08825 s,
+    // and a default in the file must not count as a request for 1 ms there.
+    let dir = TempDir::new("paper-params");
+    let file = dir.path("p.ssv");
+    let (ok, _, err) = fullcar(&["params", "--out", &file]);
+    assert!(ok, "{err}");
+    let (ok, _, err) = fullcar(&["paper", "--params", &file, "--out", &dir.path("p")]);
+    assert!(ok, "{err}");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let changed = text.replacen("value=\"0.001\"", "value=\"0.002\"", 1);
+    assert_ne!(text, changed, "the file lists solver.step = 0.001");
+    std::fs::write(&file, changed).unwrap();
+    let (ok, _, err) = fullcar(&["paper", "--params", &file, "--out", &dir.path("p")]);
+    assert!(!ok);
+    assert!(
+        err.contains("solver.step") && err.contains("fullcar simulate"),
+        "{err}"
+    );
+    // simulate takes the step from its flag and names both when they differ.
+    let (ok, _, err) = fullcar(&["simulate", "--params", &file, "--duration", "0.1"]);
+    assert!(!ok);
+    assert!(err.contains("--step"), "{err}");
+}

@@ -46,6 +46,43 @@ impl Sections {
     }
 }
 
+/// `paper` runs the paper's own solvers, steps, road class and exposure periods; only the seed has
+/// a flag here. A parameter another command sets with its own flag is refused with the command that
+/// does take it, whether it comes from `--set` or from the `--params` file.
+fn refuse_fixed(common: &Common) -> Result<(), String> {
+    let mut names: Vec<(String, String)> = Vec::new();
+    for s in &common.set {
+        if let Some((n, _)) = s.split_once('=') {
+            names.push((n.trim().to_string(), "--set".into()));
+        }
+    }
+    if let Some(file) = &common.params {
+        for (n, text) in super::params::read_ssv(file)? {
+            if !super::params::is_start_value(&n, &text) {
+                names.push((n, file.display().to_string()));
+            }
+        }
+    }
+    for (name, origin) in names {
+        match super::params::own_flag(&name) {
+            Some("--seed") => {
+                return Err(format!(
+                    "{origin}: {name}: set it with `paper --seed` (the command's own option)"
+                ))
+            }
+            Some(flag) => {
+                return Err(format!(
+                    "{origin}: {name}: `paper` uses the paper's own value (all three solvers, \
+                     h = 1 ms and 0.08825 s, class E, four periods of 1 h); `fullcar simulate` or \
+                     `fullcar exposure` take {flag} to choose it"
+                ))
+            }
+            None => {}
+        }
+    }
+    Ok(())
+}
+
 /// Runs every section; the first error stops the run.
 pub fn run(a: &Args) -> Result<(), String> {
     use super::params::{Uses, DRIVE, SIMULATE, VEHICLE};
@@ -56,6 +93,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         c.set.extend(extra.iter().map(|s| s.to_string()));
         c
     };
+    refuse_fixed(&a.common)?;
     let mut s = Sections {
         json: a.common.json,
         docs: serde_json::Map::new(),

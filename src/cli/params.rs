@@ -78,6 +78,22 @@ fn role(name: &str) -> Role {
     }
 }
 
+/// The command-line flag that sets the FMU parameter `name` instead of `--set`, if any.
+pub fn own_flag(name: &str) -> Option<&'static str> {
+    match role(name) {
+        Role::Flag(f) => Some(f),
+        _ => None,
+    }
+}
+
+/// Whether `text` is the FMU's start value of parameter `name` (a parameter file written by
+/// `fullcar params --out` lists every parameter, most at their defaults).
+pub fn is_start_value(name: &str, text: &str) -> bool {
+    find(name)
+        .and_then(|(_, var)| checked(var, text).ok().map(|v| v == start_value(var)))
+        .unwrap_or(false)
+}
+
 /// Whether a command taking `uses` accepts the `--set` entry `assignment` (`NAME=VALUE`).
 pub fn takes(uses: &[Uses], assignment: &str) -> bool {
     let name = assignment
@@ -182,6 +198,9 @@ impl Parameters {
                 match role(&name) {
                     Role::Used(g) if uses.contains(&g) => values.store(i, value),
                     Role::Used(_) => {}
+                    // A file lists every parameter, most at their start values: only a value
+                    // the file changes can disagree with the command's flag.
+                    Role::Flag(_) if value == start_value(var) => {}
                     Role::Flag(flag) => {
                         if let Some((_, v, f)) = flags.iter().find(|(n, _, _)| *n == name) {
                             if numeric(&value) != Some(*v) {
