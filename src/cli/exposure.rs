@@ -34,6 +34,13 @@ pub struct Args {
     /// Measured road and speed profile (a measured road has no class, seeds or spread).
     #[command(flatten)]
     pub files: DriveFiles,
+    /// A duty cycle (TOML): periods with their own duration, road, speed and parameters; the day
+    /// from partial exposures. The drive flags are the file's then (`--set`/`--params` apply to
+    /// every period, a period's `set` on top).
+    #[arg(long, value_name = "FILE.toml", conflicts_with_all = [
+        "road", "speed", "step", "seed", "duration", "periods", "seeds", "road_file", "speed_file"
+    ])]
+    pub cycle: Option<std::path::PathBuf>,
 }
 
 /// Parses `4x1h` or `1h,30min,900s` into durations in seconds.
@@ -221,6 +228,9 @@ pub fn describe(v: Verdict) -> &'static str {
 
 /// Runs `exposure`.
 pub fn run(a: &Args) -> Result<(), String> {
+    if let Some(path) = &a.cycle {
+        return super::cycle::run_exposure(path, &a.common);
+    }
     let class = a.drive.class()?;
     check_duration(a.duration)?;
     if a.seeds == 0 {

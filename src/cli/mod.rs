@@ -1,6 +1,7 @@
 //! The `fullcar` command line: one module per subcommand.
 
 pub mod common;
+pub mod cycle;
 pub mod export;
 pub mod exposure;
 pub mod figure2;

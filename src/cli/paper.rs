@@ -141,6 +141,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 periods: "4x1h".into(),
                 seeds: 8,
                 files: Default::default(),
+                cycle: None,
             })
         },
     )?;

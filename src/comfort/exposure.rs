@@ -196,3 +196,100 @@ pub fn assess(periods: &[Period]) -> DailyExposure {
         nho09_vdvr: Judged::new(v, NHO09_VDVR),
     }
 }
+
+/// One period's part of the daily dose.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Share {
+    /// Share of the r.m.s. route's energy, aw_i² T_i / Σ aw_j² T_j (A(8), aren).
+    pub energy: f64,
+    /// Share of the fourth-power dose, VDV_exp,i⁴ / Σ VDV_exp,j⁴ (daily VDV, VDVR).
+    pub dose: f64,
+}
+
+/// Each period's share of the day's A(8)/aren energy and of its VDV dose (0 for every period of a
+/// day without vibration).
+pub fn shares(periods: &[Period]) -> Vec<Share> {
+    let energy: Vec<f64> = periods.iter().map(|p| p.aw * p.aw * p.exposure_s).collect();
+    let dose: Vec<f64> = periods.iter().map(|p| p.vdv_exposure().powi(4)).collect();
+    let (e, d) = (energy.iter().sum::<f64>(), dose.iter().sum::<f64>());
+    let frac = |x: f64, total: f64| if total > 0.0 { x / total } else { 0.0 };
+    energy
+        .iter()
+        .zip(&dose)
+        .map(|(&x, &y)| Share {
+            energy: frac(x, e),
+            dose: frac(y, d),
+        })
+        .collect()
+}
+
+/// Exposure time to the day's mix of periods (each period's share of the time kept) after which
+/// an r.m.s.-route daily value `daily` for `day_s` seconds reaches `level`: the energy grows
+/// linearly with time, so aren(T) = aren_day sqrt(T / T_day) and T = T_day (level / aren_day)².
+/// None when the day has no vibration.
+pub fn time_to_rms_level(daily: f64, day_s: f64, level: f64) -> Option<f64> {
+    (daily > 0.0).then(|| day_s * (level / daily).powi(2))
+}
+
+/// The same for the dose route: VDV⁴ grows linearly with time, VDV(T) = VDV_day (T / T_day)^(1/4),
+/// so T = T_day (level / VDV_day)⁴. None when the day has no vibration.
+pub fn time_to_dose_level(daily: f64, day_s: f64, level: f64) -> Option<f64> {
+    (daily > 0.0).then(|| day_s * (level / daily).powi(4))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn period(aw: f64, vdv: f64, measured_s: f64, exposure_s: f64) -> Period {
+        Period {
+            name: String::new(),
+            aw,
+            vdv,
+            measured_s,
+            exposure_s,
+        }
+    }
+
+    #[test]
+    fn shares_add_up_and_follow_energy_and_dose() {
+        // 2 h at 1 m/s2 and 6 h at 0.5 m/s2: energies 7200 and 5400 (m/s2)^2 s.
+        let p = [
+            period(1.0, 8.0, 600.0, 7200.0),
+            period(0.5, 4.0, 600.0, 21600.0),
+        ];
+        let s = shares(&p);
+        assert!((s[0].energy - 7200.0 / 12600.0).abs() < 1e-15);
+        assert!((s[0].energy + s[1].energy - 1.0).abs() < 1e-15);
+        // Dose: VDV_exp^4 = VDV_meas^4 T_exp / T_meas.
+        let d0 = 8f64.powi(4) * 12.0;
+        let d1 = 4f64.powi(4) * 36.0;
+        assert!((s[1].dose - d1 / (d0 + d1)).abs() < 1e-15);
+        assert_eq!(shares(&[period(0.0, 0.0, 1.0, 1.0)])[0].energy, 0.0);
+    }
+
+    #[test]
+    fn the_time_to_a_level_reaches_it() {
+        let p = [
+            period(1.0, 8.0, 600.0, 7200.0),
+            period(0.5, 4.0, 600.0, 21600.0),
+        ];
+        let day: f64 = p.iter().map(|q| q.exposure_s).sum();
+        let a = aren(&p);
+        let t = time_to_rms_level(a, day, NHO09_AREN.limit).unwrap();
+        // The same mix over t: every exposure scaled by t / day.
+        let scaled: Vec<Period> = p
+            .iter()
+            .map(|q| period(q.aw, q.vdv, q.measured_s, q.exposure_s * t / day))
+            .collect();
+        assert!((aren(&scaled) - NHO09_AREN.limit).abs() < 1e-12);
+        let v = vdvr(&p);
+        let t = time_to_dose_level(v, day, NHO09_VDVR.action).unwrap();
+        let scaled: Vec<Period> = p
+            .iter()
+            .map(|q| period(q.aw, q.vdv, q.measured_s, q.exposure_s * t / day))
+            .collect();
+        assert!((vdvr(&scaled) - NHO09_VDVR.action).abs() < 1e-12);
+        assert_eq!(time_to_rms_level(0.0, day, 1.1), None);
+    }
+}

@@ -1,0 +1,601 @@
+//! Duty cycles: a working day made of periods, each with its own road, speed and parameters
+//! (`fullcar exposure --cycle FILE.toml`), and the one drive that `exposure --cycle` and `sweep`
+//! both run.
+//!
+//! Daily values from partial exposures (Directive 2002/44/EC Annex A; ISO 2631-1 6.3.2; NHO-09,
+//! docs/domain.md section 4): A(8) = aren = sqrt(Σ aw_i² T_i / 8 h), daily VDV = VDVR =
+//! (Σ VDV_i,exp⁴)^(1/4) with VDV_i,exp = VDV_i,meas (T_i / T_i,meas)^(1/4); the library's
+//! [`exposure::assess`] computes them.
+//!
+//! The file (TOML):
+//!
+//! ```toml
+//! name = "tractor day"   # optional
+//! step = 0.001           # internal step h (s), optional
+//! measure = "600s"       # simulated time per period, optional (default: the period's duration)
+//!
+//! [[period]]
+//! name = "field"         # optional
+//! duration = "2h"        # exposure time T_i: seconds, or "2h", "30min", "900s"
+//! road = "E"             # ISO 8608 class; or gd_n0 = 1e-3 (m3); or road_file = "survey.csv"
+//! seed = 1               # optional, default: the period's position (1, 2, ...)
+//! speed = 3.0            # m/s
+//! set = { "seat.k" = 90000 }   # optional FMU parameters, as `--set` takes them
+//! ```
+
+use super::common::{Common, Drive};
+use super::progress::Progress;
+use super::road_file::DriveFiles;
+use crate::comfort::exposure::{self, DailyExposure, Period, Share};
+use crate::road::RoadClass;
+use crate::sim::{RoadSource, SimConfig, Simulator};
+use crate::solver::SolverKind;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// A duration in a file: seconds as a number, or text as `--periods` takes it (`2h`, `30min`).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(untagged)]
+pub enum Seconds {
+    /// Seconds.
+    Number(f64),
+    /// `2h`, `30min`, `900s`.
+    Text(String),
+}
+
+impl Seconds {
+    /// The duration in seconds, finite and > 0; `key` names it in the error.
+    pub fn seconds(&self, key: &str) -> Result<f64, String> {
+        let s = match self {
+            Seconds::Number(x) => *x,
+            Seconds::Text(t) => {
+                let v = super::exposure::parse_periods(t)
+                    .map_err(|e| e.replacen("--periods", key, 1))?;
+                if v.len() != 1 {
+                    return Err(format!("{key} = '{t}': one duration expected"));
+                }
+                v[0]
+            }
+        };
+        if s.is_finite() && s > 0.0 {
+            Ok(s)
+        } else {
+            Err(format!("{key} = {s}: must be finite and > 0 s"))
+        }
+    }
+}
+
+/// A TOML value as the text `--set NAME=VALUE` takes.
+pub fn value_text(name: &str, v: &toml::Value) -> Result<String, String> {
+    match v {
+        toml::Value::Integer(i) => Ok(i.to_string()),
+        toml::Value::Float(x) => Ok(x.to_string()),
+        toml::Value::Boolean(b) => Ok(b.to_string()),
+        toml::Value::String(s) => Ok(s.clone()),
+        other => Err(format!(
+            "{name} = {}: a parameter value is a number, true/false or a string",
+            other.type_str()
+        )),
+    }
+}
+
+/// One drive: a road, a speed and parameters, simulated for `measure_s` with the exact
+/// state-space solution (the solver of `exposure`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DriveSpec {
+    /// ISO 8608 class (its geometric mean unless `gd_n0` is given).
+    pub class: RoadClass,
+    /// Gd(n0) (m³) instead of the class's mean, set as the FMU's `road.Gd_n0`.
+    pub gd_n0: Option<f64>,
+    /// Road seed.
+    pub seed: u64,
+    /// A measured road instead of the built-in one.
+    pub road_file: Option<PathBuf>,
+    /// Speed (m/s).
+    pub speed: f64,
+    /// Internal step h (s).
+    pub step: f64,
+    /// Simulated (measured) time (s).
+    pub measure_s: f64,
+    /// FMU parameters `NAME=VALUE`, applied after the command's `--params` and `--set`.
+    pub sets: Vec<String>,
+}
+
+/// What one drive measured at the seat.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DriveResult {
+    /// Weighted r.m.s. aw (m/s²).
+    pub aw: f64,
+    /// MTVV (m/s²).
+    pub mtvv: f64,
+    /// VDV over the measured time (m/s^1.75).
+    pub vdv: f64,
+    /// Crest factor.
+    pub crest_factor: f64,
+    /// Measured time (s).
+    pub measured_s: f64,
+    /// Tire lift-off events summed over the wheels.
+    pub lift_off_events: u64,
+    /// Gd(n0) of the built-in road (m³), None for a measured road.
+    pub gd_n0: Option<f64>,
+}
+
+/// Runs one drive; `base` holds the command's `--params` and `--set`.
+pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<DriveResult, String> {
+    let mut common = base.clone();
+    common.set.extend(spec.sets.iter().cloned());
+    if let Some(gd) = spec.gd_n0 {
+        common.set.push(format!("road.Gd_n0={gd}"));
+    }
+    let drive = Drive {
+        road: spec.class.letter().to_string(),
+        speed: spec.speed,
+        step: spec.step,
+        seed: spec.seed,
+    };
+    let base_cfg = drive.config(&common, "exposure", super::params::DRIVE)?;
+    let road = match &spec.road_file {
+        Some(path) => {
+            let files = DriveFiles {
+                road_file: Some(path.clone()),
+                speed_file: None,
+            };
+            let loaded = files.load(
+                spec.speed,
+                spec.measure_s,
+                spec.step,
+                base_cfg.vehicle.wheelbase(),
+            )?;
+            RoadSource::Measured(loaded.road.ok_or("internal: road file not loaded")?)
+        }
+        None => base_cfg.road.clone(),
+    };
+    let gd_n0 = match &road {
+        RoadSource::Builtin(s) => Some(s.gd_n0),
+        _ => None,
+    };
+    let cfg = SimConfig {
+        solver: SolverKind::StateSpace,
+        road,
+        ..base_cfg
+    };
+    let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
+    sim.set_speed(spec.speed).map_err(|e| e.to_string())?;
+    static WARNED: std::sync::Once = std::sync::Once::new();
+    if let Some(w) = sim.step_warning() {
+        WARNED.call_once(|| eprintln!("warning: {w}"));
+    }
+    super::progress::advance(&mut sim, spec.measure_s, None, bar)?;
+    let lift_off_events = sim.lift_off().events;
+    let m = sim
+        .comfort()
+        .ok_or("the built-in seat has a comfort meter")?
+        .meter();
+    Ok(DriveResult {
+        aw: m.aw(),
+        mtvv: m.mtvv(),
+        vdv: m.vdv(),
+        crest_factor: m.crest_factor(),
+        measured_s: m.duration(),
+        lift_off_events,
+        gd_n0,
+    })
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CycleFile {
+    name: Option<String>,
+    step: Option<f64>,
+    measure: Option<Seconds>,
+    period: Vec<PeriodFile>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PeriodFile {
+    name: Option<String>,
+    duration: Seconds,
+    road: Option<String>,
+    gd_n0: Option<f64>,
+    road_file: Option<PathBuf>,
+    seed: Option<u64>,
+    speed: f64,
+    measure: Option<Seconds>,
+    set: Option<toml::Table>,
+}
+
+/// One period of a duty cycle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CyclePeriod {
+    /// Its name (`period N` unless the file names it).
+    pub name: String,
+    /// Exposure time T_i (s).
+    pub duration_s: f64,
+    /// What is simulated for it.
+    pub drive: DriveSpec,
+}
+
+/// A duty cycle read from its file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Cycle {
+    /// Its name (the file's stem unless the file names it).
+    pub name: String,
+    /// The file.
+    pub file: PathBuf,
+    /// The periods, in the file's order.
+    pub periods: Vec<CyclePeriod>,
+}
+
+/// Reads a TOML file into `T`, errors naming the file (and the line and column, from the parser).
+pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+impl Cycle {
+    /// Reads and checks a duty-cycle file; `measure` (s) replaces every period's simulated time
+    /// when given (a sweep's `measure`). Road files are relative to the cycle file.
+    pub fn load(path: &Path, measure: Option<f64>) -> Result<Self, String> {
+        let f: CycleFile = read_toml(path)?;
+        let at = |m: String| format!("{}: {m}", path.display());
+        if f.period.is_empty() {
+            return Err(at(
+                "no [[period]]: a duty cycle needs at least one period".into()
+            ));
+        }
+        let step = f.step.unwrap_or(1e-3);
+        let cycle_measure = f
+            .measure
+            .as_ref()
+            .map(|m| m.seconds("measure"))
+            .transpose()
+            .map_err(at)?;
+        let dir = path.parent().unwrap_or(Path::new(""));
+        let mut periods = Vec::new();
+        for (i, p) in f.period.iter().enumerate() {
+            let name = p.name.clone().unwrap_or(format!("period {}", i + 1));
+            let pat = |m: String| at(format!("period '{name}': {m}"));
+            let duration_s = p.duration.seconds("duration").map_err(pat)?;
+            let class = match (&p.road, p.gd_n0, &p.road_file) {
+                (Some(r), None, None) => RoadClass::from_letter(r)
+                    .ok_or_else(|| pat(format!("road = '{r}': expected a class letter A-H")))?,
+                (None, _, None) | (None, None, Some(_)) => RoadClass::E,
+                _ => {
+                    return Err(pat(
+                        "give one of road (an ISO 8608 class), gd_n0 or road_file".into(),
+                    ))
+                }
+            };
+            let measure_s = match (measure, &p.measure, cycle_measure) {
+                (Some(m), _, _) => m,
+                (None, Some(m), _) => m.seconds("measure").map_err(pat)?,
+                (None, None, Some(m)) => m,
+                (None, None, None) => duration_s,
+            };
+            let mut sets = Vec::new();
+            for (k, v) in p.set.iter().flatten() {
+                sets.push(format!("{k}={}", value_text(k, v).map_err(pat)?));
+            }
+            periods.push(CyclePeriod {
+                name,
+                duration_s,
+                drive: DriveSpec {
+                    class,
+                    gd_n0: p.gd_n0,
+                    seed: p.seed.unwrap_or(i as u64 + 1),
+                    road_file: p.road_file.as_ref().map(|r| dir.join(r)),
+                    speed: p.speed,
+                    step,
+                    measure_s,
+                    sets,
+                },
+            });
+        }
+        let name = f.name.unwrap_or_else(|| {
+            path.file_stem()
+                .map_or("cycle".into(), |s| s.to_string_lossy().into_owned())
+        });
+        Ok(Self {
+            name,
+            file: path.to_path_buf(),
+            periods,
+        })
+    }
+
+    /// The cycle with the roads of a sweep's seed `s`: period i (1-based) of P gets seed
+    /// (s − 1) P + i, so the periods of one run and the runs of different seeds all drive
+    /// different road realisations, and a one-period cycle drives seed s itself.
+    pub fn with_seed(&self, s: u64) -> Self {
+        let p = self.periods.len() as u64;
+        let mut c = self.clone();
+        for (i, q) in c.periods.iter_mut().enumerate() {
+            q.drive.seed = (s.saturating_sub(1)) * p + i as u64 + 1;
+        }
+        c
+    }
+
+    /// Simulated seconds in all (for a progress bar).
+    pub fn measured_s(&self) -> f64 {
+        self.periods.iter().map(|p| p.drive.measure_s).sum()
+    }
+}
+
+/// A duty cycle's result: every period's drive and the day.
+#[derive(Clone, Debug)]
+pub struct CycleResult {
+    /// Per period.
+    pub drives: Vec<DriveResult>,
+    /// The day (periods with their exposure times).
+    pub daily: DailyExposure,
+    /// Each period's share of the day's energy and dose.
+    pub shares: Vec<Share>,
+}
+
+/// Simulates every period of `cycle` (in order) and assesses the day.
+pub fn evaluate(cycle: &Cycle, base: &Common, bar: &Progress) -> Result<CycleResult, String> {
+    let mut drives = Vec::new();
+    let mut periods = Vec::new();
+    for p in &cycle.periods {
+        let d = run_drive(base, &p.drive, bar)
+            .map_err(|e| format!("{}: period '{}': {e}", cycle.file.display(), p.name))?;
+        periods.push(Period {
+            name: p.name.clone(),
+            aw: exposure::K_Z * d.aw,
+            vdv: exposure::K_Z * d.vdv,
+            measured_s: d.measured_s,
+            exposure_s: p.duration_s,
+        });
+        drives.push(d);
+    }
+    Ok(CycleResult {
+        drives,
+        shares: exposure::shares(&periods),
+        daily: exposure::assess(&periods),
+    })
+}
+
+/// One period in the report.
+#[derive(Debug, Serialize)]
+pub struct PeriodReport {
+    /// Name.
+    pub name: String,
+    /// Exposure time (s).
+    pub duration_s: f64,
+    /// Simulated time (s).
+    pub measured_s: f64,
+    /// Class letter (None for a measured road).
+    pub road: Option<char>,
+    /// Gd(n0) (m³; None for a measured road).
+    pub gd_n0_m3: Option<f64>,
+    /// Seed (None for a measured road).
+    pub seed: Option<u64>,
+    /// Measured road file.
+    pub road_file: Option<String>,
+    /// Speed (m/s).
+    pub speed_m_s: f64,
+    /// FMU parameters set for this period (`NAME=VALUE`).
+    pub set: Vec<String>,
+    /// aw (m/s²).
+    pub aw_m_s2: f64,
+    /// MTVV (m/s²).
+    pub mtvv_m_s2: f64,
+    /// VDV over the measured time (m/s^1.75).
+    pub vdv_m_s1_75: f64,
+    /// VDV extrapolated to the exposure time (m/s^1.75).
+    pub vdv_exposure_m_s1_75: f64,
+    /// Crest factor.
+    pub crest_factor: f64,
+    /// Tire lift-off events.
+    pub lift_off_events: u64,
+    /// Share of the A(8)/aren energy.
+    pub energy_share: f64,
+    /// Share of the VDV dose.
+    pub dose_share: f64,
+}
+
+/// Time (s) to reach the action and the limit value with the day's mix of periods.
+#[derive(Debug, Serialize)]
+pub struct Times {
+    /// To the action value (None: no vibration).
+    pub action_s: Option<f64>,
+    /// To the limit value.
+    pub limit_s: Option<f64>,
+}
+
+/// The four daily values' times.
+#[derive(Debug, Serialize)]
+pub struct TimeTo {
+    /// EU A(8).
+    pub eu_a8: Times,
+    /// EU daily VDV.
+    pub eu_vdv: Times,
+    /// NHO-09 aren.
+    pub nho09_aren: Times,
+    /// NHO-09 VDVR.
+    pub nho09_vdvr: Times,
+}
+
+/// Which period dominates each route.
+#[derive(Debug, Serialize)]
+pub struct Dominant {
+    /// The largest share of A(8)/aren energy.
+    pub energy: String,
+    /// The largest share of the VDV dose.
+    pub dose: String,
+}
+
+/// `exposure --cycle` report.
+#[derive(Debug, Serialize)]
+pub struct CycleReport {
+    /// Cycle name.
+    pub cycle: String,
+    /// Cycle file.
+    pub file: String,
+    /// Periods.
+    pub periods: Vec<PeriodReport>,
+    /// Total exposure time (s).
+    pub exposure_s: f64,
+    /// The day under both regulations.
+    #[serde(serialize_with = "super::json::daily")]
+    pub daily: DailyExposure,
+    /// The dominating period.
+    pub dominant: Dominant,
+    /// Time to reach the action and limit values with the same mix.
+    pub time_to: TimeTo,
+}
+
+fn times(value: f64, day_s: f64, l: exposure::Limits, rms: bool) -> Times {
+    let f = if rms {
+        exposure::time_to_rms_level
+    } else {
+        exposure::time_to_dose_level
+    };
+    Times {
+        action_s: f(value, day_s, l.action),
+        limit_s: f(value, day_s, l.limit),
+    }
+}
+
+/// The report of `cycle`'s result.
+pub fn report(cycle: &Cycle, r: &CycleResult) -> CycleReport {
+    let periods: Vec<PeriodReport> = cycle
+        .periods
+        .iter()
+        .zip(&r.drives)
+        .zip(r.daily.periods.iter().zip(&r.shares))
+        .map(|((p, d), (q, s))| {
+            let measured = p.drive.road_file.is_none();
+            PeriodReport {
+                name: p.name.clone(),
+                duration_s: p.duration_s,
+                measured_s: d.measured_s,
+                road: measured.then_some(p.drive.class.letter()),
+                gd_n0_m3: d.gd_n0,
+                seed: measured.then_some(p.drive.seed),
+                road_file: p.drive.road_file.as_ref().map(|f| f.display().to_string()),
+                speed_m_s: p.drive.speed,
+                set: p.drive.sets.clone(),
+                aw_m_s2: d.aw,
+                mtvv_m_s2: d.mtvv,
+                vdv_m_s1_75: d.vdv,
+                vdv_exposure_m_s1_75: q.vdv_exposure(),
+                crest_factor: d.crest_factor,
+                lift_off_events: d.lift_off_events,
+                energy_share: s.energy,
+                dose_share: s.dose,
+            }
+        })
+        .collect();
+    let top = |f: fn(&Share) -> f64| {
+        let (i, _) = r
+            .shares
+            .iter()
+            .enumerate()
+            .fold((0, f64::NEG_INFINITY), |b, (i, s)| {
+                if f(s) > b.1 {
+                    (i, f(s))
+                } else {
+                    b
+                }
+            });
+        cycle.periods[i].name.clone()
+    };
+    let day = r.daily.exposure_s;
+    let d = &r.daily;
+    CycleReport {
+        cycle: cycle.name.clone(),
+        file: cycle.file.display().to_string(),
+        periods,
+        exposure_s: day,
+        daily: d.clone(),
+        dominant: Dominant {
+            energy: top(|s| s.energy),
+            dose: top(|s| s.dose),
+        },
+        time_to: TimeTo {
+            eu_a8: times(d.eu_a8.value, day, d.eu_a8.limits, true),
+            eu_vdv: times(d.eu_vdv.value, day, d.eu_vdv.limits, false),
+            nho09_aren: times(d.nho09_aren.value, day, d.nho09_aren.limits, true),
+            nho09_vdvr: times(d.nho09_vdvr.value, day, d.nho09_vdvr.limits, false),
+        },
+    }
+}
+
+fn hours(t: Option<f64>) -> String {
+    match t {
+        None => "never".into(),
+        Some(t) => format!("{:.2} h", t / 3600.0),
+    }
+}
+
+/// Runs `exposure --cycle FILE`.
+pub fn run_exposure(path: &Path, common: &Common) -> Result<(), String> {
+    let cycle = Cycle::load(path, None)?;
+    let bar = Progress::new(cycle.measured_s().ceil().max(1.0) as u64 + cycle.periods.len() as u64)
+        .quiet(common.quiet);
+    let r = evaluate(&cycle, common, &bar)?;
+    bar.finish();
+    let rep = report(&cycle, &r);
+    common.emit(&rep, || print_cycle(&rep))
+}
+
+fn print_cycle(r: &CycleReport) {
+    println!(
+        "Duty cycle '{}' ({}): {} periods, {:.2} h of exposure",
+        r.cycle,
+        r.file,
+        r.periods.len(),
+        r.exposure_s / 3600.0
+    );
+    for p in &r.periods {
+        let road = match (&p.road_file, p.road) {
+            (Some(f), _) => format!("road file {f}"),
+            (None, road) => format!(
+                "class {} Gd(n0) = {:.3e} m3 seed {}",
+                road.unwrap_or('-'),
+                p.gd_n0_m3.unwrap_or(f64::NAN),
+                p.seed.unwrap_or(0)
+            ),
+        };
+        println!(
+            "  {:<14} {:>6.2} h  {road}, {} m/s{}: aw = {:.3} m/s2, VDV = {:.2} m/s^1.75 ({:.0} s simulated); \
+             {:.1} % of the A(8)/aren energy, {:.1} % of the VDV dose",
+            p.name,
+            p.duration_s / 3600.0,
+            p.speed_m_s,
+            if p.set.is_empty() {
+                String::new()
+            } else {
+                format!(" [{}]", p.set.join(", "))
+            },
+            p.aw_m_s2,
+            p.vdv_m_s1_75,
+            p.measured_s,
+            100.0 * p.energy_share,
+            100.0 * p.dose_share,
+        );
+    }
+    let d = &r.daily;
+    for (name, j, t) in [
+        ("EU A(8)", &d.eu_a8, &r.time_to.eu_a8),
+        ("EU VDV", &d.eu_vdv, &r.time_to.eu_vdv),
+        ("NHO-09 aren", &d.nho09_aren, &r.time_to.nho09_aren),
+        ("NHO-09 VDVR", &d.nho09_vdvr, &r.time_to.nho09_vdvr),
+    ] {
+        println!(
+            "  {:<12} {:>7.3}  (action {}, limit {})  {}; action reached after {}, limit after {}",
+            name,
+            j.value,
+            j.limits.action,
+            j.limits.limit,
+            super::exposure::describe(j.verdict),
+            hours(t.action_s),
+            hours(t.limit_s)
+        );
+    }
+    println!(
+        "  dominant period: '{}' for A(8)/aren, '{}' for the VDV dose",
+        r.dominant.energy, r.dominant.dose
+    );
+}
