@@ -22,6 +22,7 @@ pub mod select;
 pub mod simulate;
 pub mod ssp;
 pub mod stdout;
+pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
@@ -54,6 +55,9 @@ pub enum Command {
     /// The FMU parameters `--set` and `--params` take; `--out FILE.ssv` writes them as an SSP
     /// parameter set with every default, unit and description.
     Params(params::Args),
+    /// Many drives or duty cycles over axes of road, speed, seed, FMU parameters and duty
+    /// cycles, on every core: DIR/results.csv (one row per run), summaries and figures.
+    Sweep(sweep::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -67,5 +71,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Fmu(a) => fmu::run(&a),
         Command::ExportSystem(a) => export::run(&a),
         Command::Params(a) => params::run(&a),
+        Command::Sweep(a) => sweep::run(&a),
     }
 }

@@ -374,6 +374,10 @@ fn draw_panel<DB: DrawingBackend>(
         draw_with_x!(&plot_area, panel, x0..x1, y0..y1, (x0, x1), &fmt);
     }
     for (i, s) in panel.series.iter().enumerate() {
+        // A nameless series (e.g. the second edge of a band) has no legend entry.
+        if s.name.is_empty() {
+            continue;
+        }
         let color = PALETTE[i % PALETTE.len()];
         let style = ShapeStyle::from(&color).stroke_width(if s.dashed { 1 } else { 2 });
         let y = 40 + 18 * i as i32;

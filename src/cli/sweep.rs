@@ -1,0 +1,930 @@
+//! `fullcar sweep FILE.toml --out DIR`: many drives or duty cycles over axes of road, speed, seed,
+//! FMU parameters and duty cycles, on every core; one row per run in `DIR/results.csv`, summaries
+//! over seeds, plots.
+//!
+//! The file (TOML):
+//!
+//! ```toml
+//! duration = 60        # simulated seconds of a plain run (no cycle); default 60
+//! exposure = "8h"      # daily exposure of a plain run (A(8), aren, VDVR); default 8 h
+//! step = 0.001         # internal step h (s) of a plain run; default 1 ms
+//! measure = "300s"     # optional: simulated time of every cycle period (else the cycle's own)
+//! seeds = 4            # seeds 1..=4, or a list [1, 5, 9]; default 1
+//! mode = "factorial"   # every combination of [axes]; or "list": the [[run]] tables
+//!
+//! [axes]               # each a list; any other key is an FMU parameter (as `--set` takes it)
+//! road = ["D", "E"]    # ISO 8608 classes
+//! gd_n0 = [1e-4]       # or Gd(n0) (m3)
+//! speed = [5, 10]      # m/s
+//! cycle = ["day.toml"] # duty cycles (relative to this file); then no road, gd_n0, speed
+//! "seat.k" = [80000, 98935]
+//! ```
+//!
+//! Run order (the same in the Python package): factorial runs vary `cycle`, `road`, `gd_n0`,
+//! `speed`, then the parameters by name (byte order), the last fastest, and the seed innermost;
+//! list runs in the file's order, each over the seeds. `run` numbers them from 0. A cycle's
+//! period i (1-based) of P drives seed (s − 1) P + i for the run's seed s.
+//!
+//! Determinism: a run's numbers depend on its inputs only (each run is one simulator on one
+//! thread), rows are written as they finish and the file is sorted by `run` at the end, so the
+//! table is the same bytes whatever the number of threads. Resuming: complete rows already in
+//! `results.csv` are kept (checked against the file's runs), a torn last line is dropped, and
+//! only the missing runs are simulated.
+
+use super::common::Common;
+use super::cycle::{self, Cycle, DriveSpec, Seconds};
+use super::plot::{Panel, Series};
+use super::progress::Progress;
+use crate::comfort::exposure::{self, Period};
+use crate::road::{Bound, RoadClass};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `sweep`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The sweep file (TOML).
+    pub file: PathBuf,
+    /// Output directory: results.csv, summary.csv, design.csv and the figures.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// FMU parameters for every run (`--params FILE.ssv`, `--set NAME=VALUE`; the sweep's own
+    /// axes and a cycle's `set` on top), `--json`, `--quiet`.
+    #[command(flatten)]
+    pub common: Common,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum Seeds {
+    Count(u64),
+    List(Vec<u64>),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SweepFile {
+    duration: Option<Seconds>,
+    exposure: Option<Seconds>,
+    step: Option<f64>,
+    measure: Option<Seconds>,
+    seeds: Option<Seeds>,
+    mode: Option<String>,
+    axes: Option<toml::Table>,
+    run: Option<Vec<toml::Table>>,
+}
+
+/// One condition (a run without its seed).
+#[derive(Clone, Debug, PartialEq)]
+struct Condition {
+    cycle: Option<String>,
+    road: Option<RoadClass>,
+    gd_n0: Option<f64>,
+    speed: Option<f64>,
+    params: BTreeMap<String, String>,
+}
+
+/// The runs of a sweep file, in order.
+struct Plan {
+    duration: f64,
+    exposure: f64,
+    step: f64,
+    /// (condition, seed) per run.
+    runs: Vec<(usize, u64)>,
+    conditions: Vec<Condition>,
+    /// Parameter columns (sorted).
+    params: Vec<String>,
+    cycles: BTreeMap<String, Cycle>,
+}
+
+fn number(key: &str, v: &toml::Value) -> Result<f64, String> {
+    match v {
+        toml::Value::Integer(i) => Ok(*i as f64),
+        toml::Value::Float(x) => Ok(*x),
+        other => Err(format!("{key}: {} is not a number", other.type_str())),
+    }
+}
+
+/// Applies one `key = value` to a condition.
+fn assign(c: &mut Condition, key: &str, v: &toml::Value) -> Result<(), String> {
+    match key {
+        "road" => {
+            let s = v
+                .as_str()
+                .ok_or(format!("road: a class letter A-H, got a {}", v.type_str()))?;
+            c.road = Some(
+                RoadClass::from_letter(s)
+                    .ok_or(format!("road = '{s}': expected a class letter A-H"))?,
+            );
+        }
+        "gd_n0" => c.gd_n0 = Some(number(key, v)?),
+        "speed" => c.speed = Some(number(key, v)?),
+        "cycle" => {
+            c.cycle = Some(
+                v.as_str()
+                    .ok_or(format!("cycle: a file name, got a {}", v.type_str()))?
+                    .to_string(),
+            )
+        }
+        name => {
+            c.params
+                .insert(name.to_string(), cycle::value_text(name, v)?);
+        }
+    }
+    Ok(())
+}
+
+impl Plan {
+    fn load(path: &Path) -> Result<Self, String> {
+        let f: SweepFile = cycle::read_toml(path)?;
+        let at = |m: String| format!("{}: {m}", path.display());
+        let secs = |s: &Option<Seconds>, key: &str, default: f64| -> Result<f64, String> {
+            s.as_ref()
+                .map_or(Ok(default), |s| s.seconds(key))
+                .map_err(at)
+        };
+        let duration = secs(&f.duration, "duration", 60.0)?;
+        let exposure = secs(&f.exposure, "exposure", exposure::EIGHT_HOURS_S)?;
+        let measure = f
+            .measure
+            .as_ref()
+            .map(|m| m.seconds("measure"))
+            .transpose()
+            .map_err(at)?;
+        let step = f.step.unwrap_or(1e-3);
+        let seeds: Vec<u64> = match f.seeds {
+            None => vec![1],
+            Some(Seeds::Count(0)) => return Err(at("seeds = 0: at least one seed".into())),
+            Some(Seeds::Count(n)) => (1..=n).collect(),
+            Some(Seeds::List(l)) if l.is_empty() => {
+                return Err(at("seeds = []: at least one seed".into()))
+            }
+            Some(Seeds::List(l)) => l,
+        };
+        let base = Condition {
+            cycle: None,
+            road: None,
+            gd_n0: None,
+            speed: None,
+            params: BTreeMap::new(),
+        };
+        let mut conditions = Vec::new();
+        match f.mode.as_deref().unwrap_or("factorial") {
+            "factorial" => {
+                if f.run.is_some() {
+                    return Err(at("[[run]] tables need mode = \"list\"".into()));
+                }
+                let axes = f.axes.unwrap_or_default();
+                let fixed = ["cycle", "road", "gd_n0", "speed"];
+                let mut keys: Vec<&String> = fixed
+                    .iter()
+                    .filter_map(|k| axes.get_key_value(*k).map(|(k, _)| k))
+                    .collect();
+                let mut params: Vec<&String> = axes
+                    .keys()
+                    .filter(|k| !fixed.contains(&k.as_str()))
+                    .collect();
+                params.sort();
+                keys.extend(params);
+                conditions.push(base);
+                for k in keys {
+                    let values = axes[k.as_str()]
+                        .as_array()
+                        .ok_or_else(|| at(format!("axes.{k}: a list of values")))?;
+                    if values.is_empty() {
+                        return Err(at(format!("axes.{k}: an empty list gives no runs")));
+                    }
+                    let mut next = Vec::new();
+                    for c in &conditions {
+                        for v in values {
+                            let mut c = c.clone();
+                            assign(&mut c, k, v).map_err(|e| at(format!("axes.{e}")))?;
+                            next.push(c);
+                        }
+                    }
+                    conditions = next;
+                }
+            }
+            "list" => {
+                if f.axes.is_some() {
+                    return Err(at("[axes] need mode = \"factorial\"".into()));
+                }
+                let runs = f.run.unwrap_or_default();
+                if runs.is_empty() {
+                    return Err(at("mode = \"list\" needs [[run]] tables".into()));
+                }
+                for (i, r) in runs.iter().enumerate() {
+                    let mut c = base.clone();
+                    for (k, v) in r {
+                        assign(&mut c, k, v).map_err(|e| at(format!("run {}: {e}", i + 1)))?;
+                    }
+                    conditions.push(c);
+                }
+            }
+            m => return Err(at(format!("mode = '{m}': \"factorial\" or \"list\""))),
+        }
+        let dir = path.parent().unwrap_or(Path::new(""));
+        let mut cycles = BTreeMap::new();
+        let mut params: Vec<String> = Vec::new();
+        for c in &conditions {
+            if let Some(name) = &c.cycle {
+                if c.road.is_some() || c.gd_n0.is_some() || c.speed.is_some() {
+                    return Err(at(format!(
+                        "cycle '{name}' sets its own roads and speeds: no road, gd_n0 or speed with it"
+                    )));
+                }
+                if !cycles.contains_key(name) {
+                    cycles.insert(name.clone(), Cycle::load(&dir.join(name), measure)?);
+                }
+            } else if c.road.is_some() && c.gd_n0.is_some() {
+                return Err(at(
+                    "give road (a class) or gd_n0 for a run, not both".to_string()
+                ));
+            }
+            for p in c.params.keys() {
+                if !params.contains(p) {
+                    params.push(p.clone());
+                }
+            }
+        }
+        params.sort();
+        let runs = (0..conditions.len())
+            .flat_map(|c| seeds.iter().map(move |&s| (c, s)))
+            .collect();
+        Ok(Plan {
+            duration,
+            exposure,
+            step,
+            runs,
+            conditions,
+            params,
+            cycles,
+        })
+    }
+
+    fn header(&self) -> Vec<String> {
+        let mut h: Vec<String> = ["run", "cycle", "road", "gd_n0_m3", "speed_m_s", "seed"]
+            .map(String::from)
+            .to_vec();
+        h.extend(self.params.iter().cloned());
+        h.extend(
+            [
+                "step_s",
+                "duration_s",
+                "exposure_s",
+                "aw_m_s2",
+                "mtvv_m_s2",
+                "vdv_m_s1_75",
+                "crest_factor",
+                "a8_m_s2",
+                "aren_m_s2",
+                "vdvr_m_s1_75",
+                "lift_off_count",
+            ]
+            .map(String::from),
+        );
+        h
+    }
+
+    /// The defining columns of run `i` (everything up to the metrics).
+    fn inputs(&self, i: usize) -> Vec<String> {
+        let (ci, seed) = self.runs[i];
+        let c = &self.conditions[ci];
+        let mut v = vec![i.to_string()];
+        match &c.cycle {
+            Some(name) => {
+                let cy = &self.cycles[name];
+                v.extend([name.clone(), String::new(), String::new(), String::new()]);
+                v.push(seed.to_string());
+                v.extend(
+                    self.params
+                        .iter()
+                        .map(|p| c.params.get(p).cloned().unwrap_or_default()),
+                );
+                v.push(cy.periods[0].drive.step.to_string());
+                v.push(cy.measured_s().to_string());
+                v.push(
+                    cy.periods
+                        .iter()
+                        .map(|p| p.duration_s)
+                        .sum::<f64>()
+                        .to_string(),
+                );
+            }
+            None => {
+                let class = c.road.unwrap_or(RoadClass::E);
+                let gd = c.gd_n0.unwrap_or(class.gd_n0(Bound::Mean));
+                v.extend([
+                    String::new(),
+                    class.letter().to_string(),
+                    gd.to_string(),
+                    c.speed.unwrap_or(10.0).to_string(),
+                    seed.to_string(),
+                ]);
+                v.extend(
+                    self.params
+                        .iter()
+                        .map(|p| c.params.get(p).cloned().unwrap_or_default()),
+                );
+                v.push(self.step.to_string());
+                v.push(self.duration.to_string());
+                v.push(self.exposure.to_string());
+            }
+        }
+        v
+    }
+
+    /// Simulates run `i`: its metrics columns.
+    fn simulate(&self, i: usize, base: &Common) -> Result<Vec<String>, String> {
+        let (ci, seed) = self.runs[i];
+        let c = &self.conditions[ci];
+        let sets: Vec<String> = c.params.iter().map(|(k, v)| format!("{k}={v}")).collect();
+        let bar = Progress::new(0).quiet(true);
+        let m = match &c.cycle {
+            Some(name) => {
+                let mut cy = self.cycles[name].with_seed(seed);
+                for p in &mut cy.periods {
+                    p.drive.sets.extend(sets.iter().cloned());
+                }
+                let r = cycle::evaluate(&cy, base, &bar)?;
+                let t: f64 = cy.periods.iter().map(|p| p.duration_s).sum();
+                let energy: f64 = r
+                    .daily
+                    .periods
+                    .iter()
+                    .map(|p| p.aw * p.aw * p.exposure_s)
+                    .sum();
+                let max =
+                    |f: fn(&cycle::DriveResult) -> f64| r.drives.iter().map(f).fold(0.0, f64::max);
+                Metrics {
+                    aw: (energy / t).sqrt(),
+                    mtvv: max(|d| d.mtvv),
+                    vdv: r
+                        .drives
+                        .iter()
+                        .map(|d| d.vdv.powi(4))
+                        .sum::<f64>()
+                        .powf(0.25),
+                    crest_factor: max(|d| d.crest_factor),
+                    daily: r.daily,
+                    lift_off: r.drives.iter().map(|d| d.lift_off_events).sum(),
+                }
+            }
+            None => {
+                let spec = DriveSpec {
+                    class: c.road.unwrap_or(RoadClass::E),
+                    gd_n0: c.gd_n0,
+                    seed,
+                    road_file: None,
+                    speed: c.speed.unwrap_or(10.0),
+                    step: self.step,
+                    measure_s: self.duration,
+                    sets,
+                };
+                let d = cycle::run_drive(base, &spec, &bar)?;
+                let p = Period {
+                    name: "run".into(),
+                    aw: exposure::K_Z * d.aw,
+                    vdv: exposure::K_Z * d.vdv,
+                    measured_s: d.measured_s,
+                    exposure_s: self.exposure,
+                };
+                Metrics {
+                    aw: d.aw,
+                    mtvv: d.mtvv,
+                    vdv: d.vdv,
+                    crest_factor: d.crest_factor,
+                    daily: exposure::assess(&[p]),
+                    lift_off: d.lift_off_events,
+                }
+            }
+        };
+        Ok(vec![
+            m.aw.to_string(),
+            m.mtvv.to_string(),
+            m.vdv.to_string(),
+            m.crest_factor.to_string(),
+            m.daily.eu_a8.value.to_string(),
+            m.daily.nho09_aren.value.to_string(),
+            m.daily.nho09_vdvr.value.to_string(),
+            m.lift_off.to_string(),
+        ])
+    }
+}
+
+struct Metrics {
+    aw: f64,
+    mtvv: f64,
+    vdv: f64,
+    crest_factor: f64,
+    daily: exposure::DailyExposure,
+    lift_off: u64,
+}
+
+/// Two fields are the same input: the same text, or the same number.
+fn same(a: &str, b: &str) -> bool {
+    a == b || matches!((a.parse::<f64>(), b.parse::<f64>()), (Ok(x), Ok(y)) if x == y)
+}
+
+/// The complete rows of an earlier run of the same sweep in `path`, by run number; a torn last
+/// line (a killed sweep) is cut off the file.
+fn resume(path: &Path, plan: &Plan, header: &[String]) -> Result<BTreeMap<usize, String>, String> {
+    let mut rows = BTreeMap::new();
+    let Ok(text) = std::fs::read_to_string(path) else {
+        return Ok(rows);
+    };
+    let at = |m: String| format!("{}: {m}", path.display());
+    let complete = match text.rfind('\n') {
+        Some(i) => &text[..=i],
+        None => "",
+    };
+    if complete.len() < text.len() {
+        let f = std::fs::OpenOptions::new()
+            .write(true)
+            .open(path)
+            .map_err(|e| at(e.to_string()))?;
+        f.set_len(complete.len() as u64)
+            .map_err(|e| at(e.to_string()))?;
+    }
+    let mut lines = complete.lines();
+    match lines.next() {
+        None => return Ok(rows),
+        Some(h) if h == header.join(",") => {}
+        Some(_) => {
+            return Err(at(
+                "holds the results of another sweep (its columns differ): use another --out or remove it"
+                    .into(),
+            ))
+        }
+    }
+    let n_inputs = header.len() - 8;
+    for (k, line) in lines.enumerate() {
+        let fields: Vec<&str> = line.split(',').collect();
+        let bad = |m: &str| at(format!("line {}: {m}", k + 2));
+        if fields.len() != header.len() {
+            return Err(bad("wrong number of columns"));
+        }
+        let i: usize = fields[0].parse().map_err(|_| bad("run is not a number"))?;
+        if i >= plan.runs.len() {
+            return Err(bad("run number beyond this sweep's runs"));
+        }
+        let want = plan.inputs(i);
+        if !want
+            .iter()
+            .zip(&fields[..n_inputs])
+            .all(|(a, b)| same(a, b))
+        {
+            return Err(bad(
+                "its inputs differ from this sweep file's run of that number: use another --out",
+            ));
+        }
+        if rows.insert(i, line.to_string()).is_some() {
+            return Err(bad("run given twice"));
+        }
+    }
+    Ok(rows)
+}
+
+/// The `sweep --json` document.
+#[derive(Serialize)]
+struct Report {
+    file: String,
+    out: String,
+    runs: usize,
+    resumed: usize,
+    threads: usize,
+    files: Vec<String>,
+}
+
+/// Runs `sweep`.
+pub fn run(a: &Args) -> Result<(), String> {
+    let plan = Plan::load(&a.file)?;
+    // Check the base parameters once, before any thread starts.
+    super::params::Parameters::resolve(&a.common, "exposure", super::params::DRIVE, &[])?;
+    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    let path = a.out.join("results.csv");
+    let header = plan.header();
+    let mut done = resume(&path, &plan, &header)?;
+    let resumed = done.len();
+    let mut file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&path)
+        .map_err(|e| format!("{}: {e}", path.display()))?;
+    if std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0) == 0 {
+        writeln!(file, "{}", header.join(",")).map_err(|e| e.to_string())?;
+    }
+    let todo: Vec<usize> = (0..plan.runs.len())
+        .filter(|i| !done.contains_key(i))
+        .collect();
+    let threads = a
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1)
+        .min(todo.len().max(1));
+    let bar = Progress::new(plan.runs.len() as u64).quiet(a.common.quiet);
+    bar.message(format!("{} runs ", plan.runs.len()));
+    bar.set(resumed as u64);
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let (tx, rx) = std::sync::mpsc::channel::<Result<(usize, String), String>>();
+    let mut first_error = None;
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            let tx = tx.clone();
+            let (plan, todo, next, stop, common) = (&plan, &todo, &next, &stop, &a.common);
+            s.spawn(move || loop {
+                use std::sync::atomic::Ordering::SeqCst;
+                if stop.load(SeqCst) {
+                    break;
+                }
+                let k = next.fetch_add(1, SeqCst);
+                let Some(&i) = todo.get(k) else { break };
+                let row = plan.simulate(i, common).map(|m| {
+                    let mut v = plan.inputs(i);
+                    v.extend(m);
+                    (i, v.join(","))
+                });
+                let failed = row.is_err();
+                if tx.send(row.map_err(|e| format!("run {i}: {e}"))).is_err() || failed {
+                    stop.store(true, SeqCst);
+                    break;
+                }
+            });
+        }
+        drop(tx);
+        for r in rx {
+            match r {
+                Ok((i, line)) => {
+                    // One write per complete line, flushed: a kill leaves whole rows and at most
+                    // one torn line, which the next run drops.
+                    let ok = file
+                        .write_all(format!("{line}\n").as_bytes())
+                        .and_then(|()| file.flush());
+                    if let Err(e) = ok {
+                        first_error.get_or_insert(format!("{}: {e}", path.display()));
+                        stop.store(true, std::sync::atomic::Ordering::SeqCst);
+                    }
+                    done.insert(i, line);
+                    bar.inc_set();
+                }
+                Err(e) => {
+                    first_error.get_or_insert(e);
+                    stop.store(true, std::sync::atomic::Ordering::SeqCst);
+                }
+            }
+        }
+    });
+    bar.finish();
+    if let Some(e) = first_error {
+        return Err(e);
+    }
+    // The table in run order, whatever order the threads finished in.
+    let mut text = header.join(",") + "\n";
+    for line in done.values() {
+        text.push_str(line);
+        text.push('\n');
+    }
+    let tmp = a.out.join("results.csv.tmp");
+    std::fs::write(&tmp, &text).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut files = vec![path.display().to_string()];
+    files.extend(summaries(&plan, &header, &done, &a.out)?);
+    let report = Report {
+        file: a.file.display().to_string(),
+        out: a.out.display().to_string(),
+        runs: plan.runs.len(),
+        resumed,
+        threads,
+        files,
+    };
+    a.common.emit(&report, || {
+        println!(
+            "sweep {}: {} runs ({} from an earlier run of it), {} threads",
+            report.file, report.runs, report.resumed, report.threads
+        );
+        for f in &report.files {
+            println!("wrote {f}");
+        }
+    })
+}
+
+/// Mean, sample standard deviation, min, max.
+fn stats(x: &[f64]) -> (f64, f64, f64, f64) {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = if x.len() > 1 {
+        x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    let min = x.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (mean, var.sqrt(), min, max)
+}
+
+/// The nearest-rank 95th percentile: the smallest value at or above 95 % of the sample.
+fn p95(x: &[f64]) -> f64 {
+    let mut s = x.to_vec();
+    s.sort_by(f64::total_cmp);
+    let rank = (0.95 * s.len() as f64).ceil() as usize;
+    s[rank.clamp(1, s.len()) - 1]
+}
+
+fn fraction(x: &[f64], level: f64) -> f64 {
+    x.iter().filter(|&&v| v > level).count() as f64 / x.len() as f64
+}
+
+/// summary.csv (per condition over seeds), design.csv and the figures; returns the files written.
+fn summaries(
+    plan: &Plan,
+    header: &[String],
+    rows: &BTreeMap<usize, String>,
+    out: &Path,
+) -> Result<Vec<String>, String> {
+    let col = |name: &str| header.iter().position(|h| h == name).expect("column");
+    let (aren_c, vdvr_c, aw_c) = (col("aren_m_s2"), col("vdvr_m_s1_75"), col("aw_m_s2"));
+    let table: Vec<Vec<String>> = rows
+        .values()
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    let num = |r: &Vec<String>, c: usize| r[c].parse::<f64>().unwrap_or(f64::NAN);
+    // Conditions: every input column but run and seed, in run order.
+    let seed_c = col("seed");
+    let n_inputs = header.len() - 8;
+    let key_cols: Vec<usize> = (1..n_inputs).filter(|&c| c != seed_c).collect();
+    let mut groups: Vec<(Vec<String>, Vec<usize>)> = Vec::new();
+    for (ri, r) in table.iter().enumerate() {
+        let key: Vec<String> = key_cols.iter().map(|&c| r[c].clone()).collect();
+        match groups.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, v)) => v.push(ri),
+            None => groups.push((key, vec![ri])),
+        }
+    }
+    let aren_l = exposure::NHO09_AREN;
+    let vdvr_l = exposure::NHO09_VDVR;
+    let mut s = key_cols
+        .iter()
+        .map(|&c| header[c].clone())
+        .collect::<Vec<_>>()
+        .join(",");
+    s.push_str(",seeds,aw_mean_m_s2,aren_mean_m_s2,aren_std_m_s2,aren_min_m_s2,aren_max_m_s2,aren_above_action,aren_above_limit,vdvr_mean_m_s1_75,vdvr_above_action,vdvr_above_limit\n");
+    for (key, members) in &groups {
+        let aren: Vec<f64> = members.iter().map(|&r| num(&table[r], aren_c)).collect();
+        let vdvr: Vec<f64> = members.iter().map(|&r| num(&table[r], vdvr_c)).collect();
+        let aw: Vec<f64> = members.iter().map(|&r| num(&table[r], aw_c)).collect();
+        let (m, sd, lo, hi) = stats(&aren);
+        s.push_str(&format!(
+            "{},{},{},{m},{sd},{lo},{hi},{},{},{},{},{}\n",
+            key.join(","),
+            members.len(),
+            stats(&aw).0,
+            fraction(&aren, aren_l.action),
+            fraction(&aren, aren_l.limit),
+            stats(&vdvr).0,
+            fraction(&vdvr, vdvr_l.action),
+            fraction(&vdvr, vdvr_l.limit),
+        ));
+    }
+    let mut files = Vec::new();
+    let summary = out.join("summary.csv");
+    std::fs::write(&summary, s).map_err(|e| format!("{}: {e}", summary.display()))?;
+    files.push(summary.display().to_string());
+
+    // aren against speed per road, with the seeds' band (mean ± one standard deviation).
+    let (road_c, gd_c, speed_c) = (col("road"), col("gd_n0_m3"), col("speed_m_s"));
+    let plain: Vec<&Vec<String>> = table
+        .iter()
+        .filter(|r| r[col("cycle")].is_empty())
+        .collect();
+    let mut speeds: Vec<f64> = plain.iter().map(|r| num(r, speed_c)).collect();
+    speeds.sort_by(f64::total_cmp);
+    speeds.dedup();
+    if speeds.len() >= 2 {
+        let mut roads: Vec<(String, String)> = Vec::new();
+        for r in &plain {
+            let k = (r[road_c].clone(), r[gd_c].clone());
+            if !roads.contains(&k) {
+                roads.push(k);
+            }
+        }
+        let mut series = Vec::new();
+        for (road, gd) in &roads {
+            let mut mean = Vec::new();
+            let mut lo = Vec::new();
+            let mut hi = Vec::new();
+            for &v in &speeds {
+                let x: Vec<f64> = plain
+                    .iter()
+                    .filter(|r| r[road_c] == *road && r[gd_c] == *gd && num(r, speed_c) == v)
+                    .map(|r| num(r, aren_c))
+                    .collect();
+                if x.is_empty() {
+                    continue;
+                }
+                let (m, sd, _, _) = stats(&x);
+                mean.push((v, m));
+                lo.push((v, m - sd));
+                hi.push((v, m + sd));
+            }
+            let name = format!("{road} ({:.2e} m3)", gd.parse::<f64>().unwrap_or(f64::NAN));
+            series.push(Series::solid(format!("{name} mean"), mean));
+            series.push(Series::dashed(format!("{name} +-1 std"), lo));
+            series.push(Series::dashed("", hi));
+        }
+        let limit: Vec<(f64, f64)> = vec![
+            (speeds[0], aren_l.limit),
+            (speeds[speeds.len() - 1], aren_l.limit),
+        ];
+        series.push(Series::dashed("NHO-09 limit 1.1 m/s2", limit));
+        let panel = Panel {
+            title: "NHO-09 aren against speed (over seeds and the other axes)".into(),
+            x_label: "speed (m/s)".into(),
+            y_label: "aren (m/s2)".into(),
+            log_x: false,
+            series,
+        };
+        let svg = out.join("aren_vs_speed.svg");
+        super::plot::write_svg(&svg, &[panel], (900, 520))?;
+        files.push(svg.display().to_string());
+        files.push(svg.with_extension("png").display().to_string());
+    }
+
+    // The seat design map: over seat.k x seat.c, the 95th percentile of aren over everything
+    // else (occupants' masses, roads' seeds), with the 1.1 m/s2 limit.
+    if let (Some(kc), Some(cc)) = (
+        header.iter().position(|h| h == "seat.k"),
+        header.iter().position(|h| h == "seat.c"),
+    ) {
+        let mut ks: Vec<f64> = table.iter().map(|r| num(r, kc)).collect();
+        let mut cs: Vec<f64> = table.iter().map(|r| num(r, cc)).collect();
+        for v in [&mut ks, &mut cs] {
+            v.sort_by(f64::total_cmp);
+            v.dedup();
+        }
+        let mut d =
+            String::from("seat.k,seat.c,runs,aren_mean_m_s2,aren_p95_m_s2,aren_above_limit\n");
+        let mut grid = vec![vec![f64::NAN; cs.len()]; ks.len()];
+        for (i, &k) in ks.iter().enumerate() {
+            for (j, &c) in cs.iter().enumerate() {
+                let x: Vec<f64> = table
+                    .iter()
+                    .filter(|r| num(r, kc) == k && num(r, cc) == c)
+                    .map(|r| num(r, aren_c))
+                    .collect();
+                if x.is_empty() {
+                    continue;
+                }
+                grid[i][j] = p95(&x);
+                d.push_str(&format!(
+                    "{k},{c},{},{},{},{}\n",
+                    x.len(),
+                    stats(&x).0,
+                    grid[i][j],
+                    fraction(&x, aren_l.limit)
+                ));
+            }
+        }
+        let design = out.join("design.csv");
+        std::fs::write(&design, d).map_err(|e| format!("{}: {e}", design.display()))?;
+        files.push(design.display().to_string());
+        if ks.len() >= 2 && cs.len() >= 2 && !ks.iter().any(|k| k.is_nan()) {
+            let finite: Vec<f64> = grid
+                .iter()
+                .flatten()
+                .copied()
+                .filter(|v| v.is_finite())
+                .collect();
+            let (_, _, lo, hi) = stats(&finite);
+            let mut series = Vec::new();
+            for l in levels(lo, hi) {
+                series.push(Series::dashed(
+                    format!("p95 aren = {l} m/s2"),
+                    contour(&ks, &cs, &grid, l),
+                ));
+            }
+            series.push(Series::solid(
+                format!("p95 aren = {} m/s2 (NHO-09 limit)", aren_l.limit),
+                contour(&ks, &cs, &grid, aren_l.limit),
+            ));
+            // The grid's corners, so the axes span the whole design space.
+            series.push(Series::dashed(
+                "",
+                vec![
+                    (ks[0], cs[0]),
+                    (f64::NAN, f64::NAN),
+                    (ks[ks.len() - 1], cs[cs.len() - 1]),
+                ],
+            ));
+            let panel = Panel {
+                title: "Seat design map: 95th percentile of aren over the other axes and seeds"
+                    .into(),
+                x_label: "seat.k (N/m)".into(),
+                y_label: "seat.c (N.s/m)".into(),
+                log_x: false,
+                series,
+            };
+            let svg = out.join("seat_design_map.svg");
+            super::plot::write_svg(&svg, &[panel], (900, 600))?;
+            files.push(svg.display().to_string());
+            files.push(svg.with_extension("png").display().to_string());
+        }
+    }
+    let _ = plan;
+    Ok(files)
+}
+
+/// Up to six round contour levels inside (lo, hi).
+fn levels(lo: f64, hi: f64) -> Vec<f64> {
+    if !(hi > lo) {
+        return Vec::new();
+    }
+    let raw = (hi - lo) / 6.0;
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag);
+    let mut out = Vec::new();
+    let mut l = (lo / step).ceil() * step;
+    while l < hi {
+        // Rounded to the step's decimals, so labels read 0.9, not 0.8999999.
+        let r = (l / step).round() * step;
+        out.push((r * 1e9).round() / 1e9);
+        l += step;
+    }
+    out
+}
+
+/// The level-`l` contour of `v` over the grid `xs` x `ys` (marching squares, linear along the
+/// cell edges); segments separated by NaN points (a break in the drawn line).
+fn contour(xs: &[f64], ys: &[f64], v: &[Vec<f64>], l: f64) -> Vec<(f64, f64)> {
+    let mut pts = Vec::new();
+    let cut = |(x0, y0, a): (f64, f64, f64), (x1, y1, b): (f64, f64, f64)| {
+        let t = (l - a) / (b - a);
+        (x0 + t * (x1 - x0), y0 + t * (y1 - y0))
+    };
+    for i in 0..xs.len().saturating_sub(1) {
+        for j in 0..ys.len().saturating_sub(1) {
+            let c = [
+                (xs[i], ys[j], v[i][j]),
+                (xs[i + 1], ys[j], v[i + 1][j]),
+                (xs[i + 1], ys[j + 1], v[i + 1][j + 1]),
+                (xs[i], ys[j + 1], v[i][j + 1]),
+            ];
+            if c.iter().any(|p| !p.2.is_finite()) {
+                continue;
+            }
+            // Crossings on the four edges, in order round the cell.
+            let mut cross = Vec::new();
+            for e in 0..4 {
+                let (p, q) = (c[e], c[(e + 1) % 4]);
+                if (p.2 >= l) != (q.2 >= l) {
+                    cross.push(cut(p, q));
+                }
+            }
+            for pair in cross.chunks(2) {
+                if let [a, b] = pair {
+                    pts.extend([*a, *b, (f64::NAN, f64::NAN)]);
+                }
+            }
+        }
+    }
+    pts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_contour_crosses_where_the_linear_field_has_the_level() {
+        // v = x + y on [0, 2]²: the level 1.5 is the line x + y = 1.5.
+        let xs = [0.0, 1.0, 2.0];
+        let ys = [0.0, 1.0, 2.0];
+        let v: Vec<Vec<f64>> = xs
+            .iter()
+            .map(|x| ys.iter().map(|y| x + y).collect())
+            .collect();
+        let pts = contour(&xs, &ys, &v, 1.5);
+        let finite: Vec<_> = pts.iter().filter(|p| p.0.is_finite()).collect();
+        assert!(!finite.is_empty());
+        for (x, y) in finite {
+            assert!((x + y - 1.5).abs() < 1e-12, "{x} {y}");
+        }
+    }
+
+    #[test]
+    fn the_95th_percentile_is_the_nearest_rank() {
+        let x: Vec<f64> = (1..=20).map(f64::from).collect();
+        assert_eq!(p95(&x), 19.0);
+        assert_eq!(p95(&[3.0]), 3.0);
+        assert_eq!(levels(0.8, 1.4), vec![0.9, 1.0, 1.1, 1.2, 1.3]);
+    }
+}
