@@ -122,6 +122,44 @@ pub struct DriveResult {
 
 /// Runs one drive; `base` holds the command's `--params` and `--set`.
 pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<DriveResult, String> {
+    let cfg = drive_config(base, spec)?;
+    let gd_n0 = match &cfg.road {
+        RoadSource::Builtin(s) => Some(s.gd_n0),
+        _ => None,
+    };
+    let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
+    sim.set_speed(spec.speed).map_err(|e| e.to_string())?;
+    static WARNED: std::sync::Once = std::sync::Once::new();
+    if let Some(w) = sim.step_warning() {
+        WARNED.call_once(|| eprintln!("warning: {w}"));
+    }
+    super::progress::advance(&mut sim, spec.measure_s, None, bar)?;
+    let lift_off_events = sim.lift_off().events;
+    let m = sim
+        .comfort()
+        .ok_or("the built-in seat has a comfort meter")?
+        .meter();
+    Ok(DriveResult {
+        aw: m.aw(),
+        mtvv: m.mtvv(),
+        vdv: m.vdv(),
+        crest_factor: m.crest_factor(),
+        measured_s: m.duration(),
+        lift_off_events,
+        gd_n0,
+    })
+}
+
+/// The simulator configuration of a drive, every parameter checked (the FMU's checks and
+/// messages), without simulating: the step, speed and measured road too.
+pub fn drive_config(base: &Common, spec: &DriveSpec) -> Result<SimConfig, String> {
+    if !(spec.speed.is_finite() && spec.speed.abs() <= 277.0) {
+        return Err(format!(
+            "speed = {}: must be finite with |speed| <= 277 m/s",
+            spec.speed
+        ));
+    }
+    super::common::check_duration(spec.measure_s)?;
     let mut common = base.clone();
     common.set.extend(spec.sets.iter().cloned());
     if let Some(gd) = spec.gd_n0 {
@@ -150,35 +188,10 @@ pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<Driv
         }
         None => base_cfg.road.clone(),
     };
-    let gd_n0 = match &road {
-        RoadSource::Builtin(s) => Some(s.gd_n0),
-        _ => None,
-    };
-    let cfg = SimConfig {
+    Ok(SimConfig {
         solver: SolverKind::StateSpace,
         road,
         ..base_cfg
-    };
-    let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
-    sim.set_speed(spec.speed).map_err(|e| e.to_string())?;
-    static WARNED: std::sync::Once = std::sync::Once::new();
-    if let Some(w) = sim.step_warning() {
-        WARNED.call_once(|| eprintln!("warning: {w}"));
-    }
-    super::progress::advance(&mut sim, spec.measure_s, None, bar)?;
-    let lift_off_events = sim.lift_off().events;
-    let m = sim
-        .comfort()
-        .ok_or("the built-in seat has a comfort meter")?
-        .meter();
-    Ok(DriveResult {
-        aw: m.aw(),
-        mtvv: m.mtvv(),
-        vdv: m.vdv(),
-        crest_factor: m.crest_factor(),
-        measured_s: m.duration(),
-        lift_off_events,
-        gd_n0,
     })
 }
 

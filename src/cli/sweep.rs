@@ -339,18 +339,58 @@ impl Plan {
         v
     }
 
-    /// Simulates run `i`: its metrics columns.
-    fn simulate(&self, i: usize, base: &Common) -> Result<Vec<String>, String> {
+    /// The drives of run `i`: a cycle (with the run's seed and parameters) or one drive.
+    fn drives(&self, i: usize) -> Result<Cycle, DriveSpec> {
         let (ci, seed) = self.runs[i];
         let c = &self.conditions[ci];
         let sets: Vec<String> = c.params.iter().map(|(k, v)| format!("{k}={v}")).collect();
-        let bar = Progress::new(0).quiet(true);
-        let m = match &c.cycle {
+        match &c.cycle {
             Some(name) => {
                 let mut cy = self.cycles[name].with_seed(seed);
                 for p in &mut cy.periods {
                     p.drive.sets.extend(sets.iter().cloned());
                 }
+                Ok(cy)
+            }
+            None => Err(DriveSpec {
+                class: c.road.unwrap_or(RoadClass::E),
+                gd_n0: c.gd_n0,
+                seed,
+                road_file: None,
+                speed: c.speed.unwrap_or(10.0),
+                step: self.step,
+                measure_s: self.duration,
+                sets,
+            }),
+        }
+    }
+
+    /// Checks every run's inputs (parameters, speeds, roads) before anything is simulated or
+    /// written; the first bad one is the error, naming the run.
+    fn check(&self, base: &Common) -> Result<(), String> {
+        let mut seen = Vec::new();
+        for i in 0..self.runs.len() {
+            let ci = self.runs[i].0;
+            if seen.contains(&ci) {
+                continue;
+            }
+            seen.push(ci);
+            let specs = match self.drives(i) {
+                Ok(cy) => cy.periods.into_iter().map(|p| p.drive).collect(),
+                Err(spec) => vec![spec],
+            };
+            for s in &specs {
+                cycle::drive_config(base, s).map_err(|e| format!("run {i}: {e}"))?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Simulates run `i`: its metrics columns.
+    fn simulate(&self, i: usize, base: &Common) -> Result<Vec<String>, String> {
+        let bar = Progress::new(0).quiet(true);
+        let m = match self.drives(i) {
+            Ok(cy) => {
                 let r = cycle::evaluate(&cy, base, &bar)?;
                 let t: f64 = cy.periods.iter().map(|p| p.duration_s).sum();
                 let energy: f64 = r
@@ -375,17 +415,7 @@ impl Plan {
                     lift_off: r.drives.iter().map(|d| d.lift_off_events).sum(),
                 }
             }
-            None => {
-                let spec = DriveSpec {
-                    class: c.road.unwrap_or(RoadClass::E),
-                    gd_n0: c.gd_n0,
-                    seed,
-                    road_file: None,
-                    speed: c.speed.unwrap_or(10.0),
-                    step: self.step,
-                    measure_s: self.duration,
-                    sets,
-                };
+            Err(spec) => {
                 let d = cycle::run_drive(base, &spec, &bar)?;
                 let p = Period {
                     name: "run".into(),
@@ -506,6 +536,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let plan = Plan::load(&a.file)?;
     // Check the base parameters once, before any thread starts.
     super::params::Parameters::resolve(&a.common, "exposure", super::params::DRIVE, &[])?;
+    plan.check(&a.common)?;
     std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
     let path = a.out.join("results.csv");
     let header = plan.header();
