@@ -1,0 +1,108 @@
+"""One run on a worker: FullCar.fmu through fmpy, one FMU instance per drive (a duty cycle's
+period is one drive), a communication step of 1 s, the metrics read from the comfort outputs at
+the end. The FMU arrives as bytes (no shared file system): it is unpacked once per worker
+process into a temporary directory, keyed by its SHA-256."""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import tempfile
+
+from . import plan
+
+_UNPACKED: dict[str, tuple] = {}
+
+
+def _unpack(fmu_bytes: bytes):
+    from fmpy import extract, read_model_description
+
+    key = hashlib.sha256(fmu_bytes).hexdigest()
+    if key not in _UNPACKED:
+        tmp = tempfile.mkdtemp(prefix=f"fullcar-{key[:12]}-")
+        path = os.path.join(tmp, "FullCar.fmu")
+        with open(path, "wb") as f:
+            f.write(fmu_bytes)
+        unzip = extract(path, unzipdir=os.path.join(tmp, "unzip"))
+        md = read_model_description(path)
+        _UNPACKED[key] = (unzip, md, {v.name: v for v in md.modelVariables})
+    return _UNPACKED[key]
+
+
+def _value(var, text: str):
+    if var.type == "Real":
+        return float(text)
+    if var.type == "Integer":
+        return int(text)
+    if var.type == "Boolean":
+        if text not in ("true", "false"):
+            raise ValueError(f"{var.name}: '{text}' is not true or false")
+        return text == "true"
+    return text
+
+
+def meter_substeps(h: float) -> int:
+    """Meter samples per internal step (crate::sim::meter::meter_substeps)."""
+    k = math.ceil(h / 1e-3 * (1.0 - 1e-9))
+    return k if k > 1 else 1
+
+
+def run_drive(fmu_bytes: bytes, drive: dict) -> dict:
+    """Simulates one drive in a fresh FMU instance; aw, MTVV, VDV, crest factor, lift-off count
+    from the FMU's outputs and the measured time (samples times the meter's period, as the
+    library's meter counts it)."""
+    from fmpy.fmi2 import FMU2Slave
+
+    unzip, md, vars_ = _unpack(fmu_bytes)
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="run")
+    fmu.instantiate()
+    try:
+        fmu.setupExperiment(startTime=0.0)
+        fmu.enterInitializationMode()
+        starts = {"solver": 3, "solver.step": drive["step"], "road.source": 1,
+                  "road.class": plan.CLASSES.index(drive["road"]) + 1,
+                  "road.Gd_n0": drive["gd_n0"] if drive["gd_n0"] is not None else 0.0,
+                  "road.seed": drive["seed"], "speed": drive["speed"]}
+        for name, text in drive["sets"].items():
+            if name not in vars_:
+                raise ValueError(f"unknown parameter '{name}'")
+            starts[name] = _value(vars_[name], text)
+        for name, value in starts.items():
+            v = vars_[name]
+            if v.type == "Real":
+                fmu.setReal([v.valueReference], [float(value)])
+            elif v.type in ("Integer", "Enumeration"):
+                fmu.setInteger([v.valueReference], [int(value)])
+            elif v.type == "Boolean":
+                fmu.setBoolean([v.valueReference], [bool(value)])
+        fmu.exitInitializationMode()
+        # 1 s communication steps ending on whole seconds, then the rest: the slices of the
+        # command line's progress loop, so both take the same internal steps.
+        d = drive["measure_s"]
+        whole = math.floor(d)
+        for s in range(whole):
+            fmu.doStep(currentCommunicationPoint=float(s), communicationStepSize=1.0)
+        if d > whole:
+            fmu.doStep(currentCommunicationPoint=float(whole),
+                       communicationStepSize=d - float(whole))
+        real = [vars_[n].valueReference for n in
+                ("comfort.aw", "comfort.mtvv", "comfort.vdv", "comfort.crest_factor")]
+        aw, mtvv, vdv, crest = fmu.getReal(real)
+        (lift,) = fmu.getInteger([vars_["tire.lift_off_count"].valueReference])
+        fmu.terminate()
+    finally:
+        fmu.freeInstance()
+    h = drive["step"]
+    k = meter_substeps(h)
+    steps = round(d / h)
+    measured = (steps * k) * (1.0 / (1.0 / (h / k)))
+    return {"aw": aw, "mtvv": mtvv, "vdv": vdv, "crest_factor": crest,
+            "lift_off_count": int(lift), "measured_s": measured}
+
+
+def run_task(fmu_bytes: bytes, task: dict) -> tuple[int, list[str]]:
+    """A whole run: its drives in order, combined into the metric columns."""
+    drives = [run_drive(fmu_bytes, p["drive"]) for p in task["periods"]]
+    return task["run"], plan.combine(task, drives)
