@@ -9,7 +9,7 @@ step() { printf '\n==> %s\n' "$*"; }
 step "Python environment (fmpy, libcosimpy, ecospy, scipy)"
 bash scripts/setup_python.sh
 # Every host must be importable here: the host suites would otherwise skip rather than fail.
-.venv/bin/python -c "import fmpy, libcosimpy, ecospy"
+.venv/bin/python -c "import fmpy, libcosimpy, ecospy, dask.distributed"
 
 step "Format and lints"
 cargo fmt --all -- --check

@@ -1,0 +1,184 @@
+"""The Dask runner (python/, fullcar-dask) on a real cluster: a `dask scheduler` and two
+`dask worker` processes on 127.0.0.1 started here, the same sweep file as `fullcar sweep`, and
+the same table. One worker is killed during the sweep; its task is retried on the other and the
+table is still complete, with no row lost or repeated."""
+
+import os
+import pathlib
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = ROOT / "target" / "release" / "fullcar"
+FMU = ROOT / "target" / "fmu" / "FullCar.fmu"
+sys.path.insert(0, str(ROOT / "python"))
+
+from fullcar_dask import run_sweep  # noqa: E402
+
+# 36 runs of 60 s: road class x speed x seat stiffness x three seeds.
+SWEEP = """
+duration = 60
+seeds = 3
+[axes]
+road = ["C", "E"]
+speed = [6, 12]
+"seat.k" = [60000, 80000, 98935]
+"""
+
+
+def env():
+    e = dict(os.environ)
+    e["PYTHONPATH"] = os.pathsep.join(p for p in [str(ROOT / "python"),
+                                                   e.get("PYTHONPATH", "")] if p)
+    return e
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def table(path):
+    lines = path.read_text().splitlines()
+    return lines[0].split(","), [line.split(",") for line in lines[1:]]
+
+
+def assert_same_table(a, b):
+    """Equal to 1e-12 relative, number by number; text columns equal."""
+    (ha, ra), (hb, rb) = table(a), table(b)
+    assert ha == hb
+    assert len(ra) == len(rb)
+    for x, y in zip(ra, rb):
+        for name, u, v in zip(ha, x, y):
+            try:
+                fu, fv = float(u), float(v)
+            except ValueError:
+                assert u == v, (name, x[0])
+                continue
+            assert fu == pytest.approx(fv, rel=1e-12, abs=0.0), (name, x[0], u, v)
+
+
+def rust_sweep(file, out):
+    r = subprocess.run([str(BIN), "sweep", str(file), "--out", str(out), "-q"],
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    return out / "results.csv"
+
+
+@pytest.fixture
+def cluster():
+    port = free_port()
+    addr = f"tcp://127.0.0.1:{port}"
+    procs = [subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler",
+                               "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"],
+                              env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    workers = []
+    for name in ("w1", "w2"):
+        w = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", addr,
+                              "--nthreads", "1", "--no-nanny", "--host", "127.0.0.1",
+                              "--no-dashboard", "--name", name],
+                             env=env(), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        workers.append(w)
+    procs += workers
+    from dask.distributed import Client
+    try:
+        with Client(addr, timeout=60) as c:
+            c.wait_for_workers(2, timeout=60)
+        yield addr, workers
+    finally:
+        for p in procs:
+            if p.poll() is None:
+                p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+
+
+def test_a_cluster_gives_the_cli_table_and_survives_a_killed_worker(cluster, tmp_path):
+    addr, workers = cluster
+    assert BIN.exists() and FMU.exists(), "build first: cargo build --release && fullcar fmu"
+    file = tmp_path / "sweep.toml"
+    file.write_text(SWEEP)
+    cli = rust_sweep(file, tmp_path / "cli")
+    out = tmp_path / "dask"
+    results = out / "results.csv"
+    errors = []
+
+    def run():
+        try:
+            run_sweep(file, out, FMU, scheduler=addr)
+        except Exception as e:  # reported by the test below
+            errors.append(e)
+
+    t = threading.Thread(target=run)
+    t.start()
+    start = time.monotonic()
+    rows_at_kill = None
+    while t.is_alive() and time.monotonic() - start < 300:
+        rows = len(results.read_text().splitlines()) - 1 if results.exists() else 0
+        if rows >= 3:
+            workers[0].send_signal(signal.SIGKILL)
+            rows_at_kill = rows
+            break
+        time.sleep(0.01)
+    t.join(timeout=600)
+    assert not errors, errors
+    assert rows_at_kill is not None and rows_at_kill < 36, rows_at_kill
+    assert workers[0].wait(timeout=10) == -signal.SIGKILL
+    _, rows = table(results)
+    assert [int(r[0]) for r in rows] == list(range(36))
+    assert_same_table(results, cli)
+    # Same numbers computed the same way: the tables are the same text.
+    assert results.read_text() == cli.read_text()
+
+
+def test_the_local_cluster_runs_cycles_and_gd_runs_like_the_cli(tmp_path):
+    """No scheduler given: a LocalCluster. A list of runs with a duty cycle (periods' seeds by the
+    documented rule) and a Gd(n0) road with a parameter."""
+    cycle = ROOT / "examples" / "cycles" / "tractor_day.toml"
+    file = tmp_path / "list.toml"
+    file.write_text(f"""
+mode = "list"
+measure = 4
+duration = 5
+seeds = [1, 2]
+[[run]]
+cycle = "{cycle}"
+"seat.c" = 900
+[[run]]
+gd_n0 = 2.5e-4
+speed = 9
+"seat.m" = 70.5
+""")
+    cli = rust_sweep(file, tmp_path / "cli")
+    r = subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out",
+                        str(tmp_path / "dask"), "--fmu", str(FMU), "--workers", "1", "-q"],
+                       env=env(), capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert_same_table(tmp_path / "dask" / "results.csv", cli)
+    _, rows = table(cli)
+    assert len(rows) == 4 and rows[0][1] == str(cycle) and rows[2][3] == "0.00025"
+
+
+def test_the_python_side_refuses_what_the_cli_refuses(tmp_path):
+    from fullcar_dask.plan import Plan, SweepError
+
+    for text in ['[axes]\nspeed = []\n', 'mode = "grid"\n', 'seeds = 0\n',
+                 '[axes]\nroad = ["E"]\ngd_n0 = [1e-4]\n', 'durat1on = 3\n']:
+        f = tmp_path / "bad.toml"
+        f.write_text(text)
+        with pytest.raises(SweepError):
+            Plan(f)
+        r = subprocess.run([str(BIN), "sweep", str(f), "--out", str(tmp_path / "o")],
+                           capture_output=True, text=True)
+        assert r.returncode != 0, text
