@@ -26,6 +26,7 @@ UNIT_SUFFIX = re.compile(r"(^|_)(m|s|m_s|m_s2|m3|hz|db|deg|m_s1_75|n)$")
 DIMENSIONLESS = {
     "seed", "steps", "events", "mode", "largest_relative_deviation", "damping_ratio", "crest_factor",
     "seat_z", "body_z", "seat_a", "body_a", "printed", "likely", "a", "b", "x0",
+    "lift_off_events", "energy_share", "dose_share", "runs", "resumed", "threads",
 }
 
 
@@ -88,10 +89,15 @@ def cases(out):
         "exposure": ["exposure", "--json", "--duration", "10", "--seeds", "2"],
         "params": ["params", "--json"],
         "export-system": ["export-system", "--json", "--duration", "1", "--out", str(out / "ex")],
+        "exposure-cycle": ["exposure", "--json", "--cycle",
+                           str(ROOT / "examples" / "cycles" / "tractor_day.toml")],
+        "sweep": ["sweep", str(ROOT / "examples" / "sweeps" / "speed_roads.toml"), "--json",
+                  "--out", str(out / "sweep")],
     }
 
 
-@pytest.mark.parametrize("name", ["modes", "frf", "simulate", "exposure", "params", "export-system"])
+@pytest.mark.parametrize("name", ["modes", "frf", "simulate", "exposure", "params", "export-system",
+                                  "exposure-cycle", "sweep"])
 def test_each_command_json_matches_its_schema_and_the_key_rule(name, out):
     doc = json.loads(fullcar(*cases(out)[name]))
     validate(doc, name)
