@@ -625,7 +625,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     std::fs::write(&tmp, &text).map_err(|e| format!("{}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut files = vec![path.display().to_string()];
-    files.extend(summaries(&plan, &header, &done, &a.out)?);
+    files.extend(summaries(&header, &done, &a.out)?);
     let report = Report {
         file: a.file.display().to_string(),
         out: a.out.display().to_string(),
@@ -673,7 +673,6 @@ fn fraction(x: &[f64], level: f64) -> f64 {
 
 /// summary.csv (per condition over seeds), design.csv and the figures; returns the files written.
 fn summaries(
-    plan: &Plan,
     header: &[String],
     rows: &BTreeMap<usize, String>,
     out: &Path,
@@ -866,13 +865,12 @@ fn summaries(
             files.push(svg.with_extension("png").display().to_string());
         }
     }
-    let _ = plan;
     Ok(files)
 }
 
 /// Up to six round contour levels inside (lo, hi).
 fn levels(lo: f64, hi: f64) -> Vec<f64> {
-    if !(hi > lo) {
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
         return Vec::new();
     }
     let raw = (hi - lo) / 6.0;
