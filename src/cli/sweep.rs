@@ -880,13 +880,12 @@ fn levels(lo: f64, hi: f64) -> Vec<f64> {
         .map(|m| m * mag)
         .find(|s| *s >= raw)
         .unwrap_or(10.0 * mag);
+    // Multiples k step strictly inside (lo, hi), rounded so labels read 0.9, not 0.8999999.
     let mut out = Vec::new();
-    let mut l = (lo / step).ceil() * step;
-    while l < hi {
-        // Rounded to the step's decimals, so labels read 0.9, not 0.8999999.
-        let r = (l / step).round() * step;
-        out.push((r * 1e9).round() / 1e9);
-        l += step;
+    let mut k = (lo / step).floor() + 1.0;
+    while k * step < hi {
+        out.push((k * step * 1e9).round() / 1e9);
+        k += 1.0;
     }
     out
 }
