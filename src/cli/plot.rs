@@ -470,6 +470,23 @@ mod tests {
     }
 
     #[test]
+    fn a_nameless_series_is_drawn_without_a_legend_entry() {
+        let line = vec![(0.0, 0.0), (1.0, 1.0)];
+        let panel = |second: &str| Panel {
+            series: vec![
+                Series::solid("band", line.clone()),
+                Series::dashed(second, line.clone()),
+            ],
+            ..Panel::default()
+        };
+        let named = render_svg(&[panel("edge")], (400, 300)).unwrap();
+        let nameless = render_svg(&[panel("")], (400, 300)).unwrap();
+        let texts = |svg: &str| svg.matches("<text").count();
+        assert_eq!(texts(&named), texts(&nameless) + 1);
+        assert!(!nameless.contains("></text>"));
+    }
+
+    #[test]
     fn an_empty_panel_is_not_an_error() {
         assert!(render_svg(&[Panel::default()], (200, 100)).is_ok());
     }
