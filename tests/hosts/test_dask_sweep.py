@@ -161,11 +161,17 @@ speed = 9
 "seat.m" = 70.5
 """)
     cli = rust_sweep(file, tmp_path / "cli")
+    # An earlier, killed run left two rows and a torn third: it resumes from the two.
+    lines = cli.read_text().splitlines(keepends=True)
+    (tmp_path / "dask").mkdir()
+    (tmp_path / "dask" / "results.csv").write_text("".join(lines[:3]) + lines[3][:20])
     r = subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out",
-                        str(tmp_path / "dask"), "--fmu", str(FMU), "--workers", "1", "-q"],
+                        str(tmp_path / "dask"), "--fmu", str(FMU), "--workers", "1"],
                        env=env(), capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
+    assert "4 runs (2 from an earlier run of it)" in r.stdout, r.stdout
     assert_same_table(tmp_path / "dask" / "results.csv", cli)
+    assert (tmp_path / "dask" / "results.csv").read_text() == cli.read_text()
     _, rows = table(cli)
     assert len(rows) == 4 and rows[0][1] == str(cycle) and rows[2][3] == "0.00025"
 
