@@ -374,6 +374,10 @@ fn draw_panel<DB: DrawingBackend>(
         draw_with_x!(&plot_area, panel, x0..x1, y0..y1, (x0, x1), &fmt);
     }
     for (i, s) in panel.series.iter().enumerate() {
+        // A nameless series (e.g. the second edge of a band) has no legend entry.
+        if s.name.is_empty() {
+            continue;
+        }
         let color = PALETTE[i % PALETTE.len()];
         let style = ShapeStyle::from(&color).stroke_width(if s.dashed { 1 } else { 2 });
         let y = 40 + 18 * i as i32;
@@ -463,6 +467,23 @@ mod tests {
         );
         let labels: Vec<String> = log_ticks(0.1, 30.0).iter().map(|v| log_label(*v)).collect();
         assert_eq!(labels, ["0.1", "0.2", "0.5", "1", "2", "5", "10", "20"]);
+    }
+
+    #[test]
+    fn a_nameless_series_is_drawn_without_a_legend_entry() {
+        let line = vec![(0.0, 0.0), (1.0, 1.0)];
+        let panel = |second: &str| Panel {
+            series: vec![
+                Series::solid("band", line.clone()),
+                Series::dashed(second, line.clone()),
+            ],
+            ..Panel::default()
+        };
+        let named = render_svg(&[panel("edge")], (400, 300)).unwrap();
+        let nameless = render_svg(&[panel("")], (400, 300)).unwrap();
+        let texts = |svg: &str| svg.matches("<text").count();
+        assert_eq!(texts(&named), texts(&nameless) + 1);
+        assert!(!nameless.contains("></text>"));
     }
 
     #[test]
