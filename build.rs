@@ -320,7 +320,7 @@ fn main() {
     println!("cargo:rerun-if-changed=src/fmi2/fullcar_table.rs");
     println!("cargo:rerun-if-changed=src/fmi2/companion_tables.rs");
     println!("cargo:rerun-if-changed=src/fmi2/comfort_table.rs");
-    println!("cargo:rerun-if-changed=src/fmi2/exports.rs");
+    println!("cargo:rerun-if-changed=src/fmi2/exports");
     println!("cargo:rerun-if-changed=cbindgen.toml");
 
     // One entry per packaged model (the Seat and Tire companions join here).
@@ -333,7 +333,7 @@ fn main() {
     let config = cbindgen::Config::from_file("cbindgen.toml").expect("cbindgen.toml");
     cbindgen::Builder::new()
         .with_config(config)
-        .with_src("src/fmi2/exports.rs")
+        .with_src("src/fmi2/exports/mod.rs")
         .generate()
         .expect("cbindgen: generating the header")
         .write_to_file(out.join("fullcar_fmi2.h"));

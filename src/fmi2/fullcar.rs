@@ -1,6 +1,6 @@
 //! The FullCar model behind the FMU: maps the variable table onto [`Simulator`]. No physics here.
 
-use super::model::{FmuModel, Value, Values};
+use super::model::{FmuModel, Value, Values, Warnings};
 use super::schema::{ModelInfo, VarType, Variable};
 use super::vr;
 use super::FULLCAR_INFO;
@@ -282,10 +282,6 @@ impl FmuModel for FullCar {
         Ok(())
     }
 
-    fn init_warning(&self) -> Option<String> {
-        self.sim.step_warning()
-    }
-
     fn advance(&mut self, t_end: f64) -> Result<(), String> {
         self.sim.advance(t_end).map_err(|e| e.to_string())?;
         self.refresh();
@@ -335,21 +331,22 @@ impl FmuModel for FullCar {
         integer_output(&self.sim, r)
     }
 
-    fn take_warning(&mut self) -> Option<String> {
-        let mut w = Vec::new();
+    fn warnings(&mut self, out: &mut Warnings) {
         if !self.warned_init {
             self.warned_init = true;
+            if let Some(w) = self.sim.step_warning() {
+                out.push(w);
+            }
             if self.sim.coupling().seat == Port::External {
-                w.push(EXTERNAL_SEAT_COMFORT.to_string());
+                out.push(EXTERNAL_SEAT_COMFORT.to_string());
             }
         }
         if !self.warned_lift_off {
             if let Some(m) = self.sim.lift_off().warning() {
                 self.warned_lift_off = true;
-                w.push(m);
+                out.push(m);
             }
         }
-        (!w.is_empty()).then(|| w.join("; "))
     }
 
     fn input_derivative_ignored(values: &Values, var: &Variable) -> Option<String> {

@@ -5,7 +5,7 @@
 
 use super::fmu_state::{self, SavedState};
 use super::logger::Logger;
-use super::model::{check_table_range, settable, FmuModel, Value, Values};
+use super::model::{check_table_range, settable, FmuModel, Value, Values, Warnings};
 use super::schema::{Causality, ModelInfo, VarType};
 use super::state::State;
 use crate::num::Num;
@@ -30,37 +30,30 @@ pub trait Component: Send {
     fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String>;
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String>;
     fn enter_initialization_mode(&mut self) -> Result<(), String>;
-    /// `Ok(Some(warning))`: initialized, but the model has a warning about its configuration.
-    fn exit_initialization_mode(&mut self) -> Result<Option<String>, String>;
+    fn exit_initialization_mode(&mut self) -> Result<(), String>;
     fn terminate(&mut self) -> Result<(), String>;
     fn reset(&mut self) -> Result<(), String>;
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
-    /// `Ok(Some(warning))`: done, but a value set has no effect (the reason, once per instance).
-    fn set(
-        &mut self,
-        ty: VarType,
-        vrs: &[u32],
-        values: Vec<Value>,
-    ) -> Result<Option<String>, String>;
-    /// `Ok(Some(warning))`: done, but some derivatives are ignored (the reason).
+    /// Queues a warning when a value set has no effect (the reason, once per instance).
+    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String>;
+    /// Queues a warning when some derivatives are ignored (the reason).
     fn set_real_input_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> Result<Option<String>, String>;
-    /// `Ok(Some(warning))`: done, but some rates are unknown to the model (given as 0).
+    ) -> Result<(), String>;
+    /// Queues a warning when some rates are unknown to the model (given as 0).
     fn get_real_output_derivatives(
         &mut self,
         vrs: &[u32],
         orders: &[i32],
         out: &mut [f64],
-    ) -> Result<Option<String>, String>;
+    ) -> Result<(), String>;
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
-    /// A warning the model raised in the last fmi2ExitInitializationMode or fmi2DoStep (logged
-    /// with fmi2Warning by the caller), taken once.
-    fn take_warning(&mut self) -> Option<String>;
+    /// The warnings queued by the call just made (the boundary logs them with fmi2Warning).
+    fn take_warnings(&mut self) -> Vec<String>;
     fn last_successful_time(&self) -> f64;
     fn save(&self) -> Box<dyn Any + Send>;
     fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String>;
@@ -82,6 +75,8 @@ pub struct Instance<M: FmuModel> {
     resources: Option<PathBuf>,
     /// Whether the host was told that an input it set has no effect ([`FmuModel::input_ignored`]).
     warned_ignored_input: bool,
+    /// Warnings of the current call, for the boundary to log (empty between calls).
+    warnings: Warnings,
 }
 
 /// Two communication points closer than this (relative to max(1, |t|)) are the same point, so a
@@ -143,6 +138,7 @@ impl<M: FmuModel> Instance<M> {
             inputs_dirty: true,
             resources,
             warned_ignored_input: false,
+            warnings: Warnings::default(),
         }
     }
 
@@ -249,7 +245,7 @@ impl<M: FmuModel> Component for Instance<M> {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<Option<String>, String> {
+    fn exit_initialization_mode(&mut self) -> Result<(), String> {
         let mut m = match self.model.take() {
             Some(m) => m,
             None => {
@@ -271,7 +267,10 @@ impl<M: FmuModel> Component for Instance<M> {
         self.log.debug("logSolver", || {
             format!("initialized at t = {}", self.start_time)
         });
-        Ok(self.model.as_ref().and_then(M::init_warning))
+        if let Some(m) = self.model.as_mut() {
+            m.warnings(&mut self.warnings);
+        }
+        Ok(())
     }
 
     fn terminate(&mut self) -> Result<(), String> {
@@ -299,12 +298,7 @@ impl<M: FmuModel> Component for Instance<M> {
         Ok(())
     }
 
-    fn set(
-        &mut self,
-        ty: VarType,
-        vrs: &[u32],
-        values: Vec<Value>,
-    ) -> Result<Option<String>, String> {
+    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
         // Check all first: on error nothing changes.
         let mut checked = Vec::with_capacity(vrs.len());
         for (&vr, v) in vrs.iter().zip(values) {
@@ -315,12 +309,11 @@ impl<M: FmuModel> Component for Instance<M> {
             M::check(var, &v)?;
             checked.push((i, v));
         }
-        let mut warning = None;
         for (i, v) in checked {
             if !self.warned_ignored_input {
                 if let Some(why) = M::input_ignored(&self.values, self.values.variable(i), &v) {
                     self.warned_ignored_input = true;
-                    warning = Some(why);
+                    self.warnings.push(why);
                 }
             }
             let var = self.values.variable(i);
@@ -336,7 +329,7 @@ impl<M: FmuModel> Component for Instance<M> {
             self.inputs_dirty = true;
             self.values.store_from_host(i, v);
         }
-        Ok(warning)
+        Ok(())
     }
 
     fn set_real_input_derivatives(
@@ -344,7 +337,7 @@ impl<M: FmuModel> Component for Instance<M> {
         vrs: &[u32],
         orders: &[i32],
         values: &[f64],
-    ) -> Result<Option<String>, String> {
+    ) -> Result<(), String> {
         let mut checked = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &d) in vrs.iter().zip(orders).zip(values) {
             let i = self.position(VarType::Real, vr)?;
@@ -371,7 +364,10 @@ impl<M: FmuModel> Component for Instance<M> {
             }
         }
         self.inputs_dirty = true;
-        Ok((!ignored.is_empty()).then(|| ignored.join("; ")))
+        if !ignored.is_empty() {
+            self.warnings.push(ignored.join("; "));
+        }
+        Ok(())
     }
 
     fn get_real_output_derivatives(
@@ -379,7 +375,7 @@ impl<M: FmuModel> Component for Instance<M> {
         vrs: &[u32],
         orders: &[i32],
         out: &mut [f64],
-    ) -> Result<Option<String>, String> {
+    ) -> Result<(), String> {
         for (&vr, &order) in vrs.iter().zip(orders) {
             let i = self.position(VarType::Real, vr)?;
             let var = self.values.variable(i);
@@ -411,12 +407,13 @@ impl<M: FmuModel> Component for Instance<M> {
                 unknown.push(name);
             }
         }
-        Ok((!unknown.is_empty()).then(|| {
-            format!(
+        if !unknown.is_empty() {
+            self.warnings.push(format!(
                 "the time derivative of {} is not known to the model; 0 returned (a host that extrapolates with it holds the output)",
                 unknown.join(", ")
-            )
-        }))
+            ));
+        }
+        Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
@@ -472,6 +469,7 @@ impl<M: FmuModel> Component for Instance<M> {
             self.state = State::Error;
             return Err(format!("step {} -> {} failed: {e}", Num(t), Num(t_end)));
         }
+        m.warnings(&mut self.warnings);
         self.inputs_dirty = false;
         self.comm_time = t_end;
         self.log
@@ -483,8 +481,8 @@ impl<M: FmuModel> Component for Instance<M> {
         self.comm_time
     }
 
-    fn take_warning(&mut self) -> Option<String> {
-        self.model.as_mut().and_then(M::take_warning)
+    fn take_warnings(&mut self) -> Vec<String> {
+        self.warnings.take()
     }
 
     fn save(&self) -> Box<dyn Any + Send> {

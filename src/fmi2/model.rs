@@ -179,6 +179,24 @@ impl Values {
     }
 }
 
+/// The warnings raised during one FMI call, in order. The instance and the model push them; the
+/// boundary logs each with fmi2Warning after the call and returns fmi2Warning (FMI 2.0 section
+/// 2.1.3: the computation can go on), so every warning takes this one path to the host.
+#[derive(Debug, Default)]
+pub struct Warnings(Vec<String>);
+
+impl Warnings {
+    /// Queues a warning.
+    pub fn push(&mut self, warning: String) {
+        self.0.push(warning);
+    }
+
+    /// The queued warnings, oldest first; the queue is empty afterwards.
+    pub fn take(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.0)
+    }
+}
+
 /// Checks `value` against the table's type, finiteness and inclusive min/max; the message names the
 /// variable, the value and the allowed range.
 pub fn check_table_range(var: &Variable, value: &Value) -> Result<(), String> {
@@ -235,12 +253,6 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         Ok(())
     }
 
-    /// A warning about the configuration, logged with fmi2Warning by fmi2ExitInitializationMode
-    /// (the model runs, but e.g. its step is too coarse for an accurate result).
-    fn init_warning(&self) -> Option<String> {
-        None
-    }
-
     /// Integrates to `t_end`; `Err` if it could not (the instance then enters the Error state).
     fn advance(&mut self, t_end: f64) -> Result<(), String>;
 
@@ -258,8 +270,8 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
 
     /// Why input `var`'s first time derivative would be ignored with the parameters in `values`
     /// (FMI 2.0 section 4.2.1, canInterpolateInputs), or `None` if it is used. Ignored ones are
-    /// not stored and the host gets fmi2Warning with the reason, so it does not believe the model
-    /// interpolates what it holds.
+    /// not stored and the instance queues the reason as a [`Warnings`] entry, so the host does not
+    /// believe the model interpolates what it holds.
     fn input_derivative_ignored(values: &Values, var: &Variable) -> Option<String> {
         let _ = (values, var);
         None
@@ -267,8 +279,8 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
 
     /// Why setting input `var` to `value` has no effect with the parameters in `values` (e.g. a
     /// road height while the built-in road drives the wheels), or `None`. The value is stored all
-    /// the same; the host gets fmi2Warning with the reason once per instance, so a signal it
-    /// believes it is feeding is not silently ignored.
+    /// the same; the instance queues the reason as a [`Warnings`] entry once per instance, so a
+    /// signal the host believes it is feeding is not silently ignored.
     fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String> {
         let _ = (values, var, value);
         None
@@ -287,11 +299,12 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         false
     }
 
-    /// A warning about the results raised since the last call (the model leaving its range, an
-    /// output it cannot compute in this configuration), once; the instance logs it with
-    /// fmi2Warning after fmi2ExitInitializationMode or fmi2DoStep.
-    fn take_warning(&mut self) -> Option<String> {
-        None
+    /// Pushes the warnings raised since the last call, each once: about the configuration (its step
+    /// too coarse for an accurate result) after fmi2ExitInitializationMode, about the results (the
+    /// model leaving its range, an output it cannot compute in this configuration) after it and
+    /// after each fmi2DoStep.
+    fn warnings(&mut self, out: &mut Warnings) {
+        let _ = out;
     }
 
     /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one

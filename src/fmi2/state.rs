@@ -1,6 +1,8 @@
 //! The FMI 2.0 Co-Simulation state machine (FMI 2.0.4 section 4.2.4) as one table: which function
 //! may be called in which state.
 
+use super::schema::Capabilities;
+
 /// Instance states (the "start and end" state has no instance, so no entry).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum State {
@@ -58,42 +60,51 @@ impl State {
     }
 }
 
-/// The FMI functions that take an instance, named as in the standard (`fmi2` + the variant's
-/// name is the C function's name, used in every message).
+/// A capability flag of the model description (FMI 2.0 section 4.3.1) that a function needs: a
+/// model that declares it false answers the function with fmi2Error naming the flag.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[allow(missing_docs, non_camel_case_types)]
-pub enum Func {
-    SetDebugLogging,
-    FreeInstance,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    GetReal,
-    GetInteger,
-    GetBoolean,
-    GetString,
-    SetReal,
-    SetInteger,
-    SetBoolean,
-    SetString,
-    GetFMUstate,
-    SetFMUstate,
-    FreeFMUstate,
-    SerializedFMUstateSize,
-    SerializeFMUstate,
-    DeSerializeFMUstate,
-    GetDirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    DoStep,
-    CancelStep,
-    GetStatus,
-    GetRealStatus,
-    GetIntegerStatus,
-    GetBooleanStatus,
-    GetStringStatus,
+#[allow(missing_docs)]
+pub enum Capability {
+    CanGetAndSetFmuState,
+    CanSerializeFmuState,
+    ProvidesDirectionalDerivative,
+    CanInterpolateInputs,
+}
+
+impl Capability {
+    /// The attribute's name in modelDescription.xml.
+    pub const fn attribute(self) -> &'static str {
+        match self {
+            Capability::CanGetAndSetFmuState => "canGetAndSetFMUstate",
+            Capability::CanSerializeFmuState => "canSerializeFMUstate",
+            Capability::ProvidesDirectionalDerivative => "providesDirectionalDerivative",
+            Capability::CanInterpolateInputs => "canInterpolateInputs",
+        }
+    }
+
+    /// Whether `caps` declares it.
+    pub const fn provided(self, caps: &Capabilities) -> bool {
+        match self {
+            Capability::CanGetAndSetFmuState => caps.can_get_and_set_fmu_state,
+            Capability::CanSerializeFmuState => caps.can_serialize_fmu_state,
+            Capability::ProvidesDirectionalDerivative => caps.provides_directional_derivative,
+            Capability::CanInterpolateInputs => caps.can_interpolate_inputs,
+        }
+    }
+}
+
+/// The descriptor of one C function that takes an instance: its name (used in every message), the
+/// states it may be called in and the capability it needs. The boundary's `guard` checks both
+/// before the function's body runs, so a state machine is this table, not code in each function;
+/// another interface (Model Exchange, FMI 3.0) adds its descriptors and states beside these.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Func {
+    /// The C function's name as the standard spells it.
+    pub name: &'static str,
+    /// Bit mask of the [`State`] codes in which it may be called.
+    pub allowed: u32,
+    /// The capability flag it needs, if any.
+    pub needs: Option<Capability>,
 }
 
 const INST: u32 = State::Instantiated as u32;
@@ -105,52 +116,152 @@ const CANC: u32 = State::StepCanceled as u32;
 const TERM: u32 = State::Terminated as u32;
 const ERR: u32 = State::Error as u32;
 
-/// Bit mask of the states in which `f` may be called (FMI 2.0.4 table in section 4.2.4).
-pub const fn allowed(f: Func) -> u32 {
-    match f {
-        // Freeing is always possible: an instance the host can no longer free is a leak.
-        Func::SetDebugLogging | Func::FreeInstance => {
-            INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR
-        }
-        Func::Reset => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
-        Func::SetupExperiment | Func::EnterInitializationMode => INST,
-        Func::ExitInitializationMode => INIT,
-        Func::Terminate => DONE | FAIL,
-        Func::GetReal
-        | Func::GetInteger
-        | Func::GetBoolean
-        | Func::GetString
-        | Func::GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR,
-        Func::SetReal
-        | Func::SetInteger
-        | Func::SetBoolean
-        | Func::SetString
-        | Func::SetRealInputDerivatives => INST | INIT | DONE,
-        Func::GetFMUstate
-        | Func::SetFMUstate
-        | Func::FreeFMUstate
-        | Func::SerializedFMUstateSize
-        | Func::SerializeFMUstate
-        | Func::DeSerializeFMUstate => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
-        Func::GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
-        Func::DoStep => DONE,
-        Func::CancelStep => BUSY,
-        Func::GetStatus
-        | Func::GetRealStatus
-        | Func::GetIntegerStatus
-        | Func::GetBooleanStatus
-        | Func::GetStringStatus => DONE | BUSY | FAIL | TERM,
+/// Every state; freeing is always possible (an instance the host can no longer free is a leak).
+const ANY: u32 = INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR;
+/// Where values can be read: once initialization has begun.
+const READABLE: u32 = INIT | DONE | FAIL | CANC | TERM | ERR;
+/// Where values can be set: before a step is done or while none runs.
+const SETTABLE: u32 = INST | INIT | DONE;
+/// Where FMU states can be saved, restored and converted: whenever no step runs.
+const QUIESCENT: u32 = INST | INIT | DONE | FAIL | CANC | TERM | ERR;
+/// Where the status functions answer.
+const STATUS: u32 = DONE | BUSY | FAIL | TERM;
+
+const fn f(name: &'static str, allowed: u32) -> Func {
+    Func {
+        name,
+        allowed,
+        needs: None,
     }
 }
 
-/// `Ok` if `f` may be called in state `s`, else the reason.
-pub fn check(f: Func, s: State) -> Result<(), String> {
-    if allowed(f) & (s as u32) != 0 {
-        Ok(())
-    } else {
-        Err(format!(
-            "fmi2{f:?} is not allowed in state {s:?} (FMI 2.0 section 4.2.4)"
-        ))
+const fn needs(name: &'static str, allowed: u32, cap: Capability) -> Func {
+    Func {
+        name,
+        allowed,
+        needs: Some(cap),
+    }
+}
+
+/// The FMI 2.0 Co-Simulation functions (the state table of FMI 2.0.4 section 4.2.4, one row each).
+#[allow(missing_docs)]
+impl Func {
+    pub const SET_DEBUG_LOGGING: Func = f("fmi2SetDebugLogging", ANY);
+    pub const FREE_INSTANCE: Func = f("fmi2FreeInstance", ANY);
+    pub const SETUP_EXPERIMENT: Func = f("fmi2SetupExperiment", INST);
+    pub const ENTER_INITIALIZATION_MODE: Func = f("fmi2EnterInitializationMode", INST);
+    pub const EXIT_INITIALIZATION_MODE: Func = f("fmi2ExitInitializationMode", INIT);
+    pub const TERMINATE: Func = f("fmi2Terminate", DONE | FAIL);
+    pub const RESET: Func = f("fmi2Reset", INST | INIT | DONE | FAIL | CANC | TERM | ERR);
+    pub const GET_REAL: Func = f("fmi2GetReal", READABLE);
+    pub const GET_INTEGER: Func = f("fmi2GetInteger", READABLE);
+    pub const GET_BOOLEAN: Func = f("fmi2GetBoolean", READABLE);
+    pub const GET_STRING: Func = f("fmi2GetString", READABLE);
+    pub const SET_REAL: Func = f("fmi2SetReal", SETTABLE);
+    pub const SET_INTEGER: Func = f("fmi2SetInteger", SETTABLE);
+    pub const SET_BOOLEAN: Func = f("fmi2SetBoolean", SETTABLE);
+    pub const SET_STRING: Func = f("fmi2SetString", SETTABLE);
+    pub const GET_FMU_STATE: Func = needs(
+        "fmi2GetFMUstate",
+        QUIESCENT,
+        Capability::CanGetAndSetFmuState,
+    );
+    pub const SET_FMU_STATE: Func = needs(
+        "fmi2SetFMUstate",
+        QUIESCENT,
+        Capability::CanGetAndSetFmuState,
+    );
+    /// No capability needed: a host may always give back what it holds.
+    pub const FREE_FMU_STATE: Func = f("fmi2FreeFMUstate", QUIESCENT);
+    pub const SERIALIZED_FMU_STATE_SIZE: Func = needs(
+        "fmi2SerializedFMUstateSize",
+        QUIESCENT,
+        Capability::CanSerializeFmuState,
+    );
+    pub const SERIALIZE_FMU_STATE: Func = needs(
+        "fmi2SerializeFMUstate",
+        QUIESCENT,
+        Capability::CanSerializeFmuState,
+    );
+    pub const DESERIALIZE_FMU_STATE: Func = needs(
+        "fmi2DeSerializeFMUstate",
+        QUIESCENT,
+        Capability::CanSerializeFmuState,
+    );
+    pub const GET_DIRECTIONAL_DERIVATIVE: Func = needs(
+        "fmi2GetDirectionalDerivative",
+        READABLE,
+        Capability::ProvidesDirectionalDerivative,
+    );
+    pub const SET_REAL_INPUT_DERIVATIVES: Func = needs(
+        "fmi2SetRealInputDerivatives",
+        SETTABLE,
+        Capability::CanInterpolateInputs,
+    );
+    /// Its order is checked against maxOutputDerivativeOrder by the instance.
+    pub const GET_REAL_OUTPUT_DERIVATIVES: Func = f(
+        "fmi2GetRealOutputDerivatives",
+        DONE | FAIL | CANC | TERM | ERR,
+    );
+    pub const DO_STEP: Func = f("fmi2DoStep", DONE);
+    pub const CANCEL_STEP: Func = f("fmi2CancelStep", BUSY);
+    pub const GET_STATUS: Func = f("fmi2GetStatus", STATUS);
+    pub const GET_REAL_STATUS: Func = f("fmi2GetRealStatus", STATUS);
+    pub const GET_INTEGER_STATUS: Func = f("fmi2GetIntegerStatus", STATUS);
+    pub const GET_BOOLEAN_STATUS: Func = f("fmi2GetBooleanStatus", STATUS);
+    pub const GET_STRING_STATUS: Func = f("fmi2GetStringStatus", STATUS);
+
+    /// Every Co-Simulation function that takes an instance, in the header's order.
+    pub const CO_SIMULATION: &'static [Func] = &[
+        Func::SET_DEBUG_LOGGING,
+        Func::FREE_INSTANCE,
+        Func::SETUP_EXPERIMENT,
+        Func::ENTER_INITIALIZATION_MODE,
+        Func::EXIT_INITIALIZATION_MODE,
+        Func::TERMINATE,
+        Func::RESET,
+        Func::GET_REAL,
+        Func::GET_INTEGER,
+        Func::GET_BOOLEAN,
+        Func::GET_STRING,
+        Func::SET_REAL,
+        Func::SET_INTEGER,
+        Func::SET_BOOLEAN,
+        Func::SET_STRING,
+        Func::GET_FMU_STATE,
+        Func::SET_FMU_STATE,
+        Func::FREE_FMU_STATE,
+        Func::SERIALIZED_FMU_STATE_SIZE,
+        Func::SERIALIZE_FMU_STATE,
+        Func::DESERIALIZE_FMU_STATE,
+        Func::GET_DIRECTIONAL_DERIVATIVE,
+        Func::SET_REAL_INPUT_DERIVATIVES,
+        Func::GET_REAL_OUTPUT_DERIVATIVES,
+        Func::DO_STEP,
+        Func::CANCEL_STEP,
+        Func::GET_STATUS,
+        Func::GET_REAL_STATUS,
+        Func::GET_INTEGER_STATUS,
+        Func::GET_BOOLEAN_STATUS,
+        Func::GET_STRING_STATUS,
+    ];
+
+    /// `Ok` if this function may be called in state `s` on a model with `caps`, else the reason.
+    pub fn check(&self, s: State, caps: &Capabilities, model_name: &str) -> Result<(), String> {
+        if self.allowed & (s as u32) == 0 {
+            return Err(format!(
+                "{} is not allowed in state {s:?} (FMI 2.0 section 4.2.4)",
+                self.name
+            ));
+        }
+        match self.needs {
+            Some(cap) if !cap.provided(caps) => Err(format!(
+                "{} is not provided by {model_name} ({} = false in its modelDescription.xml)",
+                self.name,
+                cap.attribute()
+            )),
+            _ => Ok(()),
+        }
     }
 }
 
@@ -158,24 +269,82 @@ pub fn check(f: Func, s: State) -> Result<(), String> {
 mod tests {
     use super::*;
 
+    const ALL: Capabilities = Capabilities {
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: true,
+        max_output_derivative_order: 1,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: true,
+    };
+
+    fn check(f: Func, s: State) -> Result<(), String> {
+        f.check(s, &ALL, "M")
+    }
+
     #[test]
     fn lifecycle_order_is_enforced() {
-        assert!(check(Func::DoStep, State::StepComplete).is_ok());
-        assert!(check(Func::DoStep, State::Instantiated).is_err());
-        assert!(check(Func::DoStep, State::InitializationMode).is_err());
-        assert!(check(Func::ExitInitializationMode, State::Instantiated).is_err());
-        assert!(check(Func::SetupExperiment, State::InitializationMode).is_err());
-        assert!(check(Func::GetReal, State::Instantiated).is_err());
-        assert!(check(Func::FreeInstance, State::StepInProgress).is_ok());
-        assert!(check(Func::SetFMUstate, State::Error)
-            .is_ok_and(|()| format!("fmi2{:?}", Func::SetFMUstate) == "fmi2SetFMUstate"));
-        assert!(check(Func::CancelStep, State::StepComplete).is_err());
-        assert!(check(Func::Reset, State::Error).is_ok());
-        let msg = check(Func::DoStep, State::Terminated).unwrap_err();
+        assert!(check(Func::DO_STEP, State::StepComplete).is_ok());
+        assert!(check(Func::DO_STEP, State::Instantiated).is_err());
+        assert!(check(Func::DO_STEP, State::InitializationMode).is_err());
+        assert!(check(Func::EXIT_INITIALIZATION_MODE, State::Instantiated).is_err());
+        assert!(check(Func::SETUP_EXPERIMENT, State::InitializationMode).is_err());
+        assert!(check(Func::GET_REAL, State::Instantiated).is_err());
+        assert!(check(Func::FREE_INSTANCE, State::StepInProgress).is_ok());
+        assert!(check(Func::SET_FMU_STATE, State::Error).is_ok());
+        assert!(check(Func::CANCEL_STEP, State::StepComplete).is_err());
+        assert!(check(Func::RESET, State::Error).is_ok());
+        let msg = check(Func::DO_STEP, State::Terminated).unwrap_err();
         assert!(
-            msg.contains("DoStep") && msg.contains("Terminated"),
+            msg.contains("fmi2DoStep") && msg.contains("Terminated"),
             "{msg}"
         );
+    }
+
+    /// A capability declared false refuses the function with the attribute's name; one declared
+    /// true, or a function that needs none, passes.
+    #[test]
+    fn capabilities_come_from_the_descriptor() {
+        let none = Capabilities {
+            can_interpolate_inputs: false,
+            can_get_and_set_fmu_state: false,
+            can_serialize_fmu_state: false,
+            provides_directional_derivative: false,
+            ..ALL
+        };
+        let s = State::StepComplete;
+        for f in Func::CO_SIMULATION
+            .iter()
+            .filter(|f| f.allowed & s as u32 != 0)
+        {
+            let r = f.check(s, &none, "M");
+            match f.needs {
+                Some(cap) => {
+                    let msg = r.unwrap_err();
+                    assert!(
+                        msg.starts_with(f.name) && msg.contains(cap.attribute()),
+                        "{msg}"
+                    );
+                    assert!(f.check(s, &ALL, "M").is_ok(), "{}", f.name);
+                }
+                None => assert!(r.is_ok(), "{}", f.name),
+            }
+        }
+        assert_eq!(
+            Func::GET_FMU_STATE.needs,
+            Some(Capability::CanGetAndSetFmuState)
+        );
+        assert_eq!(Func::FREE_FMU_STATE.needs, None);
+    }
+
+    /// Names are the standard's C names, each once.
+    #[test]
+    fn descriptor_names_are_distinct_fmi2_functions() {
+        let mut names: Vec<&str> = Func::CO_SIMULATION.iter().map(|f| f.name).collect();
+        assert!(names.iter().all(|n| n.starts_with("fmi2")));
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), Func::CO_SIMULATION.len());
     }
 
     #[test]

@@ -1,0 +1,75 @@
+//! Derivatives: directional derivatives, and the input and output time derivatives a
+//! Co-Simulation master uses to interpolate over a step (FMI 2.0 sections 2.1.9 and 4.2.1).
+
+use super::{guard, slice, slice_mut};
+use crate::fmi2::state::Func;
+use crate::fmi2::types::*;
+
+/// Not provided (providesDirectionalDerivative = false): fmi2Error with the reason logged.
+///
+/// # Safety
+/// `c` a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _v_unknown: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    guard(c, Func::GET_DIRECTIONAL_DERIVATIVE, |_| {
+        Err("directional derivatives are declared but not implemented".into())
+    })
+}
+
+/// Time derivatives of Real inputs (order 1), used to extrapolate them linearly over the next step.
+///
+/// # Safety
+/// `vr`, `order`, `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    guard(c, Func::SET_REAL_INPUT_DERIVATIVES, |h| {
+        // SAFETY: nvr elements each by the FMI contract.
+        let (vrs, ord, vals) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice(value, nvr, "value")?,
+            )
+        };
+        h.inner.set_real_input_derivatives(vrs, ord, vals)
+    })
+}
+
+/// First time derivatives of Real outputs at the current communication point.
+///
+/// # Safety
+/// `vr`, `order`, `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    guard(c, Func::GET_REAL_OUTPUT_DERIVATIVES, |h| {
+        // SAFETY: nvr elements each by the FMI contract.
+        let (vrs, ord, out) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice_mut(value, nvr, "value")?,
+            )
+        };
+        h.inner.get_real_output_derivatives(vrs, ord, out)
+    })
+}

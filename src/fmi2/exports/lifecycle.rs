@@ -1,0 +1,198 @@
+//! The instance's life: creating and freeing it, debug logging, the experiment and the
+//! initialization, termination and reset (FMI 2.0 sections 2.1.5 and 4.2.4).
+
+use super::{guard, slice, string, Handle, HANDLE_MAGIC};
+use crate::fmi2::logger::Logger;
+use crate::fmi2::registry;
+use crate::fmi2::resources::resource_dir;
+use crate::fmi2::state::Func;
+use crate::fmi2::types::*;
+use std::ffi::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// `"default"`.
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `"2.0"`.
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// Creates an instance of the model whose GUID is `guid`; NULL (with a logged reason) on error.
+///
+/// # Safety
+/// Strings NULL or NUL-terminated; `functions` NULL or valid for the instance's life.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() || !functions.is_aligned() {
+        return std::ptr::null_mut();
+    }
+    // SAFETY: non-null and aligned; the host keeps the callbacks valid (FMI 2.0 section 2.1.5).
+    let cb = unsafe { *functions };
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NUL-terminated strings by the FMI contract (NULL is rejected).
+        let named = unsafe { string(instance_name, "instanceName") };
+        let name = named.clone().unwrap_or_default();
+        let early = Logger::new(cb.logger, cb.component_environment, &name, &[], false);
+        let fail = |m: String| {
+            early.status(FMI2_ERROR, &format!("fmi2Instantiate: {m}"));
+            None
+        };
+        match named {
+            Err(e) => return fail(e),
+            Ok(n) if n.is_empty() => return fail("instanceName is empty".into()),
+            Ok(_) => {}
+        }
+        if fmu_type != FMI2_COSIMULATION {
+            return fail(format!(
+                "fmuType = {fmu_type}: only Co-Simulation (1) is provided"
+            ));
+        }
+        // SAFETY: as above.
+        let guid = match unsafe { string(guid, "fmuGUID") } {
+            Ok(g) => g,
+            Err(e) => return fail(e),
+        };
+        let Some(info) = registry::model_by_guid(&guid) else {
+            return fail(format!(
+                "fmuGUID {guid} matches no model in this binary (expected one of {}): the modelDescription.xml does not belong to it",
+                registry::guids().join(", ")
+            ));
+        };
+        // SAFETY: as above; a NULL location is allowed (the model needs no resources).
+        let resources = unsafe { string(resource_location, "fmuResourceLocation") }.ok();
+        let dir = resources.as_deref().and_then(resource_dir);
+        let log = Logger::new(
+            cb.logger,
+            cb.component_environment,
+            &name,
+            info.log_categories,
+            logging_on != 0,
+        );
+        if let (Some(uri), None) = (&resources, &dir) {
+            log.status(
+                FMI2_WARNING,
+                &format!("fmuResourceLocation '{uri}' is not a file: URI; ignored"),
+            );
+        }
+        let inner = registry::instantiate(info, log, dir)?;
+        Some(Box::new(Handle {
+            magic: HANDLE_MAGIC,
+            inner,
+            strings: Vec::new(),
+        }))
+    }));
+    match r {
+        Ok(Some(h)) => Box::into_raw(h).cast(),
+        _ => std::ptr::null_mut(),
+    }
+}
+
+/// Frees the instance.
+///
+/// # Safety
+/// `c` from fmi2Instantiate, not yet freed.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    let ok = guard(c, Func::FREE_INSTANCE, |_| Ok(()));
+    if ok == FMI2_OK {
+        // SAFETY: guard checked it is a live handle from Box::into_raw; the host gives up ownership.
+        let mut h = unsafe { Box::from_raw(c.cast::<Handle>()) };
+        h.magic = 0;
+        drop(h);
+    }
+}
+
+/// Switches debug log categories.
+///
+/// # Safety
+/// `categories` holds `n` C strings.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    guard(c, Func::SET_DEBUG_LOGGING, |h| {
+        // SAFETY: n C strings by the FMI contract.
+        let cats = unsafe { slice(categories, n, "categories") }?;
+        let names = cats
+            .iter()
+            // SAFETY: each element is a C string.
+            .map(|&p| unsafe { string(p, "category") })
+            .collect::<Result<Vec<_>, _>>()?;
+        h.inner.set_debug_logging(logging_on != 0, &names)
+    })
+}
+
+/// Sets start (and optional stop) time; the tolerance is unused (fixed-step integrators).
+///
+/// # Safety
+/// `c` a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    guard(c, Func::SETUP_EXPERIMENT, |h| {
+        h.inner
+            .setup_experiment(start_time, (stop_time_defined != 0).then_some(stop_time))
+    })
+}
+
+/// Enters initialization mode.
+///
+/// # Safety
+/// `c` a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    guard(c, Func::ENTER_INITIALIZATION_MODE, |h| {
+        h.inner.enter_initialization_mode()
+    })
+}
+
+/// Builds the model from the parameters (bad values are reported here at the latest).
+///
+/// # Safety
+/// `c` a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    guard(c, Func::EXIT_INITIALIZATION_MODE, |h| {
+        h.inner.exit_initialization_mode()
+    })
+}
+
+/// Ends the simulation (values stay readable).
+///
+/// # Safety
+/// `c` a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    guard(c, Func::TERMINATE, |h| h.inner.terminate())
+}
+
+/// Back to the state after fmi2Instantiate, with the start values.
+///
+/// # Safety
+/// `c` a live instance.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    guard(c, Func::RESET, |h| h.inner.reset())
+}
