@@ -806,19 +806,136 @@ pub fn issue_cases() -> Vec<Case> {
             u.expect("SetFMUstate(NULL)", ERROR, &["fmi2SetFMUstate"], |u| {
                 u.set_state(std::ptr::null_mut())
             })?;
-            u.expect("GetReal unknown", ERROR, &["fmi2GetReal"], |u| {
-                // SAFETY: one vr, one slot.
-                unsafe { (u.api.get_real)(u.c, &12345, 1, &mut 0.0) }
+            // A bad value reference for each of the eight get/set functions: exactly one message,
+            // an error that begins with the function's own C name (the FMI 2.0 API has no
+            // fmi2GetVariable / fmi2SetVariable).
+            let bad: Vr = 999_999;
+            let text = c"x";
+            let calls: [(&str, &dyn Fn(&Unit) -> c_int); 8] = [
+                // SAFETY (each call): one value reference and one value slot.
+                ("fmi2GetReal", &|u| unsafe {
+                    (u.api.get_real)(u.c, &bad, 1, &mut 0.0)
+                }),
+                ("fmi2GetInteger", &|u| unsafe {
+                    (u.api.get_integer)(u.c, &bad, 1, &mut 0)
+                }),
+                ("fmi2GetBoolean", &|u| unsafe {
+                    (u.api.get_boolean)(u.c, &bad, 1, &mut 0)
+                }),
+                ("fmi2GetString", &|u| unsafe {
+                    (u.api.get_string)(u.c, &bad, 1, &mut null())
+                }),
+                ("fmi2SetReal", &|u| unsafe {
+                    (u.api.set_real)(u.c, &bad, 1, &0.0)
+                }),
+                ("fmi2SetInteger", &|u| unsafe {
+                    (u.api.set_integer)(u.c, &bad, 1, &0)
+                }),
+                ("fmi2SetBoolean", &|u| unsafe {
+                    (u.api.set_boolean)(u.c, &bad, 1, &0)
+                }),
+                ("fmi2SetString", &|u| unsafe {
+                    (u.api.set_string)(u.c, &bad, 1, &text.as_ptr())
+                }),
+            ];
+            for (name, call) in calls {
+                let before = u.env.count();
+                let s = call(&u);
+                let log = u.env.since(before);
+                let head = format!("{ERROR}|logStatusError|{name}: ");
+                ensure!(
+                    s == ERROR && log.len() == 1 && log[0].starts_with(&head),
+                    "{name}: status {s}, log {log:?}"
+                );
+            }
+            // The warning path names the function too (a road height under the built-in road).
+            u.expect("SetReal ignored", WARNING, &["fmi2SetReal: road.z_"], |u| {
+                u.set("road.z_fl", 0.01)
             })?;
-            u.expect("SetInteger unknown", ERROR, &["fmi2SetInteger"], |u| {
-                // SAFETY: one vr, one value.
-                unsafe { (u.api.set_integer)(u.c, &999, 1, &1) }
-            })?;
+            // And the state table (a step after fmi2Terminate).
+            // SAFETY: a live instance.
+            ensure!(unsafe { (u.api.terminate)(u.c) } == OK, "terminate");
+            u.expect(
+                "DoStep after Terminate",
+                ERROR,
+                &["fmi2DoStep is not allowed in state Terminated"],
+                |u| u.step(0.01),
+            )?;
             let log = u.env.since(0).join("\n");
             ensure!(
-                !log.contains("GetVariable") && !log.contains("FmuState"),
+                !log.contains("GetVariable")
+                    && !log.contains("SetVariable")
+                    && !log.contains("FmuState"),
                 "{log}"
             );
+            Ok(())
+        },
+    ));
+    v.push(Case::new(
+        "FullCar: each warning of a call is its own fmi2Warning message naming the function",
+        move || {
+            let mut u = Unit::new(fc);
+            // The paper's coarse step (too coarse for the comfort meter) and an external seat
+            // (FullCar's comfort outputs stay 0): two warnings from one fmi2ExitInitializationMode.
+            ensure!(u.set("solver.step", 0.08825) == OK, "solver.step");
+            ensure!(u.set_int("seat.coupling", 1) == OK, "seat.coupling");
+            u.enter(0.0)?;
+            let before = u.env.count();
+            let s = u.exit();
+            let log = u.env.since(before);
+            let head = format!("{WARNING}|logStatusWarning|fmi2ExitInitializationMode: ");
+            let ok = s == WARNING
+                && log.len() == 2
+                && log.iter().all(|m| m.starts_with(&head))
+                && log[0].contains("solver.step = 0.08825")
+                && log[1].contains("seat.coupling = 1");
+            ensure!(ok, "status {s}, log {log:?}");
+            // Taken once: the first step does not repeat them.
+            let before = u.env.count();
+            let s = u.step(0.01);
+            ensure!(
+                s == OK && u.env.since(before).is_empty(),
+                "step: {s}, {:?}",
+                u.env.since(before)
+            );
+            Ok(())
+        },
+    ));
+    v.push(Case::new(
+        "Seat: a capability declared false is refused by name",
+        move || {
+            let mut u = Unit::new(&SEAT_INFO);
+            u.init(0.0)?;
+            let vr = SEAT_INFO
+                .variables
+                .iter()
+                .find(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+                .ok_or("Seat has a Real input")?
+                .vr;
+            u.expect(
+                "SetRealInputDerivatives",
+                ERROR,
+                &["fmi2SetRealInputDerivatives is not provided by Seat (canInterpolateInputs = false"],
+                // SAFETY: one value reference, order and value each.
+                |u| unsafe { (u.api.set_input_derivatives)(u.c, &vr, 1, &1, &0.0) },
+            )?;
+            u.expect(
+                "GetDirectionalDerivative",
+                ERROR,
+                &["fmi2GetDirectionalDerivative", "providesDirectionalDerivative = false"],
+                // SAFETY: no unknowns or knowns: nothing is read or written.
+                |u| unsafe {
+                    (u.api.directional)(
+                        u.c,
+                        null(),
+                        0,
+                        null(),
+                        0,
+                        null(),
+                        std::ptr::null_mut(),
+                    )
+                },
+            )?;
             Ok(())
         },
     ));
