@@ -1,6 +1,6 @@
 //! One FMU instance: the FMI state, the host-set values and the model, generic over [`FmuModel`].
 //!
-//! The C exports (exports.rs) only convert arguments and check the state table; everything else
+//! The C exports (exports/) only convert arguments and check the state table; everything else
 //! happens here in safe Rust, returning `Err(reason)` that the exports log and turn into fmi2Error.
 
 use super::fmu_state::{self, SavedState};
