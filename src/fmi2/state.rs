@@ -120,9 +120,9 @@ const ERR: u32 = State::Error as u32;
 const ANY: u32 = INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR;
 /// Where values can be read: once initialization has begun.
 const READABLE: u32 = INIT | DONE | FAIL | CANC | TERM | ERR;
-/// Where values can be set: before a step is done or while none runs.
+/// Where values can be set: before initialization ends and between steps.
 const SETTABLE: u32 = INST | INIT | DONE;
-/// Where FMU states can be saved, restored and converted: whenever no step runs.
+/// Wherever no step runs: FMU states can be saved, restored and converted, and the instance reset.
 const QUIESCENT: u32 = INST | INIT | DONE | FAIL | CANC | TERM | ERR;
 /// Where the status functions answer.
 const STATUS: u32 = DONE | BUSY | FAIL | TERM;
@@ -135,82 +135,61 @@ const fn f(name: &'static str, allowed: u32) -> Func {
     }
 }
 
-const fn needs(name: &'static str, allowed: u32, cap: Capability) -> Func {
-    Func {
-        name,
-        allowed,
-        needs: Some(cap),
+impl Func {
+    /// The same function, needing `cap`.
+    const fn needs(self, cap: Capability) -> Func {
+        Func {
+            needs: Some(cap),
+            ..self
+        }
     }
 }
 
-/// The FMI 2.0 Co-Simulation functions (the state table of FMI 2.0.4 section 4.2.4, one row each).
-#[allow(missing_docs)]
-impl Func {
-    pub const SET_DEBUG_LOGGING: Func = f("fmi2SetDebugLogging", ANY);
-    pub const FREE_INSTANCE: Func = f("fmi2FreeInstance", ANY);
-    pub const SETUP_EXPERIMENT: Func = f("fmi2SetupExperiment", INST);
-    pub const ENTER_INITIALIZATION_MODE: Func = f("fmi2EnterInitializationMode", INST);
-    pub const EXIT_INITIALIZATION_MODE: Func = f("fmi2ExitInitializationMode", INIT);
-    pub const TERMINATE: Func = f("fmi2Terminate", DONE | FAIL);
-    pub const RESET: Func = f("fmi2Reset", INST | INIT | DONE | FAIL | CANC | TERM | ERR);
-    pub const GET_REAL: Func = f("fmi2GetReal", READABLE);
-    pub const GET_INTEGER: Func = f("fmi2GetInteger", READABLE);
-    pub const GET_BOOLEAN: Func = f("fmi2GetBoolean", READABLE);
-    pub const GET_STRING: Func = f("fmi2GetString", READABLE);
-    pub const SET_REAL: Func = f("fmi2SetReal", SETTABLE);
-    pub const SET_INTEGER: Func = f("fmi2SetInteger", SETTABLE);
-    pub const SET_BOOLEAN: Func = f("fmi2SetBoolean", SETTABLE);
-    pub const SET_STRING: Func = f("fmi2SetString", SETTABLE);
-    pub const GET_FMU_STATE: Func = needs(
-        "fmi2GetFMUstate",
-        QUIESCENT,
-        Capability::CanGetAndSetFmuState,
-    );
-    pub const SET_FMU_STATE: Func = needs(
-        "fmi2SetFMUstate",
-        QUIESCENT,
-        Capability::CanGetAndSetFmuState,
-    );
-    /// No capability needed: a host may always give back what it holds.
-    pub const FREE_FMU_STATE: Func = f("fmi2FreeFMUstate", QUIESCENT);
-    pub const SERIALIZED_FMU_STATE_SIZE: Func = needs(
-        "fmi2SerializedFMUstateSize",
-        QUIESCENT,
-        Capability::CanSerializeFmuState,
-    );
-    pub const SERIALIZE_FMU_STATE: Func = needs(
-        "fmi2SerializeFMUstate",
-        QUIESCENT,
-        Capability::CanSerializeFmuState,
-    );
-    pub const DESERIALIZE_FMU_STATE: Func = needs(
-        "fmi2DeSerializeFMUstate",
-        QUIESCENT,
-        Capability::CanSerializeFmuState,
-    );
-    pub const GET_DIRECTIONAL_DERIVATIVE: Func = needs(
-        "fmi2GetDirectionalDerivative",
-        READABLE,
-        Capability::ProvidesDirectionalDerivative,
-    );
-    pub const SET_REAL_INPUT_DERIVATIVES: Func = needs(
-        "fmi2SetRealInputDerivatives",
-        SETTABLE,
-        Capability::CanInterpolateInputs,
-    );
-    /// Its order is checked against maxOutputDerivativeOrder by the instance.
-    pub const GET_REAL_OUTPUT_DERIVATIVES: Func = f(
-        "fmi2GetRealOutputDerivatives",
-        DONE | FAIL | CANC | TERM | ERR,
-    );
-    pub const DO_STEP: Func = f("fmi2DoStep", DONE);
-    pub const CANCEL_STEP: Func = f("fmi2CancelStep", BUSY);
-    pub const GET_STATUS: Func = f("fmi2GetStatus", STATUS);
-    pub const GET_REAL_STATUS: Func = f("fmi2GetRealStatus", STATUS);
-    pub const GET_INTEGER_STATUS: Func = f("fmi2GetIntegerStatus", STATUS);
-    pub const GET_BOOLEAN_STATUS: Func = f("fmi2GetBooleanStatus", STATUS);
-    pub const GET_STRING_STATUS: Func = f("fmi2GetStringStatus", STATUS);
+use Capability::{
+    CanGetAndSetFmuState as FMU_STATE, CanInterpolateInputs as INTERPOLATE,
+    CanSerializeFmuState as SERIALIZE, ProvidesDirectionalDerivative as DIRECTIONAL,
+};
 
+/// The FMI 2.0 Co-Simulation functions: the state table of FMI 2.0.4 section 4.2.4, one row each
+/// (fmi2FreeFMUstate needs no capability: a host may always give back what it holds;
+/// fmi2GetRealOutputDerivatives' order is checked against maxOutputDerivativeOrder by the instance).
+#[allow(missing_docs)]
+#[rustfmt::skip]
+impl Func {
+    pub const SET_DEBUG_LOGGING: Func          = f("fmi2SetDebugLogging", ANY);
+    pub const FREE_INSTANCE: Func              = f("fmi2FreeInstance", ANY);
+    pub const SETUP_EXPERIMENT: Func           = f("fmi2SetupExperiment", INST);
+    pub const ENTER_INITIALIZATION_MODE: Func  = f("fmi2EnterInitializationMode", INST);
+    pub const EXIT_INITIALIZATION_MODE: Func   = f("fmi2ExitInitializationMode", INIT);
+    pub const TERMINATE: Func                  = f("fmi2Terminate", DONE | FAIL);
+    pub const RESET: Func                      = f("fmi2Reset", QUIESCENT);
+    pub const GET_REAL: Func                   = f("fmi2GetReal", READABLE);
+    pub const GET_INTEGER: Func                = f("fmi2GetInteger", READABLE);
+    pub const GET_BOOLEAN: Func                = f("fmi2GetBoolean", READABLE);
+    pub const GET_STRING: Func                 = f("fmi2GetString", READABLE);
+    pub const SET_REAL: Func                   = f("fmi2SetReal", SETTABLE);
+    pub const SET_INTEGER: Func                = f("fmi2SetInteger", SETTABLE);
+    pub const SET_BOOLEAN: Func                = f("fmi2SetBoolean", SETTABLE);
+    pub const SET_STRING: Func                 = f("fmi2SetString", SETTABLE);
+    pub const GET_FMU_STATE: Func              = f("fmi2GetFMUstate", QUIESCENT).needs(FMU_STATE);
+    pub const SET_FMU_STATE: Func              = f("fmi2SetFMUstate", QUIESCENT).needs(FMU_STATE);
+    pub const FREE_FMU_STATE: Func             = f("fmi2FreeFMUstate", QUIESCENT);
+    pub const SERIALIZED_FMU_STATE_SIZE: Func  = f("fmi2SerializedFMUstateSize", QUIESCENT).needs(SERIALIZE);
+    pub const SERIALIZE_FMU_STATE: Func        = f("fmi2SerializeFMUstate", QUIESCENT).needs(SERIALIZE);
+    pub const DESERIALIZE_FMU_STATE: Func      = f("fmi2DeSerializeFMUstate", QUIESCENT).needs(SERIALIZE);
+    pub const GET_DIRECTIONAL_DERIVATIVE: Func = f("fmi2GetDirectionalDerivative", READABLE).needs(DIRECTIONAL);
+    pub const SET_REAL_INPUT_DERIVATIVES: Func = f("fmi2SetRealInputDerivatives", SETTABLE).needs(INTERPOLATE);
+    pub const GET_REAL_OUTPUT_DERIVATIVES: Func = f("fmi2GetRealOutputDerivatives", DONE | FAIL | CANC | TERM | ERR);
+    pub const DO_STEP: Func                    = f("fmi2DoStep", DONE);
+    pub const CANCEL_STEP: Func                = f("fmi2CancelStep", BUSY);
+    pub const GET_STATUS: Func                 = f("fmi2GetStatus", STATUS);
+    pub const GET_REAL_STATUS: Func            = f("fmi2GetRealStatus", STATUS);
+    pub const GET_INTEGER_STATUS: Func         = f("fmi2GetIntegerStatus", STATUS);
+    pub const GET_BOOLEAN_STATUS: Func         = f("fmi2GetBooleanStatus", STATUS);
+    pub const GET_STRING_STATUS: Func          = f("fmi2GetStringStatus", STATUS);
+}
+
+impl Func {
     /// Every Co-Simulation function that takes an instance, in the header's order.
     pub const CO_SIMULATION: &'static [Func] = &[
         Func::SET_DEBUG_LOGGING,

@@ -811,7 +811,8 @@ pub fn issue_cases() -> Vec<Case> {
             // fmi2GetVariable / fmi2SetVariable).
             let bad: Vr = 999_999;
             let text = c"x";
-            let calls: [(&str, &dyn Fn(&Unit) -> c_int); 8] = [
+            type Call<'a> = &'a dyn Fn(&Unit) -> c_int;
+            let calls: [(&str, Call); 8] = [
                 // SAFETY (each call): one value reference and one value slot.
                 ("fmi2GetReal", &|u| unsafe {
                     (u.api.get_real)(u.c, &bad, 1, &mut 0.0)
