@@ -225,18 +225,17 @@ impl Func {
         Func::GET_STRING_STATUS,
     ];
 
-    /// `Ok` if this function may be called in state `s` on a model with `caps`, else the reason.
+    /// `Ok` if this function may be called in state `s` on a model with `caps`, else the reason
+    /// (without the function's name, which the boundary puts before every message).
     pub fn check(&self, s: State, caps: &Capabilities, model_name: &str) -> Result<(), String> {
         if self.allowed & (s as u32) == 0 {
             return Err(format!(
-                "{} is not allowed in state {s:?} (FMI 2.0 section 4.2.4)",
-                self.name
+                "not allowed in state {s:?} (FMI 2.0 section 4.2.4)"
             ));
         }
         match self.needs {
             Some(cap) if !cap.provided(caps) => Err(format!(
-                "{} is not provided by {model_name} ({} = false in its modelDescription.xml)",
-                self.name,
+                "not provided by {model_name} ({} = false in its modelDescription.xml)",
                 cap.attribute()
             )),
             _ => Ok(()),
@@ -274,10 +273,7 @@ mod tests {
         assert!(check(Func::CANCEL_STEP, State::StepComplete).is_err());
         assert!(check(Func::RESET, State::Error).is_ok());
         let msg = check(Func::DO_STEP, State::Terminated).unwrap_err();
-        assert!(
-            msg.contains("fmi2DoStep") && msg.contains("Terminated"),
-            "{msg}"
-        );
+        assert!(msg.contains("state Terminated"), "{msg}");
     }
 
     /// A capability declared false refuses the function with the attribute's name; one declared
@@ -300,10 +296,7 @@ mod tests {
             match f.needs {
                 Some(cap) => {
                     let msg = r.unwrap_err();
-                    assert!(
-                        msg.starts_with(f.name) && msg.contains(cap.attribute()),
-                        "{msg}"
-                    );
+                    assert!(msg.contains(cap.attribute()), "{msg}");
                     assert!(f.check(s, &ALL, "M").is_ok(), "{}", f.name);
                 }
                 None => assert!(r.is_ok(), "{}", f.name),

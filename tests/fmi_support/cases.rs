@@ -859,7 +859,7 @@ pub fn issue_cases() -> Vec<Case> {
             u.expect(
                 "DoStep after Terminate",
                 ERROR,
-                &["fmi2DoStep is not allowed in state Terminated"],
+                &["|fmi2DoStep: not allowed in state Terminated"],
                 |u| u.step(0.01),
             )?;
             let log = u.env.since(0).join("\n");
@@ -916,14 +916,14 @@ pub fn issue_cases() -> Vec<Case> {
             u.expect(
                 "SetRealInputDerivatives",
                 ERROR,
-                &["fmi2SetRealInputDerivatives is not provided by Seat (canInterpolateInputs = false"],
+                &["|fmi2SetRealInputDerivatives: not provided by Seat (canInterpolateInputs = false"],
                 // SAFETY: one value reference, order and value each.
                 |u| unsafe { (u.api.set_input_derivatives)(u.c, &vr, 1, &1, &0.0) },
             )?;
             u.expect(
                 "GetDirectionalDerivative",
                 ERROR,
-                &["fmi2GetDirectionalDerivative", "providesDirectionalDerivative = false"],
+                &["|fmi2GetDirectionalDerivative: not provided by Seat (providesDirectionalDerivative = false"],
                 // SAFETY: no unknowns or knowns: nothing is read or written.
                 |u| unsafe {
                     (u.api.directional)(
