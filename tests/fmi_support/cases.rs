@@ -813,28 +813,35 @@ pub fn issue_cases() -> Vec<Case> {
             let text = c"x";
             type Call<'a> = &'a dyn Fn(&Unit) -> c_int;
             let calls: [(&str, Call); 8] = [
-                // SAFETY (each call): one value reference and one value slot.
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2GetReal", &|u| unsafe {
                     (u.api.get_real)(u.c, &bad, 1, &mut 0.0)
                 }),
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2GetInteger", &|u| unsafe {
                     (u.api.get_integer)(u.c, &bad, 1, &mut 0)
                 }),
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2GetBoolean", &|u| unsafe {
                     (u.api.get_boolean)(u.c, &bad, 1, &mut 0)
                 }),
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2GetString", &|u| unsafe {
                     (u.api.get_string)(u.c, &bad, 1, &mut null())
                 }),
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2SetReal", &|u| unsafe {
                     (u.api.set_real)(u.c, &bad, 1, &0.0)
                 }),
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2SetInteger", &|u| unsafe {
                     (u.api.set_integer)(u.c, &bad, 1, &0)
                 }),
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2SetBoolean", &|u| unsafe {
                     (u.api.set_boolean)(u.c, &bad, 1, &0)
                 }),
+                // SAFETY: one value reference and one value (slot).
                 ("fmi2SetString", &|u| unsafe {
                     (u.api.set_string)(u.c, &bad, 1, &text.as_ptr())
                 }),
