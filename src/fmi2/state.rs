@@ -116,6 +116,10 @@ const CANC: u32 = State::StepCanceled as u32;
 const TERM: u32 = State::Terminated as u32;
 const ERR: u32 = State::Error as u32;
 
+// The masks group the states by what may happen in them; a further interface's states (Model
+// Exchange's event and continuous-time modes) join the masks whose functions the standard allows
+// in them, and its own functions are further rows of the table below.
+
 /// Every state; freeing is always possible (an instance the host can no longer free is a leak).
 const ANY: u32 = INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR;
 /// Where values can be read: once initialization has begun.
