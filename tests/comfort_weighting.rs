@@ -1,4 +1,4 @@
-//! Wk / Wd: analogue definition against ISO 2631-1 Table 3, digital filter against the analogue.
+//! Wk / Wd / Wf: analogue definition against ISO 2631-1 Table 3, digital filter against the analogue.
 
 use fullcar::comfort::{Weighting, WeightingFilter, MIN_SAMPLE_RATE_HZ};
 
@@ -70,6 +70,125 @@ fn wd_analog_matches_iso_table3_to_three_decimals() {
             "Wd({f} Hz) = {got}, Table 3 {g}e-3"
         );
     }
+}
+
+/// ISO 2631-1:1997 Table 3, Wf column: (nominal 1/3-octave centre in Hz, factor x 1000 as printed,
+/// one unit of its last printed digit). The column is tabulated from 0.02 to 4 Hz; sources in
+/// docs/domain.md section 3.
+const WF_TABLE3: [(f64, f64, f64); 24] = [
+    (0.02, 24.2, 0.1),
+    (0.025, 37.7, 0.1),
+    (0.0315, 59.7, 0.1),
+    (0.04, 97.1, 0.1),
+    (0.05, 157.0, 1.0),
+    (0.063, 267.0, 1.0),
+    (0.08, 461.0, 1.0),
+    (0.1, 695.0, 1.0),
+    (0.125, 895.0, 1.0),
+    (0.16, 1006.0, 1.0),
+    (0.2, 992.0, 1.0),
+    (0.25, 854.0, 1.0),
+    (0.315, 619.0, 1.0),
+    (0.4, 384.0, 1.0),
+    (0.5, 224.0, 1.0),
+    (0.63, 116.0, 1.0),
+    (0.8, 53.0, 0.1),
+    (1.0, 23.5, 0.1),
+    (1.25, 9.98, 0.01),
+    (1.6, 3.77, 0.01),
+    (2.0, 1.55, 0.01),
+    (2.5, 0.64, 0.01),
+    (3.15, 0.25, 0.01),
+    (4.0, 0.097, 0.001),
+];
+
+#[test]
+fn wf_analog_matches_iso_table3() {
+    // The printed factors have three significant digits (two below 0.01 x 1000 = 10); the Annex A
+    // formula agrees with each within one unit of its last digit, as Wk's does (0.063 Hz: 266.5
+    // against 267). Held to 1e-3 absolute as Wk and Wd, and to that unit, which is far tighter
+    // below 0.1 Hz and above 1 Hz.
+    for (f, g, unit) in WF_TABLE3 {
+        let got = Weighting::Wf.analog_gain(f);
+        assert!(
+            (got - g / 1000.0).abs() <= TABLE3_TOL.min(unit / 1000.0),
+            "Wf({f} Hz) = {got}, Table 3 {g}e-3"
+        );
+    }
+}
+
+#[test]
+fn wf_peaks_in_the_motion_sickness_band() {
+    // ISO 2631-1 9.1: motion sickness is most sensitive between 0.1 and 0.5 Hz; Wf is within
+    // 0.5 of its maximum there (Table 3: 0.695 at 0.1 Hz, 1.006 at 0.16 Hz, 0.224 at 0.5 Hz)
+    // and falls at 24 dB/octave far above (Hl and Ht each of second order).
+    let peak = Weighting::Wf.analog_gain(0.16);
+    assert!(peak > 1.0 && peak < 1.01, "{peak}");
+    let hi = Weighting::Wf.analog_gain(20.0) / Weighting::Wf.analog_gain(40.0);
+    assert!((hi - 16.0).abs() < 0.2, "high-frequency slope ratio {hi}");
+    let lo = Weighting::Wf.analog_gain(0.002) / Weighting::Wf.analog_gain(0.004);
+    assert!((lo - 0.25).abs() < 0.01, "low-frequency slope ratio {lo}");
+}
+
+/// Worst |digital / analogue - 1| of Wf over the Table 3 centres at `fs`.
+fn worst_wf_error(fs: f64) -> (f64, f64) {
+    let filt = WeightingFilter::new(Weighting::Wf, fs).unwrap();
+    WF_TABLE3
+        .iter()
+        .map(|&(f, _, _)| (f, filt.digital_gain(f) / Weighting::Wf.analog_gain(f) - 1.0))
+        .fold(
+            (0.0, 0.0),
+            |acc, e| if e.1.abs() > acc.1.abs() { e } else { acc },
+        )
+}
+
+#[test]
+fn wf_digital_gain_holds_over_the_allowed_rates() {
+    // The table in src/comfort/filter.rs: the whole allowed range of rates (250 Hz to 1 MHz)
+    // keeps Wf within 0.4 % of Annex A at every Table 3 centre. At 250 Hz the worst centre is
+    // 4 Hz (bilinear compression, -0.33 %); at 1 MHz it is 0.02 Hz (-0.17 %), where the
+    // coefficients of the 0.08 Hz high pass round in f64 (its poles sit 5e-7 from z = 1).
+    for (fs, doc_f, doc) in [
+        (250.0, 4.0, -3.32e-3),
+        (1000.0, 4.0, -2.08e-4),
+        (1.0e6, 0.02, -1.70e-3),
+    ] {
+        let (f, e) = worst_wf_error(fs);
+        assert_eq!(f, doc_f, "worst centre at {fs} Hz");
+        assert!(
+            (e - doc).abs() < 0.05 * doc.abs(),
+            "Wf at {fs} Hz: {e}, documented {doc}"
+        );
+    }
+    for fs in [2000.0, 1.0e4, 1.0e5] {
+        let (f, e) = worst_wf_error(fs);
+        assert!(e.abs() < 1e-4, "Wf at {fs} Hz: {e} at {f} Hz");
+    }
+}
+
+#[test]
+fn wf_sine_at_1_mhz_has_the_analog_gain() {
+    // Poles 5e-7 from z = 1 in f64: run the difference equation itself (not the coefficients'
+    // response) for a 0.2 Hz sine at the highest allowed rate, 40 s start-up (the slowest pole,
+    // Hh's, decays with 1 / (zeta w1) = 2.8 s) then five periods.
+    let fs = 1.0e6;
+    let f = 0.2;
+    let mut filt = WeightingFilter::new(Weighting::Wf, fs).unwrap();
+    let n_settle = (40.0 * fs) as usize;
+    let n_meas = (25.0 * fs) as usize;
+    let mut sum_sq = 0.0;
+    for n in 0..n_settle + n_meas {
+        let y = filt.process((2.0 * std::f64::consts::PI * f * n as f64 / fs).sin());
+        if n >= n_settle {
+            sum_sq += y * y;
+        }
+    }
+    let gain = (2.0 * sum_sq / n_meas as f64).sqrt();
+    let expect = Weighting::Wf.analog_gain(f);
+    assert!(
+        (gain / expect - 1.0).abs() < 1e-4,
+        "0.2 Hz at 1 MHz: {gain} vs {expect}"
+    );
 }
 
 #[test]

@@ -1,35 +1,18 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Comfort" guid="{9a76aeac-26e2-3680-282e-4ee0bc91d481}" description="ISO 2631-1 whole-body vibration meter (Wk / Wd weighting, aw, MTVV, VDV, crest factor) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model&apos;s acceleration" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Comfort" guid="{37e3e737-9fc4-0886-5f53-fc978cd9c525}" description="ISO 2631-1 whole-body vibration meter (Wk / Wd / Wf weighting, aw, MTVV, VDV, crest factor, MSDV) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model&apos;s acceleration" version="0.1.0" generationTool="fullcar build.rs (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Comfort" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="kg">
-      <BaseUnit kg="1"/>
-    </Unit>
-    <Unit name="N/m">
-      <BaseUnit kg="1" s="-2"/>
-    </Unit>
-    <Unit name="N.s/m">
-      <BaseUnit kg="1" s="-1"/>
-    </Unit>
-    <Unit name="m">
-      <BaseUnit m="1"/>
-    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
-    <Unit name="m/s">
-      <BaseUnit m="1" s="-1"/>
-    </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
-    </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
     <Unit name="m/s1.75"/>
+    <Unit name="m/s1.5"/>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
@@ -41,8 +24,8 @@
   <DefaultExperiment startTime="0" stopTime="10" tolerance="0.000001" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="comfort.weighting" valueReference="1" description="ISO 2631-1 Annex A frequency weighting of the input: 0 none (the input is taken as already weighted), 1 Wk (vertical, seated, health and comfort), 2 Wd (horizontal x/y, seated). Wf (motion sickness) is not provided" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="1"/>
+    <ScalarVariable name="comfort.weighting" valueReference="1" description="ISO 2631-1 Annex A frequency weighting of the input: 0 none (the input is taken as already weighted), 1 Wk (vertical, seated, health and comfort), 2 Wd (horizontal x/y, seated), 3 Wf (vertical, motion sickness, 0.1-0.5 Hz: read comfort.msdv)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="comfort.k" valueReference="1" description="Axis multiplying factor k applied to the weighted acceleration (ISO 2631-1 7.2.3, health, seated: 1 for z, 1.4 for x and y)" causality="parameter" variability="fixed" initial="exact">
@@ -92,6 +75,10 @@
     <ScalarVariable name="comfort.vdvr" valueReference="27" description="Resulting vibration dose value VDVR (NHO-09), the dose extrapolated to T = exposure.duration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="comfort.msdv" valueReference="28" description="Motion sickness dose value MSDV = (integral of (k a_w)^2 dt)^(1/2) since the start (ISO 2631-1 9.2.2 eq. 12), the clause 9 measure with comfort.weighting = 3 (Wf)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s1.5"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -103,6 +90,7 @@
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6" dependencies=""/>
@@ -113,6 +101,7 @@
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
       <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

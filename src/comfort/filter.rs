@@ -1,4 +1,4 @@
-//! The digital Wk / Wd weighting filter at the simulation sample rate.
+//! The digital Wk / Wd / Wf weighting filter at the simulation sample rate.
 //!
 //! Each Annex A section becomes one biquad by the bilinear transform prewarped at that section's
 //! own characteristic frequency (Hh at f1, Hl at f2, Ht at f4, Hs at sqrt(f5 f6)). Measured from
@@ -16,6 +16,12 @@
 //! From 1 kHz up the error is within 2 %. Rates at or below [`MIN_SAMPLE_RATE_HZ`] are refused:
 //! there Hl's 100 Hz corner is at or above Nyquist and cannot be prewarped, and the 80 Hz band
 //! edge is lost. Between 200 Hz and 1 kHz the filter works with the error above.
+//!
+//! Wf (motion sickness, Table 3 centres 0.02-4 Hz) lies far below every allowed Nyquist
+//! frequency; its worst error over those centres is -0.33 % at 250 Hz (at 4 Hz), -0.021 % at
+//! 1 kHz, below 1e-4 from 2 kHz to 100 kHz, and -0.17 % at 1 MHz (at 0.02 Hz: the 0.08 Hz high
+//! pass has its poles 5e-7 from z = 1 there, and its coefficients round in f64). A 0.2 Hz sine
+//! run through the filter at 1 MHz comes out within 1e-4 of the analogue gain.
 
 use super::biquad::Biquad;
 use super::weighting::Weighting;
@@ -31,7 +37,7 @@ pub const MAX_SAMPLE_RATE_HZ: f64 = 1.0e6;
 /// Most sections of a weighting (Wk: Hh, Hl, Ht, Hs).
 const MAX_SECTIONS: usize = 4;
 
-/// A Wk or Wd weighting filter: a cascade of biquads processing one sample at a time, O(1) state.
+/// A Wk, Wd or Wf weighting filter: a cascade of biquads processing one sample at a time, O(1) state.
 ///
 /// The sections sit in a fixed array (unrolled, no bounds checks); a weighting with fewer sections
 /// (Wd) is padded with pass-through sections, y = 1 x + 0, which leave every sample unchanged.
@@ -54,7 +60,7 @@ impl WeightingFilter {
                 "{w:?} weighting: sample rate {sample_rate_hz} Hz is outside the allowed range \
                  ({MIN_SAMPLE_RATE_HZ} Hz, {MAX_SAMPLE_RATE_HZ} Hz]; ISO 2631-1 needs the band \
                  up to 80 Hz and the 100 Hz band limit below Nyquist (use 1 kHz or more for a \
-                 gain error within 2 %)"
+                 gain error within 2 %); the same range holds for every weighting"
             )));
         }
         let analog = w.sections();

@@ -1,7 +1,7 @@
 //! A live ISO 2631-1 meter on its own fixed sample grid, for models whose integration step is not
 //! the meter's (the Seat's Runge-Kutta substeps, a host's communication steps).
 //!
-//! [`LiveMeter`] is the same chain as [`super::SeatComfort`] (optional Wk / Wd weighting filter,
+//! [`LiveMeter`] is the same chain as [`super::SeatComfort`] (optional Wk / Wd / Wf weighting filter,
 //! axis factor, [`VibrationMeter`], the daily exposure of [`super::exposure`]) with the weighting
 //! and the factor chosen. [`SampleClock`] places its samples at t0 + k / fs (integer k, no
 //! drift), whatever steps the caller takes, so the metrics do not depend on how time is split.
@@ -30,6 +30,9 @@ pub struct ComfortMetrics {
     /// NHO-09 VDVR, the dose extrapolated to the exposure duration (m/s^1.75); 0 before the first
     /// sample.
     pub vdvr: f64,
+    /// Motion sickness dose value since the start (ISO 2631-1 9.2.2 eq. 12, m/s^1.5): the clause 9
+    /// measure for a Wf-weighted vertical acceleration.
+    pub msdv: f64,
 }
 
 impl ComfortMetrics {
@@ -44,6 +47,7 @@ impl ComfortMetrics {
             ("comfort.A8", self.a8),
             ("comfort.aren", self.aren),
             ("comfort.vdvr", self.vdvr),
+            ("comfort.msdv", self.msdv),
         ]
         .into_iter()
         .find(|(_, x)| !x.is_finite())
@@ -146,6 +150,7 @@ impl LiveMeter {
             } else {
                 0.0
             },
+            msdv: m.msdv(),
         }
     }
 
@@ -259,6 +264,26 @@ mod tests {
         let p = [b.period("p", 14400.0)];
         assert_eq!(m.aren, exposure::aren(&p));
         assert_eq!(m.vdvr, exposure::vdvr(&p));
+    }
+
+    /// MSDV = (sum a^2 dt)^(1/2) (ISO 2631-1 eq. 12): a constant 2 m/s2 for 3 s gives 2 sqrt 3,
+    /// which is aw sqrt(T).
+    #[test]
+    fn msdv_is_the_square_root_of_the_energy_dose() {
+        let mut a = LiveMeter::new(None, 1.0, 1000.0, 3600.0).unwrap();
+        for _ in 0..3000 {
+            a.push(2.0);
+        }
+        let m = a.metrics();
+        assert!((m.msdv - 2.0 * 3f64.sqrt()).abs() < 1e-12, "{}", m.msdv);
+        assert!((m.msdv - m.aw * 3f64.sqrt()).abs() < 1e-12);
+        assert_eq!(
+            LiveMeter::new(None, 1.0, 1000.0, 1.0)
+                .unwrap()
+                .metrics()
+                .msdv,
+            0.0
+        );
     }
 
     /// The axis factor scales every metric linearly (VDV too: it is a fourth root of a fourth power).

@@ -39,6 +39,7 @@ impl BasicMethodFlags {
 ///   start), so it never overshoots at start-up.
 /// - MTVV: maximum of the running r.m.s. (ISO 2631-1 6.3.1).
 /// - VDV = (sum aw^4 dt)^(1/4) in m/s^1.75, a fourth-power dose, not divided by time (ISO 2631-1 6.3.2).
+/// - MSDV = (sum aw^2 dt)^(1/2) in m/s^1.5, the motion sickness dose of ISO 2631-1 9.2.2.
 /// - peak max |aw| and crest factor peak / aw (6.2.1).
 #[derive(Clone, Debug)]
 pub struct VibrationMeter {
@@ -147,6 +148,13 @@ impl VibrationMeter {
     /// Vibration dose value (m/s^1.75).
     pub fn vdv(&self) -> f64 {
         (self.sum_4 * self.dt).powf(0.25)
+    }
+
+    /// Motion sickness dose value MSDV = (sum aw^2 dt)^(1/2) in m/s^1.5 (ISO 2631-1 9.2.2 eq. 12),
+    /// the dose measure of clause 9 for a Wf-weighted acceleration; it grows with the square root
+    /// of the exposure time, like aw sqrt(T).
+    pub fn msdv(&self) -> f64 {
+        (self.sum_sq * self.dt).sqrt()
     }
 
     /// Largest |aw| so far (m/s2).

@@ -2,7 +2,7 @@
 //! daily exposure verdicts of EU 2002/44/EC and NHO-09 (the basis of the paper's section 3.3).
 //!
 //! Everything runs online, one sample at a time, so the simulator and the FMU can report comfort
-//! metrics while integrating: [`WeightingFilter`] (Wk or Wd, a biquad cascade designed from the
+//! metrics while integrating: [`WeightingFilter`] (Wk, Wd or Wf, a biquad cascade designed from the
 //! Annex A analogue definition) feeds a [`VibrationMeter`]; [`SeatComfort`] bundles Wk and a meter
 //! for the driver's seat (q1). [`exposure`] turns measured periods into a working-day verdict.
 

@@ -1,4 +1,4 @@
-//! ISO 2631-1 frequency weightings Wk and Wd as analogue transfer functions.
+//! ISO 2631-1 frequency weightings Wk, Wd and Wf as analogue transfer functions.
 //!
 //! ISO 2631-1:1997 Annex A (the same definition as ISO 8041) writes each weighting as the product
 //! Hh Hl Ht Hs of a band limit (high pass Hh, low pass Hl), an acceleration-velocity transition Ht
@@ -16,6 +16,8 @@ pub enum Weighting {
     Wk,
     /// Horizontal (x, y) acceleration of a seated person.
     Wd,
+    /// Vertical (z) acceleration for motion sickness (ISO 2631-1 clause 9), band 0.1-0.5 Hz.
+    Wf,
 }
 
 /// One analogue second-order section H(s) = (b0 + b1 s + b2 s^2) / (a0 + a1 s + a2 s^2).
@@ -62,7 +64,8 @@ fn low_pass(f2: f64) -> AnalogSection {
     }
 }
 
-/// Ht = K (1 + p/w3) / (1 + p/(Q4 w4) + (p/w4)^2) (ISO 2631-1 eq. A.3).
+/// Ht = K (1 + p/w3) / (1 + p/(Q4 w4) + (p/w4)^2) (ISO 2631-1 eq. A.3); f3 = infinity (Wf,
+/// no acceleration-velocity transition) leaves the numerator K.
 fn transition(f3: f64, f4: f64, q4: f64, k: f64) -> AnalogSection {
     let (w3, w4) = (w(f3), w(f4));
     AnalogSection {
@@ -86,7 +89,9 @@ fn upward_step(f5: f64, q5: f64, f6: f64, q6: f64) -> AnalogSection {
 
 impl Weighting {
     /// The Annex A sections, parameters from ISO 2631-1 Table A.2 (Wk: f1 0.4, f2 100, f3 = f4
-    /// 12.5, Q4 0.63, f5 2.37, Q5 0.91, f6 3.35, Q6 0.91; Wd: f3 = f4 2, Q4 0.63, no Hs).
+    /// 12.5, Q4 0.63, f5 2.37, Q5 0.91, f6 3.35, Q6 0.91; Wd: f3 = f4 2, Q4 0.63, no Hs; Wf: f1
+    /// 0.08, f2 0.63, f3 infinite, f4 0.25, Q4 0.86, f5 0.0625, Q5 0.80, f6 0.1, Q6 0.80; K = 1 and
+    /// band-limiting Q1 = Q2 = 1/sqrt2 for all three; sources in docs/domain.md section 3).
     pub(crate) fn sections(self) -> Vec<AnalogSection> {
         match self {
             Weighting::Wk => vec![
@@ -99,6 +104,12 @@ impl Weighting {
                 high_pass(0.4),
                 low_pass(100.0),
                 transition(2.0, 2.0, 0.63, 1.0),
+            ],
+            Weighting::Wf => vec![
+                high_pass(0.08),
+                low_pass(0.63),
+                transition(f64::INFINITY, 0.25, 0.86, 1.0),
+                upward_step(0.0625, 0.80, 0.1, 0.80),
             ],
         }
     }

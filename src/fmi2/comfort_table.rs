@@ -25,7 +25,7 @@ pub mod comfort_vr {
     pub const SAMPLE_RATE: u32 = 3;
     /// Real input acceleration.
     pub const INPUT: u32 = 10;
-    /// The eight comfort.* outputs from here (same order as the Seat's).
+    /// The eight comfort.* outputs from here (same order as the Seat's), then comfort.msdv.
     pub const OUTPUT_FIRST: u32 = 20;
 }
 
@@ -43,6 +43,15 @@ const COMFORT_UNITS: &[UnitDef] = &[
     UnitDef { name: "m/s1.75", base: None },
 ];
 
+/// The units the Comfort FMU's variables use (its MSDV's m/s1.5 besides the Seat's).
+const COMFORT_FMU_UNITS: &[UnitDef] = &[
+    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s1.75", base: None },
+    UnitDef { name: "m/s1.5", base: None },
+];
+
 /// The Comfort meter evaluates nothing between its samples it could give a rate of, and takes the
 /// acceleration's rate (first-order hold) when the host gives one.
 const COMFORT_CAPS: Capabilities = Capabilities {
@@ -58,7 +67,7 @@ const POSITIVE: Option<f64> = Some(1e-300);
 
 /// The Comfort variables.
 pub const COMFORT_VARIABLES: &[Variable] = &[
-    int_param("comfort.weighting", comfort_vr::WEIGHTING, 1, 0, 2, "ISO 2631-1 Annex A frequency weighting of the input: 0 none (the input is taken as already weighted), 1 Wk (vertical, seated, health and comfort), 2 Wd (horizontal x/y, seated). Wf (motion sickness) is not provided"),
+    int_param("comfort.weighting", comfort_vr::WEIGHTING, 1, 0, 3, "ISO 2631-1 Annex A frequency weighting of the input: 0 none (the input is taken as already weighted), 1 Wk (vertical, seated, health and comfort), 2 Wd (horizontal x/y, seated), 3 Wf (vertical, motion sickness, 0.1-0.5 Hz: read comfort.msdv)"),
     real_param("comfort.k", comfort_vr::K, 1.0, "", POSITIVE, None, "Axis multiplying factor k applied to the weighted acceleration (ISO 2631-1 7.2.3, health, seated: 1 for z, 1.4 for x and y)"),
     real_param("exposure.duration", comfort_vr::EXPOSURE, 14400.0, "s", POSITIVE, None, "Daily exposure time the comfort.A8, comfort.aren and comfort.vdvr outputs assume (Mondin et al.: 4 x 1 h)"),
     real_param("comfort.sample_rate", comfort_vr::SAMPLE_RATE, 1000.0, "Hz", Some(200.0), Some(1.0e6), "Fixed rate at which the meter samples the input, on its own time grid t0 + k / fs (> 200 Hz; at 1 kHz the digital Wk is within 1.4 % of Annex A up to 80 Hz)"),
@@ -71,16 +80,17 @@ pub const COMFORT_VARIABLES: &[Variable] = &[
     real_output("comfort.A8", comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)").initial(Deps::None),
     real_output("comfort.aren", comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration").initial(Deps::None),
     real_output("comfort.vdvr", comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), the dose extrapolated to T = exposure.duration").initial(Deps::None),
+    real_output("comfort.msdv", comfort_vr::OUTPUT_FIRST + 8, "m/s1.5", "Motion sickness dose value MSDV = (integral of (k a_w)^2 dt)^(1/2) since the start (ISO 2631-1 9.2.2 eq. 12), the clause 9 measure with comfort.weighting = 3 (Wf)").initial(Deps::None),
 ];
 
 /// The Comfort FMU (modelIdentifier Comfort).
 pub const COMFORT_INFO: ModelInfo = ModelInfo {
     model_name: "Comfort",
     model_identifier: "Comfort",
-    description: "ISO 2631-1 whole-body vibration meter (Wk / Wd weighting, aw, MTVV, VDV, crest factor) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model's acceleration",
+    description: "ISO 2631-1 whole-body vibration meter (Wk / Wd / Wf weighting, aw, MTVV, VDV, crest factor, MSDV) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model's acceleration",
     version: "0.1.0",
     capabilities: COMFORT_CAPS,
-    units: COMFORT_UNITS,
+    units: COMFORT_FMU_UNITS,
     log_categories: COMPANION_LOG,
     default_experiment: [0.0, 10.0, 1e-6, 0.001],
     variables: COMFORT_VARIABLES,

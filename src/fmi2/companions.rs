@@ -248,9 +248,10 @@ impl FmuModel for ComfortFmu {
             0 => None,
             1 => Some(Weighting::Wk),
             2 => Some(Weighting::Wd),
+            3 => Some(Weighting::Wf),
             w => {
                 return Err(format!(
-                    "comfort.weighting = {w} is invalid: must be 0 (none), 1 (Wk) or 2 (Wd)"
+                    "comfort.weighting = {w} is invalid: must be 0 (none), 1 (Wk), 2 (Wd) or 3 (Wf)"
                 ))
             }
         };
@@ -287,8 +288,13 @@ impl FmuModel for ComfortFmu {
         self.0.time()
     }
 
+    /// The Seat's eight comfort.* outputs, then comfort.msdv (Comfort only).
     fn real(&self, vr: u32) -> Option<f64> {
-        comfort_output(&self.0.comfort(), vr.checked_sub(comfort_vr::OUTPUT_FIRST)?)
+        let m = self.0.comfort();
+        match vr.checked_sub(comfort_vr::OUTPUT_FIRST)? {
+            8 => Some(m.msdv),
+            i => comfort_output(&m, i),
+        }
     }
 
     /// maxOutputDerivativeOrder = 0: no rates.

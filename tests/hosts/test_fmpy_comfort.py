@@ -52,8 +52,42 @@ def test_wk_at_its_plateau_and_wd_roll_off():
     assert abs(wd["comfort.aw"][-1] * np.sqrt(2) - 0.323) < 0.01
 
 
+def wf_annex_a(f):
+    """|Wf(j 2 pi f)| from ISO 2631-1 Annex A (Table A.2: f1 0.08, f2 0.63, f3 infinite, f4 0.25,
+    Q4 0.86, f5 0.0625, Q5 0.80, f6 0.1, Q6 0.80, K 1), written out independently of the FMU."""
+    s = 2j * np.pi * f
+    w1, w2, w4, w5, w6 = (2 * np.pi * x for x in (0.08, 0.63, 0.25, 0.0625, 0.1))
+    hh = 1 / (1 + np.sqrt(2) * w1 / s + (w1 / s) ** 2)
+    hl = 1 / (1 + np.sqrt(2) * s / w2 + (s / w2) ** 2)
+    ht = 1 / (1 + s / (0.86 * w4) + (s / w4) ** 2)
+    hs = (w5 / w6) ** 2 * (1 + s / (0.80 * w5) + (s / w5) ** 2) / (1 + s / (0.80 * w6) + (s / w6) ** 2)
+    return abs(hh * hl * ht * hs)
+
+
+def test_wf_weights_a_motion_sickness_sine_and_gives_its_msdv():
+    """comfort.weighting = 3 (Wf): a 0.2 Hz sine of amplitude A. In the steady state (after
+    100 s, 40 whole periods to 300 s) the weighted r.m.s. is A / sqrt 2 |Wf(0.2 Hz)|; ISO 2631-1
+    Table 3 prints 992e-3 at 0.2 Hz. It is read from comfort.msdv, the motion sickness dose
+    (integral of a_w^2 dt)^(1/2) of ISO 2631-1 9.2.2 eq. 12, whose square grows by a_w,rms^2 per
+    second; over the whole run comfort.msdv = comfort.aw sqrt(T)."""
+    A, f, H = 0.8, 0.2, 0.01
+    r = comfort(lambda t: A * np.sin(2 * np.pi * f * t), 300.0,
+                {"comfort.weighting": 3, "comfort.sample_rate": 1000.0}, H=H)
+    t, msdv = r["time"], r["comfort.msdv"]
+    i1, i2 = np.argmin(abs(t - 100.0)), np.argmin(abs(t - 300.0))
+    steady = np.sqrt((msdv[i2] ** 2 - msdv[i1] ** 2) / (t[i2] - t[i1]))
+    gain = steady * np.sqrt(2) / A
+    assert abs(gain - 0.992) < 1e-3, gain
+    # The input is held over each 10 ms step: a delay of 5 ms and a gain of sinc(f H), 1 - 7e-6.
+    assert abs(gain / wf_annex_a(f) - 1) < 1e-4, (gain, wf_annex_a(f))
+    assert abs(msdv[-1] - r["comfort.aw"][-1] * np.sqrt(t[-1])) < 1e-9 * msdv[-1]
+    # Wk hardly sees this motion (Annex A: |Wk(0.2 Hz)| = 0.12; Table 3 starts at 0.5 Hz).
+    wk = comfort(lambda t: A * np.sin(2 * np.pi * f * t), 300.0, {"comfort.weighting": 1}, H=H)
+    assert wk["comfort.aw"][-1] < 0.2 * r["comfort.aw"][-1]
+
+
 def test_unknown_weighting_is_refused_naming_it():
     with pytest.raises(Exception):
-        comfort(lambda t: 0 * t, 1.0, {"comfort.weighting": 3})
+        comfort(lambda t: 0 * t, 1.0, {"comfort.weighting": 4})
     with pytest.raises(Exception):
         comfort(lambda t: 0 * t, 1.0, {"comfort.sample_rate": 100.0})
