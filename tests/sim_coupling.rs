@@ -217,7 +217,7 @@ fn lift_off_tires_on_class_g_never_pull_and_match_linear_while_on_the_ground() {
     let h = 1e-3;
     let (a_lin, f_lin, _) = with_tires(h, h, RoadClass::G, false);
     let (a_nl, f_nl, tires) = with_tires(h, h, RoadClass::G, true);
-    let f0 = fullcar::sim::static_tire_loads(&VehicleParams::default());
+    let f0 = fullcar::model::static_tire_loads(&VehicleParams::default());
     let episodes: u64 = tires.iter().map(|t| t.lift_off_count()).sum();
     let airborne: f64 = tires.iter().map(|t| t.lift_off_time()).sum();
     eprintln!("class G, 20 m/s, {DURATION} s: {episodes} lift-off episodes, {airborne:.3} s airborne in total");

@@ -2,7 +2,7 @@
 //!
 //! The force on the wheel (positive up, i.e. compression) is
 //! F = max(0, F0 + k (zr − zw) + c (żr − żw)): the static preload F0 (the wheel's share of the
-//! vehicle weight, [`crate::sim::static_tire_loads`]) plus the linear spring-damper of eq. 6,
+//! vehicle weight, [`crate::model::static_tire_loads`]) plus the linear spring-damper of eq. 6,
 //! clipped so that the tire never pulls the wheel down. Without lift-off (linear tire) F is not
 //! clipped and the built-in tire of the FullCar is recovered exactly.
 //!
@@ -42,7 +42,7 @@ impl Default for TireParams {
         Self {
             k: v.front_k_tire,
             c: v.front_c_tire,
-            preload: crate::sim::static_tire_loads(&v)[0],
+            preload: crate::model::static_tire_loads(&v)[0],
             lift_off: true,
         }
     }

@@ -352,7 +352,7 @@ mod tests {
             assert!(tire.real(v.vr).is_some(), "{}", v.name);
         }
         // The default preload is the default vehicle's front-right static load.
-        let f0 = crate::sim::static_tire_loads(&crate::model::VehicleParams::default())[0];
+        let f0 = crate::model::static_tire_loads(&crate::model::VehicleParams::default())[0];
         assert!((tire.real(tire_vr::OUTPUT_FIRST).unwrap() - f0).abs() < 1e-5);
     }
 }

@@ -12,7 +12,7 @@
 //! * **External tires.** The four tire spring-dampers are removed from K and C; each wheel DoF
 //!   takes the external tire force instead. Gravity is not in eq. 6 (q is measured from static
 //!   equilibrium), so the force applied is the external (total) force minus the static wheel load
-//!   of [`static_tire_loads`]; a companion tire that reports F0 + k (zr − zw) + c (żr − żw) with F0
+//!   of [`crate::model::static_tire_loads`]; a companion tire that reports F0 + k (zr − zw) + c (żr − żw) with F0
 //!   that static load therefore reproduces the built-in tire exactly.
 //!
 //! The solvers take a 4-column input (Kr zr + Cr zr'). The model is linear, so the response is the
@@ -25,9 +25,6 @@ use super::SimError;
 use crate::model::matrices::{body_point, corner_constants, Mat8x4};
 use crate::model::{Dof, Matrices, Vec4, Vec8, VehicleParams};
 use crate::solver::{Integrator, Kinematics, RoadSample, Solver};
-
-/// Standard gravity (m/s², ISO 80000-3), for the static wheel loads.
-pub const GRAVITY: f64 = 9.80665;
 
 /// Whether a subsystem is the built-in one or comes from outside through a port.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -74,20 +71,6 @@ impl Coupling {
     pub fn is_builtin(&self) -> bool {
         self.seat == Port::Builtin && self.tires == Port::Builtin
     }
-}
-
-/// Static tire loads (N, positive in compression) FR, FL, RR, RL: the tire forces that balance
-/// gravity on the whole vehicle, K q_g = −g M u (u = 1 on the vertical DoFs, 0 on pitch and roll),
-/// F = −kt q_g,wheel. They follow the weight distribution (lr / (lf + lr) of the sprung weight on
-/// the front axle, the seat's weight at (ls, bs)) and sum to the total weight.
-pub fn static_tire_loads(p: &VehicleParams) -> [f64; 4] {
-    let mats = Matrices::assemble(p);
-    let mut w = mats.mass_diagonal() * -GRAVITY;
-    w[Dof::Pitch as usize] = 0.0;
-    w[Dof::Roll as usize] = 0.0;
-    let q = mats.k.lu().solve(&w).unwrap_or_else(Vec8::zeros);
-    let (_, _, kt, _) = corner_constants(p);
-    std::array::from_fn(|i| -kt[i] * q[Dof::WheelFr as usize + i])
 }
 
 /// The matrices of the coupled variant: see the module docs. Also returns the seat force input
@@ -341,20 +324,6 @@ impl Coupled {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn static_loads_sum_to_the_weight_and_follow_the_axle_distribution() {
-        let p = VehicleParams::default();
-        let f = static_tire_loads(&p);
-        let total = (p.seat_m + p.body_m + 4.0 * p.wheel_m) * GRAVITY;
-        assert!((f.iter().sum::<f64>() - total).abs() < 1e-6 * total);
-        // Moments about the CG: the front axle carries lr / (lf + lr) of the body weight.
-        let front_body = f[0] + f[1] - 2.0 * p.wheel_m * GRAVITY;
-        let rear_body = f[2] + f[3] - 2.0 * p.wheel_m * GRAVITY;
-        let moment = front_body * p.lf - rear_body * p.lr - p.seat_m * GRAVITY * p.seat_x;
-        assert!(moment.abs() < 1e-6 * total, "pitch moment {moment}");
-        assert!(f.iter().all(|&x| x > 0.0));
-    }
 
     #[test]
     fn external_seat_decouples_the_seat_dof() {

@@ -1,7 +1,7 @@
 //! Wheel lift-off of the linear tires: where the model leaves its range.
 //!
 //! Eq. 6 has no gravity; its tire force is the dynamic part kt (zr − zw) + ct (żr − żw) about the
-//! static load F0 of the weight distribution ([`super::static_tire_loads`]). A real tire carries
+//! static load F0 of the weight distribution ([`crate::model::static_tire_loads`]). A real tire carries
 //! F0 + that and cannot pull: once the total goes below zero the wheel would leave the road, but the
 //! linear spring-damper keeps pulling it down, and every number computed from then on (seat
 //! acceleration, comfort metrics) belongs to a car glued to the road. This meter records how often

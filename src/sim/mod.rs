@@ -34,7 +34,10 @@ mod resolution;
 mod snapshot;
 mod stats;
 
-pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
+/// The vehicle statics live in [`crate::model::statics`]; re-exported for the callers that reach
+/// them through the simulator (the FMI layer and the SSP writer).
+pub use crate::model::static_tire_loads;
+pub use coupling::{Coupling, Port};
 pub use drive::{SpeedAxis, SpeedProfile};
 pub use lift_off::LiftOff;
 pub use limits::MAX_STEPS_PER_CALL;
