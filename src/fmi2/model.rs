@@ -124,11 +124,6 @@ impl Values {
         self.host_set[i] = set;
     }
 
-    /// Input derivative at table position `i`.
-    pub fn derivative_at(&self, i: usize) -> f64 {
-        self.derivatives[i]
-    }
-
     /// Stores an input derivative at table position `i`.
     pub fn store_derivative(&mut self, i: usize, d: f64) {
         self.derivatives[i] = d;

@@ -71,13 +71,6 @@ impl StateSpaceModel {
             .copy_from(&(qd - self.minv_cr * zr));
         x
     }
-
-    /// (q, q') from the state and the road height.
-    pub fn displacement_velocity(&self, x: &Vec16, zr: &Vec4) -> (Vec8, Vec8) {
-        let q: Vec8 = x.fixed_rows::<NDOF>(0).into_owned();
-        let qd: Vec8 = x.fixed_rows::<NDOF>(NDOF).into_owned() + self.minv_cr * zr;
-        (q, qd)
-    }
 }
 
 /// Acceleration from eq. 6: q'' = M⁻¹ (Kr zr + Cr zr' − C q' − K q).
