@@ -27,20 +27,8 @@
 //! | central difference | 16×8 on (zr, zr')_n + blocks + 32-term row | 192 | 8×24 (eq. 8) + 24-term row + 24 vector | ≈ 240 |
 //! | state space | 16×4 on zr_n + blocks + 24-term row | 120 | 16×24 (x_{n+1}) + 24-term row | ≈ 408 |
 //!
-//! Whole loop (`Simulator::advance`: road + solver + seat q'' + Wk filter + meter), callgrind
-//! instructions per step, before → after the modal forms for all three solvers:
-//! state space 792 → 598, central differences 991 → 673, Newmark 1116 → 649
-//! (scripts/bench_loop.sh prints these, the min wall and CPU ns/step of a 1 h run and the limit
-//! below; `cargo bench --bench sim`; scripts/compare_lsim.py times 1 h at 1 kHz against scipy).
-//!
-//! The crate is built for baseline x86-64 (SSE2: two f64 lanes, two-operand instructions, no FMA).
-//! On the project's Xeon (Sapphire Rapids class, 2.1 GHz nominal) that is at best ~8 flops per
-//! cycle (two 2-lane multiplies and two 2-lane adds). The whole loop is 350-500 flops per step
-//! (solver as above, road ≈ 66, comfort ≈ 44), so its arithmetic limit is ≈ 21-30 ns per step;
-//! SSE2 spends three instructions (load or broadcast, multiply, add) per two multiply-adds, so the
-//! instruction stream (≈ 600-680) rather than the arithmetic bounds the loop at ≈ 2.5 instructions
-//! per cycle. `-C target-cpu=x86-64-v3` (AVX2, three-operand, 4 lanes; Rust does not fuse a * b + c
-//! on its own, so the results would stay the same) would roughly halve the solver's instructions.
+//! Measured instruction counts and times per step, which depend on the machine, are in
+//! docs/performance.md; scripts/bench_loop.sh prints them on the machine at hand.
 
 mod central_difference;
 mod kernel;
