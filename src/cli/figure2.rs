@@ -2,26 +2,36 @@
 //! method's difference from the reference.
 
 use super::plot::{write_svg_with_notes, Panel, Series};
-use super::simulate::Report;
 use std::path::Path;
 
+/// What the figure shows: the runs' rows on a common time axis and what to say about them.
+pub struct Figure<'a> {
+    /// The road and speed, for the panel titles (e.g. "class E road, 20 m/s").
+    pub road: &'a str,
+    /// The reference run's name, if the runs are compared.
+    pub reference: Option<&'a str>,
+    /// Solvers that did not run and why (named in the figure, so that it cannot be read as
+    /// "all three agree").
+    pub refused: &'a [(&'a str, &'a str)],
+    /// Names of the runs, in the order of `rows`.
+    pub names: &'a [&'a str],
+    /// Row times (s).
+    pub times: &'a [f64],
+    /// Per run, per row: seat z, body z, seat a, body a.
+    pub rows: &'a [Vec<[f64; 4]>],
+}
+
 /// Writes the figure: four panels of the signals, then one panel of differences per signal.
-pub fn plot(
-    path: &Path,
-    report: &Report,
-    names: &[&str],
-    times: &[f64],
-    rows: &[Vec<[f64; 4]>],
-) -> Result<(), String> {
+pub fn plot(path: &Path, fig: &Figure) -> Result<(), String> {
+    let (names, times, rows) = (fig.names, fig.times, fig.rows);
     const TITLES: [(&str, &str); 4] = [
         ("Seat vertical displacement", "m"),
         ("Body vertical displacement", "m"),
         ("Seat vertical acceleration", "m/s2"),
         ("Body vertical acceleration", "m/s2"),
     ];
-    let reference = report
+    let reference = fig
         .reference
-        .as_deref()
         .and_then(|r| names.iter().position(|n| *n == r));
     let curve = |i: usize, s: usize, minus: Option<usize>| -> Vec<(f64, f64)> {
         times
@@ -33,10 +43,7 @@ pub fn plot(
     let mut panels = Vec::new();
     for (s, (title, unit)) in TITLES.iter().enumerate() {
         panels.push(Panel {
-            title: match &report.road_file {
-                Some(_) => format!("{title} (measured road, {:.3} m/s)", report.speed),
-                None => format!("{title} (class {} road, {} m/s)", report.road, report.speed),
-            },
+            title: format!("{title} ({})", fig.road),
             x_label: "time (s)".into(),
             y_label: unit.to_string(),
             log_x: false,
@@ -66,14 +73,10 @@ pub fn plot(
     }
     // Say in the figure which methods are missing and why (e.g. central differences above their
     // stability limit at the paper's step), so the figure cannot be read as "all three agree".
-    let notes: Vec<String> = report
-        .methods
+    let notes: Vec<String> = fig
+        .refused
         .iter()
-        .filter_map(|m| {
-            m.refused
-                .as_ref()
-                .map(|why| format!("{} refused, not drawn: {}", m.solver, short(why)))
-        })
+        .map(|(solver, why)| format!("{solver} refused, not drawn: {}", short(why)))
         .collect();
     write_svg_with_notes(
         path,

@@ -4,7 +4,7 @@ use super::common::{check_duration, Common, Drive};
 use super::output::Grid;
 use super::road_file::DriveFiles;
 use super::select::Column;
-use crate::sim::{Comparison, RoadSource, Signal, SimConfig, Simulator};
+use crate::sim::{RoadSource, Signal, Simulator, SolverComparison};
 use crate::solver::SolverKind;
 use serde::Serialize;
 use std::io::Write;
@@ -155,67 +155,18 @@ pub fn run(a: &Args) -> Result<(), String> {
         base.road = RoadSource::Measured(m.clone());
     }
 
-    let mut sims = Vec::new();
-    let mut methods = Vec::new();
-    for kind in &kinds {
-        let cfg = SimConfig {
-            solver: *kind,
-            ..base.clone()
-        };
-        match Simulator::new(cfg) {
-            Ok(mut sim) => {
-                let v0 = files
-                    .speed
-                    .as_ref()
-                    .map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
-                sim.set_speed(v0).map_err(|e| e.to_string())?;
-                if let Some(w) = sim.step_warning() {
-                    eprintln!("warning: {w}");
-                }
-                sims.push(sim);
-                methods.push(MethodResult {
-                    solver: kind.name().to_string(),
-                    refused: None,
-                    rms: None,
-                    max_abs_deviation: None,
-                    relative_deviation: None,
-                });
-            }
-            Err(e) => methods.push(MethodResult {
-                solver: kind.name().to_string(),
-                refused: Some(e.to_string()),
-                rms: None,
-                max_abs_deviation: None,
-                relative_deviation: None,
-            }),
-        }
+    let v0 = files
+        .speed
+        .as_ref()
+        .map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
+    let mut cmp = SolverComparison::new(&base, &kinds, v0).map_err(|e| e.to_string())?;
+    for w in cmp.warnings() {
+        eprintln!("warning: {w}");
     }
-    // The built simulators know the limit; only when every method was refused is it computed here.
-    let cfd_max_step = match sims.first() {
-        Some(s) => s.cfd_max_step(),
-        None => crate::solver::cfd_max_step(&crate::model::Matrices::assemble(&vehicle)),
-    };
-    if sims.is_empty() {
-        // One reason once, however many methods gave it.
-        let mut reasons: Vec<String> = Vec::new();
-        for r in methods.iter().filter_map(|m| m.refused.clone()) {
-            if !reasons.contains(&r) {
-                reasons.push(r);
-            }
-        }
-        return Err(reasons.join("; "));
-    }
-    let running: Vec<usize> = (0..methods.len())
-        .filter(|&i| methods[i].refused.is_none())
-        .collect();
-    // Reference: the state-space solution (exact for the piecewise-linear road) when it ran.
-    let reference = sims
-        .iter()
-        .position(|s| s.config().solver == SolverKind::StateSpace)
-        .unwrap_or(0);
-    let names: Vec<&str> = running.iter().map(|&i| kinds[i].name()).collect();
-    let mut cmp = Comparison::new(sims, Signal::PAPER, reference).map_err(|e| e.to_string())?;
-    cmp.set_speed_profile(files.speed.clone());
+    let cfd_max_step = cmp.cfd_max_step();
+    let names = cmp.running_names();
+    let cmp_mut = cmp.comparison_mut();
+    cmp_mut.set_speed_profile(files.speed.clone());
 
     // The statistics cover every internal step (the library's Comparison); the rows of the CSV
     // and the figure are taken only with --out, on the output grid, from t = 0.
@@ -229,19 +180,19 @@ pub fn run(a: &Args) -> Result<(), String> {
     let start = Instant::now();
     if let Some(w) = csv.as_mut() {
         // The t = 0 row: the static equilibrium every method starts from.
-        w.row(&grid.label(0), cmp.simulators(), &columns)?;
+        w.row(&grid.label(0), cmp_mut.simulators(), &columns)?;
         times.push(0.0);
-        for (r, sim) in rows.iter_mut().zip(cmp.simulators()) {
+        for (r, sim) in rows.iter_mut().zip(cmp_mut.simulators()) {
             r.push(sim.kinematic_set(Signal::PAPER));
         }
         let bar = super::progress::Progress::new(n_out).quiet(a.common.quiet);
         for k in 1..=n_out {
             let t = grid.time(k);
-            cmp.advance(t).map_err(|e| e.to_string())?;
-            w.row(&grid.label(k), cmp.simulators(), &columns)?;
+            cmp_mut.advance(t).map_err(|e| e.to_string())?;
+            w.row(&grid.label(k), cmp_mut.simulators(), &columns)?;
             times.push(t);
             for (i, r) in rows.iter_mut().enumerate() {
-                r.push(*cmp.values(i));
+                r.push(*cmp_mut.values(i));
             }
             bar.tick(k);
         }
@@ -252,7 +203,8 @@ pub fn run(a: &Args) -> Result<(), String> {
         let bar = super::progress::Progress::new(CHUNKS * 4096).quiet(a.common.quiet);
         let end = grid.end();
         for c in 1..=CHUNKS {
-            cmp.advance(end * c as f64 / CHUNKS as f64)
+            cmp_mut
+                .advance(end * c as f64 / CHUNKS as f64)
                 .map_err(|e| e.to_string())?;
             bar.tick(c * 4096);
         }
@@ -266,21 +218,17 @@ pub fn run(a: &Args) -> Result<(), String> {
         ));
     }
 
-    let mut largest: Option<f64> = None;
-    let many = cmp.simulators().len() > 1;
-    for (j, &mi) in running.iter().enumerate() {
-        let m = &mut methods[mi];
-        // At least one step was taken (checked above), so every r.m.s. exists.
-        m.rms = Some(cmp.stats(j).map(|s| s.rms().unwrap_or(f64::NAN)));
-        if many && j != reference {
-            m.max_abs_deviation = Some(*cmp.max_abs_deviation(j));
-            // None when a signal deviates from a reference that is identically zero.
-            m.relative_deviation = cmp.relative_deviation(j);
-            if let Some(rel) = m.relative_deviation {
-                largest = Some(rel.iter().copied().fold(largest.unwrap_or(0.0), f64::max));
-            }
-        }
-    }
+    let methods: Vec<MethodResult> = cmp
+        .results()
+        .into_iter()
+        .map(|r| MethodResult {
+            solver: r.kind.name().to_string(),
+            refused: r.refused,
+            rms: r.rms,
+            max_abs_deviation: r.max_abs_deviation,
+            relative_deviation: r.relative_deviation,
+        })
+        .collect();
     let mut report = Report {
         road: class.letter(),
         road_file: a.files.road_file.as_ref().map(|p| p.display().to_string()),
@@ -293,15 +241,9 @@ pub fn run(a: &Args) -> Result<(), String> {
         step: a.drive.step,
         seed: a.drive.seed,
         signals: SIGNALS,
-        reference: many.then(|| {
-            cmp.simulators()[reference]
-                .config()
-                .solver
-                .name()
-                .to_string()
-        }),
+        reference: cmp.reference().map(|k| k.name().to_string()),
         methods,
-        largest_relative_deviation: largest,
+        largest_relative_deviation: cmp.largest_relative_deviation(),
         cfd_max_step,
         steps: cmp.simulators()[0].grid_steps(),
         elapsed_s,
@@ -317,7 +259,24 @@ pub fn run(a: &Args) -> Result<(), String> {
     if let (Some(dir), Some(w)) = (&a.out, csv) {
         let csv_path = w.finish()?;
         let svg = dir.join("simulate.svg");
-        super::figure2::plot(&svg, &report, &names, &times, &rows)?;
+        let road = match &report.road_file {
+            Some(_) => format!("measured road, {:.3} m/s", report.speed),
+            None => format!("class {} road, {} m/s", report.road, report.speed),
+        };
+        let refused: Vec<(&str, &str)> = report
+            .methods
+            .iter()
+            .filter_map(|m| m.refused.as_deref().map(|why| (m.solver.as_str(), why)))
+            .collect();
+        let figure = super::figure2::Figure {
+            road: &road,
+            reference: report.reference.as_deref(),
+            refused: &refused,
+            names: &names,
+            times: &times,
+            rows: &rows,
+        };
+        super::figure2::plot(&svg, &figure)?;
         let png = svg.with_extension("png");
         report.files = [csv_path, svg, png]
             .into_iter()

@@ -24,6 +24,7 @@
 //! own interpolant (`meter.rs`); [`Simulator::step_warning`] says when h is too coarse for the
 //! solver to resolve the vehicle's modes or the road.
 
+mod compare;
 mod coupling;
 mod drive;
 pub mod lift_off;
@@ -37,6 +38,7 @@ mod stats;
 /// The vehicle statics live in [`crate::model::statics`]; re-exported for the callers that reach
 /// them through the simulator (the FMI layer and the SSP writer).
 pub use crate::model::static_tire_loads;
+pub use compare::{SolverComparison, SolverResult};
 pub use coupling::{Coupling, Port};
 pub use drive::{SpeedAxis, SpeedProfile};
 pub use lift_off::LiftOff;
