@@ -14,6 +14,7 @@ pub mod companion;
 pub mod fmi2;
 pub mod model;
 pub mod num;
+pub mod paper;
 pub mod road;
 pub mod sim;
 pub mod snapshot;

@@ -4,80 +4,17 @@
 //! * Table 2 was computed with lf = 1.50 m, not Table 1's printed 1.55 m.
 //! * The paper's rows z7, z8 are our RL, RR (our q order is FR, FL, RR, RL): the paper's rear wheel
 //!   labels are mirrored. Shown by the row-mapping test below.
-//! * Four printed entries are misprints, each named in [`MISPRINTS`] with its reason.
+//! * Four printed entries are misprints, each named in `fullcar::paper::TABLE2_MISPRINTS` with its
+//!   reason (the table, the row mapping and the misprints are stated once, in `fullcar::paper`).
 //! * Signs: each printed column is ours times ±1, once the paper's roll is read as positive
 //!   right side up (ours: left side up). So even the signs of the corrections are determined.
 
 use fullcar::model::{damped_modes, Matrices, Modes, VehicleParams, NDOF};
 
-/// Table 2, natural frequencies (Hz), as printed.
-const PAPER_F: [f64; NDOF] = [
-    1.2152, 1.9389, 2.7872, 5.2157, 12.0804, 12.0860, 13.1248, 13.1757,
-];
-
-/// Table 2 mode shapes as printed, `[mode][paper row z1..z8]`.
-const PAPER_SHAPES: [[f64; NDOF]; NDOF] = [
-    [
-        0.6793, 0.6456, 0.0512, -0.109, 0.1835, 0.1909, 0.1588, 0.1541,
-    ],
-    [
-        -0.2696, -0.565, 0.7004, 0.0167, -0.3636, -0.3752, 0.2794, 0.2868,
-    ],
-    [
-        0.5222, -0.0188, 0.0065, -0.7319, -0.2699, 0.2505, 0.1654, -0.1680,
-    ],
-    [
-        -0.9915, 0.0299, -0.0066, -0.1025, -0.0259, 0.0568, 0.0315, -0.229,
-    ],
-    [
-        0.0005, -0.0038, -0.0062, -0.0002, 0.0118, 0.0126, 0.6987, 0.7152,
-    ],
-    [
-        -0.0020, 0.0001, 0.0001, -0.0185, -0.0431, 0.0432, -0.7139, 0.6974,
-    ],
-    [
-        -0.0013, 0.0058, -0.0076, 0.0001, -0.7115, -0.7024, 0.0104, 0.0102,
-    ],
-    [
-        0.0029, -0.0001, 0.0001, 0.0329, -0.7013, 0.7013, 0.0363, -0.0363,
-    ],
-];
-
-/// Paper row for each of our DoFs (seat, body, pitch, roll, FR, FL, RR, RL): z7/z8 swapped.
-const PAPER_ROW: [usize; NDOF] = [0, 1, 2, 3, 4, 5, 7, 6];
-
-/// (mode, paper row, printed, corrected, reason) for each misprinted Table 2 entry.
-const MISPRINTS: [(usize, usize, f64, f64, &str); 4] = [
-    (0, 3, -0.109, -0.0109, "mode 1 roll: a lost zero digit"),
-    (
-        1,
-        1,
-        -0.565,
-        -0.0565,
-        "mode 2 body heave: a lost zero digit",
-    ),
-    (
-        3,
-        7,
-        -0.229,
-        -0.0229,
-        "mode 4 z8 (our RR): a lost zero digit",
-    ),
-    (
-        7,
-        5,
-        0.7013,
-        0.7103,
-        "mode 8 z6 (our FL): transposed digits; printed column norm 0.9937",
-    ),
-];
-
-fn corrected(mode: usize, row: usize) -> f64 {
-    MISPRINTS
-        .iter()
-        .find(|m| m.0 == mode && m.1 == row)
-        .map_or(PAPER_SHAPES[mode][row], |m| m.3)
-}
+use fullcar::paper::{
+    table2_corrected as corrected, table2_misprint, ROW_OF_DOF as PAPER_ROW,
+    TABLE2_FREQUENCIES_HZ as PAPER_F, TABLE2_MISPRINTS as MISPRINTS, TABLE2_SHAPES as PAPER_SHAPES,
+};
 
 fn column_norm(mode: usize, fix: bool) -> f64 {
     (0..NDOF)
@@ -131,14 +68,15 @@ fn table2_mode_shape_magnitudes_match_with_rows_z7_z8_swapped() {
     for (mode, printed_column) in PAPER_SHAPES.iter().enumerate() {
         for (dof, &row) in PAPER_ROW.iter().enumerate() {
             let ours = modes.shapes[(dof, mode)].abs();
-            let misprint = MISPRINTS.iter().find(|m| m.0 == mode && m.1 == row);
+            let misprint = table2_misprint(mode, row);
             let paper = printed_column[row].abs();
             if misprint.is_none() && (ours - paper).abs() > worst.0 {
                 worst = ((ours - paper).abs(), mode + 1, row + 1);
             }
             match misprint {
                 // The printed value is off by well over the tolerance; the corrected one matches.
-                Some(&(_, _, printed, fixed, why)) => {
+                Some(m) => {
+                    let (printed, fixed, why) = (m.printed, m.likely, m.reason);
                     assert!(
                         (ours - printed.abs()).abs() > 5e-3,
                         "{why}: printed matches?"
@@ -217,7 +155,8 @@ fn misprint_corrections_restore_unit_length_columns() {
             mode + 1
         );
     }
-    for &(mode, _, _, _, why) in &MISPRINTS {
+    for m in &MISPRINTS {
+        let (mode, why) = (m.mode, m.reason);
         let printed = column_norm(mode, false);
         assert!(
             (printed - 1.0).abs() > 5e-3,

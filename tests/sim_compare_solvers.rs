@@ -1,6 +1,7 @@
 //! sim::SolverComparison, the analysis behind `fullcar simulate` and the paper's Figure 2: the
 //! three integrators on one road, the state-space solution as reference.
 
+use fullcar::paper::STEP_S;
 use fullcar::road::{RoadClass, RoadSpec};
 use fullcar::sim::{RoadSource, SimConfig, SolverComparison};
 use fullcar::solver::SolverKind;
@@ -47,13 +48,13 @@ fn three_solvers_at_1_ms_agree_with_the_state_space_reference() {
         }
     }
     assert_eq!(c.largest_relative_deviation(), Some(largest));
-    assert!(c.cfd_max_step() > 1e-3 && c.cfd_max_step() < 0.08825);
+    assert!(c.cfd_max_step() > 1e-3 && c.cfd_max_step() < STEP_S);
 }
 
 #[test]
 fn central_differences_are_refused_at_the_papers_step_and_named_with_the_reason() {
     // Paper section 3.2: h = 0.08825 s, above the central-difference stability limit.
-    let mut c = SolverComparison::new(&base(0.08825), &all(), 20.0).unwrap();
+    let mut c = SolverComparison::new(&base(STEP_S), &all(), 20.0).unwrap();
     assert_eq!(c.running_names(), ["newmark", "state-space"]);
     assert_eq!(c.reference(), Some(SolverKind::StateSpace));
     assert!(!c.warnings().is_empty(), "the coarse step is warned about");
@@ -88,7 +89,7 @@ fn no_result_before_the_first_step() {
 #[test]
 fn all_refused_gives_each_reason_once() {
     let kinds = [SolverKind::CentralDifference, SolverKind::CentralDifference];
-    let e = SolverComparison::new(&base(0.08825), &kinds, 20.0)
+    let e = SolverComparison::new(&base(STEP_S), &kinds, 20.0)
         .err()
         .unwrap()
         .to_string();

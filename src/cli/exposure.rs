@@ -4,14 +4,12 @@
 use super::common::{check_duration, Common, Drive};
 use super::road_file::DriveFiles;
 use crate::comfort::exposure::{self, DailyExposure, Verdict};
+use crate::paper::AREN_M_S2 as PAPER_AREN;
 use crate::road::{Bound, RoadClass, RoadSpec};
 use crate::sim::{RoadSource, SimConfig, Simulator, SpeedProfile};
 
 use crate::solver::SolverKind;
 use serde::Serialize;
-
-/// The paper's result (section 3.3): aren = 1.3 m/s² for four periods of about one hour.
-pub const PAPER_AREN: f64 = 1.3;
 
 /// Arguments of `exposure`.
 #[derive(Debug, clap::Args)]

@@ -4,6 +4,7 @@
 use super::common::Common;
 use crate::model::matrices::DOF_NAMES;
 use crate::model::{damped_modes, Matrices, Modes, NDOF};
+use crate::paper::{table2_shape_at_dof, TABLE2_FREQUENCIES_HZ, TABLE2_MISPRINTS};
 use serde_json::json;
 
 /// Arguments of `modes`.
@@ -13,62 +14,6 @@ pub struct Args {
     /// Shared options.
     pub common: Common,
 }
-
-/// Table 2's natural frequencies as printed (Hz).
-pub const PAPER_FREQUENCIES_HZ: [f64; NDOF] = [
-    1.2152, 1.9389, 2.7872, 5.2157, 12.0804, 12.0860, 13.1248, 13.1757,
-];
-
-/// Table 2's mode shapes as printed, `[mode][row]`, rows in the paper's order z1..z8.
-///
-/// The paper's rows z7, z8 are our RL, RR (see [`PAPER_ROW_OF_DOF`]); four entries are misprints
-/// (see [`PAPER_MISPRINTS`]).
-pub const PAPER_SHAPES: [[f64; NDOF]; NDOF] = [
-    [
-        0.6793, 0.6456, 0.0512, -0.109, 0.1835, 0.1909, 0.1588, 0.1541,
-    ],
-    [
-        -0.2696, -0.565, 0.7004, 0.0167, -0.3636, -0.3752, 0.2794, 0.2868,
-    ],
-    [
-        0.5222, -0.0188, 0.0065, -0.7319, -0.2699, 0.2505, 0.1654, -0.1680,
-    ],
-    [
-        -0.9915, 0.0299, -0.0066, -0.1025, -0.0259, 0.0568, 0.0315, -0.229,
-    ],
-    [
-        0.0005, -0.0038, -0.0062, -0.0002, 0.0118, 0.0126, 0.6987, 0.7152,
-    ],
-    [
-        -0.0020, 0.0001, 0.0001, -0.0185, -0.0431, 0.0432, -0.7139, 0.6974,
-    ],
-    [
-        -0.0013, 0.0058, -0.0076, 0.0001, -0.7115, -0.7024, 0.0104, 0.0102,
-    ],
-    [
-        0.0029, -0.0001, 0.0001, 0.0329, -0.7013, 0.7013, 0.0363, -0.0363,
-    ],
-];
-
-/// For each of our DoFs (q order), the paper's Table 2 row: the paper's z7/z8 are our RL/RR.
-pub const PAPER_ROW_OF_DOF: [usize; NDOF] = [0, 1, 2, 3, 4, 5, 7, 6];
-
-/// Table 2 entries that are misprints: (mode, our DoF index, printed value, likely value, reason).
-///
-/// The likely values, signs included, follow from our shapes: every printed column is ours times
-/// ±1 once the paper's roll is read as positive right side up.
-pub const PAPER_MISPRINTS: [(usize, usize, f64, f64, &str); 4] = [
-    (0, 3, -0.109, -0.0109, "lost digit"),
-    (1, 1, -0.565, -0.0565, "lost digit"),
-    (3, 6, -0.229, -0.0229, "lost digit"),
-    (
-        7,
-        5,
-        0.7013,
-        0.7103,
-        "transposed digits (0.7013 gives the column norm 0.9937)",
-    ),
-];
 
 /// How the JSON's `mode_shapes` are laid out (the JSON says it too, so no reader has to guess).
 pub const MODE_SHAPES_LAYOUT: &str =
@@ -80,7 +25,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let mats = Matrices::assemble(&p);
     let modes = Modes::compute(&mats);
     let damped = damped_modes(&mats);
-    let paper = |mode: usize, dof: usize| PAPER_SHAPES[mode][PAPER_ROW_OF_DOF[dof]];
+    let paper = table2_shape_at_dof;
 
     if a.common.json {
         let shapes: Vec<Vec<f64>> = (0..NDOF)
@@ -101,13 +46,13 @@ pub fn run(a: &Args) -> Result<(), String> {
                 "damping_ratio": d.damping_ratio,
             })).collect::<Vec<_>>(),
             "paper": {
-                "natural_frequencies_hz": PAPER_FREQUENCIES_HZ,
+                "natural_frequencies_hz": TABLE2_FREQUENCIES_HZ,
                 "mode_shapes": paper_shapes,
                 "mode_shapes_layout": MODE_SHAPES_LAYOUT,
                 "note": "Table 2 as printed, rows reordered to dof_names (paper z7/z8 = our RL/RR)",
-                "misprints": PAPER_MISPRINTS.iter().map(|(m, d, printed, likely, why)| json!({
-                    "mode": m + 1, "dof": DOF_NAMES[*d], "printed": printed,
-                    "likely": likely, "reason": why,
+                "misprints": TABLE2_MISPRINTS.iter().map(|m| json!({
+                    "mode": m.mode + 1, "dof": DOF_NAMES[m.dof()], "printed": m.printed,
+                    "likely": m.likely, "reason": m.reason,
                 })).collect::<Vec<_>>(),
             },
         });
@@ -122,7 +67,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let pairs = modes
         .natural_frequencies_hz
         .iter()
-        .zip(&PAPER_FREQUENCIES_HZ);
+        .zip(&TABLE2_FREQUENCIES_HZ);
     for (j, (f, fp)) in pairs.enumerate() {
         println!("{:>5} {f:>10.4} {fp:>10.4} {:>+10.4}", j + 1, f - fp);
     }
@@ -143,7 +88,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     for (i, name) in DOF_NAMES.iter().enumerate() {
         print!("{name:>9}");
         for j in 0..NDOF {
-            let star = if PAPER_MISPRINTS.iter().any(|m| m.0 == j && m.1 == i) {
+            let star = if TABLE2_MISPRINTS.iter().any(|m| m.mode == j && m.dof() == i) {
                 "*"
             } else {
                 " "
@@ -157,11 +102,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         }
         println!();
     }
-    for (m, d, printed, likely, why) in PAPER_MISPRINTS {
+    for m in &TABLE2_MISPRINTS {
         println!(
-            "  * mode {} {}: printed {printed}, likely {likely} ({why})",
-            m + 1,
-            DOF_NAMES[d]
+            "  * mode {} {}: printed {}, likely {} ({})",
+            m.mode + 1,
+            DOF_NAMES[m.dof()],
+            m.printed,
+            m.likely,
+            m.reason
         );
     }
     println!();

@@ -106,7 +106,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     // The paper's drive: class E at 10 m/s.
     let drive = |step: f64| Drive {
         road: "E".into(),
-        speed: 10.0,
+        speed: crate::paper::DRIVE_SPEED_M_S,
         step,
         seed: a.seed,
     };
@@ -128,7 +128,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     s.run(
         "figure2_paper_step",
         "Figure 2 at the paper's step h = 0.08825 s",
-        || simulate::run(&sim(0.08825, 20.0, "figure2_paper_step")),
+        || simulate::run(&sim(crate::paper::STEP_S, 20.0, "figure2_paper_step")),
     )?;
     s.run(
         "exposure",
