@@ -31,7 +31,7 @@ use super::kernel::{stack, Map};
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::stability::cfd_max_step;
 use super::{
-    load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
+    load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
@@ -79,6 +79,16 @@ impl CentralDifference {
     /// Whether the solver steps in modal coordinates (see the module docs).
     pub fn is_modal(&self) -> bool {
         self.modal.is_some()
+    }
+
+    /// The modal form, if the solver steps in it.
+    fn modal_ref(&self) -> Option<&ModalRecursion<8, 32>> {
+        self.modal.as_ref()
+    }
+
+    /// The modal form, mutable.
+    fn modal_ref_mut(&mut self) -> Option<&mut ModalRecursion<8, 32>> {
+        self.modal.as_mut()
     }
 
     /// Eq. 8 and the kinematics as maps on s = (q_n, q_{n−1}) and the road, in modal form if Φ
@@ -305,37 +315,7 @@ impl Integrator for CentralDifference {
         y
     }
 
-    #[inline]
-    fn kinematic(&self, i: usize) -> f64 {
-        match (self.kin.get(), &self.modal) {
-            (Some(kin), _) => kin.element(i),
-            (None, Some(m)) => m.output(i),
-            (None, None) => self.kinematics().element(i),
-        }
-    }
-
-    #[inline]
-    fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
-        match (self.kin.get(), &self.modal) {
-            (None, Some(m)) => m.outputs(idx),
-            _ => idx.map(|i| self.kinematic(i)),
-        }
-    }
-
-    fn step_size(&self) -> f64 {
-        self.h
-    }
-
-    fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
-        if let Some(m) = self.modal.as_mut() {
-            m.set_tires(kt, ct);
-        }
-    }
-
-    #[inline]
-    fn tire_forces(&self) -> Option<[f64; 4]> {
-        self.modal.as_ref()?.tire_forces()
-    }
+    lazy_modal_integrator_methods!();
 }
 
 /// Snapshot: q, q', q'', the stored road, then q_{n−1} (40 values); in modal form the modal
@@ -350,21 +330,20 @@ impl Snapshot for CentralDifference {
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let mut rest = *input;
-        let (kin, road) = load_kinematics_road(&mut rest)?;
-        let q_prev = match self.modal.as_mut() {
-            Some(m) => {
-                m.load(&road_vector(&road), &mut rest)?;
-                self.q_prev
-            }
-            None => Vec8::from_column_slice(take(&mut rest, 8, "central difference q_prev")?),
-        };
+        let (modal, q_prev) = (&mut self.modal, self.q_prev);
+        let (kin, road, q_prev) = load_solver_snapshot(input, |road, rest| match modal.as_mut() {
+            Some(m) => m.load(&road_vector(road), rest).map(|()| q_prev),
+            None => Ok(Vec8::from_column_slice(take(
+                rest,
+                8,
+                "central difference q_prev",
+            )?)),
+        })?;
         self.q = kin.q;
         self.qd = kin.qd;
         self.kin = OnceCell::from(kin);
         self.road = road;
         self.q_prev = q_prev;
-        *input = rest;
         Ok(())
     }
 }

@@ -30,6 +30,40 @@
 //! Measured instruction counts and times per step, which depend on the machine, are in
 //! docs/performance.md; scripts/bench_loop.sh prints them on the machine at hand.
 
+/// The [`Integrator`] methods every solver implements alike from its lazily built kinematics
+/// (a field `kin: OnceCell<Kinematics>`), its step (a field `h`) and its modal form, reached
+/// through the solver's methods `modal_ref()` / `modal_ref_mut()` (`None` in dense form).
+macro_rules! lazy_modal_integrator_methods {
+    () => {
+        #[inline]
+        fn kinematic(&self, i: usize) -> f64 {
+            super::lazy_kinematic(self.kin.get(), self.modal_ref(), i, || {
+                self.kinematics().element(i)
+            })
+        }
+
+        #[inline]
+        fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
+            super::lazy_kinematic_set(self.kin.get(), self.modal_ref(), idx, |i| self.kinematic(i))
+        }
+
+        fn step_size(&self) -> f64 {
+            self.h
+        }
+
+        fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
+            if let Some(m) = self.modal_ref_mut() {
+                m.set_tires(kt, ct);
+            }
+        }
+
+        #[inline]
+        fn tire_forces(&self) -> Option<[f64; 4]> {
+            self.modal_ref()?.tire_forces()
+        }
+    };
+}
+
 mod central_difference;
 mod kernel;
 mod modal_step;
@@ -335,6 +369,52 @@ pub(crate) fn validate_step(h: f64) -> Result<(), SolverError> {
             Num(MAX_STEP)
         )))
     }
+}
+
+/// One element of [q; q'; q''] from whatever is at hand, cheapest first: the kinematics if
+/// built, else the modal form's output row, else `dense` (the dense form builds them all). Each
+/// path gives the same value bit for bit ([`Integrator::kinematic`]).
+#[inline]
+pub(crate) fn lazy_kinematic<const NW: usize, const NO: usize>(
+    kin: Option<&Kinematics>,
+    modal: Option<&modal_step::ModalRecursion<NW, NO>>,
+    i: usize,
+    dense: impl FnOnce() -> f64,
+) -> f64 {
+    match (kin, modal) {
+        (Some(k), _) => k.element(i),
+        (None, Some(m)) => m.output(i),
+        (None, None) => dense(),
+    }
+}
+
+/// Elements `idx` of [q; q'; q'']: one pass over the modal output rows when the kinematics are
+/// not built, else `one` per element ([`Integrator::kinematic_set`]).
+#[inline]
+pub(crate) fn lazy_kinematic_set<const NW: usize, const NO: usize, const K: usize>(
+    kin: Option<&Kinematics>,
+    modal: Option<&modal_step::ModalRecursion<NW, NO>>,
+    idx: [usize; K],
+    one: impl Fn(usize) -> f64,
+) -> [f64; K] {
+    match (kin, modal) {
+        (None, Some(m)) => m.outputs(idx),
+        _ => idx.map(one),
+    }
+}
+
+/// Reads a solver snapshot: the kinematics and road of [`save_kinematics_road`], then the
+/// solver's own part through `tail` (given the road and the rest of the input). `input` moves
+/// past the snapshot only when both parts were read.
+pub(crate) fn load_solver_snapshot<T>(
+    input: &mut &[f64],
+    tail: impl FnOnce(&RoadSample, &mut &[f64]) -> Result<T, SnapshotError>,
+) -> Result<(Kinematics, RoadSample, T), SnapshotError> {
+    let mut rest = *input;
+    let (kin, road) = load_kinematics_road(&mut rest)?;
+    let t = tail(&road, &mut rest)?;
+    *input = rest;
+    Ok((kin, road, t))
 }
 
 /// Writes kinematics and a road sample (32 values) for a snapshot.

@@ -20,7 +20,7 @@
 use super::kernel::{stack, Map};
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
-    load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
+    load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError, SolverKind,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
@@ -195,6 +195,16 @@ impl Newmark {
         self.modal.is_some()
     }
 
+    /// The modal form, if the solver steps in it.
+    fn modal_ref(&self) -> Option<&ModalRecursion<8, 24>> {
+        self.modal.as_ref()
+    }
+
+    /// The modal form, mutable.
+    fn modal_ref_mut(&mut self) -> Option<&mut ModalRecursion<8, 24>> {
+        self.modal.as_mut()
+    }
+
     /// One step of the dense effective-stiffness form.
     #[inline]
     fn step_dense(&mut self, road_next: &RoadSample) {
@@ -270,37 +280,7 @@ impl Integrator for Newmark {
         }
     }
 
-    #[inline]
-    fn kinematic(&self, i: usize) -> f64 {
-        match (self.kin.get(), &self.modal) {
-            (Some(kin), _) => kin.element(i),
-            (None, Some(m)) => m.output(i),
-            (None, None) => self.kinematics().element(i),
-        }
-    }
-
-    #[inline]
-    fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
-        match (self.kin.get(), &self.modal) {
-            (None, Some(m)) => m.outputs(idx),
-            _ => idx.map(|i| self.kinematic(i)),
-        }
-    }
-
-    fn step_size(&self) -> f64 {
-        self.h
-    }
-
-    fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
-        if let Some(m) = self.modal.as_mut() {
-            m.set_tires(kt, ct);
-        }
-    }
-
-    #[inline]
-    fn tire_forces(&self) -> Option<[f64; 4]> {
-        self.modal.as_ref()?.tire_forces()
-    }
+    lazy_modal_integrator_methods!();
 }
 
 /// Snapshot: q, q', q'' and the stored road (32 values), then in modal form the carried modal
@@ -314,14 +294,13 @@ impl Snapshot for Newmark {
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let mut rest = *input;
-        let (kin, road) = load_kinematics_road(&mut rest)?;
-        if let Some(m) = self.modal.as_mut() {
-            m.load(&road_vector(&road), &mut rest)?;
-        }
+        let modal = &mut self.modal;
+        let (kin, road, ()) = load_solver_snapshot(input, |road, rest| match modal.as_mut() {
+            Some(m) => m.load(&road_vector(road), rest),
+            None => Ok(()),
+        })?;
         self.kin = OnceCell::from(kin);
         self.road = road;
-        *input = rest;
         Ok(())
     }
 }

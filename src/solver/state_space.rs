@@ -23,7 +23,7 @@
 use super::kernel::Map;
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
-    load_kinematics_road, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
+    load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
     SolverError,
 };
 use crate::model::matrices::{Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
@@ -57,6 +57,24 @@ enum Engine {
     },
     /// η = T⁻¹x − T⁻¹G1 zr, block-diagonal Φ: 64 + 32 MAC; see [`super::modal_step`].
     Modal(ModalRecursion<NWHEEL, 24>),
+}
+
+impl Engine {
+    /// The modal form, if this is one.
+    fn modal(&self) -> Option<&ModalRecursion<NWHEEL, 24>> {
+        match self {
+            Engine::Modal(m) => Some(m),
+            Engine::Dense { .. } => None,
+        }
+    }
+
+    /// The modal form, mutable.
+    fn modal_mut(&mut self) -> Option<&mut ModalRecursion<NWHEEL, 24>> {
+        match self {
+            Engine::Modal(m) => Some(m),
+            Engine::Dense { .. } => None,
+        }
+    }
 }
 
 /// Exact (first-order-hold) discrete state-space integrator.
@@ -215,6 +233,16 @@ impl StateSpace {
         matches!(self.engine, Engine::Modal(..))
     }
 
+    /// The modal form, if the solver steps in it.
+    fn modal_ref(&self) -> Option<&ModalRecursion<NWHEEL, 24>> {
+        self.engine.modal()
+    }
+
+    /// The modal form, mutable.
+    fn modal_ref_mut(&mut self) -> Option<&mut ModalRecursion<NWHEEL, 24>> {
+        self.engine.modal_mut()
+    }
+
     /// [x_{n+1}; zr_{n+1}; zr'_{n+1}], the input of the dense kinematics map.
     #[inline]
     fn accel_input(u: &[f64; 24], road: &RoadSample) -> [f64; 24] {
@@ -315,40 +343,7 @@ impl Integrator for StateSpace {
         }
     }
 
-    #[inline]
-    fn kinematic(&self, i: usize) -> f64 {
-        match (self.kin.get(), &self.engine) {
-            (Some(kin), _) => kin.element(i),
-            (None, Engine::Modal(m)) => m.output(i),
-            (None, Engine::Dense { .. }) => self.kinematics().element(i),
-        }
-    }
-
-    #[inline]
-    fn kinematic_set<const K: usize>(&self, idx: [usize; K]) -> [f64; K] {
-        match (self.kin.get(), &self.engine) {
-            (None, Engine::Modal(m)) => m.outputs(idx),
-            _ => idx.map(|i| self.kinematic(i)),
-        }
-    }
-
-    fn step_size(&self) -> f64 {
-        self.h
-    }
-
-    fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
-        if let Engine::Modal(m) = &mut self.engine {
-            m.set_tires(kt, ct);
-        }
-    }
-
-    #[inline]
-    fn tire_forces(&self) -> Option<[f64; 4]> {
-        match &self.engine {
-            Engine::Modal(m) => m.tire_forces(),
-            Engine::Dense { .. } => None,
-        }
-    }
+    lazy_modal_integrator_methods!();
 }
 
 /// Snapshot: q, q', q'', the stored road, then the carried state (x, or the modal η, saved as it
@@ -363,19 +358,18 @@ impl Snapshot for StateSpace {
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let mut rest = *input;
-        let (kin, road) = load_kinematics_road(&mut rest)?;
-        match &mut self.engine {
+        let engine = &mut self.engine;
+        let (kin, road, ()) = load_solver_snapshot(input, |road, rest| match engine {
             Engine::Dense { u, .. } => {
-                let x = take(&mut rest, NSTATE, "state-space x")?;
+                let x = take(rest, NSTATE, "state-space x")?;
                 u[X..].copy_from_slice(x);
                 u[..NWHEEL].copy_from_slice(road.z.as_slice());
+                Ok(())
             }
-            Engine::Modal(m) => m.load(&road_vector(&road), &mut rest)?,
-        }
+            Engine::Modal(m) => m.load(&road_vector(road), rest),
+        })?;
         self.kin = OnceCell::from(kin);
         self.road = road;
-        *input = rest;
         Ok(())
     }
 }
