@@ -119,11 +119,15 @@ fn wf_analog_matches_iso_table3() {
 
 #[test]
 fn wf_peaks_in_the_motion_sickness_band() {
-    // ISO 2631-1 9.1: motion sickness is most sensitive between 0.1 and 0.5 Hz; Wf is within
-    // 0.5 of its maximum there (Table 3: 0.695 at 0.1 Hz, 1.006 at 0.16 Hz, 0.224 at 0.5 Hz)
-    // and falls at 24 dB/octave far above (Hl and Ht each of second order).
+    // ISO 2631-1 9.1: motion sickness is caused mainly by motion between 0.1 and 0.5 Hz; Wf
+    // peaks inside that band (Table 3: 0.695 at 0.1 Hz, 1.006 at 0.16 Hz, 0.224 at 0.5 Hz),
+    // falls at 24 dB/octave far above it (Hl and Ht each of second order) and at 12 dB/octave
+    // far below (Hh).
     let peak = Weighting::Wf.analog_gain(0.16);
     assert!(peak > 1.0 && peak < 1.01, "{peak}");
+    for f in [0.1, 0.125, 0.2, 0.25, 0.315, 0.4, 0.5] {
+        assert!(Weighting::Wf.analog_gain(f) < peak, "{f} Hz");
+    }
     let hi = Weighting::Wf.analog_gain(20.0) / Weighting::Wf.analog_gain(40.0);
     assert!((hi - 16.0).abs() < 0.2, "high-frequency slope ratio {hi}");
     let lo = Weighting::Wf.analog_gain(0.002) / Weighting::Wf.analog_gain(0.004);
