@@ -43,7 +43,7 @@ impl Progress {
 
     /// Records progress; cheap enough to call every step (checks the clock every 4096 ticks).
     pub fn tick(&self, done: u64) {
-        if done % 4096 == 0 {
+        if done.is_multiple_of(4096) {
             self.set(done);
         }
     }

@@ -207,8 +207,7 @@ pub fn check_table_range(var: &Variable, value: &Value) -> Result<(), String> {
         (None, Some(hi)) => format!("<= {}", Num(hi)),
         (None, None) => "finite".to_string(),
     };
-    let ok =
-        x.is_finite() && var.min.map_or(true, |lo| x >= lo) && var.max.map_or(true, |hi| x <= hi);
+    let ok = x.is_finite() && var.min.is_none_or(|lo| x >= lo) && var.max.is_none_or(|hi| x <= hi);
     if ok {
         Ok(())
     } else {

@@ -105,7 +105,7 @@ fn panic_text(p: &(dyn Any + Send)) -> String {
 /// with `func.name`, the warnings the call queued and its error, and returns fmi2Warning when the
 /// call succeeded with warnings (FMI 2.0 section 2.1.3: the computation can go on).
 fn guard(c: fmi2Component, func: Func, body: impl FnOnce(&mut Handle) -> Res) -> fmi2Status {
-    if c.is_null() || (c as usize) % std::mem::align_of::<Handle>() != 0 {
+    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Handle>()) {
         return FMI2_ERROR;
     }
     let p = c.cast::<Handle>();

@@ -21,7 +21,7 @@ struct StateBox {
 /// # Safety
 /// `s` NULL or a pointer this library returned and not yet freed.
 unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
-    if s.is_null() || (s as usize) % std::mem::align_of::<StateBox>() != 0 {
+    if s.is_null() || !(s as usize).is_multiple_of(std::mem::align_of::<StateBox>()) {
         return None;
     }
     let p = s.cast::<StateBox>();
