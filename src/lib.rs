@@ -4,7 +4,7 @@
 //! analysis and frequency response ([`model`]), ISO 8608 roads ([`road`]), the paper's three
 //! integrators ([`solver`]), ISO 2631-1 comfort metrics ([`comfort`]) and a simulator that ties
 //! them together ([`sim`]). The [`fmi2`] module is the only place with FFI: it exposes the simulator
-//! as an FMI 2.0 Co-Simulation FMU.
+//! as an FMI 2.0 Co-Simulation FMU, and [`package`] writes the files that describe and ship it.
 
 #![warn(missing_docs)]
 
@@ -14,6 +14,7 @@ pub mod companion;
 pub mod fmi2;
 pub mod model;
 pub mod num;
+pub mod package;
 pub mod road;
 pub mod sim;
 pub mod snapshot;

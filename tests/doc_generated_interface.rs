@@ -2,9 +2,9 @@
 //! packaged documentation/index.html, so the three cannot drift. Regenerate after an interface
 //! change with `FULLCAR_BLESS=1 cargo test --release --test doc_generated_interface`.
 
-use fullcar::cli::fmudoc::{self, BEGIN, END};
 use fullcar::fmi2::schema::Causality;
 use fullcar::fmi2::FULLCAR_INFO;
+use fullcar::package::doc::{self as fmudoc, BEGIN, END};
 use std::path::Path;
 
 #[test]
@@ -33,7 +33,7 @@ fn readme_fmu_interface_is_generated_from_the_table() {
 
 #[test]
 fn index_html_states_the_tables_feedthrough_and_no_stale_advice() {
-    let html = fullcar::cli::fmu::documentation(&FULLCAR_INFO);
+    let html = fullcar::package::fmu::documentation(&FULLCAR_INFO);
     for v in FULLCAR_INFO.variables {
         assert!(
             html.contains(&format!("<code>{}</code>", v.name)),

@@ -1,10 +1,12 @@
-//! The committed modelDescription.xml and C header are what the build generates;
-//! the GUID is a hash of the interface. Regenerate after an interface change with
-//! `FULLCAR_BLESS=1 cargo test --test fmi_generated_files`.
+//! The committed modelDescription.xml files are what the library generates from the variable
+//! tables, and the committed C header is what cbindgen makes of the exports (run here, not in
+//! build.rs, as rustls-ffi does); the GUID is a hash of the interface. Regenerate after an
+//! interface change with `FULLCAR_BLESS=1 cargo test --release --test fmi_generated_files`.
 
 use fullcar::fmi2::registry::MODELS;
 use fullcar::fmi2::schema::{ModelInfo, Variable};
 use fullcar::fmi2::FULLCAR_INFO;
+use fullcar::package::model_description::model_description;
 use std::path::Path;
 
 fn compare(committed: &Path, generated: &str) {
@@ -15,7 +17,7 @@ fn compare(committed: &Path, generated: &str) {
     let have = std::fs::read_to_string(committed).unwrap_or_default();
     assert!(
         have == generated,
-        "{} is stale: regenerate with FULLCAR_BLESS=1 cargo test --test fmi_generated_files",
+        "{} is stale: regenerate with FULLCAR_BLESS=1 cargo test --release --test fmi_generated_files",
         committed.display()
     );
 }
@@ -28,18 +30,27 @@ fn committed_model_descriptions_are_current() {
             .join("modelDescription")
             .join(p.info.model_identifier)
             .join("modelDescription.xml");
-        compare(&path, p.model_description);
-        assert!(p
-            .model_description
-            .contains(&format!("guid=\"{}\"", p.info.guid())));
+        let xml = model_description(p.info);
+        compare(&path, &xml);
+        assert!(xml.contains(&format!("guid=\"{}\"", p.info.guid())));
     }
 }
 
 #[test]
 fn committed_header_is_current() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let generated = include_str!(concat!(env!("OUT_DIR"), "/fullcar_fmi2.h"));
-    compare(&root.join("include/fullcar_fmi2.h"), generated);
+    let config = cbindgen::Config::from_file(root.join("cbindgen.toml")).expect("cbindgen.toml");
+    let mut builder = cbindgen::Builder::new().with_config(config);
+    for src in export_sources(root) {
+        builder = builder.with_src(src);
+    }
+    let mut header = Vec::new();
+    builder
+        .generate()
+        .expect("cbindgen: generating the header")
+        .write(&mut header);
+    let generated = String::from_utf8(header).expect("UTF-8 header");
+    compare(&root.join("include/fullcar_fmi2.h"), &generated);
     for f in [
         "fmi2DoStep",
         "fmi2GetFMUstate",
@@ -51,6 +62,23 @@ fn committed_header_is_current() {
             "{f} missing from the header"
         );
     }
+}
+
+/// The files with the C exports: src/fmi2/exports.rs, or the files of src/fmi2/exports/.
+fn export_sources(root: &Path) -> Vec<std::path::PathBuf> {
+    let file = root.join("src/fmi2/exports.rs");
+    let mut files: Vec<_> = std::fs::read_dir(root.join("src/fmi2/exports"))
+        .into_iter()
+        .flatten()
+        .map(|e| e.expect("src/fmi2/exports/").path())
+        .filter(|p| p.extension().is_some_and(|e| e == "rs"))
+        .collect();
+    files.sort();
+    if file.is_file() {
+        files.insert(0, file);
+    }
+    assert!(!files.is_empty(), "no exports found");
+    files
 }
 
 fn with_variables(vars: Vec<Variable>) -> ModelInfo {

@@ -5,7 +5,6 @@ pub mod export;
 pub mod exposure;
 pub mod figure2;
 pub mod fmu;
-pub mod fmudoc;
 pub mod frf;
 pub mod frf_channels;
 pub mod json;
@@ -19,7 +18,6 @@ pub mod progress;
 pub mod road_file;
 pub mod select;
 pub mod simulate;
-pub mod ssp;
 pub mod stdout;
 
 use clap::{Parser, Subcommand};

@@ -1,6 +1,7 @@
-// The Comfort FMU's interface and the Seat's comfort outputs, as plain data.
-//
-// `include!`d by build.rs and by the crate beside companion_tables.rs: no `use`, no inner attributes.
+//! The Comfort FMU's interface and the Seat's comfort outputs, as plain data.
+
+use super::companion_tables::COMPANION_LOG;
+use super::schema::*;
 
 /// Value references of the Seat's comfort variables.
 pub mod seat_comfort_vr {
@@ -30,7 +31,7 @@ pub mod comfort_vr {
 }
 
 /// The companion units plus those of the comfort metrics.
-const COMFORT_UNITS: &[UnitDef] = &[
+pub(super) const COMFORT_UNITS: &[UnitDef] = &[
     UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
     UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
     UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
@@ -54,7 +55,7 @@ const COMFORT_CAPS: Capabilities = Capabilities {
     provides_directional_derivative: false,
 };
 
-const POSITIVE: Option<f64> = Some(1e-300);
+pub(super) const POSITIVE: Option<f64> = Some(1e-300);
 
 /// The Comfort variables.
 pub const COMFORT_VARIABLES: &[Variable] = &[

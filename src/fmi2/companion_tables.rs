@@ -1,6 +1,9 @@
-// The Seat and Tire companion FMUs' interfaces, as plain data.
-//
-// `include!`d by build.rs and by the crate (after schema.rs): no `use`, no inner attributes.
+//! The Seat and Tire companion FMUs' interfaces, as plain data (the Comfort FMU's and the Seat's
+//! comfort rows are in [`super::comfort_table`]).
+
+use super::comfort_table::{COMFORT_UNITS, POSITIVE};
+pub use super::comfort_table::{comfort_vr, seat_comfort_vr, COMFORT_INFO, COMFORT_VARIABLES};
+use super::schema::*;
 
 /// Value references of the Seat variables.
 pub mod seat_vr {
@@ -37,7 +40,7 @@ const COMPANION_UNITS: &[UnitDef] = &[
     UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
 ];
 
-const COMPANION_LOG: &[(&str, &str)] = &[
+pub(super) const COMPANION_LOG: &[(&str, &str)] = &[
     ("logStatusWarning", "Messages with status fmi2Warning"),
     ("logStatusError", "Messages with status fmi2Error"),
     ("logStatusFatal", "Messages with status fmi2Fatal"),

@@ -1,6 +1,7 @@
-// The FullCar FMU's interface, as plain data.
-//
-// `include!`d by build.rs and by the crate (after schema.rs): no `use`, no inner attributes.
+//! The FullCar FMU's interface, as plain data: the variable table that the model description,
+//! the get/set dispatch, the CLI's `--outputs` and the interface documentation all read.
+
+use super::schema::*;
 
 /// Value references of the FullCar variables (Reals and Integers have separate spaces).
 pub mod vr {

@@ -1,7 +1,7 @@
 //! FMI 2.0 Co-Simulation: the only module with FFI and `unsafe`.
 //!
-//! One variable table per model ([`schema::ModelInfo`], plain data shared with build.rs) drives the
-//! generated modelDescription.xml and the get/set dispatch, so the two cannot disagree. The layer is
+//! One variable table per model ([`schema::ModelInfo`], plain data) drives the generated
+//! modelDescription.xml ([`crate::package`]) and the get/set dispatch, so the two cannot disagree. The layer is
 //! generic over [`model::FmuModel`]; [`fullcar::FullCar`] adapts the simulator to it. The C
 //! functions in [`exports`] check pointers and the FMI state table ([`state`]), never unwind into
 //! the host, and report failures through the host's logger ([`logger`]).
@@ -18,27 +18,20 @@ pub mod logger;
 pub mod model;
 pub mod registry;
 pub mod resources;
-/// The interface description types (plain data, also compiled into build.rs).
+/// The interface description types (plain data).
 pub mod schema;
 pub mod state;
 pub mod types;
 
-/// The FullCar variable table (plain data, also compiled into build.rs).
-pub mod fullcar_table {
-    use super::schema::*;
-    include!("fullcar_table.rs");
-}
-
-/// The Seat and Tire companion tables (plain data, also compiled into build.rs).
-pub mod companion_tables {
-    use super::schema::*;
-    include!("companion_tables.rs");
-    include!("comfort_table.rs");
-}
+// The tables keep one variable per line (rustfmt would spread each over a dozen).
+#[rustfmt::skip]
+pub mod comfort_table;
+#[rustfmt::skip]
+pub mod companion_tables;
+#[rustfmt::skip]
+pub mod fullcar_table;
 /// The Seat and Tire companion FMU models.
 pub mod companions;
-/// OSP-IS port descriptions shipped beside the FMUs.
-pub mod osp;
 
 pub use fullcar_table::{
     vr, FULLCAR_INFO, FULLCAR_UNITS, FULLCAR_VARIABLES, FULLCAR_VEHICLE_NAMES,

@@ -1,7 +1,5 @@
-// The FMI 2.0 interface description, as plain data.
-//
-// This file is `include!`d by build.rs (to write modelDescription.xml) and by the crate (to drive
-// get/set dispatch), so it uses nothing outside `core`/`std` and has no inner attributes.
+//! The FMI 2.0 interface description, as plain data: one [`ModelInfo`] per model drives the
+//! generated modelDescription.xml (`crate::package`), the GUID and the get/set dispatch.
 
 /// FMI 2.0 base type of a scalar variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -215,6 +213,33 @@ impl ModelInfo {
     }
 }
 
+/// The fields every constructor shares (a fixed Real parameter, no start, depending on every
+/// known); each constructor states only what differs.
+const BASE: Variable = Variable {
+    name: "",
+    vr: 0,
+    ty: VarType::Real,
+    causality: Causality::Parameter,
+    variability: Variability::Fixed,
+    initial: Initial::Exact,
+    start: Start::None,
+    unit: "",
+    min: None,
+    max: None,
+    description: "",
+    output_deps: Deps::All,
+    initial_deps: Deps::All,
+};
+
+/// An output computed by the FMU without direct feedthrough (it changes only in fmi2DoStep).
+const OUTPUT: Variable = Variable {
+    causality: Causality::Output,
+    variability: Variability::Continuous,
+    initial: Initial::Calculated,
+    output_deps: Deps::None,
+    ..BASE
+};
+
 /// A fixed Real parameter with a start value.
 pub const fn real_param(
     name: &'static str,
@@ -228,17 +253,12 @@ pub const fn real_param(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Initial::Exact,
         start: Start::Real(start),
         unit,
         min,
         max,
         description,
-        output_deps: Deps::All,
-        initial_deps: Deps::All,
+        ..BASE
     }
 }
 
@@ -255,16 +275,11 @@ pub const fn int_param(
         name,
         vr,
         ty: VarType::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Initial::Exact,
         start: Start::Integer(start),
-        unit: "",
         min: Some(min as f64),
         max: Some(max as f64),
         description,
-        output_deps: Deps::All,
-        initial_deps: Deps::All,
+        ..BASE
     }
 }
 
@@ -280,17 +295,14 @@ pub const fn real_input(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
         causality: Causality::Input,
         variability: Variability::Continuous,
         initial: Initial::Omitted,
         start: Start::Real(start),
         unit,
         min,
-        max: None,
         description,
-        output_deps: Deps::All,
-        initial_deps: Deps::All,
+        ..BASE
     }
 }
 
@@ -321,17 +333,9 @@ pub const fn real_output(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Initial::Calculated,
-        start: Start::None,
         unit,
-        min: None,
-        max: None,
         description,
-        output_deps: Deps::None,
-        initial_deps: Deps::All,
+        ..OUTPUT
     }
 }
 
@@ -346,17 +350,12 @@ pub const fn real_calculated(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
         causality: Causality::CalculatedParameter,
-        variability: Variability::Fixed,
         initial: Initial::Calculated,
-        start: Start::None,
         unit,
-        min: None,
-        max: None,
         description,
-        output_deps: Deps::All,
         initial_deps: Deps::On(deps),
+        ..BASE
     }
 }
 
@@ -366,15 +365,8 @@ pub const fn int_output(name: &'static str, vr: u32, description: &'static str) 
         name,
         vr,
         ty: VarType::Integer,
-        causality: Causality::Output,
         variability: Variability::Discrete,
-        initial: Initial::Calculated,
-        start: Start::None,
-        unit: "",
-        min: None,
-        max: None,
         description,
-        output_deps: Deps::None,
-        initial_deps: Deps::All,
+        ..OUTPUT
     }
 }

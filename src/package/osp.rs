@@ -3,7 +3,8 @@
 //! Each port pairs a Force group with a LinearVelocity group of opposite causality,
 //! axis z (up).
 
-use super::schema::{Causality, ModelInfo};
+use super::xml::Xml;
+use crate::fmi2::schema::{Causality, ModelInfo};
 
 /// One linear mechanical port: (port name, force variable, velocity variable).
 pub type Port = (&'static str, &'static str, &'static str);
@@ -26,25 +27,47 @@ pub fn ports(id: &str) -> &'static [Port] {
 
 /// The OSP model description of `info`.
 pub fn osp_model_description(info: &ModelInfo) -> String {
-    let mut x = String::from(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
-         <OspModelDescription xmlns=\"https://open-simulation-platform.com/OspModelDescription/1.0.0\" version=\"1.0\">\n\
-         \x20 <UnitDefinitions>\n\
-         \x20   <Unit name=\"N\"><BaseUnit kg=\"1\" m=\"1\" s=\"-2\"/></Unit>\n\
-         \x20   <Unit name=\"m/s\"><BaseUnit m=\"1\" s=\"-1\"/></Unit>\n\
-         \x20 </UnitDefinitions>\n\
-         \x20 <VariableGroups>\n",
+    let mut x = Xml::new();
+    x.open(
+        "OspModelDescription",
+        &[
+            (
+                "xmlns",
+                "https://open-simulation-platform.com/OspModelDescription/1.0.0".into(),
+            ),
+            ("version", "1.0".into()),
+        ],
     );
-    for (port, f, v) in ports(info.model_identifier) {
-        x.push_str(&format!(
-            "    <LinearMechanicalPort name=\"{port}\">\n\
-             \x20     <Force name=\"{port}.force\"><Variable ref=\"{f}\" unit=\"N\"/></Force>\n\
-             \x20     <LinearVelocity name=\"{port}.velocity\"><Variable ref=\"{v}\" unit=\"m/s\"/></LinearVelocity>\n\
-             \x20   </LinearMechanicalPort>\n"
-        ));
+    x.open("UnitDefinitions", &[]);
+    for (unit, base) in [
+        ("N", &[("kg", "1"), ("m", "1"), ("s", "-2")][..]),
+        ("m/s", &[("m", "1"), ("s", "-1")][..]),
+    ] {
+        x.open("Unit", &[("name", unit.into())]);
+        let attrs: Vec<(&str, String)> = base.iter().map(|(k, e)| (*k, e.to_string())).collect();
+        x.empty("BaseUnit", &attrs);
+        x.close("Unit");
     }
-    x.push_str("  </VariableGroups>\n</OspModelDescription>\n");
-    x
+    x.close("UnitDefinitions");
+    x.open("VariableGroups", &[]);
+    for (port, f, v) in ports(info.model_identifier) {
+        x.open("LinearMechanicalPort", &[("name", port.to_string())]);
+        for (group, member, var, unit) in [
+            ("Force", "force", f, "N"),
+            ("LinearVelocity", "velocity", v, "m/s"),
+        ] {
+            x.open(group, &[("name", format!("{port}.{member}"))]);
+            x.empty(
+                "Variable",
+                &[("ref", var.to_string()), ("unit", unit.into())],
+            );
+            x.close(group);
+        }
+        x.close("LinearMechanicalPort");
+    }
+    x.close("VariableGroups");
+    x.close("OspModelDescription");
+    x.finish()
 }
 
 /// Whether force and velocity of every port exist with opposite causality (input/output).

@@ -14,6 +14,7 @@
 //! strips such a segment: an instance `seat` would make `seat.m` unknown), see
 //! [`instance_names_are_not_variable_prefixes`].
 
+use super::xml::Xml;
 use crate::fmi2::registry;
 use crate::fmi2::schema::{Causality, ModelInfo, VarType};
 use crate::model::VehicleParams;
@@ -286,93 +287,169 @@ fn connectors(sys: &System, e: &Element) -> Result<Vec<(String, &'static str, Va
         .collect()
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('"', "&quot;")
-}
+/// The namespaces the SystemStructure.ssd uses (SSP 1.0, OSP and OMSimulator annotations).
+const NAMESPACES: [(&str, &str); 5] = [
+    (
+        "xmlns:ssc",
+        "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    ),
+    (
+        "xmlns:ssd",
+        "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    ),
+    (
+        "xmlns:ssv",
+        "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    ),
+    (
+        "xmlns:osp",
+        "http://opensimulationplatform.com/SSP/OSPAnnotations",
+    ),
+    (
+        "xmlns:oms",
+        "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd",
+    ),
+];
 
 /// The SystemStructure.ssd of `sys` (SSP 1.0), default experiment from 0 to `stop` with
 /// communication step `step`.
 pub fn ssd_xml(sys: &System, step: f64, stop: f64) -> Result<String, String> {
-    let mut x = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
-         <ssd:SystemStructureDescription xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
-         xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\" \
-         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" \
-         xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\" \
-         xmlns:oms=\"https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd\" \
-         name=\"{0}\" version=\"1.0\" generationTool=\"fullcar {1}\">\n\
-         \x20 <ssd:System name=\"{0}\" description=\"{2}\">\n\
-         \x20   <ssd:Elements>\n",
-        sys.name,
-        env!("CARGO_PKG_VERSION"),
-        esc(sys.description)
+    let mut x = Xml::new();
+    let mut root: Vec<(&str, String)> = NAMESPACES
+        .iter()
+        .map(|(k, v)| (*k, v.to_string()))
+        .collect();
+    root.extend([
+        ("name", sys.name.to_string()),
+        ("version", "1.0".into()),
+        (
+            "generationTool",
+            format!("fullcar {}", env!("CARGO_PKG_VERSION")),
+        ),
+    ]);
+    x.open("ssd:SystemStructureDescription", &root);
+    x.open(
+        "ssd:System",
+        &[
+            ("name", sys.name.into()),
+            ("description", sys.description.into()),
+        ],
     );
+    x.open("ssd:Elements", &[]);
     for e in &sys.elements {
-        x.push_str(&format!(
-            "      <ssd:Component name=\"{}\" type=\"application/x-fmu-sharedlibrary\" source=\"resources/{}.fmu\">\n        <ssd:Connectors>\n",
-            e.name, e.model
-        ));
-        for (n, kind, ty) in connectors(sys, e)? {
-            x.push_str(&format!(
-                "          <ssd:Connector name=\"{n}\" kind=\"{kind}\"><ssc:{ty:?}/></ssd:Connector>\n"
-            ));
-        }
-        x.push_str("        </ssd:Connectors>\n");
-        if !e.parameters.is_empty() {
-            let table = info(e.model)?;
-            x.push_str(&format!(
-                "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding>\n            <ssd:ParameterValues>\n\
-                 \x20             <ssv:ParameterSet version=\"1.0\" name=\"{PARAMETER_SET}\">\n                <ssv:Parameters>\n"
-            ));
-            for (n, v) in &e.parameters {
-                let var = table
-                    .variable(n)
-                    .ok_or(format!("{}: {} has no variable {n}", e.name, e.model))?;
-                let (ty, value) = match (v, var.ty) {
-                    (Value::Real(r), VarType::Real) => ("Real", r.to_string()),
-                    (Value::Integer(i), VarType::Integer) => ("Integer", i.to_string()),
-                    _ => return Err(format!("{}.{n}: value {v:?} of the wrong type", e.name)),
-                };
-                x.push_str(&format!(
-                    "                  <ssv:Parameter name=\"{n}\"><ssv:{ty} value=\"{value}\"/></ssv:Parameter>\n"
-                ));
-            }
-            x.push_str(
-                "                </ssv:Parameters>\n              </ssv:ParameterSet>\n            </ssd:ParameterValues>\n          </ssd:ParameterBinding>\n        </ssd:ParameterBindings>\n",
-            );
-        }
-        x.push_str("      </ssd:Component>\n");
+        component(&mut x, sys, e)?;
     }
-    x.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
+    x.close("ssd:Elements");
+    x.open("ssd:Connections", &[]);
     for (a, o, b, i) in &sys.connections {
-        x.push_str(&format!(
-            "      <ssd:Connection startElement=\"{a}\" startConnector=\"{o}\" endElement=\"{b}\" endConnector=\"{i}\"/>\n"
-        ));
+        x.empty(
+            "ssd:Connection",
+            &[
+                ("startElement", a.clone()),
+                ("startConnector", o.clone()),
+                ("endElement", b.clone()),
+                ("endConnector", i.clone()),
+            ],
+        );
     }
-    x.push_str(&format!(
-        "    </ssd:Connections>\n\
-         \x20   <ssd:Annotations>\n\
-         \x20     <ssc:Annotation type=\"org.openmodelica\">\n\
-         \x20       <oms:Annotations>\n\
-         \x20         <oms:SimulationInformation>\n\
-         \x20           <oms:FixedStepMaster description=\"oms-ma\" stepSize=\"{step}\" absoluteTolerance=\"0.0001\" relativeTolerance=\"0.0001\"/>\n\
-         \x20         </oms:SimulationInformation>\n\
-         \x20       </oms:Annotations>\n\
-         \x20     </ssc:Annotation>\n\
-         \x20   </ssd:Annotations>\n\
-         \x20 </ssd:System>\n\
-         \x20 <ssd:DefaultExperiment startTime=\"0\" stopTime=\"{stop}\">\n\
-         \x20   <ssd:Annotations>\n\
-         \x20     <ssc:Annotation type=\"com.opensimulationplatform\">\n\
-         \x20       <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{step}\"/></osp:Algorithm>\n\
-         \x20     </ssc:Annotation>\n\
-         \x20   </ssd:Annotations>\n\
-         \x20 </ssd:DefaultExperiment>\n\
-         </ssd:SystemStructureDescription>\n"
-    ));
-    Ok(x)
+    x.close("ssd:Connections");
+    oms_annotation(&mut x, step);
+    x.close("ssd:System");
+    x.open(
+        "ssd:DefaultExperiment",
+        &[("startTime", "0".into()), ("stopTime", stop.to_string())],
+    );
+    x.open("ssd:Annotations", &[]);
+    x.open(
+        "ssc:Annotation",
+        &[("type", "com.opensimulationplatform".into())],
+    );
+    x.open("osp:Algorithm", &[]);
+    x.empty(
+        "osp:FixedStepAlgorithm",
+        &[("baseStepSize", step.to_string())],
+    );
+    x.close("osp:Algorithm");
+    x.close("ssc:Annotation");
+    x.close("ssd:Annotations");
+    x.close("ssd:DefaultExperiment");
+    x.close("ssd:SystemStructureDescription");
+    Ok(x.finish())
+}
+
+/// One `<ssd:Component>`: its connectors and its parameter set.
+fn component(x: &mut Xml, sys: &System, e: &Element) -> Result<(), String> {
+    x.open(
+        "ssd:Component",
+        &[
+            ("name", e.name.clone()),
+            ("type", "application/x-fmu-sharedlibrary".into()),
+            ("source", format!("resources/{}.fmu", e.model)),
+        ],
+    );
+    x.open("ssd:Connectors", &[]);
+    for (n, kind, ty) in connectors(sys, e)? {
+        x.open("ssd:Connector", &[("name", n), ("kind", kind.into())]);
+        x.empty(&format!("ssc:{ty:?}"), &[]);
+        x.close("ssd:Connector");
+    }
+    x.close("ssd:Connectors");
+    if !e.parameters.is_empty() {
+        let table = info(e.model)?;
+        x.open("ssd:ParameterBindings", &[]);
+        x.open("ssd:ParameterBinding", &[]);
+        x.open("ssd:ParameterValues", &[]);
+        x.open(
+            "ssv:ParameterSet",
+            &[("version", "1.0".into()), ("name", PARAMETER_SET.into())],
+        );
+        x.open("ssv:Parameters", &[]);
+        for (n, v) in &e.parameters {
+            let var = table
+                .variable(n)
+                .ok_or(format!("{}: {} has no variable {n}", e.name, e.model))?;
+            let (ty, value) = match (v, var.ty) {
+                (Value::Real(r), VarType::Real) => ("ssv:Real", r.to_string()),
+                (Value::Integer(i), VarType::Integer) => ("ssv:Integer", i.to_string()),
+                _ => return Err(format!("{}.{n}: value {v:?} of the wrong type", e.name)),
+            };
+            x.open("ssv:Parameter", &[("name", n.clone())]);
+            x.empty(ty, &[("value", value)]);
+            x.close("ssv:Parameter");
+        }
+        for tag in [
+            "ssv:Parameters",
+            "ssv:ParameterSet",
+            "ssd:ParameterValues",
+            "ssd:ParameterBinding",
+            "ssd:ParameterBindings",
+        ] {
+            x.close(tag);
+        }
+    }
+    x.close("ssd:Component");
+    Ok(())
+}
+
+/// OMSimulator's fixed-step master with the system's step (other hosts ignore the annotation).
+fn oms_annotation(x: &mut Xml, step: f64) {
+    x.open("ssd:Annotations", &[]);
+    x.open("ssc:Annotation", &[("type", "org.openmodelica".into())]);
+    x.open("oms:Annotations", &[]);
+    x.open("oms:SimulationInformation", &[]);
+    x.empty(
+        "oms:FixedStepMaster",
+        &[
+            ("description", "oms-ma".into()),
+            ("stepSize", step.to_string()),
+            ("absoluteTolerance", "0.0001".into()),
+            ("relativeTolerance", "0.0001".into()),
+        ],
+    );
+    x.close("oms:SimulationInformation");
+    x.close("oms:Annotations");
+    x.close("ssc:Annotation");
+    x.close("ssd:Annotations");
 }
 
 /// Writes `<out>/<system>.ssp` with the FMUs (and their OSP model descriptions) from `fmus`.

@@ -1,30 +1,23 @@
-//! The FMU's interface documentation, generated from its variable table: the table of
+//! The FMUs' interface documentation, generated from its variable table: the table of
 //! fmu/README-fmu.md (between its `generated` markers) and the variables and feedthrough of the
 //! packaged documentation/index.html come from the same [`ModelInfo`], so neither can drift from
 //! the modelDescription.xml (tests/doc_generated_interface.rs fails when README-fmu is stale).
 
-use crate::fmi2::schema::{Causality, Deps, ModelInfo, Start, Variable};
+use super::model_description::start_text;
+use crate::fmi2::schema::{Causality, Deps, ModelInfo, Variable};
 
 /// First line of README-fmu's generated part.
 pub const BEGIN: &str = "<!-- BEGIN generated from src/fmi2/fullcar_table.rs: FULLCAR_BLESS=1 cargo test --release --test doc_generated_interface -->";
 /// Last line of README-fmu's generated part.
 pub const END: &str = "<!-- END generated -->";
 
-fn start(v: &Variable) -> String {
-    match v.start {
-        Start::None => String::new(),
-        Start::Real(x) => x.to_string(),
-        Start::Integer(x) => x.to_string(),
-        Start::Boolean(x) => x.to_string(),
-        Start::String(x) => x.to_string(),
-    }
-}
-
-fn range(v: &Variable) -> String {
+/// The allowed range as the documentation writes it; `ge` and `le` spell the one-sided bounds
+/// (">=" in Markdown, "&ge;" in HTML).
+pub fn range(v: &Variable, ge: &str, le: &str) -> String {
     match (v.min, v.max) {
         (Some(a), Some(b)) => format!("[{a}, {b}]"),
-        (Some(a), None) => format!(">= {a}"),
-        (None, Some(b)) => format!("<= {b}"),
+        (Some(a), None) => format!("{ge} {a}"),
+        (None, Some(b)) => format!("{le} {b}"),
         (None, None) => String::new(),
     }
 }
@@ -80,9 +73,9 @@ pub fn markdown(info: &ModelInfo) -> String {
                 "| `{}` | {:?} | {} | {} | {} | {} |\n",
                 v.name,
                 v.ty,
-                start(v),
+                start_text(v.start).unwrap_or_default(),
                 cell(v.unit),
-                range(v),
+                range(v, ">=", "<="),
                 cell(v.description)
             ));
         }

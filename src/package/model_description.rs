@@ -1,0 +1,344 @@
+//! modelDescription.xml (FMI 2.0 section 2.2) from a model's variable table, one function per
+//! section. The text is deterministic: `fullcar fmu` writes it into the archive and
+//! tests/fmi_generated_files.rs compares it with the committed modelDescription/.
+
+use super::xml::{flag, Xml};
+use crate::fmi2::schema::{
+    Capabilities, Causality, Deps, Initial, ModelInfo, Start, UnitDef, VarType, Variability,
+    Variable,
+};
+
+/// The modelDescription.xml of `info`.
+///
+/// # Panics
+/// If the table is inconsistent ([`check`]): a programming error caught by the tests.
+pub fn model_description(info: &ModelInfo) -> String {
+    if let Err(e) = check(info) {
+        panic!("{}: {e}", info.model_name);
+    }
+    let mut x = Xml::new();
+    x.open("fmiModelDescription", &header(info));
+    co_simulation(&mut x, info.model_identifier, &info.capabilities);
+    unit_definitions(&mut x, info.units);
+    log_categories(&mut x, info.log_categories);
+    default_experiment(&mut x, info.default_experiment);
+    model_variables(&mut x, info.variables);
+    model_structure(&mut x, info);
+    x.close("fmiModelDescription");
+    x.finish()
+}
+
+/// What a host relies on and the XML cannot say by itself: declared units, unique names and value
+/// references, a start value exactly when the value is not calculated.
+pub fn check(info: &ModelInfo) -> Result<(), String> {
+    for (i, v) in info.variables.iter().enumerate() {
+        if !(v.unit.is_empty() || info.units.iter().any(|u| u.name == v.unit)) {
+            return Err(format!("{}: unit {} undeclared", v.name, v.unit));
+        }
+        if info.variables[i + 1..]
+            .iter()
+            .any(|o| o.name == v.name || (o.vr == v.vr && o.ty == v.ty))
+        {
+            return Err(format!("{}: duplicate name or value reference", v.name));
+        }
+        if (v.initial == Initial::Calculated) != (v.start == Start::None) {
+            return Err(format!("{}: start iff not calculated", v.name));
+        }
+    }
+    for v in info.variables {
+        for d in [v.output_deps, v.initial_deps] {
+            if let Deps::On(names) | Deps::ParametersAnd(names) = d {
+                if let Some(n) = names.iter().find(|n| info.variable(n).is_none()) {
+                    return Err(format!("{}: dependency on unknown variable {n}", v.name));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn header(info: &ModelInfo) -> Vec<(&'static str, String)> {
+    vec![
+        ("fmiVersion", "2.0".into()),
+        ("modelName", info.model_name.into()),
+        ("guid", info.guid()),
+        ("description", info.description.into()),
+        ("version", info.version.into()),
+        ("generationTool", "fullcar (quick-xml)".into()),
+        ("variableNamingConvention", "structured".into()),
+    ]
+}
+
+/// `<CoSimulation>`: the capability flags.
+fn co_simulation(x: &mut Xml, model_identifier: &str, caps: &Capabilities) {
+    x.empty(
+        "CoSimulation",
+        &[
+            ("modelIdentifier", model_identifier.into()),
+            ("needsExecutionTool", flag(false)),
+            (
+                "canHandleVariableCommunicationStepSize",
+                flag(caps.can_handle_variable_communication_step_size),
+            ),
+            ("canInterpolateInputs", flag(caps.can_interpolate_inputs)),
+            (
+                "maxOutputDerivativeOrder",
+                caps.max_output_derivative_order.to_string(),
+            ),
+            ("canRunAsynchronuously", flag(false)),
+            ("canBeInstantiatedOnlyOncePerProcess", flag(false)),
+            ("canNotUseMemoryManagementFunctions", flag(true)),
+            ("canGetAndSetFMUstate", flag(caps.can_get_and_set_fmu_state)),
+            ("canSerializeFMUstate", flag(caps.can_serialize_fmu_state)),
+            (
+                "providesDirectionalDerivative",
+                flag(caps.provides_directional_derivative),
+            ),
+        ],
+    );
+}
+
+/// `<UnitDefinitions>`: each unit with its SI base-unit exponents where they are integers.
+fn unit_definitions(x: &mut Xml, units: &[UnitDef]) {
+    const BASE_UNITS: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
+    x.open("UnitDefinitions", &[]);
+    for u in units {
+        let name = [("name", u.name.to_string())];
+        let Some(exponents) = u.base else {
+            x.empty("Unit", &name);
+            continue;
+        };
+        x.open("Unit", &name);
+        let attrs: Vec<(&str, String)> = BASE_UNITS
+            .iter()
+            .zip(exponents)
+            .filter(|(_, e)| *e != 0)
+            .map(|(n, e)| (*n, e.to_string()))
+            .collect();
+        x.empty("BaseUnit", &attrs);
+        x.close("Unit");
+    }
+    x.close("UnitDefinitions");
+}
+
+/// `<LogCategories>`.
+fn log_categories(x: &mut Xml, categories: &[(&str, &str)]) {
+    x.open("LogCategories", &[]);
+    for (name, description) in categories {
+        x.empty(
+            "Category",
+            &[
+                ("name", (*name).into()),
+                ("description", (*description).into()),
+            ],
+        );
+    }
+    x.close("LogCategories");
+}
+
+/// `<DefaultExperiment>`: start, stop, tolerance, step size.
+fn default_experiment(x: &mut Xml, [t0, t1, tol, step]: [f64; 4]) {
+    x.empty(
+        "DefaultExperiment",
+        &[
+            ("startTime", t0.to_string()),
+            ("stopTime", t1.to_string()),
+            ("tolerance", tol.to_string()),
+            ("stepSize", step.to_string()),
+        ],
+    );
+}
+
+/// `<ModelVariables>`, each preceded by its 1-based index (ModelStructure refers to them so).
+fn model_variables(x: &mut Xml, variables: &[Variable]) {
+    x.open("ModelVariables", &[]);
+    for (i, v) in variables.iter().enumerate() {
+        x.comment(&format!(" index {} ", i + 1));
+        scalar_variable(x, v);
+    }
+    x.close("ModelVariables");
+}
+
+/// The FMI spelling of each enumeration, shared with the FMI 3.0 writer to come.
+pub fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+/// The FMI spelling of a variability.
+pub fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// `<ScalarVariable>` with its type element.
+fn scalar_variable(x: &mut Xml, v: &Variable) {
+    let mut attrs = vec![
+        ("name", v.name.to_string()),
+        ("valueReference", v.vr.to_string()),
+        ("description", v.description.to_string()),
+        ("causality", causality(v.causality).into()),
+        ("variability", variability(v.variability).into()),
+    ];
+    match v.initial {
+        Initial::Omitted => {}
+        Initial::Exact => attrs.push(("initial", "exact".into())),
+        Initial::Calculated => attrs.push(("initial", "calculated".into())),
+    }
+    x.open("ScalarVariable", &attrs);
+    let mut t: Vec<(&str, String)> = Vec::new();
+    if !v.unit.is_empty() {
+        t.push(("unit", v.unit.into()));
+    }
+    let bound = |b: f64| match v.ty {
+        VarType::Integer => (b as i64).to_string(),
+        _ => b.to_string(),
+    };
+    if let Some(m) = v.min {
+        t.push(("min", bound(m)));
+    }
+    if let Some(m) = v.max {
+        t.push(("max", bound(m)));
+    }
+    if let Some(s) = start_text(v.start) {
+        t.push(("start", s));
+    }
+    let tag = match v.ty {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    };
+    x.empty(tag, &t);
+    x.close("ScalarVariable");
+}
+
+/// A start value as the XML and the documentation write it; `None` for calculated variables.
+pub fn start_text(s: Start) -> Option<String> {
+    match s {
+        Start::None => None,
+        Start::Real(x) => Some(x.to_string()),
+        Start::Integer(x) => Some(x.to_string()),
+        Start::Boolean(x) => Some(x.to_string()),
+        Start::String(x) => Some(x.to_string()),
+    }
+}
+
+/// `<ModelStructure>`: outputs with their direct dependencies, then the initial unknowns.
+fn model_structure(x: &mut Xml, info: &ModelInfo) {
+    x.open("ModelStructure", &[]);
+    let outputs = unknowns(
+        info,
+        |v| v.causality == Causality::Output,
+        |v| v.output_deps,
+    );
+    if !outputs.is_empty() {
+        x.open("Outputs", &[]);
+        for a in &outputs {
+            x.empty("Unknown", a);
+        }
+        x.close("Outputs");
+    }
+    // Outputs and calculated parameters (all initial="calculated"), in index order.
+    x.open("InitialUnknowns", &[]);
+    let initial = unknowns(
+        info,
+        |v| v.initial == Initial::Calculated,
+        |v| v.initial_deps,
+    );
+    for a in &initial {
+        x.empty("Unknown", a);
+    }
+    x.close("InitialUnknowns");
+    x.close("ModelStructure");
+}
+
+/// The `<Unknown>` attributes of every variable `select` picks, with the dependencies `deps` gives.
+fn unknowns(
+    info: &ModelInfo,
+    select: impl Fn(&Variable) -> bool,
+    deps: impl Fn(&Variable) -> Deps,
+) -> Vec<Vec<(&'static str, String)>> {
+    info.variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| select(v))
+        .map(|(i, v)| {
+            let mut a = vec![("index", (i + 1).to_string())];
+            if let Some(d) = dependencies(info, deps(v)) {
+                a.push(("dependencies", d));
+            }
+            a
+        })
+        .collect()
+}
+
+/// 1-based index of the variable `name` in ModelVariables (checked to exist by [`check`]).
+fn index_of(info: &ModelInfo, name: &str) -> usize {
+    1 + info
+        .variables
+        .iter()
+        .position(|v| v.name == name)
+        .expect("dependencies are checked")
+}
+
+/// The `dependencies` attribute; `None` (no attribute) for "every known".
+fn dependencies(info: &ModelInfo, d: Deps) -> Option<String> {
+    let idx: Vec<usize> = match d {
+        Deps::All => return None,
+        Deps::None => Vec::new(),
+        // As listed in the table, not sorted.
+        Deps::On(names) => names.iter().map(|n| index_of(info, n)).collect(),
+        Deps::ParametersAnd(names) => {
+            let mut idx: Vec<usize> = info
+                .variables
+                .iter()
+                .enumerate()
+                .filter(|(_, v)| v.causality == Causality::Parameter)
+                .map(|(i, _)| i + 1)
+                .chain(names.iter().map(|n| index_of(info, n)))
+                .collect();
+            idx.sort_unstable();
+            idx.dedup();
+            idx
+        }
+    };
+    let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
+    Some(idx.join(" "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::registry::MODELS;
+
+    #[test]
+    fn every_table_is_consistent_and_its_xml_carries_its_guid() {
+        for p in MODELS {
+            check(p.info).unwrap();
+            let xml = model_description(p.info);
+            assert!(xml.contains(&format!("guid=\"{}\"", p.info.guid())));
+            assert!(xml.ends_with("</fmiModelDescription>\n"));
+        }
+    }
+
+    #[test]
+    fn an_unknown_dependency_is_named() {
+        let mut v = crate::fmi2::FULLCAR_VARIABLES.to_vec();
+        let last = v.len() - 1;
+        v[last].initial_deps = Deps::On(&["no.such"]);
+        let info = ModelInfo {
+            variables: Vec::leak(v),
+            ..crate::fmi2::FULLCAR_INFO
+        };
+        let e = check(&info).unwrap_err();
+        assert!(e.contains("no.such"), "{e}");
+    }
+}
