@@ -1,50 +1,38 @@
 //! `simulate --outputs`: which of the FMU's outputs go into the CSV, by the names of the one
 //! variable table (`src/fmi2/fullcar_table.rs`), valued from the library's [`Outputs`].
 
-use crate::fmi2::fullcar::{integer_output, output};
-use crate::fmi2::schema::{Causality, VarType};
-use crate::fmi2::{vr, FULLCAR_VARIABLES};
+use crate::fmi2::fullcar::output_value;
+use crate::fmi2::fullcar_table::{Signal, FULLCAR_OUTPUTS};
 use crate::sim::{Outputs, Simulator};
 
 /// The paper's Figure 2 signals, the default selection.
 pub const DEFAULT: &str = "seat.z,body.z,seat.a,body.a";
 
 /// One CSV column: an FMU output.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy)]
 pub struct Column {
     /// The FMU output name, e.g. `seat.a`.
     pub name: &'static str,
     /// Its unit ("" for none).
     pub unit: &'static str,
-    vr: u32,
-    ty: VarType,
+    signal: Signal,
 }
 
 impl Column {
-    /// The column's value in `o`, the outputs of `sim` (Integer outputs come from `sim`).
+    /// The column's value in `o`, the outputs of `sim` (Integer outputs as f64).
     pub fn value(&self, o: &Outputs, sim: &Simulator) -> f64 {
-        // Every output of the table maps to an Outputs field or an Integer of the simulator
-        // (tested in the FMI layer).
-        match self.ty {
-            VarType::Integer => integer_output(sim, self.vr).map_or(f64::NAN, f64::from),
-            _ => output(o, self.vr).unwrap_or(f64::NAN),
-        }
+        output_value(self.signal, o, sim)
     }
 }
 
 /// Every FMU output, in table order.
 pub fn all() -> Vec<Column> {
-    FULLCAR_VARIABLES
+    FULLCAR_OUTPUTS
         .iter()
-        .filter(|v| {
-            v.causality == Causality::Output
-                && (v.ty == VarType::Integer || v.vr >= vr::OUTPUT_FIRST)
-        })
-        .map(|v| Column {
-            name: v.name,
-            unit: v.unit,
-            vr: v.vr,
-            ty: v.ty,
+        .map(|row| Column {
+            name: row.var.name,
+            unit: row.var.unit,
+            signal: row.signal,
         })
         .collect()
 }
@@ -65,7 +53,7 @@ pub fn parse(spec: &str) -> Result<Vec<Column>, String> {
                 valid.join(", ")
             ));
         };
-        if cols.contains(c) {
+        if cols.iter().any(|k| k.name == c.name) {
             return Err(format!("--outputs: '{name}' is given twice"));
         }
         cols.push(*c);

@@ -1,10 +1,10 @@
 //! The FullCar model behind the FMU: maps the variable table onto [`Simulator`]. No physics here.
 
+use super::fullcar_table::{fullcar_output, Signal, FULLCAR_OUTPUTS};
 use super::model::{FmuModel, Value, Values};
 use super::schema::{ModelInfo, VarType, Variable};
 use super::vr;
 use super::FULLCAR_INFO;
-use crate::model::params::param_info;
 use crate::model::{VehicleParams, PARAMETERS};
 use crate::num::Num;
 use crate::road::{CoherenceModel, RoadClass, RoadSpec};
@@ -38,13 +38,13 @@ pub fn coupling(values: &Values) -> Result<Coupling, String> {
     })
 }
 
-/// The simulator configuration the FMU variables describe.
+/// The simulator configuration the FMU variables describe. Each value was checked against its
+/// row's min/max when it was set (the vehicle rows carry the physics' ranges), so the vehicle
+/// parameters go straight into their fields.
 pub fn config(values: &Values) -> Result<SimConfig, String> {
     let mut vehicle = VehicleParams::default();
-    for (i, p) in PARAMETERS.iter().enumerate() {
-        vehicle
-            .set(p.name, values.real(vr::VEHICLE_FIRST + i as u32))
-            .map_err(|e| e.to_string())?;
+    for (r, p) in (vr::VEHICLE_FIRST..).zip(PARAMETERS) {
+        *(p.slot)(&mut vehicle) = values.real(r);
     }
     let solver = SolverKind::from_code(
         i64::from(values.integer(vr::SOLVER)),
@@ -101,53 +101,30 @@ impl FullCar {
     }
 }
 
-/// The value of Integer output `r` of `sim` (tire.lift_off_count); also the CLI's CSV column.
-pub(crate) fn integer_output(sim: &Simulator, r: u32) -> Option<i32> {
-    (r == vr::LIFT_OFF_COUNT).then(|| i32::try_from(sim.lift_off().events).unwrap_or(i32::MAX))
-}
-
-/// The value of output `vr` in `o` (value references OUTPUT_FIRST.. in table order); also the
-/// CLI's CSV columns, so both name the same signals.
-pub(crate) fn output(o: &Outputs, vr: u32) -> Option<f64> {
-    let i = vr.checked_sub(vr::OUTPUT_FIRST)? as usize;
-    let scalars = o.motion_scalars();
-    let comfort = [
-        o.comfort_a_w,
-        o.comfort_aw,
-        o.comfort_mtvv,
-        o.comfort_vdv,
-        o.comfort_crest_factor,
-        o.comfort_a8,
-        o.comfort_aren,
-        o.comfort_vdvr,
-    ];
-    match i {
-        0..=11 => Some(scalars[i]),
-        12..=15 => Some(o.wheel_z[i - 12]),
-        16..=19 => Some(o.road_z[i - 16]),
-        20..=23 => Some(o.suspension_deflection[i - 20]),
-        24..=27 => Some(o.tire_force[i - 24]),
-        28..=35 => Some(comfort[i - 28]),
-        36 => Some(o.seat_mount_z),
-        37 => Some(o.seat_mount_v),
-        38 => Some(o.seat_mount_a),
-        39..=42 => Some(o.wheel_v[i - 39]),
-        43..=46 => Some(o.road_v[i - 43]),
-        _ => None,
+/// The value `signal` gives for the simulator `sim` with outputs `o` (also the CLI's CSV columns,
+/// so both name the same signals); Integer outputs as f64.
+pub(crate) fn output_value(signal: Signal, o: &Outputs, sim: &Simulator) -> f64 {
+    match signal {
+        Signal::Field(f) => f(o),
+        Signal::Run(f, _) => f(sim),
+        Signal::Count(f) => f64::from(f(sim)),
     }
 }
 
 /// 2^53: the largest grid step count for which t0 + n h is exact.
 const MAX_GRID_STEPS: f64 = 9_007_199_254_740_992.0;
 
-/// Value reference of the first output that is not finite (motion, forces and every comfort
-/// metric, the cumulative ones included): after a step it means the motion or an accumulator
-/// diverged.
-fn first_non_finite(o: &Outputs) -> Option<u32> {
-    (vr::OUTPUT_FIRST..)
-        .map_while(|r| output(o, r).map(|x| (r, x)))
+/// The first output of [`Outputs`] that is not finite, with its value (motion, forces and every
+/// comfort metric, the cumulative ones included): after a step it means the motion or an
+/// accumulator diverged.
+fn first_non_finite(o: &Outputs) -> Option<(&'static str, f64)> {
+    FULLCAR_OUTPUTS
+        .iter()
+        .filter_map(|row| match row.signal {
+            Signal::Field(f) => Some((row.var.name, f(o))),
+            _ => None,
+        })
         .find(|(_, x)| !x.is_finite())
-        .map(|(r, _)| r)
 }
 
 impl Snapshot for FullCar {
@@ -160,11 +137,8 @@ impl Snapshot for FullCar {
         let mut sim = self.sim.clone();
         sim.load(input)?;
         let out = sim.outputs();
-        if let Some(r) = first_non_finite(&out) {
-            return Err(SnapshotError(format!(
-                "output with value reference {r} would be {}",
-                Num(output(&out, r).unwrap_or(f64::NAN))
-            )));
+        if let Some((name, x)) = first_non_finite(&out) {
+            return Err(SnapshotError(format!("output {name} would be {}", Num(x))));
         }
         self.sim = sim;
         self.out = out;
@@ -175,35 +149,6 @@ impl Snapshot for FullCar {
 impl FmuModel for FullCar {
     fn info() -> &'static ModelInfo {
         &FULLCAR_INFO
-    }
-
-    fn check(var: &Variable, value: &Value) -> Result<(), String> {
-        let Value::Real(x) = *value else {
-            return Ok(());
-        };
-        if let Some(p) = param_info(var.name) {
-            if !p.range.contains(x) {
-                return Err(format!(
-                    "{} = {} is invalid: must be {} ({})",
-                    var.name,
-                    Num(x),
-                    p.range.describe(),
-                    p.symbol
-                ));
-            }
-        }
-        let strictly_positive = [
-            vr::NEWMARK_BETA,
-            vr::NEWMARK_GAMMA,
-            vr::ROAD_WAVINESS,
-            vr::ROAD_N_MIN,
-            vr::ROAD_N_MAX,
-            vr::EXPOSURE,
-        ];
-        if strictly_positive.contains(&var.vr) && x <= 0.0 {
-            return Err(format!("{} = {} is invalid: must be > 0", var.name, Num(x)));
-        }
-        Ok(())
     }
 
     fn build(values: &Values) -> Result<Self, String> {
@@ -289,15 +234,10 @@ impl FmuModel for FullCar {
     fn advance(&mut self, t_end: f64) -> Result<(), String> {
         self.sim.advance(t_end).map_err(|e| e.to_string())?;
         self.refresh();
-        if let Some(r) = first_non_finite(&self.out) {
-            let name = FULLCAR_INFO
-                .variables
-                .iter()
-                .find(|v| v.vr == r && v.ty == VarType::Real)
-                .map_or("?", |v| v.name);
+        if let Some((name, x)) = first_non_finite(&self.out) {
             return Err(format!(
                 "{name} = {} at t = {} s is not finite: the motion or a comfort accumulator diverged (integrator unstable at this solver.step, or an input such as speed or an input derivative out of any physical range)",
-                Num(self.real(r).unwrap_or(f64::NAN)),
+                Num(x),
                 Num(t_end)
             ));
         }
@@ -313,9 +253,10 @@ impl FmuModel for FullCar {
             vr::MODAL_FIRST..=207 => Some(self.modal[(r - vr::MODAL_FIRST) as usize]),
             vr::CFD_MAX_STEP => Some(self.cfd_max_step),
             220..=223 => Some(self.sim.static_tire_loads()[(r - vr::F_STATIC_FIRST) as usize]),
-            vr::LIFT_OFF_TIME => Some(self.sim.lift_off().time_s),
-            vr::MIN_TIRE_FORCE => Some(self.sim.lift_off().min_force_n),
-            _ => output(&self.out, r),
+            _ => match fullcar_output(VarType::Real, r)?.signal {
+                Signal::Count(_) => None,
+                s => Some(output_value(s, &self.out, &self.sim)),
+            },
         }
     }
 
@@ -332,7 +273,10 @@ impl FmuModel for FullCar {
     }
 
     fn integer(&self, r: u32) -> Option<i32> {
-        integer_output(&self.sim, r)
+        match fullcar_output(VarType::Integer, r)?.signal {
+            Signal::Count(f) => Some(f(&self.sim)),
+            _ => None,
+        }
     }
 
     fn take_warning(&mut self) -> Option<String> {
@@ -385,10 +329,10 @@ impl FmuModel for FullCar {
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let d = self.sim.output_derivatives();
         for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = if r == vr::LIFT_OFF_TIME {
-                f64::from(u8::from(self.sim.lift_off().any_pulling()))
-            } else {
-                output(&d, r).filter(|x| !x.is_nan()).ok_or(r)?
+            *o = match fullcar_output(VarType::Real, r).ok_or(r)?.signal {
+                Signal::Field(f) => Some(f(&d)).filter(|x| !x.is_nan()).ok_or(r)?,
+                Signal::Run(_, Some(rate)) => rate(&self.sim),
+                _ => return Err(r),
             };
         }
         Ok(())
@@ -400,17 +344,15 @@ mod tests {
     use super::*;
     use crate::fmi2::schema::{Causality, Start};
 
-    /// The FMU's Table 1 parameters are the library's, with the same names, values and units, in
-    /// the order the value references assume (VEHICLE_FIRST + index).
+    /// The FMU's Table 1 parameters are the library's rows, in the order the value references
+    /// assume (VEHICLE_FIRST + index), each with the paper's symbol in its description.
     #[test]
-    fn vehicle_parameters_match_table_1() {
+    fn vehicle_parameters_are_table_1() {
         for (i, p) in PARAMETERS.iter().enumerate() {
-            let v = FULLCAR_INFO
-                .variable(p.name)
-                .unwrap_or_else(|| panic!("{} missing", p.name));
+            let v = &FULLCAR_INFO.variables[i];
+            assert_eq!(v.name, p.name);
             assert_eq!(v.vr, vr::VEHICLE_FIRST + i as u32, "{}", p.name);
             assert_eq!(v.start, Start::Real(p.default), "{}", p.name);
-            assert_eq!(v.unit, p.unit, "{}", p.name);
             for sym in p.symbol.split(',') {
                 assert!(
                     v.description.contains(sym),
@@ -422,36 +364,57 @@ mod tests {
         assert_eq!(PARAMETERS.len() as u32, vr::VEHICLE_END - vr::VEHICLE_FIRST);
     }
 
-    /// Every output value reference maps to an Outputs field, and no two to the same position.
+    /// A vehicle parameter set on the FMU reaches its field of the configuration.
+    #[test]
+    fn each_vehicle_parameter_reaches_its_field() {
+        for (i, p) in PARAMETERS.iter().enumerate() {
+            let mut values = Values::new(&FULLCAR_INFO);
+            let pos = values
+                .position(VarType::Real, vr::VEHICLE_FIRST + i as u32)
+                .unwrap();
+            let x = p.range.min + 0.25 * (p.range.max - p.range.min);
+            values.store(pos, Value::Real(x));
+            let cfg = config(&values).unwrap();
+            assert_eq!(cfg.vehicle.get(p.name), Some(x), "{}", p.name);
+            let others = PARAMETERS.iter().filter(|q| q.name != p.name);
+            for q in others {
+                assert_eq!(
+                    cfg.vehicle.get(q.name),
+                    Some(q.default),
+                    "{} moved {}",
+                    p.name,
+                    q.name
+                );
+            }
+        }
+    }
+
+    /// Every output row is served by `real` or `integer`, and a field row reads its field.
     #[test]
     fn every_output_is_dispatched() {
+        let car = FullCar::build(&Values::new(&FULLCAR_INFO)).unwrap();
         let outputs: Vec<_> = FULLCAR_INFO
             .variables
             .iter()
             .filter(|v| v.causality == Causality::Output)
             .collect();
-        let reals: Vec<_> = outputs.iter().filter(|v| v.ty == VarType::Real).collect();
-        assert_eq!(reals.len(), 49);
-        let car = FullCar::build(&Values::new(&FULLCAR_INFO)).unwrap();
-        for (k, v) in reals.iter().enumerate() {
-            assert_eq!(v.vr, vr::OUTPUT_FIRST + k as u32, "{}", v.name);
-            assert!(car.real(v.vr).is_some(), "{}", v.name);
-        }
-        assert!(output(&Outputs::default(), vr::OUTPUT_FIRST + 47).is_none());
-        for v in outputs.iter().filter(|v| v.ty == VarType::Integer) {
-            assert!(car.integer(v.vr).is_some(), "{}", v.name);
+        assert_eq!(outputs.len(), FULLCAR_OUTPUTS.len());
+        for v in outputs {
+            let served = match v.ty {
+                VarType::Integer => car.integer(v.vr).is_some(),
+                _ => car.real(v.vr).is_some(),
+            };
+            assert!(served, "{}", v.name);
         }
         let mut o = Outputs::default();
         o.tire_force[3] = 7.0;
         o.comfort_vdvr = 9.0;
-        assert_eq!(
-            output(&o, FULLCAR_INFO.variable("tire_rl.force").unwrap().vr),
-            Some(7.0)
-        );
-        assert_eq!(
-            output(&o, FULLCAR_INFO.variable("comfort.vdvr").unwrap().vr),
-            Some(9.0)
-        );
+        let read = |name: &str| {
+            let row = FULLCAR_OUTPUTS.iter().find(|r| r.var.name == name).unwrap();
+            output_value(row.signal, &o, car.simulator())
+        };
+        assert_eq!(read("tire_rl.force"), 7.0);
+        assert_eq!(read("comfort.vdvr"), 9.0);
     }
 
     /// The tire force inputs' declared starts are the default vehicle's static loads (for other
@@ -472,33 +435,6 @@ mod tests {
                 panic!("{name} has a Real start");
             };
             assert!((x - f[w]).abs() < 1e-5, "{name}: {x} vs {}", f[w]);
-        }
-    }
-
-    /// The table's lower bound of solver.step is the library's (the table is plain data for
-    /// build.rs, so it repeats the number).
-    #[test]
-    fn solver_step_minimum_is_the_librarys() {
-        let v = FULLCAR_INFO.variable("solver.step").unwrap();
-        assert_eq!(v.min, Some(crate::solver::MIN_STEP));
-        assert_eq!(v.max, Some(crate::solver::MAX_STEP));
-        let e = FULLCAR_INFO.variable("exposure.duration").unwrap();
-        let r = crate::model::params::EXPOSURE_DURATION;
-        assert_eq!((e.min, e.max), (Some(r.min), Some(r.max)));
-    }
-
-    /// The table's bounds of the vehicle parameters are the library's physical ranges (the
-    /// modelDescription, the set-time check and the exit-time check say the same).
-    #[test]
-    fn vehicle_parameter_bounds_are_the_librarys() {
-        for p in PARAMETERS {
-            let v = FULLCAR_INFO.variable(p.name).unwrap();
-            assert_eq!(
-                (v.min, v.max),
-                (Some(p.range.min), Some(p.range.max)),
-                "{}",
-                p.name
-            );
         }
     }
 

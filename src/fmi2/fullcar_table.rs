@@ -2,13 +2,16 @@
 //! the get/set dispatch, the CLI's `--outputs` and the interface documentation all read.
 
 use super::schema::*;
+use crate::model::params::{ParamInfo, EXPOSURE_DURATION, PARAMETERS};
+use crate::sim::{Outputs, Simulator};
+use crate::solver::{MAX_STEP, MIN_STEP};
 
 /// Value references of the FullCar variables (Reals and Integers have separate spaces).
 pub mod vr {
     /// First vehicle parameter; vehicle parameter i of `PARAMETERS` has value reference 1 + i.
     pub const VEHICLE_FIRST: u32 = 1;
     /// One past the last vehicle parameter.
-    pub const VEHICLE_END: u32 = 22;
+    pub const VEHICLE_END: u32 = VEHICLE_FIRST + crate::model::PARAMETERS.len() as u32;
     /// solver.step
     pub const SOLVER_STEP: u32 = 30;
     /// newmark.beta
@@ -31,7 +34,7 @@ pub mod vr {
     pub const SPEED: u32 = 60;
     /// road.z_fr, road.z_fl, road.z_rr, road.z_rl (inputs) start here.
     pub const ROAD_Z_FIRST: u32 = 61;
-    /// Outputs start here, in table order (the adapter maps them by offset).
+    /// The first output (each output row states its own value reference).
     pub const OUTPUT_FIRST: u32 = 100;
     /// modal.f1 .. modal.f8 start here.
     pub const MODAL_FIRST: u32 = 200;
@@ -55,10 +58,6 @@ pub mod vr {
     pub const ROAD_COHERENCE_MODEL: u32 = 8;
     /// Integer output `tire.lift_off_count`.
     pub const LIFT_OFF_COUNT: u32 = 10;
-    /// Real output `tire.lift_off_time`.
-    pub const LIFT_OFF_TIME: u32 = 147;
-    /// Real output `tire.min_force`.
-    pub const MIN_TIRE_FORCE: u32 = 148;
     /// seat_mount.f_z (input).
     pub const SEAT_FORCE: u32 = 70;
     /// wheel_fr.f_z .. wheel_rl.f_z (inputs) start here.
@@ -67,22 +66,36 @@ pub mod vr {
     pub const F_STATIC_FIRST: u32 = 220;
 }
 
-/// Names of the 21 vehicle parameters (paper Table 1), the knowns the calculated parameters use.
-pub const FULLCAR_VEHICLE_NAMES: &[&str] = &[
-    "seat.m", "seat.k", "seat.c", "seat.x", "seat.y", "body.m", "body.I_pitch", "body.I_roll",
-    "geometry.lf", "geometry.lr", "geometry.bl", "geometry.br", "wheel.m", "front.k_susp",
-    "front.c_susp", "rear.k_susp", "rear.c_susp", "front.k_tire", "front.c_tire", "rear.k_tire",
-    "rear.c_tire",
-];
-
+/// Names of the vehicle parameters (paper Table 1), the knowns the calculated parameters use.
+pub const FULLCAR_VEHICLE_NAMES: &[&str] = &names::<{ PARAMETERS.len() }>(PARAMETERS, &[]);
 
 /// What solver.cfd_max_step depends on: the vehicle and which elements the couplings remove.
-pub const CFD_LIMIT_DEPS: &[&str] = &[
-    "seat.m", "seat.k", "seat.c", "seat.x", "seat.y", "body.m", "body.I_pitch", "body.I_roll",
-    "geometry.lf", "geometry.lr", "geometry.bl", "geometry.br", "wheel.m", "front.k_susp",
-    "front.c_susp", "rear.k_susp", "rear.c_susp", "front.k_tire", "front.c_tire", "rear.k_tire",
-    "rear.c_tire", "seat.coupling", "tire.coupling",
-];
+pub const CFD_LIMIT_DEPS: &[&str] =
+    &names::<{ PARAMETERS.len() + 2 }>(PARAMETERS, &["seat.coupling", "tire.coupling"]);
+
+/// The names of `params`, then `more`.
+const fn names<const N: usize>(params: &[ParamInfo], more: &[&'static str]) -> [&'static str; N] {
+    let mut out = [""; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = if i < params.len() { params[i].name } else { more[i - params.len()] };
+        i += 1;
+    }
+    out
+}
+
+/// One row per vehicle parameter, from the physics' list: name, Table 1 value, unit, range and
+/// description stated once, value reference VEHICLE_FIRST + position.
+const fn vehicle_rows<const N: usize>(params: &[ParamInfo]) -> [Variable; N] {
+    let mut out = [BASE; N];
+    let mut i = 0;
+    while i < N {
+        let p = &params[i];
+        out[i] = real_param(p.name, vr::VEHICLE_FIRST + i as u32, p.default, p.unit, Some(p.range.min), Some(p.range.max), p.description);
+        i += 1;
+    }
+    out
+}
 
 /// Units used by the FullCar variables (exponents of kg, m, s, A, K, mol, cd, rad).
 pub const FULLCAR_UNITS: &[UnitDef] = &[
@@ -120,32 +133,20 @@ const INIT_CONSTANT: Deps = Deps::None;
 const INIT_ROAD_RATE: Deps = Deps::ParametersAnd(&["speed"]);
 
 /// The FullCar variables: parameters, inputs, outputs, calculated parameters.
-pub const FULLCAR_VARIABLES: &[Variable] = &[
-    // Paper Table 1 (same names, values and order as crate::model::PARAMETERS; a test checks it).
-    real_param("seat.m", 1, 100.0, "kg", Some(1.0), Some(2000.0), "Mass of the driver's seat with its occupant (m1)"),
-    real_param("seat.k", 2, 98935.0, "N/m", Some(1.0), Some(1e9), "Seat stiffness (k1)"),
-    real_param("seat.c", 3, 615.0, "N.s/m", Some(0.0), Some(1e7), "Seat damping (c1)"),
-    real_param("seat.x", 4, 0.234, "m", Some(-50.0), Some(50.0), "Longitudinal position of the seat ahead of the CG (ls)"),
-    real_param("seat.y", 5, 0.520, "m", Some(-50.0), Some(50.0), "Lateral position of the seat, positive to the left of the CG (bs)"),
-    real_param("body.m", 6, 3500.0, "kg", Some(10.0), Some(1e6), "Sprung (body) mass (m2)"),
-    real_param("body.I_pitch", 7, 4140.0, "kg.m2", Some(0.1), Some(1e8), "Body pitch moment of inertia (Ip)"),
-    real_param("body.I_roll", 8, 700.7, "kg.m2", Some(0.1), Some(1e8), "Body roll moment of inertia (Ir)"),
-    real_param("geometry.lf", 9, 1.55, "m", Some(0.01), Some(50.0), "Distance from the CG forward to the front axle (lf)"),
-    real_param("geometry.lr", 10, 1.98, "m", Some(0.01), Some(50.0), "Distance from the CG back to the rear axle (lr)"),
-    real_param("geometry.bl", 11, 1.04, "m", Some(0.01), Some(50.0), "Lateral distance from the CG to the left wheels (bl)"),
-    real_param("geometry.br", 12, 1.04, "m", Some(0.01), Some(50.0), "Lateral distance from the CG to the right wheels (br)"),
-    real_param("wheel.m", 13, 44.0, "kg", Some(0.1), Some(1e5), "Unsprung mass of each wheel (m3..m6)"),
-    real_param("front.k_susp", 14, 96861.0, "N/m", Some(1.0), Some(1e9), "Front suspension stiffness (k2, k3)"),
-    real_param("front.c_susp", 15, 2460.0, "N.s/m", Some(0.0), Some(1e7), "Front suspension damping (c2, c3)"),
-    real_param("rear.k_susp", 16, 52310.0, "N/m", Some(1.0), Some(1e9), "Rear suspension stiffness (k4, k5; printed 'front' in Table 1)"),
-    real_param("rear.c_susp", 17, 2500.0, "N.s/m", Some(0.0), Some(1e7), "Rear suspension damping (c4, c5)"),
-    real_param("front.k_tire", 18, 200000.0, "N/m", Some(1.0), Some(1e9), "Front tire stiffness (k6, k7)"),
-    real_param("front.c_tire", 19, 615.0, "N.s/m", Some(0.0), Some(1e7), "Front tire damping (c6, c7)"),
-    real_param("rear.k_tire", 20, 200000.0, "N/m", Some(1.0), Some(1e9), "Rear tire stiffness (k8, k9)"),
-    real_param("rear.c_tire", 21, 615.0, "N.s/m", Some(0.0), Some(1e7), "Rear tire damping (c8, c9)"),
+/// The FullCar variables in XML order: vehicle parameters, settings and inputs, outputs,
+/// calculated parameters.
+pub const FULLCAR_VARIABLES: &[Variable] = &concat::<{ PARAMETERS.len() + SETTINGS.len() + FULLCAR_OUTPUTS.len() + CALCULATED.len() }>(&[
+    &vehicle_rows::<{ PARAMETERS.len() }>(PARAMETERS),
+    SETTINGS,
+    &output_rows::<{ FULLCAR_OUTPUTS.len() }>(FULLCAR_OUTPUTS),
+    CALCULATED,
+]);
+
+/// Solver, road, exposure and coupling settings and the inputs.
+const SETTINGS: &[Variable] = &[
     // Solver.
     int_param("solver", vr::SOLVER, 1, 1, 3, "Integrator: 1 Newmark (paper eq. 9), 2 central differences (eqs. 7-8), 3 exact state-space discretisation (eq. 10)"),
-    real_param("solver.step", vr::SOLVER_STEP, 0.001, "s", Some(1e-6), Some(1.0), "Internal integration step h; the communication step need not be a multiple of it"),
+    real_param("solver.step", vr::SOLVER_STEP, 0.001, "s", Some(MIN_STEP), Some(MAX_STEP), "Internal integration step h; the communication step need not be a multiple of it"),
     real_param("newmark.beta", vr::NEWMARK_BETA, 0.25, "", Some(0.25), Some(1.0), "Newmark beta (1/4 = average acceleration, after Bathe)"),
     real_param("newmark.gamma", vr::NEWMARK_GAMMA, 0.5, "", Some(0.5), Some(1.0), "Newmark gamma"),
     // Road.
@@ -167,7 +168,7 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
         "Exponent w of the road PSD Gd(n) = Gd(n0) (n / n0)^-w (ISO 8608: 2)",
     ),
     // Exposure.
-    real_param("exposure.duration", vr::EXPOSURE, 14400.0, "s", Some(1.0), Some(86400.0), "Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h; at most one day)"),
+    real_param("exposure.duration", vr::EXPOSURE, 14400.0, "s", Some(EXPOSURE_DURATION.min), Some(EXPOSURE_DURATION.max), "Daily exposure time the comfort.A8 and comfort.aren outputs assume (paper: 4 x 1 h; at most one day)"),
     // Inputs.
     Variable {
         max: Some(277.0),
@@ -186,60 +187,103 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_input("wheel_fl.f_z", vr::TIRE_FORCE_FIRST + 1, 10515.012343, "N", None, "Total vertical tire force on the front-left wheel (tire.coupling = 1); until set, tire_fl.f_static"),
     real_input("wheel_rr.f_z", vr::TIRE_FORCE_FIRST + 2, 8054.598866, "N", None, "Total vertical tire force on the rear-right wheel (tire.coupling = 1); until set, tire_rr.f_static"),
     real_input("wheel_rl.f_z", vr::TIRE_FORCE_FIRST + 3, 8245.109107, "N", None, "Total vertical tire force on the rear-left wheel (tire.coupling = 1); until set, tire_rl.f_static"),
-    // Outputs (value reference OUTPUT_FIRST + position).
-    real_output("seat.z", 100, "m", "Seat vertical displacement (q1)").initial(INIT_DISPLACEMENT),
-    real_output("seat.v", 101, "m/s", "Seat vertical velocity").initial(INIT_CONSTANT),
-    real_output("seat.a", 102, "m/s2", "Seat vertical acceleration (unweighted)").initial(INIT_ACCELERATION),
-    real_output("body.z", 103, "m", "Body (CG) vertical displacement (q2)").initial(INIT_DISPLACEMENT),
-    real_output("body.v", 104, "m/s", "Body vertical velocity").initial(INIT_CONSTANT),
-    real_output("body.a", 105, "m/s2", "Body vertical acceleration").initial(INIT_ACCELERATION),
-    real_output("body.pitch", 106, "rad", "Body pitch angle (q3)").initial(INIT_DISPLACEMENT),
-    real_output("body.pitch_rate", 107, "rad/s", "Body pitch rate").initial(INIT_CONSTANT),
-    real_output("body.pitch_acc", 108, "rad/s2", "Body pitch acceleration").initial(INIT_ACCELERATION),
-    real_output("body.roll", 109, "rad", "Body roll angle (q4)").initial(INIT_DISPLACEMENT),
-    real_output("body.roll_rate", 110, "rad/s", "Body roll rate").initial(INIT_CONSTANT),
-    real_output("body.roll_acc", 111, "rad/s2", "Body roll acceleration").initial(INIT_ACCELERATION),
-    real_output("wheel_fr.z", 112, "m", "Front-right wheel vertical displacement (q5)").initial(INIT_DISPLACEMENT),
-    real_output("wheel_fl.z", 113, "m", "Front-left wheel vertical displacement (q6)").initial(INIT_DISPLACEMENT),
-    real_output("wheel_rr.z", 114, "m", "Rear-right wheel vertical displacement (q7)").initial(INIT_DISPLACEMENT),
-    real_output("wheel_rl.z", 115, "m", "Rear-left wheel vertical displacement (q8)").initial(INIT_DISPLACEMENT),
-    real_output("wheel_fr.road_z", 116, "m", "Road height applied under the front-right wheel").initial(INIT_DISPLACEMENT),
-    real_output("wheel_fl.road_z", 117, "m", "Road height applied under the front-left wheel").initial(INIT_DISPLACEMENT),
-    real_output("wheel_rr.road_z", 118, "m", "Road height applied under the rear-right wheel").initial(INIT_DISPLACEMENT),
-    real_output("wheel_rl.road_z", 119, "m", "Road height applied under the rear-left wheel").initial(INIT_DISPLACEMENT),
-    real_output("suspension_fr.deflection", 120, "m", "Front-right suspension deflection").initial(INIT_DISPLACEMENT),
-    real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection").initial(INIT_DISPLACEMENT),
-    real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection").initial(INIT_DISPLACEMENT),
-    real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection").initial(INIT_DISPLACEMENT),
+];
+
+/// How the FMU (and the CLI's `--outputs`) computes an output.
+#[derive(Clone, Copy, Debug)]
+pub enum Signal {
+    /// A field of [`Outputs`]; its rate is the same field of the simulator's output derivatives
+    /// (NaN where the model does not know it).
+    Field(fn(&Outputs) -> f64),
+    /// A quantity of the run so far, and its rate where known.
+    Run(fn(&Simulator) -> f64, Option<fn(&Simulator) -> f64>),
+    /// An Integer counter of the run.
+    Count(fn(&Simulator) -> i32),
+}
+
+/// One output: its variable and how it is computed; adding an output is one row here.
+#[derive(Clone, Copy, Debug)]
+pub struct Output {
+    /// The variable (name, value reference, unit, dependencies...).
+    pub var: Variable,
+    /// Its value (and rate).
+    pub signal: Signal,
+}
+
+/// The `var`s of `rows`.
+const fn output_rows<const N: usize>(rows: &[Output]) -> [Variable; N] {
+    let mut out = [BASE; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = rows[i].var;
+        i += 1;
+    }
+    out
+}
+
+/// The output of type `ty` with value reference `vr`.
+pub fn fullcar_output(ty: VarType, vr: u32) -> Option<&'static Output> {
+    FULLCAR_OUTPUTS.iter().find(|o| o.var.vr == vr && o.var.ty == ty)
+}
+
+/// The outputs, in XML order.
+pub const FULLCAR_OUTPUTS: &[Output] = &[
+    Output { var: real_output("seat.z", 100, "m", "Seat vertical displacement (q1)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.seat_z) },
+    Output { var: real_output("seat.v", 101, "m/s", "Seat vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.seat_v) },
+    Output { var: real_output("seat.a", 102, "m/s2", "Seat vertical acceleration (unweighted)").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.seat_a) },
+    Output { var: real_output("body.z", 103, "m", "Body (CG) vertical displacement (q2)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.body_z) },
+    Output { var: real_output("body.v", 104, "m/s", "Body vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.body_v) },
+    Output { var: real_output("body.a", 105, "m/s2", "Body vertical acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.body_a) },
+    Output { var: real_output("body.pitch", 106, "rad", "Body pitch angle (q3)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.pitch) },
+    Output { var: real_output("body.pitch_rate", 107, "rad/s", "Body pitch rate").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.pitch_rate) },
+    Output { var: real_output("body.pitch_acc", 108, "rad/s2", "Body pitch acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.pitch_acc) },
+    Output { var: real_output("body.roll", 109, "rad", "Body roll angle (q4)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.roll) },
+    Output { var: real_output("body.roll_rate", 110, "rad/s", "Body roll rate").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.roll_rate) },
+    Output { var: real_output("body.roll_acc", 111, "rad/s2", "Body roll acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.roll_acc) },
+    Output { var: real_output("wheel_fr.z", 112, "m", "Front-right wheel vertical displacement (q5)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[0]) },
+    Output { var: real_output("wheel_fl.z", 113, "m", "Front-left wheel vertical displacement (q6)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[1]) },
+    Output { var: real_output("wheel_rr.z", 114, "m", "Rear-right wheel vertical displacement (q7)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[2]) },
+    Output { var: real_output("wheel_rl.z", 115, "m", "Rear-left wheel vertical displacement (q8)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[3]) },
+    Output { var: real_output("wheel_fr.road_z", 116, "m", "Road height applied under the front-right wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[0]) },
+    Output { var: real_output("wheel_fl.road_z", 117, "m", "Road height applied under the front-left wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[1]) },
+    Output { var: real_output("wheel_rr.road_z", 118, "m", "Road height applied under the rear-right wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[2]) },
+    Output { var: real_output("wheel_rl.road_z", 119, "m", "Road height applied under the rear-left wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[3]) },
+    Output { var: real_output("suspension_fr.deflection", 120, "m", "Front-right suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[0]) },
+    Output { var: real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[1]) },
+    Output { var: real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[2]) },
+    Output { var: real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[3]) },
     // With tire.coupling = 1 the tire force is the external input itself (minus the static load).
-    real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fr.f_z"])),
-    real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fl.f_z"])),
-    real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rr.f_z"])),
-    real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rl.f_z"])),
-    real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT),
-    real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)").initial(INIT_DISPLACEMENT),
-    real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity").initial(INIT_CONSTANT),
-    real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration").initial(INIT_ACCELERATION),
-    real_output("wheel_fr.v_z", 139, "m/s", "Front-right wheel hub vertical velocity").initial(INIT_CONSTANT),
-    real_output("wheel_fl.v_z", 140, "m/s", "Front-left wheel hub vertical velocity").initial(INIT_CONSTANT),
-    real_output("wheel_rr.v_z", 141, "m/s", "Rear-right wheel hub vertical velocity").initial(INIT_CONSTANT),
-    real_output("wheel_rl.v_z", 142, "m/s", "Rear-left wheel hub vertical velocity").initial(INIT_CONSTANT),
-    real_output("wheel_fr.road_v", 143, "m/s", "Road rate under the front-right wheel").initial(INIT_ROAD_RATE),
-    real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel").initial(INIT_ROAD_RATE),
-    real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel").initial(INIT_ROAD_RATE),
-    real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel").initial(INIT_ROAD_RATE),
+    Output { var: real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fr.f_z"])), signal: Signal::Field(|o| o.tire_force[0]) },
+    Output { var: real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fl.f_z"])), signal: Signal::Field(|o| o.tire_force[1]) },
+    Output { var: real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rr.f_z"])), signal: Signal::Field(|o| o.tire_force[2]) },
+    Output { var: real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rl.f_z"])), signal: Signal::Field(|o| o.tire_force[3]) },
+    Output { var: real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_a_w) },
+    Output { var: real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_aw) },
+    Output { var: real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_mtvv) },
+    Output { var: real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_vdv) },
+    Output { var: real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_crest_factor) },
+    Output { var: real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_a8) },
+    Output { var: real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_aren) },
+    Output { var: real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_vdvr) },
+    Output { var: real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.seat_mount_z) },
+    Output { var: real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.seat_mount_v) },
+    Output { var: real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.seat_mount_a) },
+    Output { var: real_output("wheel_fr.v_z", 139, "m/s", "Front-right wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[0]) },
+    Output { var: real_output("wheel_fl.v_z", 140, "m/s", "Front-left wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[1]) },
+    Output { var: real_output("wheel_rr.v_z", 141, "m/s", "Rear-right wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[2]) },
+    Output { var: real_output("wheel_rl.v_z", 142, "m/s", "Rear-left wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[3]) },
+    Output { var: real_output("wheel_fr.road_v", 143, "m/s", "Road rate under the front-right wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[0]) },
+    Output { var: real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[1]) },
+    Output { var: real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[2]) },
+    Output { var: real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[3]) },
     // The linear tires' range: total force = static load tire_*.f_static + tire_*.force.
-    real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens").initial(INIT_CONSTANT),
-    real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range").initial(INIT_ACCELERATION),
-    int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero").initial(INIT_ACCELERATION),
-    // Calculated parameters.
+    Output { var: real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens").initial(INIT_CONSTANT), signal: Signal::Run(|s| s.lift_off().time_s, Some(|s| f64::from(u8::from(s.lift_off().any_pulling())))) },
+    Output { var: real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range").initial(INIT_ACCELERATION), signal: Signal::Run(|s| s.lift_off().min_force_n, None) },
+    Output { var: int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero").initial(INIT_ACCELERATION), signal: Signal::Count(|s| i32::try_from(s.lift_off().events).unwrap_or(i32::MAX)) },
+];
+
+/// Calculated parameters.
+const CALCULATED: &[Variable] = &[
     real_calculated("modal.f1", 200, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
     real_calculated("modal.f2", 201, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 2"),
     real_calculated("modal.f3", 202, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 3"),

@@ -215,7 +215,7 @@ impl ModelInfo {
 
 /// The fields every constructor shares (a fixed Real parameter, no start, depending on every
 /// known); each constructor states only what differs.
-const BASE: Variable = Variable {
+pub const BASE: Variable = Variable {
     name: "",
     vr: 0,
     ty: VarType::Real,
@@ -369,4 +369,26 @@ pub const fn int_output(name: &'static str, vr: u32, description: &'static str) 
         description,
         ..OUTPUT
     }
+}
+
+/// `parts` one after the other: a table assembled from rows built elsewhere (the vehicle
+/// parameters from the physics' list, the outputs with their accessors).
+///
+/// # Panics
+/// At compile time, if `N` is not the total length.
+pub const fn concat<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
+    let mut out = [BASE; N];
+    let mut k = 0;
+    let mut p = 0;
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            out[k] = parts[p][i];
+            k += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(k == N, "concat: N is not the total length");
+    out
 }

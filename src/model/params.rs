@@ -86,6 +86,8 @@ pub struct ParamInfo {
     pub default: f64,
     /// Accepted values.
     pub range: Range,
+    /// The field of [`VehicleParams`] that holds it (for callers that checked the range already).
+    pub slot: fn(&mut VehicleParams) -> &mut f64,
 }
 
 macro_rules! vehicle_params {
@@ -102,7 +104,7 @@ macro_rules! vehicle_params {
         /// Every vehicle parameter, in declaration order.
         pub const PARAMETERS: &[ParamInfo] = &[
             $( ParamInfo { name: $name, symbol: $sym, unit: $unit, description: $desc,
-                           default: $default, range: $range }, )*
+                           default: $default, range: $range, slot: |p| &mut p.$field }, )*
         ];
 
         impl Default for VehicleParams {
@@ -116,14 +118,6 @@ macro_rules! vehicle_params {
             pub fn get(&self, name: &str) -> Option<f64> {
                 match name {
                     $( $name => Some(self.$field), )*
-                    _ => None,
-                }
-            }
-
-            /// Mutable slot of the parameter called `name` (no validation; see [`Self::set`]).
-            fn slot(&mut self, name: &str) -> Option<&mut f64> {
-                match name {
-                    $( $name => Some(&mut self.$field), )*
                     _ => None,
                 }
             }
@@ -219,7 +213,7 @@ impl VehicleParams {
                 range: info.range,
             });
         }
-        *self.slot(name).expect("every PARAMETERS entry has a slot") = value;
+        *(info.slot)(self) = value;
         Ok(())
     }
 
