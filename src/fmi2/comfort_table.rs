@@ -1,7 +1,8 @@
 //! The Comfort FMU's interface and the Seat's comfort outputs, as plain data.
 
-use super::companion_tables::COMPANION_LOG;
+use super::companion_tables::companion;
 use super::schema::*;
+use crate::companion::AccelerationMeter;
 
 /// Value references of the Seat's comfort variables.
 pub mod seat_comfort_vr {
@@ -31,18 +32,7 @@ pub mod comfort_vr {
 }
 
 /// The companion units plus those of the comfort metrics.
-pub(super) const COMFORT_UNITS: &[UnitDef] = &[
-    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s1.75", base: None },
-];
+pub(super) const COMFORT_UNITS: &[UnitDef] = &units(["kg", "N/m", "N.s/m", "m", "s", "m/s", "m/s2", "N", "Hz", "m/s1.75"]);
 
 /// The Comfort meter evaluates nothing between its samples it could give a rate of, and takes the
 /// acceleration's rate (first-order hold) when the host gives one.
@@ -57,32 +47,38 @@ const COMFORT_CAPS: Capabilities = Capabilities {
 
 pub(super) const POSITIVE: Option<f64> = Some(1e-300);
 
-/// The Comfort variables.
-pub const COMFORT_VARIABLES: &[Variable] = &[
+/// The Comfort variables in XML order.
+pub const COMFORT_VARIABLES: &[Variable] = &concat::<{ COMFORT_SETTINGS.len() + COMFORT_OUTPUTS.len() }>(&[
+    COMFORT_SETTINGS,
+    &row_vars::<_, { COMFORT_OUTPUTS.len() }>(COMFORT_OUTPUTS),
+]);
+
+/// The Comfort parameters and input.
+const COMFORT_SETTINGS: &[Variable] = &[
     int_param("comfort.weighting", comfort_vr::WEIGHTING, 1, 0, 2, "ISO 2631-1 Annex A frequency weighting of the input: 0 none (the input is taken as already weighted), 1 Wk (vertical, seated, health and comfort), 2 Wd (horizontal x/y, seated). Wf (motion sickness) is not provided"),
     real_param("comfort.k", comfort_vr::K, 1.0, "", POSITIVE, None, "Axis multiplying factor k applied to the weighted acceleration (ISO 2631-1 7.2.3, health, seated: 1 for z, 1.4 for x and y)"),
     real_param("exposure.duration", comfort_vr::EXPOSURE, 14400.0, "s", POSITIVE, None, "Daily exposure time the comfort.A8, comfort.aren and comfort.vdvr outputs assume (Mondin et al.: 4 x 1 h)"),
     real_param("comfort.sample_rate", comfort_vr::SAMPLE_RATE, 1000.0, "Hz", Some(200.0), Some(1.0e6), "Fixed rate at which the meter samples the input, on its own time grid t0 + k / fs (> 200 Hz; at 1 kHz the digital Wk is within 1.4 % of Annex A up to 80 Hz)"),
     real_input("acceleration", comfort_vr::INPUT, 0.0, "m/s2", None, "Acceleration to evaluate (unweighted unless comfort.weighting = 0), e.g. a seat model's seat acceleration. Between communication points: the value set plus its input derivative times the elapsed time if the host gives one, else held; sampled at comfort.sample_rate"),
-    real_output("comfort.a_w", comfort_vr::OUTPUT_FIRST, "m/s2", "Weighted acceleration times comfort.k at the last sample").initial(Deps::None),
-    real_output("comfort.aw", comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted acceleration since the start (ISO 2631-1 eq. 1)").initial(Deps::None),
-    real_output("comfort.mtvv", comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)").initial(Deps::None),
-    real_output("comfort.vdv", comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)").initial(Deps::None),
-    real_output("comfort.crest_factor", comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 while aw is 0").initial(Deps::None),
-    real_output("comfort.A8", comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)").initial(Deps::None),
-    real_output("comfort.aren", comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration").initial(Deps::None),
-    real_output("comfort.vdvr", comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), the dose extrapolated to T = exposure.duration").initial(Deps::None),
+];
+
+/// The Comfort outputs (maxOutputDerivativeOrder = 0: no rates).
+pub const COMFORT_OUTPUTS: &[Row<AccelerationMeter>] = &[
+    row(real_output("comfort.a_w", comfort_vr::OUTPUT_FIRST, "m/s2", "Weighted acceleration times comfort.k at the last sample").initial(Deps::None), |m| m.comfort().a_w),
+    row(real_output("comfort.aw", comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted acceleration since the start (ISO 2631-1 eq. 1)").initial(Deps::None), |m| m.comfort().aw),
+    row(real_output("comfort.mtvv", comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)").initial(Deps::None), |m| m.comfort().mtvv),
+    row(real_output("comfort.vdv", comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)").initial(Deps::None), |m| m.comfort().vdv),
+    row(real_output("comfort.crest_factor", comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 while aw is 0").initial(Deps::None), |m| m.comfort().crest_factor),
+    row(real_output("comfort.A8", comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)").initial(Deps::None), |m| m.comfort().a8),
+    row(real_output("comfort.aren", comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration").initial(Deps::None), |m| m.comfort().aren),
+    row(real_output("comfort.vdvr", comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), the dose extrapolated to T = exposure.duration").initial(Deps::None), |m| m.comfort().vdvr),
 ];
 
 /// The Comfort FMU (modelIdentifier Comfort).
-pub const COMFORT_INFO: ModelInfo = ModelInfo {
-    model_name: "Comfort",
-    model_identifier: "Comfort",
-    description: "ISO 2631-1 whole-body vibration meter (Wk / Wd weighting, aw, MTVV, VDV, crest factor) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model's acceleration",
-    version: "0.1.0",
-    capabilities: COMFORT_CAPS,
-    units: COMFORT_UNITS,
-    log_categories: COMPANION_LOG,
-    default_experiment: [0.0, 10.0, 1e-6, 0.001],
-    variables: COMFORT_VARIABLES,
-};
+pub const COMFORT_INFO: ModelInfo = companion(
+    "Comfort",
+    "ISO 2631-1 whole-body vibration meter (Wk / Wd weighting, aw, MTVV, VDV, crest factor) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model's acceleration",
+    COMFORT_CAPS,
+    COMFORT_UNITS,
+    COMFORT_VARIABLES,
+);

@@ -2,8 +2,10 @@
 //! comfort rows are in [`super::comfort_table`]).
 
 use super::comfort_table::{COMFORT_UNITS, POSITIVE};
-pub use super::comfort_table::{comfort_vr, seat_comfort_vr, COMFORT_INFO, COMFORT_VARIABLES};
+pub use super::comfort_table::{comfort_vr, seat_comfort_vr, COMFORT_INFO, COMFORT_OUTPUTS, COMFORT_VARIABLES};
 use super::schema::*;
+use crate::companion::{SeatWithComfort, Tire, SEAT_RANGES, TIRE_RANGES};
+use crate::model::params::Range;
 
 /// Value references of the Seat variables.
 pub mod seat_vr {
@@ -29,16 +31,7 @@ pub mod tire_vr {
     pub const OUTPUT_FIRST: u32 = 20;
 }
 
-const COMPANION_UNITS: &[UnitDef] = &[
-    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
-];
+const COMPANION_UNITS: &[UnitDef] = &units(["kg", "N/m", "N.s/m", "m", "s", "m/s", "m/s2", "N"]);
 
 pub(super) const COMPANION_LOG: &[(&str, &str)] = &[
     ("logStatusWarning", "Messages with status fmi2Warning"),
@@ -47,6 +40,34 @@ pub(super) const COMPANION_LOG: &[(&str, &str)] = &[
     ("logCalls", "Every FMI function call"),
     ("logAll", "Everything"),
 ];
+
+/// A companion FMU's description: its identifier is its name, and it shares the version, the
+/// log categories and the default experiment (10 s at 1 ms) of every companion.
+pub(super) const fn companion(
+    name: &'static str,
+    description: &'static str,
+    capabilities: Capabilities,
+    units: &'static [UnitDef],
+    variables: &'static [Variable],
+) -> ModelInfo {
+    ModelInfo {
+        model_name: name,
+        model_identifier: name,
+        description,
+        version: "0.1.0",
+        capabilities,
+        units,
+        log_categories: COMPANION_LOG,
+        default_experiment: [0.0, 10.0, 1e-6, 0.001],
+        variables,
+    }
+}
+
+/// A Real parameter whose name, unit and bounds are the companion model's own (`SEAT_RANGES`,
+/// `TIRE_RANGES`): the table restates none of them.
+const fn ranged((name, unit, r): (&'static str, &'static str, Range), vr: u32, start: f64, description: &'static str) -> Variable {
+    real_param(name, vr, start, unit, Some(r.min), Some(r.max), description)
+}
 
 /// The Seat extrapolates its base from base.z, base.v_z, base.a_z (no input derivatives needed)
 /// and gives the force rate as an output derivative.
@@ -66,74 +87,97 @@ const TIRE_CAPS: Capabilities = Capabilities {
     ..SEAT_CAPS
 };
 
-/// The Seat variables.
-pub const SEAT_VARIABLES: &[Variable] = &[
-    real_param("seat.m", 1, 100.0, "kg", Some(1.0), Some(2000.0), "Mass of seat and occupant (paper Table 1 m1)"),
-    real_param("seat.k", 2, 98935.0, "N/m", Some(1.0), Some(1e9), "Seat stiffness (Table 1 k1)"),
-    real_param("seat.c", 3, 615.0, "N.s/m", Some(0.0), Some(1e7), "Seat damping (Table 1 c1)"),
-    real_param("seat.stop_gap", 4, 0.0, "m", Some(0.0), Some(1.0), "Free travel |z - z_base| before the end stop engages; 0 = no end stop"),
-    real_param("seat.stop_k", 5, 0.0, "N/m", Some(0.0), Some(1e9), "End-stop stiffness beyond the gap"),
-    real_param("seat.step", 6, 0.0001, "s", Some(1e-6), Some(1.0), "Runge-Kutta 4 substep; at most the RK4 stability limit of the seat (checked at fmi2ExitInitializationMode, the limit in the message)"),
+/// The Seat variables in XML order.
+pub const SEAT_VARIABLES: &[Variable] = &concat::<{ SEAT_SETTINGS.len() + SEAT_OUTPUTS.len() + SEAT_COMFORT_SETTINGS.len() + SEAT_COMFORT_OUTPUTS.len() }>(&[
+    SEAT_SETTINGS,
+    &row_vars::<_, { SEAT_OUTPUTS.len() }>(SEAT_OUTPUTS),
+    SEAT_COMFORT_SETTINGS,
+    &row_vars::<_, { SEAT_COMFORT_OUTPUTS.len() }>(SEAT_COMFORT_OUTPUTS),
+]);
+
+/// The Seat's parameters and inputs.
+const SEAT_SETTINGS: &[Variable] = &[
+    ranged(SEAT_RANGES[0], 1, 100.0, "Mass of seat and occupant (paper Table 1 m1)"),
+    ranged(SEAT_RANGES[1], 2, 98935.0, "Seat stiffness (Table 1 k1)"),
+    ranged(SEAT_RANGES[2], 3, 615.0, "Seat damping (Table 1 c1)"),
+    ranged(SEAT_RANGES[3], 4, 0.0, "Free travel |z - z_base| before the end stop engages; 0 = no end stop"),
+    ranged(SEAT_RANGES[4], 5, 0.0, "End-stop stiffness beyond the gap"),
+    ranged(SEAT_RANGES[5], 6, 0.0001, "Runge-Kutta 4 substep; at most the RK4 stability limit of the seat (checked at fmi2ExitInitializationMode, the limit in the message)"),
     real_input("base.z", 10, 0.0, "m", None, "Vertical displacement of the seat mount point (FullCar seat_mount.z)"),
     real_input("base.v_z", 11, 0.0, "m/s", None, "Vertical velocity of the mount point (FullCar seat_mount.v_z)"),
     real_input("base.a_z", 12, 0.0, "m/s2", None, "Vertical acceleration of the mount point (FullCar seat_mount.a_z), for quadratic extrapolation"),
-    real_output("base.f_z", 20, "N", "Force of the seat on the body at the mount point, positive up (FullCar seat_mount.f_z)").feedthrough(&["base.z", "base.v_z"]).initial(Deps::None),
-    real_output("seat.z", 21, "m", "Seat vertical displacement from static equilibrium").initial(Deps::On(&["base.z"])),
-    real_output("seat.v", 22, "m/s", "Seat vertical velocity").initial(Deps::On(&["base.v_z"])),
-    real_output("seat.a", 23, "m/s2", "Seat vertical acceleration (unweighted; ISO 2631-1 input)").feedthrough(&["base.z", "base.v_z"]).initial(Deps::None),
-    real_output("seat.deflection", 24, "m", "Seat deflection z - z_base").feedthrough(&["base.z"]).initial(Deps::None),
+];
+
+/// The Seat's motion outputs, with their rates.
+pub const SEAT_OUTPUTS: &[Row<SeatWithComfort>] = &[
+    row_with_rate(real_output("base.f_z", 20, "N", "Force of the seat on the body at the mount point, positive up (FullCar seat_mount.f_z)").feedthrough(&["base.z", "base.v_z"]).initial(Deps::None), |s| s.seat().force(), |s| s.seat().force_rate()),
+    row_with_rate(real_output("seat.z", 21, "m", "Seat vertical displacement from static equilibrium").initial(Deps::On(&["base.z"])), |s| s.seat().z(), |s| s.seat().v()),
+    row_with_rate(real_output("seat.v", 22, "m/s", "Seat vertical velocity").initial(Deps::On(&["base.v_z"])), |s| s.seat().v(), |s| s.seat().acceleration()),
+    row_with_rate(real_output("seat.a", 23, "m/s2", "Seat vertical acceleration (unweighted; ISO 2631-1 input)").feedthrough(&["base.z", "base.v_z"]).initial(Deps::None), |s| s.seat().acceleration(), |s| -s.seat().force_rate() / s.seat().params().m),
+    row_with_rate(real_output("seat.deflection", 24, "m", "Seat deflection z - z_base").feedthrough(&["base.z"]).initial(Deps::None), |s| s.seat().deflection(), |s| s.seat().deflection_rate()),
+];
+
+/// The Seat's comfort parameters.
+const SEAT_COMFORT_SETTINGS: &[Variable] = &[
     // ISO 2631-1 of the seat's own acceleration (comfort_table.rs has the value references).
     real_param("exposure.duration", seat_comfort_vr::EXPOSURE, 14400.0, "s", POSITIVE, None, "Daily exposure time the comfort.A8, comfort.aren and comfort.vdvr outputs assume (Mondin et al.: 4 x 1 h)"),
     real_param("comfort.sample_rate", seat_comfort_vr::SAMPLE_RATE, 1000.0, "Hz", Some(200.0), Some(1.0e6), "Fixed rate at which the comfort meter samples seat.a, on the seat's own time grid t0 + k / fs, independent of seat.step and of the communication step"),
-    real_output("comfort.a_w", seat_comfort_vr::OUTPUT_FIRST, "m/s2", "Wk-weighted seat acceleration at the last meter sample (ISO 2631-1, kz = 1)").initial(Deps::None),
-    real_output("comfort.aw", seat_comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)").initial(Deps::None),
-    real_output("comfort.mtvv", seat_comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)").initial(Deps::None),
-    real_output("comfort.vdv", seat_comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)").initial(Deps::None),
-    real_output("comfort.crest_factor", seat_comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)").initial(Deps::None),
-    real_output("comfort.A8", seat_comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)").initial(Deps::None),
-    real_output("comfort.aren", seat_comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration").initial(Deps::None),
-    real_output("comfort.vdvr", seat_comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration").initial(Deps::None),
+];
+
+/// The Seat's ISO 2631-1 outputs (no rates).
+pub const SEAT_COMFORT_OUTPUTS: &[Row<SeatWithComfort>] = &[
+    row(real_output("comfort.a_w", seat_comfort_vr::OUTPUT_FIRST, "m/s2", "Wk-weighted seat acceleration at the last meter sample (ISO 2631-1, kz = 1)").initial(Deps::None), |s| s.comfort().a_w),
+    row(real_output("comfort.aw", seat_comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)").initial(Deps::None), |s| s.comfort().aw),
+    row(real_output("comfort.mtvv", seat_comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)").initial(Deps::None), |s| s.comfort().mtvv),
+    row(real_output("comfort.vdv", seat_comfort_vr::OUTPUT_FIRST + 3, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5)").initial(Deps::None), |s| s.comfort().vdv),
+    row(real_output("comfort.crest_factor", seat_comfort_vr::OUTPUT_FIRST + 4, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1)").initial(Deps::None), |s| s.comfort().crest_factor),
+    row(real_output("comfort.A8", seat_comfort_vr::OUTPUT_FIRST + 5, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC)").initial(Deps::None), |s| s.comfort().a8),
+    row(real_output("comfort.aren", seat_comfort_vr::OUTPUT_FIRST + 6, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration").initial(Deps::None), |s| s.comfort().aren),
+    row(real_output("comfort.vdvr", seat_comfort_vr::OUTPUT_FIRST + 7, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration").initial(Deps::None), |s| s.comfort().vdvr),
 ];
 
 /// The Seat FMU (modelIdentifier Seat).
-pub const SEAT_INFO: ModelInfo = ModelInfo {
-    model_name: "Seat",
-    model_identifier: "Seat",
-    description: "Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops, ISO 2631-1 comfort of its acceleration: companion of FullCar with seat.coupling = 1",
-    version: "0.1.0",
-    capabilities: SEAT_CAPS,
-    units: COMFORT_UNITS,
-    log_categories: COMPANION_LOG,
-    default_experiment: [0.0, 10.0, 1e-6, 0.001],
-    variables: SEAT_VARIABLES,
-};
+pub const SEAT_INFO: ModelInfo = companion(
+    "Seat",
+    "Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops, ISO 2631-1 comfort of its acceleration: companion of FullCar with seat.coupling = 1",
+    SEAT_CAPS,
+    COMFORT_UNITS,
+    SEAT_VARIABLES,
+);
 
-/// The Tire variables.
-pub const TIRE_VARIABLES: &[Variable] = &[
-    real_param("tire.k", 1, 200000.0, "N/m", Some(1.0), Some(1e9), "Tire vertical stiffness (Table 1 k6..k9)"),
-    real_param("tire.c", 2, 615.0, "N.s/m", Some(0.0), Some(1e7), "Tire vertical damping (Table 1 c6..c9)"),
-    real_param("tire.preload", 3, 10215.190084, "N", Some(0.0), Some(1e7), "Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)"),
+/// The Tire variables in XML order.
+pub const TIRE_VARIABLES: &[Variable] = &concat::<{ TIRE_SETTINGS.len() + TIRE_OUTPUTS.len() }>(&[
+    TIRE_SETTINGS,
+    &row_vars::<_, { TIRE_OUTPUTS.len() }>(TIRE_OUTPUTS),
+]);
+
+/// The Tire's parameters and inputs.
+const TIRE_SETTINGS: &[Variable] = &[
+    ranged(TIRE_RANGES[0], 1, 200000.0, "Tire vertical stiffness (Table 1 k6..k9)"),
+    ranged(TIRE_RANGES[1], 2, 615.0, "Tire vertical damping (Table 1 c6..c9)"),
+    ranged(TIRE_RANGES[2], 3, 10215.190084, "Static load F0 (FullCar tire_*.f_static; default: front-right of Table 1)"),
     int_param("tire.lift_off", 1, 1, 0, 1, "1: the force never pulls (max(0, F)), the wheel can leave the road; 0: linear tire"),
     int_param("tire.extrapolation", 2, 1, 0, 1, "1: between communication points the inputs move with their rates (hub.z with hub.v_z, hub.v_z with its input derivative; road likewise), so the force after a step refers to the step end; 0: inputs held as set"),
     real_input("hub.z", 10, 0.0, "m", None, "Wheel hub vertical displacement (FullCar wheel_*.z)"),
     real_input("hub.v_z", 11, 0.0, "m/s", None, "Wheel hub vertical velocity (FullCar wheel_*.v_z); its input derivative is the hub acceleration (FullCar output derivative of wheel_*.v_z)"),
     real_input("road.z", 12, 0.0, "m", None, "Road height under the wheel (FullCar wheel_*.road_z)"),
     real_input("road.v_z", 13, 0.0, "m/s", None, "Road rate under the wheel (FullCar wheel_*.road_v)"),
-    real_output("hub.f_z", 20, "N", "Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)").feedthrough(&["hub.z", "hub.v_z", "road.z", "road.v_z"]),
-    real_output("tire.in_contact", 21, "", "1 while the tire carries load, 0 while the wheel is off the road"),
-    real_output("tire.lift_off_count", 22, "", "Lift-off episodes since the start"),
-    real_output("tire.lift_off_time", 23, "s", "Total time off the road since the start"),
+];
+
+/// The Tire's outputs with their rates (the contact flag and episode count are piecewise
+/// constant; the airborne time grows at 1 while airborne).
+pub const TIRE_OUTPUTS: &[Row<Tire>] = &[
+    row_with_rate(real_output("hub.f_z", 20, "N", "Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)").feedthrough(&["hub.z", "hub.v_z", "road.z", "road.v_z"]), |t| t.force(), |t| t.force_rate()),
+    row_with_rate(real_output("tire.in_contact", 21, "", "1 while the tire carries load, 0 while the wheel is off the road"), |t| f64::from(u8::from(t.in_contact())), |_| 0.0),
+    row_with_rate(real_output("tire.lift_off_count", 22, "", "Lift-off episodes since the start"), |t| t.lift_off_count() as f64, |_| 0.0),
+    row_with_rate(real_output("tire.lift_off_time", 23, "s", "Total time off the road since the start"), |t| t.lift_off_time(), |t| f64::from(u8::from(!t.in_contact()))),
 ];
 
 /// The Tire FMU (modelIdentifier Tire).
-pub const TIRE_INFO: ModelInfo = ModelInfo {
-    model_name: "Tire",
-    model_identifier: "Tire",
-    description: "Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1",
-    version: "0.1.0",
-    capabilities: TIRE_CAPS,
-    units: COMPANION_UNITS,
-    log_categories: COMPANION_LOG,
-    default_experiment: [0.0, 10.0, 1e-6, 0.001],
-    variables: TIRE_VARIABLES,
-};
+pub const TIRE_INFO: ModelInfo = companion(
+    "Tire",
+    "Point-contact tire with lift-off (Mondin et al. Table 1 k, c; static preload): companion of FullCar with tire.coupling = 1",
+    TIRE_CAPS,
+    COMPANION_UNITS,
+    TIRE_VARIABLES,
+);

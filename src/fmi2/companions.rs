@@ -2,11 +2,12 @@
 //! onto [`crate::companion`]. No physics here.
 
 use super::companion_tables::{
-    comfort_vr, seat_comfort_vr, seat_vr, tire_vr, COMFORT_INFO, SEAT_INFO, TIRE_INFO,
+    comfort_vr, seat_comfort_vr, seat_vr, tire_vr, COMFORT_INFO, COMFORT_OUTPUTS,
+    SEAT_COMFORT_OUTPUTS, SEAT_INFO, SEAT_OUTPUTS, TIRE_INFO, TIRE_OUTPUTS,
 };
 use super::model::{FmuModel, Values};
-use super::schema::{ModelInfo, Variable};
-use crate::comfort::{ComfortMetrics, Weighting};
+use super::schema::{output_row, ModelInfo, Row, Variable};
+use crate::comfort::Weighting;
 use crate::companion::{AccelerationMeter, SeatParams, SeatWithComfort, Tire, TireParams};
 use crate::num::Num;
 use crate::sim::MAX_STEPS_PER_CALL;
@@ -16,19 +17,22 @@ use crate::snapshot::{Snapshot, SnapshotError};
 #[derive(Clone)]
 pub struct SeatFmu(SeatWithComfort);
 
-/// The eight comfort.* outputs in table order (comfort.a_w first).
-fn comfort_output(m: &ComfortMetrics, i: u32) -> Option<f64> {
-    Some(match i {
-        0 => m.a_w,
-        1 => m.aw,
-        2 => m.mtvv,
-        3 => m.vdv,
-        4 => m.crest_factor,
-        5 => m.a8,
-        6 => m.aren,
-        7 => m.vdvr,
-        _ => return None,
-    })
+/// The value of the output row of `rows` with value reference `vr`, for the model state `m`.
+fn value<S>(rows: &'static [Row<S>], m: &S, vr: u32) -> Option<f64> {
+    output_row(rows, vr).map(|r| (r.value)(m))
+}
+
+/// The rates of the outputs `vrs` of `rows` into `out`; `Err(vr)` for the first without one.
+fn rates<S>(rows: &[&'static [Row<S>]], m: &S, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+    for (o, &r) in out.iter_mut().zip(vrs) {
+        let rate = rows
+            .iter()
+            .find_map(|rows| output_row(rows, r))
+            .and_then(|row| row.rate)
+            .ok_or(r)?;
+        *o = rate(m);
+    }
+    Ok(())
 }
 
 impl Snapshot for SeatFmu {
@@ -96,35 +100,13 @@ impl FmuModel for SeatFmu {
     }
 
     fn real(&self, vr: u32) -> Option<f64> {
-        if let Some(i) = vr.checked_sub(seat_comfort_vr::OUTPUT_FIRST) {
-            return comfort_output(&self.0.comfort(), i);
-        }
-        let s = self.0.seat();
-        Some(match vr.checked_sub(seat_vr::OUTPUT_FIRST)? {
-            0 => s.force(),
-            1 => s.z(),
-            2 => s.v(),
-            3 => s.acceleration(),
-            4 => s.deflection(),
-            _ => return None,
-        })
+        value(SEAT_OUTPUTS, &self.0, vr).or_else(|| value(SEAT_COMFORT_OUTPUTS, &self.0, vr))
     }
 
     /// d/dt of base.f_z (the force rate, for the FullCar's first-order hold), seat.z, seat.v,
     /// seat.a and seat.deflection at the current time.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
-        let s = self.0.seat();
-        for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = match r.checked_sub(seat_vr::OUTPUT_FIRST).ok_or(r)? {
-                0 => s.force_rate(),
-                1 => s.v(),
-                2 => s.acceleration(),
-                3 => -s.force_rate() / s.params().m,
-                4 => s.deflection_rate(),
-                _ => return Err(r),
-            };
-        }
-        Ok(())
+        rates(&[SEAT_OUTPUTS], &self.0, vrs, out)
     }
 }
 
@@ -198,30 +180,13 @@ impl FmuModel for TireFmu {
     }
 
     fn real(&self, vr: u32) -> Option<f64> {
-        let t = &self.0;
-        Some(match vr.checked_sub(tire_vr::OUTPUT_FIRST)? {
-            0 => t.force(),
-            1 => f64::from(u8::from(t.in_contact())),
-            2 => t.lift_off_count() as f64,
-            3 => t.lift_off_time(),
-            _ => return None,
-        })
+        value(TIRE_OUTPUTS, &self.0, vr)
     }
 
     /// d/dt of hub.f_z (the force rate at the extrapolated inputs, for the FullCar's first-order
-    /// hold); the contact flag and episode count are piecewise constant, the airborne time grows
-    /// at 1 while airborne.
+    /// hold) and of the contact counters.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
-        let t = &self.0;
-        for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = match r.checked_sub(tire_vr::OUTPUT_FIRST).ok_or(r)? {
-                0 => t.force_rate(),
-                1 | 2 => 0.0,
-                3 => f64::from(u8::from(!t.in_contact())),
-                _ => return Err(r),
-            };
-        }
-        Ok(())
+        rates(&[TIRE_OUTPUTS], &self.0, vrs, out)
     }
 }
 
@@ -288,12 +253,12 @@ impl FmuModel for ComfortFmu {
     }
 
     fn real(&self, vr: u32) -> Option<f64> {
-        comfort_output(&self.0.comfort(), vr.checked_sub(comfort_vr::OUTPUT_FIRST)?)
+        value(COMFORT_OUTPUTS, &self.0, vr)
     }
 
     /// maxOutputDerivativeOrder = 0: no rates.
-    fn real_derivatives(&mut self, vrs: &[u32], _out: &mut [f64]) -> Result<(), u32> {
-        vrs.first().map_or(Ok(()), |&r| Err(r))
+    fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+        rates(&[COMFORT_OUTPUTS], &self.0, vrs, out)
     }
 }
 
@@ -301,22 +266,6 @@ impl FmuModel for ComfortFmu {
 mod tests {
     use super::*;
     use crate::fmi2::schema::Causality;
-
-    /// The tables' min/max are the companions' parameter ranges (one statement of each range).
-    #[test]
-    fn companion_bounds_are_the_models() {
-        use crate::companion::{SEAT_RANGES, TIRE_RANGES};
-        for (info, ranges) in [
-            (&SEAT_INFO, &SEAT_RANGES[..]),
-            (&TIRE_INFO, &TIRE_RANGES[..]),
-        ] {
-            for (name, unit, r) in ranges {
-                let v = info.variable(name).unwrap();
-                assert_eq!((v.min, v.max), (Some(r.min), Some(r.max)), "{name}");
-                assert_eq!(v.unit, *unit, "{name}");
-            }
-        }
-    }
 
     /// Every output of both tables is dispatched.
     #[test]

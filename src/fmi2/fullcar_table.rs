@@ -97,25 +97,8 @@ const fn vehicle_rows<const N: usize>(params: &[ParamInfo]) -> [Variable; N] {
     out
 }
 
-/// Units used by the FullCar variables (exponents of kg, m, s, A, K, mol, cd, rad).
-pub const FULLCAR_UNITS: &[UnitDef] = &[
-    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "kg.m2", base: Some([1, 2, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m3", base: Some([0, 3, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "1/m", base: Some([0, -1, 0, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "rad", base: Some([0, 0, 0, 0, 0, 0, 0, 1]) },
-    UnitDef { name: "rad/s", base: Some([0, 0, -1, 0, 0, 0, 0, 1]) },
-    UnitDef { name: "rad/s2", base: Some([0, 0, -2, 0, 0, 0, 0, 1]) },
-    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
-    UnitDef { name: "m/s1.75", base: None },
-];
+/// Units used by the FullCar variables: every unit of [`UNITS`].
+pub const FULLCAR_UNITS: &[UnitDef] = UNITS;
 
 /// What FullCar's outputs depend on at initialization (static equilibrium K q = Kr zr on the road
 /// at t0, at rest). Displacements: the parameters and the road heights (the road.z_* inputs with

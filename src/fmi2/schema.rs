@@ -392,3 +392,107 @@ pub const fn concat<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
     assert!(k == N, "concat: N is not the total length");
     out
 }
+
+/// One output row of a model whose state is `S`: the variable, its value and, where the model
+/// knows it, its time derivative (fmi2GetRealOutputDerivatives). The model answers a value
+/// reference with its row ([`output_row`]), so adding an output is one row.
+pub struct Row<S: 'static> {
+    /// The variable.
+    pub var: Variable,
+    /// Its value.
+    pub value: fn(&S) -> f64,
+    /// Its first time derivative, if known.
+    pub rate: Option<fn(&S) -> f64>,
+}
+
+/// An output row without a known rate.
+pub const fn row<S>(var: Variable, value: fn(&S) -> f64) -> Row<S> {
+    Row {
+        var,
+        value,
+        rate: None,
+    }
+}
+
+/// An output row with its rate.
+pub const fn row_with_rate<S>(var: Variable, value: fn(&S) -> f64, rate: fn(&S) -> f64) -> Row<S> {
+    Row {
+        var,
+        value,
+        rate: Some(rate),
+    }
+}
+
+/// The variables of `rows`, for [`concat`].
+pub const fn row_vars<S, const N: usize>(rows: &[Row<S>]) -> [Variable; N] {
+    let mut out = [BASE; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = rows[i].var;
+        i += 1;
+    }
+    out
+}
+
+/// The Real output row with value reference `vr`.
+pub fn output_row<S>(rows: &'static [Row<S>], vr: u32) -> Option<&'static Row<S>> {
+    rows.iter()
+        .find(|r| r.var.vr == vr && r.var.ty == VarType::Real)
+}
+
+/// Every unit any model uses, with its SI base-unit exponents (kg, m, s, A, K, mol, cd, rad),
+/// stated once; a model lists the names it declares ([`units`]).
+#[rustfmt::skip]
+pub const UNITS: &[UnitDef] = &[
+    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "kg.m2", base: Some([1, 2, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m3", base: Some([0, 3, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "1/m", base: Some([0, -1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "rad", base: Some([0, 0, 0, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "rad/s", base: Some([0, 0, -1, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "rad/s2", base: Some([0, 0, -2, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
+    // ISO 2631-1's vibration dose value: no integer exponents.
+    UnitDef { name: "m/s1.75", base: None },
+];
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The [`UNITS`] called `names`, in that order.
+///
+/// # Panics
+/// At compile time, for a name [`UNITS`] does not define.
+pub const fn units<const N: usize>(names: [&str; N]) -> [UnitDef; N] {
+    let mut out = [UNITS[0]; N];
+    let mut i = 0;
+    while i < N {
+        let mut k = 0;
+        while !str_eq(UNITS[k].name, names[i]) {
+            k += 1;
+            assert!(k < UNITS.len(), "unit not in UNITS");
+        }
+        out[i] = UNITS[k];
+        i += 1;
+    }
+    out
+}
