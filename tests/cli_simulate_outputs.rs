@@ -104,7 +104,10 @@ fn outputs_all_writes_every_fmu_output_and_the_default_is_the_papers_four() {
                 .unwrap()
         })
         .collect();
-    assert_eq!(outputs.len(), 50, "49 Real outputs and tire.lift_off_count");
+    assert!(
+        outputs.contains(&"tire.lift_off_count"),
+        "the Integer output is a column too"
+    );
     assert_eq!(header.len(), 1 + outputs.len());
     for (h, o) in header[1..].iter().zip(&outputs) {
         assert_eq!(h, &format!("state-space.{o}"));

@@ -70,9 +70,10 @@ mod tests {
         let a = parse("all").unwrap();
         assert_eq!(
             a.len(),
-            50,
+            FULLCAR_OUTPUTS.len(),
             "every output of the table, the Integer one too"
         );
+        assert!(a.iter().any(|c| c.name == "tire.lift_off_count"));
         assert_eq!(a[0].name, "seat.z");
         let d = parse(DEFAULT).unwrap();
         let names: Vec<&str> = d.iter().map(|c| c.name).collect();
