@@ -32,7 +32,7 @@ pub fn all() -> Vec<Column> {
         .map(|row| Column {
             name: row.var.name,
             unit: row.var.unit,
-            signal: row.signal,
+            signal: row.read,
         })
         .collect()
 }

@@ -63,7 +63,7 @@ const COMFORT_SETTINGS: &[Variable] = &[
 ];
 
 /// The Comfort outputs (maxOutputDerivativeOrder = 0: no rates).
-pub const COMFORT_OUTPUTS: &[Row<AccelerationMeter>] = &[
+pub const COMFORT_OUTPUTS: &[Row<Accessor<AccelerationMeter>>] = &[
     row(real_output("comfort.a_w", comfort_vr::OUTPUT_FIRST, "m/s2", "Weighted acceleration times comfort.k at the last sample").initial(Deps::None), |m| m.comfort().a_w),
     row(real_output("comfort.aw", comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted acceleration since the start (ISO 2631-1 eq. 1)").initial(Deps::None), |m| m.comfort().aw),
     row(real_output("comfort.mtvv", comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)").initial(Deps::None), |m| m.comfort().mtvv),

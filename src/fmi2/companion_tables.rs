@@ -109,7 +109,7 @@ const SEAT_SETTINGS: &[Variable] = &[
 ];
 
 /// The Seat's motion outputs, with their rates.
-pub const SEAT_OUTPUTS: &[Row<SeatWithComfort>] = &[
+pub const SEAT_OUTPUTS: &[Row<Accessor<SeatWithComfort>>] = &[
     row_with_rate(real_output("base.f_z", 20, "N", "Force of the seat on the body at the mount point, positive up (FullCar seat_mount.f_z)").feedthrough(&["base.z", "base.v_z"]).initial(Deps::None), |s| s.seat().force(), |s| s.seat().force_rate()),
     row_with_rate(real_output("seat.z", 21, "m", "Seat vertical displacement from static equilibrium").initial(Deps::On(&["base.z"])), |s| s.seat().z(), |s| s.seat().v()),
     row_with_rate(real_output("seat.v", 22, "m/s", "Seat vertical velocity").initial(Deps::On(&["base.v_z"])), |s| s.seat().v(), |s| s.seat().acceleration()),
@@ -125,7 +125,7 @@ const SEAT_COMFORT_SETTINGS: &[Variable] = &[
 ];
 
 /// The Seat's ISO 2631-1 outputs (no rates).
-pub const SEAT_COMFORT_OUTPUTS: &[Row<SeatWithComfort>] = &[
+pub const SEAT_COMFORT_OUTPUTS: &[Row<Accessor<SeatWithComfort>>] = &[
     row(real_output("comfort.a_w", seat_comfort_vr::OUTPUT_FIRST, "m/s2", "Wk-weighted seat acceleration at the last meter sample (ISO 2631-1, kz = 1)").initial(Deps::None), |s| s.comfort().a_w),
     row(real_output("comfort.aw", seat_comfort_vr::OUTPUT_FIRST + 1, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1)").initial(Deps::None), |s| s.comfort().aw),
     row(real_output("comfort.mtvv", seat_comfort_vr::OUTPUT_FIRST + 2, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3)").initial(Deps::None), |s| s.comfort().mtvv),
@@ -166,7 +166,7 @@ const TIRE_SETTINGS: &[Variable] = &[
 
 /// The Tire's outputs with their rates (the contact flag and episode count are piecewise
 /// constant; the airborne time grows at 1 while airborne).
-pub const TIRE_OUTPUTS: &[Row<Tire>] = &[
+pub const TIRE_OUTPUTS: &[Row<Accessor<Tire>>] = &[
     row_with_rate(real_output("hub.f_z", 20, "N", "Total tire force on the wheel, positive up: max(0, F0 + k (zr - zw) + c (vr - vw)) (FullCar wheel_*.f_z)").feedthrough(&["hub.z", "hub.v_z", "road.z", "road.v_z"]), |t| t.force(), |t| t.force_rate()),
     row_with_rate(real_output("tire.in_contact", 21, "", "1 while the tire carries load, 0 while the wheel is off the road"), |t| f64::from(u8::from(t.in_contact())), |_| 0.0),
     row_with_rate(real_output("tire.lift_off_count", 22, "", "Lift-off episodes since the start"), |t| t.lift_off_count() as f64, |_| 0.0),

@@ -6,42 +6,54 @@ use super::companion_tables::{
     SEAT_COMFORT_OUTPUTS, SEAT_INFO, SEAT_OUTPUTS, TIRE_INFO, TIRE_OUTPUTS,
 };
 use super::model::{FmuModel, Values};
-use super::schema::{output_row, ModelInfo, Row, Variable};
+use super::schema::{output_row, Accessor, ModelInfo, Row, VarType, Variable};
 use crate::comfort::Weighting;
 use crate::companion::{AccelerationMeter, SeatParams, SeatWithComfort, Tire, TireParams};
 use crate::num::Num;
 use crate::sim::MAX_STEPS_PER_CALL;
 use crate::snapshot::{Snapshot, SnapshotError};
 
+/// Each companion FMU's state is its model's: FMU states save and load the wrapped model.
+macro_rules! snapshot_of_inner {
+    ($($fmu:ty),*) => {$(
+        impl Snapshot for $fmu {
+            fn save(&self, out: &mut Vec<f64>) {
+                self.0.save(out)
+            }
+            fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+                self.0.load(input)
+            }
+        }
+    )*};
+}
+
+snapshot_of_inner!(SeatFmu, TireFmu, ComfortFmu);
+
 /// The Seat FMU model (the seat with the meter of its acceleration).
 #[derive(Clone)]
 pub struct SeatFmu(SeatWithComfort);
 
 /// The value of the output row of `rows` with value reference `vr`, for the model state `m`.
-fn value<S>(rows: &'static [Row<S>], m: &S, vr: u32) -> Option<f64> {
-    output_row(rows, vr).map(|r| (r.value)(m))
+fn value<S>(rows: &'static [Row<Accessor<S>>], m: &S, vr: u32) -> Option<f64> {
+    output_row(rows, VarType::Real, vr).map(|r| (r.read.value)(m))
 }
 
 /// The rates of the outputs `vrs` of `rows` into `out`; `Err(vr)` for the first without one.
-fn rates<S>(rows: &[&'static [Row<S>]], m: &S, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
+fn rates<S>(
+    rows: &[&'static [Row<Accessor<S>>]],
+    m: &S,
+    vrs: &[u32],
+    out: &mut [f64],
+) -> Result<(), u32> {
     for (o, &r) in out.iter_mut().zip(vrs) {
         let rate = rows
             .iter()
-            .find_map(|rows| output_row(rows, r))
-            .and_then(|row| row.rate)
+            .find_map(|rows| output_row(rows, VarType::Real, r))
+            .and_then(|row| row.read.rate)
             .ok_or(r)?;
         *o = rate(m);
     }
     Ok(())
-}
-
-impl Snapshot for SeatFmu {
-    fn save(&self, out: &mut Vec<f64>) {
-        self.0.save(out)
-    }
-    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        self.0.load(input)
-    }
 }
 
 impl FmuModel for SeatFmu {
@@ -114,15 +126,6 @@ impl FmuModel for SeatFmu {
 #[derive(Clone)]
 pub struct TireFmu(Tire);
 
-impl Snapshot for TireFmu {
-    fn save(&self, out: &mut Vec<f64>) {
-        self.0.save(out)
-    }
-    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        self.0.load(input)
-    }
-}
-
 impl FmuModel for TireFmu {
     fn info() -> &'static ModelInfo {
         &TIRE_INFO
@@ -193,15 +196,6 @@ impl FmuModel for TireFmu {
 /// The Comfort FMU model.
 #[derive(Clone)]
 pub struct ComfortFmu(AccelerationMeter);
-
-impl Snapshot for ComfortFmu {
-    fn save(&self, out: &mut Vec<f64>) {
-        self.0.save(out)
-    }
-    fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        self.0.load(input)
-    }
-}
 
 impl FmuModel for ComfortFmu {
     fn info() -> &'static ModelInfo {

@@ -120,7 +120,7 @@ const MAX_GRID_STEPS: f64 = 9_007_199_254_740_992.0;
 fn first_non_finite(o: &Outputs) -> Option<(&'static str, f64)> {
     FULLCAR_OUTPUTS
         .iter()
-        .filter_map(|row| match row.signal {
+        .filter_map(|row| match row.read {
             Signal::Field(f) => Some((row.var.name, f(o))),
             _ => None,
         })
@@ -253,7 +253,7 @@ impl FmuModel for FullCar {
             vr::MODAL_FIRST..=207 => Some(self.modal[(r - vr::MODAL_FIRST) as usize]),
             vr::CFD_MAX_STEP => Some(self.cfd_max_step),
             220..=223 => Some(self.sim.static_tire_loads()[(r - vr::F_STATIC_FIRST) as usize]),
-            _ => match fullcar_output(VarType::Real, r)?.signal {
+            _ => match fullcar_output(VarType::Real, r)?.read {
                 Signal::Count(_) => None,
                 s => Some(output_value(s, &self.out, &self.sim)),
             },
@@ -273,7 +273,7 @@ impl FmuModel for FullCar {
     }
 
     fn integer(&self, r: u32) -> Option<i32> {
-        match fullcar_output(VarType::Integer, r)?.signal {
+        match fullcar_output(VarType::Integer, r)?.read {
             Signal::Count(f) => Some(f(&self.sim)),
             _ => None,
         }
@@ -329,7 +329,7 @@ impl FmuModel for FullCar {
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let d = self.sim.output_derivatives();
         for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = match fullcar_output(VarType::Real, r).ok_or(r)?.signal {
+            *o = match fullcar_output(VarType::Real, r).ok_or(r)?.read {
                 Signal::Field(f) => Some(f(&d)).filter(|x| !x.is_nan()).ok_or(r)?,
                 Signal::Run(_, Some(rate)) => rate(&self.sim),
                 _ => return Err(r),
@@ -411,7 +411,7 @@ mod tests {
         o.comfort_vdvr = 9.0;
         let read = |name: &str| {
             let row = FULLCAR_OUTPUTS.iter().find(|r| r.var.name == name).unwrap();
-            output_value(row.signal, &o, car.simulator())
+            output_value(row.read, &o, car.simulator())
         };
         assert_eq!(read("tire_rl.force"), 7.0);
         assert_eq!(read("comfort.vdvr"), 9.0);

@@ -121,7 +121,7 @@ const INIT_ROAD_RATE: Deps = Deps::ParametersAnd(&["speed"]);
 pub const FULLCAR_VARIABLES: &[Variable] = &concat::<{ PARAMETERS.len() + SETTINGS.len() + FULLCAR_OUTPUTS.len() + CALCULATED.len() }>(&[
     &vehicle_rows::<{ PARAMETERS.len() }>(PARAMETERS),
     SETTINGS,
-    &output_rows::<{ FULLCAR_OUTPUTS.len() }>(FULLCAR_OUTPUTS),
+    &row_vars::<_, { FULLCAR_OUTPUTS.len() }>(FULLCAR_OUTPUTS),
     CALCULATED,
 ]);
 
@@ -184,85 +184,68 @@ pub enum Signal {
     Count(fn(&Simulator) -> i32),
 }
 
-/// One output: its variable and how it is computed; adding an output is one row here.
-#[derive(Clone, Copy, Debug)]
-pub struct Output {
-    /// The variable (name, value reference, unit, dependencies...).
-    pub var: Variable,
-    /// Its value (and rate).
-    pub signal: Signal,
-}
-
-/// The `var`s of `rows`.
-const fn output_rows<const N: usize>(rows: &[Output]) -> [Variable; N] {
-    let mut out = [BASE; N];
-    let mut i = 0;
-    while i < N {
-        out[i] = rows[i].var;
-        i += 1;
-    }
-    out
-}
+/// One FullCar output: its variable and its [`Signal`]; adding an output is one row here.
+pub type Output = Row<Signal>;
 
 /// The output of type `ty` with value reference `vr`.
 pub fn fullcar_output(ty: VarType, vr: u32) -> Option<&'static Output> {
-    FULLCAR_OUTPUTS.iter().find(|o| o.var.vr == vr && o.var.ty == ty)
+    output_row(FULLCAR_OUTPUTS, ty, vr)
 }
 
 /// The outputs, in XML order.
 pub const FULLCAR_OUTPUTS: &[Output] = &[
-    Output { var: real_output("seat.z", 100, "m", "Seat vertical displacement (q1)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.seat_z) },
-    Output { var: real_output("seat.v", 101, "m/s", "Seat vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.seat_v) },
-    Output { var: real_output("seat.a", 102, "m/s2", "Seat vertical acceleration (unweighted)").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.seat_a) },
-    Output { var: real_output("body.z", 103, "m", "Body (CG) vertical displacement (q2)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.body_z) },
-    Output { var: real_output("body.v", 104, "m/s", "Body vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.body_v) },
-    Output { var: real_output("body.a", 105, "m/s2", "Body vertical acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.body_a) },
-    Output { var: real_output("body.pitch", 106, "rad", "Body pitch angle (q3)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.pitch) },
-    Output { var: real_output("body.pitch_rate", 107, "rad/s", "Body pitch rate").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.pitch_rate) },
-    Output { var: real_output("body.pitch_acc", 108, "rad/s2", "Body pitch acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.pitch_acc) },
-    Output { var: real_output("body.roll", 109, "rad", "Body roll angle (q4)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.roll) },
-    Output { var: real_output("body.roll_rate", 110, "rad/s", "Body roll rate").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.roll_rate) },
-    Output { var: real_output("body.roll_acc", 111, "rad/s2", "Body roll acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.roll_acc) },
-    Output { var: real_output("wheel_fr.z", 112, "m", "Front-right wheel vertical displacement (q5)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[0]) },
-    Output { var: real_output("wheel_fl.z", 113, "m", "Front-left wheel vertical displacement (q6)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[1]) },
-    Output { var: real_output("wheel_rr.z", 114, "m", "Rear-right wheel vertical displacement (q7)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[2]) },
-    Output { var: real_output("wheel_rl.z", 115, "m", "Rear-left wheel vertical displacement (q8)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.wheel_z[3]) },
-    Output { var: real_output("wheel_fr.road_z", 116, "m", "Road height applied under the front-right wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[0]) },
-    Output { var: real_output("wheel_fl.road_z", 117, "m", "Road height applied under the front-left wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[1]) },
-    Output { var: real_output("wheel_rr.road_z", 118, "m", "Road height applied under the rear-right wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[2]) },
-    Output { var: real_output("wheel_rl.road_z", 119, "m", "Road height applied under the rear-left wheel").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.road_z[3]) },
-    Output { var: real_output("suspension_fr.deflection", 120, "m", "Front-right suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[0]) },
-    Output { var: real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[1]) },
-    Output { var: real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[2]) },
-    Output { var: real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.suspension_deflection[3]) },
+    Output { var: real_output("seat.z", 100, "m", "Seat vertical displacement (q1)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.seat_z) },
+    Output { var: real_output("seat.v", 101, "m/s", "Seat vertical velocity").initial(INIT_CONSTANT), read: Signal::Field(|o| o.seat_v) },
+    Output { var: real_output("seat.a", 102, "m/s2", "Seat vertical acceleration (unweighted)").initial(INIT_ACCELERATION), read: Signal::Field(|o| o.seat_a) },
+    Output { var: real_output("body.z", 103, "m", "Body (CG) vertical displacement (q2)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.body_z) },
+    Output { var: real_output("body.v", 104, "m/s", "Body vertical velocity").initial(INIT_CONSTANT), read: Signal::Field(|o| o.body_v) },
+    Output { var: real_output("body.a", 105, "m/s2", "Body vertical acceleration").initial(INIT_ACCELERATION), read: Signal::Field(|o| o.body_a) },
+    Output { var: real_output("body.pitch", 106, "rad", "Body pitch angle (q3)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.pitch) },
+    Output { var: real_output("body.pitch_rate", 107, "rad/s", "Body pitch rate").initial(INIT_CONSTANT), read: Signal::Field(|o| o.pitch_rate) },
+    Output { var: real_output("body.pitch_acc", 108, "rad/s2", "Body pitch acceleration").initial(INIT_ACCELERATION), read: Signal::Field(|o| o.pitch_acc) },
+    Output { var: real_output("body.roll", 109, "rad", "Body roll angle (q4)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.roll) },
+    Output { var: real_output("body.roll_rate", 110, "rad/s", "Body roll rate").initial(INIT_CONSTANT), read: Signal::Field(|o| o.roll_rate) },
+    Output { var: real_output("body.roll_acc", 111, "rad/s2", "Body roll acceleration").initial(INIT_ACCELERATION), read: Signal::Field(|o| o.roll_acc) },
+    Output { var: real_output("wheel_fr.z", 112, "m", "Front-right wheel vertical displacement (q5)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.wheel_z[0]) },
+    Output { var: real_output("wheel_fl.z", 113, "m", "Front-left wheel vertical displacement (q6)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.wheel_z[1]) },
+    Output { var: real_output("wheel_rr.z", 114, "m", "Rear-right wheel vertical displacement (q7)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.wheel_z[2]) },
+    Output { var: real_output("wheel_rl.z", 115, "m", "Rear-left wheel vertical displacement (q8)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.wheel_z[3]) },
+    Output { var: real_output("wheel_fr.road_z", 116, "m", "Road height applied under the front-right wheel").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.road_z[0]) },
+    Output { var: real_output("wheel_fl.road_z", 117, "m", "Road height applied under the front-left wheel").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.road_z[1]) },
+    Output { var: real_output("wheel_rr.road_z", 118, "m", "Road height applied under the rear-right wheel").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.road_z[2]) },
+    Output { var: real_output("wheel_rl.road_z", 119, "m", "Road height applied under the rear-left wheel").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.road_z[3]) },
+    Output { var: real_output("suspension_fr.deflection", 120, "m", "Front-right suspension deflection").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.suspension_deflection[0]) },
+    Output { var: real_output("suspension_fl.deflection", 121, "m", "Front-left suspension deflection").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.suspension_deflection[1]) },
+    Output { var: real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.suspension_deflection[2]) },
+    Output { var: real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.suspension_deflection[3]) },
     // With tire.coupling = 1 the tire force is the external input itself (minus the static load).
-    Output { var: real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fr.f_z"])), signal: Signal::Field(|o| o.tire_force[0]) },
-    Output { var: real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fl.f_z"])), signal: Signal::Field(|o| o.tire_force[1]) },
-    Output { var: real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rr.f_z"])), signal: Signal::Field(|o| o.tire_force[2]) },
-    Output { var: real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rl.f_z"])), signal: Signal::Field(|o| o.tire_force[3]) },
-    Output { var: real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_a_w) },
-    Output { var: real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_aw) },
-    Output { var: real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_mtvv) },
-    Output { var: real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_vdv) },
-    Output { var: real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_crest_factor) },
-    Output { var: real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_a8) },
-    Output { var: real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_aren) },
-    Output { var: real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.comfort_vdvr) },
-    Output { var: real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)").initial(INIT_DISPLACEMENT), signal: Signal::Field(|o| o.seat_mount_z) },
-    Output { var: real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.seat_mount_v) },
-    Output { var: real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration").initial(INIT_ACCELERATION), signal: Signal::Field(|o| o.seat_mount_a) },
-    Output { var: real_output("wheel_fr.v_z", 139, "m/s", "Front-right wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[0]) },
-    Output { var: real_output("wheel_fl.v_z", 140, "m/s", "Front-left wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[1]) },
-    Output { var: real_output("wheel_rr.v_z", 141, "m/s", "Rear-right wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[2]) },
-    Output { var: real_output("wheel_rl.v_z", 142, "m/s", "Rear-left wheel hub vertical velocity").initial(INIT_CONSTANT), signal: Signal::Field(|o| o.wheel_v[3]) },
-    Output { var: real_output("wheel_fr.road_v", 143, "m/s", "Road rate under the front-right wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[0]) },
-    Output { var: real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[1]) },
-    Output { var: real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[2]) },
-    Output { var: real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel").initial(INIT_ROAD_RATE), signal: Signal::Field(|o| o.road_v[3]) },
+    Output { var: real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fr.f_z"])), read: Signal::Field(|o| o.tire_force[0]) },
+    Output { var: real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fl.f_z"])), read: Signal::Field(|o| o.tire_force[1]) },
+    Output { var: real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rr.f_z"])), read: Signal::Field(|o| o.tire_force[2]) },
+    Output { var: real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rl.f_z"])), read: Signal::Field(|o| o.tire_force[3]) },
+    Output { var: real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_a_w) },
+    Output { var: real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_aw) },
+    Output { var: real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_mtvv) },
+    Output { var: real_output("comfort.vdv", 131, "m/s1.75", "Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_vdv) },
+    Output { var: real_output("comfort.crest_factor", 132, "", "Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_crest_factor) },
+    Output { var: real_output("comfort.A8", 133, "m/s2", "Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_a8) },
+    Output { var: real_output("comfort.aren", 134, "m/s2", "Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_aren) },
+    Output { var: real_output("comfort.vdvr", 135, "m/s1.75", "Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_vdvr) },
+    Output { var: real_output("seat_mount.z", 136, "m", "Seat mount point on the body: vertical displacement (the external seat's base)").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.seat_mount_z) },
+    Output { var: real_output("seat_mount.v_z", 137, "m/s", "Seat mount point vertical velocity").initial(INIT_CONSTANT), read: Signal::Field(|o| o.seat_mount_v) },
+    Output { var: real_output("seat_mount.a_z", 138, "m/s2", "Seat mount point vertical acceleration").initial(INIT_ACCELERATION), read: Signal::Field(|o| o.seat_mount_a) },
+    Output { var: real_output("wheel_fr.v_z", 139, "m/s", "Front-right wheel hub vertical velocity").initial(INIT_CONSTANT), read: Signal::Field(|o| o.wheel_v[0]) },
+    Output { var: real_output("wheel_fl.v_z", 140, "m/s", "Front-left wheel hub vertical velocity").initial(INIT_CONSTANT), read: Signal::Field(|o| o.wheel_v[1]) },
+    Output { var: real_output("wheel_rr.v_z", 141, "m/s", "Rear-right wheel hub vertical velocity").initial(INIT_CONSTANT), read: Signal::Field(|o| o.wheel_v[2]) },
+    Output { var: real_output("wheel_rl.v_z", 142, "m/s", "Rear-left wheel hub vertical velocity").initial(INIT_CONSTANT), read: Signal::Field(|o| o.wheel_v[3]) },
+    Output { var: real_output("wheel_fr.road_v", 143, "m/s", "Road rate under the front-right wheel").initial(INIT_ROAD_RATE), read: Signal::Field(|o| o.road_v[0]) },
+    Output { var: real_output("wheel_fl.road_v", 144, "m/s", "Road rate under the front-left wheel").initial(INIT_ROAD_RATE), read: Signal::Field(|o| o.road_v[1]) },
+    Output { var: real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel").initial(INIT_ROAD_RATE), read: Signal::Field(|o| o.road_v[2]) },
+    Output { var: real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel").initial(INIT_ROAD_RATE), read: Signal::Field(|o| o.road_v[3]) },
     // The linear tires' range: total force = static load tire_*.f_static + tire_*.force.
-    Output { var: real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens").initial(INIT_CONSTANT), signal: Signal::Run(|s| s.lift_off().time_s, Some(|s| f64::from(u8::from(s.lift_off().any_pulling())))) },
-    Output { var: real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range").initial(INIT_ACCELERATION), signal: Signal::Run(|s| s.lift_off().min_force_n, None) },
-    Output { var: int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero").initial(INIT_ACCELERATION), signal: Signal::Count(|s| i32::try_from(s.lift_off().events).unwrap_or(i32::MAX)) },
+    Output { var: real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens").initial(INIT_CONSTANT), read: Signal::Run(|s| s.lift_off().time_s, Some(|s| f64::from(u8::from(s.lift_off().any_pulling())))) },
+    Output { var: real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range").initial(INIT_ACCELERATION), read: Signal::Run(|s| s.lift_off().min_force_n, None) },
+    Output { var: int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero").initial(INIT_ACCELERATION), read: Signal::Count(|s| i32::try_from(s.lift_off().events).unwrap_or(i32::MAX)) },
 ];
 
 /// Calculated parameters.

@@ -393,12 +393,19 @@ pub const fn concat<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
     out
 }
 
-/// One output row of a model whose state is `S`: the variable, its value and, where the model
-/// knows it, its time derivative (fmi2GetRealOutputDerivatives). The model answers a value
-/// reference with its row ([`output_row`]), so adding an output is one row.
-pub struct Row<S: 'static> {
+/// One output row: the variable and how the model computes it (`read`: an [`Accessor`] of the
+/// model state, or a model's own kind of signal). The model answers a value reference with its
+/// row ([`output_row`]), so adding an output is one row.
+pub struct Row<R: 'static> {
     /// The variable.
     pub var: Variable,
+    /// How its value (and rate) are computed.
+    pub read: R,
+}
+
+/// An output's value and, where the model knows it, its time derivative
+/// (fmi2GetRealOutputDerivatives), on the model state `S`.
+pub struct Accessor<S: 'static> {
     /// Its value.
     pub value: fn(&S) -> f64,
     /// Its first time derivative, if known.
@@ -406,25 +413,30 @@ pub struct Row<S: 'static> {
 }
 
 /// An output row without a known rate.
-pub const fn row<S>(var: Variable, value: fn(&S) -> f64) -> Row<S> {
+pub const fn row<S>(var: Variable, value: fn(&S) -> f64) -> Row<Accessor<S>> {
     Row {
         var,
-        value,
-        rate: None,
+        read: Accessor { value, rate: None },
     }
 }
 
 /// An output row with its rate.
-pub const fn row_with_rate<S>(var: Variable, value: fn(&S) -> f64, rate: fn(&S) -> f64) -> Row<S> {
+pub const fn row_with_rate<S>(
+    var: Variable,
+    value: fn(&S) -> f64,
+    rate: fn(&S) -> f64,
+) -> Row<Accessor<S>> {
     Row {
         var,
-        value,
-        rate: Some(rate),
+        read: Accessor {
+            value,
+            rate: Some(rate),
+        },
     }
 }
 
 /// The variables of `rows`, for [`concat`].
-pub const fn row_vars<S, const N: usize>(rows: &[Row<S>]) -> [Variable; N] {
+pub const fn row_vars<R, const N: usize>(rows: &[Row<R>]) -> [Variable; N] {
     let mut out = [BASE; N];
     let mut i = 0;
     while i < N {
@@ -434,10 +446,9 @@ pub const fn row_vars<S, const N: usize>(rows: &[Row<S>]) -> [Variable; N] {
     out
 }
 
-/// The Real output row with value reference `vr`.
-pub fn output_row<S>(rows: &'static [Row<S>], vr: u32) -> Option<&'static Row<S>> {
-    rows.iter()
-        .find(|r| r.var.vr == vr && r.var.ty == VarType::Real)
+/// The output row of type `ty` with value reference `vr`.
+pub fn output_row<R>(rows: &'static [Row<R>], ty: VarType, vr: u32) -> Option<&'static Row<R>> {
+    rows.iter().find(|r| r.var.vr == vr && r.var.ty == ty)
 }
 
 /// Every unit any model uses, with its SI base-unit exponents (kg, m, s, A, K, mol, cd, rad),
