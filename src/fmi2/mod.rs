@@ -18,7 +18,6 @@ pub mod logger;
 pub mod model;
 pub mod registry;
 pub mod resources;
-/// The interface description types (plain data).
 pub mod schema;
 pub mod state;
 pub mod types;

@@ -12,7 +12,7 @@ use std::path::PathBuf;
 pub struct Packaged {
     /// The interface.
     pub info: &'static ModelInfo,
-    /// modelDescription/<id>/modelDescription.xml as committed (tests/fmi_generated_files.rs keeps
+    /// `modelDescription/<id>/modelDescription.xml` as committed (tests/fmi_generated_files.rs keeps
     /// it equal to what `crate::package` generates from `info`). Embedded so that `fullcar fmu`
     /// can tell a cdylib built from another interface than its own.
     pub model_description: &'static str,

@@ -435,7 +435,7 @@ pub const fn row_with_rate<S>(
     }
 }
 
-/// The variables of `rows`, for [`concat`].
+/// The variables of `rows`, for [`concat()`].
 pub const fn row_vars<R, const N: usize>(rows: &[Row<R>]) -> [Variable; N] {
     let mut out = [BASE; N];
     let mut i = 0;

@@ -1,5 +1,5 @@
 //! The .fmu archive (FMI 2.0 section 2.3): the generated modelDescription.xml, the shared library
-//! as binaries/linux64/<id>.so, an HTML page of the interface and a reference result of the
+//! as `binaries/linux64/<id>.so`, an HTML page of the interface and a reference result of the
 //! default experiment.
 
 use super::doc;

@@ -12,7 +12,7 @@
 //! annotation (a fixed-step master with the same step; other hosts ignore foreign annotations),
 //! and no instance name is the first segment of any variable name of the system (OMSimulator
 //! strips such a segment: an instance `seat` would make `seat.m` unknown), see
-//! [`instance_names_are_not_variable_prefixes`].
+//! the test `instance_names_are_not_variable_prefixes`.
 
 use super::xml::Xml;
 use crate::fmi2::registry;
@@ -51,7 +51,7 @@ pub enum Value {
 pub struct Element {
     /// Instance name.
     pub name: String,
-    /// modelIdentifier of the FMU (resources/<id>.fmu).
+    /// modelIdentifier of the FMU (`resources/<id>.fmu`).
     pub model: &'static str,
     /// Parameter values (component-relative names).
     pub parameters: Vec<(String, Value)>,
