@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fullcar::fmi2::exports::*;
-use fullcar::fmi2::schema::Causality;
+use fullcar::fmi2::schema::{Causality, VarType};
 use fullcar::fmi2::types::*;
 use fullcar::fmi2::FULLCAR_INFO;
 use std::ffi::CString;
@@ -61,7 +61,7 @@ fn bench(c: &mut Criterion) {
     let outputs: Vec<u32> = FULLCAR_INFO
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
         .map(|v| v.vr)
         .collect();
     let mut y = vec![0.0; outputs.len()];
@@ -76,7 +76,8 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 // SAFETY: a live instance at time i.t.
                 let s = unsafe { fmi2DoStep(i.c, i.t, h, 1) };
-                assert_eq!(s, FMI2_OK);
+                // fmi2Warning once when the long drive first lifts a wheel (tire.lift_off_time).
+                assert!(s == FMI2_OK || s == FMI2_WARNING, "{s}");
                 i.t += h;
             })
         });
@@ -86,7 +87,8 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             // SAFETY: a live instance; arrays of equal length.
             unsafe {
-                assert_eq!(fmi2DoStep(i.c, i.t, 0.01, 1), FMI2_OK);
+                let s = fmi2DoStep(i.c, i.t, 0.01, 1);
+                assert!(s == FMI2_OK || s == FMI2_WARNING, "{s}");
                 assert_eq!(
                     fmi2GetReal(i.c, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()),
                     FMI2_OK
