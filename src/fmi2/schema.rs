@@ -1,7 +1,5 @@
-// The FMI 2.0 interface description, as plain data.
-//
-// This file is `include!`d by build.rs (to write modelDescription.xml) and by the crate (to drive
-// get/set dispatch), so it uses nothing outside `core`/`std` and has no inner attributes.
+//! The FMI 2.0 interface description, as plain data: one [`ModelInfo`] per model drives the
+//! generated modelDescription.xml (`crate::package`), the GUID and the get/set dispatch.
 
 /// FMI 2.0 base type of a scalar variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -215,6 +213,33 @@ impl ModelInfo {
     }
 }
 
+/// The fields every constructor shares (a fixed Real parameter, no start, depending on every
+/// known); each constructor states only what differs.
+pub const BASE: Variable = Variable {
+    name: "",
+    vr: 0,
+    ty: VarType::Real,
+    causality: Causality::Parameter,
+    variability: Variability::Fixed,
+    initial: Initial::Exact,
+    start: Start::None,
+    unit: "",
+    min: None,
+    max: None,
+    description: "",
+    output_deps: Deps::All,
+    initial_deps: Deps::All,
+};
+
+/// An output computed by the FMU without direct feedthrough (it changes only in fmi2DoStep).
+const OUTPUT: Variable = Variable {
+    causality: Causality::Output,
+    variability: Variability::Continuous,
+    initial: Initial::Calculated,
+    output_deps: Deps::None,
+    ..BASE
+};
+
 /// A fixed Real parameter with a start value.
 pub const fn real_param(
     name: &'static str,
@@ -228,17 +253,12 @@ pub const fn real_param(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Initial::Exact,
         start: Start::Real(start),
         unit,
         min,
         max,
         description,
-        output_deps: Deps::All,
-        initial_deps: Deps::All,
+        ..BASE
     }
 }
 
@@ -255,16 +275,11 @@ pub const fn int_param(
         name,
         vr,
         ty: VarType::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        initial: Initial::Exact,
         start: Start::Integer(start),
-        unit: "",
         min: Some(min as f64),
         max: Some(max as f64),
         description,
-        output_deps: Deps::All,
-        initial_deps: Deps::All,
+        ..BASE
     }
 }
 
@@ -280,17 +295,14 @@ pub const fn real_input(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
         causality: Causality::Input,
         variability: Variability::Continuous,
         initial: Initial::Omitted,
         start: Start::Real(start),
         unit,
         min,
-        max: None,
         description,
-        output_deps: Deps::All,
-        initial_deps: Deps::All,
+        ..BASE
     }
 }
 
@@ -321,17 +333,9 @@ pub const fn real_output(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: Initial::Calculated,
-        start: Start::None,
         unit,
-        min: None,
-        max: None,
         description,
-        output_deps: Deps::None,
-        initial_deps: Deps::All,
+        ..OUTPUT
     }
 }
 
@@ -346,17 +350,12 @@ pub const fn real_calculated(
     Variable {
         name,
         vr,
-        ty: VarType::Real,
         causality: Causality::CalculatedParameter,
-        variability: Variability::Fixed,
         initial: Initial::Calculated,
-        start: Start::None,
         unit,
-        min: None,
-        max: None,
         description,
-        output_deps: Deps::All,
         initial_deps: Deps::On(deps),
+        ..BASE
     }
 }
 
@@ -366,15 +365,146 @@ pub const fn int_output(name: &'static str, vr: u32, description: &'static str) 
         name,
         vr,
         ty: VarType::Integer,
-        causality: Causality::Output,
         variability: Variability::Discrete,
-        initial: Initial::Calculated,
-        start: Start::None,
-        unit: "",
-        min: None,
-        max: None,
         description,
-        output_deps: Deps::None,
-        initial_deps: Deps::All,
+        ..OUTPUT
     }
+}
+
+/// `parts` one after the other: a table assembled from rows built elsewhere (the vehicle
+/// parameters from the physics' list, the outputs with their accessors).
+///
+/// # Panics
+/// At compile time, if `N` is not the total length.
+pub const fn concat<const N: usize>(parts: &[&[Variable]]) -> [Variable; N] {
+    let mut out = [BASE; N];
+    let mut k = 0;
+    let mut p = 0;
+    while p < parts.len() {
+        let mut i = 0;
+        while i < parts[p].len() {
+            out[k] = parts[p][i];
+            k += 1;
+            i += 1;
+        }
+        p += 1;
+    }
+    assert!(k == N, "concat: N is not the total length");
+    out
+}
+
+/// One output row: the variable and how the model computes it (`read`: an [`Accessor`] of the
+/// model state, or a model's own kind of signal). The model answers a value reference with its
+/// row ([`output_row`]), so adding an output is one row.
+pub struct Row<R: 'static> {
+    /// The variable.
+    pub var: Variable,
+    /// How its value (and rate) are computed.
+    pub read: R,
+}
+
+/// An output's value and, where the model knows it, its time derivative
+/// (fmi2GetRealOutputDerivatives), on the model state `S`.
+pub struct Accessor<S: 'static> {
+    /// Its value.
+    pub value: fn(&S) -> f64,
+    /// Its first time derivative, if known.
+    pub rate: Option<fn(&S) -> f64>,
+}
+
+/// An output row without a known rate.
+pub const fn row<S>(var: Variable, value: fn(&S) -> f64) -> Row<Accessor<S>> {
+    Row {
+        var,
+        read: Accessor { value, rate: None },
+    }
+}
+
+/// An output row with its rate.
+pub const fn row_with_rate<S>(
+    var: Variable,
+    value: fn(&S) -> f64,
+    rate: fn(&S) -> f64,
+) -> Row<Accessor<S>> {
+    Row {
+        var,
+        read: Accessor {
+            value,
+            rate: Some(rate),
+        },
+    }
+}
+
+/// The variables of `rows`, for [`concat()`].
+pub const fn row_vars<R, const N: usize>(rows: &[Row<R>]) -> [Variable; N] {
+    let mut out = [BASE; N];
+    let mut i = 0;
+    while i < N {
+        out[i] = rows[i].var;
+        i += 1;
+    }
+    out
+}
+
+/// The output row of type `ty` with value reference `vr`.
+pub fn output_row<R>(rows: &'static [Row<R>], ty: VarType, vr: u32) -> Option<&'static Row<R>> {
+    rows.iter().find(|r| r.var.vr == vr && r.var.ty == ty)
+}
+
+/// Every unit any model uses, with its SI base-unit exponents (kg, m, s, A, K, mol, cd, rad),
+/// stated once; a model lists the names it declares ([`units`]).
+#[rustfmt::skip]
+pub const UNITS: &[UnitDef] = &[
+    UnitDef { name: "kg", base: Some([1, 0, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N/m", base: Some([1, 0, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "N.s/m", base: Some([1, 0, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m", base: Some([0, 1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "kg.m2", base: Some([1, 2, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "s", base: Some([0, 0, 1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m3", base: Some([0, 3, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "1/m", base: Some([0, -1, 0, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s", base: Some([0, 1, -1, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "m/s2", base: Some([0, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "rad", base: Some([0, 0, 0, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "rad/s", base: Some([0, 0, -1, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "rad/s2", base: Some([0, 0, -2, 0, 0, 0, 0, 1]) },
+    UnitDef { name: "N", base: Some([1, 1, -2, 0, 0, 0, 0, 0]) },
+    UnitDef { name: "Hz", base: Some([0, 0, -1, 0, 0, 0, 0, 0]) },
+    // ISO 2631-1's dose values (VDV, MSDV): no integer exponents.
+    UnitDef { name: "m/s1.75", base: None },
+    UnitDef { name: "m/s1.5", base: None },
+];
+
+const fn str_eq(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The [`UNITS`] called `names`, in that order.
+///
+/// # Panics
+/// At compile time, for a name [`UNITS`] does not define.
+pub const fn units<const N: usize>(names: [&str; N]) -> [UnitDef; N] {
+    let mut out = [UNITS[0]; N];
+    let mut i = 0;
+    while i < N {
+        let mut k = 0;
+        while !str_eq(UNITS[k].name, names[i]) {
+            k += 1;
+            assert!(k < UNITS.len(), "unit not in UNITS");
+        }
+        out[i] = UNITS[k];
+        i += 1;
+    }
+    out
 }
