@@ -6,6 +6,7 @@
 //! Annex A analogue definition) feeds a [`VibrationMeter`]; [`SeatComfort`] bundles Wk and a meter
 //! for the driver's seat (q1). [`exposure`] turns measured periods into a working-day verdict.
 
+pub mod analog;
 mod biquad;
 pub mod exposure;
 mod filter;

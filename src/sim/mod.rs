@@ -24,6 +24,7 @@
 //! own interpolant (`meter.rs`); [`Simulator::step_warning`] says when h is too coarse for the
 //! solver to resolve the vehicle's modes or the road.
 
+pub mod continuous;
 mod coupling;
 mod drive;
 pub mod lift_off;
@@ -34,6 +35,7 @@ mod resolution;
 mod snapshot;
 mod stats;
 
+pub use continuous::ContinuousCar;
 pub use coupling::{static_tire_loads, Coupling, Port, GRAVITY};
 pub use drive::{SpeedAxis, SpeedProfile};
 pub use lift_off::LiftOff;
@@ -638,11 +640,6 @@ impl Simulator {
     pub(crate) fn applied_tire_force_rates(&self) -> Option<Vec4> {
         let c = self.coupled.as_ref()?;
         (c.coupling.tires == Port::External).then_some(c.forces.tires_rate)
-    }
-
-    /// Mount-point row e_s (z_mount = e_s · q), when the seat is external.
-    pub(crate) fn seat_mount_row(&self) -> Vec8 {
-        coupling::mount_row(&self.cfg.vehicle)
     }
 
     fn distance_at(&self, n: u64) -> f64 {

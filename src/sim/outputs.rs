@@ -96,7 +96,39 @@ impl Outputs {
         let qdd = k.qdd;
         let road = sim.road_sample();
         let zr = road.z + road.zdot * r;
-        let p = &sim.config().vehicle;
+        let mut out = Self::kinematic(&sim.config().vehicle, &q, &qd, &qdd, &zr, &road.zdot);
+        if let Some(f) = sim.applied_tire_forces(sim.grid_time() + r) {
+            out.tire_force = f.into();
+        }
+        let Some(meter) = sim.comfort().map(|c| c.meter()) else {
+            return out;
+        };
+        let t_exp = sim.config().exposure_duration;
+        let period = [Period::from_meter("run", meter, exposure::K_Z, t_exp)];
+        out.comfort_a_w = sim.weighted_seat_acceleration();
+        out.comfort_aw = meter.aw();
+        out.comfort_mtvv = meter.mtvv();
+        out.comfort_vdv = meter.vdv();
+        out.comfort_crest_factor = meter.crest_factor();
+        out.comfort_a8 = exposure::a8(meter.aw(), t_exp);
+        if meter.duration() > 0.0 {
+            out.comfort_aren = exposure::aren(&period);
+            out.comfort_vdvr = exposure::vdvr(&period);
+        }
+        out
+    }
+
+    /// The motion, road, suspension, tire and seat-mount outputs of vehicle `p` from its
+    /// kinematics (q, q', q'') and the road (zr, zr') under the wheels (tire force
+    /// kt (zr − zw) + ct (żr − żw)); comfort outputs 0.
+    pub(crate) fn kinematic(
+        p: &crate::model::VehicleParams,
+        q: &Vec8,
+        qd: &Vec8,
+        qdd: &Vec8,
+        zr: &Vec4,
+        zr_dot: &Vec4,
+    ) -> Self {
         let (_, _, kt, ct) = corner_constants(p);
         let mut out = Self {
             seat_z: q[Dof::Seat as usize],
@@ -118,32 +150,14 @@ impl Outputs {
             out.wheel_z[w] = q[wi];
             out.road_z[w] = zr[w];
             out.suspension_deflection[w] = body_point(x, y).dot(&q) - q[wi];
-            out.tire_force[w] = kt[w] * (zr[w] - q[wi]) + ct[w] * (road.zdot[w] - qd[wi]);
+            out.tire_force[w] = kt[w] * (zr[w] - q[wi]) + ct[w] * (zr_dot[w] - qd[wi]);
             out.wheel_v[w] = qd[wi];
-            out.road_v[w] = road.zdot[w];
+            out.road_v[w] = zr_dot[w];
         }
-        if let Some(f) = sim.applied_tire_forces(sim.grid_time() + r) {
-            out.tire_force = f.into();
-        }
-        let mount = sim.seat_mount_row();
-        out.seat_mount_z = mount.dot(&q);
-        out.seat_mount_v = mount.dot(&qd);
-        out.seat_mount_a = mount.dot(&qdd);
-        let Some(meter) = sim.comfort().map(|c| c.meter()) else {
-            return out;
-        };
-        let t_exp = sim.config().exposure_duration;
-        let period = [Period::from_meter("run", meter, exposure::K_Z, t_exp)];
-        out.comfort_a_w = sim.weighted_seat_acceleration();
-        out.comfort_aw = meter.aw();
-        out.comfort_mtvv = meter.mtvv();
-        out.comfort_vdv = meter.vdv();
-        out.comfort_crest_factor = meter.crest_factor();
-        out.comfort_a8 = exposure::a8(meter.aw(), t_exp);
-        if meter.duration() > 0.0 {
-            out.comfort_aren = exposure::aren(&period);
-            out.comfort_vdvr = exposure::vdvr(&period);
-        }
+        let mount = super::coupling::mount_row(p);
+        out.seat_mount_z = mount.dot(q);
+        out.seat_mount_v = mount.dot(qd);
+        out.seat_mount_a = mount.dot(qdd);
         out
     }
 

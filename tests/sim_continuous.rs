@@ -1,0 +1,152 @@
+//! The continuous-time model (the Model Exchange right-hand side) against the Co-Simulation
+//! solver, and its Jacobian against finite differences.
+
+use fullcar::model::matrices::Vec4;
+use fullcar::sim::continuous::{self, ContinuousCar, N_STATES};
+use fullcar::sim::{SimConfig, Simulator};
+use fullcar::solver::SolverKind;
+
+fn cfg() -> SimConfig {
+    SimConfig {
+        solver: SolverKind::StateSpace,
+        step: 1e-3,
+        ..SimConfig::default()
+    }
+}
+
+/// Classical Runge-Kutta 4 of the continuous model over one step `h`.
+fn rk4(car: &mut ContinuousCar, x: &mut [f64; N_STATES], h: f64) {
+    let mut k = [[0.0; N_STATES]; 4];
+    let mut y = *x;
+    car.derivatives(&y, &mut k[0]);
+    for (j, c) in [(1, 0.5), (2, 0.5), (3, 1.0)] {
+        for i in 0..N_STATES {
+            y[i] = x[i] + c * h * k[j - 1][i];
+        }
+        car.derivatives(&y, &mut k[j]);
+    }
+    for i in 0..N_STATES {
+        x[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    }
+}
+
+fn rms(v: &[f64]) -> f64 {
+    (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+}
+
+/// The paper's case (class E, 10 m/s, Table 1): the continuous model integrated finely (RK4 at
+/// 0.1 ms) follows the exact first-order-hold state-space solver at h = 1 ms (paper eq. 10) to
+/// well within 0.1 % of the seat acceleration's r.m.s. over 5 s, and its analogue-Wk comfort aw to
+/// 0.5 % of the digital meter's (the digital Wk at 1 kHz is within 2 % of Annex A).
+#[test]
+fn follows_the_state_space_solver() {
+    let mut sim = Simulator::new(cfg()).unwrap();
+    let mut car = ContinuousCar::new(&cfg()).unwrap();
+    let mut x = car.start(0.0);
+    let (mut diff, mut cs) = (Vec::new(), Vec::new());
+    for n in 1..=5000 {
+        for _ in 0..10 {
+            rk4(&mut car, &mut x, 1e-4);
+        }
+        let t = n as f64 * 1e-3;
+        car.completed_step(t, &x);
+        sim.advance(t).unwrap();
+        let (a, b) = (car.outputs(t, &x).seat_a, sim.outputs().seat_a);
+        diff.push(a - b);
+        cs.push(b);
+    }
+    let rel = rms(&diff) / rms(&cs);
+    assert!(rel < 1e-3, "seat.a differs by {rel:e} of its r.m.s.");
+    let (me, co) = (car.outputs(5.0, &x), sim.outputs());
+    let d_aw = (me.comfort_aw - co.comfort_aw).abs() / co.comfort_aw;
+    assert!(
+        d_aw < 5e-3,
+        "aw {} vs {} ({d_aw:e})",
+        me.comfort_aw,
+        co.comfort_aw
+    );
+    let d_vdv = (me.comfort_vdv - co.comfort_vdv).abs() / co.comfort_vdv;
+    assert!(d_vdv < 5e-3, "vdv {} vs {}", me.comfort_vdv, co.comfort_vdv);
+    let d_mtvv = (me.comfort_mtvv - co.comfort_mtvv).abs() / co.comfort_mtvv;
+    assert!(
+        d_mtvv < 5e-3,
+        "mtvv {} vs {}",
+        me.comfort_mtvv,
+        co.comfort_mtvv
+    );
+    eprintln!(
+        "seat.a rel diff {rel:e}; aw {} vs {}; vdv {} vs {}; mtvv {} vs {}",
+        me.comfort_aw,
+        co.comfort_aw,
+        me.comfort_vdv,
+        co.comfort_vdv,
+        me.comfort_mtvv,
+        co.comfort_mtvv
+    );
+}
+
+/// J v from [`ContinuousCar::directional`] equals central differences of the right-hand side
+/// to 1e-6 relative, for every state direction and the inputs, on the built-in road and on road
+/// inputs.
+#[test]
+fn directional_derivatives_match_finite_differences() {
+    for builtin in [true, false] {
+        let mut c = cfg();
+        if !builtin {
+            c.road = fullcar::sim::RoadSource::External;
+        }
+        let mut car = ContinuousCar::new(&c).unwrap();
+        car.set_road_inputs([0.01, -0.02, 0.005, 0.0], [0.0; 4])
+            .unwrap();
+        let mut x = car.start(0.0);
+        for _ in 0..2000 {
+            rk4(&mut car, &mut x, 5e-4);
+        }
+        let nominal = ContinuousCar::nominals();
+        let mut dirs: Vec<([f64; N_STATES], f64, Vec4)> = (0..N_STATES)
+            .map(|i| {
+                let mut v = [0.0; N_STATES];
+                v[i] = 1.0;
+                (v, 0.0, Vec4::zeros())
+            })
+            .collect();
+        dirs.push(([0.0; N_STATES], 1.0, Vec4::zeros()));
+        for w in 0..4 {
+            let mut r = Vec4::zeros();
+            r[w] = 1.0;
+            dirs.push(([0.0; N_STATES], 0.0, r));
+        }
+        for (v, dspeed, droad) in dirs {
+            let mut jv = [0.0; N_STATES];
+            car.directional(&x, &v, dspeed, &droad, &mut jv);
+            // Central differences with a step scaled to the direction's nominal.
+            let i = v.iter().position(|&e| e != 0.0);
+            let eps = i.map_or(1e-6, |i| 1e-6 * nominal[i]);
+            let eval = |car: &mut ContinuousCar, s: f64| {
+                let mut y = x;
+                for k in 0..N_STATES {
+                    y[k] += s * v[k];
+                }
+                car.set_speed(10.0 + s * dspeed).unwrap();
+                let z = Vec4::new(0.01, -0.02, 0.005, 0.0) + droad * s;
+                car.set_road_inputs(z.into(), [0.0; 4]).unwrap();
+                let mut d = [0.0; N_STATES];
+                car.derivatives(&y, &mut d);
+                d
+            };
+            let (p, m) = (eval(&mut car, eps), eval(&mut car, -eps));
+            eval(&mut car, 0.0);
+            let scale = jv.iter().fold(0.0f64, |a, b| a.max(b.abs())).max(1e-300);
+            for k in 0..N_STATES {
+                let fd = (p[k] - m[k]) / (2.0 * eps);
+                assert!(
+                    (fd - jv[k]).abs() <= 1e-6 * scale.max(fd.abs()),
+                    "builtin {builtin}, direction {i:?} (speed {dspeed}, road {droad:?}), \
+                     row {k}: J v = {} vs finite difference {fd}",
+                    jv[k]
+                );
+            }
+        }
+        let _ = continuous::DISTANCE;
+    }
+}
