@@ -104,6 +104,94 @@ fn check(info: &ModelInfo) {
     }
 }
 
+/// `numberOfEventIndicators` on the root element, for a model with Model Exchange.
+fn event_indicators_attr(info: &ModelInfo) -> Option<(&'static str, String)> {
+    info.model_exchange.map(|me| {
+        (
+            "numberOfEventIndicators",
+            me.number_of_event_indicators.to_string(),
+        )
+    })
+}
+
+/// The `<ModelExchange>` element (before `<CoSimulation>`, as the FMI 2.0 schema orders them).
+fn model_exchange(w: &mut W, info: &ModelInfo) -> io::Result<()> {
+    let Some(me) = info.model_exchange else {
+        return Ok(());
+    };
+    empty(
+        w,
+        "ModelExchange",
+        &[
+            ("modelIdentifier", info.model_identifier.into()),
+            ("needsExecutionTool", flag(false)),
+            (
+                "completedIntegratorStepNotNeeded",
+                flag(me.completed_integrator_step_not_needed),
+            ),
+            ("canBeInstantiatedOnlyOncePerProcess", flag(false)),
+            ("canNotUseMemoryManagementFunctions", flag(true)),
+            ("canGetAndSetFMUstate", flag(me.can_get_and_set_fmu_state)),
+            ("canSerializeFMUstate", flag(me.can_serialize_fmu_state)),
+            (
+                "providesDirectionalDerivative",
+                flag(me.provides_directional_derivative),
+            ),
+        ],
+    )
+}
+
+/// An output's dependencies: at communication points (Co-Simulation) the inputs it declares; with
+/// Model Exchange also the knowns of continuous-time mode every output may depend on
+/// ([`MeCapabilities::output_knowns`]: the states and the road and speed inputs), since one
+/// ModelStructure serves both interfaces.
+fn output_deps_attr(info: &ModelInfo, v: &Variable) -> Vec<(&'static str, String)> {
+    let Some(me) = info.model_exchange else {
+        return deps_attr(info, v.output_deps);
+    };
+    let declared: &[&str] = match v.output_deps {
+        Deps::All => return vec![],
+        Deps::None => &[],
+        Deps::On(names) | Deps::ParametersAnd(names) => names,
+    };
+    let mut idx: Vec<usize> = declared
+        .iter()
+        .chain(me.output_knowns)
+        .map(|n| index_of(info, n))
+        .collect();
+    idx.sort_unstable();
+    idx.dedup();
+    let idx: Vec<String> = idx.iter().map(|i| i.to_string()).collect();
+    vec![("dependencies", idx.join(" "))]
+}
+
+/// The `derivative` attribute (of the `<Real>` element) of a state derivative: the 1-based index
+/// of its state.
+fn derivative_attr(info: &ModelInfo, v: &Variable) -> Option<(&'static str, String)> {
+    v.derivative_of
+        .map(|state| ("derivative", index_of(info, state).to_string()))
+}
+
+/// ModelStructure/Derivatives: every state derivative with its dependencies, in index order.
+fn derivatives(w: &mut W, info: &ModelInfo) -> io::Result<()> {
+    let ders: Vec<(usize, &Variable)> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.derivative_of.is_some())
+        .collect();
+    if ders.is_empty() {
+        return Ok(());
+    }
+    start(w, "Derivatives", &[])?;
+    for (i, v) in ders {
+        let mut a = vec![("index", (i + 1).to_string())];
+        a.extend(deps_attr(info, v.output_deps));
+        empty(w, "Unknown", &a)?;
+    }
+    end(w, "Derivatives")
+}
+
 fn model_description(info: &ModelInfo) -> io::Result<String> {
     check(info);
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
@@ -120,8 +208,12 @@ fn model_description(info: &ModelInfo) -> io::Result<String> {
             ("version", info.version.into()),
             ("generationTool", "fullcar build.rs (quick-xml)".into()),
             ("variableNamingConvention", "structured".into()),
-        ],
+        ]
+        .into_iter()
+        .chain(event_indicators_attr(info))
+        .collect::<Vec<_>>(),
     )?;
+    model_exchange(&mut w, info)?;
     empty(
         &mut w,
         "CoSimulation",
@@ -204,6 +296,7 @@ fn model_description(info: &ModelInfo) -> io::Result<String> {
                     Causality::CalculatedParameter => "calculatedParameter",
                     Causality::Input => "input",
                     Causality::Output => "output",
+                    Causality::Local => "local",
                 }
                 .into(),
             ),
@@ -248,6 +341,7 @@ fn model_description(info: &ModelInfo) -> io::Result<String> {
             Start::Boolean(x) => t.push(("start", x.to_string())),
             Start::String(x) => t.push(("start", x.to_string())),
         }
+        t.extend(derivative_attr(info, v));
         let tag = match v.ty {
             VarType::Real => "Real",
             VarType::Integer => "Integer",
@@ -269,12 +363,14 @@ fn model_description(info: &ModelInfo) -> io::Result<String> {
         start(&mut w, "Outputs", &[])?;
         for (i, v) in &outputs {
             let mut a = vec![("index", (i + 1).to_string())];
-            a.extend(deps_attr(info, v.output_deps));
+            a.extend(output_deps_attr(info, v));
             empty(&mut w, "Unknown", &a)?;
         }
         end(&mut w, "Outputs")?;
     }
-    // Initial unknowns: outputs and calculated parameters (all initial="calculated"), in index order.
+    derivatives(&mut w, info)?;
+    // Initial unknowns: outputs, calculated parameters and (Model Exchange) states and
+    // derivatives (all initial="calculated"), in index order.
     start(&mut w, "InitialUnknowns", &[])?;
     for (i, v) in info.variables.iter().enumerate() {
         if v.initial == Initial::Calculated {
@@ -321,6 +417,7 @@ fn main() {
     println!("cargo:rerun-if-changed=src/fmi2/companion_tables.rs");
     println!("cargo:rerun-if-changed=src/fmi2/comfort_table.rs");
     println!("cargo:rerun-if-changed=src/fmi2/exports.rs");
+    println!("cargo:rerun-if-changed=src/fmi2/exports_me.rs");
     println!("cargo:rerun-if-changed=cbindgen.toml");
 
     // One entry per packaged model (the Seat and Tire companions join here).
@@ -334,6 +431,7 @@ fn main() {
     cbindgen::Builder::new()
         .with_config(config)
         .with_src("src/fmi2/exports.rs")
+        .with_src("src/fmi2/exports_me.rs")
         .generate()
         .expect("cbindgen: generating the header")
         .write_to_file(out.join("fullcar_fmi2.h"));

@@ -67,6 +67,10 @@ pub fn markdown(info: &ModelInfo) -> String {
         ("Inputs", Causality::Input),
         ("Outputs", Causality::Output),
         ("Calculated parameters", Causality::CalculatedParameter),
+        (
+            "Model Exchange continuous states and derivatives (causality local)",
+            Causality::Local,
+        ),
     ] {
         let vars: Vec<&Variable> = info.variables.iter().filter(|v| v.causality == c).collect();
         if vars.is_empty() {

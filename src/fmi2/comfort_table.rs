@@ -80,6 +80,7 @@ pub const COMFORT_INFO: ModelInfo = ModelInfo {
     description: "ISO 2631-1 whole-body vibration meter (Wk / Wd weighting, aw, MTVV, VDV, crest factor) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model's acceleration",
     version: "0.1.0",
     capabilities: COMFORT_CAPS,
+    model_exchange: None,
     units: COMFORT_UNITS,
     log_categories: COMPANION_LOG,
     default_experiment: [0.0, 10.0, 1e-6, 0.001],

@@ -20,9 +20,9 @@ const STATE_MAGIC: u64 = 0x4655_4c4c_5354_4131;
 
 /// `repr(C)` so `magic` sits at offset 0 and can be checked before a reference is formed.
 #[repr(C)]
-struct Handle {
+pub(super) struct Handle {
     magic: u64,
-    inner: Box<dyn Component>,
+    pub(super) inner: Box<dyn Component>,
     /// Strings returned by fmi2GetString, valid until the next call (FMI 2.0 section 2.1.7).
     strings: Vec<CString>,
 }
@@ -39,7 +39,7 @@ type Res = Result<(), String>;
 ///
 /// # Safety
 /// `p` must point to `n` valid `T` or be NULL.
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
+pub(super) unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -54,7 +54,11 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Str
 ///
 /// # Safety
 /// `p` must point to `n` writable `T` or be NULL.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
+pub(super) unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: &str,
+) -> Result<&'a mut [T], String> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -88,7 +92,11 @@ fn panic_text(p: &(dyn Any + Send)) -> String {
 }
 
 /// Runs `body` on the instance behind `c` if `func` is allowed in its state; never unwinds.
-fn guard(c: fmi2Component, func: Func, body: impl FnOnce(&mut Handle) -> Res) -> fmi2Status {
+pub(super) fn guard(
+    c: fmi2Component,
+    func: Func,
+    body: impl FnOnce(&mut Handle) -> Res,
+) -> fmi2Status {
     if c.is_null() || (c as usize) % std::mem::align_of::<Handle>() != 0 {
         return FMI2_ERROR;
     }
@@ -130,7 +138,7 @@ fn guard(c: fmi2Component, func: Func, body: impl FnOnce(&mut Handle) -> Res) ->
 
 /// [`guard`] for functions that may succeed with a warning (`Ok(Some(reason))`): the reason is
 /// logged and fmi2Warning returned (FMI 2.0 section 2.1.3: the computation can go on).
-fn guard_warn(
+pub(super) fn guard_warn(
     c: fmi2Component,
     func: Func,
     body: impl FnOnce(&mut Handle) -> Result<Option<String>, String>,
@@ -197,9 +205,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(n) if n.is_empty() => return fail("instanceName is empty".into()),
             Ok(_) => {}
         }
-        if fmu_type != FMI2_COSIMULATION {
+        if fmu_type != FMI2_COSIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
             return fail(format!(
-                "fmuType = {fmu_type}: only Co-Simulation (1) is provided"
+                "fmuType = {fmu_type} is invalid: must be 0 (fmi2ModelExchange) or 1 \
+                 (fmi2CoSimulation)"
             ));
         }
         // SAFETY: as above.
@@ -229,7 +238,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 &format!("fmuResourceLocation '{uri}' is not a file: URI; ignored"),
             );
         }
-        let inner = registry::instantiate(info, log, dir)?;
+        let inner = if fmu_type == FMI2_MODEL_EXCHANGE {
+            match registry::instantiate_model_exchange(info, log.clone(), dir) {
+                Some(i) => i,
+                None => {
+                    log.status(
+                        FMI2_ERROR,
+                        &format!(
+                            "fmi2Instantiate: {} provides Co-Simulation only (no <ModelExchange> \
+                             in its modelDescription.xml)",
+                            info.model_name
+                        ),
+                    );
+                    return None;
+                }
+            }
+        } else {
+            registry::instantiate(info, log, dir)?
+        };
         Some(Box::new(Handle {
             magic: HANDLE_MAGIC,
             inner,
@@ -753,27 +779,32 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     })
 }
 
-/// Not provided (providesDirectionalDerivative = false): fmi2Error with the reason logged.
+/// Directional derivatives of the state derivatives under Model Exchange (exact, from the
+/// model's matrices); a Co-Simulation instance refuses with the reason.
 ///
 /// # Safety
-/// `c` a live instance.
+/// `v_unknown` and `dv_unknown` hold `n_unknown` elements, `v_known` and `dv_known` `n_known`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _v_unknown: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
+    v_unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    v_known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     guard(c, Func::GetDirectionalDerivative, |h| {
-        capability(
-            h,
-            h.inner.info().capabilities.provides_directional_derivative,
-            "fmi2GetDirectionalDerivative",
-        )?;
-        Err("directional derivatives are declared but not implemented".into())
+        // SAFETY: arrays of the given lengths by the FMI contract.
+        let (unknowns, knowns, dv, out) = unsafe {
+            (
+                slice(v_unknown, n_unknown, "vUnknown_ref")?,
+                slice(v_known, n_known, "vKnown_ref")?,
+                slice(dv_known, n_known, "dvKnown")?,
+                slice_mut(dv_unknown, n_unknown, "dvUnknown")?,
+            )
+        };
+        h.inner.directional_derivative(unknowns, knowns, dv, out)
     })
 }
 

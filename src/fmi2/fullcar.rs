@@ -322,6 +322,15 @@ impl FmuModel for FullCar {
     fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String> {
         let road_z = vr::ROAD_Z_FIRST..vr::ROAD_Z_FIRST + 4;
         let nonzero = matches!(value, Value::Real(x) if *x != 0.0);
+        if (vr::ROAD_V_FIRST..vr::ROAD_V_FIRST + 4).contains(&var.vr) && nonzero {
+            return Some(format!(
+                "{} = {value} is ignored under Co-Simulation: it is the road rate of Model \
+                 Exchange; give the rate of {} as its input derivative \
+                 (fmi2SetRealInputDerivatives) (warned once per instance)",
+                var.name,
+                var.name.replace(".v_", ".z_")
+            ));
+        }
         (road_z.contains(&var.vr) && nonzero && values.integer(vr::ROAD_SOURCE) != 0).then(|| {
             format!(
                 "{} = {value} is ignored: road.source = 1, the built-in road drives the wheels; \

@@ -64,6 +64,12 @@ pub mod vr {
     pub const TIRE_FORCE_FIRST: u32 = 71;
     /// tire_fr.f_static .. tire_rl.f_static (calculated) start here.
     pub const F_STATIC_FIRST: u32 = 220;
+    /// Model Exchange continuous states start here (27, in the order of sim::continuous).
+    pub const STATE_FIRST: u32 = 300;
+    /// Their derivatives start here, in the same order.
+    pub const DERIVATIVE_FIRST: u32 = 340;
+    /// road.v_fr .. road.v_rl (inputs: the road rates under Model Exchange) start here.
+    pub const ROAD_V_FIRST: u32 = 380;
 }
 
 /// Names of the 21 vehicle parameters (paper Table 1), the knowns the calculated parameters use.
@@ -180,6 +186,10 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     int_param("seat.coupling", vr::SEAT_COUPLING, 0, 0, 1, "Seat: 0 built-in (paper eq. 6), 1 external (the seat DoF is dropped; seat_mount.* ports; seat and comfort outputs are 0)"),
     int_param("tire.coupling", vr::TIRE_COUPLING, 0, 0, 1, "Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)"),
     int_param("coupling.extrapolation", vr::COUPLING_EXTRAPOLATION, 0, 0, 1, "Port forces between communication points when the host gives no input derivative: 0 held, 1 continued with the slope of the last two values set (first-order hold, for hosts that pass values only, e.g. libcosim, ecos)"),
+    real_input("road.v_fr", vr::ROAD_V_FIRST, 0.0, "m/s", None, "Rate of road.z_fr (road.source = 0) under Model Exchange, where a host cannot give input derivatives: the tire damping's road rate in tire_fr.force and wheel_fr.road_v (the states need none); ignored under Co-Simulation, which takes the input derivative of road.z_fr"),
+    real_input("road.v_fl", vr::ROAD_V_FIRST + 1, 0.0, "m/s", None, "Rate of road.z_fl under Model Exchange (road.source = 0); ignored under Co-Simulation"),
+    real_input("road.v_rr", vr::ROAD_V_FIRST + 2, 0.0, "m/s", None, "Rate of road.z_rr under Model Exchange (road.source = 0); ignored under Co-Simulation"),
+    real_input("road.v_rl", vr::ROAD_V_FIRST + 3, 0.0, "m/s", None, "Rate of road.z_rl under Model Exchange (road.source = 0); ignored under Co-Simulation"),
     real_input("seat_mount.f_z", vr::SEAT_FORCE, 0.0, "N", None, "Force of the external seat on the body at the seat mount point, positive up (seat.coupling = 1)"),
     real_input("wheel_fr.f_z", vr::TIRE_FORCE_FIRST, 10215.190084, "N", None, "Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1). Start: the default vehicle's static load; until set, the FMU uses tire_fr.f_static of the parameters set"),
     real_input("wheel_fl.f_z", vr::TIRE_FORCE_FIRST + 1, 10515.012343, "N", None, "Total vertical tire force on the front-left wheel (tire.coupling = 1); until set, tire_fl.f_static"),
@@ -252,6 +262,76 @@ pub const FULLCAR_VARIABLES: &[Variable] = &[
     real_calculated("tire_fl.f_static", vr::F_STATIC_FIRST + 1, "N", FULLCAR_VEHICLE_NAMES, "Static front-left tire load"),
     real_calculated("tire_rr.f_static", vr::F_STATIC_FIRST + 2, "N", FULLCAR_VEHICLE_NAMES, "Static rear-right tire load"),
     real_calculated("tire_rl.f_static", vr::F_STATIC_FIRST + 3, "N", FULLCAR_VEHICLE_NAMES, "Static rear-left tire load"),
+    // Model Exchange: continuous states (value references 300..327) and their derivatives
+    // (340..367), in the order of sim::continuous; the derivatives' dependencies are the
+    // exact Jacobian's pattern, union over road.source (tests/fmi_model_exchange.rs checks it).
+    real_state("state.seat.z", 300, "m", "Model Exchange state: Seat displacement q1"),
+    real_state("state.body.z", 301, "m", "Model Exchange state: Body displacement q2"),
+    real_state("state.body.pitch", 302, "rad", "Model Exchange state: Body pitch q3"),
+    real_state("state.body.roll", 303, "rad", "Model Exchange state: Body roll q4"),
+    real_state("state.wheel_fr.z", 304, "m", "Model Exchange state: Front-right wheel displacement q5"),
+    real_state("state.wheel_fl.z", 305, "m", "Model Exchange state: Front-left wheel displacement q6"),
+    real_state("state.wheel_rr.z", 306, "m", "Model Exchange state: Rear-right wheel displacement q7"),
+    real_state("state.wheel_rl.z", 307, "m", "Model Exchange state: Rear-left wheel displacement q8"),
+    real_state("state.seat.v", 308, "m/s", "Model Exchange state: Seat velocity"),
+    real_state("state.body.v", 309, "m/s", "Model Exchange state: Body velocity"),
+    real_state("state.body.pitch_rate", 310, "rad/s", "Model Exchange state: Body pitch rate"),
+    real_state("state.body.roll_rate", 311, "rad/s", "Model Exchange state: Body roll rate"),
+    real_state("state.wheel_fr.v_shifted", 312, "m/s", "Model Exchange state: Front-right wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q' - M^-1 Cr zr)"),
+    real_state("state.wheel_fl.v_shifted", 313, "m/s", "Model Exchange state: Front-left wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q' - M^-1 Cr zr)"),
+    real_state("state.wheel_rr.v_shifted", 314, "m/s", "Model Exchange state: Rear-right wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q' - M^-1 Cr zr)"),
+    real_state("state.wheel_rl.v_shifted", 315, "m/s", "Model Exchange state: Rear-left wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q' - M^-1 Cr zr)"),
+    real_state("state.distance", 316, "m", "Model Exchange state: Distance travelled by the front axle; the built-in road is evaluated at it (rear axle: minus the wheelbase)"),
+    real_state("state.wk[1]", 317, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 1 (analogue Annex A sections in state space)"),
+    real_state("state.wk[2]", 318, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 2 (analogue Annex A sections in state space)"),
+    real_state("state.wk[3]", 319, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 3 (analogue Annex A sections in state space)"),
+    real_state("state.wk[4]", 320, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 4 (analogue Annex A sections in state space)"),
+    real_state("state.wk[5]", 321, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 5 (analogue Annex A sections in state space)"),
+    real_state("state.wk[6]", 322, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 6 (analogue Annex A sections in state space)"),
+    real_state("state.wk[7]", 323, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 7 (analogue Annex A sections in state space)"),
+    real_state("state.wk[8]", 324, "m/s2", "Model Exchange state: ISO 2631-1 Wk filter state 8 (analogue Annex A sections in state space)"),
+    real_state("state.aw2_integral", 325, "", "Model Exchange state: Integral of the squared Wk-weighted seat acceleration (comfort.aw = sqrt(it / T))"),
+    real_state("state.aw4_integral", 326, "", "Model Exchange state: Integral of the fourth power of the Wk-weighted seat acceleration (comfort.vdv = its fourth root)"),
+    real_derivative("der(state.seat.z)", 340, "m/s", "state.seat.z", &["state.seat.v"], "Time derivative of state.seat.z"),
+    real_derivative("der(state.body.z)", 341, "m/s", "state.body.z", &["state.body.v"], "Time derivative of state.body.z"),
+    real_derivative("der(state.body.pitch)", 342, "rad/s", "state.body.pitch", &["state.body.pitch_rate"], "Time derivative of state.body.pitch"),
+    real_derivative("der(state.body.roll)", 343, "rad/s", "state.body.roll", &["state.body.roll_rate"], "Time derivative of state.body.roll"),
+    real_derivative("der(state.wheel_fr.z)", 344, "m/s", "state.wheel_fr.z", &["state.wheel_fr.v_shifted", "state.distance", "road.z_fr"], "Time derivative of state.wheel_fr.z"),
+    real_derivative("der(state.wheel_fl.z)", 345, "m/s", "state.wheel_fl.z", &["state.wheel_fl.v_shifted", "state.distance", "road.z_fl"], "Time derivative of state.wheel_fl.z"),
+    real_derivative("der(state.wheel_rr.z)", 346, "m/s", "state.wheel_rr.z", &["state.wheel_rr.v_shifted", "state.distance", "road.z_rr"], "Time derivative of state.wheel_rr.z"),
+    real_derivative("der(state.wheel_rl.z)", 347, "m/s", "state.wheel_rl.z", &["state.wheel_rl.v_shifted", "state.distance", "road.z_rl"], "Time derivative of state.wheel_rl.z"),
+    real_derivative("der(state.seat.v)", 348, "m/s2", "state.seat.v", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate"], "Time derivative of state.seat.v"),
+    real_derivative("der(state.body.v)", 349, "m/s2", "state.body.v", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.body.v"),
+    real_derivative("der(state.body.pitch_rate)", 350, "rad/s2", "state.body.pitch_rate", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.body.pitch_rate"),
+    real_derivative("der(state.body.roll_rate)", 351, "rad/s2", "state.body.roll_rate", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.body.roll_rate"),
+    real_derivative("der(state.wheel_fr.v_shifted)", 352, "m/s2", "state.wheel_fr.v_shifted", &["state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.distance", "road.z_fr"], "Time derivative of state.wheel_fr.v_shifted"),
+    real_derivative("der(state.wheel_fl.v_shifted)", 353, "m/s2", "state.wheel_fl.v_shifted", &["state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fl.z", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fl.v_shifted", "state.distance", "road.z_fl"], "Time derivative of state.wheel_fl.v_shifted"),
+    real_derivative("der(state.wheel_rr.v_shifted)", 354, "m/s2", "state.wheel_rr.v_shifted", &["state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_rr.z", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_rr.v_shifted", "state.distance", "road.z_rr"], "Time derivative of state.wheel_rr.v_shifted"),
+    real_derivative("der(state.wheel_rl.v_shifted)", 355, "m/s2", "state.wheel_rl.v_shifted", &["state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_rl.z", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_rl.v_shifted", "state.distance", "road.z_rl"], "Time derivative of state.wheel_rl.v_shifted"),
+    real_derivative("der(state.distance)", 356, "m/s", "state.distance", &["speed"], "Time derivative of state.distance"),
+    real_derivative("der(state.wk[1])", 357, "", "state.wk[1]", &["state.wk[2]"], "Time derivative of state.wk[1]"),
+    real_derivative("der(state.wk[2])", 358, "", "state.wk[2]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wk[1]", "state.wk[2]"], "Time derivative of state.wk[2]"),
+    real_derivative("der(state.wk[3])", 359, "", "state.wk[3]", &["state.wk[4]"], "Time derivative of state.wk[3]"),
+    real_derivative("der(state.wk[4])", 360, "", "state.wk[4]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wk[1]", "state.wk[2]", "state.wk[3]", "state.wk[4]"], "Time derivative of state.wk[4]"),
+    real_derivative("der(state.wk[5])", 361, "", "state.wk[5]", &["state.wk[6]"], "Time derivative of state.wk[5]"),
+    real_derivative("der(state.wk[6])", 362, "", "state.wk[6]", &["state.wk[3]", "state.wk[5]", "state.wk[6]"], "Time derivative of state.wk[6]"),
+    real_derivative("der(state.wk[7])", 363, "", "state.wk[7]", &["state.wk[8]"], "Time derivative of state.wk[7]"),
+    real_derivative("der(state.wk[8])", 364, "", "state.wk[8]", &["state.wk[5]", "state.wk[6]", "state.wk[7]", "state.wk[8]"], "Time derivative of state.wk[8]"),
+    real_derivative("der(state.aw2_integral)", 365, "", "state.aw2_integral", &["state.wk[5]", "state.wk[6]", "state.wk[7]", "state.wk[8]"], "Time derivative of state.aw2_integral"),
+    real_derivative("der(state.aw4_integral)", 366, "", "state.aw4_integral", &["state.wk[5]", "state.wk[6]", "state.wk[7]", "state.wk[8]"], "Time derivative of state.aw4_integral"),
+];
+
+/// What any output may depend on under Model Exchange: the states, the speed (the built-in
+/// road's rate) and the road inputs with their rates.
+const FULLCAR_ME_OUTPUT_KNOWNS: &[&str] = &[
+    "state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z",
+    "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v",
+    "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted",
+    "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted",
+    "state.distance", "state.wk[1]", "state.wk[2]", "state.wk[3]", "state.wk[4]", "state.wk[5]",
+    "state.wk[6]", "state.wk[7]", "state.wk[8]", "state.aw2_integral", "state.aw4_integral",
+    "speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "road.v_fr", "road.v_fl",
+    "road.v_rr", "road.v_rl",
 ];
 
 /// The FullCar FMU (modelIdentifier FullCar).
@@ -268,6 +348,14 @@ pub const FULLCAR_INFO: ModelInfo = ModelInfo {
         can_serialize_fmu_state: true,
         provides_directional_derivative: false,
     },
+    model_exchange: Some(MeCapabilities {
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: false,
+        provides_directional_derivative: true,
+        completed_integrator_step_not_needed: false,
+        number_of_event_indicators: 0,
+        output_knowns: FULLCAR_ME_OUTPUT_KNOWNS,
+    }),
     units: FULLCAR_UNITS,
     log_categories: &[
         ("logStatusWarning", "Messages with status fmi2Warning"),

@@ -67,6 +67,84 @@ pub trait Component: Send {
     fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String>;
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String>;
     fn resource_dir(&self) -> Option<&PathBuf>;
+
+    // Model Exchange (FMI 2.0 chapter 3). A Co-Simulation instance refuses each with the reason;
+    // the state table lets most of them through only in Model Exchange states anyway.
+    fn enter_event_mode(&mut self) -> Result<(), String> {
+        Err(co_simulation_only())
+    }
+    /// The event iteration: `Ok(EventUpdate)` says what changed (this model has no events).
+    fn new_discrete_states(&mut self) -> Result<EventUpdate, String> {
+        Err(co_simulation_only())
+    }
+    fn enter_continuous_time_mode(&mut self) -> Result<(), String> {
+        Err(co_simulation_only())
+    }
+    /// `Ok(Some(warning))`: recorded, but the model has a warning (logged with fmi2Warning).
+    fn completed_integrator_step(&mut self) -> Result<Option<String>, String> {
+        Err(co_simulation_only())
+    }
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        let _ = t;
+        Err(co_simulation_only())
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let _ = x;
+        Err(co_simulation_only())
+    }
+    fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    /// fmi2GetDirectionalDerivative: the derivatives of `unknowns` along `dv_known` in `knowns`.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let _ = (unknowns, knowns, dv_known, out);
+        Err(format!(
+            "fmi2GetDirectionalDerivative is provided by {} under Model Exchange only \
+             (providesDirectionalDerivative in <ModelExchange>); a Co-Simulation instance has \
+             no continuous states to differentiate",
+            self.info().model_name
+        ))
+    }
+}
+
+/// What fmi2NewDiscreteStates reports (FMI 2.0 fmi2EventInfo, without the C layout).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    /// Another event iteration is needed.
+    pub new_discrete_states_needed: bool,
+    /// The model asks the host to end the simulation.
+    pub terminate_simulation: bool,
+    /// The nominals of the continuous states changed.
+    pub nominals_changed: bool,
+    /// The values of the continuous states changed.
+    pub values_changed: bool,
+    /// The next time event, if any.
+    pub next_event_time: Option<f64>,
+}
+
+fn co_simulation_only() -> String {
+    "this instance was created as Co-Simulation (fmuType fmi2CoSimulation): Model Exchange \
+     functions need an instance of fmuType fmi2ModelExchange"
+        .into()
 }
 
 /// An instance of model `M`.
@@ -185,6 +263,11 @@ impl<M: FmuModel> Instance<M> {
                 Ok(self.values.at(i).clone())
             }
             Causality::Parameter | Causality::Input => Ok(self.values.at(i).clone()),
+            Causality::Local => Err(format!(
+                "{} is a Model Exchange state or derivative: it has a value only in an instance \
+                 of fmuType fmi2ModelExchange",
+                var.name
+            )),
             Causality::Output | Causality::CalculatedParameter => {
                 // Only what the model computes needs it built (parameters and inputs stay
                 // readable while the values set so far do not yet form a valid model).

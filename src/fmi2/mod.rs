@@ -1,4 +1,4 @@
-//! FMI 2.0 Co-Simulation: the only module with FFI and `unsafe`.
+//! FMI 2.0 Co-Simulation and (FullCar) Model Exchange: the only module with FFI and `unsafe`.
 //!
 //! One variable table per model ([`schema::ModelInfo`], plain data shared with build.rs) drives the
 //! generated modelDescription.xml and the get/set dispatch, so the two cannot disagree. The layer is
@@ -11,11 +11,13 @@
 //! linearly; setting an input value clears its derivative; `speed` is always held.
 
 pub mod exports;
+pub mod exports_me;
 pub mod fmu_state;
 pub mod fullcar;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod model_exchange;
 pub mod registry;
 pub mod resources;
 /// The interface description types (plain data, also compiled into build.rs).

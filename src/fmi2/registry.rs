@@ -71,3 +71,13 @@ pub fn instantiate(
         .find(|p| p.info.model_identifier == info.model_identifier)
         .map(|p| (p.new)(log, res))
 }
+
+/// A new Model Exchange instance of `info`'s model, if it provides Model Exchange (FullCar).
+pub fn instantiate_model_exchange(
+    info: &'static ModelInfo,
+    log: Logger,
+    res: Option<PathBuf>,
+) -> Option<Box<dyn Component>> {
+    (info.model_exchange.is_some() && info.model_identifier == super::FULLCAR_INFO.model_identifier)
+        .then(|| Box::new(super::model_exchange::MeInstance::new(log, res)) as Box<dyn Component>)
+}

@@ -27,6 +27,9 @@ pub enum Causality {
     Input,
     /// Computed by the FMU.
     Output,
+    /// Computed by the FMU, not an output: the Model Exchange continuous states and their
+    /// derivatives.
+    Local,
 }
 
 /// FMI 2.0 `variability`.
@@ -109,6 +112,9 @@ pub struct Variable {
     pub output_deps: Deps,
     /// Dependencies during initialization (ModelStructure/InitialUnknowns).
     pub initial_deps: Deps,
+    /// For a state derivative (Model Exchange): the name of its state (written as the index of
+    /// that state in the `derivative` attribute).
+    pub derivative_of: Option<&'static str>,
 }
 
 /// A unit and its SI base-unit exponents (kg, m, s, A, K, mol, cd, rad), if integer.
@@ -137,6 +143,25 @@ pub struct Capabilities {
     pub provides_directional_derivative: bool,
 }
 
+/// Model Exchange capability flags (the `<ModelExchange>` element); a model without them is
+/// Co-Simulation only.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeCapabilities {
+    /// fmi2Get/SetFMUstate work under Model Exchange.
+    pub can_get_and_set_fmu_state: bool,
+    /// fmi2(De)SerializeFMUstate work under Model Exchange.
+    pub can_serialize_fmu_state: bool,
+    /// fmi2GetDirectionalDerivative works under Model Exchange.
+    pub provides_directional_derivative: bool,
+    /// Whether the host may skip fmi2CompletedIntegratorStep.
+    pub completed_integrator_step_not_needed: bool,
+    /// Number of event indicators.
+    pub number_of_event_indicators: u32,
+    /// The knowns any output may depend on in continuous-time mode (by name: the states and the
+    /// inputs that act at once), added to each output's declared dependencies.
+    pub output_knowns: &'static [&'static str],
+}
+
 /// Everything the model description says about one model.
 #[derive(Clone, Copy, Debug)]
 pub struct ModelInfo {
@@ -150,6 +175,8 @@ pub struct ModelInfo {
     pub version: &'static str,
     /// Capability flags.
     pub capabilities: Capabilities,
+    /// Model Exchange flags, if the model provides Model Exchange.
+    pub model_exchange: Option<MeCapabilities>,
     /// Every unit a variable uses.
     pub units: &'static [UnitDef],
     /// Log categories (name, description); the first ones are the standard status categories.
@@ -189,10 +216,12 @@ impl ModelInfo {
         )
     }
 
-    /// Canonical text of the interface, hashed by [`ModelInfo::guid`].
+    /// Canonical text of the interface, hashed by [`ModelInfo::guid`]. The Model Exchange
+    /// additions (its flags, a derivative's state) are written only where present, so a model
+    /// without Model Exchange keeps the GUID it had before they existed.
     pub fn interface_text(&self) -> String {
         let mut s = format!(
-            "{}|{}|{}|{:?}|{:?}|{:?}\n",
+            "{}|{}|{}|{:?}|{:?}|{:?}",
             self.model_name,
             self.model_identifier,
             self.version,
@@ -200,11 +229,17 @@ impl ModelInfo {
             self.default_experiment,
             self.log_categories
         );
+        if let Some(me) = &self.model_exchange {
+            s.push_str(&format!("|{me:?}"));
+        }
+        s.push('\n');
         for u in self.units {
             s.push_str(&format!("{u:?}\n"));
         }
         for v in self.variables {
-            s.push_str(&format!("{v:?}\n"));
+            let text = format!("{v:?}");
+            s.push_str(&text.replace(", derivative_of: None", ""));
+            s.push('\n');
         }
         s
     }
@@ -239,6 +274,7 @@ pub const fn real_param(
         description,
         output_deps: Deps::All,
         initial_deps: Deps::All,
+        derivative_of: None,
     }
 }
 
@@ -265,6 +301,7 @@ pub const fn int_param(
         description,
         output_deps: Deps::All,
         initial_deps: Deps::All,
+        derivative_of: None,
     }
 }
 
@@ -291,6 +328,7 @@ pub const fn real_input(
         description,
         output_deps: Deps::All,
         initial_deps: Deps::All,
+        derivative_of: None,
     }
 }
 
@@ -332,6 +370,7 @@ pub const fn real_output(
         description,
         output_deps: Deps::None,
         initial_deps: Deps::All,
+        derivative_of: None,
     }
 }
 
@@ -357,6 +396,7 @@ pub const fn real_calculated(
         description,
         output_deps: Deps::All,
         initial_deps: Deps::On(deps),
+        derivative_of: None,
     }
 }
 
@@ -376,5 +416,38 @@ pub const fn int_output(name: &'static str, vr: u32, description: &'static str) 
         description,
         output_deps: Deps::None,
         initial_deps: Deps::All,
+        derivative_of: None,
+    }
+}
+
+/// A Model Exchange continuous state (causality local, computed at initialization).
+pub const fn real_state(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        causality: Causality::Local,
+        output_deps: Deps::All,
+        initial_deps: Deps::All,
+        ..real_output(name, vr, unit, description)
+    }
+}
+
+/// The derivative of state `state` (its `derivative` attribute), depending on exactly `deps`
+/// (ModelStructure/Derivatives).
+pub const fn real_derivative(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    state: &'static str,
+    deps: &'static [&'static str],
+    description: &'static str,
+) -> Variable {
+    Variable {
+        derivative_of: Some(state),
+        output_deps: Deps::On(deps),
+        ..real_state(name, vr, unit, description)
     }
 }

@@ -1,5 +1,8 @@
-//! The FMI 2.0 Co-Simulation state machine (FMI 2.0.4 section 4.2.4) as one table: which function
-//! may be called in which state.
+//! The FMI 2.0 state machines of Co-Simulation (FMI 2.0.4 section 4.2.4) and Model Exchange
+//! (section 3.2.3) as one table: which function may be called in which state. The two share
+//! Instantiated, InitializationMode, Terminated and Error; a Co-Simulation instance never enters
+//! EventMode or ContinuousTimeMode and a Model Exchange instance never enters the step states, so
+//! one mask per function serves both.
 
 /// Instance states (the "start and end" state has no instance, so no entry).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -20,6 +23,10 @@ pub enum State {
     Terminated = 64,
     /// After fmi2Error from fmi2DoStep, a panic, or a failed restore.
     Error = 128,
+    /// Model Exchange: after fmi2ExitInitializationMode or fmi2EnterEventMode.
+    EventMode = 256,
+    /// Model Exchange: after fmi2EnterContinuousTimeMode, while the host integrates.
+    ContinuousTimeMode = 512,
 }
 
 impl State {
@@ -35,7 +42,11 @@ impl State {
         Self::from_code(c).filter(|s| {
             !matches!(
                 s,
-                State::StepInProgress | State::StepFailed | State::StepCanceled
+                State::StepInProgress
+                    | State::StepFailed
+                    | State::StepCanceled
+                    | State::EventMode
+                    | State::ContinuousTimeMode
             )
         })
     }
@@ -52,6 +63,8 @@ impl State {
             StepCanceled,
             Terminated,
             Error,
+            EventMode,
+            ContinuousTimeMode,
         ]
         .into_iter()
         .find(|s| s.code() == c)
@@ -94,6 +107,16 @@ pub enum Func {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetDerivatives,
+    GetNominalsOfContinuousStates,
 }
 
 const INST: u32 = State::Instantiated as u32;
@@ -104,34 +127,35 @@ const FAIL: u32 = State::StepFailed as u32;
 const CANC: u32 = State::StepCanceled as u32;
 const TERM: u32 = State::Terminated as u32;
 const ERR: u32 = State::Error as u32;
+const EVENT: u32 = State::EventMode as u32;
+const CONT: u32 = State::ContinuousTimeMode as u32;
 
-/// Bit mask of the states in which `f` may be called (FMI 2.0.4 table in section 4.2.4).
+/// Bit mask of the states in which `f` may be called (FMI 2.0.4 tables in sections 4.2.4 and
+/// 3.2.3).
 pub const fn allowed(f: Func) -> u32 {
     match f {
         // Freeing is always possible: an instance the host can no longer free is a leak.
         Func::SetDebugLogging | Func::FreeInstance => {
-            INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR
+            INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR | EVENT | CONT
         }
-        Func::Reset => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+        Func::Reset => INST | INIT | DONE | FAIL | CANC | TERM | ERR | EVENT | CONT,
         Func::SetupExperiment | Func::EnterInitializationMode => INST,
         Func::ExitInitializationMode => INIT,
-        Func::Terminate => DONE | FAIL,
-        Func::GetReal
-        | Func::GetInteger
-        | Func::GetBoolean
-        | Func::GetString
-        | Func::GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR,
-        Func::SetReal
-        | Func::SetInteger
-        | Func::SetBoolean
-        | Func::SetString
-        | Func::SetRealInputDerivatives => INST | INIT | DONE,
+        Func::Terminate => DONE | FAIL | EVENT | CONT,
+        Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => {
+            INIT | DONE | FAIL | CANC | TERM | ERR | EVENT | CONT
+        }
+        Func::GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR | EVENT | CONT,
+        Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => {
+            INST | INIT | DONE | EVENT | CONT
+        }
+        Func::SetRealInputDerivatives => INST | INIT | DONE,
         Func::GetFMUstate
         | Func::SetFMUstate
         | Func::FreeFMUstate
         | Func::SerializedFMUstateSize
         | Func::SerializeFMUstate
-        | Func::DeSerializeFMUstate => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
+        | Func::DeSerializeFMUstate => INST | INIT | DONE | FAIL | CANC | TERM | ERR | EVENT | CONT,
         Func::GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
         Func::DoStep => DONE,
         Func::CancelStep => BUSY,
@@ -140,6 +164,13 @@ pub const fn allowed(f: Func) -> u32 {
         | Func::GetIntegerStatus
         | Func::GetBooleanStatus
         | Func::GetStringStatus => DONE | BUSY | FAIL | TERM,
+        Func::EnterEventMode => EVENT | CONT,
+        Func::NewDiscreteStates | Func::EnterContinuousTimeMode => EVENT,
+        Func::CompletedIntegratorStep | Func::SetContinuousStates => CONT,
+        Func::SetTime => EVENT | CONT,
+        Func::GetEventIndicators | Func::GetContinuousStates => INIT | EVENT | CONT | TERM | ERR,
+        Func::GetDerivatives => EVENT | CONT | TERM | ERR,
+        Func::GetNominalsOfContinuousStates => INST | EVENT | CONT | TERM | ERR,
     }
 }
 
@@ -149,7 +180,7 @@ pub fn check(f: Func, s: State) -> Result<(), String> {
         Ok(())
     } else {
         Err(format!(
-            "fmi2{f:?} is not allowed in state {s:?} (FMI 2.0 section 4.2.4)"
+            "fmi2{f:?} is not allowed in state {s:?} (FMI 2.0 sections 3.2.3 and 4.2.4)"
         ))
     }
 }
@@ -180,7 +211,7 @@ mod tests {
 
     #[test]
     fn state_codes_round_trip() {
-        for c in 0..=256 {
+        for c in 0..=1024 {
             if let Some(s) = State::from_code(c) {
                 assert_eq!(s.code(), c);
             }

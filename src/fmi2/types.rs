@@ -2,7 +2,7 @@
 //!
 //! Enumerations arrive from C as plain `int`s: they are kept as integers here (a Rust enum holding an
 //! out-of-range value would be undefined behaviour) and decoded with checks.
-#![allow(non_camel_case_types)]
+#![allow(non_camel_case_types, non_snake_case)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
@@ -46,8 +46,28 @@ pub const FMI2_FATAL: fmi2Status = 4;
 /// fmi2Pending.
 pub const FMI2_PENDING: fmi2Status = 5;
 
-/// fmi2CoSimulation (fmi2ModelExchange is 0).
+/// fmi2ModelExchange.
+pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
+/// fmi2CoSimulation.
 pub const FMI2_COSIMULATION: fmi2Type = 1;
+
+/// `fmi2EventInfo` (fmi2FunctionTypes.h), filled by fmi2NewDiscreteStates.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct fmi2EventInfo {
+    /// Another event iteration is needed.
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    /// The simulation must end.
+    pub terminateSimulation: fmi2Boolean,
+    /// The nominals of the continuous states changed.
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    /// The values of the continuous states changed.
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    /// `nextEventTime` is valid.
+    pub nextEventTimeDefined: fmi2Boolean,
+    /// The next time event.
+    pub nextEventTime: fmi2Real,
+}
 
 /// fmi2DoStepStatus.
 pub const FMI2_DO_STEP_STATUS: fmi2StatusKind = 0;
