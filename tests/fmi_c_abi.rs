@@ -328,7 +328,7 @@ fn logger_escapes_percent_and_obeys_categories() {
 }
 
 #[test]
-fn directional_derivatives_are_refused_as_declared() {
+fn directional_derivatives_are_refused_under_co_simulation_as_declared() {
     use fullcar::fmi2::FULLCAR_INFO;
     const { assert!(!FULLCAR_INFO.capabilities.provides_directional_derivative) };
     let fmi = Fmi::load();
@@ -355,7 +355,7 @@ fn directional_derivatives_are_refused_as_declared() {
     };
     assert_eq!(s, ERROR);
     assert!(
-        i.last_error().contains("not provided"),
+        i.last_error().contains("Model Exchange only"),
         "{}",
         i.last_error()
     );

@@ -489,7 +489,7 @@ fn stepping_rows() -> Vec<Bad> {
         bad!(
             "directional derivative",
             ERROR,
-            ["fmi2GetDirectionalDerivative", "not provided"],
+            ["fmi2GetDirectionalDerivative", "Model Exchange only"],
             |c| (c.api.directional)(c.c, &102, 1, &61, 1, &1.0, &mut 0.0)
         ),
         bad!(
@@ -777,6 +777,10 @@ const ANY_FINITE: &[&str] = &[
     "road.z_fl",
     "road.z_rr",
     "road.z_rl",
+    "road.v_fr",
+    "road.v_fl",
+    "road.v_rr",
+    "road.v_rl",
     "seat_mount.f_z",
     "wheel_fr.f_z",
     "wheel_fl.f_z",
@@ -938,15 +942,16 @@ fn bad_instantiation_arguments_return_null_with_a_reason() {
     let api = api();
     let guid = CString::new(Fmi::guid()).unwrap();
     let wrong = c"{00000000-0000-0000-0000-000000000000}";
+    let seat_guid = CString::new(fullcar::fmi2::companion_tables::SEAT_INFO.guid()).unwrap();
     let rows: [(&str, &std::ffi::CStr, c_int, *const std::ffi::c_char, &str); 7] = [
         ("wrong GUID", c"x", 1, wrong.as_ptr(), "GUID"),
         ("GUID NULL", c"x", 1, null(), "fmuGUID is NULL"),
         (
-            "fmuType ModelExchange",
+            "fmuType ModelExchange of the Seat",
             c"x",
             0,
-            guid.as_ptr(),
-            "fmuType = 0",
+            seat_guid.as_ptr(),
+            "Co-Simulation only",
         ),
         ("fmuType 2", c"x", 2, guid.as_ptr(), "fmuType = 2"),
         ("fmuType -1", c"x", -1, guid.as_ptr(), "fmuType = -1"),
