@@ -73,6 +73,46 @@ static int companion(const char *guid, fmi2CallbackFunctions *cb) {
     return 0;
 }
 
+/* FullCar under Model Exchange: the host integrates the 27 states (explicit Euler, 0.1 ms, 0.5 s)
+   through the whole ME state machine; one illegal call (fmi2DoStep) is refused. */
+static int model_exchange(const char *guid, const fmi2CallbackFunctions *cb) {
+    enum { NX = 27 };
+    fmi2Component c = fmi2Instantiate("me", fmi2ModelExchange, guid, NULL, cb, fmi2False, fmi2False);
+    CHECK(c != NULL);
+    CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);
+    fmi2Real x[NX], dx[NX], nominal[NX];
+    CHECK(fmi2GetNominalsOfContinuousStates(c, nominal, NX) == fmi2OK && nominal[16] == 100.0);
+    CHECK(fmi2EnterInitializationMode(c) == fmi2OK);
+    CHECK(fmi2ExitInitializationMode(c) == fmi2OK);
+    fmi2EventInfo info;
+    CHECK(fmi2NewDiscreteStates(c, &info) == fmi2OK && !info.newDiscreteStatesNeeded);
+    CHECK(fmi2EnterContinuousTimeMode(c) == fmi2OK);
+    CHECK(fmi2DoStep(c, 0.0, 0.01, fmi2True) == fmi2Error); /* Co-Simulation only */
+    double t = 0, h = 1e-4;
+    for (int k = 0; k < 5000; k++) {
+        CHECK(fmi2GetContinuousStates(c, x, NX) == fmi2OK);
+        CHECK(fmi2GetDerivatives(c, dx, NX) == fmi2OK);
+        for (int i = 0; i < NX; i++) x[i] += h * dx[i];
+        t += h;
+        CHECK(fmi2SetTime(c, t) == fmi2OK);
+        CHECK(fmi2SetContinuousStates(c, x, NX) == fmi2OK);
+        fmi2Boolean enter = fmi2True, stop = fmi2True;
+        CHECK(fmi2CompletedIntegratorStep(c, fmi2True, &enter, &stop) == fmi2OK);
+        CHECK(!enter && !stop);
+    }
+    const fmi2ValueReference aw = 129, distance = 316, der_distance = 356, speed = 60;
+    fmi2Real v = 0, d = 0, jv = 0, one = 1.0;
+    CHECK(fmi2GetReal(c, &aw, 1, &v) == fmi2OK && isfinite(v) && v > 0);
+    CHECK(fmi2GetReal(c, &distance, 1, &d) == fmi2OK && fabs(d - 5.0) < 1e-9);
+    CHECK(fmi2GetDirectionalDerivative(c, &der_distance, 1, &speed, 1, &one, &jv) == fmi2OK);
+    CHECK(jv == 1.0);
+    printf("Model Exchange: comfort.aw over 0.5 s = %.6g m/s2 (explicit Euler, 0.1 ms)\n", v);
+    CHECK(fmi2EnterEventMode(c) == fmi2OK);
+    CHECK(fmi2Terminate(c) == fmi2OK);
+    fmi2FreeInstance(c);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     /* FullCar's GUID, then optionally the Seat's and the Tire's, then optionally Comfort's (all
        companions read input 10 and output 20). */
@@ -159,6 +199,8 @@ int main(int argc, char **argv) {
     CHECK(fmi2DoStep(c, 0.0, h, fmi2True) == fmi2Error); /* Error state */
     fmi2FreeInstance(c);
     int expected = 6;
+    CHECK(model_exchange(guid, &cb) == 0);
+    expected += 1;
     for (int i = 2; i < argc; i++) {
         CHECK(companion(argv[i], &cb) == 0);
         expected += 1;
