@@ -100,7 +100,7 @@ impl ContinuousCar {
             RoadSource::Measured(m) => Some(Terrain::Measured(m.clone())),
         };
         Ok(Self {
-            vehicle: cfg.vehicle.clone(),
+            vehicle: cfg.vehicle,
             ss: StateSpaceModel::new(&mats),
             mats,
             road,

@@ -149,7 +149,7 @@ impl Outputs {
             let wi = Dof::WheelFr as usize + w;
             out.wheel_z[w] = q[wi];
             out.road_z[w] = zr[w];
-            out.suspension_deflection[w] = body_point(x, y).dot(&q) - q[wi];
+            out.suspension_deflection[w] = body_point(x, y).dot(q) - q[wi];
             out.tire_force[w] = kt[w] * (zr[w] - q[wi]) + ct[w] * (zr_dot[w] - qd[wi]);
             out.wheel_v[w] = qd[wi];
             out.road_v[w] = zr_dot[w];
