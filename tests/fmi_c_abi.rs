@@ -327,38 +327,63 @@ fn logger_escapes_percent_and_obeys_categories() {
     );
 }
 
+/// Under Co-Simulation fmi2GetDirectionalDerivative gives ∂ output / ∂ input at the
+/// communication point: 1 for a tire force on its external wheel force, 0 where an output
+/// changes only in fmi2DoStep; a known that is not an input is refused with the reason.
 #[test]
-fn directional_derivatives_are_refused_under_co_simulation_as_declared() {
+fn directional_derivatives_under_co_simulation_are_the_feedthrough() {
     use fullcar::fmi2::FULLCAR_INFO;
-    const { assert!(!FULLCAR_INFO.capabilities.provides_directional_derivative) };
+    const { assert!(FULLCAR_INFO.capabilities.provides_directional_derivative) };
     let fmi = Fmi::load();
-    let i = fmi.instantiate("dd");
-    i.init();
     type Dd =
         unsafe extern "C" fn(Comp, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> i32;
     // SAFETY: the fmi2GetDirectionalDerivative signature.
     let f: libloading::Symbol<Dd> =
         unsafe { fmi_support_lib(&fmi).get(b"fmi2GetDirectionalDerivative") }.unwrap();
-    let (u, k) = ([vr("seat.a")], [vr("road.z_fr")]);
-    let (dk, mut du) = ([1.0], [0.0]);
-    // SAFETY: one unknown, one known.
-    let s = unsafe {
-        f(
-            i.c,
-            u.as_ptr(),
-            1,
-            k.as_ptr(),
-            1,
-            dk.as_ptr(),
-            du.as_mut_ptr(),
-        )
+    let dd = |i: &fmi_support::Instance<'_>, u: &[Vr], k: &[Vr], dk: &[f64]| {
+        let mut du = vec![f64::NAN; u.len()];
+        // SAFETY: arrays of the lengths passed.
+        let s = unsafe {
+            f(
+                i.c,
+                u.as_ptr(),
+                u.len(),
+                k.as_ptr(),
+                k.len(),
+                dk.as_ptr(),
+                du.as_mut_ptr(),
+            )
+        };
+        (s, du)
     };
+    let i = fmi.instantiate("dd");
+    i.init();
+    let (s, du) = dd(
+        &i,
+        &[vr("seat.a"), vr("tire_fr.force")],
+        &[vr("road.z_fr")],
+        &[1.0],
+    );
+    assert_eq!((s, du), (OK, vec![0.0, 0.0]));
+    let (s, _) = dd(&i, &[vr("seat.a")], &[vr("seat.m")], &[1.0]);
     assert_eq!(s, ERROR);
     assert!(
-        i.last_error().contains("Model Exchange only"),
+        i.last_error().contains("not an input"),
         "{}",
         i.last_error()
     );
+    let e = fmi.instantiate("dd_tires");
+    assert_eq!(e.setup(0.0, None), OK);
+    assert_eq!(e.set_integer(&[vr("tire.coupling")], &[1]), OK);
+    assert_eq!(e.enter(), OK);
+    assert_eq!(e.exit(), OK);
+    let (s, du) = dd(
+        &e,
+        &[vr("tire_fr.force"), vr("tire_fl.force"), vr("seat.a")],
+        &[vr("wheel_fr.f_z")],
+        &[2.0],
+    );
+    assert_eq!((s, du), (OK, vec![2.0, 0.0, 0.0]));
 }
 
 fn fmi_support_lib(f: &Fmi) -> &libloading::Library {

@@ -489,8 +489,8 @@ fn stepping_rows() -> Vec<Bad> {
         bad!(
             "directional derivative",
             ERROR,
-            ["fmi2GetDirectionalDerivative", "Model Exchange only"],
-            |c| (c.api.directional)(c.c, &102, 1, &61, 1, &1.0, &mut 0.0)
+            ["fmi2GetDirectionalDerivative", "not an input"],
+            |c| (c.api.directional)(c.c, &102, 1, &1, 1, &1.0, &mut 0.0)
         ),
         bad!(
             "output derivative of order 2",

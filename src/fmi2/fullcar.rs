@@ -391,6 +391,17 @@ impl FmuModel for FullCar {
         (vr::TIRE_FORCE_FIRST..vr::TIRE_FORCE_FIRST + 4).contains(&r)
     }
 
+    /// Outputs change only in fmi2DoStep, except the tire forces, which with external tires are
+    /// the input wheel_X.f_z minus its static load: ∂ tire_X.force / ∂ wheel_X.f_z = 1.
+    fn feedthrough(&self, output: u32, input: u32) -> f64 {
+        let tire_force = vr::OUTPUT_FIRST + 24;
+        let external = self.sim.coupling().tires == Port::External;
+        let wheel = output.wrapping_sub(tire_force);
+        f64::from(u8::from(
+            external && wheel < 4 && input == vr::TIRE_FORCE_FIRST + wheel,
+        ))
+    }
+
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let d = self.sim.output_derivatives();
         for (o, &r) in out.iter_mut().zip(vrs) {

@@ -346,7 +346,7 @@ pub const FULLCAR_INFO: ModelInfo = ModelInfo {
         max_output_derivative_order: 1,
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
+        provides_directional_derivative: true,
     },
     model_exchange: Some(MeCapabilities {
         can_get_and_set_fmu_state: true,

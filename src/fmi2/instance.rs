@@ -115,15 +115,7 @@ pub trait Component: Send {
         knowns: &[u32],
         dv_known: &[f64],
         out: &mut [f64],
-    ) -> Result<(), String> {
-        let _ = (unknowns, knowns, dv_known, out);
-        Err(format!(
-            "fmi2GetDirectionalDerivative is provided by {} under Model Exchange only \
-             (providesDirectionalDerivative in <ModelExchange>); a Co-Simulation instance has \
-             no continuous states to differentiate",
-            self.info().model_name
-        ))
-    }
+    ) -> Result<(), String>;
 }
 
 /// What fmi2NewDiscreteStates reports (FMI 2.0 fmi2EventInfo, without the C layout).
@@ -610,5 +602,63 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn resource_dir(&self) -> Option<&PathBuf> {
         self.resources.as_ref()
+    }
+
+    /// At a communication point: the partial derivatives of outputs with respect to inputs (the
+    /// direct feedthrough), from the model ([`FmuModel::feedthrough`]).
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        if !M::info().capabilities.provides_directional_derivative {
+            return Err(format!(
+                "fmi2GetDirectionalDerivative is not provided by {} (providesDirectionalDerivative \
+                 = false in its modelDescription.xml)",
+                M::info().model_name
+            ));
+        }
+        let mut known_pos = Vec::with_capacity(knowns.len());
+        for (&r, &dv) in knowns.iter().zip(dv_known) {
+            let i = self.position(VarType::Real, r)?;
+            let var = self.values.variable(i);
+            if var.causality != Causality::Input {
+                return Err(format!(
+                    "known {} is not an input: under Co-Simulation the knowns are the inputs",
+                    var.name
+                ));
+            }
+            if !dv.is_finite() {
+                return Err(format!(
+                    "dvKnown of {} = {} is not finite",
+                    var.name,
+                    Num(dv)
+                ));
+            }
+            known_pos.push(var.vr);
+        }
+        for &r in unknowns {
+            let i = self.position(VarType::Real, r)?;
+            let var = self.values.variable(i);
+            if var.causality != Causality::Output {
+                return Err(format!(
+                    "unknown {} is not an output: under Co-Simulation the unknowns are the outputs",
+                    var.name
+                ));
+            }
+        }
+        self.apply_pending_inputs()?;
+        self.model()?;
+        let m = self.model.as_ref().expect("just built");
+        for (o, &u) in out.iter_mut().zip(unknowns) {
+            *o = known_pos
+                .iter()
+                .zip(dv_known)
+                .map(|(&k, &dv)| m.feedthrough(u, k) * dv)
+                .sum();
+        }
+        Ok(())
     }
 }

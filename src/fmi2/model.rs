@@ -294,6 +294,14 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         None
     }
 
+    /// ∂ output / ∂ input at the current communication point (the direct feedthrough the
+    /// ModelStructure declares; 0 where an output changes only in fmi2DoStep), for
+    /// fmi2GetDirectionalDerivative under Co-Simulation.
+    fn feedthrough(&self, output: u32, input: u32) -> f64 {
+        let _ = (output, input);
+        0.0
+    }
+
     /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one
     /// whose derivative the model does not know.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;
