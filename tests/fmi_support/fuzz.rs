@@ -658,7 +658,11 @@ impl Driver {
                 self.rng.random_range(0..2),
             )
         };
-        let ok_args = !name.is_empty() && ty == 1 && guid == self.guid.as_ptr() && !cb.is_null();
+        // fmuType 0 (Model Exchange) is valid for a model with <ModelExchange> (FullCar).
+        let has_me = fullcar::fmi2::registry::model_by_guid(self.guid.to_str().unwrap_or(""))
+            .is_some_and(|i| i.model_exchange.is_some());
+        let ok_type = ty == 1 || (ty == 0 && has_me);
+        let ok_args = !name.is_empty() && ok_type && guid == self.guid.as_ptr() && !cb.is_null();
         assert_eq!(
             !c.is_null(),
             ok_args,
@@ -671,6 +675,13 @@ impl Driver {
             );
         }
         self.end("Instantiate", t0, 0, None, 0);
+        if !c.is_null() && ty == 0 {
+            // The random calls and their invariants are Co-Simulation's: a Model Exchange
+            // instance (its own tests: tests/hosts/test_fmpy_model_exchange.py) is freed at once.
+            // SAFETY: live, freed once.
+            unsafe { (api.free_instance)(c) };
+            return;
+        }
         if !c.is_null() {
             self.stats.instances += 1;
             self.insts.push(Inst {
