@@ -389,3 +389,27 @@ fn directional_derivatives_under_co_simulation_are_the_feedthrough() {
 fn fmi_support_lib(f: &Fmi) -> &libloading::Library {
     f.library()
 }
+
+/// A Co-Simulation instance has no Model Exchange states: hosts that read every variable
+/// (libcosim's observers) get 0 with fmi2Warning saying so, once, instead of an error that would
+/// stop them; other reads in the same call are unaffected.
+#[test]
+fn model_exchange_states_read_zero_with_a_warning_under_co_simulation() {
+    let fmi = Fmi::load();
+    let i = fmi.instantiate("locals");
+    i.init();
+    assert_eq!(i.do_step(0.0, 0.01), OK);
+    assert_eq!(
+        i.get_real(&[vr("state.seat.z"), vr("seat.z")]),
+        Err(WARNING)
+    );
+    assert!(
+        i.last_warning()
+            .contains("no value in a Co-Simulation instance"),
+        "{}",
+        i.last_warning()
+    );
+    let v = i.get_real(&[vr("der(state.wk[3])"), vr("body.z")]).unwrap();
+    assert_eq!(v[0], 0.0);
+    assert!(v[1].is_finite() && v[1] != 0.0);
+}

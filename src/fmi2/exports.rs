@@ -380,10 +380,11 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(c, Func::GetReal, |h| {
+    guard_warn(c, Func::GetReal, |h| {
         // SAFETY: nvr elements each, by the FMI contract.
         let (vrs, out) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
-        h.inner.get_reals(vrs, out)
+        h.inner.get_reals(vrs, out)?;
+        Ok(h.inner.take_read_warning())
     })
 }
 

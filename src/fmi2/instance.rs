@@ -36,6 +36,10 @@ pub trait Component: Send {
     fn reset(&mut self) -> Result<(), String>;
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
+    /// A warning the last fmi2GetReal raised (logged with fmi2Warning), taken once.
+    fn take_read_warning(&mut self) -> Option<String> {
+        None
+    }
     /// `Ok(Some(warning))`: done, but a value set has no effect (the reason, once per instance).
     fn set(
         &mut self,
@@ -152,6 +156,10 @@ pub struct Instance<M: FmuModel> {
     resources: Option<PathBuf>,
     /// Whether the host was told that an input it set has no effect ([`FmuModel::input_ignored`]).
     warned_ignored_input: bool,
+    /// Whether the host was told that the Model Exchange variables read 0 here.
+    warned_local: bool,
+    /// A warning raised by the last read, taken by fmi2GetReal.
+    read_warning: Option<String>,
 }
 
 /// Two communication points closer than this (relative to max(1, |t|)) are the same point, so a
@@ -213,6 +221,8 @@ impl<M: FmuModel> Instance<M> {
             inputs_dirty: true,
             resources,
             warned_ignored_input: false,
+            warned_local: false,
+            read_warning: None,
         }
     }
 
@@ -255,11 +265,24 @@ impl<M: FmuModel> Instance<M> {
                 Ok(self.values.at(i).clone())
             }
             Causality::Parameter | Causality::Input => Ok(self.values.at(i).clone()),
-            Causality::Local => Err(format!(
-                "{} is a Model Exchange state or derivative: it has a value only in an instance \
-                 of fmuType fmi2ModelExchange",
-                var.name
-            )),
+            Causality::Local => {
+                // Hosts that read every variable (libcosim's observers) must not fail on these:
+                // 0 with fmi2Warning, said once per instance.
+                if !self.warned_local {
+                    self.warned_local = true;
+                    self.read_warning = Some(format!(
+                        "{} and the other Model Exchange states and derivatives (state.*, \
+                         der(state.*)) have no value in a Co-Simulation instance: 0 returned \
+                         (instantiate with fmuType fmi2ModelExchange to integrate them; warned \
+                         once per instance)",
+                        var.name
+                    ));
+                }
+                Ok(match ty {
+                    VarType::Real => Value::Real(0.0),
+                    _ => Value::Integer(0),
+                })
+            }
             Causality::Output | Causality::CalculatedParameter => {
                 // Only what the model computes needs it built (parameters and inputs stay
                 // readable while the values set so far do not yet form a valid model).
@@ -556,6 +579,10 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn last_successful_time(&self) -> f64 {
         self.comm_time
+    }
+
+    fn take_read_warning(&mut self) -> Option<String> {
+        self.read_warning.take()
     }
 
     fn take_warning(&mut self) -> Option<String> {
