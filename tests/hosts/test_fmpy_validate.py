@@ -67,7 +67,7 @@ def test_interface_matches_issue_5(md):
     assert cs.canHandleVariableCommunicationStepSize and cs.canInterpolateInputs
     assert cs.maxOutputDerivativeOrder == 1 and cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
     assert not cs.canBeInstantiatedOnlyOncePerProcess and not cs.needsExecutionTool
-    assert not cs.providesDirectionalDerivative
+    assert cs.providesDirectionalDerivative  # the direct feedthrough at communication points
     cats = [c.name for c in md.logCategories]
     for c in ["logStatusError", "logStatusWarning", "logAll", "logSolver"]:
         assert c in cats
