@@ -232,3 +232,45 @@ class FMU2Slave_from:
                              modelIdentifier=self.md.coSimulation.modelIdentifier,
                              instanceName="ref")
         self.fmu.instantiate()
+
+
+def test_fmu_state_get_set_restores_the_states_and_the_sampled_meter(fmu_path, unzipdir, md, vrs):
+    """canGetAndSetFMUstate under Model Exchange: a restored state continues bit for bit;
+    serialization is refused (canSerializeFMUstate = false)."""
+    fmu = instantiate_me(fmu_path, unzipdir, md, "state")
+    initialized(fmu)
+    nx, t = 27, 0.0
+
+    def run(t, n):
+        for _ in range(n):
+            x = get(fmu.getContinuousStates, nx)
+            dx = get(fmu.getDerivatives, nx)
+            t += 1e-4
+            fmu.setTime(t)
+            set_states(fmu, x + 1e-4 * dx)
+            fmu.completedIntegratorStep()
+        return t
+
+    t = run(t, 2000)
+    saved = fmu.getFMUState()
+    t1 = run(t, 2000)
+    first = get(fmu.getContinuousStates, nx), fmu.getReal([vrs["comfort.mtvv"]])[0]
+    fmu.setFMUState(saved)
+    fmu.setTime(t)
+    assert run(t, 2000) == t1
+    again = get(fmu.getContinuousStates, nx), fmu.getReal([vrs["comfort.mtvv"]])[0]
+    assert np.array_equal(first[0], again[0]) and first[1] == again[1] > 0
+    with pytest.raises(FMICallException):
+        fmu.serializeFMUState(saved)
+    fmu.freeFMUState(saved)
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_default_experiment_runs_under_model_exchange(fmu_path, cs_reference):
+    """fmpy's defaults (CVODE, the DefaultExperiment's 10 s and 10 ms output interval): the
+    comfort verdict agrees with the Co-Simulation's over the first 5 s to 0.5 %."""
+    r = simulate_fmu(fmu_path, fmi_type="ModelExchange", stop_time=DURATION,
+                     output=["comfort.aw", "comfort.mtvv"])
+    assert abs(r["comfort.aw"][-1] / cs_reference["comfort.aw"][-1] - 1) < 5e-3
+    assert abs(r["comfort.mtvv"][-1] / cs_reference["comfort.mtvv"][-1] - 1) < 5e-3
