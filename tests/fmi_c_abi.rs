@@ -413,3 +413,17 @@ fn model_exchange_states_read_zero_with_a_warning_under_co_simulation() {
     assert_eq!(v[0], 0.0);
     assert!(v[1].is_finite() && v[1] != 0.0);
 }
+
+/// The warning belongs to the call that read a Model Exchange variable: a call that fails on a
+/// later value reference returns fmi2Error only, and the warning comes with the next such read,
+/// not with an unrelated later one.
+#[test]
+fn the_local_variables_warning_is_not_left_for_a_later_read() {
+    let fmi = Fmi::load();
+    let i = fmi.instantiate("locals_err");
+    i.init();
+    assert_eq!(i.get_real(&[vr("state.seat.z"), 9999]), Err(ERROR));
+    assert!(i.get_real(&[vr("seat.z")]).is_ok());
+    assert_eq!(i.get_real(&[vr("state.body.z")]), Err(WARNING));
+    assert!(i.get_real(&[vr("state.body.z")]).is_ok(), "warned once");
+}

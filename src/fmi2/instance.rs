@@ -388,10 +388,18 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        let warned = self.warned_local;
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            match self.read(VarType::Real, vr)? {
-                Value::Real(x) => *o = x,
-                _ => unreachable!("Real variables hold Reals"),
+            match self.read(VarType::Real, vr) {
+                Ok(Value::Real(x)) => *o = x,
+                Ok(_) => unreachable!("Real variables hold Reals"),
+                Err(e) => {
+                    // A failed call returns fmi2Error, not the warning: it is raised again by
+                    // the next call that reads a Model Exchange variable.
+                    self.warned_local = warned;
+                    self.read_warning = None;
+                    return Err(e);
+                }
             }
         }
         Ok(())
