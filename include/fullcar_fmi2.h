@@ -192,12 +192,14 @@ fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate state, fmi2Byte *
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte *bytes, size_t size, fmi2FMUstate *state);
 
 /*
- Not provided (providesDirectionalDerivative = false): fmi2Error with the reason logged.
+ Directional derivatives: under Model Exchange of the state derivatives along the states and
+ inputs (exact, from the model's matrices); under Co-Simulation of the outputs along the inputs
+ at a communication point (the direct feedthrough).
 
  # Safety
- `c` a live instance.
+ `v_unknown` and `dv_unknown` hold `n_unknown` elements, `v_known` and `dv_known` `n_known`.
  */
-fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference *_v_unknown, size_t _n_unknown, const fmi2ValueReference *_v_known, size_t _n_known, const fmi2Real *_dv_known, fmi2Real *_dv_unknown);
+fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReference *v_unknown, size_t n_unknown, const fmi2ValueReference *v_known, size_t n_known, const fmi2Real *dv_known, fmi2Real *dv_unknown);
 
 /*
  Time derivatives of Real inputs (order 1), used to extrapolate them linearly over the next step.
@@ -214,6 +216,88 @@ fmi2Status fmi2SetRealInputDerivatives(fmi2Component c, const fmi2ValueReference
  `vr`, `order`, `value` hold `nvr` elements.
  */
 fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c, const fmi2ValueReference *vr, size_t nvr, const fmi2Integer *order, fmi2Real *value);
+
+/*
+ Enters Event Mode (from Continuous-Time Mode, after a step event or at a time event).
+
+ # Safety
+ `c` a live instance.
+ */
+fmi2Status fmi2EnterEventMode(fmi2Component c);
+
+/*
+ One event iteration: this model has no discrete states and no time events, so nothing
+ changes.
+
+ # Safety
+ `info` points to a writable fmi2EventInfo.
+ */
+fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info);
+
+/*
+ Enters Continuous-Time Mode.
+
+ # Safety
+ `c` a live instance.
+ */
+fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c);
+
+/*
+ Records a completed integrator step (the sampled comfort and lift-off statistics); never
+ asks for an event or for termination.
+
+ # Safety
+ `enter_event_mode` and `terminate_simulation` point to writable fmi2Booleans.
+ */
+fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean _no_set_fmu_state_prior_to_current_point, fmi2Boolean *enter_event_mode, fmi2Boolean *terminate_simulation);
+
+/*
+ Sets the independent variable time.
+
+ # Safety
+ `c` a live instance.
+ */
+fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time);
+
+/*
+ Sets the continuous states (all of them, `nx` = the number of states).
+
+ # Safety
+ `x` holds `nx` values.
+ */
+fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real *x, size_t nx);
+
+/*
+ The state derivatives at the current time, states and inputs.
+
+ # Safety
+ `derivatives` holds `nx` writable values.
+ */
+fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real *derivatives, size_t nx);
+
+/*
+ The event indicators (none: `ni` must be 0).
+
+ # Safety
+ `indicators` holds `ni` writable values.
+ */
+fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real *indicators, size_t ni);
+
+/*
+ The continuous states.
+
+ # Safety
+ `x` holds `nx` writable values.
+ */
+fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real *x, size_t nx);
+
+/*
+ Typical magnitudes of the states (hosts scale their absolute tolerances by them).
+
+ # Safety
+ `x_nominal` holds `nx` writable values.
+ */
+fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real *x_nominal, size_t nx);
 
 /*
  Integrates from `current_communication_point` over `communication_step_size` (synchronously).

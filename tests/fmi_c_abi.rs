@@ -327,40 +327,103 @@ fn logger_escapes_percent_and_obeys_categories() {
     );
 }
 
+/// Under Co-Simulation fmi2GetDirectionalDerivative gives ∂ output / ∂ input at the
+/// communication point: 1 for a tire force on its external wheel force, 0 where an output
+/// changes only in fmi2DoStep; a known that is not an input is refused with the reason.
 #[test]
-fn directional_derivatives_are_refused_as_declared() {
+fn directional_derivatives_under_co_simulation_are_the_feedthrough() {
     use fullcar::fmi2::FULLCAR_INFO;
-    const { assert!(!FULLCAR_INFO.capabilities.provides_directional_derivative) };
+    const { assert!(FULLCAR_INFO.capabilities.provides_directional_derivative) };
     let fmi = Fmi::load();
-    let i = fmi.instantiate("dd");
-    i.init();
     type Dd =
         unsafe extern "C" fn(Comp, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> i32;
     // SAFETY: the fmi2GetDirectionalDerivative signature.
     let f: libloading::Symbol<Dd> =
         unsafe { fmi_support_lib(&fmi).get(b"fmi2GetDirectionalDerivative") }.unwrap();
-    let (u, k) = ([vr("seat.a")], [vr("road.z_fr")]);
-    let (dk, mut du) = ([1.0], [0.0]);
-    // SAFETY: one unknown, one known.
-    let s = unsafe {
-        f(
-            i.c,
-            u.as_ptr(),
-            1,
-            k.as_ptr(),
-            1,
-            dk.as_ptr(),
-            du.as_mut_ptr(),
-        )
+    let dd = |i: &fmi_support::Instance<'_>, u: &[Vr], k: &[Vr], dk: &[f64]| {
+        let mut du = vec![f64::NAN; u.len()];
+        // SAFETY: arrays of the lengths passed.
+        let s = unsafe {
+            f(
+                i.c,
+                u.as_ptr(),
+                u.len(),
+                k.as_ptr(),
+                k.len(),
+                dk.as_ptr(),
+                du.as_mut_ptr(),
+            )
+        };
+        (s, du)
     };
+    let i = fmi.instantiate("dd");
+    i.init();
+    let (s, du) = dd(
+        &i,
+        &[vr("seat.a"), vr("tire_fr.force")],
+        &[vr("road.z_fr")],
+        &[1.0],
+    );
+    assert_eq!((s, du), (OK, vec![0.0, 0.0]));
+    let (s, _) = dd(&i, &[vr("seat.a")], &[vr("seat.m")], &[1.0]);
     assert_eq!(s, ERROR);
     assert!(
-        i.last_error().contains("not provided"),
+        i.last_error().contains("not an input"),
         "{}",
         i.last_error()
     );
+    let e = fmi.instantiate("dd_tires");
+    assert_eq!(e.setup(0.0, None), OK);
+    assert_eq!(e.set_integer(&[vr("tire.coupling")], &[1]), OK);
+    assert_eq!(e.enter(), OK);
+    assert_eq!(e.exit(), OK);
+    let (s, du) = dd(
+        &e,
+        &[vr("tire_fr.force"), vr("tire_fl.force"), vr("seat.a")],
+        &[vr("wheel_fr.f_z")],
+        &[2.0],
+    );
+    assert_eq!((s, du), (OK, vec![2.0, 0.0, 0.0]));
 }
 
 fn fmi_support_lib(f: &Fmi) -> &libloading::Library {
     f.library()
+}
+
+/// A Co-Simulation instance has no Model Exchange states: hosts that read every variable
+/// (libcosim's observers) get 0 with fmi2Warning saying so, once, instead of an error that would
+/// stop them; other reads in the same call are unaffected.
+#[test]
+fn model_exchange_states_read_zero_with_a_warning_under_co_simulation() {
+    let fmi = Fmi::load();
+    let i = fmi.instantiate("locals");
+    i.init();
+    assert_eq!(i.do_step(0.0, 0.01), OK);
+    assert_eq!(
+        i.get_real(&[vr("state.seat.z"), vr("seat.z")]),
+        Err(WARNING)
+    );
+    assert!(
+        i.last_warning()
+            .contains("no value in a Co-Simulation instance"),
+        "{}",
+        i.last_warning()
+    );
+    let v = i.get_real(&[vr("der(state.wk[3])"), vr("body.z")]).unwrap();
+    assert_eq!(v[0], 0.0);
+    assert!(v[1].is_finite() && v[1] != 0.0);
+}
+
+/// The warning belongs to the call that read a Model Exchange variable: a call that fails on a
+/// later value reference returns fmi2Error only, and the warning comes with the next such read,
+/// not with an unrelated later one.
+#[test]
+fn the_local_variables_warning_is_not_left_for_a_later_read() {
+    let fmi = Fmi::load();
+    let i = fmi.instantiate("locals_err");
+    i.init();
+    assert_eq!(i.get_real(&[vr("state.seat.z"), 9999]), Err(ERROR));
+    assert!(i.get_real(&[vr("seat.z")]).is_ok());
+    assert_eq!(i.get_real(&[vr("state.body.z")]), Err(WARNING));
+    assert!(i.get_real(&[vr("state.body.z")]).is_ok(), "warned once");
 }

@@ -56,6 +56,7 @@ pub(super) const fn companion(
         description,
         version: "0.1.0",
         capabilities,
+        model_exchange: None,
         units,
         log_categories: COMPANION_LOG,
         default_experiment: [0.0, 10.0, 1e-6, 0.001],

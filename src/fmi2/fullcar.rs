@@ -259,6 +259,15 @@ impl FmuModel for FullCar {
     fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String> {
         let road_z = vr::ROAD_Z_FIRST..vr::ROAD_Z_FIRST + 4;
         let nonzero = matches!(value, Value::Real(x) if *x != 0.0);
+        if (vr::ROAD_V_FIRST..vr::ROAD_V_FIRST + 4).contains(&var.vr) && nonzero {
+            return Some(format!(
+                "{} = {value} is ignored under Co-Simulation: it is the road rate of Model \
+                 Exchange; give the rate of {} as its input derivative \
+                 (fmi2SetRealInputDerivatives) (warned once per instance)",
+                var.name,
+                var.name.replace(".v_", ".z_")
+            ));
+        }
         (road_z.contains(&var.vr) && nonzero && values.integer(vr::ROAD_SOURCE) != 0).then(|| {
             format!(
                 "{} = {value} is ignored: road.source = 1, the built-in road drives the wheels; \
@@ -321,6 +330,17 @@ impl FmuModel for FullCar {
 
     fn has_input_start(r: u32) -> bool {
         (vr::TIRE_FORCE_FIRST..vr::TIRE_FORCE_FIRST + 4).contains(&r)
+    }
+
+    /// Outputs change only in fmi2DoStep, except the tire forces, which with external tires are
+    /// the input wheel_X.f_z minus its static load: ∂ tire_X.force / ∂ wheel_X.f_z = 1.
+    fn feedthrough(&self, output: u32, input: u32) -> f64 {
+        let tire_force = vr::OUTPUT_FIRST + 24;
+        let external = self.sim.coupling().tires == Port::External;
+        let wheel = output.wrapping_sub(tire_force);
+        f64::from(u8::from(
+            external && wheel < 4 && input == vr::TIRE_FORCE_FIRST + wheel,
+        ))
     }
 
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {

@@ -6,7 +6,7 @@
 use super::fmu_state::{self, SavedState};
 use super::logger::Logger;
 use super::model::{check_table_range, settable, FmuModel, Value, Values, Warnings};
-use super::schema::{Causality, ModelInfo, VarType};
+use super::schema::{Capabilities, Causality, ModelInfo, VarType};
 use super::state::State;
 use crate::num::Num;
 use std::any::Any;
@@ -23,6 +23,11 @@ fn ulp(t: f64) -> f64 {
 #[allow(missing_docs)]
 pub trait Component: Send {
     fn info(&self) -> &'static ModelInfo;
+    /// The capability flags of the interface this instance was created for (`<CoSimulation>`'s,
+    /// or `<ModelExchange>`'s), which the state table checks each function against.
+    fn capabilities(&self) -> Capabilities {
+        self.info().capabilities
+    }
     fn logger(&self) -> &Logger;
     fn state(&self) -> State;
     /// Moves to the Error state (after a panic or a failed step).
@@ -60,6 +65,76 @@ pub trait Component: Send {
     fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String>;
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String>;
     fn resource_dir(&self) -> Option<&PathBuf>;
+
+    // Model Exchange (FMI 2.0 chapter 3). A Co-Simulation instance refuses each with the reason;
+    // the state table lets most of them through only in Model Exchange states anyway.
+    fn enter_event_mode(&mut self) -> Result<(), String> {
+        Err(co_simulation_only())
+    }
+    /// The event iteration: `Ok(EventUpdate)` says what changed (this model has no events).
+    fn new_discrete_states(&mut self) -> Result<EventUpdate, String> {
+        Err(co_simulation_only())
+    }
+    fn enter_continuous_time_mode(&mut self) -> Result<(), String> {
+        Err(co_simulation_only())
+    }
+    /// Queues a warning when the model has one (logged with fmi2Warning).
+    fn completed_integrator_step(&mut self) -> Result<(), String> {
+        Err(co_simulation_only())
+    }
+    fn set_time(&mut self, t: f64) -> Result<(), String> {
+        let _ = t;
+        Err(co_simulation_only())
+    }
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+        let _ = x;
+        Err(co_simulation_only())
+    }
+    fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let _ = out;
+        Err(co_simulation_only())
+    }
+    /// fmi2GetDirectionalDerivative: the derivatives of `unknowns` along `dv_known` in `knowns`.
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String>;
+}
+
+/// What fmi2NewDiscreteStates reports (FMI 2.0 fmi2EventInfo, without the C layout).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventUpdate {
+    /// Another event iteration is needed.
+    pub new_discrete_states_needed: bool,
+    /// The model asks the host to end the simulation.
+    pub terminate_simulation: bool,
+    /// The nominals of the continuous states changed.
+    pub nominals_changed: bool,
+    /// The values of the continuous states changed.
+    pub values_changed: bool,
+    /// The next time event, if any.
+    pub next_event_time: Option<f64>,
+}
+
+fn co_simulation_only() -> String {
+    "this instance was created as Co-Simulation (fmuType fmi2CoSimulation): Model Exchange \
+     functions need an instance of fmuType fmi2ModelExchange"
+        .into()
 }
 
 /// An instance of model `M`.
@@ -77,6 +152,10 @@ pub struct Instance<M: FmuModel> {
     warned_ignored_input: bool,
     /// Warnings of the current call, for the boundary to log (empty between calls).
     warnings: Warnings,
+    /// Whether the host was told that the Model Exchange variables read 0 here.
+    warned_local: bool,
+    /// A warning raised by the last read, taken by fmi2GetReal.
+    read_warning: Option<String>,
 }
 
 /// Two communication points closer than this (relative to max(1, |t|)) are the same point, so a
@@ -139,6 +218,8 @@ impl<M: FmuModel> Instance<M> {
             resources,
             warned_ignored_input: false,
             warnings: Warnings::default(),
+            warned_local: false,
+            read_warning: None,
         }
     }
 
@@ -181,6 +262,24 @@ impl<M: FmuModel> Instance<M> {
                 Ok(self.values.at(i).clone())
             }
             Causality::Parameter | Causality::Input => Ok(self.values.at(i).clone()),
+            Causality::Local => {
+                // Hosts that read every variable (libcosim's observers) must not fail on these:
+                // 0 with fmi2Warning, said once per instance.
+                if !self.warned_local {
+                    self.warned_local = true;
+                    self.read_warning = Some(format!(
+                        "{} and the other Model Exchange states and derivatives (state.*, \
+                         der(state.*)) have no value in a Co-Simulation instance: 0 returned \
+                         (instantiate with fmuType fmi2ModelExchange to integrate them; warned \
+                         once per instance)",
+                        var.name
+                    ));
+                }
+                Ok(match ty {
+                    VarType::Real => Value::Real(0.0),
+                    _ => Value::Integer(0),
+                })
+            }
             Causality::Output | Causality::CalculatedParameter => {
                 // Only what the model computes needs it built (parameters and inputs stay
                 // readable while the values set so far do not yet form a valid model).
@@ -289,11 +388,22 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        let warned = self.warned_local;
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            match self.read(VarType::Real, vr)? {
-                Value::Real(x) => *o = x,
-                _ => unreachable!("Real variables hold Reals"),
+            match self.read(VarType::Real, vr) {
+                Ok(Value::Real(x)) => *o = x,
+                Ok(_) => unreachable!("Real variables hold Reals"),
+                Err(e) => {
+                    // A failed call returns fmi2Error, not the warning: it is raised again by
+                    // the next call that reads a Model Exchange variable.
+                    self.warned_local = warned;
+                    self.read_warning = None;
+                    return Err(e);
+                }
             }
+        }
+        if let Some(w) = self.read_warning.take() {
+            self.warnings.push(w);
         }
         Ok(())
     }
@@ -525,5 +635,63 @@ impl<M: FmuModel> Component for Instance<M> {
 
     fn resource_dir(&self) -> Option<&PathBuf> {
         self.resources.as_ref()
+    }
+
+    /// At a communication point: the partial derivatives of outputs with respect to inputs (the
+    /// direct feedthrough), from the model ([`FmuModel::feedthrough`]).
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        if !M::info().capabilities.provides_directional_derivative {
+            return Err(format!(
+                "fmi2GetDirectionalDerivative is not provided by {} (providesDirectionalDerivative \
+                 = false in its modelDescription.xml)",
+                M::info().model_name
+            ));
+        }
+        let mut known_pos = Vec::with_capacity(knowns.len());
+        for (&r, &dv) in knowns.iter().zip(dv_known) {
+            let i = self.position(VarType::Real, r)?;
+            let var = self.values.variable(i);
+            if var.causality != Causality::Input {
+                return Err(format!(
+                    "known {} is not an input: under Co-Simulation the knowns are the inputs",
+                    var.name
+                ));
+            }
+            if !dv.is_finite() {
+                return Err(format!(
+                    "dvKnown of {} = {} is not finite",
+                    var.name,
+                    Num(dv)
+                ));
+            }
+            known_pos.push(var.vr);
+        }
+        for &r in unknowns {
+            let i = self.position(VarType::Real, r)?;
+            let var = self.values.variable(i);
+            if var.causality != Causality::Output {
+                return Err(format!(
+                    "unknown {} is not an output: under Co-Simulation the unknowns are the outputs",
+                    var.name
+                ));
+            }
+        }
+        self.apply_pending_inputs()?;
+        self.model()?;
+        let m = self.model.as_ref().expect("just built");
+        for (o, &u) in out.iter_mut().zip(unknowns) {
+            *o = known_pos
+                .iter()
+                .zip(dv_known)
+                .map(|(&k, &dv)| m.feedthrough(u, k) * dv)
+                .sum();
+        }
+        Ok(())
     }
 }

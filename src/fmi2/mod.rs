@@ -1,4 +1,4 @@
-//! FMI 2.0 Co-Simulation: the only module with FFI and `unsafe`.
+//! FMI 2.0 Co-Simulation and (FullCar) Model Exchange: the only module with FFI and `unsafe`.
 //!
 //! One variable table per model ([`schema::ModelInfo`], plain data) drives the generated
 //! modelDescription.xml ([`crate::package`]) and the get/set dispatch, so the two cannot disagree. The layer is
@@ -16,6 +16,7 @@ pub mod fullcar;
 pub mod instance;
 pub mod logger;
 pub mod model;
+pub mod model_exchange;
 pub mod registry;
 pub mod resources;
 pub mod schema;

@@ -177,7 +177,7 @@ impl Values {
 /// The warnings raised during one FMI call, in order. The instance and the model push them; the
 /// boundary logs each with fmi2Warning after the call and returns fmi2Warning (FMI 2.0 section
 /// 2.1.3: the computation can go on), so every warning takes this one path to the host.
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct Warnings(Vec<String>);
 
 impl Warnings {
@@ -301,6 +301,14 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
         let _ = out;
     }
 
+    /// ∂ output / ∂ input at the current communication point (the direct feedthrough the
+    /// ModelStructure declares; 0 where an output changes only in fmi2DoStep), for
+    /// fmi2GetDirectionalDerivative under Co-Simulation.
+    fn feedthrough(&self, output: u32, input: u32) -> f64 {
+        let _ = (output, input);
+        0.0
+    }
+
     /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one
     /// whose derivative the model does not know.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;
@@ -319,5 +327,10 @@ pub fn settable(var: &Variable, initialized: bool) -> Result<(), String> {
         Causality::CalculatedParameter | Causality::Output => {
             Err(format!("{} is computed by the FMU and cannot be set", var.name))
         }
+        Causality::Local => Err(format!(
+            "{} is a continuous state or derivative: the FMU computes it (states are set with \
+             fmi2SetContinuousStates)",
+            var.name
+        )),
     }
 }

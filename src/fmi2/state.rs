@@ -1,5 +1,8 @@
-//! The FMI 2.0 Co-Simulation state machine (FMI 2.0.4 section 4.2.4) as one table: which function
-//! may be called in which state.
+//! The FMI 2.0 state machines of Co-Simulation (FMI 2.0.4 section 4.2.4) and Model Exchange
+//! (section 3.2.3) as one table: which function may be called in which state. The two share
+//! Instantiated, InitializationMode, Terminated and Error; a Co-Simulation instance never enters
+//! EventMode or ContinuousTimeMode and a Model Exchange instance never enters the step states, so
+//! one mask per function serves both.
 
 use super::schema::Capabilities;
 
@@ -22,6 +25,10 @@ pub enum State {
     Terminated = 64,
     /// After fmi2Error from fmi2DoStep, a panic, or a failed restore.
     Error = 128,
+    /// Model Exchange: after fmi2ExitInitializationMode or fmi2EnterEventMode.
+    EventMode = 256,
+    /// Model Exchange: after fmi2EnterContinuousTimeMode, while the host integrates.
+    ContinuousTimeMode = 512,
 }
 
 impl State {
@@ -37,7 +44,11 @@ impl State {
         Self::from_code(c).filter(|s| {
             !matches!(
                 s,
-                State::StepInProgress | State::StepFailed | State::StepCanceled
+                State::StepInProgress
+                    | State::StepFailed
+                    | State::StepCanceled
+                    | State::EventMode
+                    | State::ContinuousTimeMode
             )
         })
     }
@@ -54,6 +65,8 @@ impl State {
             StepCanceled,
             Terminated,
             Error,
+            EventMode,
+            ContinuousTimeMode,
         ]
         .into_iter()
         .find(|s| s.code() == c)
@@ -115,19 +128,22 @@ const FAIL: u32 = State::StepFailed as u32;
 const CANC: u32 = State::StepCanceled as u32;
 const TERM: u32 = State::Terminated as u32;
 const ERR: u32 = State::Error as u32;
+const EVENT: u32 = State::EventMode as u32;
+const CONT: u32 = State::ContinuousTimeMode as u32;
 
-// The masks group the states by what may happen in them; a further interface's states (Model
-// Exchange's event and continuous-time modes) join the masks whose functions the standard allows
-// in them, and its own functions are further rows of the table below.
+// The masks group the states by what may happen in them; Model Exchange's event and
+// continuous-time modes join the masks whose functions the standard allows in them, and its own
+// functions are further rows of the table below.
 
 /// Every state; freeing is always possible (an instance the host can no longer free is a leak).
-const ANY: u32 = INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR;
+const ANY: u32 = INST | INIT | DONE | BUSY | FAIL | CANC | TERM | ERR | EVENT | CONT;
 /// Where values can be read: once initialization has begun.
-const READABLE: u32 = INIT | DONE | FAIL | CANC | TERM | ERR;
-/// Where values can be set: before initialization ends and between steps.
-const SETTABLE: u32 = INST | INIT | DONE;
+const READABLE: u32 = INIT | DONE | FAIL | CANC | TERM | ERR | EVENT | CONT;
+/// Where values can be set: before initialization ends, between steps, and (Model Exchange) in
+/// event and continuous-time mode.
+const SETTABLE: u32 = INST | INIT | DONE | EVENT | CONT;
 /// Wherever no step runs: FMU states can be saved, restored and converted, and the instance reset.
-const QUIESCENT: u32 = INST | INIT | DONE | FAIL | CANC | TERM | ERR;
+const QUIESCENT: u32 = INST | INIT | DONE | FAIL | CANC | TERM | ERR | EVENT | CONT;
 /// Where the status functions answer.
 const STATUS: u32 = DONE | BUSY | FAIL | TERM;
 
@@ -165,7 +181,7 @@ impl Func {
     pub const SETUP_EXPERIMENT: Func           = f("fmi2SetupExperiment", INST);
     pub const ENTER_INITIALIZATION_MODE: Func  = f("fmi2EnterInitializationMode", INST);
     pub const EXIT_INITIALIZATION_MODE: Func   = f("fmi2ExitInitializationMode", INIT);
-    pub const TERMINATE: Func                  = f("fmi2Terminate", DONE | FAIL);
+    pub const TERMINATE: Func                  = f("fmi2Terminate", DONE | FAIL | EVENT | CONT);
     pub const RESET: Func                      = f("fmi2Reset", QUIESCENT);
     pub const GET_REAL: Func                   = f("fmi2GetReal", READABLE);
     pub const GET_INTEGER: Func                = f("fmi2GetInteger", READABLE);
@@ -182,7 +198,7 @@ impl Func {
     pub const SERIALIZE_FMU_STATE: Func        = f("fmi2SerializeFMUstate", QUIESCENT).needs(SERIALIZE);
     pub const DESERIALIZE_FMU_STATE: Func      = f("fmi2DeSerializeFMUstate", QUIESCENT).needs(SERIALIZE);
     pub const GET_DIRECTIONAL_DERIVATIVE: Func = f("fmi2GetDirectionalDerivative", READABLE).needs(DIRECTIONAL);
-    pub const SET_REAL_INPUT_DERIVATIVES: Func = f("fmi2SetRealInputDerivatives", SETTABLE).needs(INTERPOLATE);
+    pub const SET_REAL_INPUT_DERIVATIVES: Func = f("fmi2SetRealInputDerivatives", INST | INIT | DONE).needs(INTERPOLATE);
     pub const GET_REAL_OUTPUT_DERIVATIVES: Func = f("fmi2GetRealOutputDerivatives", DONE | FAIL | CANC | TERM | ERR);
     pub const DO_STEP: Func                    = f("fmi2DoStep", DONE);
     pub const CANCEL_STEP: Func                = f("fmi2CancelStep", BUSY);
@@ -191,6 +207,22 @@ impl Func {
     pub const GET_INTEGER_STATUS: Func         = f("fmi2GetIntegerStatus", STATUS);
     pub const GET_BOOLEAN_STATUS: Func         = f("fmi2GetBooleanStatus", STATUS);
     pub const GET_STRING_STATUS: Func          = f("fmi2GetStringStatus", STATUS);
+}
+
+/// The FMI 2.0 Model Exchange functions: the state table of FMI 2.0.4 section 3.2.3.
+#[allow(missing_docs)]
+#[rustfmt::skip]
+impl Func {
+    pub const ENTER_EVENT_MODE: Func           = f("fmi2EnterEventMode", EVENT | CONT);
+    pub const NEW_DISCRETE_STATES: Func        = f("fmi2NewDiscreteStates", EVENT);
+    pub const ENTER_CONTINUOUS_TIME_MODE: Func = f("fmi2EnterContinuousTimeMode", EVENT);
+    pub const COMPLETED_INTEGRATOR_STEP: Func  = f("fmi2CompletedIntegratorStep", CONT);
+    pub const SET_TIME: Func                   = f("fmi2SetTime", EVENT | CONT);
+    pub const SET_CONTINUOUS_STATES: Func      = f("fmi2SetContinuousStates", CONT);
+    pub const GET_EVENT_INDICATORS: Func       = f("fmi2GetEventIndicators", INIT | EVENT | CONT | TERM | ERR);
+    pub const GET_CONTINUOUS_STATES: Func      = f("fmi2GetContinuousStates", INIT | EVENT | CONT | TERM | ERR);
+    pub const GET_DERIVATIVES: Func            = f("fmi2GetDerivatives", EVENT | CONT | TERM | ERR);
+    pub const GET_NOMINALS_OF_CONTINUOUS_STATES: Func = f("fmi2GetNominalsOfContinuousStates", INST | EVENT | CONT | TERM | ERR);
 }
 
 impl Func {
@@ -229,12 +261,26 @@ impl Func {
         Func::GET_STRING_STATUS,
     ];
 
+    /// Every Model Exchange-only function, in the header's order.
+    pub const MODEL_EXCHANGE: &'static [Func] = &[
+        Func::ENTER_EVENT_MODE,
+        Func::NEW_DISCRETE_STATES,
+        Func::ENTER_CONTINUOUS_TIME_MODE,
+        Func::COMPLETED_INTEGRATOR_STEP,
+        Func::SET_TIME,
+        Func::SET_CONTINUOUS_STATES,
+        Func::GET_EVENT_INDICATORS,
+        Func::GET_CONTINUOUS_STATES,
+        Func::GET_DERIVATIVES,
+        Func::GET_NOMINALS_OF_CONTINUOUS_STATES,
+    ];
+
     /// `Ok` if this function may be called in state `s` on a model with `caps`, else the reason
     /// (without the function's name, which the boundary puts before every message).
     pub fn check(&self, s: State, caps: &Capabilities, model_name: &str) -> Result<(), String> {
         if self.allowed & (s as u32) == 0 {
             return Err(format!(
-                "not allowed in state {s:?} (FMI 2.0 section 4.2.4)"
+                "not allowed in state {s:?} (FMI 2.0 sections 3.2.3 and 4.2.4)"
             ));
         }
         match self.needs {

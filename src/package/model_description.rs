@@ -4,8 +4,8 @@
 
 use super::xml::{flag, Xml};
 use crate::fmi2::schema::{
-    Capabilities, Causality, Deps, Initial, ModelInfo, Start, UnitDef, VarType, Variability,
-    Variable,
+    Capabilities, Causality, Deps, Initial, MeCapabilities, ModelInfo, Start, UnitDef, VarType,
+    Variability, Variable,
 };
 
 /// The modelDescription.xml of `info`.
@@ -18,11 +18,14 @@ pub fn model_description(info: &ModelInfo) -> String {
     }
     let mut x = Xml::new();
     x.open("fmiModelDescription", &header(info));
+    if let Some(me) = &info.model_exchange {
+        model_exchange(&mut x, info.model_identifier, me);
+    }
     co_simulation(&mut x, info.model_identifier, &info.capabilities);
     unit_definitions(&mut x, info.units);
     log_categories(&mut x, info.log_categories);
     default_experiment(&mut x, info.default_experiment);
-    model_variables(&mut x, info.variables);
+    model_variables(&mut x, info);
     model_structure(&mut x, info);
     x.close("fmiModelDescription");
     x.finish()
@@ -67,6 +70,38 @@ fn header(info: &ModelInfo) -> Vec<(&'static str, String)> {
         ("generationTool", "fullcar (quick-xml)".into()),
         ("variableNamingConvention", "structured".into()),
     ]
+    .into_iter()
+    .chain(info.model_exchange.map(|me| {
+        (
+            "numberOfEventIndicators",
+            me.number_of_event_indicators.to_string(),
+        )
+    }))
+    .collect()
+}
+
+/// `<ModelExchange>`: its capability flags (before `<CoSimulation>`, as the FMI 2.0 schema orders
+/// them).
+fn model_exchange(x: &mut Xml, model_identifier: &str, me: &MeCapabilities) {
+    x.empty(
+        "ModelExchange",
+        &[
+            ("modelIdentifier", model_identifier.into()),
+            ("needsExecutionTool", flag(false)),
+            (
+                "completedIntegratorStepNotNeeded",
+                flag(me.completed_integrator_step_not_needed),
+            ),
+            ("canBeInstantiatedOnlyOncePerProcess", flag(false)),
+            ("canNotUseMemoryManagementFunctions", flag(true)),
+            ("canGetAndSetFMUstate", flag(me.can_get_and_set_fmu_state)),
+            ("canSerializeFMUstate", flag(me.can_serialize_fmu_state)),
+            (
+                "providesDirectionalDerivative",
+                flag(me.provides_directional_derivative),
+            ),
+        ],
+    );
 }
 
 /// `<CoSimulation>`: the capability flags.
@@ -150,11 +185,11 @@ fn default_experiment(x: &mut Xml, [t0, t1, tol, step]: [f64; 4]) {
 }
 
 /// `<ModelVariables>`, each preceded by its 1-based index (ModelStructure refers to them so).
-fn model_variables(x: &mut Xml, variables: &[Variable]) {
+fn model_variables(x: &mut Xml, info: &ModelInfo) {
     x.open("ModelVariables", &[]);
-    for (i, v) in variables.iter().enumerate() {
+    for (i, v) in info.variables.iter().enumerate() {
         x.comment(&format!(" index {} ", i + 1));
-        scalar_variable(x, v);
+        scalar_variable(x, info, v);
     }
     x.close("ModelVariables");
 }
@@ -166,6 +201,7 @@ pub fn causality(c: Causality) -> &'static str {
         Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 
@@ -179,7 +215,7 @@ pub fn variability(v: Variability) -> &'static str {
 }
 
 /// `<ScalarVariable>` with its type element.
-fn scalar_variable(x: &mut Xml, v: &Variable) {
+fn scalar_variable(x: &mut Xml, info: &ModelInfo, v: &Variable) {
     let mut attrs = vec![
         ("name", v.name.to_string()),
         ("valueReference", v.vr.to_string()),
@@ -210,6 +246,10 @@ fn scalar_variable(x: &mut Xml, v: &Variable) {
     if let Some(s) = start_text(v.start) {
         t.push(("start", s));
     }
+    // A state derivative names its state by the state's 1-based index.
+    if let Some(state) = v.derivative_of {
+        t.push(("derivative", index_of(info, state).to_string()));
+    }
     let tag = match v.ty {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
@@ -231,13 +271,14 @@ pub fn start_text(s: Start) -> Option<String> {
     }
 }
 
-/// `<ModelStructure>`: outputs with their direct dependencies, then the initial unknowns.
+/// `<ModelStructure>`: outputs with their direct dependencies, the state derivatives (Model
+/// Exchange) with theirs, then the initial unknowns.
 fn model_structure(x: &mut Xml, info: &ModelInfo) {
     x.open("ModelStructure", &[]);
     let outputs = unknowns(
         info,
         |v| v.causality == Causality::Output,
-        |v| v.output_deps,
+        |v| output_deps(info, v),
     );
     if !outputs.is_empty() {
         x.open("Outputs", &[]);
@@ -246,12 +287,25 @@ fn model_structure(x: &mut Xml, info: &ModelInfo) {
         }
         x.close("Outputs");
     }
-    // Outputs and calculated parameters (all initial="calculated"), in index order.
+    let derivatives = unknowns(
+        info,
+        |v| v.derivative_of.is_some(),
+        |v| dependencies(info, v.output_deps),
+    );
+    if !derivatives.is_empty() {
+        x.open("Derivatives", &[]);
+        for a in &derivatives {
+            x.empty("Unknown", a);
+        }
+        x.close("Derivatives");
+    }
+    // Outputs, calculated parameters and (Model Exchange) states and derivatives (all
+    // initial="calculated"), in index order.
     x.open("InitialUnknowns", &[]);
     let initial = unknowns(
         info,
         |v| v.initial == Initial::Calculated,
-        |v| v.initial_deps,
+        |v| dependencies(info, v.initial_deps),
     );
     for a in &initial {
         x.empty("Unknown", a);
@@ -260,11 +314,34 @@ fn model_structure(x: &mut Xml, info: &ModelInfo) {
     x.close("ModelStructure");
 }
 
+/// An output's dependencies: at communication points (Co-Simulation) the inputs it declares; with
+/// Model Exchange also the knowns of continuous-time mode every output may depend on
+/// ([`MeCapabilities::output_knowns`]: the states and the road and speed inputs), since one
+/// ModelStructure serves both interfaces.
+fn output_deps(info: &ModelInfo, v: &Variable) -> Option<String> {
+    let Some(me) = info.model_exchange else {
+        return dependencies(info, v.output_deps);
+    };
+    let declared: &[&str] = match v.output_deps {
+        Deps::All => return None,
+        Deps::None => &[],
+        Deps::On(names) | Deps::ParametersAnd(names) => names,
+    };
+    let mut idx: Vec<usize> = declared
+        .iter()
+        .chain(me.output_knowns)
+        .map(|n| index_of(info, n))
+        .collect();
+    idx.sort_unstable();
+    idx.dedup();
+    Some(index_text(&idx))
+}
+
 /// The `<Unknown>` attributes of every variable `select` picks, with the dependencies `deps` gives.
 fn unknowns(
     info: &ModelInfo,
     select: impl Fn(&Variable) -> bool,
-    deps: impl Fn(&Variable) -> Deps,
+    deps: impl Fn(&Variable) -> Option<String>,
 ) -> Vec<Vec<(&'static str, String)>> {
     info.variables
         .iter()
@@ -272,7 +349,7 @@ fn unknowns(
         .filter(|(_, v)| select(v))
         .map(|(i, v)| {
             let mut a = vec![("index", (i + 1).to_string())];
-            if let Some(d) = dependencies(info, deps(v)) {
+            if let Some(d) = deps(v) {
                 a.push(("dependencies", d));
             }
             a
@@ -310,8 +387,13 @@ fn dependencies(info: &ModelInfo, d: Deps) -> Option<String> {
             idx
         }
     };
+    Some(index_text(&idx))
+}
+
+/// Indices as the `dependencies` attribute writes them.
+fn index_text(idx: &[usize]) -> String {
     let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
-    Some(idx.join(" "))
+    idx.join(" ")
 }
 
 #[cfg(test)]

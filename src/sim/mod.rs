@@ -25,6 +25,7 @@
 //! solver to resolve the vehicle's modes or the road.
 
 mod compare;
+pub mod continuous;
 mod coupling;
 mod drive;
 pub mod lift_off;
@@ -39,6 +40,7 @@ mod stats;
 /// them through the simulator (the FMI layer and the SSP writer).
 pub use crate::model::static_tire_loads;
 pub use compare::{SolverComparison, SolverResult};
+pub use continuous::ContinuousCar;
 pub use coupling::{Coupling, Port};
 pub use drive::{SpeedAxis, SpeedProfile};
 pub use lift_off::LiftOff;
@@ -643,11 +645,6 @@ impl Simulator {
     pub(crate) fn applied_tire_force_rates(&self) -> Option<Vec4> {
         let c = self.coupled.as_ref()?;
         (c.coupling.tires == Port::External).then_some(c.forces.tires_rate)
-    }
-
-    /// Mount-point row e_s (z_mount = e_s · q), when the seat is external.
-    pub(crate) fn seat_mount_row(&self) -> Vec8 {
-        coupling::mount_row(&self.cfg.vehicle)
     }
 
     fn distance_at(&self, n: u64) -> f64 {

@@ -5,22 +5,33 @@ use super::{guard, slice, slice_mut};
 use crate::fmi2::state::Func;
 use crate::fmi2::types::*;
 
-/// Not provided (providesDirectionalDerivative = false): fmi2Error with the reason logged.
+/// Directional derivatives: under Model Exchange of the state derivatives along the states and
+/// inputs (exact, from the model's matrices); under Co-Simulation of the outputs along the inputs
+/// at a communication point (the direct feedthrough).
 ///
 /// # Safety
-/// `c` a live instance.
+/// `v_unknown` and `dv_unknown` hold `n_unknown` elements, `v_known` and `dv_known` `n_known`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _v_unknown: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
+    v_unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    v_known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guard(c, Func::GET_DIRECTIONAL_DERIVATIVE, |_| {
-        Err("directional derivatives are declared but not implemented".into())
+    guard(c, Func::GET_DIRECTIONAL_DERIVATIVE, |h| {
+        // SAFETY: arrays of the given lengths by the FMI contract.
+        let (unknowns, knowns, dv, out) = unsafe {
+            (
+                slice(v_unknown, n_unknown, "vUnknown_ref")?,
+                slice(v_known, n_known, "vKnown_ref")?,
+                slice(dv_known, n_known, "dvKnown")?,
+                slice_mut(dv_unknown, n_unknown, "dvUnknown")?,
+            )
+        };
+        h.inner.directional_derivative(unknowns, knowns, dv, out)
     })
 }
 

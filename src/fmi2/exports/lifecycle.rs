@@ -55,9 +55,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(n) if n.is_empty() => return fail("instanceName is empty".into()),
             Ok(_) => {}
         }
-        if fmu_type != FMI2_COSIMULATION {
+        if fmu_type != FMI2_COSIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
             return fail(format!(
-                "fmuType = {fmu_type}: only Co-Simulation (1) is provided"
+                "fmuType = {fmu_type} is invalid: must be 0 (fmi2ModelExchange) or 1 \
+                 (fmi2CoSimulation)"
             ));
         }
         // SAFETY: as above.
@@ -87,7 +88,24 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 &format!("fmuResourceLocation '{uri}' is not a file: URI; ignored"),
             );
         }
-        let inner = registry::instantiate(info, log, dir)?;
+        let inner = if fmu_type == FMI2_MODEL_EXCHANGE {
+            match registry::instantiate_model_exchange(info, log.clone(), dir) {
+                Some(i) => i,
+                None => {
+                    log.status(
+                        FMI2_ERROR,
+                        &format!(
+                            "fmi2Instantiate: {} provides Co-Simulation only (no <ModelExchange> \
+                             in its modelDescription.xml)",
+                            info.model_name
+                        ),
+                    );
+                    return None;
+                }
+            }
+        } else {
+            registry::instantiate(info, log, dir)?
+        };
         Some(Box::new(Handle {
             magic: HANDLE_MAGIC,
             inner,

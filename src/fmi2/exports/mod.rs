@@ -17,6 +17,8 @@ pub mod state;
 
 pub mod derivatives;
 
+pub mod model_exchange;
+
 pub mod cosim;
 
 pub mod status;
@@ -119,7 +121,7 @@ fn guard(c: fmi2Component, func: Func, body: impl FnOnce(&mut Handle) -> Res) ->
     let h = unsafe { &mut *p };
     let result = catch_unwind(AssertUnwindSafe(|| {
         let info = h.inner.info();
-        func.check(h.inner.state(), &info.capabilities, info.model_name)?;
+        func.check(h.inner.state(), &h.inner.capabilities(), info.model_name)?;
         h.inner.logger().debug("logCalls", || func.name.to_string());
         body(h)
     }));
