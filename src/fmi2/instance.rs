@@ -4,8 +4,9 @@
 //! happens here in safe Rust, returning `Err(reason)` that the exports log and turn into fmi2Error.
 
 use super::fmu_state::{self, SavedState};
+use super::host::Host;
 use super::logger::Logger;
-use super::model::{check_table_range, settable, FmuModel, Value, Values, Warnings};
+use super::model::{FmuModel, Value, Values};
 use super::schema::{Capabilities, Causality, ModelInfo, VarType};
 use super::state::State;
 use crate::num::Num;
@@ -18,6 +19,22 @@ fn ulp(t: f64) -> f64 {
     f64::from_bits(a.to_bits() + 1) - a
 }
 
+/// Trait methods whose default body refuses the call with [`co_simulation_only`]'s reason (the
+/// arguments unused): the Model Exchange functions, which only [`MeInstance`] overrides.
+///
+/// [`MeInstance`]: super::model_exchange::MeInstance
+macro_rules! refused_under_co_simulation {
+    ($($(#[$attr:meta])* fn $name:ident(&mut self $(, $arg:ident: $ty:ty)*) -> $ret:ty;)*) => {
+        $(
+            $(#[$attr])*
+            fn $name(&mut self $(, $arg: $ty)*) -> $ret {
+                $(let _ = $arg;)*
+                Err(co_simulation_only())
+            }
+        )*
+    };
+}
+
 /// What every instance offers the exports, whatever the model (object safe, so one set of exports
 /// serves every model in the library).
 #[allow(missing_docs)]
@@ -28,15 +45,32 @@ pub trait Component: Send {
     fn capabilities(&self) -> Capabilities {
         self.info().capabilities
     }
-    fn logger(&self) -> &Logger;
-    fn state(&self) -> State;
+    /// The host-facing part, the same under both interfaces (the defaults below use it).
+    fn host(&self) -> &Host;
+    fn host_mut(&mut self) -> &mut Host;
+    fn logger(&self) -> &Logger {
+        &self.host().log
+    }
+    fn state(&self) -> State {
+        self.host().state
+    }
     /// Moves to the Error state (after a panic or a failed step).
-    fn fail(&mut self);
-    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String>;
+    fn fail(&mut self) {
+        self.host_mut().state = State::Error;
+    }
+    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
+        self.host_mut().log.set_debug_logging(on, categories)
+    }
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String>;
-    fn enter_initialization_mode(&mut self) -> Result<(), String>;
+    fn enter_initialization_mode(&mut self) -> Result<(), String> {
+        self.host_mut().state = State::InitializationMode;
+        Ok(())
+    }
     fn exit_initialization_mode(&mut self) -> Result<(), String>;
-    fn terminate(&mut self) -> Result<(), String>;
+    fn terminate(&mut self) -> Result<(), String> {
+        self.host_mut().state = State::Terminated;
+        Ok(())
+    }
     fn reset(&mut self) -> Result<(), String>;
     fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
@@ -58,53 +92,33 @@ pub trait Component: Send {
     ) -> Result<(), String>;
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), String>;
     /// The warnings queued by the call just made (the boundary logs them with fmi2Warning).
-    fn take_warnings(&mut self) -> Vec<String>;
+    fn take_warnings(&mut self) -> Vec<String> {
+        self.host_mut().warnings.take()
+    }
     fn last_successful_time(&self) -> f64;
     fn save(&self) -> Box<dyn Any + Send>;
     fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String>;
     fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String>;
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String>;
-    fn resource_dir(&self) -> Option<&PathBuf>;
+    fn resource_dir(&self) -> Option<&PathBuf> {
+        self.host().resources.as_ref()
+    }
 
     // Model Exchange (FMI 2.0 chapter 3). A Co-Simulation instance refuses each with the reason;
     // the state table lets most of them through only in Model Exchange states anyway.
-    fn enter_event_mode(&mut self) -> Result<(), String> {
-        Err(co_simulation_only())
-    }
-    /// The event iteration: `Ok(EventUpdate)` says what changed (this model has no events).
-    fn new_discrete_states(&mut self) -> Result<EventUpdate, String> {
-        Err(co_simulation_only())
-    }
-    fn enter_continuous_time_mode(&mut self) -> Result<(), String> {
-        Err(co_simulation_only())
-    }
-    /// Queues a warning when the model has one (logged with fmi2Warning).
-    fn completed_integrator_step(&mut self) -> Result<(), String> {
-        Err(co_simulation_only())
-    }
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
-        let _ = t;
-        Err(co_simulation_only())
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
-        let _ = x;
-        Err(co_simulation_only())
-    }
-    fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), String> {
-        let _ = out;
-        Err(co_simulation_only())
-    }
-    fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
-        let _ = out;
-        Err(co_simulation_only())
-    }
-    fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), String> {
-        let _ = out;
-        Err(co_simulation_only())
-    }
-    fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
-        let _ = out;
-        Err(co_simulation_only())
+    refused_under_co_simulation! {
+        fn enter_event_mode(&mut self) -> Result<(), String>;
+        /// The event iteration: `Ok(EventUpdate)` says what changed (this model has no events).
+        fn new_discrete_states(&mut self) -> Result<EventUpdate, String>;
+        fn enter_continuous_time_mode(&mut self) -> Result<(), String>;
+        /// Queues a warning when the model has one (logged with fmi2Warning).
+        fn completed_integrator_step(&mut self) -> Result<(), String>;
+        fn set_time(&mut self, t: f64) -> Result<(), String>;
+        fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+        fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), String>;
+        fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String>;
+        fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), String>;
+        fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String>;
     }
     /// fmi2GetDirectionalDerivative: the derivatives of `unknowns` along `dv_known` in `knowns`.
     fn directional_derivative(
@@ -139,19 +153,10 @@ fn co_simulation_only() -> String {
 
 /// An instance of model `M`.
 pub struct Instance<M: FmuModel> {
-    log: Logger,
-    state: State,
-    values: Values,
+    /// The host-facing part (its ignored-input warning says [`FmuModel::input_ignored`]'s reason).
+    host: Host,
     model: Option<M>,
     comm_time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    inputs_dirty: bool,
-    resources: Option<PathBuf>,
-    /// Whether the host was told that an input it set has no effect ([`FmuModel::input_ignored`]).
-    warned_ignored_input: bool,
-    /// Warnings of the current call, for the boundary to log (empty between calls).
-    warnings: Warnings,
     /// Whether the host was told that the Model Exchange variables read 0 here.
     warned_local: bool,
     /// A warning raised by the last read, taken by fmi2GetReal.
@@ -170,22 +175,22 @@ impl<M: FmuModel> Instance<M> {
     /// inputs set so far, restarted at the start time (e.g. in equilibrium on an external road),
     /// exactly as fmi2ExitInitializationMode does.
     fn apply_pending_inputs(&mut self) -> Result<(), String> {
-        if !self.inputs_dirty {
+        if !self.host.inputs_dirty {
             return Ok(());
         }
-        match self.state {
+        match self.host.state {
             State::StepComplete => {
                 if let Some(m) = self.model.as_mut() {
-                    m.apply_inputs(&self.values)?;
-                    self.inputs_dirty = false;
+                    m.apply_inputs(&self.host.values)?;
+                    self.host.inputs_dirty = false;
                 }
             }
             State::InitializationMode => {
                 self.model()?;
                 let m = self.model.as_mut().expect("just built");
-                m.apply_inputs(&self.values)?;
-                m.reset_time(self.start_time);
-                self.inputs_dirty = false;
+                m.apply_inputs(&self.host.values)?;
+                m.reset_time(self.host.start_time);
+                self.host.inputs_dirty = false;
             }
             _ => {}
         }
@@ -207,61 +212,40 @@ impl<M: FmuModel> Instance<M> {
     /// A fresh instance in state Instantiated with the start values.
     pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
         Self {
-            log,
-            state: State::Instantiated,
-            values: Values::new(M::info()),
+            host: Host::new(M::info(), log, resources),
             model: None,
             comm_time: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            inputs_dirty: true,
-            resources,
-            warned_ignored_input: false,
-            warnings: Warnings::default(),
             warned_local: false,
             read_warning: None,
         }
-    }
-
-    fn position(&self, ty: VarType, vr: u32) -> Result<usize, String> {
-        self.values.position(ty, vr).ok_or_else(|| {
-            format!(
-                "{} has no {ty:?} variable with value reference {vr}",
-                M::info().model_name
-            )
-        })
     }
 
     /// The model, built from the current parameters if initialization has not built it yet (so
     /// calculated parameters can be read in initialization mode).
     fn model(&mut self) -> Result<&M, String> {
         if self.model.is_none() {
-            let m = M::build(&self.values)?;
-            Self::follow_input_starts(&mut self.values, &m);
+            let m = M::build(&self.host.values)?;
+            Self::follow_input_starts(&mut self.host.values, &m);
             self.model = Some(m);
         }
         Ok(self.model.as_ref().expect("just built"))
     }
 
-    fn initialized(&self) -> bool {
-        !matches!(self.state, State::Instantiated | State::InitializationMode)
-    }
-
     fn read(&mut self, ty: VarType, vr: u32) -> Result<Value, String> {
-        let i = self.position(ty, vr)?;
-        let var = self.values.variable(i);
+        let i = self.host.position(ty, vr)?;
+        let var = self.host.values.variable(i);
         match var.causality {
             Causality::Input
                 if self.model.is_none()
-                    && !self.values.is_host_set(i)
+                    && !self.host.values.is_host_set(i)
                     && M::has_input_start(vr) =>
             {
                 // An unset input may follow the parameters (FmuModel::input_start): building the
                 // model tells; if the values set so far do not build, the declared start stands.
                 let _ = self.model();
-                Ok(self.values.at(i).clone())
+                Ok(self.host.values.at(i).clone())
             }
-            Causality::Parameter | Causality::Input => Ok(self.values.at(i).clone()),
+            Causality::Parameter | Causality::Input => Ok(self.host.values.at(i).clone()),
             Causality::Local => {
                 // Hosts that read every variable (libcosim's observers) must not fail on these:
                 // 0 with fmi2Warning, said once per instance.
@@ -304,43 +288,17 @@ impl<M: FmuModel> Component for Instance<M> {
         M::info()
     }
 
-    fn logger(&self) -> &Logger {
-        &self.log
+    fn host(&self) -> &Host {
+        &self.host
     }
 
-    fn state(&self) -> State {
-        self.state
-    }
-
-    fn fail(&mut self) {
-        self.state = State::Error;
-    }
-
-    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
-        self.log.set_debug_logging(on, categories)
+    fn host_mut(&mut self) -> &mut Host {
+        &mut self.host
     }
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
-        if !start.is_finite() {
-            return Err(format!("startTime = {} is not finite", Num(start)));
-        }
-        if let Some(s) = stop {
-            if !(s.is_finite() && s >= start) {
-                return Err(format!(
-                    "stopTime = {} is invalid: must be finite and >= startTime = {}",
-                    Num(s),
-                    Num(start)
-                ));
-            }
-        }
-        self.start_time = start;
-        self.stop_time = stop;
+        self.host.setup_experiment(start, stop)?;
         self.comm_time = start;
-        Ok(())
-    }
-
-    fn enter_initialization_mode(&mut self) -> Result<(), String> {
-        self.state = State::InitializationMode;
         Ok(())
     }
 
@@ -348,38 +306,33 @@ impl<M: FmuModel> Component for Instance<M> {
         let mut m = match self.model.take() {
             Some(m) => m,
             None => {
-                let m = M::build(&self.values)?;
-                Self::follow_input_starts(&mut self.values, &m);
+                let m = M::build(&self.host.values)?;
+                Self::follow_input_starts(&mut self.host.values, &m);
                 m
             }
         };
         // Inputs first: the model starts in equilibrium on the road it is given at t0.
-        if let Err(e) = m.apply_inputs(&self.values) {
+        if let Err(e) = m.apply_inputs(&self.host.values) {
             self.model = Some(m);
             return Err(e);
         }
-        m.reset_time(self.start_time);
+        m.reset_time(self.host.start_time);
         self.model = Some(m);
-        self.inputs_dirty = false;
-        self.comm_time = self.start_time;
-        self.state = State::StepComplete;
-        self.log.debug("logSolver", || {
-            format!("initialized at t = {}", self.start_time)
+        self.host.inputs_dirty = false;
+        self.comm_time = self.host.start_time;
+        self.host.state = State::StepComplete;
+        self.host.log.debug("logSolver", || {
+            format!("initialized at t = {}", self.host.start_time)
         });
         if let Some(m) = self.model.as_mut() {
-            m.warnings(&mut self.warnings);
+            m.warnings(&mut self.host.warnings);
         }
-        Ok(())
-    }
-
-    fn terminate(&mut self) -> Result<(), String> {
-        self.state = State::Terminated;
         Ok(())
     }
 
     fn reset(&mut self) -> Result<(), String> {
-        let log = self.log.clone();
-        *self = Self::new(log, self.resources.take());
+        let log = self.host.log.clone();
+        *self = Self::new(log, self.host.resources.take());
         Ok(())
     }
 
@@ -403,43 +356,26 @@ impl<M: FmuModel> Component for Instance<M> {
             }
         }
         if let Some(w) = self.read_warning.take() {
-            self.warnings.push(w);
+            self.host.warnings.push(w);
         }
         Ok(())
     }
 
     fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
-        // Check all first: on error nothing changes.
-        let mut checked = Vec::with_capacity(vrs.len());
-        for (&vr, v) in vrs.iter().zip(values) {
-            let i = self.position(ty, vr)?;
-            let var = self.values.variable(i);
-            settable(var, self.initialized())?;
-            check_table_range(var, &v)?;
-            M::check(var, &v)?;
-            checked.push((i, v));
-        }
-        for (i, v) in checked {
-            if !self.warned_ignored_input {
-                if let Some(why) = M::input_ignored(&self.values, self.values.variable(i), &v) {
-                    self.warned_ignored_input = true;
-                    self.warnings.push(why);
+        let initialized = self.host.initialized();
+        let model = &mut self.model;
+        self.host
+            .set(ty, vrs, values, M::check, M::input_ignored, |values, i| {
+                let var = values.variable(i);
+                if var.causality == Causality::Parameter && !initialized {
+                    // The cached model (built for calculated parameters) no longer fits; the
+                    // next read rebuilds it and applies the inputs again.
+                    *model = None;
+                } else if var.causality == Causality::Input {
+                    // A new input value without a derivative is held (FMI 2.0 section 4.2.1).
+                    values.store_derivative(i, 0.0);
                 }
-            }
-            let var = self.values.variable(i);
-            if var.causality == Causality::Parameter && !self.initialized() {
-                // The cached model (built for calculated parameters) no longer fits; the next
-                // read rebuilds it and applies the inputs again.
-                self.model = None;
-            } else if var.causality == Causality::Input {
-                // A new input value without a derivative is held (FMI 2.0 section 4.2.1).
-                self.values.store_derivative(i, 0.0);
-            }
-            // A tunable parameter or an input: the model reads it at the next step or read.
-            self.inputs_dirty = true;
-            self.values.store_from_host(i, v);
-        }
-        Ok(())
+            })
     }
 
     fn set_real_input_derivatives(
@@ -450,8 +386,8 @@ impl<M: FmuModel> Component for Instance<M> {
     ) -> Result<(), String> {
         let mut checked = Vec::with_capacity(vrs.len());
         for ((&vr, &order), &d) in vrs.iter().zip(orders).zip(values) {
-            let i = self.position(VarType::Real, vr)?;
-            let var = self.values.variable(i);
+            let i = self.host.position(VarType::Real, vr)?;
+            let var = self.host.values.variable(i);
             if var.causality != Causality::Input {
                 return Err(format!("{} is not an input: no input derivative", var.name));
             }
@@ -468,14 +404,14 @@ impl<M: FmuModel> Component for Instance<M> {
         }
         let mut ignored = Vec::new();
         for (i, d) in checked {
-            match M::input_derivative_ignored(&self.values, self.values.variable(i)) {
-                None => self.values.store_derivative(i, d),
+            match M::input_derivative_ignored(&self.host.values, self.host.values.variable(i)) {
+                None => self.host.values.store_derivative(i, d),
                 Some(why) => ignored.push(why),
             }
         }
-        self.inputs_dirty = true;
+        self.host.inputs_dirty = true;
         if !ignored.is_empty() {
-            self.warnings.push(ignored.join("; "));
+            self.host.warnings.push(ignored.join("; "));
         }
         Ok(())
     }
@@ -487,8 +423,8 @@ impl<M: FmuModel> Component for Instance<M> {
         out: &mut [f64],
     ) -> Result<(), String> {
         for (&vr, &order) in vrs.iter().zip(orders) {
-            let i = self.position(VarType::Real, vr)?;
-            let var = self.values.variable(i);
+            let i = self.host.position(VarType::Real, vr)?;
+            let var = self.host.values.variable(i);
             if var.causality != Causality::Output {
                 return Err(format!(
                     "{} is not an output: no output derivative",
@@ -518,7 +454,7 @@ impl<M: FmuModel> Component for Instance<M> {
             }
         }
         if !unknown.is_empty() {
-            self.warnings.push(format!(
+            self.host.warnings.push(format!(
                 "the time derivative of {} is not known to the model; 0 returned (a host that extrapolates with it holds the output)",
                 unknown.join(", ")
             ));
@@ -556,7 +492,7 @@ impl<M: FmuModel> Component for Instance<M> {
             ));
         }
         let t_end = (t + h).max(self.comm_time);
-        if let Some(stop) = self.stop_time {
+        if let Some(stop) = self.host.stop_time {
             if t_end > stop + tol {
                 return Err(format!(
                     "step to {} passes stopTime = {} set in fmi2SetupExperiment",
@@ -571,18 +507,19 @@ impl<M: FmuModel> Component for Instance<M> {
             .ok_or("no model: fmi2ExitInitializationMode was not completed")?;
         // Argument errors are found before anything changes, so the instance stays usable.
         m.check_step(t_end)?;
-        if self.inputs_dirty {
+        if self.host.inputs_dirty {
             // Values were checked when set; a failure here is a model-level inconsistency.
-            m.apply_inputs(&self.values)?;
+            m.apply_inputs(&self.host.values)?;
         }
         if let Err(e) = m.advance(t_end) {
-            self.state = State::Error;
+            self.host.state = State::Error;
             return Err(format!("step {} -> {} failed: {e}", Num(t), Num(t_end)));
         }
-        m.warnings(&mut self.warnings);
-        self.inputs_dirty = false;
+        m.warnings(&mut self.host.warnings);
+        self.host.inputs_dirty = false;
         self.comm_time = t_end;
-        self.log
+        self.host
+            .log
             .debug("logSolver", || format!("fmi2DoStep {t} -> {t_end}"));
         Ok(())
     }
@@ -591,19 +528,15 @@ impl<M: FmuModel> Component for Instance<M> {
         self.comm_time
     }
 
-    fn take_warnings(&mut self) -> Vec<String> {
-        self.warnings.take()
-    }
-
     fn save(&self) -> Box<dyn Any + Send> {
         Box::new(SavedState::<M> {
-            state: self.state,
-            values: self.values.clone(),
+            state: self.host.state,
+            values: self.host.values.clone(),
             model: self.model.clone(),
             comm_time: self.comm_time,
-            start_time: self.start_time,
-            stop_time: self.stop_time,
-            inputs_dirty: self.inputs_dirty,
+            start_time: self.host.start_time,
+            stop_time: self.host.stop_time,
+            inputs_dirty: self.host.inputs_dirty,
         })
     }
 
@@ -611,13 +544,13 @@ impl<M: FmuModel> Component for Instance<M> {
         let s = saved
             .downcast_ref::<SavedState<M>>()
             .ok_or("the FMU state belongs to another model")?;
-        self.state = s.state;
-        self.values = s.values.clone();
+        self.host.state = s.state;
+        self.host.values = s.values.clone();
         self.model = s.model.clone();
         self.comm_time = s.comm_time;
-        self.start_time = s.start_time;
-        self.stop_time = s.stop_time;
-        self.inputs_dirty = s.inputs_dirty;
+        self.host.start_time = s.start_time;
+        self.host.stop_time = s.stop_time;
+        self.host.inputs_dirty = s.inputs_dirty;
         Ok(())
     }
 
@@ -629,12 +562,8 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
-        let template = self.model.as_ref().map(|m| (&self.values, m));
+        let template = self.model.as_ref().map(|m| (&self.host.values, m));
         Ok(Box::new(fmu_state::deserialize::<M>(bytes, template)?))
-    }
-
-    fn resource_dir(&self) -> Option<&PathBuf> {
-        self.resources.as_ref()
     }
 
     /// At a communication point: the partial derivatives of outputs with respect to inputs (the
@@ -655,8 +584,8 @@ impl<M: FmuModel> Component for Instance<M> {
         }
         let mut known_pos = Vec::with_capacity(knowns.len());
         for (&r, &dv) in knowns.iter().zip(dv_known) {
-            let i = self.position(VarType::Real, r)?;
-            let var = self.values.variable(i);
+            let i = self.host.position(VarType::Real, r)?;
+            let var = self.host.values.variable(i);
             if var.causality != Causality::Input {
                 return Err(format!(
                     "known {} is not an input: under Co-Simulation the knowns are the inputs",
@@ -673,8 +602,8 @@ impl<M: FmuModel> Component for Instance<M> {
             known_pos.push(var.vr);
         }
         for &r in unknowns {
-            let i = self.position(VarType::Real, r)?;
-            let var = self.values.variable(i);
+            let i = self.host.position(VarType::Real, r)?;
+            let var = self.host.values.variable(i);
             if var.causality != Causality::Output {
                 return Err(format!(
                     "unknown {} is not an output: under Co-Simulation the unknowns are the outputs",

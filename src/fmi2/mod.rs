@@ -13,6 +13,7 @@
 pub mod exports;
 pub mod fmu_state;
 pub mod fullcar;
+pub mod host;
 pub mod instance;
 pub mod logger;
 pub mod model;

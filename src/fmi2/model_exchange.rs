@@ -9,9 +9,10 @@
 
 use super::fullcar::{config, coupling, FullCar};
 use super::fullcar_table::{fullcar_output, Signal};
+use super::host::Host;
 use super::instance::{Component, EventUpdate};
 use super::logger::Logger;
-use super::model::{check_table_range, settable, FmuModel, Value, Values, Warnings};
+use super::model::{FmuModel, Value, Values};
 use super::schema::{Capabilities, Causality, ModelInfo, VarType};
 use super::state::State;
 use super::{vr, FULLCAR_INFO};
@@ -24,23 +25,14 @@ use std::path::PathBuf;
 /// A FullCar instance of fmuType fmi2ModelExchange.
 #[derive(Clone)]
 pub struct MeInstance {
-    log: Logger,
-    state: State,
-    values: Values,
+    host: Host,
     car: Option<ContinuousCar>,
     /// The Co-Simulation model of the same values, for the calculated parameters (modal
     /// frequencies, static loads, stability limit), built when first read.
     calculated: Option<Box<FullCar>>,
     x: [f64; N_STATES],
     time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    inputs_dirty: bool,
-    resources: Option<PathBuf>,
-    warned_ignored_input: bool,
     warned_lift_off: bool,
-    /// Warnings of the current call, for the boundary to log (empty between calls).
-    warnings: Warnings,
 }
 
 /// What an FMU state of a Model Exchange instance holds (the whole instance but its logger).
@@ -53,20 +45,12 @@ impl MeInstance {
     /// A fresh instance in state Instantiated with the start values.
     pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
         Self {
-            log,
-            state: State::Instantiated,
-            values: Values::new(&FULLCAR_INFO),
+            host: Host::new(&FULLCAR_INFO, log, resources),
             car: None,
             calculated: None,
             x: [0.0; N_STATES],
             time: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            inputs_dirty: true,
-            resources,
-            warned_ignored_input: false,
             warned_lift_off: false,
-            warnings: Warnings::default(),
         }
     }
 
@@ -74,7 +58,7 @@ impl MeInstance {
     /// so far (before initialization ends every read rebuilds from the current values).
     fn car(&mut self) -> Result<&mut ContinuousCar, String> {
         if self.car.is_none() {
-            let c = coupling(&self.values)?;
+            let c = coupling(&self.host.values)?;
             if !c.is_builtin() {
                 return Err(
                     "seat.coupling and tire.coupling must be 0 under Model Exchange (the built-in \
@@ -82,22 +66,23 @@ impl MeInstance {
                         .into(),
                 );
             }
-            let mut car = ContinuousCar::new(&config(&self.values)?).map_err(|e| e.to_string())?;
-            Self::apply(&self.values, &mut car)?;
-            self.x = car.start(self.start_time);
-            self.time = self.start_time;
+            let mut car =
+                ContinuousCar::new(&config(&self.host.values)?).map_err(|e| e.to_string())?;
+            Self::apply(&self.host.values, &mut car)?;
+            self.x = car.start(self.host.start_time);
+            self.time = self.host.start_time;
             self.car = Some(car);
-            self.inputs_dirty = false;
+            self.host.inputs_dirty = false;
         }
-        if self.inputs_dirty {
-            let initialized = self.initialized();
+        if self.host.inputs_dirty {
+            let initialized = self.host.initialized();
             let car = self.car.as_mut().expect("built above");
-            Self::apply(&self.values, car)?;
+            Self::apply(&self.host.values, car)?;
             if !initialized {
                 // Initialization: the start state is the equilibrium on the inputs set so far.
-                self.x = car.start(self.start_time);
+                self.x = car.start(self.host.start_time);
             }
-            self.inputs_dirty = false;
+            self.host.inputs_dirty = false;
         }
         Ok(self.car.as_mut().expect("built above"))
     }
@@ -111,16 +96,6 @@ impl MeInstance {
             car.set_road_inputs(z, v).map_err(|e| e.to_string())?;
         }
         Ok(())
-    }
-
-    fn initialized(&self) -> bool {
-        !matches!(self.state, State::Instantiated | State::InitializationMode)
-    }
-
-    fn position(&self, ty: VarType, r: u32) -> Result<usize, String> {
-        self.values
-            .position(ty, r)
-            .ok_or_else(|| format!("FullCar has no {ty:?} variable with value reference {r}"))
     }
 
     fn derivatives(&mut self) -> Result<[f64; N_STATES], String> {
@@ -139,16 +114,16 @@ impl MeInstance {
     }
 
     fn read_real(&mut self, r: u32) -> Result<f64, String> {
-        let i = self.position(VarType::Real, r)?;
-        let var = self.values.variable(i);
+        let i = self.host.position(VarType::Real, r)?;
+        let var = self.host.values.variable(i);
         let value = match var.causality {
-            Causality::Parameter | Causality::Input => match self.values.at(i) {
+            Causality::Parameter | Causality::Input => match self.host.values.at(i) {
                 Value::Real(x) => return Ok(*x),
                 _ => unreachable!("Real variables hold Reals"),
             },
             Causality::CalculatedParameter => {
                 if self.calculated.is_none() {
-                    self.calculated = Some(Box::new(FullCar::build(&self.values)?));
+                    self.calculated = Some(Box::new(FullCar::build(&self.host.values)?));
                 }
                 self.calculated.as_ref().and_then(|m| m.real(r))
             }
@@ -189,8 +164,8 @@ impl MeInstance {
         match ty {
             VarType::Real => self.read_real(r).map(Value::Real),
             _ => {
-                let i = self.position(ty, r)?;
-                let var = self.values.variable(i);
+                let i = self.host.position(ty, r)?;
+                let var = self.host.values.variable(i);
                 match var.causality {
                     Causality::Output if r == vr::LIFT_OFF_COUNT => {
                         let n = self.car()?.lift_off().events;
@@ -199,7 +174,7 @@ impl MeInstance {
                     Causality::Output | Causality::Local | Causality::CalculatedParameter => {
                         Err(format!("{} is not provided by the model", var.name))
                     }
-                    _ => Ok(self.values.at(i).clone()),
+                    _ => Ok(self.host.values.at(i).clone()),
                 }
             }
         }
@@ -219,6 +194,14 @@ impl MeInstance {
             });
         }
         FullCar::input_ignored(values, var, v)
+    }
+
+    /// The name of Real variable `r`, for messages about a value reference that does not fit.
+    fn real_name(&self, r: u32) -> &'static str {
+        let values = &self.host.values;
+        values
+            .position(VarType::Real, r)
+            .map_or("an unknown value reference", |i| values.variable(i).name)
     }
 
     /// The index of a state value reference in the state vector, by name in messages.
@@ -267,68 +250,37 @@ impl Component for MeInstance {
         }
     }
 
-    fn logger(&self) -> &Logger {
-        &self.log
+    fn host(&self) -> &Host {
+        &self.host
     }
 
-    fn state(&self) -> State {
-        self.state
-    }
-
-    fn fail(&mut self) {
-        self.state = State::Error;
-    }
-
-    fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
-        self.log.set_debug_logging(on, categories)
+    fn host_mut(&mut self) -> &mut Host {
+        &mut self.host
     }
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
-        if !start.is_finite() {
-            return Err(format!("startTime = {} is not finite", Num(start)));
-        }
-        if let Some(s) = stop {
-            if !(s.is_finite() && s >= start) {
-                return Err(format!(
-                    "stopTime = {} is invalid: must be finite and >= startTime = {}",
-                    Num(s),
-                    Num(start)
-                ));
-            }
-        }
-        self.start_time = start;
-        self.stop_time = stop;
+        self.host.setup_experiment(start, stop)?;
         self.time = start;
         self.car = None;
         Ok(())
     }
 
-    fn enter_initialization_mode(&mut self) -> Result<(), String> {
-        self.state = State::InitializationMode;
-        Ok(())
-    }
-
     fn exit_initialization_mode(&mut self) -> Result<(), String> {
-        self.inputs_dirty = true;
+        self.host.inputs_dirty = true;
         self.car()?;
         let car = self.car.as_mut().expect("built");
-        self.x = car.start(self.start_time);
-        self.time = self.start_time;
-        self.state = State::EventMode;
-        self.log.debug("logSolver", || {
-            format!("Model Exchange initialized at t = {}", self.start_time)
+        self.x = car.start(self.host.start_time);
+        self.time = self.host.start_time;
+        self.host.state = State::EventMode;
+        self.host.log.debug("logSolver", || {
+            format!("Model Exchange initialized at t = {}", self.host.start_time)
         });
         Ok(())
     }
 
-    fn terminate(&mut self) -> Result<(), String> {
-        self.state = State::Terminated;
-        Ok(())
-    }
-
     fn reset(&mut self) -> Result<(), String> {
-        let log = self.log.clone();
-        *self = Self::new(log, self.resources.take());
+        let log = self.host.log.clone();
+        *self = Self::new(log, self.host.resources.take());
         Ok(())
     }
 
@@ -344,31 +296,21 @@ impl Component for MeInstance {
     }
 
     fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
-        let mut checked = Vec::with_capacity(vrs.len());
-        for (&r, v) in vrs.iter().zip(values) {
-            let i = self.position(ty, r)?;
-            let var = self.values.variable(i);
-            settable(var, self.initialized())?;
-            check_table_range(var, &v)?;
-            FullCar::check(var, &v)?;
-            checked.push((i, v));
-        }
-        for (i, v) in checked {
-            let var = self.values.variable(i);
-            if !self.warned_ignored_input {
-                if let Some(why) = Self::input_ignored(&self.values, var, &v) {
-                    self.warned_ignored_input = true;
-                    self.warnings.push(why);
+        let (car, calculated) = (&mut self.car, &mut self.calculated);
+        self.host.set(
+            ty,
+            vrs,
+            values,
+            FullCar::check,
+            Self::input_ignored,
+            |values, i| {
+                // The models built from the old parameters no longer fit.
+                if values.variable(i).causality == Causality::Parameter {
+                    *car = None;
+                    *calculated = None;
                 }
-            }
-            if var.causality == Causality::Parameter {
-                self.car = None;
-                self.calculated = None;
-            }
-            self.inputs_dirty = true;
-            self.values.store_from_host(i, v);
-        }
-        Ok(())
+            },
+        )
     }
 
     fn set_real_input_derivatives(
@@ -397,10 +339,6 @@ impl Component for MeInstance {
         Err("fmi2DoStep is a Co-Simulation function".into())
     }
 
-    fn take_warnings(&mut self) -> Vec<String> {
-        self.warnings.take()
-    }
-
     fn last_successful_time(&self) -> f64 {
         self.time
     }
@@ -413,9 +351,9 @@ impl Component for MeInstance {
         let s = saved
             .downcast_ref::<Saved>()
             .ok_or("the FMU state belongs to another model or interface")?;
-        let log = self.log.clone();
+        let log = self.host.log.clone();
         *self = (*s.0).clone();
-        self.log = log;
+        self.host.log = log;
         Ok(())
     }
 
@@ -436,12 +374,8 @@ impl Component for MeInstance {
         )
     }
 
-    fn resource_dir(&self) -> Option<&PathBuf> {
-        self.resources.as_ref()
-    }
-
     fn enter_event_mode(&mut self) -> Result<(), String> {
-        self.state = State::EventMode;
+        self.host.state = State::EventMode;
         Ok(())
     }
 
@@ -450,7 +384,7 @@ impl Component for MeInstance {
     }
 
     fn enter_continuous_time_mode(&mut self) -> Result<(), String> {
-        self.state = State::ContinuousTimeMode;
+        self.host.state = State::ContinuousTimeMode;
         Ok(())
     }
 
@@ -461,7 +395,7 @@ impl Component for MeInstance {
         if !self.warned_lift_off {
             if let Some(w) = self.car.as_ref().and_then(|c| c.lift_off().warning()) {
                 self.warned_lift_off = true;
-                self.warnings.push(w);
+                self.host.warnings.push(w);
             }
         }
         Ok(())
@@ -542,12 +476,7 @@ impl Component for MeInstance {
                 None if r == vr::SPEED => d_speed += dv,
                 None if road_z.contains(&r) => d_road[(r - vr::ROAD_Z_FIRST) as usize] += dv,
                 None => {
-                    let name = self
-                        .values
-                        .position(VarType::Real, r)
-                        .map_or("an unknown value reference", |i| {
-                            self.values.variable(i).name
-                        });
+                    let name = self.real_name(r);
                     return Err(format!(
                         "known {r} ({name}) is not a known of the derivatives: use the states \
                          (value references {}..{}), speed or road.z_*",
@@ -562,12 +491,7 @@ impl Component for MeInstance {
         self.car()?.directional(&x, &v, d_speed, &d_road, &mut jv);
         for (o, &r) in out.iter_mut().zip(unknowns) {
             if !(vr::DERIVATIVE_FIRST..DERIVATIVE_END).contains(&r) {
-                let name = self
-                    .values
-                    .position(VarType::Real, r)
-                    .map_or("an unknown value reference", |i| {
-                        self.values.variable(i).name
-                    });
+                let name = self.real_name(r);
                 return Err(format!(
                     "unknown {r} ({name}) is not provided: directional derivatives are given for \
                      the state derivatives der(state.*) (value references {}..{})",
