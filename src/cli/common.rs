@@ -54,6 +54,30 @@ impl Drive {
     }
 }
 
+/// The options of the commands that drive the car over a road (`simulate`, `exposure`,
+/// `export-system`): the shared ones, then the drive, in this order on every command's `--help`.
+#[derive(Debug, Clone, ClapArgs)]
+pub struct DriveArgs {
+    /// Vehicle overrides and output format.
+    #[command(flatten)]
+    pub common: Common,
+    /// Road, speed, internal step and seed.
+    #[command(flatten)]
+    pub drive: Drive,
+}
+
+impl DriveArgs {
+    /// The simulator configuration of the drive for `command` with these overrides (see
+    /// [`Drive::config`]).
+    pub fn config(
+        &self,
+        command: &str,
+        uses: &[super::params::Uses],
+    ) -> Result<crate::sim::SimConfig, String> {
+        self.drive.config(&self.common, command, uses)
+    }
+}
+
 /// Checks a `--duration` (s): finite and positive.
 pub fn check_duration(duration: f64) -> Result<(), String> {
     if duration.is_finite() && duration > 0.0 {

@@ -5,7 +5,7 @@
 //! the initial state, and the road heights under FR, FL, RR, RL at every grid point, plus the
 //! crate's own seat displacement for a sample-by-sample comparison.
 
-use super::common::{check_duration, Common, Drive};
+use super::common::{check_duration, DriveArgs};
 use crate::model::state_space::StateSpaceModel;
 use crate::sim::{SimConfig, Simulator};
 use crate::solver::SolverKind;
@@ -13,15 +13,13 @@ use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::PathBuf;
 
-/// Arguments of `export-system` (road and timing as for `simulate`).
+/// Arguments of `export-system` (road and timing as for `simulate`; `--json` prints the files
+/// written and the run as JSON).
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Shared options (`--json` prints the files written and the run as JSON).
+    /// Shared options; road, speed, internal step and seed.
     #[command(flatten)]
-    pub common: Common,
-    /// Road, speed, internal step and seed.
-    #[command(flatten)]
-    pub drive: Drive,
+    pub opts: DriveArgs,
     /// Simulated time (s).
     #[arg(long, default_value_t = 60.0)]
     pub duration: f64,
@@ -60,19 +58,19 @@ fn f64_writer(path: PathBuf) -> Result<BufWriter<File>, String> {
 
 /// Runs `export-system`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let class = a.drive.class()?;
+    let class = a.opts.drive.class()?;
     check_duration(a.duration)?;
     let cfg = SimConfig {
         solver: SolverKind::StateSpace,
-        ..a.drive
-            .config(&a.common, "export-system", super::params::DRIVE)?
+        ..a.opts.config("export-system", super::params::DRIVE)?
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
-    sim.set_speed(a.drive.speed).map_err(|e| e.to_string())?;
+    sim.set_speed(a.opts.drive.speed)
+        .map_err(|e| e.to_string())?;
     let ss = StateSpaceModel::new(sim.matrices());
     let k0 = *sim.kinematics();
     let x0 = ss.state_from(&k0.q, &k0.qd, &sim.road_sample().z);
-    let steps = (a.duration / a.drive.step).round() as u64;
+    let steps = (a.duration / a.opts.drive.step).round() as u64;
     std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
 
     let mut road = f64_writer(a.out.join("road.f64"))?;
@@ -80,7 +78,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let io = |e: std::io::Error| e.to_string();
     for n in 0..=steps {
         if n > 0 {
-            sim.advance(n as f64 * a.drive.step)
+            sim.advance(n as f64 * a.opts.drive.step)
                 .map_err(|e| e.to_string())?;
         }
         for z in sim.road_sample().z.iter() {
@@ -99,16 +97,16 @@ pub fn run(a: &Args) -> Result<(), String> {
         a: rows(&|i, j| ss.a[(i, j)], 16),
         b: rows(&|i, j| ss.b[(i, j)], 4),
         x0: x0.iter().copied().collect(),
-        step: a.drive.step,
+        step: a.opts.drive.step,
         steps,
         road: class.letter(),
-        speed: a.drive.speed,
-        seed: a.drive.seed,
+        speed: a.opts.drive.speed,
+        seed: a.opts.drive.seed,
     };
     let json = serde_json::to_string_pretty(&system).map_err(|e| e.to_string())?;
     std::fs::write(a.out.join("system.json"), json)
         .map_err(|e| format!("{}: {e}", a.out.display()))?;
-    if a.common.json {
+    if a.opts.common.json {
         let files: Vec<_> = ["system.json", "road.f64", "seat_z.f64"]
             .iter()
             .map(|f| a.out.join(f))
@@ -116,10 +114,10 @@ pub fn run(a: &Args) -> Result<(), String> {
         return super::json::emit(&serde_json::json!({
             "files": files,
             "steps": steps,
-            "step_s": a.drive.step,
-            "speed_m_s": a.drive.speed,
+            "step_s": a.opts.drive.step,
+            "speed_m_s": a.opts.drive.speed,
             "road": class.letter(),
-            "seed": a.drive.seed,
+            "seed": a.opts.drive.seed,
         }));
     }
     println!(

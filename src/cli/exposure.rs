@@ -1,8 +1,8 @@
 //! `fullcar exposure`: the paper's section 3.3 (NHO-09 verdict) and the EU A(8), made honest:
 //! the verdict for the class's lower bound, geometric mean and upper bound, over several seeds.
 
-use super::common::{check_duration, Common, Drive};
-use super::road_file::DriveFiles;
+use super::common::{check_duration, DriveArgs};
+use super::road_file::{DriveFiles, DriveReport};
 use crate::comfort::exposure::{self, DailyExposure, Verdict};
 use crate::paper::AREN_M_S2 as PAPER_AREN;
 use crate::road::{Bound, RoadClass, RoadSpec};
@@ -14,12 +14,9 @@ use serde::Serialize;
 /// Arguments of `exposure`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Shared options.
+    /// Shared options; road, speed, internal step and seed.
     #[command(flatten)]
-    pub common: Common,
-    /// Road, speed, internal step and seed.
-    #[command(flatten)]
-    pub drive: Drive,
+    pub opts: DriveArgs,
     /// Simulated (measured) time per run (s).
     #[arg(long, default_value_t = 600.0)]
     pub duration: f64,
@@ -130,18 +127,9 @@ pub struct Spread {
 /// The report.
 #[derive(Debug, Serialize)]
 pub struct Report {
-    /// Road class letter (ignored with a road file).
-    pub road: char,
-    /// The measured road driven instead of the class, if any.
-    pub road_file: Option<String>,
-    /// Speed (m/s); with a speed file, the mean speed over the run.
-    #[serde(rename = "speed_m_s")]
-    pub speed: f64,
-    /// The speed profile driven, if any.
-    pub speed_file: Option<String>,
-    /// Measured time per run (s).
-    #[serde(rename = "duration_s")]
-    pub duration: f64,
+    /// Road, speed and measured time per run (s).
+    #[serde(flatten)]
+    pub drive: DriveReport,
     /// Exposure periods (s).
     pub periods_s: Vec<f64>,
     /// The main run (class value, `--seed`).
@@ -178,12 +166,12 @@ fn simulate(
     let cfg = SimConfig {
         vehicle: base.vehicle,
         solver: SolverKind::StateSpace,
-        step: a.drive.step,
+        step: a.opts.drive.step,
         road,
         exposure_duration: periods.iter().sum(),
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
-    let v0 = profile.map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
+    let v0 = profile.map_or(a.opts.drive.speed, |p| p.speed(0.0, 0.0));
     sim.set_speed(v0).map_err(|e| e.to_string())?;
     // The same step and speed for every run of the command: say it once.
     static WARNED: std::sync::Once = std::sync::Once::new();
@@ -227,25 +215,23 @@ pub fn describe(v: Verdict) -> &'static str {
 /// Runs `exposure`.
 pub fn run(a: &Args) -> Result<(), String> {
     if let Some(path) = &a.cycle {
-        return super::cycle::run_exposure(path, &a.common);
+        return super::cycle::run_exposure(path, &a.opts.common);
     }
-    let class = a.drive.class()?;
+    let class = a.opts.drive.class()?;
     check_duration(a.duration)?;
     if a.seeds == 0 {
         return Err("--seeds 0: at least one seed is needed".into());
     }
     let periods = parse_periods(&a.periods)?;
-    let base = a
-        .drive
-        .config(&a.common, "exposure", super::params::DRIVE)?;
+    let base = a.opts.config("exposure", super::params::DRIVE)?;
     // The road as the parameters describe it (Gd(n0), band, coherence, waviness set with --set).
     let RoadSource::Builtin(road) = base.road.clone() else {
         return Err("internal: the drive's road is the built-in one".into());
     };
     let files = a.files.load(
-        a.drive.speed,
+        a.opts.drive.speed,
         a.duration,
-        a.drive.step,
+        a.opts.drive.step,
         base.vehicle.wheelbase(),
     )?;
     let profile = files.speed.as_ref();
@@ -260,7 +246,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     };
     let runs = 1 + bounds.len() as u64 * a.seeds;
     let bar = super::progress::Progress::new(runs * a.duration.ceil().max(1.0) as u64)
-        .quiet(a.common.quiet);
+        .quiet(a.opts.common.quiet);
     let main_road = match &files.road {
         Some(m) => RoadSource::Measured(m.clone()),
         None => RoadSource::Builtin(road.clone()),
@@ -302,15 +288,15 @@ pub fn run(a: &Args) -> Result<(), String> {
         .find(|s| s.bound == "mean")
         .map(|mean| mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2));
     let report = Report {
-        road: class.letter(),
-        road_file: a.files.road_file.as_ref().map(|p| p.display().to_string()),
-        speed: if profile.is_some() {
-            mean_speed
-        } else {
-            a.drive.speed
-        },
-        speed_file: a.files.speed_file.as_ref().map(|p| p.display().to_string()),
-        duration: a.duration,
+        drive: a.files.report(
+            class.letter(),
+            if profile.is_some() {
+                mean_speed
+            } else {
+                a.opts.drive.speed
+            },
+            a.duration,
+        ),
         periods_s: periods,
         run,
         spread,
@@ -324,26 +310,23 @@ pub fn run(a: &Args) -> Result<(), String> {
         }),
         tire_lift_off,
     };
-    a.common.emit(&report, || print_report(&report))
+    a.opts.common.emit(&report, || print_report(&report))
 }
 
 fn print_report(r: &Report) {
     let total_h: f64 = r.periods_s.iter().sum::<f64>() / 3600.0;
-    let road = match (&r.road_file, r.run.seed) {
+    let road = match (&r.drive.road_file, r.run.seed) {
         (Some(f), _) => format!("measured road {f}"),
         (None, seed) => format!(
             "class {} road (seed {})",
-            r.road,
+            r.drive.road,
             seed.map_or("-".into(), |s| s.to_string())
         ),
     };
-    let speed = match &r.speed_file {
-        Some(f) => format!("speed profile {f} (mean {:.3} m/s)", r.speed),
-        None => format!("{} m/s", r.speed),
-    };
+    let speed = r.drive.speed_text();
     println!(
         "Whole-body vibration at the seat (ISO 2631-1 Wk, z axis, kz = 1): {road}, {speed}, {} s simulated",
-        r.duration
+        r.drive.duration
     );
     println!(
         "  aw    = {:.3} m/s2   MTVV = {:.3} m/s2   VDV = {:.2} m/s^1.75   crest factor = {:.2}",

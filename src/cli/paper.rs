@@ -2,7 +2,7 @@
 //! Table 2 (as printed and with the erratum lf = 1.50 m), Figure 3, Figure 2 at h = 1 ms and at the
 //! paper's h = 0.08825 s, and the section 3.3 exposure verdict.
 
-use super::common::{Common, Drive};
+use super::common::{Common, Drive, DriveArgs};
 use super::{exposure, frf, modes, simulate};
 use std::path::PathBuf;
 
@@ -149,9 +149,11 @@ pub fn run(a: &Args) -> Result<(), String> {
         seed: a.seed,
     };
     let sim = |step: f64, duration: f64, dir: &str| simulate::Args {
-        common: common(SIMULATE, &[]),
+        opts: DriveArgs {
+            common: common(SIMULATE, &[]),
+            drive: drive(step),
+        },
         solver: "all".into(),
-        drive: drive(step),
         duration,
         out: Some(a.out.join(dir)),
         output_interval: Some(if step < 0.01 { 0.01 } else { step }),
@@ -173,8 +175,10 @@ pub fn run(a: &Args) -> Result<(), String> {
         "Section 3.3: whole-body vibration exposure (four periods of 1 h)",
         || {
             exposure::run(&exposure::Args {
-                common: common(DRIVE, &[]),
-                drive: drive(1e-3),
+                opts: DriveArgs {
+                    common: common(DRIVE, &[]),
+                    drive: drive(1e-3),
+                },
                 duration: 600.0,
                 periods: "4x1h".into(),
                 seeds: 8,

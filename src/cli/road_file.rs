@@ -29,6 +29,34 @@ pub struct DriveFiles {
     pub speed_file: Option<PathBuf>,
 }
 
+/// The drive a `simulate` or `exposure` report opens with; flattened into the report, so its
+/// members stand in the report's JSON object itself.
+#[derive(Debug, serde::Serialize)]
+pub struct DriveReport {
+    /// Road class letter (ignored with a road file).
+    pub road: char,
+    /// The measured road driven instead of the class, if any.
+    pub road_file: Option<String>,
+    /// Speed (m/s); with a speed file, the mean speed over the run.
+    #[serde(rename = "speed_m_s")]
+    pub speed: f64,
+    /// The speed profile driven, if any.
+    pub speed_file: Option<String>,
+    /// Simulated time (of each run) (s).
+    #[serde(rename = "duration_s")]
+    pub duration: f64,
+}
+
+impl DriveReport {
+    /// The speed for the text report: the profile with its mean speed, or the `--speed`.
+    pub fn speed_text(&self) -> String {
+        match &self.speed_file {
+            Some(f) => format!("speed profile {f} (mean {:.3} m/s)", self.speed),
+            None => format!("{} m/s", self.speed),
+        }
+    }
+}
+
 /// What the files give, checked against the run.
 pub struct Drive {
     /// The measured road, if any.
@@ -40,6 +68,19 @@ pub struct Drive {
 }
 
 impl DriveFiles {
+    /// The report's drive on class `road` with these files, at `speed` (the `--speed`, or the mean
+    /// speed of the profile) for `duration` (s).
+    pub fn report(&self, road: char, speed: f64, duration: f64) -> DriveReport {
+        let name = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string());
+        DriveReport {
+            road,
+            road_file: name(&self.road_file),
+            speed,
+            speed_file: name(&self.speed_file),
+            duration,
+        }
+    }
+
     /// Reads the files and checks that the road covers the run of `duration` (s) at `speed`
     /// (m/s, without a speed file) with internal step `step` (s) for a car of `wheelbase` (m).
     pub fn load(

@@ -1,8 +1,8 @@
 //! `fullcar simulate`: the paper's Figure 2 — the three integrators on the same road.
 
-use super::common::{check_duration, Common, Drive};
+use super::common::{check_duration, DriveArgs};
 use super::output::Grid;
-use super::road_file::DriveFiles;
+use super::road_file::{DriveFiles, DriveReport};
 use super::select::Column;
 use crate::sim::{RoadSource, Signal, Simulator, SolverComparison};
 use crate::solver::SolverKind;
@@ -14,12 +14,9 @@ use std::time::Instant;
 /// Arguments of `simulate`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Shared options.
+    /// Shared options; road, speed, internal step and seed.
     #[command(flatten)]
-    pub common: Common,
-    /// Road, speed, internal step and seed.
-    #[command(flatten)]
-    pub drive: Drive,
+    pub opts: DriveArgs,
     /// Measured road and speed profile.
     #[command(flatten)]
     pub files: DriveFiles,
@@ -65,18 +62,9 @@ pub struct MethodResult {
 /// The whole report.
 #[derive(Debug, Serialize)]
 pub struct Report {
-    /// Road class letter (ignored with a road file).
-    pub road: char,
-    /// The measured road driven instead of the class, if any.
-    pub road_file: Option<String>,
-    /// Speed (m/s); with a speed file, the mean speed over the run.
-    #[serde(rename = "speed_m_s")]
-    pub speed: f64,
-    /// The speed profile driven, if any.
-    pub speed_file: Option<String>,
-    /// Duration (s).
-    #[serde(rename = "duration_s")]
-    pub duration: f64,
+    /// Road, speed and duration (s).
+    #[serde(flatten)]
+    pub drive: DriveReport,
     /// Step (s).
     #[serde(rename = "step_s")]
     pub step: f64,
@@ -126,11 +114,9 @@ fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
 
 /// Runs `simulate`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let class = a.drive.class()?;
+    let class = a.opts.drive.class()?;
     check_duration(a.duration)?;
-    let mut base = a
-        .drive
-        .config(&a.common, "simulate", super::params::SIMULATE)?;
+    let mut base = a.opts.config("simulate", super::params::SIMULATE)?;
     let vehicle = base.vehicle;
     // Newmark with the --set newmark.beta / newmark.gamma the configuration carries.
     let kinds: Vec<SolverKind> = parse_solvers(&a.solver)?
@@ -141,16 +127,19 @@ pub fn run(a: &Args) -> Result<(), String> {
         })
         .collect();
     let columns = super::select::parse(a.outputs.as_deref().unwrap_or(super::select::DEFAULT))?;
-    if a.duration < a.drive.step {
+    if a.duration < a.opts.drive.step {
         return Err(format!(
             "--duration {}: shorter than one internal step (--step {} s), nothing to report",
-            a.duration, a.drive.step
+            a.duration, a.opts.drive.step
         ));
     }
-    let grid = Grid::new(a.duration, a.drive.step, a.output_interval)?;
-    let files = a
-        .files
-        .load(a.drive.speed, grid.end(), a.drive.step, vehicle.wheelbase())?;
+    let grid = Grid::new(a.duration, a.opts.drive.step, a.output_interval)?;
+    let files = a.files.load(
+        a.opts.drive.speed,
+        grid.end(),
+        a.opts.drive.step,
+        vehicle.wheelbase(),
+    )?;
     if let Some(m) = &files.road {
         base.road = RoadSource::Measured(m.clone());
     }
@@ -158,7 +147,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let v0 = files
         .speed
         .as_ref()
-        .map_or(a.drive.speed, |p| p.speed(0.0, 0.0));
+        .map_or(a.opts.drive.speed, |p| p.speed(0.0, 0.0));
     let mut cmp = SolverComparison::new(&base, &kinds, v0).map_err(|e| e.to_string())?;
     for w in cmp.warnings() {
         eprintln!("warning: {w}");
@@ -185,7 +174,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         for (r, sim) in rows.iter_mut().zip(cmp_mut.simulators()) {
             r.push(sim.kinematic_set(Signal::PAPER));
         }
-        let bar = super::progress::Progress::new(n_out).quiet(a.common.quiet);
+        let bar = super::progress::Progress::new(n_out).quiet(a.opts.common.quiet);
         for k in 1..=n_out {
             let t = grid.time(k);
             cmp_mut.advance(t).map_err(|e| e.to_string())?;
@@ -200,7 +189,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     } else {
         // Nothing to write: advance in chunks (for the progress bar) straight to the end.
         const CHUNKS: u64 = 256;
-        let bar = super::progress::Progress::new(CHUNKS * 4096).quiet(a.common.quiet);
+        let bar = super::progress::Progress::new(CHUNKS * 4096).quiet(a.opts.common.quiet);
         let end = grid.end();
         for c in 1..=CHUNKS {
             cmp_mut
@@ -214,7 +203,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     if cmp.simulators()[0].grid_steps() == 0 {
         return Err(format!(
             "--duration {}: shorter than one internal step (--step {} s), nothing to report",
-            a.duration, a.drive.step
+            a.duration, a.opts.drive.step
         ));
     }
 
@@ -230,16 +219,16 @@ pub fn run(a: &Args) -> Result<(), String> {
         })
         .collect();
     let mut report = Report {
-        road: class.letter(),
-        road_file: a.files.road_file.as_ref().map(|p| p.display().to_string()),
-        speed: match &files.speed {
-            Some(_) => cmp.simulators()[0].distance() / cmp.simulators()[0].grid_time(),
-            None => a.drive.speed,
-        },
-        speed_file: a.files.speed_file.as_ref().map(|p| p.display().to_string()),
-        duration: a.duration,
-        step: a.drive.step,
-        seed: a.drive.seed,
+        drive: a.files.report(
+            class.letter(),
+            match &files.speed {
+                Some(_) => cmp.simulators()[0].distance() / cmp.simulators()[0].grid_time(),
+                None => a.opts.drive.speed,
+            },
+            a.duration,
+        ),
+        step: a.opts.drive.step,
+        seed: a.opts.drive.seed,
         signals: SIGNALS,
         reference: cmp.reference().map(|k| k.name().to_string()),
         methods,
@@ -259,9 +248,12 @@ pub fn run(a: &Args) -> Result<(), String> {
     if let (Some(dir), Some(w)) = (&a.out, csv) {
         let csv_path = w.finish()?;
         let svg = dir.join("simulate.svg");
-        let road = match &report.road_file {
-            Some(_) => format!("measured road, {:.3} m/s", report.speed),
-            None => format!("class {} road, {} m/s", report.road, report.speed),
+        let road = match &report.drive.road_file {
+            Some(_) => format!("measured road, {:.3} m/s", report.drive.speed),
+            None => format!(
+                "class {} road, {} m/s",
+                report.drive.road, report.drive.speed
+            ),
         };
         let refused: Vec<(&str, &str)> = report
             .methods
@@ -283,7 +275,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             .filter(|p| p.exists())
             .collect();
     }
-    a.common.emit(&report, || print_report(&report))
+    a.opts.common.emit(&report, || print_report(&report))
 }
 
 /// simulate.csv, written row by row: time, then per method the selected FMU outputs.
@@ -339,17 +331,14 @@ impl CsvOut {
 }
 
 fn print_report(r: &Report) {
-    let road = match &r.road_file {
+    let road = match &r.drive.road_file {
         Some(f) => format!("Measured road {f}"),
-        None => format!("Class {} road (seed {})", r.road, r.seed),
+        None => format!("Class {} road (seed {})", r.drive.road, r.seed),
     };
-    let speed = match &r.speed_file {
-        Some(f) => format!("speed profile {f} (mean {:.3} m/s)", r.speed),
-        None => format!("{} m/s", r.speed),
-    };
+    let speed = r.drive.speed_text();
     println!(
         "{road}, {speed}, {} s, h = {} s (central-difference limit {:.5} s)",
-        r.duration, r.step, r.cfd_max_step
+        r.drive.duration, r.step, r.cfd_max_step
     );
     println!(
         "{:<12} {:>12} {:>12} {:>12} {:>12}",
@@ -389,7 +378,7 @@ fn print_report(r: &Report) {
             0.5 / r.step
         );
     }
-    if r.speed == 0.0 {
+    if r.drive.speed == 0.0 {
         println!(
             "speed 0: the car stands in its static equilibrium on the road (no excitation, no \
              vibration: accelerations and deviations are 0)"
