@@ -78,6 +78,20 @@ impl DriveArgs {
     }
 }
 
+/// Mean, sample standard deviation (0 for one value), min and max of `x`.
+pub fn stats(x: &[f64]) -> (f64, f64, f64, f64) {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = if x.len() > 1 {
+        x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    let min = x.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (mean, var.sqrt(), min, max)
+}
+
 /// Checks a `--duration` (s): finite and positive.
 pub fn check_duration(duration: f64) -> Result<(), String> {
     if duration.is_finite() && duration > 0.0 {

@@ -1,7 +1,7 @@
 //! `fullcar exposure`: the paper's section 3.3 (NHO-09 verdict) and the EU A(8), made honest:
 //! the verdict for the class's lower bound, geometric mean and upper bound, over several seeds.
 
-use super::common::{check_duration, DriveArgs};
+use super::common::{check_duration, stats, DriveArgs};
 use super::road_file::{DriveFiles, DriveReport};
 use crate::comfort::exposure::{self, DailyExposure, Verdict};
 use crate::paper::AREN_M_S2 as PAPER_AREN;
@@ -265,20 +265,14 @@ pub fn run(a: &Args) -> Result<(), String> {
             let (m, _, _) = simulate(a, &base, RoadSource::Builtin(spec), &periods, profile, &bar)?;
             arens.push(m.daily.nho09_aren.value);
         }
-        let n = arens.len() as f64;
-        let mean = arens.iter().sum::<f64>() / n;
-        let var = if arens.len() > 1 {
-            arens.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)
-        } else {
-            0.0
-        };
+        let (mean, std, min, max) = stats(&arens);
         spread.push(Spread {
             bound: name,
             gd_n0: gd,
             aren_mean: mean,
-            aren_std: var.sqrt(),
-            aren_min: arens.iter().copied().fold(f64::INFINITY, f64::min),
-            aren_max: arens.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            aren_std: std,
+            aren_min: min,
+            aren_max: max,
             verdict: exposure::NHO09_AREN.verdict(mean),
         });
     }

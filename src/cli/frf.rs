@@ -39,15 +39,10 @@ pub struct Args {
 }
 
 /// The curves drawn and tabulated: Figure 3's six plus both tracks in phase.
-const CURVES: [Excitation; 7] = [
-    Excitation::Wheel(0),
-    Excitation::Wheel(1),
-    Excitation::Wheel(2),
-    Excitation::Wheel(3),
-    Excitation::SameTrack { left: false },
-    Excitation::SameTrack { left: true },
-    Excitation::BothTracks,
-];
+const CURVES: [Excitation; 7] = {
+    let f = Excitation::FIGURE3;
+    [f[0], f[1], f[2], f[3], f[4], f[5], Excitation::BothTracks]
+};
 
 fn check(a: &Args) -> Result<(), String> {
     if let Some(c) = &a.channels {
@@ -119,6 +114,14 @@ pub fn run(a: &Args) -> Result<(), String> {
     };
 
     if a.common.json {
+        // One value of every point of every curve, keyed by the curve's label.
+        let by_curve = |value: fn(&FrfPoint) -> f64| {
+            CURVES
+                .iter()
+                .zip(&curves)
+                .map(|(e, c)| (e.label(), json!(c.iter().map(value).collect::<Vec<_>>())))
+                .collect::<serde_json::Map<_, _>>()
+        };
         let out = json!({
             "speed_m_s": a.speed,
             "lf_m": p.lf,
@@ -133,18 +136,10 @@ pub fn run(a: &Args) -> Result<(), String> {
             })).collect::<Vec<_>>(),
             "curves": {
                 "f_hz": freqs,
-                "seat_displacement_db": CURVES.iter().zip(&curves).map(|(e, c)|
-                    (e.label(), json!(c.iter().map(|q| db(q.seat_disp)).collect::<Vec<_>>())))
-                    .collect::<serde_json::Map<_, _>>(),
-                "seat_acceleration_db": CURVES.iter().zip(&curves).map(|(e, c)|
-                    (e.label(), json!(c.iter().map(|q| db(q.seat_acc)).collect::<Vec<_>>())))
-                    .collect::<serde_json::Map<_, _>>(),
-                "seat_displacement_phase_deg": CURVES.iter().zip(&curves).map(|(e, c)|
-                    (e.label(), json!(c.iter().map(|q| phase_deg(q.seat_disp)).collect::<Vec<_>>())))
-                    .collect::<serde_json::Map<_, _>>(),
-                "seat_acceleration_phase_deg": CURVES.iter().zip(&curves).map(|(e, c)|
-                    (e.label(), json!(c.iter().map(|q| phase_deg(q.seat_acc)).collect::<Vec<_>>())))
-                    .collect::<serde_json::Map<_, _>>(),
+                "seat_displacement_db": by_curve(|q| db(q.seat_disp)),
+                "seat_acceleration_db": by_curve(|q| db(q.seat_acc)),
+                "seat_displacement_phase_deg": by_curve(|q| phase_deg(q.seat_disp)),
+                "seat_acceleration_phase_deg": by_curve(|q| phase_deg(q.seat_acc)),
             },
         });
         return super::json::emit(&out);
@@ -272,17 +267,15 @@ fn channels(
 
 /// Figure 3's two panels: single wheels dashed, same-track solid (both tracks is CSV/JSON only).
 fn panels(curves: &[Vec<FrfPoint>], speed: f64, freqs: &[f64]) -> [Panel; 4] {
-    let phase = |acc: bool| -> Vec<Series> {
+    // Each Figure 3 curve as `points` draws it.
+    type Points<'a> = dyn Fn(&[FrfPoint]) -> Vec<(f64, f64)> + 'a;
+    let drawn = |points: &Points| -> Vec<Series> {
         CURVES
             .iter()
             .zip(curves)
             .filter(|(e, _)| !matches!(e, Excitation::BothTracks))
             .map(|(e, c)| {
-                let z: Vec<_> = c
-                    .iter()
-                    .map(|q| if acc { q.seat_acc } else { q.seat_disp })
-                    .collect();
-                let pts = super::frf_channels::phase_curve(freqs, &z);
+                let pts = points(c);
                 match e {
                     Excitation::Wheel(_) => Series::dashed(e.label(), pts),
                     _ => Series::solid(e.label(), pts),
@@ -290,23 +283,14 @@ fn panels(curves: &[Vec<FrfPoint>], speed: f64, freqs: &[f64]) -> [Panel; 4] {
             })
             .collect()
     };
-    let series = |acc: bool| -> Vec<Series> {
-        CURVES
-            .iter()
-            .zip(curves)
-            .filter(|(e, _)| !matches!(e, Excitation::BothTracks))
-            .map(|(e, c)| {
-                let pts = c
-                    .iter()
-                    .map(|q| (q.f_hz, db(if acc { q.seat_acc } else { q.seat_disp })))
-                    .collect();
-                match e {
-                    Excitation::Wheel(_) => Series::dashed(e.label(), pts),
-                    _ => Series::solid(e.label(), pts),
-                }
-            })
-            .collect()
+    let seat = |q: &FrfPoint, acc: bool| if acc { q.seat_acc } else { q.seat_disp };
+    let phase = |acc: bool| {
+        drawn(&|c| {
+            let z: Vec<_> = c.iter().map(|q| seat(q, acc)).collect();
+            super::frf_channels::phase_curve(freqs, &z)
+        })
     };
+    let series = |acc: bool| drawn(&|c| c.iter().map(|q| (q.f_hz, db(seat(q, acc)))).collect());
     [
         Panel {
             title: format!("(a) Seat displacement, {speed} m/s"),

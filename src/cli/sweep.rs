@@ -31,7 +31,7 @@
 //! `results.csv` are kept (checked against the file's runs), a torn last line is dropped, and
 //! only the missing runs are simulated.
 
-use super::common::Common;
+use super::common::{stats, Common};
 use super::cycle::{self, Cycle, DriveSpec, Seconds};
 use super::plot::{Panel, Series};
 use super::progress::Progress;
@@ -645,20 +645,6 @@ pub fn run(a: &Args) -> Result<(), String> {
     })
 }
 
-/// Mean, sample standard deviation, min, max.
-fn stats(x: &[f64]) -> (f64, f64, f64, f64) {
-    let n = x.len() as f64;
-    let mean = x.iter().sum::<f64>() / n;
-    let var = if x.len() > 1 {
-        x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
-    } else {
-        0.0
-    };
-    let min = x.iter().copied().fold(f64::INFINITY, f64::min);
-    let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    (mean, var.sqrt(), min, max)
-}
-
 /// The nearest-rank 95th percentile: the smallest value at or above 95 % of the sample.
 fn p95(x: &[f64]) -> f64 {
     let mut s = x.to_vec();
@@ -772,17 +758,14 @@ fn summaries(
             (speeds[speeds.len() - 1], aren_l.limit),
         ];
         series.push(Series::dashed("NHO-09 limit 1.1 m/s2", limit));
-        let panel = Panel {
-            title: "NHO-09 aren against speed (over seeds and the other axes)".into(),
-            x_label: "speed (m/s)".into(),
-            y_label: "aren (m/s2)".into(),
-            log_x: false,
+        figure(
+            out.join("aren_vs_speed.svg"),
+            "NHO-09 aren against speed (over seeds and the other axes)",
+            ("speed (m/s)", "aren (m/s2)"),
             series,
-        };
-        let svg = out.join("aren_vs_speed.svg");
-        super::plot::write_svg(&svg, &[panel], (900, 520))?;
-        files.push(svg.display().to_string());
-        files.push(svg.with_extension("png").display().to_string());
+            (900, 520),
+            &mut files,
+        )?;
     }
 
     // The seat design map: over seat.k x seat.c, the 95th percentile of aren over everything
@@ -851,21 +834,40 @@ fn summaries(
                     (ks[ks.len() - 1], cs[cs.len() - 1]),
                 ],
             ));
-            let panel = Panel {
-                title: "Seat design map: 95th percentile of aren over the other axes and seeds"
-                    .into(),
-                x_label: "seat.k (N/m)".into(),
-                y_label: "seat.c (N.s/m)".into(),
-                log_x: false,
+            figure(
+                out.join("seat_design_map.svg"),
+                "Seat design map: 95th percentile of aren over the other axes and seeds",
+                ("seat.k (N/m)", "seat.c (N.s/m)"),
                 series,
-            };
-            let svg = out.join("seat_design_map.svg");
-            super::plot::write_svg(&svg, &[panel], (900, 600))?;
-            files.push(svg.display().to_string());
-            files.push(svg.with_extension("png").display().to_string());
+                (900, 600),
+                &mut files,
+            )?;
         }
     }
     Ok(files)
+}
+
+/// Draws one panel with linear axes into `svg` at `size` pixels (the PNG goes beside it) and lists
+/// both files in `files`.
+fn figure(
+    svg: PathBuf,
+    title: &str,
+    (x_label, y_label): (&str, &str),
+    series: Vec<Series>,
+    size: (u32, u32),
+    files: &mut Vec<String>,
+) -> Result<(), String> {
+    let panel = Panel {
+        title: title.into(),
+        x_label: x_label.into(),
+        y_label: y_label.into(),
+        log_x: false,
+        series,
+    };
+    super::plot::write_svg(&svg, &[panel], size)?;
+    files.push(svg.display().to_string());
+    files.push(svg.with_extension("png").display().to_string());
+    Ok(())
 }
 
 /// Up to six round contour levels inside (lo, hi).
