@@ -63,6 +63,11 @@ impl Seconds {
             Err(format!("{key} = {s}: must be finite and > 0 s"))
         }
     }
+
+    /// An optional duration in seconds (see [`Seconds::seconds`]).
+    pub fn optional(s: &Option<Self>, key: &str) -> Result<Option<f64>, String> {
+        s.as_ref().map(|s| s.seconds(key)).transpose()
+    }
 }
 
 /// A TOML value as the text `--set NAME=VALUE` takes.
@@ -258,12 +263,7 @@ impl Cycle {
             ));
         }
         let step = f.step.unwrap_or(1e-3);
-        let cycle_measure = f
-            .measure
-            .as_ref()
-            .map(|m| m.seconds("measure"))
-            .transpose()
-            .map_err(at)?;
+        let cycle_measure = Seconds::optional(&f.measure, "measure").map_err(at)?;
         let dir = path.parent().unwrap_or(Path::new(""));
         let mut periods = Vec::new();
         for (i, p) in f.period.iter().enumerate() {

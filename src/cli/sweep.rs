@@ -143,19 +143,10 @@ impl Plan {
     fn load(path: &Path) -> Result<Self, String> {
         let f: SweepFile = cycle::read_toml(path)?;
         let at = |m: String| format!("{}: {m}", path.display());
-        let secs = |s: &Option<Seconds>, key: &str, default: f64| -> Result<f64, String> {
-            s.as_ref()
-                .map_or(Ok(default), |s| s.seconds(key))
-                .map_err(at)
-        };
-        let duration = secs(&f.duration, "duration", 60.0)?;
-        let exposure = secs(&f.exposure, "exposure", exposure::EIGHT_HOURS_S)?;
-        let measure = f
-            .measure
-            .as_ref()
-            .map(|m| m.seconds("measure"))
-            .transpose()
-            .map_err(at)?;
+        let secs = |s: &Option<Seconds>, key: &str| Seconds::optional(s, key).map_err(at);
+        let duration = secs(&f.duration, "duration")?.unwrap_or(60.0);
+        let exposure = secs(&f.exposure, "exposure")?.unwrap_or(exposure::EIGHT_HOURS_S);
+        let measure = secs(&f.measure, "measure")?;
         let step = f.step.unwrap_or(1e-3);
         let seeds: Vec<u64> = match f.seeds {
             None => vec![1],
