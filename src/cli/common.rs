@@ -54,6 +54,44 @@ impl Drive {
     }
 }
 
+/// The options of the commands that drive the car over a road (`simulate`, `exposure`,
+/// `export-system`): the shared ones, then the drive, in this order on every command's `--help`.
+#[derive(Debug, Clone, ClapArgs)]
+pub struct DriveArgs {
+    /// Vehicle overrides and output format.
+    #[command(flatten)]
+    pub common: Common,
+    /// Road, speed, internal step and seed.
+    #[command(flatten)]
+    pub drive: Drive,
+}
+
+impl DriveArgs {
+    /// The simulator configuration of the drive for `command` with these overrides (see
+    /// [`Drive::config`]).
+    pub fn config(
+        &self,
+        command: &str,
+        uses: &[super::params::Uses],
+    ) -> Result<crate::sim::SimConfig, String> {
+        self.drive.config(&self.common, command, uses)
+    }
+}
+
+/// Mean, sample standard deviation (0 for one value), min and max of `x`.
+pub fn stats(x: &[f64]) -> (f64, f64, f64, f64) {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = if x.len() > 1 {
+        x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
+    let min = x.iter().copied().fold(f64::INFINITY, f64::min);
+    let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (mean, var.sqrt(), min, max)
+}
+
 /// Checks a `--duration` (s): finite and positive.
 pub fn check_duration(duration: f64) -> Result<(), String> {
     if duration.is_finite() && duration > 0.0 {
