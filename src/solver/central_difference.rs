@@ -71,25 +71,7 @@ impl CentralDifference {
         Ok(s)
     }
 
-    /// The road at the current time (kept in the carried vector by the modal form).
-    fn current_road(&self) -> RoadSample {
-        self.modal.as_ref().map_or(self.road, |m| m.road())
-    }
-
-    /// Whether the solver steps in modal coordinates (see the module docs).
-    pub fn is_modal(&self) -> bool {
-        self.modal.is_some()
-    }
-
-    /// The modal form, if the solver steps in it.
-    fn modal_ref(&self) -> Option<&ModalRecursion<8, 32>> {
-        self.modal.as_ref()
-    }
-
-    /// The modal form, mutable.
-    fn modal_ref_mut(&mut self) -> Option<&mut ModalRecursion<8, 32>> {
-        self.modal.as_mut()
-    }
+    modal_field_accessors!(8, 32);
 
     /// Eq. 8 and the kinematics as maps on s = (q_n, q_{n−1}) and the road, in modal form if Φ
     /// allows it.

@@ -64,6 +64,33 @@ macro_rules! lazy_modal_integrator_methods {
     };
 }
 
+/// The accessors of a solver that keeps its modal form in a field `modal:
+/// Option<ModalRecursion<NW, NO>>` and its dense-form road in a field `road` (central differences
+/// and Newmark alike).
+macro_rules! modal_field_accessors {
+    ($nw:literal, $no:literal) => {
+        /// The road at the current time (kept in the carried vector by the modal form).
+        fn current_road(&self) -> RoadSample {
+            self.modal.as_ref().map_or(self.road, |m| m.road())
+        }
+
+        /// Whether the solver steps in modal coordinates (see the module docs).
+        pub fn is_modal(&self) -> bool {
+            self.modal.is_some()
+        }
+
+        /// The modal form, if the solver steps in it.
+        fn modal_ref(&self) -> Option<&ModalRecursion<$nw, $no>> {
+            self.modal.as_ref()
+        }
+
+        /// The modal form, mutable.
+        fn modal_ref_mut(&mut self) -> Option<&mut ModalRecursion<$nw, $no>> {
+            self.modal.as_mut()
+        }
+    };
+}
+
 mod central_difference;
 mod kernel;
 mod modal_step;

@@ -185,25 +185,7 @@ impl Newmark {
         })
     }
 
-    /// The road at the current time (kept in the carried vector by the modal form).
-    fn current_road(&self) -> RoadSample {
-        self.modal.as_ref().map_or(self.road, |m| m.road())
-    }
-
-    /// Whether the solver steps in modal coordinates (see the module docs).
-    pub fn is_modal(&self) -> bool {
-        self.modal.is_some()
-    }
-
-    /// The modal form, if the solver steps in it.
-    fn modal_ref(&self) -> Option<&ModalRecursion<8, 24>> {
-        self.modal.as_ref()
-    }
-
-    /// The modal form, mutable.
-    fn modal_ref_mut(&mut self) -> Option<&mut ModalRecursion<8, 24>> {
-        self.modal.as_mut()
-    }
+    modal_field_accessors!(8, 24);
 
     /// One step of the dense effective-stiffness form.
     #[inline]
