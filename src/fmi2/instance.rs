@@ -575,13 +575,7 @@ impl<M: FmuModel> Component for Instance<M> {
         dv_known: &[f64],
         out: &mut [f64],
     ) -> Result<(), String> {
-        if !M::info().capabilities.provides_directional_derivative {
-            return Err(format!(
-                "fmi2GetDirectionalDerivative is not provided by {} (providesDirectionalDerivative \
-                 = false in its modelDescription.xml)",
-                M::info().model_name
-            ));
-        }
+        // The capability is checked by the boundary from the function's descriptor.
         let mut known_pos = Vec::with_capacity(knowns.len());
         for (&r, &dv) in knowns.iter().zip(dv_known) {
             let i = self.host.position(VarType::Real, r)?;
