@@ -17,9 +17,10 @@ reports is lsim's, and prints medians over the repeats (and the best) with the r
 <= 100 ns/step for the whole command and >= 30x lsim (both on the medians).
 
 Usage: python scripts/compare_lsim.py [--duration 3600] [--repeat 7] [--lsim-repeat 3]
-       [--bin target/release/fullcar] [--check]
+       [--bin target/release/fullcar] [--check] [--summary FILE]
 (needs numpy and scipy; build first with `cargo build --release`; --check exits 1 when a target
-is missed, otherwise only a disagreement of the solutions fails).
+is missed, otherwise only a disagreement of the solutions fails; --summary writes the medians as
+JSON for scripts/bench_loop.py).
 """
 
 import argparse
@@ -70,6 +71,7 @@ def main():
     ap.add_argument("--lsim-repeat", type=int, default=3, help="lsim runs")
     ap.add_argument("--check", action="store_true", help="exit 1 when a target is missed")
     ap.add_argument("--bin", default=os.path.join("target", "release", "fullcar"))
+    ap.add_argument("--summary", help="write the medians (ns/step) as JSON to this file")
     args = ap.parse_args()
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -136,6 +138,12 @@ def main():
           f"{'met' if hit else 'MISSED'}; CPU {'met' if hit_cpu else 'MISSED'} "
           f"({ns(med(cpus)):.1f} ns/step, lsim / fullcar CPU {cpu_ratio:.1f}x); load average "
           f"{load:.1f} on {os.cpu_count()} cores{' (busy: wall times inflated)' if load > os.cpu_count() else ''}")
+    if args.summary:
+        with open(args.summary, "w") as f:
+            json.dump({"steps": steps, "fullcar_wall_ns": ns(med(walls)),
+                       "fullcar_best_ns": ns(min(walls)), "fullcar_cpu_ns": ns(med(cpus)),
+                       "lsim_wall_ns": ns(med(lsims)), "lsim_cpu_ns": ns(med(lsim_cpus)),
+                       "max_dev": max_dev, "load": load}, f)
     if not (max_dev <= REL_TOL and rms_dev <= REL_TOL):
         print("FAIL: the two solutions disagree", file=sys.stderr)
         return 1

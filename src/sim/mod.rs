@@ -116,6 +116,9 @@ fn err(e: impl fmt::Display) -> SimError {
 /// and the distance travelled per step lose their meaning.
 pub const MAX_SPEED: f64 = 277.0;
 
+/// Index of the seat's q'' in [q; q'; q''] (the meter's input).
+const SEAT_ACCELERATION: usize = 2 * crate::model::matrices::NDOF + Dof::Seat as usize;
+
 /// Relative tolerance for deciding that a requested time lies on the internal grid.
 const GRID_TOL: f64 = 1e-9;
 
@@ -445,25 +448,59 @@ impl Simulator {
     /// One internal step of size h.
     #[inline]
     fn grid_step(&mut self) {
+        let _ = self.grid_step_with([SEAT_ACCELERATION], 0);
+    }
+
+    /// One internal step that also returns elements `idx` of [q; q'; q''] at the new grid point,
+    /// where `idx[seat]` is the seat's q'' ([`SEAT_ACCELERATION`]): on the default path (monolithic
+    /// model, modal solver, meter at every grid point, moving car) the seat's q'' for the meter,
+    /// the tire forces for the lift-off check and the caller's signals come from one pass over
+    /// the solver's state ([`Integrator::outputs_and_tire_forces`], the same values bit for bit
+    /// as asking for each). `None` off that path: the step is taken and the caller asks for the
+    /// values itself.
+    #[inline(always)]
+    pub(super) fn grid_step_with<const K: usize>(
+        &mut self,
+        idx: [usize; K],
+        seat: usize,
+    ) -> Option<[f64; K]> {
+        debug_assert_eq!(idx[seat], SEAT_ACCELERATION);
         if self.coupled.is_some() {
-            return self.coupled_step();
+            self.coupled_step();
+            return None;
         }
         let substeps = self.comfort.as_ref().is_some_and(|c| c.substeps() > 1);
         if substeps || self.state.speed == 0.0 {
-            return self.special_step();
+            self.special_step();
+            return None;
         }
         let n_next = self.state.n + 1;
         let road = self.road_at(n_next);
         self.solver.step(&road);
         self.state.n = n_next;
         self.state.road = road;
-        if let Some(c) = self.comfort.as_mut() {
-            self.state.a_w = c.push(self.solver.dof_acceleration(Dof::Seat as usize));
-        }
         if self.road.is_none() {
             self.state.ext_raw = self.external_heights(n_next);
         }
-        self.record_lift_off();
+        match self.solver.outputs_and_tire_forces(idx) {
+            Some((out, f)) => {
+                if let Some(c) = self.comfort.as_mut() {
+                    self.state.a_w = c.push(out[seat]);
+                }
+                let f0 = &self.tire_kcf[2];
+                let total = [f0[0] + f[0], f0[1] + f[1], f0[2] + f[2], f0[3] + f[3]];
+                let t = self.grid_time();
+                self.lift_off.record(total, t, self.cfg.step);
+                Some(out)
+            }
+            None => {
+                if let Some(c) = self.comfort.as_mut() {
+                    self.state.a_w = c.push(self.solver.dof_acceleration(Dof::Seat as usize));
+                }
+                self.record_lift_off();
+                None
+            }
+        }
     }
 
     /// A grid step off the default path, kept out of line so that the per-step loop stays as

@@ -204,6 +204,26 @@ impl<const N: usize> Comparison<N> {
     pub fn advance(&mut self, t_end: f64) -> Result<(), SimError> {
         let n_end = checked_grid_end(&self.sims[0], t_end)?;
         let signals = self.signals;
+        let mut idx = [0; N];
+        for k in 0..N {
+            idx[k] = signals[k].index();
+        }
+        // With the seat's q'' among the signals, the step's own pass over the solver's state gives
+        // them (Simulator::grid_step_with); otherwise they are asked for after the step.
+        let seat = idx.iter().position(|&i| i == super::SEAT_ACCELERATION);
+        let step = |sim: &mut Simulator| -> [f64; N] {
+            let fused = match seat {
+                Some(p) => sim.grid_step_with(idx, p),
+                None => {
+                    sim.grid_step();
+                    None
+                }
+            };
+            match fused {
+                Some(v) => v,
+                None => sim.kinematic_set(signals),
+            }
+        };
         let driven = self.profile.is_some() || self.sims.iter().any(|s| s.road_limit().is_some());
         if let ([sim], [stats], [values], false) = (
             &mut self.sims[..],
@@ -214,8 +234,7 @@ impl<const N: usize> Comparison<N> {
             // One run: no deviations, and the values are needed only at the end.
             let steps = n_end.saturating_sub(sim.state.n);
             for _ in 0..steps {
-                sim.grid_step();
-                let v = sim.kinematic_set(signals);
+                let v = step(sim);
                 for k in 0..N {
                     stats[k].push(v[k]);
                 }
@@ -233,10 +252,10 @@ impl<const N: usize> Comparison<N> {
                 {
                     if driven {
                         sim.driven_step(self.profile.as_ref())?;
+                        *values = sim.kinematic_set(signals);
                     } else {
-                        sim.grid_step();
+                        *values = step(sim);
                     }
-                    *values = sim.kinematic_set(signals);
                     for (st, v) in stats.iter_mut().zip(*values) {
                         st.push(v);
                     }

@@ -61,6 +61,14 @@ macro_rules! lazy_modal_integrator_methods {
         fn tire_forces(&self) -> Option<[f64; 4]> {
             self.modal_ref()?.tire_forces()
         }
+
+        #[inline]
+        fn outputs_and_tire_forces<const K: usize>(
+            &self,
+            idx: [usize; K],
+        ) -> Option<([f64; K], [f64; 4])> {
+            self.modal_ref()?.outputs_and_tire_forces(idx)
+        }
     };
 }
 
@@ -92,6 +100,7 @@ macro_rules! modal_field_accessors {
 }
 
 mod central_difference;
+mod dot;
 mod kernel;
 mod modal_step;
 mod newmark;
@@ -237,6 +246,18 @@ pub trait Integrator: Snapshot {
     fn tire_forces(&self) -> Option<[f64; 4]> {
         None
     }
+    /// Right after a step: elements `idx` of [q; q'; q''] and [`Integrator::tire_forces`]
+    /// together, each bit for bit the value [`Integrator::kinematic`] and
+    /// [`Integrator::tire_forces`] give, in one pass over the modal form's carried vector; `None`
+    /// without a modal form with tire rows (then the caller asks for each separately).
+    #[inline]
+    fn outputs_and_tire_forces<const K: usize>(
+        &self,
+        idx: [usize; K],
+    ) -> Option<([f64; K], [f64; 4])> {
+        let _ = idx;
+        None
+    }
 }
 
 /// Any of the three integrators; dispatch by `match`, cloneable for FMU state snapshots.
@@ -321,6 +342,13 @@ impl Integrator for Solver {
     #[inline]
     fn tire_forces(&self) -> Option<[f64; 4]> {
         dispatch!(self, s => s.tire_forces())
+    }
+    #[inline]
+    fn outputs_and_tire_forces<const K: usize>(
+        &self,
+        idx: [usize; K],
+    ) -> Option<([f64; K], [f64; 4])> {
+        dispatch!(self, s => s.outputs_and_tire_forces(idx))
     }
 }
 

@@ -16,6 +16,7 @@
 //! Used only when it is safe: eight complex pairs (no overdamped or rigid mode), a
 //! well-conditioned T, and T⁻¹ΦT block-diagonal to round-off; otherwise each solver stays dense.
 
+use super::dot::dots;
 use super::kernel::{Aligned, Map};
 use super::Kinematics;
 use crate::model::matrices::{Vec8, NDOF};
@@ -216,14 +217,7 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     #[inline(always)]
     pub(crate) fn tire_forces(&self) -> Option<[f64; 4]> {
         let rows = &self.fixed.tire_rows.as_ref()?.0;
-        Some(std::array::from_fn(|w| {
-            let mut acc = [0.0f64; 2];
-            for (a, v) in rows[w].chunks_exact(2).zip(self.v.0.chunks_exact(2)) {
-                acc[0] += a[0] * v[0];
-                acc[1] += a[1] * v[1];
-            }
-            acc[0] + acc[1]
-        }))
+        Some(dots([&rows[0], &rows[1], &rows[2], &rows[3]], &self.v.0))
     }
 
     /// Starts from the physical state `s` with the road `r` at the same instant.
@@ -278,13 +272,7 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     /// [`Self::kinematics`], so both agree bit for bit.
     #[inline(always)]
     pub(crate) fn output(&self, i: usize) -> f64 {
-        let row = &self.fixed.rows.0[i];
-        let mut acc = [0.0f64; 2];
-        for (a, v) in row.chunks_exact(2).zip(self.v.0.chunks_exact(2)) {
-            acc[0] += a[0] * v[0];
-            acc[1] += a[1] * v[1];
-        }
-        acc[0] + acc[1]
+        dots([&self.fixed.rows.0[i]], &self.v.0)[0]
     }
 
     /// Outputs `idx` of [q; q'; q''], each by [`Self::output`] (so bit for bit the same values),
@@ -296,6 +284,27 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
             out[k] = self.output(idx[k]);
         }
         out
+    }
+
+    /// Outputs `idx` of [q; q'; q''] and the four dynamic tire forces of [`Self::set_tires`] in
+    /// one pass over the carried vector (`None` before `set_tires`). Each value has the arithmetic
+    /// of [`Self::output`] (two interleaved accumulators from zero, added at the end), so it equals
+    /// [`Self::output`] and [`Self::tire_forces`] bit for bit; reading each pair of v once for all
+    /// K + 4 rows is what makes it cheaper than K + 4 separate dot products.
+    #[inline(always)]
+    pub(crate) fn outputs_and_tire_forces<const K: usize>(
+        &self,
+        idx: [usize; K],
+    ) -> Option<([f64; K], [f64; 4])> {
+        let tires = &self.fixed.tire_rows.as_ref()?.0;
+        let all = &self.fixed.rows.0;
+        let mut rows = [&all[0]; K];
+        for k in 0..K {
+            rows[k] = &all[idx[k]];
+        }
+        let out = dots(rows, &self.v.0);
+        let f = dots([&tires[0], &tires[1], &tires[2], &tires[3]], &self.v.0);
+        Some((out, f))
     }
 
     /// All kinematics at the current time.
