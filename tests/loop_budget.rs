@@ -277,7 +277,7 @@ fn loop_cost_per_internal_step_stays_within_its_ceiling_on_every_user_path() {
         for (d, f) in by_fn.iter().take(14) {
             println!("    {d:>7.1}  {}", f.chars().take(110).collect::<String>());
         }
-        if !(*per_step <= c.ceiling) {
+        if per_step.is_nan() || *per_step > c.ceiling {
             failures.push(format!("{}: {per_step:.1} > {}", c.name, c.ceiling));
         }
     }

@@ -18,8 +18,10 @@
 //! its transition matrix Φ has a safe real modal basis (Table 1 does, for all three at h = 1 ms)
 //! the solver carries modal coordinates η in which Φ is eight 2×2 blocks and the input at t_{n+1}
 //! is folded away (`modal_step.rs`); otherwise it runs the dense form (`kernel::Map`, column-major
-//! fixed arrays) with the same results to round-off. Kinematics are built only when asked for; the
-//! simulator asks for the seat's q'' alone ([`Integrator::dof_acceleration`], one row).
+//! fixed arrays) with the same results to round-off. Kinematics are built only when asked for; after
+//! each step the simulator asks for the seat's q'', the four tire forces of the lift-off check and
+//! any statistics signals together ([`Integrator::outputs_and_tire_forces`]: one 24-term row each,
+//! one pass over the carried vector).
 //!
 //! | solver | modal step + seat q'' | MAC | dense fallback | MAC |
 //! | --- | --- | --- | --- | --- |
@@ -28,7 +30,7 @@
 //! | state space | 16×4 on zr_n + blocks + 24-term row | 120 | 16×24 (x_{n+1}) + 24-term row | ≈ 408 |
 //!
 //! Measured instruction counts and times per step, which depend on the machine, are in
-//! docs/performance.md; scripts/bench_loop.sh prints them on the machine at hand.
+//! docs/performance.md, written by scripts/bench_loop.py; tests/loop_budget.rs guards the counts.
 
 /// The [`Integrator`] methods every solver implements alike from its lazily built kinematics
 /// (a field `kin: OnceCell<Kinematics>`), its step (a field `h`) and its modal form, reached
