@@ -390,40 +390,45 @@ fn fmi_support_lib(f: &Fmi) -> &libloading::Library {
     f.library()
 }
 
-/// A Co-Simulation instance has no Model Exchange states: hosts that read every variable
-/// (libcosim's observers) get 0 with fmi2Warning saying so, once, instead of an error that would
-/// stop them; other reads in the same call are unaffected.
+/// A Co-Simulation instance returns the Model Exchange states and derivatives with fmi2OK (strict
+/// hosts read every declared variable and stop on anything else): the solver's own quantities, so
+/// at a communication point on the internal grid state.seat.z is seat.z and its derivative is
+/// seat.v; other reads in the same call are unaffected.
 #[test]
-fn model_exchange_states_read_zero_with_a_warning_under_co_simulation() {
+fn model_exchange_states_read_the_solver_state_under_co_simulation() {
     let fmi = Fmi::load();
     let i = fmi.instantiate("locals");
     i.init();
-    assert_eq!(i.do_step(0.0, 0.01), OK);
-    assert_eq!(
-        i.get_real(&[vr("state.seat.z"), vr("seat.z")]),
-        Err(WARNING)
-    );
-    assert!(
-        i.last_warning()
-            .contains("no value in a Co-Simulation instance"),
-        "{}",
-        i.last_warning()
-    );
-    let v = i.get_real(&[vr("der(state.wk[3])"), vr("body.z")]).unwrap();
-    assert_eq!(v[0], 0.0);
-    assert!(v[1].is_finite() && v[1] != 0.0);
+    assert_eq!(i.do_step(0.0, 0.5), OK);
+    let v = i
+        .get_real(&[
+            vr("state.seat.z"),
+            vr("seat.z"),
+            vr("der(state.seat.z)"),
+            vr("seat.v"),
+            vr("state.body.z"),
+            vr("body.z"),
+            vr("state.wk[3]"),
+            vr("state.aw2_integral"),
+            vr("comfort.aw"),
+        ])
+        .unwrap();
+    assert_eq!(v[0], v[1]);
+    assert_eq!(v[2], v[3]);
+    assert_eq!(v[4], v[5]);
+    assert!(v[0] != 0.0 && v[2] != 0.0 && v[6] != 0.0);
+    // E = aw² T at T = 0.5 s.
+    assert!((v[7] - v[8] * v[8] * 0.5).abs() <= 1e-12 * v[7], "{} vs {}", v[7], v[8]);
 }
 
-/// The warning belongs to the call that read a Model Exchange variable: a call that fails on a
-/// later value reference returns fmi2Error only, and the warning comes with the next such read,
-/// not with an unrelated later one.
+/// A read that fails on an unknown value reference returns fmi2Error only; the next reads of
+/// the Model Exchange variables return OK.
 #[test]
-fn the_local_variables_warning_is_not_left_for_a_later_read() {
+fn a_failed_read_leaves_later_reads_ok() {
     let fmi = Fmi::load();
     let i = fmi.instantiate("locals_err");
     i.init();
     assert_eq!(i.get_real(&[vr("state.seat.z"), 9999]), Err(ERROR));
     assert!(i.get_real(&[vr("seat.z")]).is_ok());
-    assert_eq!(i.get_real(&[vr("state.body.z")]), Err(WARNING));
-    assert!(i.get_real(&[vr("state.body.z")]).is_ok(), "warned once");
+    assert!(i.get_real(&[vr("state.body.z")]).is_ok());
 }

@@ -133,16 +133,18 @@ fn external_tire_forces_default_to_the_static_loads_of_the_parameters_set() {
     assert_eq!(j.get_real(&[vr("wheel_fr.f_z")]).unwrap()[0], 5000.0);
 }
 
-/// Input derivatives the configuration would ignore are not stored, and the host is told why with
-/// fmi2Warning (the computation goes on); those it uses are accepted. The ignored ones change
+/// Input derivatives the configuration would ignore are not stored, and the host is told why in a
+/// note at fmi2OK in the category logInfo (the model holds those inputs, as documented: no result
+/// that may be wrong, so no warning); those it uses are accepted. The ignored ones change
 /// nothing: the next step equals one without them.
 #[test]
-fn input_derivatives_are_used_or_ignored_with_a_warning() {
+fn input_derivatives_are_used_or_ignored_with_a_note() {
     let fmi = Fmi::load();
     let builtin = fmi.instantiate("builtin");
     let reference = fmi.instantiate("reference");
     builtin.init();
     reference.init();
+    assert_eq!(builtin.debug_logging(true, &["logInfo"]), OK);
     for (name, why) in [
         ("speed", "held"),
         ("road.z_fr", "road.source = 1"),
@@ -151,13 +153,16 @@ fn input_derivatives_are_used_or_ignored_with_a_warning() {
     ] {
         assert_eq!(
             builtin.set_input_derivatives(&[vr(name)], &[1], &[0.1]),
-            WARNING,
+            OK,
             "{name}"
         );
-        let w = builtin.last_warning();
+        let note = builtin.messages().pop().unwrap_or_default();
         assert!(
-            w.contains(name) && w.contains(why) && w.contains("ignored"),
-            "{w}"
+            note.starts_with("0|logInfo|")
+                && note.contains(name)
+                && note.contains(why)
+                && note.contains("ignored"),
+            "{note}"
         );
     }
     assert_eq!(builtin.do_step(0.0, 0.5), OK);

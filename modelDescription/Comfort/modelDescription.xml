@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Comfort" guid="{5f65c532-a569-82ea-86da-f72b5e5be0d1}" description="ISO 2631-1 whole-body vibration meter (Wk / Wd / Wf weighting, aw, MTVV, VDV, crest factor, MSDV) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model&apos;s acceleration" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="Comfort" guid="{7c34fa8a-2520-84d1-53b6-d473168965aa}" description="ISO 2631-1 whole-body vibration meter (Wk / Wd / Wf weighting, aw, MTVV, VDV, crest factor, MSDV) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model&apos;s acceleration" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Comfort" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -19,6 +19,7 @@
     <Category name="logStatusError" description="Messages with status fmi2Error"/>
     <Category name="logStatusFatal" description="Messages with status fmi2Fatal"/>
     <Category name="logCalls" description="Every FMI function call"/>
+    <Category name="logInfo" description="Information about the configuration at fmi2OK: inputs held or parameters unused in this interface"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" tolerance="0.000001" stepSize="0.001"/>

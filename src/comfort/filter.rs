@@ -110,6 +110,12 @@ impl WeightingFilter {
     pub fn sample_rate_hz(&self) -> f64 {
         self.sample_rate_hz
     }
+
+    /// The state (s0, s1) of each section in use, in cascade order (read by
+    /// [`super::analog::from_digital`]; nothing per sample).
+    pub fn section_states(&self) -> impl Iterator<Item = [f64; 2]> + '_ {
+        self.sections[..self.len].iter().map(Biquad::state)
+    }
 }
 
 impl Snapshot for WeightingFilter {

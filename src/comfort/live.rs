@@ -127,6 +127,16 @@ impl LiveMeter {
         &self.meter
     }
 
+    /// The weighting filter, if the meter has one.
+    pub fn filter(&self) -> Option<&WeightingFilter> {
+        self.filter.as_ref()
+    }
+
+    /// The axis factor k.
+    pub fn factor(&self) -> f64 {
+        self.k
+    }
+
     /// Everything measured so far.
     pub fn metrics(&self) -> ComfortMetrics {
         let m = &self.meter;

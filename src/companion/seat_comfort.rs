@@ -7,6 +7,7 @@
 //! before it is shortened, as at a communication point), so each sample is the seat's state there
 //! with the base extrapolated from its last kinematics, not an interpolation.
 
+use super::continuous::SEAT_STATES;
 use super::{Seat, SeatParams};
 use crate::comfort::{ComfortMetrics, LiveMeter, SampleClock, Weighting};
 use crate::snapshot::{take, Snapshot, SnapshotError};
@@ -97,6 +98,44 @@ impl SeatWithComfort {
     /// ISO 2631-1 metrics of the seat acceleration so far.
     pub fn comfort(&self) -> ComfortMetrics {
         self.meter.metrics()
+    }
+
+    /// The Model Exchange states ([`super::continuous::ContinuousSeat`] order: seat z and v, the
+    /// Wk filter, E = ∫ a_w² dt, D = ∫ a_w⁴ dt) and their rates, computed when read: the seat's
+    /// at its current time, the meter's at its last sample (the filter's analogue states that
+    /// its digital state stands for, [`crate::comfort::analog::from_digital`]; E = aw² T and
+    /// D = VDV⁴ of the samples so far).
+    pub fn continuous_state(&self) -> ([f64; SEAT_STATES], [f64; SEAT_STATES]) {
+        let (mut x, mut dx) = ([0.0; SEAT_STATES], [0.0; SEAT_STATES]);
+        x[0] = self.seat.z();
+        x[1] = self.seat.v();
+        dx[0] = x[1];
+        dx[1] = self.seat.acceleration();
+        let m = self.meter.meter();
+        if let (Some(f), true) = (self.meter.filter(), m.duration() > 0.0) {
+            let a_w = self.meter.metrics().a_w;
+            let d = crate::comfort::analog::from_digital(f, a_w / self.meter.factor());
+            x[2..2 + d.z.len()].copy_from_slice(&d.z);
+            dx[2..2 + d.z.len()].copy_from_slice(&d.dz);
+            let n = 2 + d.z.len();
+            x[n] = m.aw() * m.aw() * m.duration();
+            x[n + 1] = m.vdv().powi(4);
+            dx[n] = a_w * a_w;
+            dx[n + 1] = a_w * a_w * a_w * a_w;
+        }
+        (x, dx)
+    }
+
+    /// The event indicators of [`super::continuous::ContinuousSeat::event_indicators`] now:
+    /// deflection − gap and deflection + gap (1 and 1 without an end stop).
+    pub fn event_indicators(&self, out: &mut [f64]) {
+        let g = self.seat.params().stop_gap;
+        let e = self.seat.deflection();
+        let (upper, lower) = if g > 0.0 { (e - g, e + g) } else { (1.0, 1.0) };
+        if let [u, l, ..] = out {
+            *u = upper;
+            *l = lower;
+        }
     }
 }
 

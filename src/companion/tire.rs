@@ -298,6 +298,22 @@ impl Tire {
         self.airborne
     }
 
+    /// The Model Exchange state state.airborne_time and its rate (1 while airborne, else 0),
+    /// as [`super::continuous::ContinuousTire`] defines them.
+    pub fn continuous_state(&self) -> (f64, f64) {
+        (self.airborne, if self.in_contact() { 0.0 } else { 1.0 })
+    }
+
+    /// The event indicator of [`super::continuous::ContinuousTire::event_indicators`] now: the
+    /// unclipped force with lift-off, else 1.
+    pub fn event_indicator(&self) -> f64 {
+        if self.p.lift_off {
+            self.linear_force()
+        } else {
+            1.0
+        }
+    }
+
     /// The parameters.
     pub fn params(&self) -> &TireParams {
         &self.p

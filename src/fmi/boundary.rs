@@ -7,7 +7,7 @@
 //! Error 3, Fatal 4: FMI 2.0.4 section 2.1.3, FMI 3.0.1 section 2.2.3), so [`Status`] serves both.
 
 use super::instance::Component;
-use super::model::Value;
+use super::model::{Value, INFO_CATEGORY};
 use super::state::Func;
 use std::any::Any;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -179,6 +179,11 @@ pub(crate) fn guard(
         h.inner.logger().debug("logCalls", || func.name.to_string());
         body(h)
     }));
+    for n in h.inner.take_notes() {
+        h.inner
+            .logger()
+            .debug(INFO_CATEGORY, || format!("{}: {n}", func.name));
+    }
     let warnings = h.inner.take_warnings();
     for w in &warnings {
         h.inner

@@ -46,6 +46,7 @@ pub(super) const COMPANION_LOG: &[(&str, &str)] = &[
     ("logStatusError", "Messages with status fmi2Error"),
     ("logStatusFatal", "Messages with status fmi2Fatal"),
     ("logCalls", "Every FMI function call"),
+    ("logInfo", "Information about the configuration at fmi2OK: inputs held or parameters unused in this interface"),
     ("logAll", "Everything"),
 ];
 

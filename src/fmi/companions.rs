@@ -6,7 +6,7 @@ use super::companion_tables::{
     SEAT_COMFORT_OUTPUTS, SEAT_INFO, SEAT_OUTPUTS, TIRE_INFO, TIRE_OUTPUTS,
 };
 use super::model::{FmuModel, Values};
-use super::model::{Value, Warnings};
+use super::model::{Ignored, Value, Warnings};
 use super::model_exchange::MeModel;
 use super::schema::{output_row, Accessor, ModelInfo, Row, VarType, Variable};
 use crate::comfort::Weighting;
@@ -66,10 +66,11 @@ fn tire_params(values: &Values) -> TireParams {
 
 /// Why a parameter of the Co-Simulation's own integration or sampling has no effect under Model
 /// Exchange (the host integrates; the Wk filter is analogue), or `None`.
-fn unused_under_me(var: &Variable, names: &[(&str, &str)]) -> Option<String> {
-    names.iter().find(|(n, _)| *n == var.name).map(|(n, why)| {
-        format!("{n} is not used under Model Exchange: {why} (warned once per instance)")
-    })
+fn unused_under_me(var: &Variable, names: &[(&str, &str)]) -> Option<Ignored> {
+    names
+        .iter()
+        .find(|(n, _)| *n == var.name)
+        .map(|(n, why)| Ignored::Note(format!("{n} is not used under Model Exchange: {why}")))
 }
 
 /// The Seat in continuous time (Model Exchange): [`ContinuousSeat`] on the Seat's table.
@@ -152,7 +153,7 @@ impl MeModel for SeatMe {
         <SeatFmu as FmuModel>::check(var, value)
     }
 
-    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String> {
+    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<Ignored> {
         unused_under_me(
             var,
             &[
@@ -160,7 +161,7 @@ impl MeModel for SeatMe {
                 ("comfort.sample_rate", "the Wk filter is the analogue Annex A state space, exact at every instant"),
             ],
         )
-        .or_else(|| <SeatFmu as FmuModel>::input_ignored(values, var, value))
+        .or_else(|| <SeatFmu as FmuModel>::input_ignored(values, var, value).map(Ignored::Warning))
     }
 }
 
@@ -240,7 +241,7 @@ impl MeModel for TireMe {
         <TireFmu as FmuModel>::check(var, value)
     }
 
-    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String> {
+    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<Ignored> {
         unused_under_me(
             var,
             &[(
@@ -248,8 +249,22 @@ impl MeModel for TireMe {
                 "it extrapolates the inputs between communication points; the host gives them at every instant here",
             )],
         )
-        .or_else(|| <TireFmu as FmuModel>::input_ignored(values, var, value))
+        .or_else(|| <TireFmu as FmuModel>::input_ignored(values, var, value).map(Ignored::Warning))
     }
+}
+
+/// Value reference `r` among the states `x` (from `first`) and their derivatives `dx` (from
+/// `der_first`).
+fn local<const N: usize>(
+    (x, dx): ([f64; N], [f64; N]),
+    first: u32,
+    der_first: u32,
+    r: u32,
+) -> Option<f64> {
+    let at = |base: u32| r.checked_sub(base).map(|i| i as usize).filter(|&i| i < N);
+    at(first)
+        .map(|i| x[i])
+        .or_else(|| at(der_first).map(|i| dx[i]))
 }
 
 /// The Seat FMU model (the seat with the meter of its acceleration).
@@ -335,6 +350,21 @@ impl FmuModel for SeatFmu {
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         rates(&[SEAT_OUTPUTS], &self.0, vrs, out)
     }
+
+    /// state.* and der(state.*) from the seat's integrator and meter
+    /// ([`SeatWithComfort::continuous_state`]).
+    fn local_real(&mut self, r: u32) -> Option<f64> {
+        local(
+            self.0.continuous_state(),
+            seat_vr::STATE_FIRST,
+            seat_vr::DERIVATIVE_FIRST,
+            r,
+        )
+    }
+
+    fn event_indicators(&self, out: &mut [f64]) {
+        self.0.event_indicators(out);
+    }
 }
 
 /// The Tire FMU model.
@@ -398,6 +428,23 @@ impl FmuModel for TireFmu {
     /// hold) and of the contact counters.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         rates(&[TIRE_OUTPUTS], &self.0, vrs, out)
+    }
+
+    /// state.airborne_time and its rate from the tire's own contact record.
+    fn local_real(&mut self, r: u32) -> Option<f64> {
+        let (x, dx) = self.0.continuous_state();
+        local(
+            ([x], [dx]),
+            tire_vr::STATE_FIRST,
+            tire_vr::DERIVATIVE_FIRST,
+            r,
+        )
+    }
+
+    fn event_indicators(&self, out: &mut [f64]) {
+        if let Some(z) = out.first_mut() {
+            *z = self.0.event_indicator();
+        }
     }
 }
 

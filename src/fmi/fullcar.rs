@@ -8,6 +8,7 @@ use super::FULLCAR_INFO;
 use crate::model::{VehicleParams, PARAMETERS};
 use crate::num::Num;
 use crate::road::{CoherenceModel, RoadClass, RoadSpec};
+use crate::sim::continuous::N_STATES;
 use crate::sim::{Coupling, Outputs, Port, RoadSource, SimConfig, Simulator, MAX_STEPS_PER_CALL};
 use crate::snapshot::{Snapshot, SnapshotError};
 use crate::solver::SolverKind;
@@ -19,13 +20,20 @@ pub struct FullCar {
     out: Outputs,
     modal: [f64; 8],
     cfd_max_step: f64,
+    /// The Model Exchange states and derivatives of the current state, computed at the first
+    /// read after a change ([`Simulator::continuous_state`]).
+    me_state: Option<Box<MeState>>,
     /// Whether the initialization warnings and the first lift-off have been reported.
     warned_init: bool,
     warned_lift_off: bool,
 }
 
-/// Why FullCar's comfort outputs stay 0 with an external seat (logged at initialization).
+/// Why FullCar's comfort outputs stay 0 with an external seat (a note at initialization: the
+/// configuration is lawful and the outputs are documented).
 const EXTERNAL_SEAT_COMFORT: &str = "seat.coupling = 1: the seat is external, so FullCar has no seat acceleration and its seat.z/v/a and comfort.* outputs (aw, MTVV, VDV, A8, aren, VDVR) are 0, not a verdict; the ISO 2631-1 metrics are computed by the external seat (Seat.fmu's comfort.* outputs) or by Comfort.fmu fed with your seat's acceleration";
+
+/// What FullCar expects from external tires (a note at initialization).
+const EXTERNAL_TIRES: &str = "tire.coupling = 1: the tires are external, so the wheels carry the total forces wheel_*.f_z set by the host (e.g. Tire.fmu's hub.f_z); tire_*.force is that force minus the static load tire_*.f_static, and tire.lift_off_* and tire.min_force describe the forces applied; the external tire reports its own contact (the built-in tire's lift-off warning is off)";
 
 /// The coupling the FMU variables seat.coupling and tire.coupling describe.
 pub fn coupling(values: &Values) -> Result<Coupling, String> {
@@ -90,6 +98,9 @@ pub fn config(values: &Values) -> Result<SimConfig, String> {
     })
 }
 
+/// Model Exchange's states x and ẋ.
+type MeState = ([f64; N_STATES], [f64; N_STATES]);
+
 impl FullCar {
     /// The wrapped simulator.
     pub fn simulator(&self) -> &Simulator {
@@ -98,6 +109,7 @@ impl FullCar {
 
     fn refresh(&mut self) {
         self.out = self.sim.outputs();
+        self.me_state = None;
     }
 }
 
@@ -142,6 +154,7 @@ impl Snapshot for FullCar {
         }
         self.sim = sim;
         self.out = out;
+        self.me_state = None;
         Ok(())
     }
 }
@@ -160,6 +173,7 @@ impl FmuModel for FullCar {
             modal: sim.natural_frequencies(),
             cfd_max_step: sim.cfd_max_step(),
             sim,
+            me_state: None,
             warned_init: false,
             warned_lift_off: false,
         };
@@ -291,10 +305,16 @@ impl FmuModel for FullCar {
                 out.push(w);
             }
             if self.sim.coupling().seat == Port::External {
-                out.push(EXTERNAL_SEAT_COMFORT.to_string());
+                out.note(EXTERNAL_SEAT_COMFORT.to_string());
+            }
+            if self.sim.coupling().tires == Port::External {
+                out.note(EXTERNAL_TIRES.to_string());
             }
         }
-        if !self.warned_lift_off {
+        // The linear tire's range: with external tires the partner applies its own force law and
+        // reports its own contact (Tire.fmu: tire.in_contact, tire.lift_off_count), so there is
+        // no built-in tire to leave its range.
+        if !self.warned_lift_off && self.sim.coupling().tires == Port::Builtin {
             if let Some(m) = self.sim.lift_off().warning() {
                 self.warned_lift_off = true;
                 out.push(m);
@@ -341,6 +361,23 @@ impl FmuModel for FullCar {
         f64::from(u8::from(
             external && wheel < 4 && input == vr::TIRE_FORCE_FIRST + wheel,
         ))
+    }
+
+    /// state.* and der(state.*) from the Co-Simulation solver ([`Simulator::continuous_state`]).
+    fn local_real(&mut self, r: u32) -> Option<f64> {
+        let n = N_STATES as u32;
+        let (x, dx) = &**self
+            .me_state
+            .get_or_insert_with(|| Box::new(self.sim.continuous_state()));
+        match r {
+            _ if (vr::STATE_FIRST..vr::STATE_FIRST + n).contains(&r) => {
+                Some(x[(r - vr::STATE_FIRST) as usize])
+            }
+            _ if (vr::DERIVATIVE_FIRST..vr::DERIVATIVE_FIRST + n).contains(&r) => {
+                Some(dx[(r - vr::DERIVATIVE_FIRST) as usize])
+            }
+            _ => None,
+        }
     }
 
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {

@@ -378,6 +378,7 @@ pub const FULLCAR_INFO: ModelInfo = ModelInfo {
         ("logStatusFatal", "Messages with status fmi2Fatal"),
         ("logCalls", "Every FMI function call"),
         ("logSolver", "Integrator and step information"),
+        ("logInfo", "Information about the configuration at fmi2OK: what a coupling expects, inputs held or parameters unused in this interface"),
         ("logAll", "Everything"),
     ],
     default_experiment: [0.0, 10.0, 1e-6, 0.01],

@@ -7,7 +7,7 @@
 //! here once.
 
 use super::logger::Logger;
-use super::model::{check_table_range, settable, Value, Values, Warnings};
+use super::model::{check_table_range, settable, Ignored, Value, Values, Warnings};
 use super::schema::{ModelInfo, VarType, Variable};
 use super::state::State;
 use crate::num::Num;
@@ -88,8 +88,8 @@ impl Host {
     }
 
     /// fmi2Set*: checks every value first (so on error nothing changes), then stores each one.
-    /// `check` is the model's own range check, `ignored` says why a value has no effect (queued
-    /// as a warning, once per instance), and `on_store` is what the instance does before a value
+    /// `check` is the model's own range check, `ignored` says why a value has no effect (a
+    /// warning, queued once per instance, or a note, logged at OK), and `on_store` is what the instance does before a value
     /// is stored (drop a model built from old parameters, clear an input's derivative).
     pub fn set(
         &mut self,
@@ -97,7 +97,7 @@ impl Host {
         vrs: &[u32],
         values: Vec<Value>,
         check: impl Fn(&Variable, &Value) -> Result<(), String>,
-        ignored: impl Fn(&Values, &Variable, &Value) -> Option<String>,
+        ignored: impl Fn(&Values, &Variable, &Value) -> Option<Ignored>,
         mut on_store: impl FnMut(&mut Values, usize),
     ) -> Result<(), String> {
         let initialized = self.initialized();
@@ -111,11 +111,13 @@ impl Host {
             checked.push((i, v));
         }
         for (i, v) in checked {
-            if !self.warned_ignored_input {
-                if let Some(why) = ignored(&self.values, self.values.variable(i), &v) {
+            match ignored(&self.values, self.values.variable(i), &v) {
+                Some(Ignored::Warning(why)) if !self.warned_ignored_input => {
                     self.warned_ignored_input = true;
                     self.warnings.push(why);
                 }
+                Some(Ignored::Note(why)) => self.warnings.note(why),
+                _ => {}
             }
             on_store(&mut self.values, i);
             // A tunable parameter or an input: the model reads it at the next step or read.

@@ -6,8 +6,8 @@
 use super::fmu_state::{self, SavedState};
 use super::host::Host;
 use super::logger::Logger;
-use super::model::{FmuModel, Value, Values};
-use super::schema::{Capabilities, Causality, ModelInfo, VarType};
+use super::model::{FmuModel, Ignored, Value, Values};
+use super::schema::{Capabilities, Causality, ModelInfo, VarType, Variable};
 use super::state::State;
 use crate::num::Num;
 use std::any::Any;
@@ -76,7 +76,7 @@ pub trait Component: Send {
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
     /// Queues a warning when a value set has no effect (the reason, once per instance).
     fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String>;
-    /// Queues a warning when some derivatives are ignored (the reason).
+    /// Queues a note (logged at OK) when some derivatives are ignored (the reason).
     fn set_real_input_derivatives(
         &mut self,
         vrs: &[u32],
@@ -94,6 +94,10 @@ pub trait Component: Send {
     /// The warnings queued by the call just made (the boundary logs them with fmi2Warning).
     fn take_warnings(&mut self) -> Vec<String> {
         self.host_mut().warnings.take()
+    }
+    /// The notes queued by the call just made (the boundary logs them at OK in `logInfo`).
+    fn take_notes(&mut self) -> Vec<String> {
+        self.host_mut().warnings.take_notes()
     }
     fn last_successful_time(&self) -> f64;
     fn save(&self) -> Box<dyn Any + Send>;
@@ -124,6 +128,13 @@ pub trait Component: Send {
         /// fmi3GetNumberOfEventIndicators.
         fn number_of_event_indicators(&mut self) -> Result<usize, String>;
     }
+    /// The event indicators' values in the current state (read as FMI 3.0 variables); under Model
+    /// Exchange those of fmi3GetEventIndicators.
+    fn event_indicator_values(&mut self) -> Result<Vec<f64>, String> {
+        let mut z = vec![0.0; self.number_of_event_indicators()?];
+        self.get_event_indicators(&mut z)?;
+        Ok(z)
+    }
     /// fmi2GetDirectionalDerivative: the derivatives of `unknowns` along `dv_known` in `knowns`.
     fn directional_derivative(
         &mut self,
@@ -149,6 +160,11 @@ pub struct EventUpdate {
     pub next_event_time: Option<f64>,
 }
 
+/// [`FmuModel::input_ignored`]'s reason as a warning (a value the host feeds is dropped).
+fn ignored_warning<M: FmuModel>(values: &Values, var: &Variable, v: &Value) -> Option<Ignored> {
+    M::input_ignored(values, var, v).map(Ignored::Warning)
+}
+
 fn co_simulation_only() -> String {
     "this instance was created as Co-Simulation (fmuType fmi2CoSimulation): Model Exchange \
      functions need an instance of fmuType fmi2ModelExchange"
@@ -161,10 +177,6 @@ pub struct Instance<M: FmuModel> {
     host: Host,
     model: Option<M>,
     comm_time: f64,
-    /// Whether the host was told that the Model Exchange variables read 0 here.
-    warned_local: bool,
-    /// A warning raised by the last read, taken by fmi2GetReal.
-    read_warning: Option<String>,
 }
 
 /// Two communication points closer than this (relative to max(1, |t|)) are the same point, so a
@@ -219,8 +231,6 @@ impl<M: FmuModel> Instance<M> {
             host: Host::new(M::info(), log, resources),
             model: None,
             comm_time: 0.0,
-            warned_local: false,
-            read_warning: None,
         }
     }
 
@@ -252,23 +262,18 @@ impl<M: FmuModel> Instance<M> {
             Causality::Parameter | Causality::Input => Ok(self.host.values.at(i).clone()),
             Causality::Independent => Ok(Value::Real(self.comm_time)),
             Causality::Local => {
-                // Hosts that read every variable (libcosim's observers) must not fail on these:
-                // 0 with fmi2Warning, said once per instance.
-                if !self.warned_local {
-                    self.warned_local = true;
-                    self.read_warning = Some(format!(
-                        "{} and the other Model Exchange states and derivatives (state.*, \
-                         der(state.*)) have no value in a Co-Simulation instance: 0 returned \
-                         (instantiate for Model Exchange, fmuType fmi2ModelExchange or \
-                         fmi3InstantiateModelExchange, to integrate them; warned once per \
-                         instance)",
-                        var.name
-                    ));
-                }
-                Ok(match ty {
-                    VarType::Real => Value::Real(0.0),
-                    _ => Value::Integer(0),
-                })
+                // Model Exchange's states and derivatives, from this instance's own solver state
+                // (strict hosts read every declared variable and stop on anything but OK).
+                self.apply_pending_inputs()
+                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
+                self.model()
+                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
+                let m = self.model.as_mut().expect("just built");
+                let v = match ty {
+                    VarType::Real => m.local_real(vr).map(Value::Real),
+                    _ => None,
+                };
+                v.ok_or_else(|| format!("{} is not provided by the model", var.name))
             }
             Causality::Output | Causality::CalculatedParameter => {
                 // Only what the model computes needs it built (parameters and inputs stay
@@ -347,31 +352,41 @@ impl<M: FmuModel> Component for Instance<M> {
     }
 
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        let warned = self.warned_local;
         for (o, &vr) in out.iter_mut().zip(vrs) {
-            match self.read(VarType::Real, vr) {
-                Ok(Value::Real(x)) => *o = x,
-                Ok(_) => unreachable!("Real variables hold Reals"),
-                Err(e) => {
-                    // A failed call returns fmi2Error, not the warning: it is raised again by
-                    // the next call that reads a Model Exchange variable.
-                    self.warned_local = warned;
-                    self.read_warning = None;
-                    return Err(e);
-                }
+            match self.read(VarType::Real, vr)? {
+                Value::Real(x) => *o = x,
+                _ => unreachable!("Real variables hold Reals"),
             }
         }
-        if let Some(w) = self.read_warning.take() {
-            self.host.warnings.push(w);
-        }
         Ok(())
+    }
+
+    /// The event indicators of the Co-Simulation state (FMI 3.0 declares them as variables),
+    /// from the functions Model Exchange uses.
+    fn event_indicator_values(&mut self) -> Result<Vec<f64>, String> {
+        let n = M::info()
+            .model_exchange
+            .map_or(0, |me| me.number_of_event_indicators() as usize);
+        self.apply_pending_inputs()?;
+        self.model()?;
+        let mut z = vec![0.0; n];
+        self.model
+            .as_ref()
+            .expect("just built")
+            .event_indicators(&mut z);
+        Ok(z)
     }
 
     fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
         let initialized = self.host.initialized();
         let model = &mut self.model;
-        self.host
-            .set(ty, vrs, values, M::check, M::input_ignored, |values, i| {
+        self.host.set(
+            ty,
+            vrs,
+            values,
+            M::check,
+            ignored_warning::<M>,
+            |values, i| {
                 let var = values.variable(i);
                 if var.causality == Causality::Parameter && !initialized {
                     // The cached model (built for calculated parameters) no longer fits; the
@@ -381,7 +396,8 @@ impl<M: FmuModel> Component for Instance<M> {
                     // A new input value without a derivative is held (FMI 2.0 section 4.2.1).
                     values.store_derivative(i, 0.0);
                 }
-            })
+            },
+        )
     }
 
     fn set_real_input_derivatives(
@@ -417,7 +433,9 @@ impl<M: FmuModel> Component for Instance<M> {
         }
         self.host.inputs_dirty = true;
         if !ignored.is_empty() {
-            self.host.warnings.push(ignored.join("; "));
+            // The model holds these inputs over the step as documented: information, not a
+            // result that may be wrong.
+            self.host.warnings.note(ignored.join("; "));
         }
         Ok(())
     }

@@ -174,22 +174,52 @@ impl Values {
     }
 }
 
-/// The warnings raised during one FMI call, in order. The instance and the model push them; the
-/// boundary logs each with fmi2Warning after the call and returns fmi2Warning (FMI 2.0 section
-/// 2.1.3: the computation can go on), so every warning takes this one path to the host.
+/// The warnings raised during one FMI call, in order, and the information notes. The instance and
+/// the model push them; the boundary logs each warning with fmi2Warning after the call and returns
+/// fmi2Warning (FMI 2.0 section 2.1.3: the computation can go on), so every warning takes this one
+/// path to the host. A warning says that a result may be wrong; what the user should know about a
+/// lawful configuration (what a coupling expects, a parameter unused in this interface) is a note,
+/// logged with fmi2OK in the category [`INFO_CATEGORY`] and leaving the call's status OK.
 #[derive(Clone, Debug, Default)]
-pub struct Warnings(Vec<String>);
+pub struct Warnings {
+    warnings: Vec<String>,
+    notes: Vec<String>,
+}
+
+/// The log category of the notes (declared in every modelDescription.xml).
+pub const INFO_CATEGORY: &str = "logInfo";
 
 impl Warnings {
     /// Queues a warning.
     pub fn push(&mut self, warning: String) {
-        self.0.push(warning);
+        self.warnings.push(warning);
+    }
+
+    /// Queues a note (logged at OK).
+    pub fn note(&mut self, note: String) {
+        self.notes.push(note);
     }
 
     /// The queued warnings, oldest first; the queue is empty afterwards.
     pub fn take(&mut self) -> Vec<String> {
-        std::mem::take(&mut self.0)
+        std::mem::take(&mut self.warnings)
     }
+
+    /// The queued notes, oldest first; the queue is empty afterwards.
+    pub fn take_notes(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.notes)
+    }
+}
+
+/// What setting an input or parameter means when it has no effect: a possibly wrong result (a
+/// signal the host believes it feeds is dropped) or information (a parameter of the other
+/// interface).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Ignored {
+    /// fmi2Warning, once per instance.
+    Warning(String),
+    /// A note at fmi2OK.
+    Note(String),
 }
 
 /// Checks `value` against the table's type, finiteness and inclusive min/max; the message names the
@@ -264,8 +294,9 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
 
     /// Why input `var`'s first time derivative would be ignored with the parameters in `values`
     /// (FMI 2.0 section 4.2.1, canInterpolateInputs), or `None` if it is used. Ignored ones are
-    /// not stored and the instance queues the reason as a [`Warnings`] entry, so the host does not
-    /// believe the model interpolates what it holds.
+    /// not stored and the instance logs the reason as a note (fmi2OK, `logInfo`), so the host can
+    /// see that the model holds what it does not interpolate (documented per input in
+    /// README-fmu.md; the input itself is used, held over the step).
     fn input_derivative_ignored(values: &Values, var: &Variable) -> Option<String> {
         let _ = (values, var);
         None
@@ -312,6 +343,21 @@ pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
     /// First time derivatives of Real outputs, in the order of `vrs`; `Err(vr)` for the first one
     /// whose derivative the model does not know.
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32>;
+
+    /// The value of the Model Exchange variable `vr` (a Local `state.*` or `der(state.*)`) in
+    /// this Co-Simulation state: the physical quantity the model's own integrators hold, computed
+    /// when read (README-fmu.md, "Model Exchange variables under Co-Simulation"); `None` if the
+    /// model has no such variable.
+    fn local_real(&mut self, vr: u32) -> Option<f64> {
+        let _ = vr;
+        None
+    }
+
+    /// The event indicators (the table's `<ModelExchange>` count of them) in this state, from
+    /// the same functions Model Exchange evaluates (FMI 3.0 declares them as Float64 variables).
+    fn event_indicators(&self, out: &mut [f64]) {
+        let _ = out;
+    }
 }
 
 /// Whether the host may set `var` now: parameters before initialization ends, inputs always.

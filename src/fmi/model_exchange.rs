@@ -17,7 +17,7 @@ use super::fullcar_table::{fullcar_output, Signal};
 use super::host::Host;
 use super::instance::{Component, EventUpdate};
 use super::logger::Logger;
-use super::model::{FmuModel, Value, Values, Warnings};
+use super::model::{FmuModel, Ignored, Value, Values, Warnings};
 use super::schema::{Capabilities, Causality, MeCapabilities, ModelInfo, VarType, Variable};
 use super::state::State;
 use super::{vr, FULLCAR_INFO};
@@ -86,8 +86,9 @@ pub trait MeModel: Clone + Send + Snapshot + 'static {
     }
     /// Value checks beyond the table's ranges (as the Co-Simulation model's).
     fn check(var: &Variable, value: &Value) -> Result<(), String>;
-    /// Why setting `var` to `value` has no effect under Model Exchange, or `None`.
-    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<String>;
+    /// Why setting `var` to `value` has no effect under Model Exchange (a warning when a signal
+    /// the host feeds is dropped, a note for a parameter of the Co-Simulation only), or `None`.
+    fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<Ignored>;
 }
 
 /// An instance of fmuType fmi2ModelExchange of model `M`.
@@ -449,18 +450,18 @@ impl MeModel for FullCarMe {
 
     /// Why setting `var` has no effect (a road height or rate under the built-in road), or
     /// `None`; the road rates road.v_* are Model Exchange's own inputs.
-    fn input_ignored(values: &Values, var: &Variable, v: &Value) -> Option<String> {
+    fn input_ignored(values: &Values, var: &Variable, v: &Value) -> Option<Ignored> {
         let nonzero = matches!(v, Value::Real(x) if *x != 0.0);
         if (vr::ROAD_V_FIRST..vr::ROAD_V_FIRST + 4).contains(&var.vr) {
             return (nonzero && values.integer(vr::ROAD_SOURCE) != 0).then(|| {
-                format!(
+                Ignored::Warning(format!(
                     "{} = {v} is ignored: road.source = 1, the built-in road drives the wheels \
                      (warned once per instance)",
                     var.name
-                )
+                ))
             });
         }
-        FullCar::input_ignored(values, var, v)
+        FullCar::input_ignored(values, var, v).map(Ignored::Warning)
     }
 }
 

@@ -34,6 +34,7 @@ mod meter;
 mod outputs;
 mod resolution;
 mod snapshot;
+mod states;
 mod stats;
 
 /// The vehicle statics live in [`crate::model::statics`]; re-exported for the callers that reach

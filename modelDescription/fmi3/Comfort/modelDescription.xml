@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Comfort" instantiationToken="{23419aca-43d4-339d-d01f-62bc742e9e6e}" description="ISO 2631-1 whole-body vibration meter (Wk / Wd / Wf weighting, aw, MTVV, VDV, crest factor, MSDV) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model&apos;s acceleration" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Comfort" instantiationToken="{957b77b5-5368-d03e-ab02-9d42458d5f0d}" description="ISO 2631-1 whole-body vibration meter (Wk / Wd / Wf weighting, aw, MTVV, VDV, crest factor, MSDV) with EU A(8) and NHO-09 aren / VDVR: the comfort verdict for any seat model&apos;s acceleration" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="Comfort" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -19,6 +19,7 @@
     <Category name="logStatusError" description="Messages with status fmi3Error"/>
     <Category name="logStatusFatal" description="Messages with status fmi3Fatal"/>
     <Category name="logCalls" description="Every FMI function call"/>
+    <Category name="logInfo" description="Information about the configuration at fmi3OK: inputs held or parameters unused in this interface"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" tolerance="0.000001" stepSize="0.001"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="Seat" instantiationToken="{4d6d970e-c592-2f18-e0ff-75de340bd183}" description="Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops, ISO 2631-1 comfort of its acceleration: companion of FullCar with seat.coupling = 1" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="Seat" instantiationToken="{37c875e2-eba3-e4b1-fde6-784966b7d32e}" description="Seat plus occupant, 1-DOF on a moving base (Mondin et al. Table 1), optional end stops, ISO 2631-1 comfort of its acceleration: companion of FullCar with seat.coupling = 1" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="Seat" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="Seat" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -37,6 +37,7 @@
     <Category name="logStatusError" description="Messages with status fmi3Error"/>
     <Category name="logStatusFatal" description="Messages with status fmi3Fatal"/>
     <Category name="logCalls" description="Every FMI function call"/>
+    <Category name="logInfo" description="Information about the configuration at fmi3OK: inputs held or parameters unused in this interface"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="10" tolerance="0.000001" stepSize="0.001"/>

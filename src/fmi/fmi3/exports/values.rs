@@ -38,9 +38,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(
         let mut got = vec![0.0; sc.len()];
         h.inner.get_reals(&sc, &mut got)?;
         let indicators = if slots.iter().any(|s| matches!(s, Slot::EventIndicator(_))) {
-            let mut z = vec![0.0; h.inner.number_of_event_indicators()?];
-            h.inner.get_event_indicators(&mut z)?;
-            z
+            h.inner.event_indicator_values()?
         } else {
             Vec::new()
         };
