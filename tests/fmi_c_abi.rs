@@ -418,7 +418,12 @@ fn model_exchange_states_read_the_solver_state_under_co_simulation() {
     assert_eq!(v[4], v[5]);
     assert!(v[0] != 0.0 && v[2] != 0.0 && v[6] != 0.0);
     // E = aw² T at T = 0.5 s.
-    assert!((v[7] - v[8] * v[8] * 0.5).abs() <= 1e-12 * v[7], "{} vs {}", v[7], v[8]);
+    assert!(
+        (v[7] - v[8] * v[8] * 0.5).abs() <= 1e-12 * v[7],
+        "{} vs {}",
+        v[7],
+        v[8]
+    );
 }
 
 /// A read that fails on an unknown value reference returns fmi2Error only; the next reads of

@@ -142,12 +142,27 @@ impl ForceInputs {
         }
     }
 
-    /// Primary-solver input at time `t` with external tires: the dynamic part F − F_static.
+    /// Primary-solver input at time `t` with external tires: the dynamic part F − F_static of the
+    /// total force F extrapolated from the one set. A total force set at or above zero (the
+    /// partner in contact, or airborne at 0) is not extrapolated below zero: a tire cannot start
+    /// to pull within a step, and a slope estimated before the partner lost contact would pull
+    /// the wheel down while the partner applies nothing. The extrapolation stops at 0 there
+    /// (rate 0) until the next communication point; a negative force the partner sets itself (a
+    /// linear tire) is used as given.
+    #[inline]
     pub fn tire_sample(&self, t: f64, f_static: &Vec4) -> RoadSample {
         let dt = t - self.t;
+        let mut total = self.tires + self.tires_rate * dt;
+        let mut rate = self.tires_rate;
+        for w in 0..4 {
+            if total[w] < 0.0 && self.tires[w] >= 0.0 {
+                total[w] = 0.0;
+                rate[w] = 0.0;
+            }
+        }
         RoadSample {
-            z: self.tires + self.tires_rate * dt - f_static,
-            zdot: self.tires_rate,
+            z: total - f_static,
+            zdot: rate,
         }
     }
 
@@ -324,6 +339,30 @@ impl Coupled {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// An extrapolated total force stops at zero instead of pulling: set 100 N after 300 N (rate
+    /// −200 N per step), it reaches 0 after half a step and stays there; a force set below zero
+    /// is extrapolated as given.
+    #[test]
+    fn extrapolated_tire_force_never_crosses_zero_into_a_pull() {
+        let f0 = Vec4::new(1000.0, 1000.0, 1000.0, 1000.0);
+        let mut f = ForceInputs::default();
+        f.update(0.0, (0.0, 0.0), (Vec4::repeat(300.0), Vec4::zeros()));
+        f.update(
+            1.0,
+            (0.0, 0.0),
+            (Vec4::new(100.0, 100.0, -50.0, 0.0), Vec4::zeros()),
+        );
+        f.estimate_rates();
+        let total = |t: f64| f.tire_sample(t, &f0).z + f0;
+        assert!((total(1.25)[0] - 50.0).abs() < 1e-9);
+        assert_eq!(total(1.75)[0], 0.0);
+        assert_eq!(f.tire_sample(1.75, &f0).zdot[0], 0.0);
+        // Set at −50 N with rate −350 N/s: a pulling linear tire, extrapolated as given.
+        assert!((total(1.5)[2] - (-50.0 - 175.0)).abs() < 1e-9);
+        // Airborne at 0 N with a falling slope: held at 0.
+        assert_eq!(total(1.5)[3], 0.0);
+    }
 
     #[test]
     fn external_seat_decouples_the_seat_dof() {

@@ -254,7 +254,8 @@ def ssp_step(path):
 
 def run_ssp(path, tmp, t_end, observe=()):
     """Runs the SSP system at `path` strictly (see the module docs); returns {(instance,
-    variable): [value after each step]} for `observe`, and every instance's reads."""
+    variable): [value after each step and exchange]} for `observe`, the step, and the same
+    variables as the exchange read them (after the step, before the exchange)."""
     from fmpy.ssp.ssd import read_ssd
 
     ssd = read_ssd(path)
@@ -293,13 +294,18 @@ def run_ssp(path, tmp, t_end, observe=()):
     for inst in comps.values():
         inst.read_all()
     out = {k: [] for k in observe}
+    sent = {k: [] for k in observe}
     for _ in range(round(t_end / h)):
         for inst in comps.values():
             inst.do_step(h)
+        # The values the exchange passes on (an output with direct feedthrough changes once its
+        # inputs are set).
+        for (n, var) in observe:
+            sent[(n, var)].append(comps[n].get(var))
         exchange()
         reads = {n: inst.read_all() for n, inst in comps.items()}
         for (n, var) in observe:
             out[(n, var)].append(reads[n][var])
     for inst in comps.values():
         inst.close()
-    return out, h
+    return out, h, sent

@@ -433,10 +433,10 @@ def test_companion_me_with_events_equals_the_2_0_model_exchange(model, kw, outpu
         assert np.array_equal(r2[n], r3[n]), n
 
 
-def test_event_indicator_variables_read_under_model_exchange_only(tmp_path):
+def test_event_indicator_variables_read_in_both_interfaces(tmp_path):
     """fmi3GetFloat64 of event.stop_upper / event.stop_lower is deflection -/+ gap under Model
-    Exchange; a Co-Simulation instance refuses the read with the reason, and setting one is
-    refused."""
+    Exchange and under Co-Simulation (the same functions; strict hosts read every variable);
+    setting one is refused."""
     from fmpy.fmi3 import FMU3Model
     path = fmu3_archive("Seat")
     md = read_model_description(path)
@@ -465,10 +465,11 @@ def test_event_indicator_variables_read_under_model_exchange_only(tmp_path):
     cs = FMU3Slave(guid=md.guid, unzipDirectory=unzip,
                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="seat3cs")
     cs.instantiate(loggingOn=True, logMessage=log)
+    cs.setFloat64([vr["seat.stop_gap"]], [0.005])
     cs.enterInitializationMode(startTime=0.0)
     cs.exitInitializationMode()
-    with pytest.raises(FMICallException):
-        cs.getFloat64([vr["event.stop_upper"]])
-    assert "Model Exchange" in messages[-1][1], messages[-1]
+    cs.setFloat64([vr["base.z"]], [0.003])
+    up, low, e = cs.getFloat64([vr["event.stop_upper"], vr["event.stop_lower"], vr["seat.deflection"]])
+    assert (up, low) == (e - 0.005, e + 0.005), (up, low, e)
     cs.terminate()
     cs.freeInstance()

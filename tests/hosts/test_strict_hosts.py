@@ -136,5 +136,48 @@ def test_ssp_system_runs_strictly(system, tmp_path):
     path = FMUS / f"{system}.ssp"
     if not path.exists():
         pytest.fail(f"{path} missing: run `cargo run --release -- fmu` first")
-    out, h = run_ssp(str(path), tmp_path, 0.2, observe=[("car", "seat.z")])
+    out, h, _ = run_ssp(str(path), tmp_path, 0.2, observe=[("car", "seat.z")])
     assert len(out[("car", "seat.z")]) == round(0.2 / h)
+
+
+WHEELS = ["fr", "fl", "rr", "rl"]
+
+
+@pytest.mark.parametrize("system", ["FullCarTires", "FullCarTiresLiftOff"])
+def test_external_tire_forces_are_the_partners(system, tmp_path):
+    """With external tires the forces on the car are the Tires': at every communication point
+    FullCar's dynamic tire_X.force plus its static load tire_X.f_static is the total hub.f_z
+    TireX gave the exchange;
+    FullCar's lift-off statistics describe those forces (with tire.lift_off = 1 they never go below
+    zero: tire.min_force >= 0, no FullCar lift-off event, although the Tires do lift off)."""
+    path = FMUS / f"{system}.ssp"
+    obs = ([("car", f"tire_{w}.force") for w in WHEELS]
+           + [("car", f"tire_{w}.f_static") for w in WHEELS]
+           + [(f"Tire{w.upper()}", "hub.f_z") for w in WHEELS]
+           + [(f"Tire{w.upper()}", "tire.lift_off_time") for w in WHEELS]
+           + [("car", "tire.min_force"), ("car", "tire.lift_off_count")])
+    out, h, sent = run_ssp(str(path), tmp_path, 1.0, observe=obs)
+    for w in WHEELS:
+        car = [f + s for f, s in zip(out[("car", f"tire_{w}.force")], out[("car", f"tire_{w}.f_static")])]
+        tire = sent[(f"Tire{w.upper()}", "hub.f_z")]
+        err = max(abs(a - b) for a, b in zip(car, tire))
+        assert err <= 1e-9 * max(abs(x) for x in tire), (w, err)
+    lifted = sum(out[(f"Tire{w.upper()}", "tire.lift_off_time")][-1] for w in WHEELS)
+    if system == "FullCarTiresLiftOff":
+        assert lifted > 0, "the lift-off system must lift a wheel off within 1 s"
+        assert min(out[("car", "tire.min_force")]) >= 0.0
+        assert out[("car", "tire.lift_off_count")][-1] == 0
+
+
+def test_libcosim_lift_off_system_never_pulls_a_wheel():
+    """libcosim (values only, FullCar extrapolating the forces, coupling.extrapolation = 1) at
+    H = 0.25 ms on FullCarTiresLiftOff.ssp: where a Tire is airborne at 0 N, FullCar's
+    extrapolated total force stops at 0 instead of pulling (it reached -248 N before)."""
+    from test_cosim_ssp import run_libcosim, ssp
+
+    obs = [("car", "tire.min_force"), ("car", "tire.lift_off_time")]
+    obs += [(f"Tire{w.upper()}", "tire.lift_off_time") for w in WHEELS]
+    mins, car_time, *tire_times = run_libcosim(ssp("FullCarTiresLiftOff"), 2.5e-4, obs)
+    assert max(t[-1] for t in tire_times) > 0
+    assert mins.min() >= 0.0, mins.min()
+    assert car_time[-1] == 0.0
