@@ -7,8 +7,10 @@
 //! acceleration, comfort metrics) belongs to a car glued to the road. This meter records how often
 //! and how long that happens, sampled at every internal grid point (time resolution h).
 //!
-//! With external tires the total force is the force the host sets (`wheel_*.f_z`): a linear
-//! external tire that pulls is counted too; a tire model with lift-off never gives a negative one.
+//! With external tires the total force is the force the host sets (`wheel_*.f_z`, never
+//! extrapolated from zero or above into a pull): a linear external tire that pulls is counted too;
+//! a tire model with lift-off never gives a negative one. The FMU warns only for built-in tires
+//! (an external tire reports its own contact).
 
 use serde::Serialize;
 
