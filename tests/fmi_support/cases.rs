@@ -1099,16 +1099,15 @@ pub fn issue_cases(ver: Version) -> Vec<Case> {
             Version::V3,
             "FMI 3.0 has no input derivatives (no fmi3SetRealInputDerivatives)",
         )),
-        "Tire hub.z / road.z derivatives: fmi2Warning like FullCar",
+        "Tire hub.z / road.z derivatives: ignored at fmi2OK (a note) like FullCar",
         move || {
             let mut u = Unit::new_in(tire, ver);
             u.init(0.0)?;
             for name in ["hub.z", "road.z"] {
                 let r = u.vr(name);
-                u.expect(name, WARNING, &[name, "ignored"], |u| {
-                    // SAFETY: one vr, order and value.
-                    unsafe { (u.api.set_input_derivatives)(u.c, &r, 1, &1, &0.5) }
-                })?;
+                // SAFETY: one vr, order and value.
+                let s = unsafe { (u.api.set_input_derivatives)(u.c, &r, 1, &1, &0.5) };
+                ensure!(s == OK, "{name} derivative: {s}");
             }
             let r = u.vr("hub.v_z");
             // SAFETY: as above.
@@ -1333,11 +1332,11 @@ pub fn issue_cases(ver: Version) -> Vec<Case> {
         },
     ));
     v.push(Case::new(
-        "FullCar: each warning of a call is its own fmi2Warning message naming the function",
+        "FullCar: a warning is its own fmi2Warning message naming the function; an external seat is a note, no warning",
         move || {
             let mut u = Unit::new_in(fc, ver);
-            // The paper's coarse step (too coarse for the comfort meter) and an external seat
-            // (FullCar's comfort outputs stay 0): two warnings from one fmi2ExitInitializationMode.
+            // The paper's coarse step (too coarse for the comfort meter) warns; an external seat
+            // (FullCar's comfort outputs stay 0, documented) is a note at OK, not a warning.
             ensure!(u.set("solver.step", 0.08825) == OK, "solver.step");
             ensure!(u.set_int("seat.coupling", 1) == OK, "seat.coupling");
             u.enter(0.0)?;
@@ -1349,10 +1348,9 @@ pub fn issue_cases(ver: Version) -> Vec<Case> {
                 ver.name("ExitInitializationMode")
             );
             let ok = s == WARNING
-                && log.len() == 2
+                && log.len() == 1
                 && log.iter().all(|m| m.starts_with(&head))
-                && log[0].contains("solver.step = 0.08825")
-                && log[1].contains("seat.coupling = 1");
+                && log[0].contains("solver.step = 0.08825");
             ensure!(ok, "status {s}, log {log:?}");
             // Taken once: the first step does not repeat them.
             let before = u.env.count();
