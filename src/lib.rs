@@ -11,6 +11,7 @@
 pub mod cli;
 pub mod comfort;
 pub mod companion;
+pub mod finite;
 pub mod fmi;
 pub mod model;
 pub mod num;

@@ -17,8 +17,8 @@ pub struct Drive {
     /// Internal step h (s), the FMU's solver.step. The paper used 0.08825 s.
     #[arg(long, default_value_t = 1e-3, allow_negative_numbers = true)]
     pub step: f64,
-    /// Road seed (the same seed gives the same road).
-    #[arg(long, default_value_t = 1)]
+    /// Road seed (the same seed gives the same road), 0 to 2147483647.
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true, value_parser = super::limits::seed)]
     pub seed: u64,
 }
 
@@ -92,13 +92,26 @@ pub fn stats(x: &[f64]) -> (f64, f64, f64, f64) {
     (mean, var.sqrt(), min, max)
 }
 
-/// Checks a `--duration` (s): finite and positive.
-pub fn check_duration(duration: f64) -> Result<(), String> {
-    if duration.is_finite() && duration > 0.0 {
-        Ok(())
-    } else {
-        Err(format!("--duration {duration}: must be finite and > 0 s"))
+/// Checks a `--duration` (s): finite, positive, at most one day
+/// ([`MAX_DURATION_S`](super::limits::MAX_DURATION_S)), and from one to
+/// [`MAX_STEPS_PER_RUN`](super::limits::MAX_STEPS_PER_RUN) internal steps of `step` (s).
+pub fn check_duration(duration: f64, step: f64) -> Result<(), String> {
+    check_duration_named(duration, step, "--duration", "--step")
+}
+
+/// [`check_duration`] for a duration and a step named `what` and `step_what` (a file's keys).
+pub fn check_duration_named(
+    duration: f64,
+    step: f64,
+    what: &str,
+    step_what: &str,
+) -> Result<(), String> {
+    let text = crate::num::Num(duration).to_string();
+    super::limits::in_range_duration(duration, what, &text, super::limits::MAX_DURATION_S)?;
+    if step.is_finite() && step > 0.0 {
+        super::limits::check_steps(duration, step, &format!("{what} {text}"), step_what)?;
     }
+    Ok(())
 }
 
 /// Vehicle overrides and output format.

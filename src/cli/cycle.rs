@@ -44,29 +44,41 @@ pub enum Seconds {
 }
 
 impl Seconds {
-    /// The duration in seconds, finite and > 0; `key` names it in the error.
-    pub fn seconds(&self, key: &str) -> Result<f64, String> {
-        let s = match self {
-            Seconds::Number(x) => *x,
-            Seconds::Text(t) => {
-                let v = super::exposure::parse_periods(t)
-                    .map_err(|e| e.replacen("--periods", key, 1))?;
-                if v.len() != 1 {
-                    return Err(format!("{key} = '{t}': one duration expected"));
-                }
-                v[0]
+    /// The duration in seconds, finite, > 0 and at most `max` s; `key` names it in the error.
+    pub fn seconds(&self, key: &str, max: f64) -> Result<f64, String> {
+        let key = format!("{key} =");
+        match self {
+            Seconds::Number(x) => {
+                super::limits::in_range_duration(*x, &key, &crate::num::Num(*x).to_string(), max)
             }
-        };
-        if s.is_finite() && s > 0.0 {
-            Ok(s)
-        } else {
-            Err(format!("{key} = {s}: must be finite and > 0 s"))
+            Seconds::Text(t) => super::limits::duration(t, &key, max),
         }
     }
 
     /// An optional duration in seconds (see [`Seconds::seconds`]).
-    pub fn optional(s: &Option<Self>, key: &str) -> Result<Option<f64>, String> {
-        s.as_ref().map(|s| s.seconds(key)).transpose()
+    pub fn optional(s: &Option<Self>, key: &str, max: f64) -> Result<Option<f64>, String> {
+        s.as_ref().map(|s| s.seconds(key, max)).transpose()
+    }
+}
+
+/// A speed in a file: m/s as a number, or text with a unit (`36 km/h`, `10 m/s`, `20 mph`).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(untagged)]
+pub enum Speed {
+    /// m/s.
+    Number(f64),
+    /// With a unit.
+    Text(String),
+}
+
+impl Speed {
+    /// The speed in m/s (range checked where the drive is built); `key` names it in the error.
+    pub fn m_s(&self, key: &str) -> Result<f64, String> {
+        match self {
+            Speed::Number(x) => Ok(*x),
+            Speed::Text(t) => super::limits::quantity(t, super::limits::Kind::Speed)
+                .map_err(|e| format!("{key} = {e}")),
+        }
     }
 }
 
@@ -139,6 +151,12 @@ pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<Driv
         WARNED.call_once(|| eprintln!("warning: {w}"));
     }
     super::progress::advance(&mut sim, spec.measure_s, None, bar)?;
+    if sim.grid_steps() == 0 {
+        return Err(format!(
+            "measure = {} s is shorter than one internal step (step = {} s): nothing was simulated",
+            spec.measure_s, spec.step
+        ));
+    }
     let lift_off_events = sim.lift_off().events;
     let m = sim
         .comfort()
@@ -164,7 +182,7 @@ pub fn drive_config(base: &Common, spec: &DriveSpec) -> Result<SimConfig, String
             spec.speed
         ));
     }
-    super::common::check_duration(spec.measure_s)?;
+    super::common::check_duration_named(spec.measure_s, spec.step, "duration =", "step =")?;
     let mut common = base.clone();
     common.set.extend(spec.sets.iter().cloned());
     if let Some(gd) = spec.gd_n0 {
@@ -204,7 +222,7 @@ pub fn drive_config(base: &Common, spec: &DriveSpec) -> Result<SimConfig, String
 #[serde(deny_unknown_fields)]
 struct CycleFile {
     name: Option<String>,
-    step: Option<f64>,
+    step: Option<Seconds>,
     measure: Option<Seconds>,
     period: Vec<PeriodFile>,
 }
@@ -218,7 +236,7 @@ struct PeriodFile {
     gd_n0: Option<f64>,
     road_file: Option<PathBuf>,
     seed: Option<u64>,
-    speed: f64,
+    speed: Speed,
     measure: Option<Seconds>,
     set: Option<toml::Table>,
 }
@@ -247,7 +265,8 @@ pub struct Cycle {
 
 /// Reads a TOML file into `T`, errors naming the file (and the line and column, from the parser).
 pub fn read_toml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = super::limits::read_text(path, "", super::limits::MAX_TOML_BYTES)
+        .map_err(|e| e.trim_start().to_string())?;
     toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
@@ -262,14 +281,37 @@ impl Cycle {
                 "no [[period]]: a duty cycle needs at least one period".into()
             ));
         }
-        let step = f.step.unwrap_or(1e-3);
-        let cycle_measure = Seconds::optional(&f.measure, "measure").map_err(at)?;
+        use super::limits::{check_steps, MAX_DURATION_S, MAX_EXPOSURE_S, MAX_PERIODS};
+        if f.period.len() > MAX_PERIODS {
+            return Err(at(format!(
+                "{} periods, more than the {MAX_PERIODS} a duty cycle may have",
+                f.period.len()
+            )));
+        }
+        let step = Seconds::optional(&f.step, "step", crate::solver::MAX_STEP)
+            .map_err(at)?
+            .unwrap_or(1e-3);
+        let cycle_measure = Seconds::optional(&f.measure, "measure", MAX_DURATION_S).map_err(at)?;
         let dir = path.parent().unwrap_or(Path::new(""));
         let mut periods = Vec::new();
+        let mut day = 0.0;
         for (i, p) in f.period.iter().enumerate() {
             let name = p.name.clone().unwrap_or(format!("period {}", i + 1));
             let pat = |m: String| at(format!("period '{name}': {m}"));
-            let duration_s = p.duration.seconds("duration").map_err(pat)?;
+            let duration_s = p
+                .duration
+                .seconds("duration", MAX_EXPOSURE_S)
+                .map_err(pat)?;
+            day += duration_s;
+            if day > MAX_EXPOSURE_S * (1.0 + 1e-12) {
+                return Err(pat(format!(
+                    "the periods up to this one last {} h, more than one day ({} h), the longest \
+                     daily exposure",
+                    day / 3600.0,
+                    MAX_EXPOSURE_S / 3600.0
+                )));
+            }
+            let speed = p.speed.m_s("speed").map_err(pat)?;
             let class = match (&p.road, p.gd_n0, &p.road_file) {
                 (Some(r), None, None) => RoadClass::from_letter(r)
                     .ok_or_else(|| pat(format!("road = '{r}': expected a class letter A-H")))?,
@@ -280,12 +322,30 @@ impl Cycle {
                     ))
                 }
             };
-            let measure_s = match (measure, &p.measure, cycle_measure) {
-                (Some(m), _, _) => m,
-                (None, Some(m), _) => m.seconds("measure").map_err(pat)?,
-                (None, None, Some(m)) => m,
-                (None, None, None) => duration_s,
+            let (measure_s, from) = match (measure, &p.measure, cycle_measure) {
+                (Some(m), _, _) => (m, "the sweep's measure"),
+                (None, Some(m), _) => (
+                    m.seconds("measure", MAX_DURATION_S).map_err(pat)?,
+                    "measure",
+                ),
+                (None, None, Some(m)) => (m, "the cycle's measure"),
+                (None, None, None) => (duration_s, "duration"),
             };
+            if measure_s > duration_s * (1.0 + 1e-12) {
+                return Err(pat(format!(
+                    "{from} = {} s is longer than the period's duration = {} s: a period is \
+                     measured for at most its own exposure time",
+                    crate::num::Num(measure_s),
+                    crate::num::Num(duration_s)
+                )));
+            }
+            check_steps(
+                measure_s,
+                step,
+                &format!("{from} = {} s", crate::num::Num(measure_s)),
+                "step =",
+            )
+            .map_err(pat)?;
             let mut sets = Vec::new();
             for (k, v) in p.set.iter().flatten() {
                 sets.push(format!("{k}={}", value_text(k, v).map_err(pat)?));
@@ -298,7 +358,7 @@ impl Cycle {
                     gd_n0: p.gd_n0,
                     seed: p.seed.unwrap_or(i as u64 + 1),
                     road_file: p.road_file.as_ref().map(|r| dir.join(r)),
-                    speed: p.speed,
+                    speed,
                     step,
                     measure_s,
                     sets,
@@ -361,10 +421,14 @@ pub fn evaluate(cycle: &Cycle, base: &Common, bar: &Progress) -> Result<CycleRes
         });
         drives.push(d);
     }
+    let daily = exposure::assess(&periods);
+    let simulated: f64 = cycle.periods.iter().map(|p| p.drive.measure_s).sum();
+    crate::finite::daily(&daily, simulated)
+        .map_err(|e| format!("{}: {e}", cycle.file.display()))?;
     Ok(CycleResult {
         drives,
         shares: exposure::shares(&periods),
-        daily: exposure::assess(&periods),
+        daily,
     })
 }
 

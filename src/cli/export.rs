@@ -20,8 +20,8 @@ pub struct Args {
     /// Shared options; road, speed, internal step and seed.
     #[command(flatten)]
     pub opts: DriveArgs,
-    /// Simulated time (s).
-    #[arg(long, default_value_t = 60.0)]
+    /// Simulated time: seconds, or with a unit (`90s`, `10min`, `1.5h`); at most one day.
+    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true, value_parser = super::limits::seconds)]
     pub duration: f64,
     /// Directory for system.json, road.f64 ((steps + 1) x 4 little-endian f64, rows FR FL RR RL)
     /// and seat_z.f64 (steps + 1 little-endian f64).
@@ -59,7 +59,7 @@ fn f64_writer(path: PathBuf) -> Result<BufWriter<File>, String> {
 /// Runs `export-system`.
 pub fn run(a: &Args) -> Result<(), String> {
     let class = a.opts.drive.class()?;
-    check_duration(a.duration)?;
+    check_duration(a.duration, a.opts.drive.step)?;
     let cfg = SimConfig {
         solver: SolverKind::StateSpace,
         ..a.opts.config("export-system", super::params::DRIVE)?

@@ -17,14 +17,15 @@ pub struct Args {
     /// Shared options; road, speed, internal step and seed.
     #[command(flatten)]
     pub opts: DriveArgs,
-    /// Simulated (measured) time per run (s).
-    #[arg(long, default_value_t = 600.0)]
+    /// Simulated (measured) time per run: seconds, or with a unit (`90s`, `10min`); at most one
+    /// day.
+    #[arg(long, default_value_t = 600.0, allow_negative_numbers = true, value_parser = super::limits::seconds)]
     pub duration: f64,
     /// Daily exposure periods: `4x1h`, or a comma list such as `1h,30min,2.5h,900s`.
-    #[arg(long, default_value = "4x1h")]
+    #[arg(long, default_value = "4x1h", allow_hyphen_values = true)]
     pub periods: String,
     /// Number of seeds for the spread (seeds 1..=seeds; --seed is the main run's).
-    #[arg(long, default_value_t = 8)]
+    #[arg(long, default_value_t = 8, allow_negative_numbers = true, value_parser = super::limits::seeds)]
     pub seeds: u64,
     /// Measured road and speed profile (a measured road has no class, seeds or spread).
     #[command(flatten)]
@@ -38,40 +39,54 @@ pub struct Args {
     pub cycle: Option<std::path::PathBuf>,
 }
 
-/// Parses `4x1h` or `1h,30min,900s` into durations in seconds.
+/// Parses `4x1h` or `1h,30min,900s` into durations in seconds: each positive, at most
+/// [`MAX_PERIODS`](super::limits::MAX_PERIODS) of them, one day in all at most (a daily exposure,
+/// the FMU's `exposure.duration` maximum); errors name what was typed.
 pub fn parse_periods(s: &str) -> Result<Vec<f64>, String> {
+    use super::limits::{self, MAX_EXPOSURE_S, MAX_PERIODS};
     let one = |d: &str| -> Result<f64, String> {
-        let d = d.trim();
-        let (num, scale) = if let Some(v) = d.strip_suffix("min") {
-            (v, 60.0)
-        } else if let Some(v) = d.strip_suffix('h') {
-            (v, 3600.0)
-        } else if let Some(v) = d.strip_suffix('s') {
-            (v, 1.0)
-        } else {
-            (d, 1.0)
-        };
-        let v: f64 = num
-            .trim()
-            .parse()
-            .map_err(|_| format!("--periods: '{d}' is not a duration like 1h, 30min or 900s"))?;
-        if !(v.is_finite() && v > 0.0) {
-            return Err(format!("--periods: '{d}' must be a positive duration"));
-        }
-        Ok(v * scale)
+        limits::duration(d, "--periods", MAX_EXPOSURE_S).map_err(|e| {
+            if d.trim() == s.trim() {
+                e
+            } else {
+                e.replacen("--periods ", &format!("--periods {s}: "), 1)
+            }
+        })
     };
-    if let Some((n, d)) = s.split_once('x') {
+    let list = if let Some((n, d)) = s.split_once('x') {
         let n: usize = n
             .trim()
             .parse()
-            .map_err(|_| format!("--periods: '{n}' is not a count in NxDURATION"))?;
-        if n == 0 || n > 1000 {
-            return Err(format!("--periods: count {n} must be 1..=1000"));
-        }
-        Ok(vec![one(d)?; n])
+            .ok()
+            .filter(|n| (1..=MAX_PERIODS).contains(n))
+            .ok_or_else(|| {
+                format!(
+                    "--periods {s}: '{}' is not a count 1..={MAX_PERIODS} in NxDURATION",
+                    n.trim()
+                )
+            })?;
+        vec![one(d)?; n]
     } else {
-        s.split(',').map(one).collect()
+        let parts: Vec<&str> = s.split(',').collect();
+        if parts.len() > MAX_PERIODS {
+            return Err(format!(
+                "--periods: {} periods, more than the {MAX_PERIODS} allowed",
+                parts.len()
+            ));
+        }
+        parts.into_iter().map(one).collect::<Result<Vec<_>, _>>()?
+    };
+    let total: f64 = list.iter().sum();
+    if total > MAX_EXPOSURE_S * (1.0 + 1e-12) {
+        return Err(format!(
+            "--periods {s}: {} h in all, more than one day ({} h), the longest daily exposure; \
+             give at most {} h in all",
+            total / 3600.0,
+            MAX_EXPOSURE_S / 3600.0,
+            MAX_EXPOSURE_S / 3600.0
+        ));
     }
+    Ok(list)
 }
 
 /// Metrics of one simulated run.
@@ -190,6 +205,14 @@ fn simulate(
         .collect();
     let m = comfort.meter();
     let lift_off = super::lift_off::TireLiftOff::of(&sim);
+    if sim.grid_steps() == 0 {
+        return Err(format!(
+            "--duration {}: shorter than one internal step (--step {} s), nothing was simulated",
+            a.duration, a.opts.drive.step
+        ));
+    }
+    let daily = exposure::assess(&list);
+    crate::finite::daily(&daily, sim.time()).map_err(|e| e.to_string())?;
     let metrics = RunMetrics {
         seed: spec.as_ref().map(|s| s.seed),
         gd_n0: spec.as_ref().map(|s| s.gd_n0),
@@ -198,7 +221,7 @@ fn simulate(
         vdv: m.vdv(),
         crest_factor: m.crest_factor(),
         additional_methods_needed: m.flags().any(),
-        daily: exposure::assess(&list),
+        daily,
     };
     Ok((metrics, mean_speed, lift_off))
 }
@@ -218,7 +241,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         return super::cycle::run_exposure(path, &a.opts.common);
     }
     let class = a.opts.drive.class()?;
-    check_duration(a.duration)?;
+    check_duration(a.duration, a.opts.drive.step)?;
     if a.seeds == 0 {
         return Err("--seeds 0: at least one seed is needed".into());
     }

@@ -27,7 +27,7 @@ pub struct Args {
     #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
     pub fmax: f64,
     /// Number of log-spaced frequencies.
-    #[arg(long, default_value_t = 600)]
+    #[arg(long, default_value_t = 600, allow_negative_numbers = true, value_parser = super::limits::points)]
     pub points: usize,
     /// Directory for frf.csv, frf.svg and frf.png (created if missing).
     #[arg(long, default_value = ".")]

@@ -307,23 +307,49 @@ pub fn check_step(step: f64) -> Result<(), String> {
 /// Reads the parameters of an SSP 1.0 parameter set (`ssv:ParameterSet`) as (name, value text);
 /// the value's element must match the variable's type.
 pub fn read_ssv(path: &Path) -> Result<Vec<(String, String)>, String> {
+    use super::limits::{MAX_SSV_BYTES, MAX_SSV_DEPTH};
     use quick_xml::events::Event;
+    use quick_xml::name::ResolveResult;
     let at = |m: String| format!("{}: {m}", path.display());
-    let text = std::fs::read_to_string(path).map_err(|e| at(e.to_string()))?;
-    let mut reader = quick_xml::Reader::from_str(&text);
+    let text = super::limits::read_text(path, "--params", MAX_SSV_BYTES)?;
+    let mut reader = quick_xml::NsReader::from_str(&text);
     let mut out = Vec::new();
     let mut current: Option<String> = None;
     let mut root_seen = false;
+    // Line numbers counted as the reader moves on (linear in the file), and the nesting depth
+    // bounded, so that no file costs more than its length.
+    let (mut line, mut counted) = (1usize, 0usize);
+    let mut depth = 0usize;
     loop {
-        let pos = reader.buffer_position();
-        let line = 1 + text[..(pos as usize).min(text.len())].matches('\n').count();
-        let ev = reader
-            .read_event()
+        let pos = (reader.buffer_position() as usize).min(text.len());
+        line += text.as_bytes()[counted..pos.max(counted)]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        counted = counted.max(pos);
+        let (ns, ev) = reader
+            .read_resolved_event()
             .map_err(|e| at(format!("line {line}: not well-formed XML: {e}")))?;
+        let in_ssv = matches!(ns, ResolveResult::Bound(n) if n.0 == SSV_NAMESPACE);
+        let ns_text = match ns {
+            ResolveResult::Bound(n) => format!("namespace {}", n.0),
+            ResolveResult::Unbound => "no namespace".to_string(),
+            ResolveResult::Unknown(p) => format!("an undeclared prefix '{p}'"),
+        };
         let (e, empty) = match &ev {
-            Event::Start(e) => (e, false),
+            Event::Start(e) => {
+                depth += 1;
+                if depth > MAX_SSV_DEPTH {
+                    return Err(at(format!(
+                        "line {line}: elements nested more than {MAX_SSV_DEPTH} deep; an SSP \
+                         parameter set needs 5"
+                    )));
+                }
+                (e, false)
+            }
             Event::Empty(e) => (e, true),
             Event::End(e) => {
+                depth = depth.saturating_sub(1);
                 if AsRef::<str>::as_ref(&e.local_name()) == "Parameter" {
                     current = None;
                 }
@@ -332,6 +358,17 @@ pub fn read_ssv(path: &Path) -> Result<Vec<(String, String)>, String> {
             Event::Eof => break,
             _ => continue,
         };
+        if !in_ssv {
+            if !root_seen {
+                return Err(at(format!(
+                    "line {line}: the root element <{}> is in {ns_text}, not an SSP 1.0 parameter \
+                     set <ssv:ParameterSet xmlns:ssv=\"{SSV_NAMESPACE}\">",
+                    AsRef::<str>::as_ref(&e.name())
+                )));
+            }
+            // Annotations and other vendors' elements are not parameters.
+            continue;
+        }
         let local = AsRef::<str>::as_ref(&e.local_name()).to_string();
         let attr = |key: &str| -> Result<Option<String>, String> {
             for a in e.attributes() {
@@ -401,6 +438,9 @@ pub fn read_ssv(path: &Path) -> Result<Vec<(String, String)>, String> {
     }
     Ok(out)
 }
+
+/// The namespace of SSP 1.0 parameter sets (SSP 1.0 section 7).
+const SSV_NAMESPACE: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")

@@ -72,7 +72,9 @@ impl Progress {
 }
 
 /// Advances `sim` by `duration` seconds in one-second slices, one bar tick per simulated second
-/// (the slices end on the simulator's own grid, so the result is that of one `advance`).
+/// (the slices end on the simulator's own grid, so the result is that of one `advance`). At the
+/// end of every slice the state and the meter are checked finite ([`crate::finite::simulator`])
+/// and Ctrl-C is read ([`super::interrupt`]): a diverged or interrupted run is an error.
 pub fn advance(
     sim: &mut crate::sim::Simulator,
     duration: f64,
@@ -81,13 +83,16 @@ pub fn advance(
 ) -> Result<(), String> {
     let t0 = sim.time();
     let whole = duration.floor() as u64;
+    let slice = |sim: &mut crate::sim::Simulator, t: f64| -> Result<(), String> {
+        sim.advance_driven(t, profile).map_err(|e| e.to_string())?;
+        crate::finite::simulator(sim).map_err(|e| e.to_string())?;
+        super::interrupt::check()
+    };
     for s in 1..=whole {
-        sim.advance_driven(t0 + s as f64, profile)
-            .map_err(|e| e.to_string())?;
+        slice(sim, t0 + s as f64)?;
         bar.inc_set();
     }
-    sim.advance_driven(t0 + duration, profile)
-        .map_err(|e| e.to_string())?;
+    slice(sim, t0 + duration)?;
     if duration > whole as f64 {
         bar.inc_set();
     }

@@ -11,6 +11,7 @@
 //!   `distance,speed` (m travelled by the front axle since the start, m/s); unit suffixes such
 //!   as `time [s]` are allowed.
 
+use super::limits::Kind;
 use crate::road::{MeasuredError, MeasuredRoad};
 use crate::sim::{SpeedAxis, SpeedProfile};
 use std::path::{Path, PathBuf};
@@ -116,24 +117,36 @@ impl DriveFiles {
     }
 }
 
-/// One content line: its 1-based number and its fields.
-struct Line<'a> {
-    number: usize,
-    fields: Vec<&'a str>,
+/// The data of a CSV file: per sample its 1-based line number and its numbers (in the SI unit of
+/// its column), all samples with the same number of columns.
+struct Table {
+    lines: Vec<usize>,
+    rows: Vec<[f64; 3]>,
+    width: usize,
 }
 
-fn lines(text: &str) -> impl Iterator<Item = Line<'_>> {
-    text.lines().enumerate().filter_map(|(i, l)| {
-        let t = l.trim();
-        (!t.is_empty() && !t.starts_with('#')).then(|| Line {
-            number: i + 1,
-            fields: t.split(',').map(str::trim).collect(),
-        })
-    })
+/// The content lines (not blank, not a `#` comment): 1-based number and trimmed text.
+fn content(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, t)| !t.is_empty() && !t.starts_with('#'))
 }
 
+/// Reads `path` within the bounds of [`super::limits`]: a regular file of at most
+/// [`MAX_CSV_BYTES`](super::limits::MAX_CSV_BYTES) and
+/// [`MAX_CSV_LINES`](super::limits::MAX_CSV_LINES) lines.
 fn read(path: &Path, flag: &str) -> Result<String, String> {
-    std::fs::read_to_string(path).map_err(|e| format!("{flag} {}: {e}", path.display()))
+    use super::limits::{MAX_CSV_BYTES, MAX_CSV_LINES};
+    let text = super::limits::read_text(path, flag, MAX_CSV_BYTES)?;
+    let lines = text.lines().count();
+    if lines > MAX_CSV_LINES {
+        return Err(format!(
+            "{flag} {}: {lines} lines, more than the {MAX_CSV_LINES} a file here may have",
+            path.display()
+        ));
+    }
+    Ok(text)
 }
 
 /// The column name without a unit suffix, lower case.
@@ -146,53 +159,105 @@ fn name_of(field: &str) -> String {
         .to_ascii_lowercase()
 }
 
-/// Numeric fields of the data lines, all with the same count (one of `counts`).
+/// The unit in a column name's suffix, `time [s]` or `speed (km/h)`, if any.
+fn unit_of(field: &str) -> Option<&str> {
+    let open = field.find(['[', '('])?;
+    let rest = &field[open + 1..];
+    Some(rest[..rest.find([']', ')']).unwrap_or(rest.len())].trim())
+}
+
+/// The factors to SI of a header's columns, of `kinds`; a unit not of its kind is refused naming
+/// the accepted ones. Without a unit a column is in the SI unit.
+fn factors(
+    path: &Path,
+    flag: &str,
+    line: usize,
+    header: &str,
+    kinds: &[Kind],
+) -> Result<[f64; 3], String> {
+    let mut f = [1.0; 3];
+    for (c, field) in header.split(',').map(str::trim).enumerate().take(3) {
+        let kind = kinds[c.min(kinds.len() - 1)];
+        if let Some(u) = unit_of(field) {
+            f[c] = kind.factor(u).map_err(|e| {
+                format!(
+                    "{flag} {}:{line}:{}: column '{field}': {e}",
+                    path.display(),
+                    c + 1
+                )
+            })?;
+        }
+    }
+    Ok(f)
+}
+
+/// Numeric fields of the data lines (after `skip` header lines), all with the same count (one
+/// of `counts`), each multiplied by its column's `scale`.
 fn numbers(
     path: &Path,
     flag: &str,
-    data: &[Line<'_>],
+    text: &str,
+    skip: usize,
     counts: &[usize],
-) -> Result<Vec<Vec<f64>>, String> {
-    let at = |l: &Line<'_>, c: usize| format!("{flag} {}:{}:{c}", path.display(), l.number);
-    let Some(first) = data.first() else {
-        return Err(format!("{flag} {}: no samples", path.display()));
+    scale: [f64; 3],
+) -> Result<Table, String> {
+    let at = |line: usize, c: usize| format!("{flag} {}:{line}:{c}", path.display());
+    let mut t = Table {
+        lines: Vec::new(),
+        rows: Vec::new(),
+        width: 0,
     };
-    let n = first.fields.len();
-    if !counts.contains(&n) {
-        return Err(format!(
-            "{}: {n} columns; expected {}",
-            at(first, 1),
-            counts
-                .iter()
-                .map(|c| c.to_string())
-                .collect::<Vec<_>>()
-                .join(" or ")
-        ));
-    }
-    data.iter()
-        .map(|l| {
-            if l.fields.len() != n {
+    for (number, line) in content(text).skip(skip) {
+        let n = line.split(',').count();
+        if t.width == 0 {
+            if !counts.contains(&n) {
                 return Err(format!(
-                    "{}: {} columns, the first sample has {n}",
-                    at(l, 1),
-                    l.fields.len()
+                    "{}: {n} columns; expected {}",
+                    at(number, 1),
+                    counts
+                        .iter()
+                        .map(|c| c.to_string())
+                        .collect::<Vec<_>>()
+                        .join(" or ")
                 ));
             }
-            l.fields
-                .iter()
-                .enumerate()
-                .map(|(c, f)| match f.parse::<f64>() {
-                    Ok(v) if v.is_finite() => Ok(v),
-                    _ => Err(format!("{}: '{f}' is not a finite number", at(l, c + 1))),
-                })
-                .collect()
-        })
-        .collect()
+            t.width = n;
+        } else if n != t.width {
+            return Err(format!(
+                "{}: {n} columns, the first sample has {}",
+                at(number, 1),
+                t.width
+            ));
+        }
+        let mut row = [0.0; 3];
+        for (c, f) in line.split(',').map(str::trim).enumerate() {
+            row[c] = match f.parse::<f64>() {
+                Ok(v) if v.is_finite() && (v * scale[c]).is_finite() => v * scale[c],
+                _ => {
+                    return Err(format!(
+                        "{}: '{f}' is not a finite number",
+                        at(number, c + 1)
+                    ))
+                }
+            };
+        }
+        t.lines.push(number);
+        t.rows.push(row);
+    }
+    if t.rows.is_empty() {
+        return Err(format!("{flag} {}: no samples", path.display()));
+    }
+    Ok(t)
 }
 
 /// Maps a library error (sample index, column) back to the file's line and column.
-fn located(path: &Path, flag: &str, data: &[Line<'_>], e: MeasuredError, col: usize) -> String {
-    let line = data.get(e.index).or(data.last()).map_or(0, |l| l.number);
+fn located(path: &Path, flag: &str, t: &Table, e: MeasuredError, col: usize) -> String {
+    let line = t
+        .lines
+        .get(e.index)
+        .or(t.lines.last())
+        .copied()
+        .unwrap_or(0);
     format!(
         "{flag} {}:{line}:{}: {}",
         path.display(),
@@ -201,57 +266,157 @@ fn located(path: &Path, flag: &str, data: &[Line<'_>], e: MeasuredError, col: us
     )
 }
 
+/// R.m.s. height (m) above which a road is not plausibly in metres: twice the r.m.s. of ISO 8608's
+/// roughest class (H, upper bound Gd(n0) = 0.524 m³) over the classification band
+/// n = 0.011 .. 2.83 cycles/m, sigma² = Gd(n0) n0² (1/n_min - 1/n_max) with n0 = 0.1 cycles/m
+/// (ISO 8608:2016 eq. for w = 2): about 1.4 m. A profile in millimetres is 1000 times too high.
+fn implausible_rms_m() -> f64 {
+    use crate::road::{Bound, RoadClass};
+    use crate::road::{DEFAULT_N_MAX, DEFAULT_N_MIN};
+    let gd = RoadClass::H.gd_n0(Bound::Upper);
+    2.0 * (gd * 0.01 * (1.0 / DEFAULT_N_MIN - 1.0 / DEFAULT_N_MAX)).sqrt()
+}
+
+/// Warns once per file (a sweep loads a cycle's road for every run).
+fn warn_once(path: &Path, message: String) {
+    static WARNED: std::sync::Mutex<Vec<PathBuf>> = std::sync::Mutex::new(Vec::new());
+    let mut w = WARNED.lock().unwrap_or_else(|e| e.into_inner());
+    if !w.iter().any(|p| p == path) {
+        w.push(path.to_path_buf());
+        eprintln!("warning: {message}");
+    }
+}
+
+/// Refuses heights beyond [`MAX_ROAD_HEIGHT_M`](super::limits::MAX_ROAD_HEIGHT_M) and samples
+/// closer than [`MIN_ROAD_SPACING_M`](super::limits::MIN_ROAD_SPACING_M); warns when the heights'
+/// r.m.s. is far above the roughest ISO 8608 class (the likely unit named).
+fn check_road(path: &Path, t: &Table, unit_given: bool) -> Result<(), String> {
+    use super::limits::{MAX_ROAD_HEIGHT_M, MIN_ROAD_SPACING_M};
+    const FLAG: &str = "--road-file";
+    let hint = "if the heights are in millimetres, say so in a first line such as \
+                `distance [m],left [mm],right [mm]` (m, mm, cm and km are read)";
+    for (k, r) in t.rows.iter().enumerate() {
+        for c in 1..t.width {
+            if r[c].abs() > MAX_ROAD_HEIGHT_M {
+                return Err(format!(
+                    "{FLAG} {}:{}:{}: height {} m is beyond the +-{MAX_ROAD_HEIGHT_M} m a road \
+                     may have; {hint}",
+                    path.display(),
+                    t.lines[k],
+                    c + 1,
+                    crate::num::Num(r[c])
+                ));
+            }
+        }
+        if k > 0 {
+            let gap = r[0] - t.rows[k - 1][0];
+            if gap > 0.0 && gap < MIN_ROAD_SPACING_M {
+                return Err(format!(
+                    "{FLAG} {}:{}:1: distance {} m is only {} m after the previous sample, \
+                     closer than the {MIN_ROAD_SPACING_M} m a road may be sampled at",
+                    path.display(),
+                    t.lines[k],
+                    r[0],
+                    crate::num::Num(gap)
+                ));
+            }
+        }
+    }
+    let n = t.rows.len() as f64;
+    let rms = (1..t.width)
+        .map(|c| {
+            let mean = t.rows.iter().map(|r| r[c]).sum::<f64>() / n;
+            (t.rows.iter().map(|r| (r[c] - mean).powi(2)).sum::<f64>() / n).sqrt()
+        })
+        .fold(0.0, f64::max);
+    let limit = implausible_rms_m();
+    if rms > limit {
+        let likely = if unit_given {
+            "check the unit in the header".to_string()
+        } else {
+            format!(
+                "the file is likely in millimetres (r.m.s. {:.1} mm); {hint}",
+                rms
+            )
+        };
+        warn_once(
+            path,
+            format!(
+                "{FLAG} {}: the heights have an r.m.s. of {:.3} m, more than twice that of ISO \
+                 8608's roughest class (H: {:.2} m), so the results are not those of a road: {likely}",
+                path.display(),
+                rms,
+                limit / 2.0
+            ),
+        );
+    }
+    Ok(())
+}
+
 /// Reads a measured road (see the module docs).
 pub fn read_road(path: &Path) -> Result<MeasuredRoad, String> {
     const FLAG: &str = "--road-file";
     let text = read(path, FLAG)?;
-    let mut data: Vec<Line<'_>> = lines(&text).collect();
-    if data
-        .first()
-        .is_some_and(|l| name_of(l.fields[0]).starts_with("distance"))
-    {
-        data.remove(0);
-    }
-    let rows = numbers(path, FLAG, &data, &[2, 3])?;
-    let samples: Vec<(f64, f64, f64)> = rows
+    let header = content(&text)
+        .next()
+        .filter(|(_, l)| name_of(l.split(',').next().unwrap_or("")).starts_with("distance"));
+    let scale = match header {
+        Some((line, h)) => factors(path, FLAG, line, h, &[Kind::Length])?,
+        None => [1.0; 3],
+    };
+    let unit_given =
+        header.is_some_and(|(_, h)| h.split(',').skip(1).any(|f| unit_of(f).is_some()));
+    let t = numbers(
+        path,
+        FLAG,
+        &text,
+        usize::from(header.is_some()),
+        &[2, 3],
+        scale,
+    )?;
+    check_road(path, &t, unit_given)?;
+    let single = t.width == 2;
+    let samples: Vec<(f64, f64, f64)> = t
+        .rows
         .iter()
-        .map(|r| match r[..] {
-            [x, z] => (x, z, z),
-            [x, l, r] => (x, l, r),
-            _ => unreachable!("column counts checked"),
+        .map(|r| {
+            if single {
+                (r[0], r[1], r[1])
+            } else {
+                (r[0], r[1], r[2])
+            }
         })
         .collect();
-    let single = rows.first().is_some_and(|r| r.len() == 2);
-    MeasuredRoad::new(&samples)
-        .map_err(|e| located(path, FLAG, &data, e, if single { 1 } else { 2 }))
+    MeasuredRoad::new(&samples).map_err(|e| located(path, FLAG, &t, e, if single { 1 } else { 2 }))
 }
 
 /// Reads a speed profile (see the module docs).
 pub fn read_speed(path: &Path) -> Result<SpeedProfile, String> {
     const FLAG: &str = "--speed-file";
     let text = read(path, FLAG)?;
-    let mut data: Vec<Line<'_>> = lines(&text).collect();
+    let first = content(&text).next();
     let header = |why: &str| {
         format!(
             "{FLAG} {}:{}:1: {why}; the first line must be `time,speed` (s, m/s) or \
              `distance,speed` (m, m/s)",
             path.display(),
-            data.first().map_or(1, |l| l.number)
+            first.map_or(1, |(n, _)| n)
         )
     };
-    let first = data.first().ok_or_else(|| header("empty file"))?;
-    let axis = match name_of(first.fields[0]).as_str() {
-        "time" | "t" => SpeedAxis::Time,
-        "distance" | "x" => SpeedAxis::Distance,
+    let (line, h) = first.ok_or_else(|| header("empty file"))?;
+    let fields: Vec<&str> = h.split(',').map(str::trim).collect();
+    let (axis, kind) = match name_of(fields[0]).as_str() {
+        "time" | "t" => (SpeedAxis::Time, Kind::Time),
+        "distance" | "x" => (SpeedAxis::Distance, Kind::Length),
         other => return Err(header(&format!("'{other}' is not time or distance"))),
     };
-    if first.fields.len() != 2 || !name_of(first.fields[1]).starts_with("speed") {
+    if fields.len() != 2 || !name_of(fields[1]).starts_with("speed") {
         return Err(header("the second column must be speed"));
     }
-    data.remove(0);
-    let rows = numbers(path, FLAG, &data, &[2])?;
-    let samples: Vec<(f64, f64)> = rows.iter().map(|r| (r[0], r[1])).collect();
-    SpeedProfile::new(axis, &samples).map_err(|e| located(path, FLAG, &data, e, 1))
+    let scale = factors(path, FLAG, line, h, &[kind, Kind::Speed])?;
+    let t = numbers(path, FLAG, &text, 1, &[2], scale)?;
+    let samples: Vec<(f64, f64)> = t.rows.iter().map(|r| (r[0], r[1])).collect();
+    SpeedProfile::new(axis, &samples).map_err(|e| located(path, FLAG, &t, e, 1))
 }
 
 #[cfg(test)]

@@ -23,14 +23,14 @@ pub struct Args {
     /// Integrator: newmark, cfd, state-space or all.
     #[arg(long, default_value = "all")]
     pub solver: String,
-    /// Simulated time (s).
-    #[arg(long, default_value_t = 60.0)]
+    /// Simulated time: seconds, or with a unit (`90s`, `10min`, `1.5h`); at most one day.
+    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true, value_parser = super::limits::seconds)]
     pub duration: f64,
     /// Directory for simulate.csv and simulate.svg; nothing is written without it.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Time between CSV rows (s); default: every step.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub output_interval: Option<f64>,
     /// FMU outputs written to simulate.csv per method: `all` or a comma list of names
     /// (e.g. `seat.a,tire_fl.force`); default the paper's seat.z,body.z,seat.a,body.a.
@@ -115,7 +115,7 @@ fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
 /// Runs `simulate`.
 pub fn run(a: &Args) -> Result<(), String> {
     let class = a.opts.drive.class()?;
-    check_duration(a.duration)?;
+    check_duration(a.duration, a.opts.drive.step)?;
     let mut base = a.opts.config("simulate", super::params::SIMULATE)?;
     let vehicle = base.vehicle;
     // Newmark with the --set newmark.beta / newmark.gamma the configuration carries.
@@ -178,6 +178,9 @@ pub fn run(a: &Args) -> Result<(), String> {
         for k in 1..=n_out {
             let t = grid.time(k);
             cmp_mut.advance(t).map_err(|e| e.to_string())?;
+            if k % 1024 == 0 || k == n_out {
+                finite_and_running(cmp_mut.simulators())?;
+            }
             w.row(&grid.label(k), cmp_mut.simulators(), &columns)?;
             times.push(t);
             for (i, r) in rows.iter_mut().enumerate() {
@@ -195,6 +198,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             cmp_mut
                 .advance(end * c as f64 / CHUNKS as f64)
                 .map_err(|e| e.to_string())?;
+            finite_and_running(cmp_mut.simulators())?;
             bar.tick(c * 4096);
         }
         bar.finish();
@@ -207,8 +211,19 @@ pub fn run(a: &Args) -> Result<(), String> {
         ));
     }
 
-    let methods: Vec<MethodResult> = cmp
-        .results()
+    let results = cmp.results();
+    for r in &results {
+        let name = r.kind.name();
+        for (what, v) in [
+            ("r.m.s.", r.rms),
+            ("deviation", r.max_abs_deviation),
+            ("relative deviation", r.relative_deviation),
+        ] {
+            let pairs = SIGNALS.iter().copied().zip(v.into_iter().flatten());
+            crate::finite::check(pairs, grid.end()).map_err(|e| format!("{name} {what} of {e}"))?;
+        }
+    }
+    let methods: Vec<MethodResult> = results
         .into_iter()
         .map(|r| MethodResult {
             solver: r.kind.name().to_string(),
@@ -278,10 +293,29 @@ pub fn run(a: &Args) -> Result<(), String> {
     a.opts.common.emit(&report, || print_report(&report))
 }
 
-/// simulate.csv, written row by row: time, then per method the selected FMU outputs.
+/// Every method's state and meter finite ([`crate::finite`]), and no Ctrl-C.
+fn finite_and_running(sims: &[Simulator]) -> Result<(), String> {
+    for sim in sims {
+        crate::finite::simulator(sim)
+            .map_err(|e| format!("{}: {e}", sim.config().solver.name()))?;
+    }
+    super::interrupt::check()
+}
+
+/// simulate.csv, written row by row: time, then per method the selected FMU outputs. Removed
+/// when dropped unfinished (an error, a diverged run, Ctrl-C): no partial file that looks whole.
 struct CsvOut {
     path: PathBuf,
     w: std::io::BufWriter<std::fs::File>,
+    done: bool,
+}
+
+impl Drop for CsvOut {
+    fn drop(&mut self) {
+        if !self.done {
+            let _ = std::fs::remove_file(&self.path);
+        }
+    }
 }
 
 impl CsvOut {
@@ -292,6 +326,7 @@ impl CsvOut {
         let mut out = Self {
             w: std::io::BufWriter::new(file),
             path,
+            done: false,
         };
         let header: Vec<(String, &str)> = names
             .iter()
@@ -326,7 +361,8 @@ impl CsvOut {
     /// Flushes the file and gives its path.
     fn finish(mut self) -> Result<PathBuf, String> {
         self.w.flush().map_err(|e| self.io(e))?;
-        Ok(self.path)
+        self.done = true;
+        Ok(self.path.clone())
     }
 }
 

@@ -50,8 +50,8 @@ pub struct Args {
     /// Output directory: results.csv, summary.csv, design.csv and the figures.
     #[arg(long)]
     pub out: PathBuf,
-    /// Worker threads (default: every core).
-    #[arg(long)]
+    /// Worker threads, 1 to 1024 (default: every core).
+    #[arg(long, allow_negative_numbers = true, value_parser = super::limits::threads)]
     pub threads: Option<usize>,
     /// FMU parameters for every run (`--params FILE.ssv`, `--set NAME=VALUE`; the sweep's own
     /// axes and a cycle's `set` on top), `--json`, `--quiet`.
@@ -71,7 +71,7 @@ enum Seeds {
 struct SweepFile {
     duration: Option<Seconds>,
     exposure: Option<Seconds>,
-    step: Option<f64>,
+    step: Option<Seconds>,
     measure: Option<Seconds>,
     seeds: Option<Seeds>,
     mode: Option<String>,
@@ -123,7 +123,13 @@ fn assign(c: &mut Condition, key: &str, v: &toml::Value) -> Result<(), String> {
             );
         }
         "gd_n0" => c.gd_n0 = Some(number(key, v)?),
-        "speed" => c.speed = Some(number(key, v)?),
+        "speed" => {
+            c.speed = Some(match v {
+                toml::Value::String(t) => super::limits::quantity(t, super::limits::Kind::Speed)
+                    .map_err(|e| format!("speed = {e}"))?,
+                v => number(key, v)?,
+            })
+        }
         "cycle" => {
             c.cycle = Some(
                 v.as_str()
@@ -143,20 +149,58 @@ impl Plan {
     fn load(path: &Path) -> Result<Self, String> {
         let f: SweepFile = cycle::read_toml(path)?;
         let at = |m: String| format!("{}: {m}", path.display());
-        let secs = |s: &Option<Seconds>, key: &str| Seconds::optional(s, key).map_err(at);
-        let duration = secs(&f.duration, "duration")?.unwrap_or(60.0);
-        let exposure = secs(&f.exposure, "exposure")?.unwrap_or(exposure::EIGHT_HOURS_S);
-        let measure = secs(&f.measure, "measure")?;
-        let step = f.step.unwrap_or(1e-3);
+        use super::limits::{MAX_DURATION_S, MAX_EXPOSURE_S, MAX_SEED, MAX_SEEDS, MAX_SWEEP_RUNS};
+        let secs =
+            |s: &Option<Seconds>, key: &str, max: f64| Seconds::optional(s, key, max).map_err(at);
+        let duration = secs(&f.duration, "duration", MAX_DURATION_S)?.unwrap_or(60.0);
+        let exposure =
+            secs(&f.exposure, "exposure", MAX_EXPOSURE_S)?.unwrap_or(exposure::EIGHT_HOURS_S);
+        let measure = secs(&f.measure, "measure", MAX_DURATION_S)?;
+        let step = secs(&f.step, "step", crate::solver::MAX_STEP)?.unwrap_or(1e-3);
         let seeds: Vec<u64> = match f.seeds {
             None => vec![1],
             Some(Seeds::Count(0)) => return Err(at("seeds = 0: at least one seed".into())),
+            Some(Seeds::Count(n)) if n > MAX_SEEDS => {
+                return Err(at(format!(
+                    "seeds = {n}: more than the {MAX_SEEDS} seeds a sweep may have"
+                )))
+            }
             Some(Seeds::Count(n)) => (1..=n).collect(),
             Some(Seeds::List(l)) if l.is_empty() => {
                 return Err(at("seeds = []: at least one seed".into()))
             }
-            Some(Seeds::List(l)) => l,
+            Some(Seeds::List(l)) if l.len() as u64 > MAX_SEEDS => {
+                return Err(at(format!(
+                    "seeds: {} seeds, more than the {MAX_SEEDS} a sweep may have",
+                    l.len()
+                )))
+            }
+            Some(Seeds::List(l)) => {
+                if let Some(s) = l.iter().find(|&&s| s > MAX_SEED) {
+                    return Err(at(format!("seeds: {s} is not in [0, {MAX_SEED}]")));
+                }
+                l
+            }
         };
+        // The number of runs from the axes' lengths, before any condition is built.
+        let per_seed: Option<u64> = match (&f.axes, &f.run) {
+            (Some(axes), None) => axes.values().try_fold(1u64, |n, v| {
+                n.checked_mul(v.as_array().map_or(1, |a| a.len() as u64))
+            }),
+            (None, Some(runs)) => Some(runs.len() as u64),
+            _ => Some(1),
+        };
+        let total = per_seed.and_then(|n| n.checked_mul(seeds.len() as u64));
+        if total.is_none_or(|n| n > MAX_SWEEP_RUNS) {
+            return Err(at(format!(
+                "{} runs ({} per seed x {} seeds), more than the {MAX_SWEEP_RUNS} a sweep may \
+                 have: split it into several sweeps or shorten its axes",
+                total.map_or("over 1.8e19".to_string(), |n| n.to_string()),
+                per_seed.map_or("over 1.8e19".to_string(), |n| n.to_string()),
+                seeds.len()
+            )));
+        }
+        super::common::check_duration_named(duration, step, "duration =", "step =").map_err(at)?;
         let base = Condition {
             cycle: None,
             road: None,
@@ -359,13 +403,12 @@ impl Plan {
     /// Checks every run's inputs (parameters, speeds, roads) before anything is simulated or
     /// written; the first bad one is the error, naming the run.
     fn check(&self, base: &Common) -> Result<(), String> {
-        let mut seen = Vec::new();
+        let mut seen = vec![false; self.conditions.len()];
         for i in 0..self.runs.len() {
             let ci = self.runs[i].0;
-            if seen.contains(&ci) {
+            if std::mem::replace(&mut seen[ci], true) {
                 continue;
             }
-            seen.push(ci);
             let specs = match self.drives(i) {
                 Ok(cy) => cy.periods.into_iter().map(|p| p.drive).collect(),
                 Err(spec) => vec![spec],
@@ -415,16 +458,30 @@ impl Plan {
                     measured_s: d.measured_s,
                     exposure_s: self.exposure,
                 };
+                let daily = exposure::assess(&[p]);
+                crate::finite::daily(&daily, d.measured_s).map_err(|e| e.to_string())?;
                 Metrics {
                     aw: d.aw,
                     mtvv: d.mtvv,
                     vdv: d.vdv,
                     crest_factor: d.crest_factor,
-                    daily: exposure::assess(&[p]),
+                    daily,
                     lift_off: d.lift_off_events,
                 }
             }
         };
+        // No row from a number that is not one (the drives are checked; so is what they give).
+        crate::finite::check(
+            [
+                ("aw", m.aw),
+                ("MTVV", m.mtvv),
+                ("VDV", m.vdv),
+                ("crest factor", m.crest_factor),
+            ],
+            m.daily.exposure_s,
+        )
+        .and_then(|()| crate::finite::daily(&m.daily, m.daily.exposure_s))
+        .map_err(|e| e.to_string())?;
         Ok(vec![
             m.aw.to_string(),
             m.mtvv.to_string(),
@@ -603,6 +660,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         }
     });
     bar.finish();
+    if super::interrupt::requested() {
+        return Err(format!(
+            "interrupted (Ctrl-C): {} of {} runs are in {}; the same command resumes the sweep",
+            done.len(),
+            plan.runs.len(),
+            path.display()
+        ));
+    }
     if let Some(e) = first_error {
         return Err(e);
     }
@@ -665,12 +730,17 @@ fn summaries(
     let seed_c = col("seed");
     let n_inputs = header.len() - 8;
     let key_cols: Vec<usize> = (1..n_inputs).filter(|&c| c != seed_c).collect();
+    // Linear in the rows (a sweep may have 10^5): each key's group found by a hash map.
     let mut groups: Vec<(Vec<String>, Vec<usize>)> = Vec::new();
+    let mut index: std::collections::HashMap<Vec<String>, usize> = Default::default();
     for (ri, r) in table.iter().enumerate() {
         let key: Vec<String> = key_cols.iter().map(|&c| r[c].clone()).collect();
-        match groups.iter_mut().find(|(k, _)| *k == key) {
-            Some((_, v)) => v.push(ri),
-            None => groups.push((key, vec![ri])),
+        match index.get(&key) {
+            Some(&g) => groups[g].1.push(ri),
+            None => {
+                index.insert(key.clone(), groups.len());
+                groups.push((key, vec![ri]));
+            }
         }
     }
     let aren_l = exposure::NHO09_AREN;

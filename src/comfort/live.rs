@@ -38,7 +38,7 @@ pub struct ComfortMetrics {
 impl ComfortMetrics {
     /// The first metric (by its FMU output name) that is not finite, if any.
     pub fn first_non_finite(&self) -> Option<&'static str> {
-        [
+        crate::finite::first([
             ("comfort.a_w", self.a_w),
             ("comfort.aw", self.aw),
             ("comfort.mtvv", self.mtvv),
@@ -48,9 +48,7 @@ impl ComfortMetrics {
             ("comfort.aren", self.aren),
             ("comfort.vdvr", self.vdvr),
             ("comfort.msdv", self.msdv),
-        ]
-        .into_iter()
-        .find(|(_, x)| !x.is_finite())
+        ])
         .map(|(n, _)| n)
     }
 }
