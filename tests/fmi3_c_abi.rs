@@ -835,6 +835,36 @@ fn adjoint_is_the_transpose_of_directional() {
     );
 }
 
+/// Partial derivatives are outputs too: a finite seed of 1e308 whose sensitivity overflows gives
+/// fmi3Error naming the variable, not fmi3OK with inf entries, and leaves the host's buffer as
+/// it was; the instance goes on with ordinary seeds.
+#[test]
+fn sensitivities_that_overflow_are_refused_naming_the_variable() {
+    let lib = Lib::load();
+    let i = instantiate(&lib, true, &token()).unwrap_or_else(|_| panic!());
+    i.init();
+    assert_eq!(i.call0("fmi3EnterContinuousTimeMode"), OK);
+    let nx = fullcar::sim::continuous::N_STATES;
+    let unknowns: Vec<u32> = (0..nx as u32)
+        .map(|j| table_vr::DERIVATIVE_FIRST + j)
+        .collect();
+    let knowns: Vec<u32> = (0..nx as u32).map(|j| table_vr::STATE_FIRST + j).collect();
+    let huge = vec![1e308; nx];
+    for f in ["fmi3GetDirectionalDerivative", "fmi3GetAdjointDerivative"] {
+        assert_eq!(
+            i.derivative(f, &unknowns, &knowns, &huge, nx),
+            Err(ERROR),
+            "{f}"
+        );
+        let e = i.last_error();
+        assert!(e.contains(f) && e.contains("is not finite"), "{e}");
+        assert!(e.contains("(for "), "{e}");
+        let ones = vec![1.0; nx];
+        let ok = i.derivative(f, &unknowns, &knowns, &ones, nx);
+        assert!(ok.is_ok_and(|v| v.iter().all(|x| x.is_finite())), "{f}");
+    }
+}
+
 /// Bad calls fail with fmi3Error and a message naming the function and what was wrong.
 #[test]
 fn bad_calls_are_named_in_the_log() {

@@ -384,6 +384,20 @@ fn directional_derivatives_under_co_simulation_are_the_feedthrough() {
         &[2.0],
     );
     assert_eq!((s, du), (OK, vec![2.0, 0.0, 0.0]));
+    // A sensitivity that overflows (the largest seeds, the known twice) is fmi2Error naming the
+    // output, never fmi2OK with inf.
+    let (s, _) = dd(
+        &e,
+        &[vr("tire_fr.force")],
+        &[vr("wheel_fr.f_z"), vr("wheel_fr.f_z")],
+        &[f64::MAX, f64::MAX],
+    );
+    assert_eq!(s, ERROR);
+    assert!(
+        e.last_error().contains("tire_fr.force") && e.last_error().contains("not finite"),
+        "{}",
+        e.last_error()
+    );
 }
 
 fn fmi_support_lib(f: &Fmi) -> &libloading::Library {

@@ -31,7 +31,18 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 slice_mut(dv_unknown, n_unknown, "dvUnknown")?,
             )
         };
-        h.inner.directional_derivative(unknowns, knowns, dv, out)
+        // Checked finite before the host's buffer is written, like every output.
+        let mut values = vec![0.0; out.len()];
+        h.inner
+            .directional_derivative(unknowns, knowns, dv, &mut values)?;
+        crate::fmi::fmi3::exports::derivatives::check_sensitivities(
+            h.inner.info(),
+            unknowns,
+            &values,
+            "dvUnknown",
+        )?;
+        out.copy_from_slice(&values);
+        Ok(())
     })
 }
 

@@ -10,6 +10,32 @@ use crate::fmi::fmi3::types::*;
 use crate::fmi::schema::VarType;
 use crate::fmi::state::Func;
 
+/// Checks computed partial derivatives before the host sees them, like every output: a value that
+/// is not finite (a seed near the largest double overflows) is an error naming the variable it
+/// belongs to (`vrs[i]` for `values[i]`), and the host's buffer is left as it was. Both FMI
+/// versions use it.
+pub(crate) fn check_sensitivities(
+    info: &crate::fmi::schema::ModelInfo,
+    vrs: &[u32],
+    values: &[f64],
+    what: &str,
+) -> Result<(), String> {
+    let Some(i) = values.iter().position(|v| !v.is_finite()) else {
+        return Ok(());
+    };
+    let r = vrs.get(i).copied().unwrap_or(u32::MAX);
+    let name = info
+        .variables
+        .iter()
+        .find(|v| v.ty == VarType::Real && v.vr == r)
+        .map_or(format!("value reference {r}"), |v| v.name.to_string());
+    Err(format!(
+        "{what}[{i}] (for {name}) = {} is not finite: the seed is too large for the derivative \
+         to be represented; scale it down",
+        values[i]
+    ))
+}
+
 /// The scalars `vrs` address as Float64 (arrays expanded); `time` is no unknown or known.
 fn real_scalars(h: &Handle, vrs: &[u32], what: &str) -> Result<Vec<u32>, String> {
     let slots = expand(h.inner.info(), VarType::Real, vrs)?;
@@ -109,8 +135,12 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
         }?;
         count("nSeed", n_seed, a.knowns.len(), "knowns")?;
         count("nSensitivity", n_sensitivity, a.unknowns.len(), "unknowns")?;
+        let mut out = vec![0.0; a.sensitivity.len()];
         h.inner
-            .directional_derivative(&a.unknowns, &a.knowns, a.seed, a.sensitivity)
+            .directional_derivative(&a.unknowns, &a.knowns, a.seed, &mut out)?;
+        check_sensitivities(h.inner.info(), &a.unknowns, &out, "sensitivity")?;
+        a.sensitivity.copy_from_slice(&out);
+        Ok(())
     })
 }
 
@@ -162,6 +192,7 @@ pub unsafe extern "C" fn fmi3GetAdjointDerivative(
                 .directional_derivative(&a.unknowns, &a.knowns, &e, &mut column)?;
             *o = column.iter().zip(a.seed).map(|(j, s)| j * s).sum();
         }
+        check_sensitivities(h.inner.info(), &a.knowns, &out, "sensitivity")?;
         a.sensitivity.copy_from_slice(&out);
         Ok(())
     })
