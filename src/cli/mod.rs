@@ -13,6 +13,7 @@ pub mod json;
 pub mod lift_off;
 pub mod limits;
 pub mod modes;
+pub mod out_dir;
 pub mod output;
 pub mod paper;
 pub mod params;

@@ -156,6 +156,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         solver: "all".into(),
         duration,
         out: Some(a.out.join(dir)),
+        force: false,
         output_interval: Some(if step < 0.01 { 0.01 } else { step }),
         outputs: None,
         files: Default::default(),

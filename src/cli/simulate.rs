@@ -29,6 +29,10 @@ pub struct Args {
     /// Directory for simulate.csv and simulate.svg; nothing is written without it.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Overwrite files in --out that fullcar did not write there (its manifest `.fullcar-files`
+    /// lists those it did; any other is refused without --force).
+    #[arg(long)]
+    pub force: bool,
     /// Time between CSV rows (s); default: every step.
     #[arg(long, allow_negative_numbers = true)]
     pub output_interval: Option<f64>,
@@ -160,6 +164,10 @@ pub fn run(a: &Args) -> Result<(), String> {
     // The statistics cover every internal step (the library's Comparison); the rows of the CSV
     // and the figure are taken only with --out, on the output grid, from t = 0.
     let n_out = grid.rows;
+    if let Some(dir) = &a.out {
+        let names = ["simulate.csv", "simulate.svg", "simulate.png"];
+        super::out_dir::claim(dir, &names, "simulate", a.force)?;
+    }
     let mut csv = match &a.out {
         Some(dir) => Some(CsvOut::create(dir, &names, &columns)?),
         None => None,
@@ -289,6 +297,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             .into_iter()
             .filter(|p| p.exists())
             .collect();
+        super::out_dir::record(dir, &["simulate.csv", "simulate.svg", "simulate.png"])?;
     }
     a.opts.common.emit(&report, || print_report(&report))
 }

@@ -50,6 +50,10 @@ pub struct Args {
     /// Output directory: results.csv, summary.csv, design.csv and the figures.
     #[arg(long)]
     pub out: PathBuf,
+    /// Overwrite files in --out that fullcar did not write there (its manifest `.fullcar-files`
+    /// lists those it did; any other is refused without --force).
+    #[arg(long)]
+    pub force: bool,
     /// Worker threads, 1 to 1024 (default: every core).
     #[arg(long, allow_negative_numbers = true, value_parser = super::limits::threads)]
     pub threads: Option<usize>,
@@ -504,6 +508,87 @@ struct Metrics {
     lift_off: u64,
 }
 
+/// Largest results.csv a sweep resumes from: 1 GiB (10^5 runs take 30 MB).
+const MAX_RESULTS_BYTES: u64 = 1 << 30;
+
+/// The check written with a row into `results.csv.check`: FNV-1a (64 bit) of the row's text. It
+/// tells a row edited by hand or torn by a crash from the one the sweep wrote (it is no
+/// signature: whoever edits both files on purpose can forge it).
+fn row_check(line: &str) -> String {
+    super::out_dir::fnv(line.as_bytes())
+}
+
+/// The checks of `results.csv.check` by run (missing or malformed lines give no check).
+fn read_checks(path: &Path) -> Result<BTreeMap<usize, String>, String> {
+    if !path.exists() {
+        return Ok(BTreeMap::new());
+    }
+    let text = super::limits::read_text(path, "--out", MAX_RESULTS_BYTES)?;
+    Ok(text
+        .lines()
+        .filter_map(|l| {
+            let (i, c) = l.split_once(',')?;
+            Some((i.parse().ok()?, c.to_string()))
+        })
+        .collect())
+}
+
+/// Keeps of `rows` only those whose check in `checks` matches; the others are simulated again
+/// (and said so on stderr). Returns how many were dropped.
+fn verify(
+    rows: &mut BTreeMap<usize, String>,
+    checks: &BTreeMap<usize, String>,
+    path: &Path,
+) -> usize {
+    let bad: Vec<usize> = rows
+        .iter()
+        .filter(|(i, line)| checks.get(i) != Some(&row_check(line)))
+        .map(|(i, _)| *i)
+        .collect();
+    for i in &bad {
+        rows.remove(i);
+    }
+    if !bad.is_empty() {
+        let list: Vec<String> = bad.iter().take(10).map(|i| i.to_string()).collect();
+        eprintln!(
+            "warning: {}: {} row(s) do not match the check written with them (edited, or written \
+             by another tool): run(s) {}{} are simulated again",
+            path.display(),
+            bad.len(),
+            list.join(", "),
+            if bad.len() > 10 { ", ..." } else { "" }
+        );
+    }
+    bad.len()
+}
+
+/// Writes `text` to `path` through a temporary file and a rename (never half a file).
+fn replace_file(path: &Path, text: &str) -> Result<(), String> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    std::fs::write(&tmp, text).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The table and its checks in run order.
+fn write_table(
+    path: &Path,
+    check_path: &Path,
+    header: &[String],
+    rows: &BTreeMap<usize, String>,
+) -> Result<(), String> {
+    let mut text = header.join(",") + "\n";
+    let mut checks = String::new();
+    for (i, line) in rows {
+        text.push_str(line);
+        text.push('\n');
+        checks.push_str(&format!("{i},{}\n", row_check(line)));
+    }
+    replace_file(check_path, &checks)?;
+    replace_file(path, &text)
+}
+
 /// Two fields are the same input: the same text, or the same number.
 fn same(a: &str, b: &str) -> bool {
     a == b || matches!((a.parse::<f64>(), b.parse::<f64>()), (Ok(x), Ok(y)) if x == y)
@@ -513,9 +598,10 @@ fn same(a: &str, b: &str) -> bool {
 /// line (a killed sweep) is cut off the file.
 fn resume(path: &Path, plan: &Plan, header: &[String]) -> Result<BTreeMap<usize, String>, String> {
     let mut rows = BTreeMap::new();
-    let Ok(text) = std::fs::read_to_string(path) else {
+    if !path.exists() {
         return Ok(rows);
-    };
+    }
+    let text = super::limits::read_text(path, "--out", MAX_RESULTS_BYTES)?;
     let at = |m: String| format!("{}: {m}", path.display());
     let complete = match text.rfind('\n') {
         Some(i) => &text[..=i],
@@ -568,6 +654,20 @@ fn resume(path: &Path, plan: &Plan, header: &[String]) -> Result<BTreeMap<usize,
     Ok(rows)
 }
 
+/// Every file `sweep` may write into `--out` (claimed before any run, see [`super::out_dir`]).
+const OUT_FILES: [&str; 10] = [
+    "results.csv",
+    "results.csv.tmp",
+    "results.csv.check",
+    "results.csv.check.tmp",
+    "summary.csv",
+    "design.csv",
+    "aren_vs_speed.svg",
+    "aren_vs_speed.png",
+    "seat_design_map.svg",
+    "seat_design_map.png",
+];
+
 /// The `sweep --json` document.
 #[derive(Serialize)]
 struct Report {
@@ -585,11 +685,21 @@ pub fn run(a: &Args) -> Result<(), String> {
     // Check the base parameters once, before any thread starts.
     super::params::Parameters::resolve(&a.common, "exposure", super::params::DRIVE, &[])?;
     plan.check(&a.common)?;
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    super::out_dir::claim(&a.out, &OUT_FILES, "sweep", a.force)?;
     let path = a.out.join("results.csv");
     let header = plan.header();
+    let check_path = a.out.join("results.csv.check");
     let mut done = resume(&path, &plan, &header)?;
+    if verify(&mut done, &read_checks(&check_path)?, &path) > 0 {
+        // The file holds only verified rows before any new one is appended.
+        write_table(&path, &check_path, &header, &done)?;
+    }
     let resumed = done.len();
+    let mut checks = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&check_path)
+        .map_err(|e| format!("{}: {e}", check_path.display()))?;
     let mut file = std::fs::OpenOptions::new()
         .create(true)
         .append(true)
@@ -644,7 +754,11 @@ pub fn run(a: &Args) -> Result<(), String> {
                     // one torn line, which the next run drops.
                     let ok = file
                         .write_all(format!("{line}\n").as_bytes())
-                        .and_then(|()| file.flush());
+                        .and_then(|()| file.flush())
+                        .and_then(|()| {
+                            writeln!(checks, "{i},{}", row_check(&line))
+                                .and_then(|()| checks.flush())
+                        });
                     if let Err(e) = ok {
                         first_error.get_or_insert(format!("{}: {e}", path.display()));
                         stop.store(true, std::sync::atomic::Ordering::SeqCst);
@@ -672,16 +786,10 @@ pub fn run(a: &Args) -> Result<(), String> {
         return Err(e);
     }
     // The table in run order, whatever order the threads finished in.
-    let mut text = header.join(",") + "\n";
-    for line in done.values() {
-        text.push_str(line);
-        text.push('\n');
-    }
-    let tmp = a.out.join("results.csv.tmp");
-    std::fs::write(&tmp, &text).map_err(|e| format!("{}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+    write_table(&path, &check_path, &header, &done)?;
     let mut files = vec![path.display().to_string()];
     files.extend(summaries(&header, &done, &a.out)?);
+    super::out_dir::record(&a.out, &OUT_FILES)?;
     let report = Report {
         file: a.file.display().to_string(),
         out: a.out.display().to_string(),
