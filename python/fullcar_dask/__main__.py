@@ -22,10 +22,20 @@ def main(argv=None):
         if not a.quiet and sys.stderr.isatty():
             print(f"\r{done}/{total} runs", end="", file=sys.stderr, flush=True)
 
+    # Every error is one line, as the CLI's: the sweep's own, Ctrl-C, and whatever a worker or the
+    # FMU raised (its type and message, no traceback).
     try:
         runs, resumed = run_sweep(a.file, a.out, a.fmu, a.scheduler, a.workers, progress)
     except SweepError as e:
         print(f"error: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"error: interrupted (Ctrl-C): the complete rows are in {a.out}/results.csv; the "
+              "same command resumes the sweep", file=sys.stderr)
+        return 130
+    except Exception as e:  # noqa: BLE001 - reported in one line, not as a traceback
+        msg = " ".join(str(e).split()) or "no message"
+        print(f"error: {type(e).__name__}: {msg}", file=sys.stderr)
         return 1
     if not a.quiet and sys.stderr.isatty():
         print(file=sys.stderr)

@@ -53,6 +53,25 @@ def resume(path: Path, plan: Plan, header: list[str]) -> dict[int, str]:
     return rows
 
 
+def _read_fmu(path: Path) -> bytes:
+    """The FMU's bytes, checked to be an FMU (a zip archive with modelDescription.xml)."""
+    import io
+    import zipfile
+
+    if not path.is_file():
+        raise SweepError(f"--fmu {path}: not a file (build it with `fullcar fmu`)")
+    data = path.read_bytes()
+    try:
+        with zipfile.ZipFile(io.BytesIO(data)) as z:
+            if "modelDescription.xml" not in z.namelist():
+                raise SweepError(f"--fmu {path}: a zip archive without modelDescription.xml, "
+                                 "not an FMU")
+    except zipfile.BadZipFile:
+        raise SweepError(f"--fmu {path}: not an FMU (an FMU is a zip archive); build it with "
+                         "`fullcar fmu`") from None
+    return data
+
+
 def run_sweep(file, out, fmu, scheduler=None, workers=None, progress=None, retries=3):
     """Runs the sweep `file` into `out`/results.csv on Dask: `scheduler` (tcp://HOST:PORT) or a
     LocalCluster of `workers` processes (default: every core), one thread each. Returns
@@ -75,7 +94,7 @@ def run_sweep(file, out, fmu, scheduler=None, workers=None, progress=None, retri
     done = resume(path, plan, header)
     resumed = len(done)
     todo = [i for i in range(len(plan.runs)) if i not in done]
-    fmu_bytes = Path(fmu).read_bytes()
+    fmu_bytes = _read_fmu(Path(fmu))
     digest = hashlib.sha256(fmu_bytes + Path(file).read_bytes()).hexdigest()[:16]
     cluster = None
     if scheduler:

@@ -188,3 +188,20 @@ def test_the_python_side_refuses_what_the_cli_refuses(tmp_path):
         r = subprocess.run([str(BIN), "sweep", str(f), "--out", str(tmp_path / "o")],
                            capture_output=True, text=True)
         assert r.returncode != 0, text
+
+
+def test_the_runner_s_errors_are_one_line_like_the_cli_s(tmp_path):
+    """A file that is not an FMU, or no file at all: one `error:` line and exit 1, no traceback."""
+    file = tmp_path / "s.toml"
+    file.write_text("duration = 1\n")
+    not_fmu = tmp_path / "not.fmu"
+    not_fmu.write_text("hello")
+    for fmu, want in [(not_fmu, "not an FMU"), (tmp_path / "missing.fmu", "not a file")]:
+        r = subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out",
+                            str(tmp_path / "o"), "--fmu", str(fmu), "--workers", "1"],
+                           env=env(), capture_output=True, text=True, timeout=120)
+        assert r.returncode == 1, r.stderr
+        lines = r.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("error: --fmu ") and want in lines[0], \
+            r.stderr
+        assert "Traceback" not in r.stderr
