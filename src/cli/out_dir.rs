@@ -51,8 +51,15 @@ fn content_check(path: &Path) -> Option<String> {
 
 /// Claims the files `names` in folder `dir` (created if missing) for `command`: each either does
 /// not exist, is the file fullcar wrote there (its check in the manifest matches, or it was being
-/// written), or `force` is given; then lists them all.
-pub fn claim(dir: &Path, names: &[&str], command: &str, force: bool) -> Result<(), String> {
+/// written), or `force` is given; then lists them all. A listed file in `resumable` is ours
+/// whatever its content (a sweep's table, whose rows the sweep checks one by one).
+pub fn claim(
+    dir: &Path,
+    names: &[&str],
+    resumable: &[&str],
+    command: &str,
+    force: bool,
+) -> Result<(), String> {
     std::fs::create_dir_all(dir).map_err(|e| format!("--out {}: {e}", dir.display()))?;
     let mut listed = read(dir)?;
     for name in names {
@@ -61,7 +68,7 @@ pub fn claim(dir: &Path, names: &[&str], command: &str, force: bool) -> Result<(
             continue;
         }
         let ours = match listed.iter().find(|(n, _)| n == name) {
-            Some((_, c)) if c.is_empty() => true,
+            Some((_, c)) if c.is_empty() || resumable.contains(name) => true,
             Some((_, c)) => content_check(&path).as_ref() == Some(c),
             None => false,
         };

@@ -166,7 +166,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let n_out = grid.rows;
     if let Some(dir) = &a.out {
         let names = ["simulate.csv", "simulate.svg", "simulate.png"];
-        super::out_dir::claim(dir, &names, "simulate", a.force)?;
+        super::out_dir::claim(dir, &names, &[], "simulate", a.force)?;
     }
     let mut csv = match &a.out {
         Some(dir) => Some(CsvOut::create(dir, &names, &columns)?),

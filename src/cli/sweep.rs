@@ -685,7 +685,13 @@ pub fn run(a: &Args) -> Result<(), String> {
     // Check the base parameters once, before any thread starts.
     super::params::Parameters::resolve(&a.common, "exposure", super::params::DRIVE, &[])?;
     plan.check(&a.common)?;
-    super::out_dir::claim(&a.out, &OUT_FILES, "sweep", a.force)?;
+    super::out_dir::claim(
+        &a.out,
+        &OUT_FILES,
+        &["results.csv", "results.csv.check"],
+        "sweep",
+        a.force,
+    )?;
     let path = a.out.join("results.csv");
     let header = plan.header();
     let check_path = a.out.join("results.csv.check");
