@@ -131,8 +131,7 @@ pub fn quantity(text: &str, kind: Kind) -> Result<f64, String> {
         .char_indices()
         .map(|(i, _)| i)
         .chain([t.len()])
-        .filter(|&i| t[..i].trim().parse::<f64>().is_ok())
-        .last();
+        .rfind(|&i| t[..i].trim().parse::<f64>().is_ok());
     let Some(i) = split else {
         return Err(format!(
             "'{t}' is not a number with a unit ({})",

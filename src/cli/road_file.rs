@@ -8,8 +8,10 @@
 //! * Road: `distance,left,right` (m, m, m) or `distance,height` (m, m: both tracks), distances
 //!   strictly increasing; an optional first line of column names starting with `distance`.
 //! * Speed: a header is required and says what the first column is: `time,speed` (s, m/s) or
-//!   `distance,speed` (m travelled by the front axle since the start, m/s); unit suffixes such
-//!   as `time [s]` are allowed.
+//!   `distance,speed` (m travelled by the front axle since the start, m/s).
+//! * A header's unit suffixes (`time [s]`, `speed [km/h]`, `left [mm]`) are converted to SI; an
+//!   unknown unit is refused naming the accepted ones ([`super::limits::Kind`]). Files are bounded
+//!   by [`super::limits`]; a road implausible in metres gets a warning naming the likely unit.
 
 use super::limits::Kind;
 use crate::road::{MeasuredError, MeasuredRoad};
@@ -296,15 +298,15 @@ fn check_road(path: &Path, t: &Table, unit_given: bool) -> Result<(), String> {
     let hint = "if the heights are in millimetres, say so in a first line such as \
                 `distance [m],left [mm],right [mm]` (m, mm, cm and km are read)";
     for (k, r) in t.rows.iter().enumerate() {
-        for c in 1..t.width {
-            if r[c].abs() > MAX_ROAD_HEIGHT_M {
+        for (c, &z) in r.iter().enumerate().take(t.width).skip(1) {
+            if z.abs() > MAX_ROAD_HEIGHT_M {
                 return Err(format!(
                     "{FLAG} {}:{}:{}: height {} m is beyond the +-{MAX_ROAD_HEIGHT_M} m a road \
                      may have; {hint}",
                     path.display(),
                     t.lines[k],
                     c + 1,
-                    crate::num::Num(r[c])
+                    crate::num::Num(z)
                 ));
             }
         }
