@@ -16,7 +16,7 @@ pub struct Args {
     #[arg(long, default_value = "out/paper")]
     pub out: PathBuf,
     /// Road seed.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, allow_negative_numbers = true, value_parser = super::limits::seed)]
     pub seed: u64,
 }
 
@@ -156,6 +156,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         solver: "all".into(),
         duration,
         out: Some(a.out.join(dir)),
+        force: false,
         output_interval: Some(if step < 0.01 { 0.01 } else { step }),
         outputs: None,
         files: Default::default(),

@@ -50,8 +50,12 @@ pub struct Args {
     /// Output directory: results.csv, summary.csv, design.csv and the figures.
     #[arg(long)]
     pub out: PathBuf,
-    /// Worker threads (default: every core).
+    /// Overwrite files in --out that fullcar did not write there (its manifest `.fullcar-files`
+    /// lists those it did; any other is refused without --force).
     #[arg(long)]
+    pub force: bool,
+    /// Worker threads, 1 to 1024 (default: every core).
+    #[arg(long, allow_negative_numbers = true, value_parser = super::limits::threads)]
     pub threads: Option<usize>,
     /// FMU parameters for every run (`--params FILE.ssv`, `--set NAME=VALUE`; the sweep's own
     /// axes and a cycle's `set` on top), `--json`, `--quiet`.
@@ -71,7 +75,7 @@ enum Seeds {
 struct SweepFile {
     duration: Option<Seconds>,
     exposure: Option<Seconds>,
-    step: Option<f64>,
+    step: Option<Seconds>,
     measure: Option<Seconds>,
     seeds: Option<Seeds>,
     mode: Option<String>,
@@ -123,7 +127,13 @@ fn assign(c: &mut Condition, key: &str, v: &toml::Value) -> Result<(), String> {
             );
         }
         "gd_n0" => c.gd_n0 = Some(number(key, v)?),
-        "speed" => c.speed = Some(number(key, v)?),
+        "speed" => {
+            c.speed = Some(match v {
+                toml::Value::String(t) => super::limits::quantity(t, super::limits::Kind::Speed)
+                    .map_err(|e| format!("speed = {e}"))?,
+                v => number(key, v)?,
+            })
+        }
         "cycle" => {
             c.cycle = Some(
                 v.as_str()
@@ -143,20 +153,58 @@ impl Plan {
     fn load(path: &Path) -> Result<Self, String> {
         let f: SweepFile = cycle::read_toml(path)?;
         let at = |m: String| format!("{}: {m}", path.display());
-        let secs = |s: &Option<Seconds>, key: &str| Seconds::optional(s, key).map_err(at);
-        let duration = secs(&f.duration, "duration")?.unwrap_or(60.0);
-        let exposure = secs(&f.exposure, "exposure")?.unwrap_or(exposure::EIGHT_HOURS_S);
-        let measure = secs(&f.measure, "measure")?;
-        let step = f.step.unwrap_or(1e-3);
+        use super::limits::{MAX_DURATION_S, MAX_EXPOSURE_S, MAX_SEED, MAX_SEEDS, MAX_SWEEP_RUNS};
+        let secs =
+            |s: &Option<Seconds>, key: &str, max: f64| Seconds::optional(s, key, max).map_err(at);
+        let duration = secs(&f.duration, "duration", MAX_DURATION_S)?.unwrap_or(60.0);
+        let exposure =
+            secs(&f.exposure, "exposure", MAX_EXPOSURE_S)?.unwrap_or(exposure::EIGHT_HOURS_S);
+        let measure = secs(&f.measure, "measure", MAX_DURATION_S)?;
+        let step = secs(&f.step, "step", crate::solver::MAX_STEP)?.unwrap_or(1e-3);
         let seeds: Vec<u64> = match f.seeds {
             None => vec![1],
             Some(Seeds::Count(0)) => return Err(at("seeds = 0: at least one seed".into())),
+            Some(Seeds::Count(n)) if n > MAX_SEEDS => {
+                return Err(at(format!(
+                    "seeds = {n}: more than the {MAX_SEEDS} seeds a sweep may have"
+                )))
+            }
             Some(Seeds::Count(n)) => (1..=n).collect(),
             Some(Seeds::List(l)) if l.is_empty() => {
                 return Err(at("seeds = []: at least one seed".into()))
             }
-            Some(Seeds::List(l)) => l,
+            Some(Seeds::List(l)) if l.len() as u64 > MAX_SEEDS => {
+                return Err(at(format!(
+                    "seeds: {} seeds, more than the {MAX_SEEDS} a sweep may have",
+                    l.len()
+                )))
+            }
+            Some(Seeds::List(l)) => {
+                if let Some(s) = l.iter().find(|&&s| s > MAX_SEED) {
+                    return Err(at(format!("seeds: {s} is not in [0, {MAX_SEED}]")));
+                }
+                l
+            }
         };
+        // The number of runs from the axes' lengths, before any condition is built.
+        let per_seed: Option<u64> = match (&f.axes, &f.run) {
+            (Some(axes), None) => axes.values().try_fold(1u64, |n, v| {
+                n.checked_mul(v.as_array().map_or(1, |a| a.len() as u64))
+            }),
+            (None, Some(runs)) => Some(runs.len() as u64),
+            _ => Some(1),
+        };
+        let total = per_seed.and_then(|n| n.checked_mul(seeds.len() as u64));
+        if total.is_none_or(|n| n > MAX_SWEEP_RUNS) {
+            return Err(at(format!(
+                "{} runs ({} per seed x {} seeds), more than the {MAX_SWEEP_RUNS} a sweep may \
+                 have: split it into several sweeps or shorten its axes",
+                total.map_or("over 1.8e19".to_string(), |n| n.to_string()),
+                per_seed.map_or("over 1.8e19".to_string(), |n| n.to_string()),
+                seeds.len()
+            )));
+        }
+        super::common::check_duration_named(duration, step, "duration =", "step =").map_err(at)?;
         let base = Condition {
             cycle: None,
             road: None,
@@ -359,13 +407,12 @@ impl Plan {
     /// Checks every run's inputs (parameters, speeds, roads) before anything is simulated or
     /// written; the first bad one is the error, naming the run.
     fn check(&self, base: &Common) -> Result<(), String> {
-        let mut seen = Vec::new();
+        let mut seen = vec![false; self.conditions.len()];
         for i in 0..self.runs.len() {
             let ci = self.runs[i].0;
-            if seen.contains(&ci) {
+            if std::mem::replace(&mut seen[ci], true) {
                 continue;
             }
-            seen.push(ci);
             let specs = match self.drives(i) {
                 Ok(cy) => cy.periods.into_iter().map(|p| p.drive).collect(),
                 Err(spec) => vec![spec],
@@ -415,16 +462,30 @@ impl Plan {
                     measured_s: d.measured_s,
                     exposure_s: self.exposure,
                 };
+                let daily = exposure::assess(&[p]);
+                crate::finite::daily(&daily, d.measured_s).map_err(|e| e.to_string())?;
                 Metrics {
                     aw: d.aw,
                     mtvv: d.mtvv,
                     vdv: d.vdv,
                     crest_factor: d.crest_factor,
-                    daily: exposure::assess(&[p]),
+                    daily,
                     lift_off: d.lift_off_events,
                 }
             }
         };
+        // No row from a number that is not one (the drives are checked; so is what they give).
+        crate::finite::check(
+            [
+                ("aw", m.aw),
+                ("MTVV", m.mtvv),
+                ("VDV", m.vdv),
+                ("crest factor", m.crest_factor),
+            ],
+            m.daily.exposure_s,
+        )
+        .and_then(|()| crate::finite::daily(&m.daily, m.daily.exposure_s))
+        .map_err(|e| e.to_string())?;
         Ok(vec![
             m.aw.to_string(),
             m.mtvv.to_string(),
@@ -447,6 +508,87 @@ struct Metrics {
     lift_off: u64,
 }
 
+/// Largest results.csv a sweep resumes from: 1 GiB (10^5 runs take 30 MB).
+const MAX_RESULTS_BYTES: u64 = 1 << 30;
+
+/// The check written with a row into `results.csv.check`: FNV-1a (64 bit) of the row's text. It
+/// tells a row edited by hand or torn by a crash from the one the sweep wrote (it is no
+/// signature: whoever edits both files on purpose can forge it).
+fn row_check(line: &str) -> String {
+    super::out_dir::fnv(line.as_bytes())
+}
+
+/// The checks of `results.csv.check` by run (missing or malformed lines give no check).
+fn read_checks(path: &Path) -> Result<BTreeMap<usize, String>, String> {
+    if !path.exists() {
+        return Ok(BTreeMap::new());
+    }
+    let text = super::limits::read_text(path, "--out", MAX_RESULTS_BYTES)?;
+    Ok(text
+        .lines()
+        .filter_map(|l| {
+            let (i, c) = l.split_once(',')?;
+            Some((i.parse().ok()?, c.to_string()))
+        })
+        .collect())
+}
+
+/// Keeps of `rows` only those whose check in `checks` matches; the others are simulated again
+/// (and said so on stderr). Returns how many were dropped.
+fn verify(
+    rows: &mut BTreeMap<usize, String>,
+    checks: &BTreeMap<usize, String>,
+    path: &Path,
+) -> usize {
+    let bad: Vec<usize> = rows
+        .iter()
+        .filter(|(i, line)| checks.get(i) != Some(&row_check(line)))
+        .map(|(i, _)| *i)
+        .collect();
+    for i in &bad {
+        rows.remove(i);
+    }
+    if !bad.is_empty() {
+        let list: Vec<String> = bad.iter().take(10).map(|i| i.to_string()).collect();
+        eprintln!(
+            "warning: {}: {} row(s) do not match the check written with them (edited, or written \
+             by another tool): run(s) {}{} are simulated again",
+            path.display(),
+            bad.len(),
+            list.join(", "),
+            if bad.len() > 10 { ", ..." } else { "" }
+        );
+    }
+    bad.len()
+}
+
+/// Writes `text` to `path` through a temporary file and a rename (never half a file).
+fn replace_file(path: &Path, text: &str) -> Result<(), String> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = PathBuf::from(tmp);
+    std::fs::write(&tmp, text).map_err(|e| format!("{}: {e}", tmp.display()))?;
+    std::fs::rename(&tmp, path).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The table and its checks in run order.
+fn write_table(
+    path: &Path,
+    check_path: &Path,
+    header: &[String],
+    rows: &BTreeMap<usize, String>,
+) -> Result<(), String> {
+    let mut text = header.join(",") + "\n";
+    let mut checks = String::new();
+    for (i, line) in rows {
+        text.push_str(line);
+        text.push('\n');
+        checks.push_str(&format!("{i},{}\n", row_check(line)));
+    }
+    replace_file(check_path, &checks)?;
+    replace_file(path, &text)
+}
+
 /// Two fields are the same input: the same text, or the same number.
 fn same(a: &str, b: &str) -> bool {
     a == b || matches!((a.parse::<f64>(), b.parse::<f64>()), (Ok(x), Ok(y)) if x == y)
@@ -456,9 +598,10 @@ fn same(a: &str, b: &str) -> bool {
 /// line (a killed sweep) is cut off the file.
 fn resume(path: &Path, plan: &Plan, header: &[String]) -> Result<BTreeMap<usize, String>, String> {
     let mut rows = BTreeMap::new();
-    let Ok(text) = std::fs::read_to_string(path) else {
+    if !path.exists() {
         return Ok(rows);
-    };
+    }
+    let text = super::limits::read_text(path, "--out", MAX_RESULTS_BYTES)?;
     let at = |m: String| format!("{}: {m}", path.display());
     let complete = match text.rfind('\n') {
         Some(i) => &text[..=i],
@@ -511,6 +654,20 @@ fn resume(path: &Path, plan: &Plan, header: &[String]) -> Result<BTreeMap<usize,
     Ok(rows)
 }
 
+/// Every file `sweep` may write into `--out` (claimed before any run, see [`super::out_dir`]).
+const OUT_FILES: [&str; 10] = [
+    "results.csv",
+    "results.csv.tmp",
+    "results.csv.check",
+    "results.csv.check.tmp",
+    "summary.csv",
+    "design.csv",
+    "aren_vs_speed.svg",
+    "aren_vs_speed.png",
+    "seat_design_map.svg",
+    "seat_design_map.png",
+];
+
 /// The `sweep --json` document.
 #[derive(Serialize)]
 struct Report {
@@ -528,11 +685,27 @@ pub fn run(a: &Args) -> Result<(), String> {
     // Check the base parameters once, before any thread starts.
     super::params::Parameters::resolve(&a.common, "exposure", super::params::DRIVE, &[])?;
     plan.check(&a.common)?;
-    std::fs::create_dir_all(&a.out).map_err(|e| format!("{}: {e}", a.out.display()))?;
+    super::out_dir::claim(
+        &a.out,
+        &OUT_FILES,
+        &["results.csv", "results.csv.check"],
+        "sweep",
+        a.force,
+    )?;
     let path = a.out.join("results.csv");
     let header = plan.header();
+    let check_path = a.out.join("results.csv.check");
     let mut done = resume(&path, &plan, &header)?;
+    if verify(&mut done, &read_checks(&check_path)?, &path) > 0 {
+        // The file holds only verified rows before any new one is appended.
+        write_table(&path, &check_path, &header, &done)?;
+    }
     let resumed = done.len();
+    let mut checks = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&check_path)
+        .map_err(|e| format!("{}: {e}", check_path.display()))?;
     let mut file = std::fs::OpenOptions::new()
         .create(true)
         .append(true)
@@ -587,7 +760,11 @@ pub fn run(a: &Args) -> Result<(), String> {
                     // one torn line, which the next run drops.
                     let ok = file
                         .write_all(format!("{line}\n").as_bytes())
-                        .and_then(|()| file.flush());
+                        .and_then(|()| file.flush())
+                        .and_then(|()| {
+                            writeln!(checks, "{i},{}", row_check(&line))
+                                .and_then(|()| checks.flush())
+                        });
                     if let Err(e) = ok {
                         first_error.get_or_insert(format!("{}: {e}", path.display()));
                         stop.store(true, std::sync::atomic::Ordering::SeqCst);
@@ -603,20 +780,22 @@ pub fn run(a: &Args) -> Result<(), String> {
         }
     });
     bar.finish();
+    if super::interrupt::requested() {
+        return Err(format!(
+            "interrupted (Ctrl-C): {} of {} runs are in {}; the same command resumes the sweep",
+            done.len(),
+            plan.runs.len(),
+            path.display()
+        ));
+    }
     if let Some(e) = first_error {
         return Err(e);
     }
     // The table in run order, whatever order the threads finished in.
-    let mut text = header.join(",") + "\n";
-    for line in done.values() {
-        text.push_str(line);
-        text.push('\n');
-    }
-    let tmp = a.out.join("results.csv.tmp");
-    std::fs::write(&tmp, &text).map_err(|e| format!("{}: {e}", tmp.display()))?;
-    std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+    write_table(&path, &check_path, &header, &done)?;
     let mut files = vec![path.display().to_string()];
     files.extend(summaries(&header, &done, &a.out)?);
+    super::out_dir::record(&a.out, &OUT_FILES)?;
     let report = Report {
         file: a.file.display().to_string(),
         out: a.out.display().to_string(),
@@ -665,12 +844,17 @@ fn summaries(
     let seed_c = col("seed");
     let n_inputs = header.len() - 8;
     let key_cols: Vec<usize> = (1..n_inputs).filter(|&c| c != seed_c).collect();
+    // Linear in the rows (a sweep may have 10^5): each key's group found by a hash map.
     let mut groups: Vec<(Vec<String>, Vec<usize>)> = Vec::new();
+    let mut index: std::collections::HashMap<Vec<String>, usize> = Default::default();
     for (ri, r) in table.iter().enumerate() {
         let key: Vec<String> = key_cols.iter().map(|&c| r[c].clone()).collect();
-        match groups.iter_mut().find(|(k, _)| *k == key) {
-            Some((_, v)) => v.push(ri),
-            None => groups.push((key, vec![ri])),
+        match index.get(&key) {
+            Some(&g) => groups[g].1.push(ri),
+            None => {
+                index.insert(key.clone(), groups.len());
+                groups.push((key, vec![ri]));
+            }
         }
     }
     let aren_l = exposure::NHO09_AREN;
