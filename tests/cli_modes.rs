@@ -105,3 +105,62 @@ fn bad_set_fails_with_one_line_naming_parameter_value_and_range() {
         .unwrap()
         .contains("not a number"));
 }
+
+#[test]
+fn modes_are_named_from_their_shapes_and_signed() {
+    let v = json(&["modes", "--set", "geometry.lf=1.5", "--json"]);
+    let names: Vec<&str> = v["mode_names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
+    // Table 2's modes in order: bounce 1.22, pitch 1.94, roll 2.79, seat 5.22, then the four
+    // wheel-hop modes (paper section 3.1 describes them so).
+    assert_eq!(
+        &names[..4],
+        ["bounce", "pitch", "roll", "seat"],
+        "{names:?}"
+    );
+    for n in &names[4..] {
+        assert!(n.starts_with("wheel hop"), "{names:?}");
+    }
+    let hop: std::collections::BTreeSet<&str> = names[4..].iter().copied().collect();
+    assert_eq!(hop.len(), 4, "four distinct wheel-hop modes: {names:?}");
+    let out = fullcar(&["modes", "--set", "geometry.lf=1.5"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("bounce") && text.contains("wheel hop rear"),
+        "{text}"
+    );
+    // Signed shapes: in the pitch mode the front wheels move against the rear ones (Table 2:
+    // -0.3636 front right, +0.2868 rear right).
+    assert!(
+        text.contains("-0.3636") && text.contains("+0.2868"),
+        "{text}"
+    );
+}
+
+#[test]
+fn modes_of_a_modified_car_have_no_paper_columns() {
+    let out = fullcar(&["modes", "--set", "seat.k=50000"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    for paper in [
+        "computed / paper",
+        "deviation",
+        "misprint",
+        "lf = 1.50",
+        "1.9389",
+    ] {
+        assert!(!text.contains(paper), "'{paper}' in\n{text}");
+    }
+    assert!(text.contains("seat") && text.contains("bounce"), "{text}");
+    let v = json(&["modes", "--set", "seat.k=50000", "--json"]);
+    assert!(v.get("paper").is_none());
+    // The seat mode of a softer seat: 3.77 Hz (the seat frequency falls with sqrt(k)).
+    let names = v["mode_names"].as_array().unwrap();
+    let seat = names.iter().position(|n| n == "seat").unwrap();
+    let f = v["natural_frequencies_hz"][seat].as_f64().unwrap();
+    assert!((f - 3.77).abs() < 0.01, "{f}");
+}
