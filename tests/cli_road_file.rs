@@ -264,7 +264,11 @@ fn exposure_on_a_measured_road_reports_that_road_only() {
     let v: Value = serde_json::from_str(&stdout).unwrap();
     assert!(v["road_file"].as_str().unwrap().ends_with("road.csv"));
     assert!(v["spread"].as_array().unwrap().is_empty());
-    assert!(v["paper_equivalent_gd_n0_m3"].is_null());
+    assert!(
+        v.get("paper").is_none(),
+        "no paper comparison on a measured road"
+    );
+    assert!(v["road"].is_null() && v["gd_n0_m3"].is_null(), "{v}");
     assert!(v["run"]["seed"].is_null());
     assert!(v["run"]["aw_m_s2"].as_f64().unwrap() > 0.01);
 }

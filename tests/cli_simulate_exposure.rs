@@ -107,7 +107,7 @@ fn exposure_json_gives_the_daily_verdicts_and_the_spread_over_bounds() {
         (means[2] / means[1] - 2f64.sqrt()).abs() < 0.02,
         "{means:?}"
     );
-    assert_eq!(v["paper_equivalent_class"], "D");
+    assert_eq!(v["paper"]["equivalent_class"], "D");
 }
 
 #[test]

@@ -146,3 +146,25 @@ impl Common {
         c
     }
 }
+
+/// The ISO 8608 class whose band [mean / 2, 2 mean) holds `gd_n0` (m³): the classes are geometric
+/// bands, each a factor 4 above the last ([`RoadClass::gd_n0`]); None outside A-H.
+pub fn class_of(gd_n0: f64) -> Option<RoadClass> {
+    use crate::road::Bound;
+    RoadClass::ALL
+        .into_iter()
+        .find(|c| gd_n0 >= c.gd_n0(Bound::Lower) && gd_n0 < c.gd_n0(Bound::Upper))
+}
+
+/// The built-in road in words: "class E" for a class value, else its Gd(n0) and the class band
+/// that holds it ("Gd(n0) = 6.170e-4 m3 (class D band)").
+pub fn road_words(gd_n0: f64) -> String {
+    let band = class_of(gd_n0);
+    match band {
+        Some(c) if (gd_n0 / c.gd_n0(crate::road::Bound::Mean) - 1.0).abs() < 1e-12 => {
+            format!("class {c}")
+        }
+        Some(c) => format!("Gd(n0) = {gd_n0:.3e} m3 (class {c} band)"),
+        None => format!("Gd(n0) = {gd_n0:.3e} m3 (outside classes A-H)"),
+    }
+}

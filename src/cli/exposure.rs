@@ -33,9 +33,17 @@ pub struct Args {
     /// from partial exposures. The drive flags are the file's then (`--set`/`--params` apply to
     /// every period, a period's `set` on top).
     #[arg(long, value_name = "FILE.toml", conflicts_with_all = [
-        "road", "speed", "step", "seed", "duration", "periods", "seeds", "road_file", "speed_file"
+        "road", "speed", "step", "seed", "duration", "periods", "seeds", "road_file", "speed_file",
+        "compare_paper", "no_spread"
     ])]
     pub cycle: Option<std::path::PathBuf>,
+    /// Compare with the paper's aren (section 3.3) even when the car, road or speed is not the
+    /// paper's (shown anyway for the paper's case: Table 1 car, class E, 10 m/s).
+    #[arg(long)]
+    pub compare_paper: bool,
+    /// Only the main run: no spread over seeds and the class band's bounds (3 x --seeds runs).
+    #[arg(long, conflicts_with_all = ["seeds", "compare_paper"])]
+    pub no_spread: bool,
 }
 
 /// Parses `4x1h` or `1h,30min,900s` into durations in seconds.
@@ -134,19 +142,33 @@ pub struct Report {
     pub periods_s: Vec<f64>,
     /// The main run (class value, `--seed`).
     pub run: RunMetrics,
-    /// aren over seeds for the class's lower bound, geometric mean and upper bound.
+    /// aren over seeds for the class band's lower bound, geometric mean and upper bound (empty
+    /// for a measured road, a Gd(n0) outside A-H or `--no-spread`).
     pub spread: Vec<Spread>,
-    /// The paper's aren (m/s²).
-    #[serde(rename = "paper_aren_m_s2")]
-    pub paper_aren: f64,
-    /// Gd(n0) (m³) at which the seed-mean aren equals the paper's: the model is linear, so aren
-    /// scales exactly with sqrt(Gd(n0)). None for a measured road.
-    #[serde(rename = "paper_equivalent_gd_n0_m3")]
-    pub paper_equivalent_gd_n0: Option<f64>,
-    /// The ISO 8608 class whose [lower, upper] range holds that Gd(n0).
-    pub paper_equivalent_class: Option<char>,
+    /// Seeds per bound of the spread.
+    pub seeds: u64,
+    /// The comparison with the paper's aren: for the paper's case or with `--compare-paper`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub paper: Option<PaperComparison>,
     /// Tire lift-off of the main run (total tire force below zero).
     pub tire_lift_off: super::lift_off::TireLiftOff,
+}
+
+/// The run beside the paper's section 3.3 result.
+#[derive(Debug, Serialize)]
+pub struct PaperComparison {
+    /// The paper's aren (m/s²).
+    #[serde(rename = "aren_m_s2")]
+    pub aren: f64,
+    /// Gd(n0) (m³) at which the seed-mean aren equals the paper's: the model is linear, so aren
+    /// scales exactly with sqrt(Gd(n0)). None for a measured road.
+    #[serde(rename = "equivalent_gd_n0_m3")]
+    pub equivalent_gd_n0: Option<f64>,
+    /// The ISO 8608 class whose band holds that Gd(n0).
+    pub equivalent_class: Option<char>,
+    /// The seat mode's natural frequency of this vehicle (Hz; `modes`).
+    #[serde(rename = "seat_resonance_hz")]
+    pub seat_resonance: f64,
 }
 
 /// One run on `road` with the speed of `--speed` or of `profile`; also gives the mean speed and the
@@ -217,7 +239,6 @@ pub fn run(a: &Args) -> Result<(), String> {
     if let Some(path) = &a.cycle {
         return super::cycle::run_exposure(path, &a.opts.common);
     }
-    let class = a.opts.drive.class()?;
     check_duration(a.duration)?;
     if a.seeds == 0 {
         return Err("--seeds 0: at least one seed is needed".into());
@@ -235,10 +256,13 @@ pub fn run(a: &Args) -> Result<(), String> {
         base.vehicle.wheelbase(),
     )?;
     let profile = files.speed.as_ref();
+    // The class band the road's Gd(n0) lies in (ISO 8608's bands are geometric).
+    let class = super::common::class_of(road.gd_n0);
     // A measured road is one road: no class bounds, no seeds.
-    let bounds: &[(Bound, &str)] = match files.road {
-        Some(_) => &[],
-        None => &[
+    let bounds: &[(Bound, &str)] = match (&files.road, class) {
+        (Some(_), _) | (_, None) => &[],
+        _ if a.no_spread => &[],
+        (None, Some(_)) => &[
             (Bound::Lower, "lower"),
             (Bound::Mean, "mean"),
             (Bound::Upper, "upper"),
@@ -254,7 +278,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let (run, mean_speed, tire_lift_off) = simulate(a, &base, main_road, &periods, profile, &bar)?;
     let mut spread = Vec::new();
     for &(bound, name) in bounds {
-        let gd = class.gd_n0(bound);
+        let gd = class.expect("bounds only for a class band").gd_n0(bound);
         let mut arens = Vec::new();
         for seed in 1..=a.seeds {
             let spec = RoadSpec {
@@ -277,13 +301,30 @@ pub fn run(a: &Args) -> Result<(), String> {
         });
     }
     bar.finish();
-    let equivalent = spread
-        .iter()
-        .find(|s| s.bound == "mean")
-        .map(|mean| mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2));
+    // The paper's case: its car, the class E value, its speed, no files.
+    let paper_case = super::modes::is_paper_vehicle(&base.vehicle)
+        && road == RoadSpec::iso8608(RoadClass::E, road.seed)
+        && a.opts.drive.speed == crate::paper::DRIVE_SPEED_M_S
+        && a.files.road_file.is_none()
+        && a.files.speed_file.is_none();
+    let paper = (paper_case || a.compare_paper).then(|| {
+        let equivalent = spread
+            .iter()
+            .find(|s| s.bound == "mean")
+            .map(|mean| mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2));
+        let modes = crate::model::Modes::compute(&crate::model::Matrices::assemble(&base.vehicle));
+        PaperComparison {
+            aren: PAPER_AREN,
+            equivalent_gd_n0: equivalent,
+            equivalent_class: equivalent
+                .and_then(super::common::class_of)
+                .map(|c| c.letter()),
+            seat_resonance: modes.natural_frequencies_hz[super::modes::seat_mode(&modes)],
+        }
+    });
     let report = Report {
         drive: a.files.report(
-            class.letter(),
+            road.gd_n0,
             if profile.is_some() {
                 mean_speed
             } else {
@@ -294,14 +335,8 @@ pub fn run(a: &Args) -> Result<(), String> {
         periods_s: periods,
         run,
         spread,
-        paper_aren: PAPER_AREN,
-        paper_equivalent_gd_n0: equivalent,
-        paper_equivalent_class: equivalent.and_then(|e| {
-            RoadClass::ALL
-                .iter()
-                .find(|c| e >= c.gd_n0(Bound::Lower) && e < c.gd_n0(Bound::Upper))
-                .map(|c| c.letter())
-        }),
+        seeds: a.seeds,
+        paper,
         tire_lift_off,
     };
     a.opts.common.emit(&report, || print_report(&report))
@@ -309,14 +344,7 @@ pub fn run(a: &Args) -> Result<(), String> {
 
 fn print_report(r: &Report) {
     let total_h: f64 = r.periods_s.iter().sum::<f64>() / 3600.0;
-    let road = match (&r.drive.road_file, r.run.seed) {
-        (Some(f), _) => format!("measured road {f}"),
-        (None, seed) => format!(
-            "class {} road (seed {})",
-            r.drive.road,
-            seed.map_or("-".into(), |s| s.to_string())
-        ),
-    };
+    let road = r.drive.road_text(r.run.seed);
     let speed = r.drive.speed_text();
     println!(
         "Whole-body vibration at the seat (ISO 2631-1 Wk, z axis, kz = 1): {road}, {speed}, {} s simulated",
@@ -331,8 +359,8 @@ fn print_report(r: &Report) {
     }
     println!("{}", r.tire_lift_off.line());
     println!(
-        "Daily exposure: {} periods, {:.2} h in all",
-        r.periods_s.len(),
+        "Daily exposure: {}, {:.2} h in all",
+        super::output::count(r.periods_s.len(), "period", "periods"),
         total_h
     );
     let d = &r.run.daily;
@@ -351,38 +379,84 @@ fn print_report(r: &Report) {
             describe(j.verdict)
         );
     }
-    if r.spread.is_empty() {
+    if let Some(p) = &r.paper {
+        println!(
+            "The paper reports aren = {} m/s2 (above the 1.1 m/s2 limit) for one unpublished road realisation,",
+            p.aren
+        );
+        println!("computed with h = {} s.", crate::paper::STEP_S);
+    }
+    let Some(mean) = r.spread.iter().find(|s| s.bound == "mean") else {
         return;
-    }
-    println!("The paper reports aren = {} m/s2 (above the 1.1 m/s2 limit) for one unpublished road realisation,", r.paper_aren);
-    println!("computed with h = 0.08825 s. aren over seeds for the class's bounds:");
+    };
+    let class = r.drive.road.map_or("-".to_string(), |c| c.to_string());
+    println!(
+        "aren over {} for class {class}'s band (lower bound, class value, upper bound):",
+        super::output::count(r.seeds as usize, "seed", "seeds")
+    );
     for s in &r.spread {
-        println!(
-            "  {:<5} Gd(n0) = {:>9.3e} m3: aren = {:.3} +- {:.3} m/s2 (min {:.3}, max {:.3})  {}",
-            s.bound,
-            s.gd_n0,
-            s.aren_mean,
-            s.aren_std,
-            s.aren_min,
-            s.aren_max,
-            describe(s.verdict)
-        );
+        if r.seeds > 1 {
+            println!(
+                "  {:<5} Gd(n0) = {:>9.3e} m3: aren = {:.3} +- {:.3} m/s2 (min {:.3}, max {:.3})  {}",
+                s.bound,
+                s.gd_n0,
+                s.aren_mean,
+                s.aren_std,
+                s.aren_min,
+                s.aren_max,
+                describe(s.verdict)
+            );
+        } else {
+            println!(
+                "  {:<5} Gd(n0) = {:>9.3e} m3: aren = {:.3} m/s2  {}",
+                s.bound,
+                s.gd_n0,
+                s.aren_mean,
+                describe(s.verdict)
+            );
+        }
     }
-    if let (Some(mean), Some(equivalent)) = (
-        r.spread.iter().find(|s| s.bound == "mean"),
-        r.paper_equivalent_gd_n0,
-    ) {
-        println!(
-            "The seed-to-seed spread ({:.1} % of the mean) cannot explain the paper's value: the model is linear, so aren \
-             scales with sqrt(Gd(n0)), and aren = {} needs Gd(n0) = {:.3e} m3 (class {}), {:.2} times the class E value. \
-             A generator with the common amplitude sqrt(Gd dn) instead of sqrt(2 Gd dn) halves Gd (aren x 0.71, the \
-             'lower' row), and at the paper's h = 0.08825 s (11.3 Hz sampling) the Wk band above 5.7 Hz, where the seat \
-             resonance at 5.2 Hz lives, cannot be represented at all.",
+    let Some(p) = &r.paper else {
+        return;
+    };
+    let Some(equivalent) = p.equivalent_gd_n0 else {
+        return;
+    };
+    let gap = p.aren - mean.aren_mean;
+    let spread = if r.seeds > 1 {
+        let covers = gap.abs() <= 2.0 * mean.aren_std;
+        format!(
+            "The seed-to-seed spread ({:.1} % of the mean over {} seeds) {} the paper's value. ",
             100.0 * mean.aren_std / mean.aren_mean,
-            r.paper_aren,
-            equivalent,
-            r.paper_equivalent_class.map_or("-".to_string(), |c| c.to_string()),
-            equivalent / mean.gd_n0
-        );
-    }
+            r.seeds,
+            if covers { "covers" } else { "cannot explain" }
+        )
+    } else {
+        "With one seed there is no seed-to-seed spread to judge (--seeds N). ".to_string()
+    };
+    let nyquist = 0.5 / crate::paper::STEP_S;
+    let seat = if p.seat_resonance > nyquist {
+        format!(
+            "where this seat's resonance at {:.2} Hz lives, cannot be represented at all",
+            p.seat_resonance
+        )
+    } else {
+        format!(
+            "cannot be represented at all (this seat's resonance at {:.2} Hz lies below it)",
+            p.seat_resonance
+        )
+    };
+    println!(
+        "{spread}The model is linear, so aren scales with sqrt(Gd(n0)), and aren = {} needs Gd(n0) = {:.3e} m3 (class {}), \
+         {:.2} times the class {class} value. A generator with the common amplitude sqrt(Gd dn) instead of \
+         sqrt(2 Gd dn) halves Gd (aren x 0.71, the 'lower' row), and at the paper's h = {} s ({:.1} Hz sampling) \
+         the Wk band above {:.1} Hz {seat}.",
+        p.aren,
+        equivalent,
+        p.equivalent_class.map_or("-".to_string(), |c| c.to_string()),
+        equivalent / mean.gd_n0,
+        crate::paper::STEP_S,
+        1.0 / crate::paper::STEP_S,
+        nyquist,
+    );
 }

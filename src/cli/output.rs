@@ -125,3 +125,8 @@ mod tests {
         assert!(Grid::new(5.0, 0.001, Some(0.0)).is_err());
     }
 }
+
+/// `n` with its noun in the right number: "1 period", "4 periods".
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}

@@ -184,6 +184,8 @@ pub fn run(a: &Args) -> Result<(), String> {
                 seeds: 8,
                 files: Default::default(),
                 cycle: None,
+                compare_paper: true,
+                no_spread: false,
             })
         },
     )?;

@@ -33,8 +33,12 @@ pub struct DriveFiles {
 /// members stand in the report's JSON object itself.
 #[derive(Debug, serde::Serialize)]
 pub struct DriveReport {
-    /// Road class letter (ignored with a road file).
-    pub road: char,
+    /// The ISO 8608 class whose band holds the road's Gd(n0); none with a road file or outside
+    /// A-H.
+    pub road: Option<char>,
+    /// The built-in road's Gd(n0) (m³); none with a road file.
+    #[serde(rename = "gd_n0_m3")]
+    pub gd_n0: Option<f64>,
     /// The measured road driven instead of the class, if any.
     pub road_file: Option<String>,
     /// Speed (m/s); with a speed file, the mean speed over the run.
@@ -48,6 +52,20 @@ pub struct DriveReport {
 }
 
 impl DriveReport {
+    /// The road for the text report: the measured road's file, or the built-in road by its class
+    /// or Gd(n0) with its `seed`.
+    pub fn road_text(&self, seed: Option<u64>) -> String {
+        match (&self.road_file, self.gd_n0) {
+            (Some(f), _) => format!("measured road {f}"),
+            (None, Some(gd)) => format!(
+                "{} road (seed {})",
+                super::common::road_words(gd),
+                seed.map_or("-".into(), |s| s.to_string())
+            ),
+            (None, None) => "road".into(),
+        }
+    }
+
     /// The speed for the text report: the profile with its mean speed, or the `--speed`.
     pub fn speed_text(&self) -> String {
         match &self.speed_file {
@@ -68,12 +86,14 @@ pub struct Drive {
 }
 
 impl DriveFiles {
-    /// The report's drive on class `road` with these files, at `speed` (the `--speed`, or the mean
-    /// speed of the profile) for `duration` (s).
-    pub fn report(&self, road: char, speed: f64, duration: f64) -> DriveReport {
+    /// The report's drive on the built-in road of `gd_n0` (m³) or this road file, at `speed` (the
+    /// `--speed`, or the mean speed of the profile) for `duration` (s).
+    pub fn report(&self, gd_n0: f64, speed: f64, duration: f64) -> DriveReport {
         let name = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string());
+        let gd_n0 = self.road_file.is_none().then_some(gd_n0);
         DriveReport {
-            road,
+            road: gd_n0.and_then(super::common::class_of).map(|c| c.letter()),
+            gd_n0,
             road_file: name(&self.road_file),
             speed,
             speed_file: name(&self.speed_file),

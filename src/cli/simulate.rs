@@ -68,8 +68,8 @@ pub struct Report {
     /// Step (s).
     #[serde(rename = "step_s")]
     pub step: f64,
-    /// Seed.
-    pub seed: u64,
+    /// Road seed (none for a measured road).
+    pub seed: Option<u64>,
     /// Names of the compared signals.
     pub signals: [&'static str; 4],
     /// Reference for the deviations (the exact state-space solution when it ran).
@@ -114,9 +114,12 @@ fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
 
 /// Runs `simulate`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let class = a.opts.drive.class()?;
     check_duration(a.duration)?;
     let mut base = a.opts.config("simulate", super::params::SIMULATE)?;
+    let gd_n0 = match &base.road {
+        RoadSource::Builtin(spec) => spec.gd_n0,
+        _ => f64::NAN,
+    };
     let vehicle = base.vehicle;
     // Newmark with the --set newmark.beta / newmark.gamma the configuration carries.
     let kinds: Vec<SolverKind> = parse_solvers(&a.solver)?
@@ -220,7 +223,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         .collect();
     let mut report = Report {
         drive: a.files.report(
-            class.letter(),
+            gd_n0,
             match &files.speed {
                 Some(_) => cmp.simulators()[0].distance() / cmp.simulators()[0].grid_time(),
                 None => a.opts.drive.speed,
@@ -228,7 +231,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             a.duration,
         ),
         step: a.opts.drive.step,
-        seed: a.opts.drive.seed,
+        seed: a.files.road_file.is_none().then_some(a.opts.drive.seed),
         signals: SIGNALS,
         reference: cmp.reference().map(|k| k.name().to_string()),
         methods,
@@ -248,13 +251,11 @@ pub fn run(a: &Args) -> Result<(), String> {
     if let (Some(dir), Some(w)) = (&a.out, csv) {
         let csv_path = w.finish()?;
         let svg = dir.join("simulate.svg");
-        let road = match &report.drive.road_file {
-            Some(_) => format!("measured road, {:.3} m/s", report.drive.speed),
-            None => format!(
-                "class {} road, {} m/s",
-                report.drive.road, report.drive.speed
-            ),
-        };
+        let road = format!(
+            "{}, {}",
+            report.drive.road_text(report.seed),
+            report.drive.speed_text()
+        );
         let refused: Vec<(&str, &str)> = report
             .methods
             .iter()
@@ -331,10 +332,7 @@ impl CsvOut {
 }
 
 fn print_report(r: &Report) {
-    let road = match &r.drive.road_file {
-        Some(f) => format!("Measured road {f}"),
-        None => format!("Class {} road (seed {})", r.drive.road, r.seed),
-    };
+    let road = r.drive.road_text(r.seed);
     let speed = r.drive.speed_text();
     println!(
         "{road}, {speed}, {} s, h = {} s (central-difference limit {:.5} s)",
