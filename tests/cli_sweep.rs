@@ -234,3 +234,55 @@ fn a_cycle_row_is_the_cycles_day() {
     assert_eq!(aren, e["daily"]["nho09_aren"]["value"].as_f64().unwrap());
     assert_eq!(row[8], "14400");
 }
+
+/// Tire lift-off is reported in every output of a sweep: the console, the JSON, summary.csv and a
+/// ring in aren_vs_speed at each (road, speed) with a lifting run. Class F at 20 m/s lifts a
+/// wheel within seconds; class C at 5 m/s never does (minimum tire force above 4 kN).
+#[test]
+fn tire_lift_off_is_reported_in_the_console_summary_and_figure() {
+    let d = dir("lift");
+    let file = d.join("lift.toml");
+    std::fs::write(
+        &file,
+        "duration = 5\nseeds = 1\n[axes]\nroad = [\"C\", \"F\"]\nspeed = [5, 20]\n",
+    )
+    .unwrap();
+    let out = d.join("out");
+    let (ok, text, err) = fullcar(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(ok, "{err}");
+    assert!(text.contains("warning: tire lift-off in "), "{text}");
+    assert!(text.contains(": 4 runs ("), "{text}");
+    let (header, rows) = {
+        let t = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+        let mut l = t.lines();
+        let h: Vec<String> = l.next().unwrap().split(',').map(String::from).collect();
+        let r: Vec<Vec<String>> = l
+            .map(|x| x.split(',').map(String::from).collect())
+            .collect();
+        (h, r)
+    };
+    let c = |n: &str| header.iter().position(|h| h == n).unwrap();
+    let (road, speed, lifted) = (c("road"), c("speed_m_s"), c("lift_off_runs"));
+    for r in &rows {
+        let expect = if r[road] == "F" && r[speed] == "20" {
+            "1"
+        } else if r[road] == "C" {
+            "0"
+        } else {
+            continue;
+        };
+        assert_eq!(r[lifted], expect, "{r:?}");
+    }
+    let svg = std::fs::read_to_string(out.join("aren_vs_speed.svg")).unwrap();
+    assert!(svg.contains("tire lift-off in a run"));
+    assert!(svg.contains("<circle"), "lift-off rings drawn");
+    assert!(svg.contains("EU limit (ELV) 1.15 m/s2") && svg.contains("action value 0.5"));
+    let v = sweep(&file, &d.join("out2"), &["-q"]);
+    assert!(v["lift_off_runs"].as_u64().unwrap() >= 1, "{v}");
+}

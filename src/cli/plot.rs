@@ -28,6 +28,31 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// Draw dashed (e.g. single-wheel inputs in Figure 3) rather than solid.
     pub dashed: bool,
+    /// How the points are drawn.
+    pub kind: Kind,
+    /// The colour; the palette's colour for the series' position when none.
+    pub color: Option<RGBColor>,
+}
+
+/// How a series' points are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A line through the points.
+    Line,
+    /// A ring at each point (e.g. runs with tire lift-off).
+    Markers,
+    /// A filled area: the points are its outline (lower edge forward, upper edge back).
+    Band,
+}
+
+/// The colour of NHO-09 / EU limit lines.
+pub const LIMIT_COLOR: RGBColor = RGBColor(200, 0, 0);
+/// The colour of the action-value lines.
+pub const ACTION_COLOR: RGBColor = RGBColor(230, 140, 0);
+
+/// The `k`-th colour of the palette the series use by default.
+pub fn palette(k: usize) -> RGBColor {
+    PALETTE[k % PALETTE.len()]
 }
 
 impl Series {
@@ -37,7 +62,33 @@ impl Series {
             name: name.into(),
             points,
             dashed: false,
+            kind: Kind::Line,
+            color: None,
         }
+    }
+
+    /// Rings at `points`.
+    pub fn markers(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
+        Self {
+            kind: Kind::Markers,
+            ..Self::solid(name, points)
+        }
+    }
+
+    /// The area between `lower` and `upper` (the same x, in order), e.g. mean ± 1 sd.
+    pub fn band(name: impl Into<String>, lower: &[(f64, f64)], upper: &[(f64, f64)]) -> Self {
+        let mut outline = lower.to_vec();
+        outline.extend(upper.iter().rev());
+        Self {
+            kind: Kind::Band,
+            ..Self::solid(name, outline)
+        }
+    }
+
+    /// This series in `color`.
+    pub fn with_color(mut self, color: RGBColor) -> Self {
+        self.color = Some(color);
+        self
     }
 
     /// A dashed series.
@@ -325,7 +376,32 @@ macro_rules! draw_with_x {
             .map_err(|e| e.to_string())?;
         let columns = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
         for (i, s) in $panel.series.iter().enumerate() {
-            let color = PALETTE[i % PALETTE.len()];
+            let color = s.color.unwrap_or(PALETTE[i % PALETTE.len()]);
+            let finite = |p: &&(f64, f64)| {
+                p.0.is_finite() && p.1.is_finite() && (!$panel.log_x || p.0 > 0.0)
+            };
+            match s.kind {
+                Kind::Line => {}
+                Kind::Markers => {
+                    let style = ShapeStyle::from(&color).stroke_width(2);
+                    chart
+                        .draw_series(
+                            s.points
+                                .iter()
+                                .filter(finite)
+                                .map(|&p| Circle::new(p, 6, style)),
+                        )
+                        .map_err(|e| e.to_string())?;
+                    continue;
+                }
+                Kind::Band => {
+                    let pts: Vec<(f64, f64)> = s.points.iter().filter(finite).copied().collect();
+                    chart
+                        .draw_series(std::iter::once(Polygon::new(pts, color.mix(0.2).filled())))
+                        .map_err(|e| e.to_string())?;
+                    continue;
+                }
+            }
             // Dense traces (more points than pixel columns) at 1 px: a thick line through
             // near-vertical envelope segments gets miter spikes in the bitmap backend.
             let dense = s.points.len() > columns;
@@ -373,17 +449,37 @@ fn draw_panel<DB: DrawingBackend>(
         let fmt = |v: &f64| tick_label(*v);
         draw_with_x!(&plot_area, panel, x0..x1, y0..y1, (x0, x1), &fmt);
     }
-    for (i, s) in panel.series.iter().enumerate() {
-        // A nameless series (e.g. the second edge of a band) has no legend entry.
-        if s.name.is_empty() {
-            continue;
-        }
-        let color = PALETTE[i % PALETTE.len()];
+    // A nameless series (e.g. the second edge of a band) has no legend entry and no row.
+    let named = panel
+        .series
+        .iter()
+        .enumerate()
+        .filter(|(_, s)| !s.name.is_empty());
+    for (row, (i, s)) in named.enumerate() {
+        let color = s.color.unwrap_or(PALETTE[i % PALETTE.len()]);
         let style = ShapeStyle::from(&color).stroke_width(if s.dashed { 1 } else { 2 });
-        let y = 40 + 18 * i as i32;
-        legend_area
-            .draw(&PathElement::new(vec![(4, y), (26, y)], style))
-            .map_err(|e| e.to_string())?;
+        let y = 40 + 18 * row as i32;
+        match s.kind {
+            Kind::Line if s.dashed => {
+                for (a, b) in [(4, 10), (14, 20), (24, 28)] {
+                    legend_area
+                        .draw(&PathElement::new(vec![(a, y), (b, y)], style))
+                        .map_err(|e| e.to_string())?;
+                }
+            }
+            Kind::Line => legend_area
+                .draw(&PathElement::new(vec![(4, y), (26, y)], style))
+                .map_err(|e| e.to_string())?,
+            Kind::Markers => legend_area
+                .draw(&Circle::new((15, y), 5, style))
+                .map_err(|e| e.to_string())?,
+            Kind::Band => legend_area
+                .draw(&Rectangle::new(
+                    [(4, y - 5), (26, y + 5)],
+                    color.mix(0.2).filled(),
+                ))
+                .map_err(|e| e.to_string())?,
+        }
         legend_area
             .draw(&Text::new(
                 s.name.clone(),

@@ -519,6 +519,9 @@ struct Report {
     runs: usize,
     resumed: usize,
     threads: usize,
+    /// Runs whose tires lifted off (total tire force below zero): their results are not a real
+    /// car's.
+    lift_off_runs: usize,
     files: Vec<String>,
 }
 
@@ -617,19 +620,39 @@ pub fn run(a: &Args) -> Result<(), String> {
     std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut files = vec![path.display().to_string()];
     files.extend(summaries(&header, &done, &a.out)?);
+    let lift_c = header.len() - 1;
+    let lift_off_runs = done
+        .values()
+        .filter(|l| l.split(',').nth(lift_c).is_some_and(|v| v != "0"))
+        .count();
     let report = Report {
         file: a.file.display().to_string(),
         out: a.out.display().to_string(),
         runs: plan.runs.len(),
         resumed,
         threads,
+        lift_off_runs,
         files,
     };
     a.common.emit(&report, || {
         println!(
-            "sweep {}: {} runs ({} from an earlier run of it), {} threads",
-            report.file, report.runs, report.resumed, report.threads
+            "sweep {}: {} ({} from an earlier run of it), {}",
+            report.file,
+            super::output::count(report.runs, "run", "runs"),
+            report.resumed,
+            super::output::count(report.threads, "thread", "threads")
         );
+        if report.lift_off_runs > 0 {
+            println!(
+                "warning: tire lift-off in {} of {}: the linear tire pulled a wheel down, so \
+                 those results are not a real car's (results.csv lift_off_count, summary.csv \
+                 lift_off_runs, rings in aren_vs_speed)",
+                report.lift_off_runs,
+                super::output::count(report.runs, "run", "runs")
+            );
+        } else {
+            println!("tire lift-off: none in any run");
+        }
         for f in &report.files {
             println!("wrote {f}");
         }
@@ -656,6 +679,7 @@ fn summaries(
 ) -> Result<Vec<String>, String> {
     let col = |name: &str| header.iter().position(|h| h == name).expect("column");
     let (aren_c, vdvr_c, aw_c) = (col("aren_m_s2"), col("vdvr_m_s1_75"), col("aw_m_s2"));
+    let lift_c = col("lift_off_count");
     let table: Vec<Vec<String>> = rows
         .values()
         .map(|l| l.split(',').map(String::from).collect())
@@ -680,14 +704,18 @@ fn summaries(
         .map(|&c| header[c].clone())
         .collect::<Vec<_>>()
         .join(",");
-    s.push_str(",seeds,aw_mean_m_s2,aren_mean_m_s2,aren_std_m_s2,aren_min_m_s2,aren_max_m_s2,aren_above_action,aren_above_limit,vdvr_mean_m_s1_75,vdvr_above_action,vdvr_above_limit\n");
+    s.push_str(",seeds,aw_mean_m_s2,aren_mean_m_s2,aren_std_m_s2,aren_min_m_s2,aren_max_m_s2,aren_above_action,aren_above_limit,vdvr_mean_m_s1_75,vdvr_above_action,vdvr_above_limit,lift_off_runs,lift_off_events\n");
     for (key, members) in &groups {
         let aren: Vec<f64> = members.iter().map(|&r| num(&table[r], aren_c)).collect();
         let vdvr: Vec<f64> = members.iter().map(|&r| num(&table[r], vdvr_c)).collect();
         let aw: Vec<f64> = members.iter().map(|&r| num(&table[r], aw_c)).collect();
         let (m, sd, lo, hi) = stats(&aren);
+        let lifts: Vec<u64> = members
+            .iter()
+            .map(|&r| table[r][lift_c].parse().unwrap_or(0))
+            .collect();
         s.push_str(&format!(
-            "{},{},{},{m},{sd},{lo},{hi},{},{},{},{},{}\n",
+            "{},{},{},{m},{sd},{lo},{hi},{},{},{},{},{},{},{}\n",
             key.join(","),
             members.len(),
             stats(&aw).0,
@@ -696,6 +724,8 @@ fn summaries(
             stats(&vdvr).0,
             fraction(&vdvr, vdvr_l.action),
             fraction(&vdvr, vdvr_l.limit),
+            lifts.iter().filter(|&&n| n > 0).count(),
+            lifts.iter().sum::<u64>(),
         ));
     }
     let mut files = Vec::new();
@@ -720,17 +750,19 @@ fn summaries(
                 roads.push(k);
             }
         }
-        let mut series = Vec::new();
-        for (road, gd) in &roads {
+        let mut bands = Vec::new();
+        let mut lines = Vec::new();
+        let mut lifted = Vec::new();
+        for (k, (road, gd)) in roads.iter().enumerate() {
             let mut mean = Vec::new();
             let mut lo = Vec::new();
             let mut hi = Vec::new();
             for &v in &speeds {
-                let x: Vec<f64> = plain
+                let here: Vec<&&Vec<String>> = plain
                     .iter()
                     .filter(|r| r[road_c] == *road && r[gd_c] == *gd && num(r, speed_c) == v)
-                    .map(|r| num(r, aren_c))
                     .collect();
+                let x: Vec<f64> = here.iter().map(|r| num(r, aren_c)).collect();
                 if x.is_empty() {
                     continue;
                 }
@@ -738,17 +770,48 @@ fn summaries(
                 mean.push((v, m));
                 lo.push((v, m - sd));
                 hi.push((v, m + sd));
+                if here.iter().any(|r| r[lift_c] != "0") {
+                    lifted.push((v, m));
+                }
             }
+            let color = super::plot::palette(k);
             let name = format!("{road} ({:.2e} m3)", gd.parse::<f64>().unwrap_or(f64::NAN));
-            series.push(Series::solid(format!("{name} mean"), mean));
-            series.push(Series::dashed(format!("{name} +-1 std"), lo));
-            series.push(Series::dashed("", hi));
+            let band = if k == 0 {
+                "mean +- 1 sd over seeds"
+            } else {
+                ""
+            };
+            bands.push(Series::band(band, &lo, &hi).with_color(color));
+            lines.push(Series::solid(format!("{name} mean"), mean).with_color(color));
         }
-        let limit: Vec<(f64, f64)> = vec![
-            (speeds[0], aren_l.limit),
-            (speeds[speeds.len() - 1], aren_l.limit),
-        ];
-        series.push(Series::dashed("NHO-09 limit 1.1 m/s2", limit));
+        let mut series = bands;
+        series.extend(lines);
+        if !lifted.is_empty() {
+            series.push(
+                Series::markers("tire lift-off in a run", lifted)
+                    .with_color(plotters::style::RGBColor(0, 0, 0)),
+            );
+        }
+        let (v0, v1) = (speeds[0], speeds[speeds.len() - 1]);
+        let level = |y: f64| vec![(v0, y), (v1, y)];
+        series.push(
+            Series::solid("NHO-09 limit 1.1 m/s2", level(aren_l.limit))
+                .with_color(super::plot::LIMIT_COLOR),
+        );
+        series.push(
+            Series::dashed(
+                format!("EU limit (ELV) {} m/s2", exposure::EU_A8.limit),
+                level(exposure::EU_A8.limit),
+            )
+            .with_color(super::plot::LIMIT_COLOR),
+        );
+        series.push(
+            Series::solid(
+                format!("action value {} m/s2 (EU, NHO-09)", aren_l.action),
+                level(aren_l.action),
+            )
+            .with_color(super::plot::ACTION_COLOR),
+        );
         figure(
             out.join("aren_vs_speed.svg"),
             "NHO-09 aren against speed (over seeds and the other axes)",
