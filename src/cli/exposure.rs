@@ -249,6 +249,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let RoadSource::Builtin(road) = base.road.clone() else {
         return Err("internal: the drive's road is the built-in one".into());
     };
+    a.files.refuse_road_sets(&a.opts.common.set)?;
     let files = a.files.load(
         a.opts.drive.speed,
         a.duration,

@@ -21,11 +21,11 @@ use std::sync::Arc;
 pub struct DriveFiles {
     /// Measured road, CSV: distance (m), left and right track heights (m), or one height for
     /// both tracks; replaces --road and --seed. The rear axle starts on the first sample.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "seed"])]
     pub road_file: Option<PathBuf>,
     /// Speed profile, CSV with a header `time,speed` (s, m/s) or `distance,speed` (m, m/s),
     /// linear between samples; replaces --speed.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "speed")]
     pub speed_file: Option<PathBuf>,
 }
 
@@ -98,6 +98,21 @@ impl DriveFiles {
             speed,
             speed_file: name(&self.speed_file),
             duration,
+        }
+    }
+
+    /// Refuses a `--set road.*` beside `--road-file`: a measured road has no ISO 8608 spectrum,
+    /// so the setting would be silently ignored (the same refusal as clap's for `--road`).
+    pub fn refuse_road_sets(&self, set: &[String]) -> Result<(), String> {
+        if self.road_file.is_none() {
+            return Ok(());
+        }
+        match set.iter().find(|s| s.trim_start().starts_with("road.")) {
+            Some(s) => Err(format!(
+                "the argument '--road-file <FILE>' cannot be used with '--set {s}': a measured \
+                 road has no ISO 8608 spectrum; remove one of them"
+            )),
+            None => Ok(()),
         }
     }
 

@@ -137,6 +137,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         ));
     }
     let grid = Grid::new(a.duration, a.opts.drive.step, a.output_interval)?;
+    a.files.refuse_road_sets(&a.opts.common.set)?;
     let files = a.files.load(
         a.opts.drive.speed,
         grid.end(),
