@@ -123,6 +123,48 @@ pub fn table() -> impl Iterator<Item = (usize, &'static Variable)> {
         .filter(|(_, v)| v.causality == Causality::Parameter)
 }
 
+/// Whether `name` is a settable FullCar parameter.
+pub fn exists(name: &str) -> bool {
+    find(name).is_some()
+}
+
+/// "; did you mean 'seat.k'?" for an unknown parameter `name`: the parameter that differs only
+/// in case, else the closest within two edits; empty when none is that close.
+pub fn did_you_mean(name: &str) -> String {
+    let lower = name.to_ascii_lowercase();
+    let best = table()
+        .map(|(_, v)| v.name)
+        .map(|n| {
+            let d = if n.to_ascii_lowercase() == lower {
+                0
+            } else {
+                edit_distance(&lower, &n.to_ascii_lowercase())
+            };
+            (d, n)
+        })
+        .min();
+    match best {
+        Some((d, n)) if d <= 2 => format!("; did you mean '{n}'?"),
+        _ => String::new(),
+    }
+}
+
+/// Levenshtein distance (insertions, deletions, substitutions) between `a` and `b`.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let up = row[j + 1];
+            row[j + 1] = (diag + usize::from(ca != cb)).min(row[j] + 1).min(up + 1);
+            diag = up;
+        }
+    }
+    row[b.len()]
+}
+
 fn find(name: &str) -> Option<(usize, &'static Variable)> {
     table().find(|(_, v)| v.name == name)
 }
@@ -191,7 +233,8 @@ impl Parameters {
                 let at = |msg: String| format!("{}: {msg}", file.display());
                 let (i, var) = find(&name).ok_or_else(|| {
                     at(format!(
-                        "unknown parameter '{name}' (`fullcar params` lists the FullCar parameters)"
+                        "unknown parameter '{name}'{} (`fullcar params` lists the FullCar parameters)",
+                        did_you_mean(&name)
                     ))
                 })?;
                 let value = checked(var, &text).map_err(at)?;
@@ -230,7 +273,8 @@ impl Parameters {
             let name = name.trim();
             let (i, var) = find(name).ok_or_else(|| {
                 format!(
-                    "--set {name}: unknown parameter '{name}' (`fullcar params` lists the FullCar parameters)"
+                    "--set {name}: unknown parameter '{name}'{} (`fullcar params` lists the FullCar parameters)",
+                    did_you_mean(name)
                 )
             })?;
             match role(name) {

@@ -141,7 +141,19 @@ fn assign(c: &mut Condition, key: &str, v: &toml::Value) -> Result<(), String> {
 
 impl Plan {
     fn load(path: &Path) -> Result<Self, String> {
-        let f: SweepFile = cycle::read_toml(path)?;
+        let f: SweepFile = cycle::read_toml(path).map_err(|e| {
+            // A duty cycle given where a sweep file belongs: say so, and how to sweep over it.
+            let text = std::fs::read_to_string(path).unwrap_or_default();
+            match text.parse::<toml::Table>() {
+                Ok(t) if t.contains_key("period") => format!(
+                    "{}: this is a duty-cycle file ([[period]] tables), not a sweep file: run it \
+                     with `fullcar exposure --cycle {0}`, or sweep over it with `[axes] cycle = \
+                     [\"{0}\"]` in a sweep file",
+                    path.display()
+                ),
+                _ => e,
+            }
+        })?;
         let at = |m: String| format!("{}: {m}", path.display());
         let secs = |s: &Option<Seconds>, key: &str| Seconds::optional(s, key).map_err(at);
         let duration = secs(&f.duration, "duration")?.unwrap_or(60.0);
@@ -244,6 +256,18 @@ impl Plan {
             }
         }
         params.sort();
+        // A key that is neither a sweep key nor an FMU parameter is a typo in this file.
+        if let Some(p) = params.iter().find(|p| !super::params::exists(p)) {
+            let keys = ["road", "gd_n0", "speed", "cycle"];
+            let hint = match keys.iter().find(|k| p.to_ascii_lowercase().starts_with(*k)) {
+                Some(k) => format!("; did you mean '{k}'?"),
+                None => super::params::did_you_mean(p),
+            };
+            return Err(at(format!(
+                "sweep key '{p}' is neither road, gd_n0, speed, cycle nor an FMU parameter{hint} \
+                 (`fullcar params` lists the parameters; `fullcar sweep --help` the keys)"
+            )));
+        }
         let runs = (0..conditions.len())
             .flat_map(|c| seeds.iter().map(move |&s| (c, s)))
             .collect();
