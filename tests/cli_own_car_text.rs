@@ -144,3 +144,27 @@ fn a_road_file_run_has_no_class_and_no_seed() {
         "{v}"
     );
 }
+
+#[test]
+fn simulate_reports_aw_and_vdv_as_exposure_does() {
+    // The same drive through `simulate --solver state-space` and `exposure` (state-space too).
+    let sim = json(&[
+        "simulate",
+        "--solver",
+        "state-space",
+        "--duration",
+        "20",
+        "--json",
+    ]);
+    let exp = json(&["exposure", "--duration", "20", "--no-spread", "--json"]);
+    let m = &sim["methods"][0];
+    for (s, e) in [("aw_m_s2", "aw_m_s2"), ("vdv_m_s1_75", "vdv_m_s1_75")] {
+        let (a, b) = (m[s].as_f64().unwrap(), exp["run"][e].as_f64().unwrap());
+        assert!((a - b).abs() <= 1e-9 * b, "{s}: simulate {a}, exposure {b}");
+    }
+    let (ok, text, _) = fullcar(&["simulate", "--duration", "2"]);
+    assert!(
+        ok && text.contains("aw (Wk)") && text.contains("m/s^1.75"),
+        "{text}"
+    );
+}

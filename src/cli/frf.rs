@@ -29,9 +29,10 @@ pub struct Args {
     /// Number of log-spaced frequencies.
     #[arg(long, default_value_t = 600)]
     pub points: usize,
-    /// Directory for frf.csv, frf.svg and frf.png (created if missing).
-    #[arg(long, default_value = ".")]
-    pub out: PathBuf,
+    /// Directory for frf.csv, frf.svg and frf.png (created if missing); nothing is written
+    /// without it.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
     /// Other responses to tabulate and plot (frf_channels.csv/.svg/.png): `all` or a list of
     /// seat, body, pitch, roll, wheel_fr .. wheel_rl, suspension_fr .. suspension_rl.
     #[arg(long)]
@@ -95,15 +96,18 @@ pub fn run(a: &Args) -> Result<(), String> {
         .filter(|&f| f >= a.fmin)
         .collect();
 
-    std::fs::create_dir_all(&a.out)
-        .map_err(|e| format!("cannot create {}: {e}", a.out.display()))?;
-    let csv_path = a.out.join("frf.csv");
-    let svg_path = a.out.join("frf.svg");
-    std::fs::write(&csv_path, csv(&freqs, &curves))
-        .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
-    write_svg(&svg_path, &panels(&curves, a.speed, &freqs), (900, 1900))?;
-    let png_path = svg_path.with_extension("png");
-    let mut files = vec![csv_path.clone(), svg_path.clone(), png_path.clone()];
+    let mut files = Vec::new();
+    if let Some(out) = &a.out {
+        std::fs::create_dir_all(out)
+            .map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+        let csv_path = out.join("frf.csv");
+        let svg_path = out.join("frf.svg");
+        std::fs::write(&csv_path, csv(&freqs, &curves))
+            .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+        write_svg(&svg_path, &panels(&curves, a.speed, &freqs), (900, 1900))?;
+        let png_path = svg_path.with_extension("png");
+        files.extend([csv_path, svg_path, png_path]);
+    }
     let channels = match &a.channels {
         Some(list) => {
             let (json, written) = channels(a, &p, &mats, delay, &freqs, list)?;
@@ -165,8 +169,12 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let list: Vec<String> = notches.iter().map(|f| format!("{f:.3}")).collect();
     println!("same-track notches (2k+1) v / 2L: {} Hz", list.join(", "));
-    let list: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
-    println!("wrote {}", list.join(", "));
+    if files.is_empty() {
+        println!("no files written (--out DIR writes frf.csv, frf.svg and frf.png there)");
+    } else {
+        let list: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+        println!("wrote {}", list.join(", "));
+    }
     Ok(())
 }
 
@@ -253,8 +261,11 @@ fn channels(
         }
         csv.push('\n');
     }
-    let csv_path = a.out.join("frf_channels.csv");
-    let svg_path = a.out.join("frf_channels.svg");
+    let Some(out) = &a.out else {
+        return Ok((serde_json::Value::Object(json), Vec::new()));
+    };
+    let csv_path = out.join("frf_channels.csv");
+    let svg_path = out.join("frf_channels.svg");
     std::fs::write(&csv_path, csv)
         .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
     write_svg(&svg_path, &panels, (900, 420 * panels.len() as u32))?;

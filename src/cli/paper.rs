@@ -136,7 +136,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 fmin: 0.1,
                 fmax: 30.0,
                 points: 600,
-                out: a.out.join("figure3"),
+                out: Some(a.out.join("figure3")),
                 channels: None,
             })
         },

@@ -57,6 +57,12 @@ pub struct MethodResult {
     /// That deviation relative to the reference's r.m.s.
     #[serde(serialize_with = "super::json::ratios")]
     pub relative_deviation: Option<[f64; 4]>,
+    /// ISO 2631-1 Wk-weighted r.m.s. seat acceleration aw over the run (m/s²).
+    #[serde(rename = "aw_m_s2")]
+    pub aw: Option<f64>,
+    /// Vibration dose value over the run (m/s^1.75).
+    #[serde(rename = "vdv_m_s1_75")]
+    pub vdv: Option<f64>,
 }
 
 /// The whole report.
@@ -214,8 +220,19 @@ pub fn run(a: &Args) -> Result<(), String> {
     let methods: Vec<MethodResult> = cmp
         .results()
         .into_iter()
-        .map(|r| MethodResult {
+        .map(|r| {
+            let meter = names
+                .iter()
+                .position(|n| *n == r.kind.name())
+                .and_then(|i| cmp.simulators()[i].comfort())
+                .filter(|_| r.refused.is_none())
+                .map(|c| c.meter());
+            (r, meter.map(|m| (m.aw(), m.vdv())))
+        })
+        .map(|(r, comfort)| MethodResult {
             solver: r.kind.name().to_string(),
+            aw: comfort.map(|c| c.0),
+            vdv: comfort.map(|c| c.1),
             refused: r.refused,
             rms: r.rms,
             max_abs_deviation: r.max_abs_deviation,
@@ -340,15 +357,23 @@ fn print_report(r: &Report) {
         r.drive.duration, r.step, r.cfd_max_step
     );
     println!(
-        "{:<12} {:>12} {:>12} {:>12} {:>12}",
-        "method", "seat_z rms", "body_z rms", "seat_a rms", "body_a rms"
+        "{:<12} {:>12} {:>12} {:>12} {:>12} {:>13} {:>16}",
+        "method", "seat_z rms", "body_z rms", "seat_a rms", "body_a rms", "aw (Wk)", "VDV"
     );
     for m in &r.methods {
         match (&m.refused, &m.rms) {
             (Some(why), _) => println!("{:<12} refused: {why}", m.solver),
             (None, Some(rms)) => println!(
-                "{:<12} {:>10.4e} m {:>10.4e} m {:>8.4} m/s2 {:>8.4} m/s2",
-                m.solver, rms[0], rms[1], rms[2], rms[3]
+                "{:<12} {:>10.4e} m {:>10.4e} m {:>8.4} m/s2 {:>8.4} m/s2 {}",
+                m.solver,
+                rms[0],
+                rms[1],
+                rms[2],
+                rms[3],
+                match (m.aw, m.vdv) {
+                    (Some(aw), Some(vdv)) => format!("{aw:>8.4} m/s2 {vdv:>8.3} m/s^1.75"),
+                    _ => String::new(),
+                }
             ),
             _ => {}
         }
@@ -386,5 +411,11 @@ fn print_report(r: &Report) {
     println!("{} steps per method in {:.3} s", r.steps, r.elapsed_s);
     for l in &r.tire_lift_off {
         println!("{}", l.line());
+    }
+    if r.files.is_empty() {
+        println!("no files written (--out DIR writes simulate.csv, simulate.svg and simulate.png)");
+    }
+    for f in &r.files {
+        println!("wrote {}", f.display());
     }
 }
