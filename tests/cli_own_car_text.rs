@@ -168,3 +168,23 @@ fn simulate_reports_aw_and_vdv_as_exposure_does() {
         "{text}"
     );
 }
+
+/// README "Wheel lift-off": the paper's class E at 10 m/s, 60 s, seed 1 lifts the RR wheel once
+/// at t = 32.455 s; the text says "1 event".
+#[test]
+fn the_readme_lift_off_sentence_is_what_simulate_gives() {
+    let v = json(&[
+        "simulate",
+        "--solver",
+        "state-space",
+        "--duration",
+        "60",
+        "--json",
+    ]);
+    let l = &v["tire_lift_off"][0];
+    assert_eq!(l["events"].as_u64(), Some(1), "{l}");
+    assert_eq!(l["first_wheel"], "RR");
+    assert_eq!(l["first_time_s"].as_f64(), Some(32.455));
+    let (ok, text, _) = fullcar(&["simulate", "--solver", "state-space", "--duration", "60"]);
+    assert!(ok && text.contains("): 1 event, "), "{text}");
+}

@@ -44,11 +44,11 @@ impl TireLiftOff {
             );
         }
         format!(
-            "tire lift-off ({}): {} events, {:.3} s with a tire force below zero (minimum {:.0} N, first: {} wheel at t = {} s). \
+            "tire lift-off ({}): {}, {:.3} s with a tire force below zero (minimum {:.0} N, first: {} wheel at t = {} s). \
              The linear tire model is outside its range on this road/speed (it pulls the wheel to the road); use the FMU with \
              tire.coupling = 1 and Tire.fmu (tire.lift_off = 1) for wheels that leave the road",
             self.solver,
-            self.events,
+            super::output::count(self.events as usize, "event", "events"),
             self.time_s,
             self.min_total_force_n,
             self.first_wheel.unwrap_or("-"),
