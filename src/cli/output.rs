@@ -97,6 +97,11 @@ pub fn header(columns: &[(String, &str)]) -> String {
     h
 }
 
+/// `n` with its noun in the right number: "1 period", "4 periods".
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,9 +129,4 @@ mod tests {
         assert!(Grid::new(5.0, 0.001, Some(0.0005)).is_err());
         assert!(Grid::new(5.0, 0.001, Some(0.0)).is_err());
     }
-}
-
-/// `n` with its noun in the right number: "1 period", "4 periods".
-pub fn count(n: usize, one: &str, many: &str) -> String {
-    format!("{n} {}", if n == 1 { one } else { many })
 }
