@@ -26,7 +26,7 @@ UNIT_SUFFIX = re.compile(r"(^|_)(m|s|m_s|m_s2|m3|hz|db|deg|m_s1_75|n)$")
 DIMENSIONLESS = {
     "seed", "steps", "events", "mode", "largest_relative_deviation", "damping_ratio", "crest_factor",
     "seat_z", "body_z", "seat_a", "body_a", "printed", "likely", "a", "b", "x0",
-    "lift_off_events", "lift_off_runs", "energy_share", "dose_share", "runs", "resumed", "threads",
+    "lift_off_events", "lift_off_runs", "seeds", "energy_share", "dose_share", "runs", "resumed", "threads",
 }
 
 
