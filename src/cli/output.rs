@@ -97,6 +97,11 @@ pub fn header(columns: &[(String, &str)]) -> String {
     h
 }
 
+/// `n` with its noun in the right number: "1 period", "4 periods".
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

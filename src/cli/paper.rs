@@ -136,7 +136,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 fmin: 0.1,
                 fmax: 30.0,
                 points: 600,
-                out: a.out.join("figure3"),
+                out: Some(a.out.join("figure3")),
                 channels: None,
             })
         },
@@ -185,6 +185,8 @@ pub fn run(a: &Args) -> Result<(), String> {
                 seeds: 8,
                 files: Default::default(),
                 cycle: None,
+                compare_paper: true,
+                no_spread: false,
             })
         },
     )?;

@@ -24,11 +24,11 @@ use std::sync::Arc;
 pub struct DriveFiles {
     /// Measured road, CSV: distance (m), left and right track heights (m), or one height for
     /// both tracks; replaces --road and --seed. The rear axle starts on the first sample.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["road", "seed"])]
     pub road_file: Option<PathBuf>,
     /// Speed profile, CSV with a header `time,speed` (s, m/s) or `distance,speed` (m, m/s),
     /// linear between samples; replaces --speed.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", conflicts_with = "speed")]
     pub speed_file: Option<PathBuf>,
 }
 
@@ -36,8 +36,12 @@ pub struct DriveFiles {
 /// members stand in the report's JSON object itself.
 #[derive(Debug, serde::Serialize)]
 pub struct DriveReport {
-    /// Road class letter (ignored with a road file).
-    pub road: char,
+    /// The ISO 8608 class whose band holds the road's Gd(n0); none with a road file or outside
+    /// A-H.
+    pub road: Option<char>,
+    /// The built-in road's Gd(n0) (m³); none with a road file.
+    #[serde(rename = "gd_n0_m3")]
+    pub gd_n0: Option<f64>,
     /// The measured road driven instead of the class, if any.
     pub road_file: Option<String>,
     /// Speed (m/s); with a speed file, the mean speed over the run.
@@ -51,6 +55,20 @@ pub struct DriveReport {
 }
 
 impl DriveReport {
+    /// The road for the text report: the measured road's file, or the built-in road by its class
+    /// or Gd(n0) with its `seed`.
+    pub fn road_text(&self, seed: Option<u64>) -> String {
+        match (&self.road_file, self.gd_n0) {
+            (Some(f), _) => format!("measured road {f}"),
+            (None, Some(gd)) => format!(
+                "{} road (seed {})",
+                super::common::road_words(gd),
+                seed.map_or("-".into(), |s| s.to_string())
+            ),
+            (None, None) => "road".into(),
+        }
+    }
+
     /// The speed for the text report: the profile with its mean speed, or the `--speed`.
     pub fn speed_text(&self) -> String {
         match &self.speed_file {
@@ -71,16 +89,33 @@ pub struct Drive {
 }
 
 impl DriveFiles {
-    /// The report's drive on class `road` with these files, at `speed` (the `--speed`, or the mean
-    /// speed of the profile) for `duration` (s).
-    pub fn report(&self, road: char, speed: f64, duration: f64) -> DriveReport {
+    /// The report's drive on the built-in road of `gd_n0` (m³) or this road file, at `speed` (the
+    /// `--speed`, or the mean speed of the profile) for `duration` (s).
+    pub fn report(&self, gd_n0: f64, speed: f64, duration: f64) -> DriveReport {
         let name = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string());
+        let gd_n0 = self.road_file.is_none().then_some(gd_n0);
         DriveReport {
-            road,
+            road: gd_n0.and_then(super::common::class_of).map(|c| c.letter()),
+            gd_n0,
             road_file: name(&self.road_file),
             speed,
             speed_file: name(&self.speed_file),
             duration,
+        }
+    }
+
+    /// Refuses a `--set road.*` beside `--road-file`: a measured road has no ISO 8608 spectrum,
+    /// so the setting would be silently ignored (the same refusal as clap's for `--road`).
+    pub fn refuse_road_sets(&self, set: &[String]) -> Result<(), String> {
+        if self.road_file.is_none() {
+            return Ok(());
+        }
+        match set.iter().find(|s| s.trim_start().starts_with("road.")) {
+            Some(s) => Err(format!(
+                "the argument '--road-file <FILE>' cannot be used with '--set {s}': a measured \
+                 road has no ISO 8608 spectrum; remove one of them"
+            )),
+            None => Ok(()),
         }
     }
 

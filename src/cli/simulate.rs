@@ -61,6 +61,12 @@ pub struct MethodResult {
     /// That deviation relative to the reference's r.m.s.
     #[serde(serialize_with = "super::json::ratios")]
     pub relative_deviation: Option<[f64; 4]>,
+    /// ISO 2631-1 Wk-weighted r.m.s. seat acceleration aw over the run (m/s²).
+    #[serde(rename = "aw_m_s2")]
+    pub aw: Option<f64>,
+    /// Vibration dose value over the run (m/s^1.75).
+    #[serde(rename = "vdv_m_s1_75")]
+    pub vdv: Option<f64>,
 }
 
 /// The whole report.
@@ -72,8 +78,8 @@ pub struct Report {
     /// Step (s).
     #[serde(rename = "step_s")]
     pub step: f64,
-    /// Seed.
-    pub seed: u64,
+    /// Road seed (none for a measured road).
+    pub seed: Option<u64>,
     /// Names of the compared signals.
     pub signals: [&'static str; 4],
     /// Reference for the deviations (the exact state-space solution when it ran).
@@ -118,9 +124,12 @@ fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
 
 /// Runs `simulate`.
 pub fn run(a: &Args) -> Result<(), String> {
-    let class = a.opts.drive.class()?;
     check_duration(a.duration, a.opts.drive.step)?;
     let mut base = a.opts.config("simulate", super::params::SIMULATE)?;
+    let gd_n0 = match &base.road {
+        RoadSource::Builtin(spec) => spec.gd_n0,
+        _ => f64::NAN,
+    };
     let vehicle = base.vehicle;
     // Newmark with the --set newmark.beta / newmark.gamma the configuration carries.
     let kinds: Vec<SolverKind> = parse_solvers(&a.solver)?
@@ -138,6 +147,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         ));
     }
     let grid = Grid::new(a.duration, a.opts.drive.step, a.output_interval)?;
+    a.files.refuse_road_sets(&a.opts.common.set)?;
     let files = a.files.load(
         a.opts.drive.speed,
         grid.end(),
@@ -233,8 +243,19 @@ pub fn run(a: &Args) -> Result<(), String> {
     }
     let methods: Vec<MethodResult> = results
         .into_iter()
-        .map(|r| MethodResult {
+        .map(|r| {
+            let meter = names
+                .iter()
+                .position(|n| *n == r.kind.name())
+                .and_then(|i| cmp.simulators()[i].comfort())
+                .filter(|_| r.refused.is_none())
+                .map(|c| c.meter());
+            (r, meter.map(|m| (m.aw(), m.vdv())))
+        })
+        .map(|(r, comfort)| MethodResult {
             solver: r.kind.name().to_string(),
+            aw: comfort.map(|c| c.0),
+            vdv: comfort.map(|c| c.1),
             refused: r.refused,
             rms: r.rms,
             max_abs_deviation: r.max_abs_deviation,
@@ -243,7 +264,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         .collect();
     let mut report = Report {
         drive: a.files.report(
-            class.letter(),
+            gd_n0,
             match &files.speed {
                 Some(_) => cmp.simulators()[0].distance() / cmp.simulators()[0].grid_time(),
                 None => a.opts.drive.speed,
@@ -251,7 +272,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             a.duration,
         ),
         step: a.opts.drive.step,
-        seed: a.opts.drive.seed,
+        seed: a.files.road_file.is_none().then_some(a.opts.drive.seed),
         signals: SIGNALS,
         reference: cmp.reference().map(|k| k.name().to_string()),
         methods,
@@ -271,13 +292,11 @@ pub fn run(a: &Args) -> Result<(), String> {
     if let (Some(dir), Some(w)) = (&a.out, csv) {
         let csv_path = w.finish()?;
         let svg = dir.join("simulate.svg");
-        let road = match &report.drive.road_file {
-            Some(_) => format!("measured road, {:.3} m/s", report.drive.speed),
-            None => format!(
-                "class {} road, {} m/s",
-                report.drive.road, report.drive.speed
-            ),
-        };
+        let road = format!(
+            "{}, {}",
+            report.drive.road_text(report.seed),
+            report.drive.speed_text()
+        );
         let refused: Vec<(&str, &str)> = report
             .methods
             .iter()
@@ -376,25 +395,30 @@ impl CsvOut {
 }
 
 fn print_report(r: &Report) {
-    let road = match &r.drive.road_file {
-        Some(f) => format!("Measured road {f}"),
-        None => format!("Class {} road (seed {})", r.drive.road, r.seed),
-    };
+    let road = r.drive.road_text(r.seed);
     let speed = r.drive.speed_text();
     println!(
         "{road}, {speed}, {} s, h = {} s (central-difference limit {:.5} s)",
         r.drive.duration, r.step, r.cfd_max_step
     );
     println!(
-        "{:<12} {:>12} {:>12} {:>12} {:>12}",
-        "method", "seat_z rms", "body_z rms", "seat_a rms", "body_a rms"
+        "{:<12} {:>12} {:>12} {:>12} {:>12} {:>13} {:>16}",
+        "method", "seat_z rms", "body_z rms", "seat_a rms", "body_a rms", "aw (Wk)", "VDV"
     );
     for m in &r.methods {
         match (&m.refused, &m.rms) {
             (Some(why), _) => println!("{:<12} refused: {why}", m.solver),
             (None, Some(rms)) => println!(
-                "{:<12} {:>10.4e} m {:>10.4e} m {:>8.4} m/s2 {:>8.4} m/s2",
-                m.solver, rms[0], rms[1], rms[2], rms[3]
+                "{:<12} {:>10.4e} m {:>10.4e} m {:>8.4} m/s2 {:>8.4} m/s2 {}",
+                m.solver,
+                rms[0],
+                rms[1],
+                rms[2],
+                rms[3],
+                match (m.aw, m.vdv) {
+                    (Some(aw), Some(vdv)) => format!("{aw:>8.4} m/s2 {vdv:>8.3} m/s^1.75"),
+                    _ => String::new(),
+                }
             ),
             _ => {}
         }
@@ -432,5 +456,11 @@ fn print_report(r: &Report) {
     println!("{} steps per method in {:.3} s", r.steps, r.elapsed_s);
     for l in &r.tire_lift_off {
         println!("{}", l.line());
+    }
+    if r.files.is_empty() {
+        println!("no files written (--out DIR writes simulate.csv, simulate.svg and simulate.png)");
+    }
+    for f in &r.files {
+        println!("wrote {}", f.display());
     }
 }
