@@ -72,7 +72,7 @@ def slave(md, unz):
 def initial_outputs(md, unz, ints, reals, inputs):
     vr = {v.name: v for v in md.modelVariables}
     s = slave(md, unz)
-    s.instantiate(callbacks=CALLBACKS)
+    s.instantiate(callbacks=CALLBACKS, loggingOn=True)
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
     for k, v in ints.items():
@@ -86,9 +86,11 @@ def initial_outputs(md, unz, ints, reals, inputs):
         get = s.getReal if v.type == "Real" else s.getInteger
         vals[v.name] = get([v.valueReference])[0]
     s.exitInitializationMode()
-    # With an external seat FullCar says at initialization that its comfort outputs are 0.
-    external_seat = [m for st, m in MESSAGES if st == 1 and "seat.coupling = 1" in m]
+    # With an external seat FullCar says at initialization that its comfort outputs are 0: a note
+    # at OK (a lawful configuration is not a warning), shown because logging is on.
+    external_seat = [m for st, m in MESSAGES if st == 0 and "seat.coupling = 1" in m]
     assert len(external_seat) == int(ints.get("seat.coupling", 0) == 1), MESSAGES
+    assert not [m for st, m in MESSAGES if st != 0], MESSAGES
     vals_after = {v.name: (s.getReal if v.type == "Real" else s.getInteger)([v.valueReference])[0]
                   for v in outs}
     s.terminate()
