@@ -561,4 +561,74 @@ mod tests {
         );
         std::fs::remove_file(p).ok();
     }
+
+    /// A property loop with a seeded generator (no extra crate): random text, headers and units
+    /// never panic the road and speed readers, and what they accept is a finite, ordered profile
+    /// whose heights and speeds are finite at every point of it.
+    #[test]
+    fn the_file_readers_accept_only_finite_ordered_profiles_of_any_text() {
+        use rand_chacha::rand_core::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(8608);
+        let mut below = |n: usize| (rng.next_u64() % n as u64) as usize;
+        let heads = [
+            "",
+            "distance,left,right\n",
+            "distance [m],height [mm]\n",
+            "distance [km],z [m],z [m]\n",
+            "time [s],speed [km/h]\n",
+            "distance [m],speed [m/s]\n",
+            "time [min],speed [furlong]\n",
+        ];
+        let cells = [
+            "0", "1", "-2.5", "1e-3", "1e308", "-1e308", "NaN", "inf", "", " 3 ", "x",
+        ];
+        let p = file("prop.csv", "");
+        let (mut roads, mut speeds) = (0, 0);
+        for _ in 0..3000 {
+            let mut text = heads[below(heads.len())].to_string();
+            // Half the files are noise; the other half ordered rows of one width whose values
+            // are mostly plain numbers, so that the accepting paths are reached too.
+            let ordered = below(2) == 0;
+            let width = 2 + below(2);
+            for i in 0..below(8) {
+                let row: Vec<String> = (0..if ordered { width } else { 1 + below(4) })
+                    .map(|c| match (ordered, c) {
+                        (true, 0) => format!("{}", i * (1 + below(3))),
+                        (true, _) if below(8) > 0 => format!("0.0{}", below(10)),
+                        _ => cells[below(cells.len())].to_string(),
+                    })
+                    .collect();
+                text.push_str(&row.join(","));
+                text.push('\n');
+            }
+            std::fs::write(&p, &text).unwrap();
+            if let Ok(r) = read_road(&p) {
+                roads += 1;
+                let (a, b) = r.span();
+                assert!(
+                    a.is_finite() && b.is_finite() && a < b && r.len() >= 2,
+                    "{text:?}"
+                );
+                for k in 0..=10 {
+                    // Offset of both axles (wheelbase 0) from the road's start.
+                    let x = (b - a) * f64::from(k) / 10.0;
+                    let (z, v) = r.wheels(x, 0.0, 1.0);
+                    assert!(z.iter().chain(&v).all(|q| q.is_finite()), "{text:?} at {x}");
+                }
+            }
+            if let Ok(s) = read_speed(&p) {
+                speeds += 1;
+                for k in 0..=10 {
+                    let q = f64::from(k);
+                    assert!(s.speed(q, q).is_finite(), "{text:?} at {q}");
+                }
+            }
+        }
+        std::fs::remove_file(p).ok();
+        // The loop reaches the accepting paths too, not only refusals.
+        assert!(
+            roads > 0 && speeds > 0,
+            "{roads} roads, {speeds} speed profiles accepted"
+        );
+    }
 }
