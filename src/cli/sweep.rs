@@ -1212,6 +1212,62 @@ mod tests {
         }
     }
 
+    /// A property loop with a seeded generator (no extra crate): random factorial sweep files
+    /// plan exactly the product of their axes' lengths times the seeds, and a product above the
+    /// limit is refused from the lengths alone (the loop's files name up to ~10^7 runs).
+    #[test]
+    fn the_planner_counts_runs_from_the_axes_and_refuses_too_many_before_building() {
+        use super::super::limits::MAX_SWEEP_RUNS;
+        use rand_chacha::rand_core::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2631);
+        let mut below = |n: usize| (rng.next_u64() % n as u64) as usize;
+        let p = std::env::temp_dir().join(format!("fullcar-plan-{}.toml", std::process::id()));
+        let (mut planned, mut refused) = (0, 0);
+        for _ in 0..300 {
+            let mut text = String::from("duration = \"1s\"\n");
+            let seeds = 1 + below(3);
+            text.push_str(&format!("seeds = {seeds}\n[axes]\n"));
+            let mut product = seeds as u64;
+            let axes = [
+                ("speed", 1.0, 20.0),
+                ("seat.k", 2.0e4, 9.0e4),
+                ("seat.c", 300.0, 900.0),
+            ];
+            for (key, lo, hi) in axes.iter().take(1 + below(3)) {
+                let long = below(4) == 0;
+                let n = 1 + below(if long { 400 } else { 6 });
+                let vals: Vec<String> = (0..n)
+                    .map(|i| format!("{}", lo + (hi - lo) * i as f64 / n as f64))
+                    .collect();
+                text.push_str(&format!("\"{key}\" = [{}]\n", vals.join(", ")));
+                product *= n as u64;
+            }
+            if below(2) == 0 {
+                let n = 1 + below(5);
+                text.push_str(&format!("road = [{}]\n", vec!["\"E\""; n].join(", ")));
+                product *= n as u64;
+            }
+            std::fs::write(&p, &text).unwrap();
+            match Plan::load(&p) {
+                Ok(plan) => {
+                    assert_eq!(plan.runs.len() as u64, product, "{text}");
+                    assert!(product <= MAX_SWEEP_RUNS, "{text}");
+                    planned += 1;
+                }
+                Err(e) => {
+                    assert!(product > MAX_SWEEP_RUNS, "{e}\n{text}");
+                    assert!(e.contains(&format!("{product} runs")), "{e}");
+                    refused += 1;
+                }
+            }
+        }
+        std::fs::remove_file(p).ok();
+        assert!(
+            planned > 0 && refused > 0,
+            "{planned} planned, {refused} refused"
+        );
+    }
+
     #[test]
     fn the_95th_percentile_is_the_nearest_rank() {
         let x: Vec<f64> = (1..=20).map(f64::from).collect();
