@@ -2,29 +2,98 @@
 //!
 //! Each product is accumulated in two interleaved partial sums from zero (even and odd indices,
 //! in increasing order) added at the end; this fixes the rounding, so every caller of a row gets
-//! the same bits whichever function it goes through. On x86-64 the two partial sums are the two
-//! lanes of one SSE2 register (baseline x86-64, so no run-time feature check and no `unsafe`):
-//! a pair of the vector is read once for all rows, and a pair of multiply-adds is three
-//! instructions (load, multiply, add). The portable form does the same operations one lane at a
-//! time, with the same results (IEEE multiply and add, no fused multiply-add).
+//! the same bits whichever function it goes through.
+//!
+//! The rows are stored once as lane pairs ([`PackedRow`]: entries 2j and 2j + 1 side by side), so
+//! the two partial sums of a row are the two lanes of one SSE2 register (baseline x86-64: no
+//! run-time feature check and no `unsafe`). A pair of multiply-adds is then
+//! about three instructions (a load of the aligned row pair, a multiply and an add), and each pair
+//! of the vector is read once for all rows. The operations are IEEE multiplies and adds in the
+//! order written (no fused multiply-add), so the results do not depend on how they are packed.
 
-/// `out[r] = rows[r] · v` for `R` rows of an even length `N`, with the rounding described in the
-/// module docs.
-#[inline(always)]
-pub(crate) fn dots<const N: usize, const R: usize>(rows: [&[f64; N]; R], v: &[f64; N]) -> [f64; R] {
-    let mut out = [0.0; R];
-    for r in 0..R {
-        let row = rows[r];
-        let mut acc = [0.0f64; 2];
-        let mut j = 0;
-        while j + 1 < N {
-            acc[0] += row[j] * v[j];
-            acc[1] += row[j + 1] * v[j + 1];
-            j += 2;
-        }
-        out[r] = acc[0] + acc[1];
+/// Largest row length (the central-difference form's carried vector, 32).
+pub(crate) const MAX_LEN: usize = 32;
+
+/// Two f64 lanes (entries 2j, 2j + 1), 16-byte aligned so that a pair is one SSE2 operand.
+#[derive(Clone, Copy, Debug)]
+#[repr(C, align(16))]
+struct Pair([f64; 2]);
+
+impl Pair {
+    #[inline(always)]
+    fn new(even: f64, odd: f64) -> Self {
+        Self([even, odd])
     }
-    out
+
+    #[inline(always)]
+    fn zero() -> Self {
+        Self([0.0; 2])
+    }
+
+    /// self + a b, lane by lane (a multiply, then an add: no fused multiply-add).
+    #[inline(always)]
+    fn mul_add(self, a: Self, b: Self) -> Self {
+        Self([self.0[0] + a.0[0] * b.0[0], self.0[1] + a.0[1] * b.0[1]])
+    }
+
+    /// even lane + odd lane.
+    #[inline(always)]
+    fn sum(self) -> f64 {
+        self.0[0] + self.0[1]
+    }
+}
+
+/// One constant row of up to [`MAX_LEN`] entries as lane pairs (zero past its length).
+#[derive(Clone, Debug)]
+pub(crate) struct PackedRow([Pair; MAX_LEN / 2]);
+
+impl PackedRow {
+    /// Packs `row` (even length, at most [`MAX_LEN`]).
+    pub(crate) fn new(row: &[f64]) -> Self {
+        assert!(row.len() % 2 == 0 && row.len() <= MAX_LEN);
+        let mut p = [Pair::zero(); MAX_LEN / 2];
+        for (pj, c) in p.iter_mut().zip(row.chunks_exact(2)) {
+            *pj = Pair::new(c[0], c[1]);
+        }
+        Self(p)
+    }
+}
+
+/// `a[r] · v` and `b[r] · v` for rows of an even length `N` in one pass over `v`, with the
+/// rounding described in the module docs.
+#[inline(always)]
+pub(crate) fn dots2<const N: usize, const A: usize, const B: usize>(
+    a: [&PackedRow; A],
+    b: [&PackedRow; B],
+    v: &[f64; N],
+) -> ([f64; A], [f64; B]) {
+    const { assert!(N % 2 == 0 && N <= MAX_LEN) };
+    let mut acc_a = [Pair::zero(); A];
+    let mut acc_b = [Pair::zero(); B];
+    for j in 0..N / 2 {
+        let vj = Pair::new(v[2 * j], v[2 * j + 1]);
+        for r in 0..A {
+            acc_a[r] = acc_a[r].mul_add(a[r].0[j], vj);
+        }
+        for r in 0..B {
+            acc_b[r] = acc_b[r].mul_add(b[r].0[j], vj);
+        }
+    }
+    // The accumulators go through memory as pairs before the lanes are added: otherwise the
+    // vectoriser starts from the adjacent results of two rows and pairs those rows lane by lane
+    // (broadcasting v and gathering the rows' entries with shuffles, about twice the
+    // instructions); from the stored pairs it keeps one row's even and odd sums in one register.
+    let (acc_a, acc_b) = std::hint::black_box((acc_a, acc_b));
+    (acc_a.map(Pair::sum), acc_b.map(Pair::sum))
+}
+
+/// `out[r] = rows[r] · v` ([`dots2`] with one group of rows).
+#[inline(always)]
+pub(crate) fn dots<const N: usize, const R: usize>(
+    rows: [&PackedRow; R],
+    v: &[f64; N],
+) -> [f64; R] {
+    dots2(rows, [], v).0
 }
 
 #[cfg(test)]
@@ -32,7 +101,7 @@ mod tests {
     use super::*;
 
     /// The kernel gives the two-partial-sum rounding exactly (checked against the scalar loop on
-    /// rows where the summation order matters).
+    /// rows where the summation order matters), alone and fused.
     #[test]
     fn dots_equal_the_scalar_two_accumulator_sums_bit_for_bit() {
         let row = |s: f64| -> [f64; 24] {
@@ -47,8 +116,13 @@ mod tests {
             }
             acc[0] + acc[1]
         };
-        let got = dots([&a, &b], &v);
+        let (pa, pb) = (PackedRow::new(&a), PackedRow::new(&b));
+        let got = dots([&pa, &pb], &v);
         assert_eq!(got[0].to_bits(), want(&a).to_bits());
         assert_eq!(got[1].to_bits(), want(&b).to_bits());
+        let (x, y) = dots2([&pb], [&pa, &pb], &v);
+        assert_eq!(x[0].to_bits(), want(&b).to_bits());
+        assert_eq!(y[0].to_bits(), want(&a).to_bits());
+        assert_eq!(y[1].to_bits(), want(&b).to_bits());
     }
 }

@@ -16,7 +16,7 @@
 //! Used only when it is safe: eight complex pairs (no overdamped or rigid mode), a
 //! well-conditioned T, and T⁻¹ΦT block-diagonal to round-off; otherwise each solver stays dense.
 
-use super::dot::dots;
+use super::dot::{dots, dots2, PackedRow};
 use super::kernel::{Aligned, Map};
 use super::Kinematics;
 use crate::model::matrices::{Vec8, NDOF};
@@ -140,9 +140,11 @@ struct Fixed<const NW: usize, const NO: usize> {
     t: Mat16,
     t_inv: Mat16,
     g1_modal: SMatrix<f64, NSTATE, NW>,
-    /// Rows on v for the four dynamic tire forces kt (zr − zw) + ct (zr' − zw') of eq. 6 (one dot
-    /// product per wheel instead of two outputs), once [`ModalRecursion::set_tires`] gave kt and ct.
-    tire_rows: Option<Aligned<[[f64; NO]; 4]>>,
+    /// `rows` packed for the dot-product kernel, then (at NOUT..NOUT + 4) the rows on v of the four
+    /// dynamic tire forces kt (zr − zw) + ct (zr' − zw') of eq. 6 (one dot product per wheel
+    /// instead of two outputs), valid once [`ModalRecursion::set_tires`] gave kt and ct (`tires`).
+    packed: [PackedRow; NOUT + 4],
+    tires: bool,
 }
 
 impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
@@ -185,11 +187,14 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
             p: Aligned(std::array::from_fn(|k| lambda[(NMODE + k, k)])),
             e: Aligned(std::array::from_fn(|k| lambda[(NMODE + k, NMODE + k)])),
             fixed: std::sync::Arc::new(Fixed {
+                packed: std::array::from_fn(|i| {
+                    PackedRow::new(rows.get(i).map_or(&[], |r| &r[..]))
+                }),
+                tires: false,
                 rows: Aligned(rows),
                 g1_modal: basis.t_inv * step.g1,
                 t: basis.t,
                 t_inv: basis.t_inv,
-                tire_rows: None,
             }),
             v: Aligned([0.0; NO]),
         })
@@ -199,7 +204,7 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     /// row per wheel: −kt row(q_w) − ct row(q'_w), plus kt and ct on the road entries of v.
     pub(crate) fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
         const WHEEL: usize = 4;
-        let rows = std::array::from_fn(|w| {
+        let rows: [[f64; NO]; 4] = std::array::from_fn(|w| {
             let (q, qd) = (
                 &self.fixed.rows.0[WHEEL + w],
                 &self.fixed.rows.0[NDOF + WHEEL + w],
@@ -209,15 +214,25 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
             r[NSTATE + 4 + w] += ct[w];
             r
         });
-        std::sync::Arc::make_mut(&mut self.fixed).tire_rows = Some(Aligned(rows));
+        let fixed = std::sync::Arc::make_mut(&mut self.fixed);
+        for (w, r) in rows.iter().enumerate() {
+            fixed.packed[NOUT + w] = PackedRow::new(r);
+        }
+        fixed.tires = true;
     }
 
     /// The dynamic tire forces at the current time from the rows of [`Self::set_tires`] (equal
     /// to kt (zr − zw) + ct (zr' − zw') from the outputs up to round-off); `None` before it.
     #[inline(always)]
     pub(crate) fn tire_forces(&self) -> Option<[f64; 4]> {
-        let rows = &self.fixed.tire_rows.as_ref()?.0;
-        Some(dots([&rows[0], &rows[1], &rows[2], &rows[3]], &self.v.0))
+        let f = &self.fixed;
+        let p = &f.packed;
+        f.tires.then(|| {
+            dots(
+                [&p[NOUT], &p[NOUT + 1], &p[NOUT + 2], &p[NOUT + 3]],
+                &self.v.0,
+            )
+        })
     }
 
     /// Starts from the physical state `s` with the road `r` at the same instant.
@@ -272,7 +287,7 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
     /// [`Self::kinematics`], so both agree bit for bit.
     #[inline(always)]
     pub(crate) fn output(&self, i: usize) -> f64 {
-        dots([&self.fixed.rows.0[i]], &self.v.0)[0]
+        dots([&self.fixed.packed[i]], &self.v.0)[0]
     }
 
     /// Outputs `idx` of [q; q'; q''], each by [`Self::output`] (so bit for bit the same values),
@@ -296,15 +311,17 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
         &self,
         idx: [usize; K],
     ) -> Option<([f64; K], [f64; 4])> {
-        let tires = &self.fixed.tire_rows.as_ref()?.0;
-        let all = &self.fixed.rows.0;
-        let mut rows = [&all[0]; K];
-        for k in 0..K {
-            rows[k] = &all[idx[k]];
+        let fixed = &self.fixed;
+        if !fixed.tires {
+            return None;
         }
-        let out = dots(rows, &self.v.0);
-        let f = dots([&tires[0], &tires[1], &tires[2], &tires[3]], &self.v.0);
-        Some((out, f))
+        let p = &fixed.packed;
+        let mut rows = [&p[0]; K];
+        for k in 0..K {
+            rows[k] = &p[..NOUT][idx[k]];
+        }
+        let tires = [&p[NOUT], &p[NOUT + 1], &p[NOUT + 2], &p[NOUT + 3]];
+        Some(dots2(rows, tires, &self.v.0))
     }
 
     /// All kinematics at the current time.
