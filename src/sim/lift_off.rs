@@ -51,6 +51,24 @@ impl LiftOff {
     /// step of `dt` seconds (0 for the initial point).
     #[inline]
     pub fn record(&mut self, total: [f64; 4], t: f64, dt: f64) {
+        // The usual step, at the cost of four comparisons: no wheel pulled before, and every
+        // force is at least max(0, smallest so far), so nothing below would change (the same
+        // result as the full update; NaN forces fail the comparisons and take it).
+        let floor = if self.min_force_n > 0.0 {
+            self.min_force_n
+        } else {
+            0.0
+        };
+        let above = (total[0] >= floor) & (total[1] >= floor) & (total[2] >= floor);
+        if above & (total[3] >= floor) & !self.any_pulling() {
+            return;
+        }
+        self.record_change(total, t, dt);
+    }
+
+    /// [`Self::record`] when a wheel pulls, pulled at the last grid point, or sets a new minimum.
+    #[inline(never)]
+    fn record_change(&mut self, total: [f64; 4], t: f64, dt: f64) {
         let mut any = false;
         for (w, &f) in total.iter().enumerate() {
             if f < self.min_force_n {

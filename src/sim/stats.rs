@@ -64,7 +64,11 @@ impl Running {
     pub fn push(&mut self, x: f64) {
         self.count += 1;
         self.sum_sq += x * x;
-        self.peak = self.peak.max(x.abs());
+        // A plain compare instead of f64::max (which blends NaN): the same value, NaN ignored
+        // either way.
+        if x.abs() > self.peak {
+            self.peak = x.abs();
+        }
     }
 
     /// Samples so far.
