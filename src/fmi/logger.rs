@@ -29,6 +29,9 @@ pub struct Logger {
     instance_name: CString,
     categories: &'static [(&'static str, &'static str)],
     enabled: Vec<bool>,
+    /// Whether any category is enabled: the usual answer (none) without comparing names, on every
+    /// fmi2DoStep's debug message.
+    any: bool,
 }
 
 // SAFETY: the environment pointer is the host's, passed back verbatim and never dereferenced by us;
@@ -95,6 +98,7 @@ impl Logger {
             instance_name: CString::new(instance_name.replace('\0', " ")).expect("no NUL"),
             categories,
             enabled: vec![logging_on; categories.len()],
+            any: logging_on && !categories.is_empty(),
         }
     }
 
@@ -102,6 +106,7 @@ impl Logger {
     pub fn set_debug_logging(&mut self, on: bool, names: &[String]) -> Result<(), String> {
         if names.is_empty() {
             self.enabled.iter_mut().for_each(|e| *e = on);
+            self.any = self.enabled.contains(&true);
             return Ok(());
         }
         let mut idx = Vec::with_capacity(names.len());
@@ -119,10 +124,14 @@ impl Logger {
         for i in idx {
             self.enabled[i] = on;
         }
+        self.any = self.enabled.contains(&true);
         Ok(())
     }
 
     fn enabled(&self, category: &str) -> bool {
+        if !self.any {
+            return false;
+        }
         let on = |c: &str| {
             self.categories
                 .iter()

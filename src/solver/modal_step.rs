@@ -324,12 +324,18 @@ impl<const NW: usize, const NO: usize> ModalRecursion<NW, NO> {
         Some(dots2(rows, tires, &self.v.0))
     }
 
-    /// All kinematics at the current time.
+    /// All kinematics at the current time: each element by the arithmetic of [`Self::output`],
+    /// eight rows per pass over the carried vector.
     pub(crate) fn kinematics(&self) -> Kinematics {
+        let p = &self.fixed.packed;
+        let block = |b: usize| {
+            let rows: [&PackedRow; NDOF] = std::array::from_fn(|i| &p[b * NDOF + i]);
+            Vec8::from(dots(rows, &self.v.0))
+        };
         Kinematics {
-            q: Vec8::from_fn(|i, _| self.output(i)),
-            qd: Vec8::from_fn(|i, _| self.output(NDOF + i)),
-            qdd: Vec8::from_fn(|i, _| self.output(2 * NDOF + i)),
+            q: block(0),
+            qd: block(1),
+            qdd: block(2),
         }
     }
 
