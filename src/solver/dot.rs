@@ -50,7 +50,7 @@ pub(crate) struct PackedRow([Pair; MAX_LEN / 2]);
 impl PackedRow {
     /// Packs `row` (even length, at most [`MAX_LEN`]).
     pub(crate) fn new(row: &[f64]) -> Self {
-        assert!(row.len() % 2 == 0 && row.len() <= MAX_LEN);
+        assert!(row.len().is_multiple_of(2) && row.len() <= MAX_LEN);
         let mut p = [Pair::zero(); MAX_LEN / 2];
         for (pj, c) in p.iter_mut().zip(row.chunks_exact(2)) {
             *pj = Pair::new(c[0], c[1]);
@@ -67,7 +67,7 @@ pub(crate) fn dots2<const N: usize, const A: usize, const B: usize>(
     b: [&PackedRow; B],
     v: &[f64; N],
 ) -> ([f64; A], [f64; B]) {
-    const { assert!(N % 2 == 0 && N <= MAX_LEN) };
+    const { assert!(N.is_multiple_of(2) && N <= MAX_LEN) };
     let mut acc_a = [Pair::zero(); A];
     let mut acc_b = [Pair::zero(); B];
     for j in 0..N / 2 {
