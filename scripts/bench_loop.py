@@ -202,7 +202,9 @@ def main():
     ap.add_argument("--repeat", type=int, default=5, help="fullcar runs for the wall time")
     ap.add_argument("--no-wall", action="store_true", help="instruction counts only")
     args = ap.parse_args()
-    subprocess.run(["cargo", "build", "--release", "--quiet", "--example", "dostep_budget",
+    # --lib: the example loads target/release/libfullcar.so, which building the binary alone
+    # leaves as it was.
+    subprocess.run(["cargo", "build", "--release", "--quiet", "--lib", "--example", "dostep_budget",
                     "--bin", "fullcar"], cwd=ROOT, check=True)
     g = ghz()
     with tempfile.TemporaryDirectory() as tmp:
