@@ -32,20 +32,20 @@ struct Case {
     ceiling: f64,
 }
 
-/// Instructions per internal step above which the test fails: the figures measured when the guard
-/// was written plus 3 %, so that a change of the loop that costs more fails here. They are above
-/// the loop's goals (600 for state space, 700 for Newmark and central differences, listed in
-/// docs/performance.md); lower them as the loop gets there.
+/// Instructions per internal step above which the test fails: the figures last measured
+/// (docs/performance.md) plus 3 %, so that a change of the loop that costs more fails here. They
+/// are above the loop's goals (600 for state space, 700 for Newmark and central differences);
+/// lower them as the loop gets there.
 fn ceiling(path: &str, solver: &str) -> f64 {
     match (path, solver) {
-        ("simulate", "state-space") => 1330.0,
-        ("simulate", "newmark") => 1385.0,
-        ("simulate", "cfd") => 1375.0,
-        ("fmi2DoStep", "state-space") => 1720.0,
-        ("fmi2DoStep", "newmark") => 1770.0,
-        ("fmi2DoStep", "cfd") => 1980.0,
+        ("simulate", "state-space") => 1115.0,
+        ("simulate", "newmark") => 1165.0,
+        ("simulate", "cfd") => 1290.0,
+        ("fmi2DoStep", "state-space") => 1195.0,
+        ("fmi2DoStep", "newmark") => 1250.0,
+        ("fmi2DoStep", "cfd") => 1390.0,
         // exposure and sweep (state space)
-        (_, _) => 1030.0,
+        (_, _) => 860.0,
     }
 }
 
