@@ -8,11 +8,11 @@
    a one-run `sweep` (state space) and FullCar's fmi2DoStep through the C API
    (examples/dostep_budget.rs, 10 ms calls). Deterministic: the counts do not depend on the load.
 2. Wall time, side by side in one run: the whole `fullcar simulate --solver state-space` process
-   for a 1 h drive against scipy.signal.lsim on the same 16-state system and road
+   for a 1 h drive (--wall-duration) against scipy.signal.lsim on the same 16-state system and road
    (scripts/compare_lsim.py), and against the arithmetic limit (flops per step at the core's SSE2
    peak, counted below), printed as ratios. Never an assertion: wall time depends on the machine.
 
-Usage: scripts/bench_loop.py [--write-docs] [--repeat N] [--no-wall]
+Usage: scripts/bench_loop.py [--write-docs] [--repeat N] [--wall-duration S] [--no-wall]
   --write-docs  regenerates docs/performance.md from these measurements (nothing in it is typed)
 (needs valgrind; builds target/release/fullcar and the example first; the wall part needs numpy
 and scipy, e.g. .venv/bin/python scripts/bench_loop.py).
@@ -118,11 +118,12 @@ def measure(tmp):
     return rows
 
 
-def wall(repeat):
-    """compare_lsim.py's medians for a 1 h drive, or None without numpy/scipy."""
+def wall(repeat, duration):
+    """compare_lsim.py's medians for a drive of `duration` s, or None without numpy/scipy."""
     with tempfile.NamedTemporaryFile(suffix=".json") as f:
         r = subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "compare_lsim.py"),
                             "--repeat", str(repeat), "--lsim-repeat", "3", "--bin", BIN,
+                            "--duration", str(duration),
                             "--summary", f.name], capture_output=True, text=True)
         print(r.stdout, end="")
         if r.returncode != 0:
@@ -131,7 +132,7 @@ def wall(repeat):
         return json.load(open(f.name))
 
 
-def docs(rows, w, g):
+def docs(rows, w, g, duration):
     fmt = lambda x: f"{x:.0f}"
     lines = [
         "# Performance measurements",
@@ -176,7 +177,8 @@ def docs(rows, w, g):
     if w:
         limit = flops("state-space") / (8 * g)
         lines += [
-            "Whole `fullcar simulate --solver state-space` process, 1 h drive (3.6e6 steps), "
+            f"Whole `fullcar simulate --solver state-space` process, {duration:g} s drive "
+            f"({duration * 1000:.3g} steps), "
             "medians (scripts/compare_lsim.py):",
             "",
             "| | ns/step | ratio |",
@@ -200,6 +202,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--write-docs", action="store_true")
     ap.add_argument("--repeat", type=int, default=5, help="fullcar runs for the wall time")
+    ap.add_argument("--wall-duration", type=float, default=3600.0,
+                    help="simulated time of the wall-time runs (s)")
     ap.add_argument("--no-wall", action="store_true", help="instruction counts only")
     args = ap.parse_args()
     # --lib: the example loads target/release/libfullcar.so, which building the binary alone
@@ -209,15 +213,15 @@ def main():
     g = ghz()
     with tempfile.TemporaryDirectory() as tmp:
         rows = measure(tmp)
-    w = None if args.no_wall else wall(args.repeat)
+    w = None if args.no_wall else wall(args.repeat, args.wall_duration)
     if w:
         limit = flops("state-space") / (8 * g)
-        print(f"wall (1 h drive, medians): fullcar {w['fullcar_wall_ns']:.1f} ns/step = "
+        print(f"wall ({args.wall_duration:g} s drive, medians): fullcar {w['fullcar_wall_ns']:.1f} ns/step = "
               f"{w['fullcar_wall_ns'] / limit:.1f}x the arithmetic limit ({limit:.1f} ns/step at "
               f"{g:.3f} GHz; goal 2x); scipy lsim {w['lsim_wall_ns']:.1f} ns/step = "
               f"{w['lsim_wall_ns'] / w['fullcar_wall_ns']:.1f}x fullcar")
     if args.write_docs:
-        docs(rows, w, g)
+        docs(rows, w, g, args.wall_duration)
 
 
 if __name__ == "__main__":
