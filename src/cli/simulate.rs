@@ -106,19 +106,17 @@ pub struct Report {
     pub tire_lift_off: Vec<super::lift_off::TireLiftOff>,
 }
 
+/// The `--solver` argument: a name from the solver list, or "all" (every solver, in code order).
 fn parse_solvers(s: &str) -> Result<Vec<SolverKind>, String> {
-    let all = [
-        SolverKind::newmark_default(),
-        SolverKind::CentralDifference,
-        SolverKind::StateSpace,
-    ];
+    let all = crate::solver::SOLVERS.iter().map(|i| i.default_kind());
     match s {
-        "all" => Ok(all.to_vec()),
-        _ => all
-            .iter()
-            .find(|k| k.name() == s)
-            .map(|k| vec![*k])
-            .ok_or_else(|| format!("--solver {s}: expected newmark, cfd, state-space or all")),
+        "all" => Ok(all.collect()),
+        _ => crate::solver::list::by_name(s)
+            .map(|i| vec![i.default_kind()])
+            .ok_or_else(|| {
+                let names: Vec<&str> = crate::solver::SOLVERS.iter().map(|i| i.name).collect();
+                format!("--solver {s}: expected {} or all", names.join(", "))
+            }),
     }
 }
 
@@ -131,12 +129,16 @@ pub fn run(a: &Args) -> Result<(), String> {
         _ => f64::NAN,
     };
     let vehicle = base.vehicle;
-    // Newmark with the --set newmark.beta / newmark.gamma the configuration carries.
+    // The configuration's solver (Newmark with the --set newmark.beta / newmark.gamma it
+    // carries) replaces the list's default of the same solver.
     let kinds: Vec<SolverKind> = parse_solvers(&a.solver)?
         .into_iter()
-        .map(|k| match k {
-            SolverKind::Newmark { .. } => base.solver,
-            k => k,
+        .map(|k| {
+            if k.code() == base.solver.code() {
+                base.solver
+            } else {
+                k
+            }
         })
         .collect();
     let columns = super::select::parse(a.outputs.as_deref().unwrap_or(super::select::DEFAULT))?;

@@ -11,7 +11,7 @@ use crate::road::{CoherenceModel, RoadClass, RoadSpec};
 use crate::sim::continuous::N_STATES;
 use crate::sim::{Coupling, Outputs, Port, RoadSource, SimConfig, Simulator, MAX_STEPS_PER_CALL};
 use crate::snapshot::{Snapshot, SnapshotError};
-use crate::solver::SolverKind;
+use crate::solver::list as solver_list;
 
 /// The simulator with its outputs cached after every change (hosts read many outputs per step).
 #[derive(Clone)]
@@ -54,12 +54,17 @@ pub fn config(values: &Values) -> Result<SimConfig, String> {
     for (r, p) in (vr::VEHICLE_FIRST..).zip(PARAMETERS) {
         *(p.slot)(&mut vehicle) = values.real(r);
     }
-    let solver = SolverKind::from_code(
-        i64::from(values.integer(vr::SOLVER)),
-        values.real(vr::NEWMARK_BETA),
-        values.real(vr::NEWMARK_GAMMA),
-    )
-    .map_err(|e| e.to_string())?;
+    // The solver's parameters by name from their rows (a parameter without a row reads NaN,
+    // which the solver's check refuses by name; `solver_parameters_have_their_rows` tests them).
+    let solver = solver_list::by_code(i64::from(values.integer(vr::SOLVER)))
+        .and_then(|s| {
+            s.kind_with(|name| {
+                FULLCAR_INFO
+                    .variable(name)
+                    .map_or(f64::NAN, |v| values.real(v.vr))
+            })
+        })
+        .map_err(|e| e.to_string())?;
     let road = match values.integer(vr::ROAD_SOURCE) {
         0 => RoadSource::External,
         1 => {
@@ -397,6 +402,24 @@ impl FmuModel for FullCar {
 mod tests {
     use super::*;
     use crate::fmi::schema::{Causality, Start};
+
+    /// The `solver` row's range is the solver list's codes, and every parameter of every solver
+    /// has its Real parameter row with the list's start value and range.
+    #[test]
+    fn solver_parameters_have_their_rows() {
+        let row = FULLCAR_INFO.variable("solver").unwrap();
+        assert_eq!(row.min, Some(1.0));
+        assert_eq!(row.max, Some(crate::solver::SOLVERS.len() as f64));
+        for s in crate::solver::SOLVERS {
+            assert!(row.description.contains(s.title), "{}", s.title);
+        }
+        for p in solver_list::all_params() {
+            let v = FULLCAR_INFO.variable(p.name).unwrap();
+            assert_eq!(v.start, Start::Real(p.default), "{}", p.name);
+            assert_eq!((v.min, v.max), (Some(p.min), Some(p.max)), "{}", p.name);
+            assert_eq!(v.description, p.description, "{}", p.name);
+        }
+    }
 
     /// The FMU's Table 1 parameters are the library's rows, in the order the value references
     /// assume (VEHICLE_FIRST + index), each with the paper's symbol in its description.

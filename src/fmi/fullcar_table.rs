@@ -138,7 +138,7 @@ pub const FULLCAR_VARIABLES: &[Variable] = &concat::<{ PARAMETERS.len() + SETTIN
 /// Solver, road, exposure and coupling settings and the inputs.
 const SETTINGS: &[Variable] = &[
     // Solver.
-    int_param("solver", vr::SOLVER, 1, 1, 3, "Integrator: 1 Newmark (paper eq. 9), 2 central differences (eqs. 7-8), 3 exact state-space discretisation (eq. 10)"),
+    int_param("solver", vr::SOLVER, 1, 1, crate::solver::SOLVERS.len() as i32, "Integrator: 1 Newmark (paper eq. 9), 2 central differences (eqs. 7-8), 3 exact state-space discretisation (eq. 10)"),
     real_param("solver.step", vr::SOLVER_STEP, 0.001, "s", Some(MIN_STEP), Some(MAX_STEP), "Internal integration step h; the communication step need not be a multiple of it"),
     real_param("newmark.beta", vr::NEWMARK_BETA, 0.25, "", Some(0.25), Some(1.0), "Newmark beta (1/4 = average acceleration, after Bathe)"),
     real_param("newmark.gamma", vr::NEWMARK_GAMMA, 0.5, "", Some(0.5), Some(1.0), "Newmark gamma"),

@@ -82,7 +82,7 @@ impl SolverComparison {
         }
         let reference = sims
             .iter()
-            .position(|s| s.config().solver == SolverKind::StateSpace)
+            .position(|s| s.config().solver.info().exact)
             .unwrap_or(0);
         let cfd_max_step = sims[0].cfd_max_step();
         Ok(Self {

@@ -241,7 +241,7 @@ impl Simulator {
                 SeatMeter::new(
                     &mats,
                     cfg.step,
-                    cfg.solver == SolverKind::StateSpace && coupling.is_builtin(),
+                    cfg.solver.info().exact && coupling.is_builtin(),
                 )
                 .map_err(SimError)?,
             ),

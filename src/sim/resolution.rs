@@ -25,7 +25,7 @@ pub fn resolution_warning(
 ) -> Option<String> {
     let mut why = Vec::new();
     let mut limit = f64::INFINITY;
-    if !matches!(solver, SolverKind::StateSpace) && h * f_max_hz > MAX_STEPS_FRACTION {
+    if !solver.info().exact && h * f_max_hz > MAX_STEPS_FRACTION {
         why.push(format!(
             "{} resolves the vehicle's fastest mode ({f_max_hz:.3} Hz) with only {:.1} steps per \
              period (at least {:.0} needed)",

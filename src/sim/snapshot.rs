@@ -24,9 +24,7 @@ impl Simulator {
             .map(|p| c.vehicle.get(p.name).unwrap_or(f64::NAN))
             .collect();
         f.push(c.solver.code() as f64);
-        if let crate::solver::SolverKind::Newmark { beta, gamma } = c.solver {
-            f.extend([beta, gamma]);
-        }
+        f.extend((c.solver.info().values)(c.solver));
         f.extend([c.step, c.exposure_duration]);
         match &c.road {
             RoadSource::External => f.push(0.0),

@@ -32,13 +32,24 @@ use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::stability::cfd_max_step;
 use super::{
     load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
-    SolverError,
+    SolverError, SolverInfo, SolverKind,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{acceleration, Mat16, NSTATE};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 use nalgebra::SMatrix;
 use std::cell::OnceCell;
+
+/// Central differences' row of the solver list (no parameters besides the step).
+pub(super) const INFO: SolverInfo = SolverInfo {
+    name: "cfd",
+    code: 2,
+    title: "central differences (eqs. 7-8)",
+    exact: false,
+    params: &[],
+    build: |_| Ok(SolverKind::CentralDifference),
+    values: |_| Vec::new(),
+};
 
 /// Central-difference integrator of eq. 8.
 #[derive(Clone, Debug)]

@@ -104,12 +104,14 @@ macro_rules! modal_field_accessors {
 mod central_difference;
 mod dot;
 mod kernel;
+pub mod list;
 mod modal_step;
 mod newmark;
 mod stability;
 mod state_space;
 
 pub use central_difference::CentralDifference;
+pub use list::{SolverInfo, SolverParam, SOLVERS};
 pub use newmark::Newmark;
 pub use stability::{cfd_max_step, cfd_spectral_radius};
 pub use state_space::StateSpace;
@@ -166,45 +168,36 @@ pub enum SolverKind {
 }
 
 impl SolverKind {
-    /// Integer code used by the FMU and CLI: 1 Newmark, 2 central difference, 3 state space.
-    pub fn code(self) -> i64 {
+    /// This solver's row of the list ([`SOLVERS`]).
+    pub fn info(self) -> &'static SolverInfo {
         match self {
-            Self::Newmark { .. } => 1,
-            Self::CentralDifference => 2,
-            Self::StateSpace => 3,
+            Self::Newmark { .. } => &newmark::INFO,
+            Self::CentralDifference => &central_difference::INFO,
+            Self::StateSpace => &state_space::INFO,
         }
     }
 
-    /// Inverse of [`SolverKind::code`]; `beta` and `gamma` are used (and validated) for Newmark only.
-    pub fn from_code(code: i64, beta: f64, gamma: f64) -> Result<Self, SolverError> {
-        match code {
-            1 => {
-                newmark::validate(beta, gamma)?;
-                Ok(Self::Newmark { beta, gamma })
-            }
-            2 => Ok(Self::CentralDifference),
-            3 => Ok(Self::StateSpace),
-            _ => Err(SolverError::new(format!(
-                "solver.kind = {code} is not a solver; allowed: 1 (newmark), 2 (cfd), 3 (state-space)"
-            ))),
-        }
+    /// Integer code used by the FMU and CLI: 1 Newmark, 2 central difference, 3 state space.
+    pub fn code(self) -> i64 {
+        self.info().code
     }
 
     /// Short name: "newmark", "cfd" or "state-space".
     pub fn name(self) -> &'static str {
-        match self {
-            Self::Newmark { .. } => "newmark",
-            Self::CentralDifference => "cfd",
-            Self::StateSpace => "state-space",
-        }
+        self.info().name
+    }
+
+    /// The value of the parameter `name` of this kind (e.g. `newmark.beta`), `None` if it has none
+    /// of that name.
+    pub fn parameter(self, name: &str) -> Option<f64> {
+        let info = self.info();
+        let i = info.params.iter().position(|p| p.name == name)?;
+        (info.values)(self).get(i).copied()
     }
 
     /// Newmark average acceleration (β = 1/4, γ = 1/2), the paper's choice after Bathe.
     pub fn newmark_default() -> Self {
-        Self::Newmark {
-            beta: 0.25,
-            gamma: 0.5,
-        }
+        newmark::INFO.default_kind()
     }
 }
 
@@ -564,10 +557,12 @@ mod tests {
             SolverKind::CentralDifference,
             SolverKind::StateSpace,
         ] {
-            assert_eq!(SolverKind::from_code(kind.code(), 0.25, 0.5), Ok(kind));
+            let params = |n: &str| if n == "newmark.beta" { 0.25 } else { 0.5 };
+            let info = list::by_code(kind.code()).unwrap();
+            assert_eq!(info.kind_with(params), Ok(kind));
         }
         assert_eq!(SolverKind::StateSpace.name(), "state-space");
-        assert!(SolverKind::from_code(4, 0.25, 0.5).is_err());
+        assert!(list::by_code(4).is_err());
     }
 
     #[test]

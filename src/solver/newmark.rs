@@ -21,7 +21,7 @@ use super::kernel::{stack, Map};
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
     load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
-    SolverError, SolverKind,
+    SolverError, SolverInfo, SolverKind, SolverParam,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{acceleration, Mat16, NSTATE};
@@ -48,6 +48,40 @@ pub struct Newmark {
     kin: OnceCell<Kinematics>,
     road: RoadSample,
 }
+
+/// Newmark's row of the solver list: β and γ by name, with the FMU rows' ranges ([`validate`]
+/// narrows β to the unconditionally stable region for the γ given).
+pub(super) const INFO: SolverInfo = SolverInfo {
+    name: "newmark",
+    code: 1,
+    title: "Newmark (paper eq. 9)",
+    exact: false,
+    params: &[
+        SolverParam {
+            name: "newmark.beta",
+            default: 0.25,
+            min: 0.25,
+            max: 1.0,
+            description: "Newmark beta (1/4 = average acceleration, after Bathe)",
+        },
+        SolverParam {
+            name: "newmark.gamma",
+            default: 0.5,
+            min: 0.5,
+            max: 1.0,
+            description: "Newmark gamma",
+        },
+    ],
+    build: |v| {
+        let (beta, gamma) = (v[0], v[1]);
+        validate(beta, gamma)?;
+        Ok(SolverKind::Newmark { beta, gamma })
+    },
+    values: |k| match k {
+        SolverKind::Newmark { beta, gamma } => vec![beta, gamma],
+        _ => Vec::new(),
+    },
+};
 
 /// Accepted: γ in [0.5, 1] and β in [(γ + 1/2)²/4, 1], the region where Newmark is unconditionally
 /// stable (Hughes, The Finite Element Method, 9.1); the upper bounds only exclude nonsense.

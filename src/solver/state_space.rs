@@ -24,7 +24,7 @@ use super::kernel::Map;
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
     load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
-    SolverError,
+    SolverError, SolverInfo, SolverKind,
 };
 use crate::model::matrices::{Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{Mat16, Mat16x4, StateSpaceModel, Vec16, NSTATE};
@@ -76,6 +76,17 @@ impl Engine {
         }
     }
 }
+
+/// The exact state-space step' row of the solver list (no parameters besides the step).
+pub(super) const INFO: SolverInfo = SolverInfo {
+    name: "state-space",
+    code: 3,
+    title: "exact state-space discretisation (eq. 10)",
+    exact: true,
+    params: &[],
+    build: |_| Ok(SolverKind::StateSpace),
+    values: |_| Vec::new(),
+};
 
 /// Exact (first-order-hold) discrete state-space integrator.
 ///
