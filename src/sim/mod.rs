@@ -54,7 +54,7 @@ pub use stats::{Comparison, Running, Signal};
 use crate::comfort::SeatComfort;
 use crate::model::{Dof, Matrices, Modes, Vec4, Vec8, VehicleParams};
 use crate::road::{MeasuredRoad, Road, RoadClass, RoadSpec, Terrain};
-use crate::solver::{cfd_max_step, Integrator, RoadSample, Solver, SolverKind};
+use crate::solver::{cfd_max_step, Integrator, RoadSample, Solver, SolverKind, TireRows};
 use std::fmt;
 
 /// Where the road under the wheels comes from.
@@ -456,7 +456,7 @@ impl Simulator {
     /// where `idx[seat]` is the seat's q'' ([`SEAT_ACCELERATION`]): on the default path (monolithic
     /// model, modal solver, meter at every grid point, moving car) the seat's q'' for the meter,
     /// the tire forces for the lift-off check and the caller's signals come from one pass over
-    /// the solver's state ([`Integrator::outputs_and_tire_forces`], the same values bit for bit
+    /// the solver's state ([`TireRows::outputs_and_tire_forces`], the same values bit for bit
     /// as asking for each). `None` off that path: the step is taken and the caller asks for the
     /// values itself.
     #[inline(always)]
@@ -555,7 +555,7 @@ impl Simulator {
         }
         let road = &self.state.road;
         // The check runs at every internal step: the modal forms give the four forces as four
-        // dot products ([`Integrator::tire_forces`]); otherwise the wheels' q and q' alone.
+        // dot products ([`TireRows::tire_forces`]); otherwise the wheels' q and q' alone.
         if self.coupled.is_none() && !self.at_rest() {
             if let Some(f) = self.solver.tire_forces() {
                 return std::array::from_fn(|w| f0[w] + f[w]);

@@ -32,7 +32,7 @@ use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::stability::cfd_max_step;
 use super::{
     load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
-    SolverError, SolverInfo, SolverKind,
+    SolverError, SolverInfo, SolverKind, TireRows,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{acceleration, Mat16, NSTATE};
@@ -309,6 +309,10 @@ impl Integrator for CentralDifference {
     }
 
     lazy_modal_integrator_methods!();
+}
+
+impl TireRows for CentralDifference {
+    modal_tire_rows!();
 }
 
 /// Snapshot: q, q', q'', the stored road, then q_{n−1} (40 values); in modal form the modal

@@ -20,7 +20,7 @@
 //! is folded away (`modal_step.rs`); otherwise it runs the dense form (`kernel::Map`, column-major
 //! fixed arrays) with the same results to round-off. Kinematics are built only when asked for; after
 //! each step the simulator asks for the seat's q'', the four tire forces of the lift-off check and
-//! any statistics signals together ([`Integrator::outputs_and_tire_forces`]: one 24-term row each,
+//! any statistics signals together ([`TireRows::outputs_and_tire_forces`]: one 24-term row each,
 //! one pass over the carried vector).
 //!
 //! | solver | modal step + seat q'' | MAC | dense fallback | MAC |
@@ -52,7 +52,13 @@ macro_rules! lazy_modal_integrator_methods {
         fn step_size(&self) -> f64 {
             self.h
         }
+    };
+}
 
+/// The [`TireRows`] methods every solver implements alike from its modal form (see
+/// `lazy_modal_integrator_methods`).
+macro_rules! modal_tire_rows {
+    () => {
         fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
             if let Some(m) = self.modal_ref_mut() {
                 m.set_tires(kt, ct);
@@ -230,20 +236,27 @@ pub trait Integrator: Snapshot {
     }
     /// The fixed step h, s.
     fn step_size(&self) -> f64;
-    /// Prepares [`Integrator::tire_forces`] for tires of stiffness `kt` and damping `ct` (FR, FL,
+}
+
+/// Output probes a solver keeps next to its state: the dynamic forces of the linear tires (the
+/// lift-off check reads them at every step) as rows on the modal form's carried vector. Not part
+/// of [`Integrator`]: stepping needs none of it, and a solver without rows keeps the defaults
+/// (the caller computes the forces from the kinematics).
+pub trait TireRows {
+    /// Prepares [`TireRows::tire_forces`] for tires of stiffness `kt` and damping `ct` (FR, FL,
     /// RR, RL); solvers without a modal form ignore it.
     fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
         let _ = (kt, ct);
     }
     /// The dynamic tire forces kt (zr − zw) + ct (zr' − zw') at the current time, one dot product
-    /// per wheel, when the modal form has them ([`Integrator::set_tires`]); else `None`.
+    /// per wheel, when the modal form has them ([`TireRows::set_tires`]); else `None`.
     #[inline]
     fn tire_forces(&self) -> Option<[f64; 4]> {
         None
     }
-    /// Right after a step: elements `idx` of [q; q'; q''] and [`Integrator::tire_forces`]
+    /// Right after a step: elements `idx` of [q; q'; q''] and [`TireRows::tire_forces`]
     /// together, each bit for bit the value [`Integrator::kinematic`] and
-    /// [`Integrator::tire_forces`] give, in one pass over the modal form's carried vector; `None`
+    /// [`TireRows::tire_forces`] give, in one pass over the modal form's carried vector; `None`
     /// without a modal form with tire rows (then the caller asks for each separately).
     #[inline]
     fn outputs_and_tire_forces<const K: usize>(
@@ -331,6 +344,9 @@ impl Integrator for Solver {
     fn step_size(&self) -> f64 {
         dispatch!(self, s => s.step_size())
     }
+}
+
+impl TireRows for Solver {
     fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
         dispatch!(self, s => s.set_tires(kt, ct))
     }

@@ -21,7 +21,7 @@ use super::kernel::{stack, Map};
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
     load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
-    SolverError, SolverInfo, SolverKind, SolverParam,
+    SolverError, SolverInfo, SolverKind, SolverParam, TireRows,
 };
 use crate::model::matrices::{Mat8, Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{acceleration, Mat16, NSTATE};
@@ -297,6 +297,10 @@ impl Integrator for Newmark {
     }
 
     lazy_modal_integrator_methods!();
+}
+
+impl TireRows for Newmark {
+    modal_tire_rows!();
 }
 
 /// Snapshot: q, q', q'' and the stored road (32 values), then in modal form the carried modal

@@ -24,7 +24,7 @@ use super::kernel::Map;
 use super::modal_step::{road_vector, LinearStep, ModalRecursion};
 use super::{
     load_solver_snapshot, save_kinematics_road, validate_step, Integrator, Kinematics, RoadSample,
-    SolverError, SolverInfo, SolverKind,
+    SolverError, SolverInfo, SolverKind, TireRows,
 };
 use crate::model::matrices::{Mat8x4, Matrices, Vec8, NDOF, NWHEEL};
 use crate::model::state_space::{Mat16, Mat16x4, StateSpaceModel, Vec16, NSTATE};
@@ -355,6 +355,10 @@ impl Integrator for StateSpace {
     }
 
     lazy_modal_integrator_methods!();
+}
+
+impl TireRows for StateSpace {
+    modal_tire_rows!();
 }
 
 /// Snapshot: q, q', q'', the stored road, then the carried state (x, or the modal η, saved as it
