@@ -33,14 +33,13 @@
 //! the rates the host gives with them ([`ContinuousCar::set_road_inputs`]; 0 if it gives none).
 
 use super::outputs::Outputs;
-use super::{LiftOff, RoadSource, SimConfig, SimError};
+use super::{Car, LiftOff, SimConfig, SimError};
 use crate::comfort::analog::AnalogWeighting;
 use crate::comfort::exposure::{self, Period};
 use crate::comfort::{ComfortMetrics, Weighting, RUNNING_RMS_TAU_S};
-use crate::model::matrices::{corner_constants, Vec4, Vec8, NDOF};
+use crate::model::matrices::{Vec4, Vec8, NDOF};
 use crate::model::state_space::{Vec16, NSTATE};
 use crate::model::{Dof, Matrices, StateSpaceModel, VehicleParams};
-use crate::road::{Road, Terrain};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 use crate::solver::RoadSample;
 use std::collections::VecDeque;
@@ -66,75 +65,45 @@ const SEAT_ACC: usize = NDOF + Dof::Seat as usize;
 /// The vehicle, its road and its comfort meter as an ODE; see the [module docs](self).
 #[derive(Clone)]
 pub struct ContinuousCar {
-    vehicle: VehicleParams,
+    /// The road, speed, road inputs, tire constants and lift-off record ([`Car`]).
+    car: Car,
     ss: StateSpaceModel,
     mats: Matrices,
-    road: Option<Terrain>,
     meter: ContinuousMeter,
-    speed: f64,
-    ext_z: Vec4,
-    ext_zdot: Vec4,
-    lift_off: LiftOff,
-    /// Static tire loads (N), for the total tire force of the lift-off check.
-    f_static: [f64; 4],
 }
 
 impl ContinuousCar {
     /// The model of `cfg` (its solver and step are the host's business here and are ignored).
     pub fn new(cfg: &SimConfig) -> Result<Self, SimError> {
-        cfg.vehicle
-            .validate()
-            .map_err(|e| SimError(e.to_string()))?;
+        let car = Car::new(cfg)?;
         let mats = Matrices::assemble(&cfg.vehicle);
-        let road = match &cfg.road {
-            RoadSource::External => None,
-            RoadSource::Builtin(spec) => Some(Terrain::Synthetic(
-                Road::new(spec.clone()).map_err(|e| SimError(e.to_string()))?,
-            )),
-            RoadSource::Measured(m) => Some(Terrain::Measured(m.clone())),
-        };
         Ok(Self {
-            vehicle: cfg.vehicle,
+            car,
             ss: StateSpaceModel::new(&mats),
             mats,
-            road,
             meter: ContinuousMeter::new(cfg.exposure_duration),
-            speed: 10.0,
-            ext_z: Vec4::zeros(),
-            ext_zdot: Vec4::zeros(),
-            lift_off: LiftOff::default(),
-            f_static: super::static_tire_loads(&cfg.vehicle),
         })
+    }
+
+    /// The car's physics state (road, speed, road inputs, tires, lift-off).
+    pub fn car(&self) -> &Car {
+        &self.car
     }
 
     /// Whether the built-in road drives the wheels (else the road inputs).
     pub fn builtin_road(&self) -> bool {
-        self.road.is_some()
+        self.car.builtin_road()
     }
 
-    /// Sets the speed (m/s); see [`super::Simulator::set_speed`] for the range.
+    /// Sets the speed (m/s); see [`Car::check_speed`] for the range.
     pub fn set_speed(&mut self, v: f64) -> Result<(), SimError> {
-        if !(v.is_finite() && v.abs() <= super::MAX_SPEED) {
-            return Err(SimError(format!(
-                "speed = {v} is invalid: must be finite and in [-{m}, {m}] m/s",
-                m = super::MAX_SPEED
-            )));
-        }
-        self.speed = v;
-        Ok(())
+        self.car.set_speed(v)
     }
 
     /// Sets the road heights (m) under FR, FL, RR, RL and their rates (m/s; used only by the
     /// outputs that depend on the road rate: tire forces, wheel accelerations, road rates).
     pub fn set_road_inputs(&mut self, z: [f64; 4], zdot: [f64; 4]) -> Result<(), SimError> {
-        if let Some(bad) = z.iter().chain(&zdot).find(|x| !x.is_finite()) {
-            return Err(SimError(format!(
-                "road input {bad} is invalid: heights and rates must be finite"
-            )));
-        }
-        self.ext_z = Vec4::from(z);
-        self.ext_zdot = Vec4::from(zdot);
-        Ok(())
+        self.car.set_road_inputs(z, zdot)
     }
 
     /// The start state at time `t0`: distance 0, static equilibrium K q = Kr zr on the road there
@@ -142,7 +111,7 @@ impl ContinuousCar {
     /// the completed-step records.
     pub fn start(&mut self, t0: f64) -> [f64; N_STATES] {
         self.meter.start(t0);
-        self.lift_off = LiftOff::default();
+        self.car.lift_off = LiftOff::default();
         let mut x = [0.0; N_STATES];
         let road = self.road_at(&x);
         let q = self
@@ -154,32 +123,22 @@ impl ContinuousCar {
         let xv = self.ss.state_from(&q, &Vec8::zeros(), &road.z);
         x[VEHICLE..VEHICLE + NSTATE].copy_from_slice(xv.as_slice());
         let f = self.total_tire_forces(&x);
-        self.lift_off.record(f, t0, 0.0);
+        self.car.lift_off.record(f, t0, 0.0);
         x
     }
 
     /// Road heights and rates under the wheels in state `x`.
     pub fn road_at(&mut self, x: &[f64]) -> RoadSample {
-        let wb = self.vehicle.wheelbase();
-        match self.road.as_mut() {
-            Some(r) => {
-                let (z, zdot) = r.wheels(x[DISTANCE], wb, self.speed);
-                RoadSample {
-                    z: Vec4::from(z),
-                    zdot: Vec4::from(zdot),
-                }
-            }
-            None => RoadSample {
-                z: self.ext_z,
-                zdot: self.ext_zdot,
-            },
-        }
+        self.car.terrain_at(x[DISTANCE]).unwrap_or(RoadSample {
+            z: self.car.ext_z,
+            zdot: self.car.ext_zdot,
+        })
     }
 
     /// Road slopes dz/ds under the wheels at distance `s` (0 for road inputs).
     fn road_slopes(&mut self, s: f64) -> Vec4 {
-        let wb = self.vehicle.wheelbase();
-        match self.road.as_mut() {
+        let wb = self.car.vehicle.wheelbase();
+        match self.car.road.as_mut() {
             Some(r) => Vec4::from(r.wheels(s, wb, 1.0).1),
             None => Vec4::zeros(),
         }
@@ -200,7 +159,7 @@ impl ContinuousCar {
         let xv = Self::vehicle_state(x);
         let dxv = self.vehicle_rate(&xv, &road.z);
         dx[VEHICLE..VEHICLE + NSTATE].copy_from_slice(dxv.as_slice());
-        dx[DISTANCE] = self.speed;
+        dx[DISTANCE] = self.car.speed;
         self.meter
             .derivatives(&x[FILTER..], dxv[SEAT_ACC], &mut dx[FILTER..]);
     }
@@ -218,7 +177,7 @@ impl ContinuousCar {
         out: &mut [f64],
     ) {
         let road = self.road_at(x);
-        let dzr = if self.road.is_some() {
+        let dzr = if self.car.road.is_some() {
             self.road_slopes(x[DISTANCE]) * v[DISTANCE]
         } else {
             *dv_road
@@ -270,17 +229,17 @@ impl ContinuousCar {
     /// Total tire forces F0 + kt (zr − zw) + ct (żr − żw) (N) in state `x`.
     fn total_tire_forces(&mut self, x: &[f64]) -> [f64; 4] {
         let (q, qd, _, road) = self.kinematics(x);
-        let (_, _, kt, ct) = corner_constants(&self.vehicle);
+        let [kt, ct, f0] = self.car.tire_kcf;
         std::array::from_fn(|w| {
             let i = Dof::WheelFr as usize + w;
-            self.f_static[w] + kt[w] * (road.z[w] - q[i]) + ct[w] * (road.zdot[w] - qd[i])
+            f0[w] + kt[w] * (road.z[w] - q[i]) + ct[w] * (road.zdot[w] - qd[i])
         })
     }
 
     /// Every output at time `t` in state `x` (the sampled ones as of the last completed step).
     pub fn outputs(&mut self, t: f64, x: &[f64]) -> Outputs {
         let (q, qd, qdd, road) = self.kinematics(x);
-        let mut out = Outputs::kinematic(&self.vehicle, &q, &qd, &qdd, &road.z, &road.zdot);
+        let mut out = Outputs::kinematic(&self.car.vehicle, &q, &qd, &qdd, &road.z, &road.zdot);
         let a = self.vehicle_rate(&Self::vehicle_state(x), &road.z)[SEAT_ACC];
         let m = self.meter.metrics(t, &x[FILTER..], a);
         out.comfort_a_w = m.a_w;
@@ -304,17 +263,17 @@ impl ContinuousCar {
             return;
         }
         let f = self.total_tire_forces(x);
-        self.lift_off.record(f, t, dt);
+        self.car.lift_off.record(f, t, dt);
     }
 
     /// Lift-off statistics over the completed steps.
     pub fn lift_off(&self) -> &LiftOff {
-        &self.lift_off
+        &self.car.lift_off
     }
 
     /// The vehicle parameters.
     pub fn vehicle(&self) -> &VehicleParams {
-        &self.vehicle
+        &self.car.vehicle
     }
 }
 
@@ -520,11 +479,11 @@ impl Snapshot for ContinuousMeter {
 /// structure (matrices, road profile) is rebuilt from the parameters.
 impl Snapshot for ContinuousCar {
     fn save(&self, out: &mut Vec<f64>) {
-        out.push(self.speed);
-        out.extend(self.ext_z.iter());
-        out.extend(self.ext_zdot.iter());
+        out.push(self.car.speed);
+        out.extend(self.car.ext_z.iter());
+        out.extend(self.car.ext_zdot.iter());
         self.meter.save(out);
-        out.extend(self.lift_off.to_vec());
+        out.extend(self.car.lift_off.to_vec());
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
@@ -539,7 +498,7 @@ impl Snapshot for ContinuousCar {
         )
         .map_err(|e| SnapshotError(e.to_string()))?;
         next.meter.load(&mut rest)?;
-        next.lift_off = LiftOff::from_slice(take(&mut rest, 9, "tire lift-off")?)
+        next.car.lift_off = LiftOff::from_slice(take(&mut rest, 9, "tire lift-off")?)
             .ok_or_else(|| SnapshotError("tire lift-off record is invalid".into()))?;
         *self = next;
         *input = rest;

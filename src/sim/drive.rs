@@ -120,7 +120,7 @@ impl SpeedProfile {
 impl Simulator {
     /// Largest front-axle distance (m) the road covers: finite for a measured road only.
     pub fn road_limit(&self) -> Option<f64> {
-        match &self.road {
+        match &self.car.road {
             Some(Terrain::Measured(m)) => Some(m.front_axle_limit(self.cfg.vehicle.wheelbase())),
             _ => None,
         }
@@ -133,7 +133,7 @@ impl Simulator {
             self.set_speed(p.speed(self.grid_time(), self.distance()))?;
         }
         if let Some(limit) = self.road_limit() {
-            let next = self.distance() + self.state.speed * self.cfg.step;
+            let next = self.distance() + self.car.speed * self.cfg.step;
             if next < 0.0 {
                 return Err(SimError(format!(
                     "the measured road starts at the rear axle's first position: at t = {} s the \

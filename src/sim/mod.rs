@@ -24,6 +24,7 @@
 //! own interpolant (`meter.rs`); [`Simulator::step_warning`] says when h is too coarse for the
 //! solver to resolve the vehicle's modes or the road.
 
+mod car;
 mod compare;
 pub mod continuous;
 mod coupling;
@@ -40,6 +41,7 @@ mod stats;
 /// The vehicle statics live in [`crate::model::statics`]; re-exported for the callers that reach
 /// them through the simulator (the FMI layer and the SSP writer).
 pub use crate::model::static_tire_loads;
+pub use car::Car;
 pub use compare::{SolverComparison, SolverResult};
 pub use continuous::ContinuousCar;
 pub use coupling::{Coupling, Port};
@@ -53,7 +55,7 @@ pub use stats::{Comparison, Running, Signal};
 
 use crate::comfort::SeatComfort;
 use crate::model::{Dof, Matrices, Modes, Vec4, Vec8, VehicleParams};
-use crate::road::{MeasuredRoad, Road, RoadClass, RoadSpec, Terrain};
+use crate::road::{MeasuredRoad, RoadClass, RoadSpec};
 use crate::solver::{cfd_max_step, Integrator, RoadSample, Solver, SolverKind, TireRows};
 use std::fmt;
 
@@ -131,7 +133,8 @@ pub struct Simulator {
     natural_frequencies: [f64; 8],
     cfd_max_step: f64,
     solver: Solver,
-    road: Option<Terrain>,
+    /// The road, speed, road inputs, tire constants and lift-off record ([`Car`]).
+    car: Car,
     /// Seat comfort evaluation at its own sample rate (`meter`); `None` with an external seat.
     comfort: Option<SeatMeter>,
     /// The kinematics of a standing car (static equilibrium, q' = q'' = 0), see [`Self::at_rest`].
@@ -139,10 +142,6 @@ pub struct Simulator {
     state: Dynamic,
     /// Seat and/or tires external; `None` for the monolithic model.
     coupled: Option<Box<coupling::Coupled>>,
-    /// Tire forces below zero so far (the linear tire's range).
-    lift_off: LiftOff,
-    /// Tire stiffness, damping and static load per wheel (FR, FL, RR, RL) for the total force.
-    tire_kcf: [[f64; 4]; 3],
 }
 
 /// The dynamic state besides the solver's and the comfort meter's (saved by snapshots).
@@ -154,15 +153,11 @@ struct Dynamic {
     n: u64,
     /// Time of the last communication point (may lie between grid points).
     t_comm: f64,
-    /// Vehicle speed (m/s), held between calls to `set_speed`.
-    speed: f64,
     /// Front-axle distance at step `n_base`.
     x_base: f64,
     /// Step at which the speed last changed.
     n_base: u64,
-    /// External road heights and rates set at `ext_t`.
-    ext_z: Vec4,
-    ext_zdot: Vec4,
+    /// Time at which the road inputs ([`Car`]) were set.
     ext_t: f64,
     /// External road heights as set (extrapolated to the current grid point, before smoothing).
     ext_raw: Vec4,
@@ -183,7 +178,7 @@ impl Simulator {
     /// forces are set with [`Simulator::set_force_inputs`] (see the `coupling` module docs for the
     /// design: 8×8 matrices with the elements removed, forces as extra load terms).
     pub fn new_coupled(cfg: SimConfig, coupling: Coupling) -> Result<Self, SimError> {
-        cfg.vehicle.validate().map_err(err)?;
+        let car = Car::new(&cfg)?;
         let exposure = crate::model::params::EXPOSURE_DURATION;
         if !exposure.contains(cfg.exposure_duration) {
             return Err(SimError(format!(
@@ -227,13 +222,6 @@ impl Simulator {
             let solver = Solver::new(cfg.solver, &cm, cfg.step).map_err(err)?;
             (solver, Some(Box::new(c)), cfd_max_step(&cm))
         };
-        let road = match &cfg.road {
-            RoadSource::External => None,
-            RoadSource::Builtin(spec) => {
-                Some(Terrain::Synthetic(Road::new(spec.clone()).map_err(err)?))
-            }
-            RoadSource::Measured(m) => Some(Terrain::Measured(m.clone())),
-        };
         // The meter runs at >= 1 kHz whatever h is (meter.rs); exact sub-steps for the
         // state-space form driven by the road, the Hermite interpolant otherwise.
         let comfort = match coupling.seat {
@@ -252,33 +240,25 @@ impl Simulator {
             cfd_max_step: cfd_limit,
             mats,
             solver,
-            road,
+            car,
             comfort,
             rest: crate::solver::Kinematics::default(),
             state: Dynamic {
                 t0: 0.0,
                 n: 0,
                 t_comm: 0.0,
-                speed: 10.0,
                 x_base: 0.0,
                 n_base: 0,
-                ext_z: Vec4::zeros(),
-                ext_zdot: Vec4::zeros(),
                 ext_t: 0.0,
                 ext_raw: Vec4::zeros(),
                 road: RoadSample::default(),
                 a_w: 0.0,
             },
-            lift_off: LiftOff::default(),
-            tire_kcf: {
-                let (_, _, kt, ct) = crate::model::matrices::corner_constants(&cfg.vehicle);
-                [kt, ct, static_tire_loads(&cfg.vehicle)]
-            },
             cfg,
             coupled,
         };
         if sim.coupled.is_none() {
-            let [kt, ct, _] = sim.tire_kcf;
+            let [kt, ct, _] = sim.car.tire_kcf;
             sim.solver.set_tires(kt, ct);
         }
         sim.restart(0.0);
@@ -288,6 +268,11 @@ impl Simulator {
     /// The configuration the run was built from.
     pub fn config(&self) -> &SimConfig {
         &self.cfg
+    }
+
+    /// The car's physics state (road, speed, road inputs, tires, lift-off).
+    pub fn car(&self) -> &Car {
+        &self.car
     }
 
     /// The assembled matrices of eq. 6.
@@ -359,8 +344,9 @@ impl Simulator {
             q: self.solver.kinematics().q,
             ..Default::default()
         };
-        self.lift_off = LiftOff::default();
-        self.lift_off.record(self.total_tire_forces(), t0, 0.0);
+        self.car.lift_off = LiftOff::default();
+        let f = self.total_tire_forces();
+        self.car.lift_off.record(f, t0, 0.0);
     }
 
     /// Whether the car stands: built-in road, speed 0 since the start, monolithic model. Then
@@ -368,26 +354,21 @@ impl Simulator {
     /// = 0, comfort metrics 0; the solvers are not stepped, so no round-off accumulates).
     pub fn at_rest(&self) -> bool {
         let s = &self.state;
-        s.speed == 0.0 && s.n_base == 0 && self.road.is_some() && self.coupled.is_none()
+        self.car.speed == 0.0 && s.n_base == 0 && self.car.road.is_some() && self.coupled.is_none()
     }
 
     /// Sets the vehicle speed (m/s) from the current grid point on. Negative speeds drive the car
     /// backwards along the road (the front axle's distance x decreases; the rear wheels meet the
     /// road first); the speed may change sign during a run.
     pub fn set_speed(&mut self, v: f64) -> Result<(), SimError> {
-        if !(v.is_finite() && v.abs() <= MAX_SPEED) {
-            return Err(SimError(format!(
-                "speed = {v} is invalid: must be finite and in [-{MAX_SPEED}, {MAX_SPEED}] m/s \
-                 (negative: driving backwards)"
-            )));
-        }
-        if v != self.state.speed {
+        Car::check_speed(v)?;
+        if v != self.car.speed {
             self.state.x_base = self.distance_at(self.state.n);
             self.state.n_base = self.state.n;
-            self.state.speed = v;
+            self.car.speed = v;
             // Set before the first step: the run starts in equilibrium with this speed's road rate.
             let s = &self.state;
-            if s.n == 0 && s.t_comm == s.t0 && self.road.is_some() {
+            if s.n == 0 && s.t_comm == s.t0 && self.car.road.is_some() {
                 self.restart(s.t0);
             }
         }
@@ -396,31 +377,14 @@ impl Simulator {
 
     /// The vehicle speed (m/s).
     pub fn speed(&self) -> f64 {
-        self.state.speed
+        self.car.speed
     }
 
     /// Sets the external road heights (m) under FR, FL, RR, RL at the current communication time, with
     /// their time derivatives (m/s; zeros hold the heights). Used only with [`RoadSource::External`].
     pub fn set_road_inputs(&mut self, z: [f64; 4], zdot: [f64; 4]) -> Result<(), SimError> {
-        const NAMES: [&str; 4] = ["road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"];
-        for (i, name) in NAMES.iter().enumerate() {
-            if !z[i].is_finite() {
-                return Err(SimError(format!(
-                    "{name} = {} is invalid: must be finite",
-                    z[i]
-                )));
-            }
-            if !zdot[i].is_finite() {
-                return Err(SimError(format!(
-                    "derivative of {name} = {} is invalid: must be finite",
-                    zdot[i]
-                )));
-            }
-        }
-        let s = &mut self.state;
-        s.ext_z = Vec4::from(z);
-        s.ext_zdot = Vec4::from(zdot);
-        s.ext_t = s.t_comm;
+        self.car.set_road_inputs(z, zdot)?;
+        self.state.ext_t = self.state.t_comm;
         Ok(())
     }
 
@@ -471,7 +435,7 @@ impl Simulator {
             return None;
         }
         let substeps = self.comfort.as_ref().is_some_and(|c| c.substeps() > 1);
-        if substeps || self.state.speed == 0.0 {
+        if substeps || self.car.speed == 0.0 {
             self.special_step();
             return None;
         }
@@ -480,7 +444,7 @@ impl Simulator {
         self.solver.step(&road);
         self.state.n = n_next;
         self.state.road = road;
-        if self.road.is_none() {
+        if self.car.road.is_none() {
             self.state.ext_raw = self.external_heights(n_next);
         }
         match self.solver.outputs_and_tire_forces(idx) {
@@ -488,10 +452,10 @@ impl Simulator {
                 if let Some(c) = self.comfort.as_mut() {
                     self.state.a_w = c.push(out[seat]);
                 }
-                let f0 = &self.tire_kcf[2];
+                let f0 = &self.car.tire_kcf[2];
                 let total = [f0[0] + f[0], f0[1] + f[1], f0[2] + f[2], f0[3] + f[3]];
                 let t = self.grid_time();
-                self.lift_off.record(total, t, self.cfg.step);
+                self.car.lift_off.record(total, t, self.cfg.step);
                 Some(out)
             }
             None => {
@@ -529,7 +493,7 @@ impl Simulator {
         }
         self.state.n = n_next;
         self.state.road = road;
-        if self.road.is_none() {
+        if self.car.road.is_none() {
             self.state.ext_raw = self.external_heights(n_next);
         }
         self.record_lift_off();
@@ -549,7 +513,7 @@ impl Simulator {
     /// Total tire forces F0 + dynamic force (N, FR, FL, RR, RL) at the current grid point: the
     /// built-in linear tires', or the external ones set.
     pub fn total_tire_forces(&self) -> [f64; 4] {
-        let [kt, ct, f0] = &self.tire_kcf;
+        let [kt, ct, f0] = &self.car.tire_kcf;
         if let Some(f) = self.applied_tire_forces(self.grid_time()) {
             return std::array::from_fn(|w| f0[w] + f[w]);
         }
@@ -586,12 +550,12 @@ impl Simulator {
     fn record_lift_off(&mut self) {
         let f = self.total_tire_forces();
         let t = self.grid_time();
-        self.lift_off.record(f, t, self.cfg.step);
+        self.car.lift_off.record(f, t, self.cfg.step);
     }
 
     /// Lift-off statistics of the tires since the start (total force below zero).
     pub fn lift_off(&self) -> &LiftOff {
-        &self.lift_off
+        &self.car.lift_off
     }
 
     /// One internal step of a coupled run: the primary solver on its input (road or tire forces),
@@ -618,7 +582,7 @@ impl Simulator {
         }
         self.state.n = n_next;
         self.state.road = road;
-        if self.road.is_none() {
+        if self.car.road.is_none() {
             self.state.ext_raw = self.external_heights(n_next);
         }
         self.record_lift_off();
@@ -687,16 +651,17 @@ impl Simulator {
 
     fn distance_at(&self, n: u64) -> f64 {
         let s = &self.state;
-        s.x_base + s.speed * (n - s.n_base) as f64 * self.cfg.step
+        s.x_base + self.car.speed * (n - s.n_base) as f64 * self.cfg.step
     }
 
     /// Road under the four wheels at grid step `n`.
     fn road_at(&mut self, n: u64) -> RoadSample {
         let s = &self.state;
-        match self.road.as_mut() {
+        let v = self.car.speed;
+        match self.car.road.as_mut() {
             Some(road) => {
-                let x = s.x_base + s.speed * (n - s.n_base) as f64 * self.cfg.step;
-                let (z, zdot) = road.wheels(x, self.cfg.vehicle.wheelbase(), s.speed);
+                let x = s.x_base + v * (n - s.n_base) as f64 * self.cfg.step;
+                let (z, zdot) = road.wheels(x, self.cfg.vehicle.wheelbase(), v);
                 RoadSample {
                     z: Vec4::from(z),
                     zdot: Vec4::from(zdot),
@@ -713,10 +678,10 @@ impl Simulator {
                 let (prev, h) = (s.ext_raw, self.cfg.step);
                 let mut road = RoadSample {
                     z: raw,
-                    zdot: s.ext_zdot,
+                    zdot: self.car.ext_zdot,
                 };
                 for i in 0..4 {
-                    if s.ext_zdot[i] == 0.0 {
+                    if self.car.ext_zdot[i] == 0.0 {
                         road.z[i] = 0.5 * (prev[i] + raw[i]);
                         road.zdot[i] = (raw[i] - prev[i]) / h;
                     }
@@ -730,7 +695,7 @@ impl Simulator {
     fn external_heights(&self, n: u64) -> Vec4 {
         let s = &self.state;
         let t = s.t0 + n as f64 * self.cfg.step;
-        s.ext_z + s.ext_zdot * (t - s.ext_t)
+        self.car.ext_z + self.car.ext_zdot * (t - s.ext_t)
     }
 
     /// Outputs at the last communication point.
@@ -751,8 +716,8 @@ impl Simulator {
     /// are linear between communication points.
     pub fn road_acceleration(&mut self) -> Vec4 {
         let x = self.distance_at(self.state.n);
-        let (wb, v) = (self.cfg.vehicle.wheelbase(), self.state.speed);
-        self.road.as_mut().map_or(Vec4::zeros(), |r| {
+        let (wb, v) = (self.cfg.vehicle.wheelbase(), self.car.speed);
+        self.car.road.as_mut().map_or(Vec4::zeros(), |r| {
             Vec4::from(r.wheel_accelerations(x, wb, v))
         })
     }
@@ -762,11 +727,11 @@ impl Simulator {
     pub fn step_warning(&self) -> Option<String> {
         let f_max = self.natural_frequencies.iter().copied().fold(0.0, f64::max);
         let road_f = match &self.cfg.road {
-            RoadSource::Builtin(spec) => spec.n_max * self.state.speed.abs(),
+            RoadSource::Builtin(spec) => spec.n_max * self.car.speed.abs(),
             // A measured profile holds nothing above the Nyquist wavenumber of its mean spacing.
             RoadSource::Measured(m) => {
                 let (x0, x1) = m.span();
-                0.5 * (m.len() - 1) as f64 / (x1 - x0) * self.state.speed.abs()
+                0.5 * (m.len() - 1) as f64 / (x1 - x0) * self.car.speed.abs()
             }
             RoadSource::External => 0.0,
         };

@@ -152,14 +152,14 @@ impl Snapshot for Simulator {
             s.t0,
             s.n as f64,
             s.t_comm,
-            s.speed,
+            self.car.speed,
             s.x_base,
             s.n_base as f64,
             s.ext_t,
             s.a_w,
         ]);
-        push4(out, &s.ext_z);
-        push4(out, &s.ext_zdot);
+        push4(out, &self.car.ext_z);
+        push4(out, &self.car.ext_zdot);
         push4(out, &s.road.z);
         push4(out, &s.road.zdot);
         push4(out, &s.ext_raw);
@@ -173,7 +173,7 @@ impl Snapshot for Simulator {
                 s.save(out);
             }
         }
-        out.extend(self.lift_off.to_vec());
+        out.extend(self.car.lift_off.to_vec());
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
@@ -194,17 +194,16 @@ impl Snapshot for Simulator {
         }
         let v = take(&mut cursor, 8, "time and road state")?;
         check_dynamic(v, self.cfg.step)?;
+        let (speed, ext_z) = (v[3], read4(&mut cursor, "external road")?);
+        let ext_zdot = read4(&mut cursor, "external road rate")?;
         let dynamic = Dynamic {
             t0: v[0],
             n: v[1] as u64,
             t_comm: v[2],
-            speed: v[3],
             x_base: v[4],
             n_base: v[5] as u64,
             ext_t: v[6],
             a_w: v[7],
-            ext_z: read4(&mut cursor, "external road")?,
-            ext_zdot: read4(&mut cursor, "external road rate")?,
             road: RoadSample {
                 z: read4(&mut cursor, "road")?,
                 zdot: read4(&mut cursor, "road rate")?,
@@ -212,8 +211,8 @@ impl Snapshot for Simulator {
             ext_raw: read4(&mut cursor, "external road heights")?,
         };
         for (what, x) in [
-            ("external road", &dynamic.ext_z),
-            ("external road rate", &dynamic.ext_zdot),
+            ("external road", &ext_z),
+            ("external road rate", &ext_zdot),
             ("road", &dynamic.road.z),
             ("road rate", &dynamic.road.zdot),
         ] {
@@ -252,7 +251,8 @@ impl Snapshot for Simulator {
         }
         let lift_off = super::LiftOff::from_slice(take(&mut cursor, 9, "tire lift-off")?)
             .ok_or_else(|| SnapshotError("tire lift-off statistics are invalid".to_string()))?;
-        self.lift_off = lift_off;
+        self.car.lift_off = lift_off;
+        (self.car.speed, self.car.ext_z, self.car.ext_zdot) = (speed, ext_z, ext_zdot);
         self.solver = solver;
         self.comfort = comfort;
         self.coupled = coupled;

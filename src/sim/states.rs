@@ -41,7 +41,7 @@ impl Simulator {
             dx[VEHICLE + NDOF + i] = k.qdd[i] - crzd / m[(i, i)];
         }
         x[DISTANCE] = self.distance_at(self.state.n);
-        dx[DISTANCE] = self.state.speed;
+        dx[DISTANCE] = self.car.speed;
         if let Some(c) = self.comfort.as_ref().map(super::SeatMeter::comfort) {
             let meter = c.meter();
             if meter.duration() > 0.0 {
