@@ -20,7 +20,7 @@
 //! is folded away (`modal_step.rs`); otherwise it runs the dense form (`kernel::Map`, column-major
 //! fixed arrays) with the same results to round-off. Kinematics are built only when asked for; after
 //! each step the simulator asks for the seat's q'', the four tire forces of the lift-off check and
-//! any statistics signals together ([`Integrator::outputs_and_tire_forces`]: one 24-term row each,
+//! any statistics signals together ([`TireRows::outputs_and_tire_forces`]: one 24-term row each,
 //! one pass over the carried vector).
 //!
 //! | solver | modal step + seat q'' | MAC | dense fallback | MAC |
@@ -52,7 +52,13 @@ macro_rules! lazy_modal_integrator_methods {
         fn step_size(&self) -> f64 {
             self.h
         }
+    };
+}
 
+/// The [`TireRows`] methods every solver implements alike from its modal form (see
+/// `lazy_modal_integrator_methods`).
+macro_rules! modal_tire_rows {
+    () => {
         fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
             if let Some(m) = self.modal_ref_mut() {
                 m.set_tires(kt, ct);
@@ -104,12 +110,14 @@ macro_rules! modal_field_accessors {
 mod central_difference;
 mod dot;
 mod kernel;
+pub mod list;
 mod modal_step;
 mod newmark;
 mod stability;
 mod state_space;
 
 pub use central_difference::CentralDifference;
+pub use list::{SolverInfo, SolverParam, SOLVERS};
 pub use newmark::Newmark;
 pub use stability::{cfd_max_step, cfd_spectral_radius};
 pub use state_space::StateSpace;
@@ -166,45 +174,36 @@ pub enum SolverKind {
 }
 
 impl SolverKind {
-    /// Integer code used by the FMU and CLI: 1 Newmark, 2 central difference, 3 state space.
-    pub fn code(self) -> i64 {
+    /// This solver's row of the list ([`SOLVERS`]).
+    pub fn info(self) -> &'static SolverInfo {
         match self {
-            Self::Newmark { .. } => 1,
-            Self::CentralDifference => 2,
-            Self::StateSpace => 3,
+            Self::Newmark { .. } => &newmark::INFO,
+            Self::CentralDifference => &central_difference::INFO,
+            Self::StateSpace => &state_space::INFO,
         }
     }
 
-    /// Inverse of [`SolverKind::code`]; `beta` and `gamma` are used (and validated) for Newmark only.
-    pub fn from_code(code: i64, beta: f64, gamma: f64) -> Result<Self, SolverError> {
-        match code {
-            1 => {
-                newmark::validate(beta, gamma)?;
-                Ok(Self::Newmark { beta, gamma })
-            }
-            2 => Ok(Self::CentralDifference),
-            3 => Ok(Self::StateSpace),
-            _ => Err(SolverError::new(format!(
-                "solver.kind = {code} is not a solver; allowed: 1 (newmark), 2 (cfd), 3 (state-space)"
-            ))),
-        }
+    /// Integer code used by the FMU and CLI: 1 Newmark, 2 central difference, 3 state space.
+    pub fn code(self) -> i64 {
+        self.info().code
     }
 
     /// Short name: "newmark", "cfd" or "state-space".
     pub fn name(self) -> &'static str {
-        match self {
-            Self::Newmark { .. } => "newmark",
-            Self::CentralDifference => "cfd",
-            Self::StateSpace => "state-space",
-        }
+        self.info().name
+    }
+
+    /// The value of the parameter `name` of this kind (e.g. `newmark.beta`), `None` if it has none
+    /// of that name.
+    pub fn parameter(self, name: &str) -> Option<f64> {
+        let info = self.info();
+        let i = info.params.iter().position(|p| p.name == name)?;
+        (info.values)(self).get(i).copied()
     }
 
     /// Newmark average acceleration (β = 1/4, γ = 1/2), the paper's choice after Bathe.
     pub fn newmark_default() -> Self {
-        Self::Newmark {
-            beta: 0.25,
-            gamma: 0.5,
-        }
+        newmark::INFO.default_kind()
     }
 }
 
@@ -237,20 +236,27 @@ pub trait Integrator: Snapshot {
     }
     /// The fixed step h, s.
     fn step_size(&self) -> f64;
-    /// Prepares [`Integrator::tire_forces`] for tires of stiffness `kt` and damping `ct` (FR, FL,
+}
+
+/// Output probes a solver keeps next to its state: the dynamic forces of the linear tires (the
+/// lift-off check reads them at every step) as rows on the modal form's carried vector. Not part
+/// of [`Integrator`]: stepping needs none of it, and a solver without rows keeps the defaults
+/// (the caller computes the forces from the kinematics).
+pub trait TireRows {
+    /// Prepares [`TireRows::tire_forces`] for tires of stiffness `kt` and damping `ct` (FR, FL,
     /// RR, RL); solvers without a modal form ignore it.
     fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
         let _ = (kt, ct);
     }
     /// The dynamic tire forces kt (zr − zw) + ct (zr' − zw') at the current time, one dot product
-    /// per wheel, when the modal form has them ([`Integrator::set_tires`]); else `None`.
+    /// per wheel, when the modal form has them ([`TireRows::set_tires`]); else `None`.
     #[inline]
     fn tire_forces(&self) -> Option<[f64; 4]> {
         None
     }
-    /// Right after a step: elements `idx` of [q; q'; q''] and [`Integrator::tire_forces`]
+    /// Right after a step: elements `idx` of [q; q'; q''] and [`TireRows::tire_forces`]
     /// together, each bit for bit the value [`Integrator::kinematic`] and
-    /// [`Integrator::tire_forces`] give, in one pass over the modal form's carried vector; `None`
+    /// [`TireRows::tire_forces`] give, in one pass over the modal form's carried vector; `None`
     /// without a modal form with tire rows (then the caller asks for each separately).
     #[inline]
     fn outputs_and_tire_forces<const K: usize>(
@@ -338,6 +344,9 @@ impl Integrator for Solver {
     fn step_size(&self) -> f64 {
         dispatch!(self, s => s.step_size())
     }
+}
+
+impl TireRows for Solver {
     fn set_tires(&mut self, kt: [f64; 4], ct: [f64; 4]) {
         dispatch!(self, s => s.set_tires(kt, ct))
     }
@@ -564,10 +573,12 @@ mod tests {
             SolverKind::CentralDifference,
             SolverKind::StateSpace,
         ] {
-            assert_eq!(SolverKind::from_code(kind.code(), 0.25, 0.5), Ok(kind));
+            let params = |n: &str| if n == "newmark.beta" { 0.25 } else { 0.5 };
+            let info = list::by_code(kind.code()).unwrap();
+            assert_eq!(info.kind_with(params), Ok(kind));
         }
         assert_eq!(SolverKind::StateSpace.name(), "state-space");
-        assert!(SolverKind::from_code(4, 0.25, 0.5).is_err());
+        assert!(list::by_code(4).is_err());
     }
 
     #[test]
