@@ -1,6 +1,6 @@
 //! The Comfort FMU's interface and the Seat's comfort outputs, as plain data.
 
-use super::companion_tables::companion;
+use super::companion_info::{companion, POSITIVE};
 use super::schema::*;
 use crate::companion::AccelerationMeter;
 
@@ -31,9 +31,6 @@ pub mod comfort_vr {
     pub const OUTPUT_FIRST: u32 = 20;
 }
 
-/// The companion units plus those of the comfort metrics.
-pub(super) const COMFORT_UNITS: &[UnitDef] = &units(["kg", "N/m", "N.s/m", "m", "s", "m/s", "m/s2", "N", "Hz", "m/s1.75"]);
-
 /// The units the Comfort FMU's variables use (its MSDV's m/s1.5 besides the Seat's).
 const COMFORT_FMU_UNITS: &[UnitDef] = &units(["s", "m/s2", "Hz", "m/s1.75", "m/s1.5"]);
 
@@ -48,7 +45,6 @@ const COMFORT_CAPS: Capabilities = Capabilities {
     provides_directional_derivative: false,
 };
 
-pub(super) const POSITIVE: Option<f64> = Some(1e-300);
 
 /// The Comfort variables in XML order.
 pub const COMFORT_VARIABLES: &[Variable] = &concat::<{ COMFORT_SETTINGS.len() + COMFORT_OUTPUTS.len() }>(&[

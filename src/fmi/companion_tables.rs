@@ -1,8 +1,8 @@
 //! The Seat and Tire companion FMUs' interfaces, as plain data (the Comfort FMU's and the Seat's
 //! comfort rows are in [`super::comfort_table`]).
 
-use super::comfort_table::{COMFORT_UNITS, POSITIVE};
 pub use super::comfort_table::{comfort_vr, seat_comfort_vr, COMFORT_INFO, COMFORT_OUTPUTS, COMFORT_VARIABLES};
+use super::companion_info::{companion, COMFORT_UNITS, COMPANION_UNITS, POSITIVE};
 use super::schema::*;
 use crate::companion::{SeatWithComfort, Tire, SEAT_RANGES, TIRE_RANGES};
 use crate::model::params::Range;
@@ -37,41 +37,6 @@ pub mod tire_vr {
     pub const STATE_FIRST: u32 = 100;
     /// Its derivative der(state.airborne_time) (Local).
     pub const DERIVATIVE_FIRST: u32 = 120;
-}
-
-const COMPANION_UNITS: &[UnitDef] = &units(["kg", "N/m", "N.s/m", "m", "s", "m/s", "m/s2", "N"]);
-
-pub(super) const COMPANION_LOG: &[(&str, &str)] = &[
-    ("logStatusWarning", "Messages with status fmi2Warning"),
-    ("logStatusError", "Messages with status fmi2Error"),
-    ("logStatusFatal", "Messages with status fmi2Fatal"),
-    ("logCalls", "Every FMI function call"),
-    ("logInfo", "Information about the configuration at fmi2OK: inputs held or parameters unused in this interface"),
-    ("logAll", "Everything"),
-];
-
-/// A companion FMU's description: its identifier is its name, and it shares the version, the
-/// log categories and the default experiment (10 s at 1 ms) of every companion.
-pub(super) const fn companion(
-    name: &'static str,
-    description: &'static str,
-    capabilities: Capabilities,
-    units: &'static [UnitDef],
-    variables: &'static [Variable],
-) -> ModelInfo {
-    ModelInfo {
-        model_name: name,
-        model_identifier: name,
-        description,
-        version: "0.1.0",
-        capabilities,
-        model_exchange: None,
-        units,
-        log_categories: COMPANION_LOG,
-        default_experiment: [0.0, 10.0, 1e-6, 0.001],
-        variables,
-        arrays: &[],
-    }
 }
 
 /// A Real parameter whose name, unit and bounds are the companion model's own (`SEAT_RANGES`,

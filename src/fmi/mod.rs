@@ -32,6 +32,8 @@ pub mod state;
 #[rustfmt::skip]
 pub mod comfort_table;
 #[rustfmt::skip]
+mod companion_info;
+#[rustfmt::skip]
 pub mod companion_tables;
 #[rustfmt::skip]
 pub mod fullcar_table;
@@ -41,3 +43,21 @@ pub mod companions;
 pub use fullcar_table::{
     vr, FULLCAR_INFO, FULLCAR_UNITS, FULLCAR_VARIABLES, FULLCAR_VEHICLE_NAMES,
 };
+
+#[cfg(test)]
+mod tests {
+    /// The table modules import in one direction: the Seat/Tire tables use the Comfort table
+    /// (the Seat's comfort rows), both use `companion_info`, and neither is imported back.
+    #[test]
+    fn table_imports_form_no_circle() {
+        let uses = |src: &str, module: &str| {
+            src.lines()
+                .any(|l| l.trim_start().starts_with("use ") && l.contains(module))
+        };
+        let comfort = include_str!("comfort_table.rs");
+        let info = include_str!("companion_info.rs");
+        assert!(!uses(comfort, "companion_tables"));
+        assert!(!uses(info, "companion_tables") && !uses(info, "comfort_table"));
+        assert!(uses(include_str!("companion_tables.rs"), "comfort_table"));
+    }
+}
