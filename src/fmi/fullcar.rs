@@ -5,21 +5,20 @@ use super::model::{FmuModel, Value, Values, Warnings};
 use super::schema::{ModelInfo, VarType, Variable};
 use super::vr;
 use super::FULLCAR_INFO;
-use crate::model::{VehicleParams, PARAMETERS};
+use crate::model::{static_tire_loads, Matrices, Modes, VehicleParams, PARAMETERS};
 use crate::num::Num;
 use crate::road::{CoherenceModel, RoadClass, RoadSpec};
 use crate::sim::continuous::N_STATES;
 use crate::sim::{Coupling, Outputs, Port, RoadSource, SimConfig, Simulator, MAX_STEPS_PER_CALL};
 use crate::snapshot::{Snapshot, SnapshotError};
-use crate::solver::SolverKind;
+use crate::solver::{cfd_max_step, SolverKind};
 
 /// The simulator with its outputs cached after every change (hosts read many outputs per step).
 #[derive(Clone)]
 pub struct FullCar {
     sim: Simulator,
     out: Outputs,
-    modal: [f64; 8],
-    cfd_max_step: f64,
+    calculated: Calculated,
     /// The Model Exchange states and derivatives of the current state, computed at the first
     /// read after a change ([`Simulator::continuous_state`]).
     me_state: Option<Box<MeState>>,
@@ -98,6 +97,55 @@ pub fn config(values: &Values) -> Result<SimConfig, String> {
     })
 }
 
+/// The calculated parameters: functions of the parameters alone, the same under Co-Simulation
+/// (from the simulator built) and Model Exchange ([`Calculated::of_parameters`], no simulator).
+#[derive(Clone, Debug)]
+pub struct Calculated {
+    /// modal.f1 .. modal.f8 (Hz): the undamped natural frequencies of K and M (paper eq. 3).
+    modal: [f64; 8],
+    /// solver.cfd_max_step (s): central differences' stability limit (paper eq. 8).
+    cfd_max_step: f64,
+    /// tire_*.f_static (N): the static tire loads of the weight distribution.
+    f_static: [f64; 4],
+}
+
+impl Calculated {
+    /// From the parameter values with the built-in seat and tires (the equations Model Exchange
+    /// integrates): the vehicle's matrices, its modes and its static loads, computed as the
+    /// simulator computes them, without building one. `Err` names an invalid value, or the
+    /// coupling that Model Exchange does not provide.
+    pub fn of_parameters(values: &Values) -> Result<Self, String> {
+        let cfg = config(values)?;
+        if !coupling(values)?.is_builtin() {
+            return Err(ME_COUPLING.into());
+        }
+        cfg.vehicle.validate().map_err(|e| e.to_string())?;
+        let mats = Matrices::assemble(&cfg.vehicle);
+        Ok(Self {
+            modal: Modes::compute(&mats).natural_frequencies_hz,
+            cfd_max_step: cfd_max_step(&mats),
+            f_static: static_tire_loads(&cfg.vehicle),
+        })
+    }
+
+    /// The calculated parameter with value reference `r`.
+    pub fn real(&self, r: u32) -> Option<f64> {
+        match r {
+            vr::MODAL_FIRST..=vr::MODAL_LAST => Some(self.modal[(r - vr::MODAL_FIRST) as usize]),
+            vr::CFD_MAX_STEP => Some(self.cfd_max_step),
+            vr::F_STATIC_FIRST..=vr::F_STATIC_LAST => {
+                Some(self.f_static[(r - vr::F_STATIC_FIRST) as usize])
+            }
+            _ => None,
+        }
+    }
+}
+
+/// Why a coupled configuration has no Model Exchange form.
+pub(crate) const ME_COUPLING: &str = "seat.coupling and tire.coupling must be 0 under Model \
+     Exchange (the built-in seat and tires); couple an external seat or tires through \
+     Co-Simulation";
+
 /// Model Exchange's states x and ẋ.
 type MeState = ([f64; N_STATES], [f64; N_STATES]);
 
@@ -116,11 +164,7 @@ impl FullCar {
 /// The value `signal` gives for the simulator `sim` with outputs `o` (also the CLI's CSV columns,
 /// so both name the same signals); Integer outputs as f64.
 pub(crate) fn output_value(signal: Signal, o: &Outputs, sim: &Simulator) -> f64 {
-    match signal {
-        Signal::Field(f) => f(o),
-        Signal::Run(f, _) => f(sim),
-        Signal::Count(f) => f64::from(f(sim)),
-    }
+    signal.value(o, sim.lift_off())
 }
 
 /// 2^53: the largest grid step count for which t0 + n h is exact.
@@ -170,8 +214,11 @@ impl FmuModel for FullCar {
         sim.set_force_extrapolation(values.integer(vr::COUPLING_EXTRAPOLATION) == 1);
         let mut m = Self {
             out: Outputs::default(),
-            modal: sim.natural_frequencies(),
-            cfd_max_step: sim.cfd_max_step(),
+            calculated: Calculated {
+                modal: sim.natural_frequencies(),
+                cfd_max_step: sim.cfd_max_step(),
+                f_static: sim.static_tire_loads(),
+            },
             sim,
             me_state: None,
             warned_init: false,
@@ -260,9 +307,9 @@ impl FmuModel for FullCar {
 
     fn real(&self, r: u32) -> Option<f64> {
         match r {
-            vr::MODAL_FIRST..=207 => Some(self.modal[(r - vr::MODAL_FIRST) as usize]),
-            vr::CFD_MAX_STEP => Some(self.cfd_max_step),
-            220..=223 => Some(self.sim.static_tire_loads()[(r - vr::F_STATIC_FIRST) as usize]),
+            vr::MODAL_FIRST..=vr::MODAL_LAST
+            | vr::CFD_MAX_STEP
+            | vr::F_STATIC_FIRST..=vr::F_STATIC_LAST => self.calculated.real(r),
             _ => match fullcar_output(VarType::Real, r)?.read {
                 Signal::Count(_) => None,
                 s => Some(output_value(s, &self.out, &self.sim)),
@@ -293,7 +340,7 @@ impl FmuModel for FullCar {
 
     fn integer(&self, r: u32) -> Option<i32> {
         match fullcar_output(VarType::Integer, r)?.read {
-            Signal::Count(f) => Some(f(&self.sim)),
+            Signal::Count(f) => Some(f(self.sim.lift_off())),
             _ => None,
         }
     }
@@ -355,7 +402,7 @@ impl FmuModel for FullCar {
     /// Outputs change only in fmi2DoStep, except the tire forces, which with external tires are
     /// the input wheel_X.f_z minus its static load: ∂ tire_X.force / ∂ wheel_X.f_z = 1.
     fn feedthrough(&self, output: u32, input: u32) -> f64 {
-        let tire_force = vr::OUTPUT_FIRST + 24;
+        let tire_force = vr::TIRE_FORCE_OUTPUT_FIRST;
         let external = self.sim.coupling().tires == Port::External;
         let wheel = output.wrapping_sub(tire_force);
         f64::from(u8::from(
@@ -385,7 +432,7 @@ impl FmuModel for FullCar {
         for (o, &r) in out.iter_mut().zip(vrs) {
             *o = match fullcar_output(VarType::Real, r).ok_or(r)?.read {
                 Signal::Field(f) => Some(f(&d)).filter(|x| !x.is_nan()).ok_or(r)?,
-                Signal::Run(_, Some(rate)) => rate(&self.sim),
+                Signal::Run(_, Some(rate)) => rate(self.sim.lift_off()),
                 _ => return Err(r),
             };
         }

@@ -3,7 +3,7 @@
 
 use super::schema::*;
 use crate::model::params::{ParamInfo, EXPOSURE_DURATION, PARAMETERS};
-use crate::sim::{Outputs, Simulator};
+use crate::sim::{LiftOff, Outputs};
 use crate::solver::{MAX_STEP, MIN_STEP};
 
 /// Value references of the FullCar variables, unique across types (FMI 3.0 requires it; the FMI 2.0
@@ -39,6 +39,10 @@ pub mod vr {
     pub const OUTPUT_FIRST: u32 = 100;
     /// modal.f1 .. modal.f8 start here.
     pub const MODAL_FIRST: u32 = 200;
+    /// modal.f8, the last natural frequency.
+    pub const MODAL_LAST: u32 = MODAL_FIRST + crate::model::NDOF as u32 - 1;
+    /// tire_fr.force .. tire_rl.force (outputs) start here.
+    pub const TIRE_FORCE_OUTPUT_FIRST: u32 = 124;
     /// solver.cfd_max_step
     pub const CFD_MAX_STEP: u32 = 210;
     /// Integer `solver`.
@@ -65,6 +69,8 @@ pub mod vr {
     pub const TIRE_FORCE_FIRST: u32 = 71;
     /// tire_fr.f_static .. tire_rl.f_static (calculated) start here.
     pub const F_STATIC_FIRST: u32 = 220;
+    /// tire_rl.f_static, the last static load.
+    pub const F_STATIC_LAST: u32 = F_STATIC_FIRST + crate::model::NWHEEL as u32 - 1;
     /// Model Exchange continuous states start here (27, in the order of sim::continuous).
     pub const STATE_FIRST: u32 = 300;
     /// Their derivatives start here, in the same order.
@@ -192,10 +198,22 @@ pub enum Signal {
     /// A field of [`Outputs`]; its rate is the same field of the simulator's output derivatives
     /// (NaN where the model does not know it).
     Field(fn(&Outputs) -> f64),
-    /// A quantity of the run so far, and its rate where known.
-    Run(fn(&Simulator) -> f64, Option<fn(&Simulator) -> f64>),
+    /// A statistic of the run so far ([`LiftOff`], kept alike by the Co-Simulation's
+    /// simulator and by Model Exchange's completed integrator steps), and its rate where known.
+    Run(fn(&LiftOff) -> f64, Option<fn(&LiftOff) -> f64>),
     /// An Integer counter of the run.
-    Count(fn(&Simulator) -> i32),
+    Count(fn(&LiftOff) -> i32),
+}
+
+impl Signal {
+    /// The value for the outputs `o` and the run statistics `run`; Integer outputs as f64.
+    pub fn value(self, o: &Outputs, run: &LiftOff) -> f64 {
+        match self {
+            Signal::Field(f) => f(o),
+            Signal::Run(f, _) => f(run),
+            Signal::Count(f) => f64::from(f(run)),
+        }
+    }
 }
 
 /// One FullCar output: its variable and its [`Signal`]; adding an output is one row here.
@@ -233,10 +251,10 @@ pub const FULLCAR_OUTPUTS: &[Output] = &[
     Output { var: real_output("suspension_rr.deflection", 122, "m", "Rear-right suspension deflection").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.suspension_deflection[2]) },
     Output { var: real_output("suspension_rl.deflection", 123, "m", "Rear-left suspension deflection").initial(INIT_DISPLACEMENT), read: Signal::Field(|o| o.suspension_deflection[3]) },
     // With tire.coupling = 1 the tire force is the external input itself (minus the static load).
-    Output { var: real_output("tire_fr.force", 124, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fr.f_z"])), read: Signal::Field(|o| o.tire_force[0]) },
-    Output { var: real_output("tire_fl.force", 125, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fl.f_z"])), read: Signal::Field(|o| o.tire_force[1]) },
-    Output { var: real_output("tire_rr.force", 126, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rr.f_z"])), read: Signal::Field(|o| o.tire_force[2]) },
-    Output { var: real_output("tire_rl.force", 127, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rl.f_z"])), read: Signal::Field(|o| o.tire_force[3]) },
+    Output { var: real_output("tire_fr.force", vr::TIRE_FORCE_OUTPUT_FIRST, "N", "Front-right dynamic tire force").feedthrough(&["wheel_fr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fr.f_z"])), read: Signal::Field(|o| o.tire_force[0]) },
+    Output { var: real_output("tire_fl.force", vr::TIRE_FORCE_OUTPUT_FIRST + 1, "N", "Front-left dynamic tire force").feedthrough(&["wheel_fl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_fl.f_z"])), read: Signal::Field(|o| o.tire_force[1]) },
+    Output { var: real_output("tire_rr.force", vr::TIRE_FORCE_OUTPUT_FIRST + 2, "N", "Rear-right dynamic tire force").feedthrough(&["wheel_rr.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rr.f_z"])), read: Signal::Field(|o| o.tire_force[2]) },
+    Output { var: real_output("tire_rl.force", vr::TIRE_FORCE_OUTPUT_FIRST + 3, "N", "Rear-left dynamic tire force").feedthrough(&["wheel_rl.f_z"]).initial(Deps::ParametersAnd(&["speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "wheel_rl.f_z"])), read: Signal::Field(|o| o.tire_force[3]) },
     Output { var: real_output("comfort.a_w", 128, "m/s2", "Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_a_w) },
     Output { var: real_output("comfort.aw", 129, "m/s2", "r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_aw) },
     Output { var: real_output("comfort.mtvv", 130, "m/s2", "Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)").initial(INIT_CONSTANT), read: Signal::Field(|o| o.comfort_mtvv) },
@@ -257,21 +275,21 @@ pub const FULLCAR_OUTPUTS: &[Output] = &[
     Output { var: real_output("wheel_rr.road_v", 145, "m/s", "Road rate under the rear-right wheel").initial(INIT_ROAD_RATE), read: Signal::Field(|o| o.road_v[2]) },
     Output { var: real_output("wheel_rl.road_v", 146, "m/s", "Road rate under the rear-left wheel").initial(INIT_ROAD_RATE), read: Signal::Field(|o| o.road_v[3]) },
     // The linear tires' range: total force = static load tire_*.f_static + tire_*.force.
-    Output { var: real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens").initial(INIT_CONSTANT), read: Signal::Run(|s| s.lift_off().time_s, Some(|s| f64::from(u8::from(s.lift_off().any_pulling())))) },
-    Output { var: real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range").initial(INIT_ACCELERATION), read: Signal::Run(|s| s.lift_off().min_force_n, None) },
-    Output { var: int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero").initial(INIT_ACCELERATION), read: Signal::Count(|s| i32::try_from(s.lift_off().events).unwrap_or(i32::MAX)) },
+    Output { var: real_output("tire.lift_off_time", 147, "s", "Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens").initial(INIT_CONSTANT), read: Signal::Run(|s| s.time_s, Some(|s| f64::from(u8::from(s.any_pulling())))) },
+    Output { var: real_output("tire.min_force", 148, "N", "Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range").initial(INIT_ACCELERATION), read: Signal::Run(|s| s.min_force_n, None) },
+    Output { var: int_output("tire.lift_off_count", vr::LIFT_OFF_COUNT, "Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero").initial(INIT_ACCELERATION), read: Signal::Count(|s| i32::try_from(s.events).unwrap_or(i32::MAX)) },
 ];
 
 /// Calculated parameters.
 const CALCULATED: &[Variable] = &[
-    real_calculated("modal.f1", 200, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
-    real_calculated("modal.f2", 201, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 2"),
-    real_calculated("modal.f3", 202, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 3"),
-    real_calculated("modal.f4", 203, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 4"),
-    real_calculated("modal.f5", 204, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 5"),
-    real_calculated("modal.f6", 205, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 6"),
-    real_calculated("modal.f7", 206, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 7"),
-    real_calculated("modal.f8", 207, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 8 (highest)"),
+    real_calculated("modal.f1", vr::MODAL_FIRST, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
+    real_calculated("modal.f2", vr::MODAL_FIRST + 1, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 2"),
+    real_calculated("modal.f3", vr::MODAL_FIRST + 2, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 3"),
+    real_calculated("modal.f4", vr::MODAL_FIRST + 3, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 4"),
+    real_calculated("modal.f5", vr::MODAL_FIRST + 4, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 5"),
+    real_calculated("modal.f6", vr::MODAL_FIRST + 5, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 6"),
+    real_calculated("modal.f7", vr::MODAL_FIRST + 6, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 7"),
+    real_calculated("modal.f8", vr::MODAL_FIRST + 7, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 8 (highest)"),
     real_calculated("solver.cfd_max_step", vr::CFD_MAX_STEP, "s", CFD_LIMIT_DEPS, "Stability limit of central differences (paper eq. 8, damping included) for the equations integrated: without the springs of an external seat or tires when coupled"),
     real_calculated("tire_fr.f_static", vr::F_STATIC_FIRST, "N", FULLCAR_VEHICLE_NAMES, "Static front-right tire load from the weight distribution (the Tire preload)"),
     real_calculated("tire_fl.f_static", vr::F_STATIC_FIRST + 1, "N", FULLCAR_VEHICLE_NAMES, "Static front-left tire load"),

@@ -52,7 +52,8 @@ mod tests {
     fn table_imports_form_no_circle() {
         let uses = |src: &str, module: &str| {
             src.lines()
-                .any(|l| l.trim_start().starts_with("use ") && l.contains(module))
+                .map(|l| l.trim_start().trim_start_matches("pub "))
+                .any(|l| l.starts_with("use ") && l.contains(module))
         };
         let comfort = include_str!("comfort_table.rs");
         let info = include_str!("companion_info.rs");

@@ -12,7 +12,7 @@
 //! that the host's integrator stops there instead of stepping over it.
 
 use super::fmu_state;
-use super::fullcar::{config, coupling, FullCar};
+use super::fullcar::{config, coupling, Calculated, FullCar, ME_COUPLING};
 use super::fullcar_table::{fullcar_output, Signal};
 use super::host::Host;
 use super::instance::{Component, EventUpdate};
@@ -321,7 +321,7 @@ impl Snapshot for FullCarMe {
 }
 
 impl MeModel for FullCarMe {
-    type Calculated = Box<FullCar>;
+    type Calculated = Calculated;
     const STATE_FIRST: u32 = vr::STATE_FIRST;
     const DERIVATIVE_FIRST: u32 = vr::DERIVATIVE_FIRST;
     const N_STATES: usize = N_STATES;
@@ -333,11 +333,7 @@ impl MeModel for FullCarMe {
     fn build(values: &Values) -> Result<Self, String> {
         let c = coupling(values)?;
         if !c.is_builtin() {
-            return Err(
-                "seat.coupling and tire.coupling must be 0 under Model Exchange (the built-in \
-                 seat and tires); couple an external seat or tires through Co-Simulation"
-                    .into(),
-            );
+            return Err(ME_COUPLING.into());
         }
         let car = ContinuousCar::new(&config(values)?).map_err(|e| e.to_string())?;
         Ok(Self {
@@ -367,23 +363,14 @@ impl MeModel for FullCarMe {
     }
 
     fn output(&mut self, ty: VarType, r: u32, t: f64, x: &[f64]) -> Option<Value> {
-        let car = &mut self.car;
-        if ty == VarType::Integer && r == vr::LIFT_OFF_COUNT {
-            let n = car.lift_off().events;
-            return Some(Value::Integer(i32::try_from(n).unwrap_or(i32::MAX)));
-        }
-        if ty != VarType::Real {
-            return None;
-        }
         // The run statistics the Co-Simulation reads from its simulator come from the
-        // completed integrator steps here.
-        let v = match fullcar_output(VarType::Real, r).map(|row| (row.var.name, row.read)) {
-            Some(("tire.lift_off_time", _)) => car.lift_off().time_s,
-            Some(("tire.min_force", _)) => car.lift_off().min_force_n,
-            Some((_, Signal::Field(f))) => f(&car.outputs(t, x)),
-            _ => return None,
-        };
-        Some(Value::Real(v))
+        // completed integrator steps here (the same LiftOff).
+        let car = &mut self.car;
+        Some(match fullcar_output(ty, r)?.read {
+            Signal::Count(f) => Value::Integer(f(car.lift_off())),
+            Signal::Run(f, _) => Value::Real(f(car.lift_off())),
+            Signal::Field(f) => Value::Real(f(&car.outputs(t, x))),
+        })
     }
 
     fn completed_step(&mut self, t: f64, x: &[f64], warnings: &mut Warnings) {
@@ -401,11 +388,11 @@ impl MeModel for FullCarMe {
         ContinuousCar::nominals().to_vec()
     }
 
-    fn calculated(values: &Values) -> Result<Box<FullCar>, String> {
-        FullCar::build(values).map(Box::new)
+    fn calculated(values: &Values) -> Result<Calculated, String> {
+        Calculated::of_parameters(values)
     }
 
-    fn calculated_value(c: &Box<FullCar>, r: u32) -> Option<f64> {
+    fn calculated_value(c: &Calculated, r: u32) -> Option<f64> {
         c.real(r)
     }
 
