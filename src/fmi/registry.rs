@@ -5,6 +5,7 @@ use super::fullcar::FullCar;
 use super::instance::{Component, Instance};
 use super::logger::Logger;
 use super::model::FmuModel;
+use super::model_exchange::{FullCarMe, MeInstance, MeModel};
 use super::schema::ModelInfo;
 use std::path::PathBuf;
 
@@ -18,11 +19,20 @@ pub struct Packaged {
     pub model_description: &'static str,
     /// `modelDescription/fmi3/<id>/modelDescription.xml`, the FMI 3.0 one, likewise.
     pub model_description3: &'static str,
-    new: fn(Logger, Option<PathBuf>) -> Box<dyn Component>,
+    new: New,
+    /// The Model Exchange instance, for the models whose `info` declares `<ModelExchange>`.
+    new_model_exchange: Option<New>,
 }
+
+/// Makes an instance from the host's logger and resources folder.
+type New = fn(Logger, Option<PathBuf>) -> Box<dyn Component>;
 
 fn boxed<M: FmuModel>(log: Logger, res: Option<PathBuf>) -> Box<dyn Component> {
     Box::new(Instance::<M>::new(log, res))
+}
+
+fn boxed_me<M: MeModel>(log: Logger, res: Option<PathBuf>) -> Box<dyn Component> {
+    Box::new(MeInstance::<M>::new(log, res))
 }
 
 /// Every model, with its XML files.
@@ -34,18 +44,21 @@ pub const MODELS: &[Packaged] = &[
             "../../modelDescription/fmi3/FullCar/modelDescription.xml"
         ),
         new: boxed::<FullCar>,
+        new_model_exchange: Some(boxed_me::<FullCarMe>),
     },
     Packaged {
         info: &super::companion_tables::SEAT_INFO,
         model_description: include_str!("../../modelDescription/Seat/modelDescription.xml"),
         model_description3: include_str!("../../modelDescription/fmi3/Seat/modelDescription.xml"),
         new: boxed::<super::companions::SeatFmu>,
+        new_model_exchange: Some(boxed_me::<super::companions::SeatMe>),
     },
     Packaged {
         info: &super::companion_tables::TIRE_INFO,
         model_description: include_str!("../../modelDescription/Tire/modelDescription.xml"),
         model_description3: include_str!("../../modelDescription/fmi3/Tire/modelDescription.xml"),
         new: boxed::<super::companions::TireFmu>,
+        new_model_exchange: Some(boxed_me::<super::companions::TireMe>),
     },
     Packaged {
         info: &super::companion_tables::COMFORT_INFO,
@@ -54,6 +67,7 @@ pub const MODELS: &[Packaged] = &[
             "../../modelDescription/fmi3/Comfort/modelDescription.xml"
         ),
         new: boxed::<super::companions::ComfortFmu>,
+        new_model_exchange: None,
     },
 ];
 
@@ -100,26 +114,18 @@ pub fn instantiate(
         .map(|p| (p.new)(log, res))
 }
 
-/// A new Model Exchange instance of `info`'s model, if it provides Model Exchange (FullCar, Seat
-/// and Tire: one instance type over each model's continuous form).
+/// A new Model Exchange instance of `info`'s model, if it provides Model Exchange (its row's
+/// `new_model_exchange`).
 pub fn instantiate_model_exchange(
     info: &'static ModelInfo,
     log: Logger,
     res: Option<PathBuf>,
 ) -> Option<Box<dyn Component>> {
-    use super::companions::{SeatMe, TireMe};
-    use super::model_exchange::{FullCarMe, MeInstance};
-    info.model_exchange?;
-    let id = info.model_identifier;
-    if id == super::FULLCAR_INFO.model_identifier {
-        Some(Box::new(MeInstance::<FullCarMe>::new(log, res)))
-    } else if id == super::companion_tables::SEAT_INFO.model_identifier {
-        Some(Box::new(MeInstance::<SeatMe>::new(log, res)))
-    } else if id == super::companion_tables::TIRE_INFO.model_identifier {
-        Some(Box::new(MeInstance::<TireMe>::new(log, res)))
-    } else {
-        None
-    }
+    MODELS
+        .iter()
+        .find(|p| p.info.model_identifier == info.model_identifier)
+        .and_then(|p| p.new_model_exchange)
+        .map(|new| new(log, res))
 }
 
 #[cfg(test)]
@@ -178,6 +184,26 @@ mod tests {
                 );
             }
             assert!(info.instantiation_token() != info.guid());
+        }
+    }
+
+    /// A model has a Model Exchange constructor exactly when its description declares
+    /// `<ModelExchange>`, and the instance it makes is of that model.
+    #[test]
+    fn model_exchange_constructors_match_the_descriptions() {
+        for p in MODELS {
+            assert_eq!(
+                p.new_model_exchange.is_some(),
+                p.info.model_exchange.is_some(),
+                "{}",
+                p.info.model_name
+            );
+            if let Some(new) = p.new_model_exchange {
+                let log = super::Logger::new(None, std::ptr::null_mut(), "t", &[], false);
+                let i = new(log, None);
+                assert_eq!(i.info().model_identifier, p.info.model_identifier);
+                assert!(i.capabilities().can_get_and_set_fmu_state);
+            }
         }
     }
 
