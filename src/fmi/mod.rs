@@ -20,6 +20,7 @@ pub mod fmu_state;
 pub mod fullcar;
 pub mod host;
 pub mod instance;
+pub mod instantiate;
 pub mod logger;
 pub mod model;
 pub mod model_exchange;

@@ -4,6 +4,7 @@
 use super::{guard, slice, string};
 use crate::fmi::boundary::{self, Handle, HANDLE_MAGIC_FMI2};
 use crate::fmi::fmi2::types::*;
+use crate::fmi::instantiate::{instantiate, Interface, Request};
 use crate::fmi::logger::Logger;
 use crate::fmi::registry;
 use crate::fmi::resources::resource_dir;
@@ -43,70 +44,47 @@ pub unsafe extern "C" fn fmi2Instantiate(
     // SAFETY: non-null and aligned; the host keeps the callbacks valid (FMI 2.0 section 2.1.5).
     let cb = unsafe { *functions };
     let r = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: NUL-terminated strings by the FMI contract (NULL is rejected).
-        let named = unsafe { string(instance_name, "instanceName") };
-        let name = named.clone().unwrap_or_default();
-        let early = Logger::new(cb.logger, cb.component_environment, &name, &[], false);
-        let fail = |m: String| {
-            early.status(FMI2_ERROR, &format!("fmi2Instantiate: {m}"));
-            None
+        let interface = match fmu_type {
+            FMI2_COSIMULATION => Ok(Interface::CoSimulation),
+            FMI2_MODEL_EXCHANGE => Ok(Interface::ModelExchange),
+            t => Err(format!(
+                "fmuType = {t} is invalid: must be 0 (fmi2ModelExchange) or 1 (fmi2CoSimulation)"
+            )),
         };
-        match named {
-            Err(e) => return fail(e),
-            Ok(n) if n.is_empty() => return fail("instanceName is empty".into()),
-            Ok(_) => {}
-        }
-        if fmu_type != FMI2_COSIMULATION && fmu_type != FMI2_MODEL_EXCHANGE {
-            return fail(format!(
-                "fmuType = {fmu_type} is invalid: must be 0 (fmi2ModelExchange) or 1 \
-                 (fmi2CoSimulation)"
-            ));
-        }
-        // SAFETY: as above.
-        let guid = match unsafe { string(guid, "fmuGUID") } {
-            Ok(g) => g,
-            Err(e) => return fail(e),
+        let req = Request {
+            func: "fmi2Instantiate",
+            // SAFETY: NUL-terminated strings by the FMI contract (NULL is rejected).
+            name: unsafe { string(instance_name, "instanceName") },
+            interface,
+            logging_on: logging_on != 0,
         };
-        let Some(info) = registry::model_by_guid(&guid) else {
-            return fail(format!(
-                "fmuGUID {guid} matches no model in this binary (expected one of {}): the modelDescription.xml does not belong to it",
-                registry::guids().join(", ")
-            ));
+        let model = || {
+            // SAFETY: as above.
+            let guid = unsafe { string(guid, "fmuGUID") }?;
+            registry::model_by_guid(&guid).ok_or_else(|| {
+                format!(
+                    "fmuGUID {guid} matches no model in this binary (expected one of {}): the \
+                     modelDescription.xml does not belong to it",
+                    registry::guids().join(", ")
+                )
+            })
         };
-        // SAFETY: as above; a NULL location is allowed (the model needs no resources).
-        let resources = unsafe { string(resource_location, "fmuResourceLocation") }.ok();
-        let dir = resources.as_deref().and_then(resource_dir);
-        let log = Logger::new(
-            cb.logger,
-            cb.component_environment,
-            &name,
-            info.log_categories,
-            logging_on != 0,
-        );
-        if let (Some(uri), None) = (&resources, &dir) {
-            log.status(
-                FMI2_WARNING,
-                &format!("fmuResourceLocation '{uri}' is not a file: URI; ignored"),
-            );
-        }
-        let inner = if fmu_type == FMI2_MODEL_EXCHANGE {
-            match registry::instantiate_model_exchange(info, log.clone(), dir) {
-                Some(i) => i,
-                None => {
-                    log.status(
-                        FMI2_ERROR,
-                        &format!(
-                            "fmi2Instantiate: {} provides Co-Simulation only (no <ModelExchange> \
-                             in its modelDescription.xml)",
-                            info.model_name
-                        ),
-                    );
-                    return None;
-                }
+        let logger = |name: &str, categories, on| {
+            Logger::new(cb.logger, cb.component_environment, name, categories, on)
+        };
+        let resources = |log: &Logger| {
+            // SAFETY: as above; a NULL location is allowed (the model needs no resources).
+            let uri = unsafe { string(resource_location, "fmuResourceLocation") }.ok();
+            let dir = uri.as_deref().and_then(resource_dir);
+            if let (Some(uri), None) = (&uri, &dir) {
+                log.status(
+                    FMI2_WARNING,
+                    &format!("fmuResourceLocation '{uri}' is not a file: URI; ignored"),
+                );
             }
-        } else {
-            registry::instantiate(info, log, dir)?
+            dir
         };
+        let inner = instantiate(req, model, logger, resources)?;
         Some(Handle::into_raw(
             HANDLE_MAGIC_FMI2,
             inner,

@@ -5,10 +5,9 @@
 use super::guard;
 use crate::fmi::boundary::{self, slice, string, Handle, HANDLE_MAGIC_FMI3};
 use crate::fmi::fmi3::types::*;
-use crate::fmi::instance::Component;
+use crate::fmi::instantiate::{self as shared, Interface, Request};
 use crate::fmi::logger::Logger;
 use crate::fmi::registry;
-use crate::fmi::schema::ModelInfo;
 use crate::fmi::state::Func;
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -43,13 +42,6 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     })
 }
 
-/// Which interface an instantiate function creates.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Kind {
-    ModelExchange,
-    CoSimulation,
-}
-
 /// What fmi3InstantiateModelExchange and fmi3InstantiateCoSimulation share: the name, the model
 /// by instantiationToken, the resource path, the logger; NULL with the reason logged on error.
 ///
@@ -59,7 +51,7 @@ enum Kind {
 #[allow(clippy::too_many_arguments)]
 unsafe fn instantiate(
     func: &str,
-    kind: Kind,
+    kind: Interface,
     instance_name: fmi3String,
     instantiation_token: fmi3String,
     resource_path: fmi3String,
@@ -68,69 +60,47 @@ unsafe fn instantiate(
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     let r = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: NUL-terminated strings by the FMI contract (NULL is rejected).
-        let named = unsafe { string(instance_name, "instanceName") };
-        let name = named.clone().unwrap_or_default();
-        let early = Logger::new_fmi3(log_message, env, &name, &[], false);
-        let fail = |m: String| {
-            early.status(FMI3_ERROR, &format!("{func}: {m}"));
-            None
+        let req = Request {
+            func,
+            // SAFETY: NUL-terminated strings by the FMI contract (NULL is rejected).
+            name: unsafe { string(instance_name, "instanceName") },
+            interface: Ok(kind),
+            logging_on,
         };
-        match named {
-            Err(e) => return fail(e),
-            Ok(n) if n.trim().is_empty() => return fail("instanceName is empty".into()),
-            Ok(_) => {}
-        }
-        // SAFETY: as above.
-        let token = match unsafe { string(instantiation_token, "instantiationToken") } {
-            Ok(t) => t,
-            Err(e) => return fail(e),
+        let model = || {
+            // SAFETY: as above.
+            let token = unsafe { string(instantiation_token, "instantiationToken") }?;
+            registry::model_by_token(&token).ok_or_else(|| match registry::model_by_guid(&token) {
+                Some(i) => format!(
+                    "instantiationToken {token} is the FMI 2.0 GUID of {}: this \
+                     modelDescription.xml is the FMI 2.0 one (use the FMI 3.0 archive, \
+                     instantiationToken {})",
+                    i.model_name,
+                    i.instantiation_token()
+                ),
+                None => format!(
+                    "instantiationToken {token} matches no model in this binary (expected \
+                     one of {}): the modelDescription.xml does not belong to it",
+                    registry::tokens().join(", ")
+                ),
+            })
         };
-        let info: &'static ModelInfo = match registry::model_by_token(&token) {
-            Some(i) => i,
-            None => {
-                return fail(match registry::model_by_guid(&token) {
-                    Some(i) => format!(
-                        "instantiationToken {token} is the FMI 2.0 GUID of {}: this \
-                         modelDescription.xml is the FMI 2.0 one (use the FMI 3.0 archive, \
-                         instantiationToken {})",
-                        i.model_name,
-                        i.instantiation_token()
-                    ),
-                    None => format!(
-                        "instantiationToken {token} matches no model in this binary (expected \
-                         one of {}): the modelDescription.xml does not belong to it",
-                        registry::tokens().join(", ")
-                    ),
-                })
-            }
-        };
+        let logger =
+            |name: &str, categories, on| Logger::new_fmi3(log_message, env, name, categories, on);
         // FMI 3.0.1 section 2.3.1: resourcePath is a native path of the resources directory
         // (no URI); no model needs resources, so it is kept as given and never parsed.
-        // SAFETY: as above; NULL is allowed (no resources).
-        let resources = unsafe { string(resource_path, "resourcePath") }
-            .ok()
-            .filter(|p| !p.is_empty())
-            .map(PathBuf::from);
-        let log = Logger::new_fmi3(log_message, env, &name, info.log_categories, logging_on);
-        let inner: Box<dyn Component> = match kind {
-            Kind::CoSimulation => registry::instantiate(info, log, resources)?,
-            Kind::ModelExchange => match registry::instantiate_model_exchange(info, log, resources)
-            {
-                Some(i) => i,
-                None => {
-                    return fail(format!(
-                        "{} provides Co-Simulation only (no <ModelExchange> in its \
-                         modelDescription.xml)",
-                        info.model_name
-                    ))
-                }
-            },
+        let resources = |_: &Logger| {
+            // SAFETY: as above; NULL is allowed (no resources).
+            unsafe { string(resource_path, "resourcePath") }
+                .ok()
+                .filter(|p| !p.is_empty())
+                .map(PathBuf::from)
         };
+        let inner = shared::instantiate(req, model, logger, resources)?;
         Some(Handle::into_raw(
             HANDLE_MAGIC_FMI3,
             inner,
-            kind == Kind::ModelExchange,
+            kind == Interface::ModelExchange,
         ))
     }));
     match r {
@@ -158,7 +128,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     unsafe {
         instantiate(
             "fmi3InstantiateModelExchange",
-            Kind::ModelExchange,
+            Interface::ModelExchange,
             instance_name,
             instantiation_token,
             resource_path,
@@ -196,7 +166,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     unsafe {
         instantiate(
             "fmi3InstantiateCoSimulation",
-            Kind::CoSimulation,
+            Interface::CoSimulation,
             instance_name,
             instantiation_token,
             resource_path,
