@@ -1,33 +1,62 @@
-//! One FMU instance: the FMI state, the host-set values and the model, generic over [`FmuModel`].
+//! One FMU instance over one model description: the host-facing part ([`Host`]: the FMI state,
+//! the logger, the values the host set, the experiment) and the driver of the interface it was
+//! created for, Co-Simulation ([`super::co_simulation::CoSimulation`]: the FMU integrates) or
+//! Model Exchange ([`super::model_exchange::ModelExchange`]: the host integrates). The functions
+//! both interfaces share (the state, logging, debug categories, warnings and notes,
+//! initialization and termination, reset) are the instance's; the others go to its driver with
+//! the host part.
 //!
 //! The C exports (exports/) only convert arguments and check the state table; everything else
 //! happens here in safe Rust, returning `Err(reason)` that the exports log and turn into fmi2Error.
 
-use super::fmu_state::{self, SavedState};
+use super::co_simulation::CoSimulation;
 use super::host::Host;
 use super::logger::Logger;
-use super::model::{FmuModel, Ignored, Value, Values};
-use super::schema::{Capabilities, Causality, ModelInfo, VarType, Variable};
+use super::model::{FmuModel, Value};
+use super::model_exchange::{MeModel, ModelExchange};
+use super::schema::{Capabilities, ModelInfo, VarType};
 use super::state::State;
-use crate::num::Num;
 use std::any::Any;
 use std::path::PathBuf;
 
-/// Spacing of f64 values at `t` (the smallest step that changes it).
-fn ulp(t: f64) -> f64 {
-    let a = t.abs();
-    f64::from_bits(a.to_bits() + 1) - a
+/// The Model Exchange functions, declared once for [`Component`] and [`Driver`] (the driver's
+/// take the host part too): `decl` declares them, `refuse` gives each a body refusing the call
+/// with [`co_simulation_only`]'s reason, `forward` passes each to the instance's driver.
+macro_rules! me_functions {
+    ($mac:ident) => {
+        $mac! {
+            fn enter_event_mode(&mut self) -> Result<(), String>;
+            /// The event iteration: `Ok(EventUpdate)` says what changed (this model has no events).
+            fn new_discrete_states(&mut self) -> Result<EventUpdate, String>;
+            fn enter_continuous_time_mode(&mut self) -> Result<(), String>;
+            /// Queues a warning when the model has one (logged with fmi2Warning).
+            fn completed_integrator_step(&mut self) -> Result<(), String>;
+            fn set_time(&mut self, t: f64) -> Result<(), String>;
+            fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
+            fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), String>;
+            fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String>;
+            fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), String>;
+            fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String>;
+            /// fmi3GetNumberOfContinuousStates.
+            fn number_of_continuous_states(&mut self) -> Result<usize, String>;
+            /// fmi3GetNumberOfEventIndicators.
+            fn number_of_event_indicators(&mut self) -> Result<usize, String>;
+        }
+    };
 }
 
-/// Trait methods whose default body refuses the call with [`co_simulation_only`]'s reason (the
-/// arguments unused): the Model Exchange functions, which only [`MeInstance`] overrides.
-///
-/// [`MeInstance`]: super::model_exchange::MeInstance
-macro_rules! refused_under_co_simulation {
+macro_rules! decl {
+    ($($(#[$attr:meta])* fn $name:ident(&mut self $(, $arg:ident: $ty:ty)*) -> $ret:ty;)*) => {
+        $( $(#[$attr])* fn $name(&mut self $(, $arg: $ty)*) -> $ret; )*
+    };
+}
+
+macro_rules! refuse {
     ($($(#[$attr:meta])* fn $name:ident(&mut self $(, $arg:ident: $ty:ty)*) -> $ret:ty;)*) => {
         $(
             $(#[$attr])*
-            fn $name(&mut self $(, $arg: $ty)*) -> $ret {
+            fn $name(&mut self, host: &mut Host $(, $arg: $ty)*) -> $ret {
+                let _ = host;
                 $(let _ = $arg;)*
                 Err(co_simulation_only())
             }
@@ -35,8 +64,24 @@ macro_rules! refused_under_co_simulation {
     };
 }
 
-/// What every instance offers the exports, whatever the model (object safe, so one set of exports
-/// serves every model in the library).
+macro_rules! forward {
+    ($($(#[$attr:meta])* fn $name:ident(&mut self $(, $arg:ident: $ty:ty)*) -> $ret:ty;)*) => {
+        $(
+            fn $name(&mut self $(, $arg: $ty)*) -> $ret {
+                self.driver.$name(&mut self.host $(, $arg)*)
+            }
+        )*
+    };
+}
+
+fn co_simulation_only() -> String {
+    "this instance was created as Co-Simulation (fmuType fmi2CoSimulation): Model Exchange \
+     functions need an instance of fmuType fmi2ModelExchange"
+        .into()
+}
+
+/// What an instance offers the exports, whatever the model and the interface (object safe, so
+/// one set of exports serves every model in the library; [`Instance`] implements it).
 #[allow(missing_docs)]
 pub trait Component: Send {
     fn info(&self) -> &'static ModelInfo;
@@ -110,31 +155,10 @@ pub trait Component: Send {
 
     // Model Exchange (FMI 2.0 chapter 3). A Co-Simulation instance refuses each with the reason;
     // the state table lets most of them through only in Model Exchange states anyway.
-    refused_under_co_simulation! {
-        fn enter_event_mode(&mut self) -> Result<(), String>;
-        /// The event iteration: `Ok(EventUpdate)` says what changed (this model has no events).
-        fn new_discrete_states(&mut self) -> Result<EventUpdate, String>;
-        fn enter_continuous_time_mode(&mut self) -> Result<(), String>;
-        /// Queues a warning when the model has one (logged with fmi2Warning).
-        fn completed_integrator_step(&mut self) -> Result<(), String>;
-        fn set_time(&mut self, t: f64) -> Result<(), String>;
-        fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String>;
-        fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), String>;
-        fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String>;
-        fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), String>;
-        fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String>;
-        /// fmi3GetNumberOfContinuousStates.
-        fn number_of_continuous_states(&mut self) -> Result<usize, String>;
-        /// fmi3GetNumberOfEventIndicators.
-        fn number_of_event_indicators(&mut self) -> Result<usize, String>;
-    }
+    me_functions!(decl);
     /// The event indicators' values in the current state (read as FMI 3.0 variables); under Model
     /// Exchange those of fmi3GetEventIndicators.
-    fn event_indicator_values(&mut self) -> Result<Vec<f64>, String> {
-        let mut z = vec![0.0; self.number_of_event_indicators()?];
-        self.get_event_indicators(&mut z)?;
-        Ok(z)
-    }
+    fn event_indicator_values(&mut self) -> Result<Vec<f64>, String>;
     /// fmi2GetDirectionalDerivative: the derivatives of `unknowns` along `dv_known` in `knowns`.
     fn directional_derivative(
         &mut self,
@@ -143,6 +167,179 @@ pub trait Component: Send {
         dv_known: &[f64],
         out: &mut [f64],
     ) -> Result<(), String>;
+}
+
+/// One way of driving an instance: what differs between Co-Simulation and Model Exchange, on
+/// the instance's host part. The Model Exchange functions refuse by default (Co-Simulation).
+#[allow(missing_docs)]
+pub trait Driver: Send {
+    /// The capability flags of this interface, given the model's `<CoSimulation>` ones.
+    fn capabilities(&self, info: &'static ModelInfo) -> Capabilities {
+        info.capabilities
+    }
+    /// Back to the driver of a fresh instance (fmi2Reset; the instance resets the host part).
+    fn reset(&mut self);
+    fn setup_experiment(
+        &mut self,
+        host: &mut Host,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), String>;
+    fn exit_initialization_mode(&mut self, host: &mut Host) -> Result<(), String>;
+    fn get(&mut self, host: &mut Host, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String>;
+    fn get_reals(&mut self, host: &mut Host, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
+    fn set(
+        &mut self,
+        host: &mut Host,
+        ty: VarType,
+        vrs: &[u32],
+        values: Vec<Value>,
+    ) -> Result<(), String>;
+    fn set_real_input_derivatives(
+        &mut self,
+        host: &mut Host,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), String>;
+    fn get_real_output_derivatives(
+        &mut self,
+        host: &mut Host,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), String>;
+    fn do_step(&mut self, host: &mut Host, t: f64, h: f64) -> Result<(), String>;
+    fn last_successful_time(&self) -> f64;
+    fn save(&self, host: &Host) -> Box<dyn Any + Send>;
+    fn restore(&mut self, host: &mut Host, saved: &(dyn Any + Send)) -> Result<(), String>;
+    fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String>;
+    fn deserialize(&self, host: &Host, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String>;
+    fn directional_derivative(
+        &mut self,
+        host: &mut Host,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String>;
+    fn event_indicator_values(&mut self, host: &mut Host) -> Result<Vec<f64>, String> {
+        let mut z = vec![0.0; self.number_of_event_indicators(host)?];
+        self.get_event_indicators(host, &mut z)?;
+        Ok(z)
+    }
+    me_functions!(refuse);
+}
+
+/// An FMU instance: one model description, the host part and the driver of its interface.
+pub struct Instance {
+    host: Host,
+    driver: Box<dyn Driver>,
+}
+
+impl Instance {
+    /// A fresh Co-Simulation instance of `M`, in state Instantiated with the start values.
+    pub fn co_simulation<M: FmuModel>(log: Logger, resources: Option<PathBuf>) -> Self {
+        Self {
+            host: Host::new(M::info(), log, resources),
+            driver: Box::new(CoSimulation::<M>::new()),
+        }
+    }
+
+    /// A fresh Model Exchange instance of `M`, in state Instantiated with the start values.
+    pub fn model_exchange<M: MeModel>(log: Logger, resources: Option<PathBuf>) -> Self {
+        Self {
+            host: Host::new(M::info(), log, resources),
+            driver: Box::new(ModelExchange::<M>::new()),
+        }
+    }
+}
+
+impl Component for Instance {
+    fn info(&self) -> &'static ModelInfo {
+        self.host.values.info()
+    }
+    fn capabilities(&self) -> Capabilities {
+        self.driver.capabilities(self.info())
+    }
+    fn host(&self) -> &Host {
+        &self.host
+    }
+    fn host_mut(&mut self) -> &mut Host {
+        &mut self.host
+    }
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
+        self.driver.setup_experiment(&mut self.host, start, stop)
+    }
+    fn exit_initialization_mode(&mut self) -> Result<(), String> {
+        self.driver.exit_initialization_mode(&mut self.host)
+    }
+    fn reset(&mut self) -> Result<(), String> {
+        let info = self.info();
+        let log = self.host.log.clone();
+        self.host = Host::new(info, log, self.host.resources.take());
+        self.driver.reset();
+        Ok(())
+    }
+    fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
+        self.driver.get(&mut self.host, ty, vrs)
+    }
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        self.driver.get_reals(&mut self.host, vrs, out)
+    }
+    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
+        self.driver.set(&mut self.host, ty, vrs, values)
+    }
+    fn set_real_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Result<(), String> {
+        self.driver
+            .set_real_input_derivatives(&mut self.host, vrs, orders, values)
+    }
+    fn get_real_output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        self.driver
+            .get_real_output_derivatives(&mut self.host, vrs, orders, out)
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.driver.do_step(&mut self.host, t, h)
+    }
+    fn last_successful_time(&self) -> f64 {
+        self.driver.last_successful_time()
+    }
+    fn save(&self) -> Box<dyn Any + Send> {
+        self.driver.save(&self.host)
+    }
+    fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String> {
+        self.driver.restore(&mut self.host, saved)
+    }
+    fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
+        self.driver.serialize(saved)
+    }
+    fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
+        self.driver.deserialize(&self.host, bytes)
+    }
+    fn event_indicator_values(&mut self) -> Result<Vec<f64>, String> {
+        self.driver.event_indicator_values(&mut self.host)
+    }
+    fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        self.driver
+            .directional_derivative(&mut self.host, unknowns, knowns, dv_known, out)
+    }
+    me_functions!(forward);
 }
 
 /// What fmi2NewDiscreteStates reports (FMI 2.0 fmi2EventInfo, without the C layout).
@@ -160,485 +357,46 @@ pub struct EventUpdate {
     pub next_event_time: Option<f64>,
 }
 
-/// [`FmuModel::input_ignored`]'s reason as a warning (a value the host feeds is dropped).
-fn ignored_warning<M: FmuModel>(values: &Values, var: &Variable, v: &Value) -> Option<Ignored> {
-    M::input_ignored(values, var, v).map(Ignored::Warning)
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::fullcar::FullCar;
+    use crate::fmi::model_exchange::FullCarMe;
+    use crate::fmi::vr;
 
-fn co_simulation_only() -> String {
-    "this instance was created as Co-Simulation (fmuType fmi2CoSimulation): Model Exchange \
-     functions need an instance of fmuType fmi2ModelExchange"
-        .into()
-}
-
-/// An instance of model `M`.
-pub struct Instance<M: FmuModel> {
-    /// The host-facing part (its ignored-input warning says [`FmuModel::input_ignored`]'s reason).
-    host: Host,
-    model: Option<M>,
-    comm_time: f64,
-}
-
-/// Two communication points closer than this (relative to max(1, |t|)) are the same point, so a
-/// host that accumulates t += h is not rejected for rounding.
-const TIME_TOLERANCE: f64 = 1e-8;
-
-impl<M: FmuModel> Instance<M> {
-    /// Direct feedthrough: outputs read after new inputs reflect them (the Tire's force is an
-    /// algebraic function of its inputs). Applying inputs at the current time is
-    /// idempotent, so the next fmi2DoStep sees the same model. In initialization mode the outputs
-    /// are those the model will start from: built from the parameters set so far, with the
-    /// inputs set so far, restarted at the start time (e.g. in equilibrium on an external road),
-    /// exactly as fmi2ExitInitializationMode does.
-    fn apply_pending_inputs(&mut self) -> Result<(), String> {
-        if !self.host.inputs_dirty {
-            return Ok(());
-        }
-        match self.host.state {
-            State::StepComplete => {
-                if let Some(m) = self.model.as_mut() {
-                    m.apply_inputs(&self.host.values)?;
-                    self.host.inputs_dirty = false;
-                }
-            }
-            State::InitializationMode => {
-                self.model()?;
-                let m = self.model.as_mut().expect("just built");
-                m.apply_inputs(&self.host.values)?;
-                m.reset_time(self.host.start_time);
-                self.host.inputs_dirty = false;
-            }
-            _ => {}
-        }
-        Ok(())
+    fn log() -> Logger {
+        Logger::new(None, std::ptr::null_mut(), "t", &[], false)
     }
 
-    /// Inputs the host has not set take the model's parameter-dependent value, if it has one.
-    fn follow_input_starts(values: &mut Values, m: &M) {
-        for i in 0..values.info().variables.len() {
-            let var = values.variable(i);
-            if var.causality == Causality::Input && !values.is_host_set(i) {
-                if let Some(x) = m.input_start(var.vr) {
-                    values.store(i, Value::Real(x));
-                }
-            }
+    /// Both drivers run on the one host part: the same values, state machine and reset, each
+    /// with its own interface's capabilities; Model Exchange functions are refused under
+    /// Co-Simulation, and a saved FMU state belongs to the driver that saved it.
+    #[test]
+    fn both_drivers_share_the_host_part() {
+        let speed = |i: &mut Instance| i.get(VarType::Real, &[vr::SPEED]).unwrap();
+        let both = [
+            Instance::co_simulation::<FullCar>(log(), None),
+            Instance::model_exchange::<FullCarMe>(log(), None),
+        ];
+        for mut i in both {
+            assert_eq!(i.info().model_identifier, "FullCar");
+            i.set(VarType::Real, &[vr::SPEED], vec![Value::Real(5.0)])
+                .unwrap();
+            assert_eq!(speed(&mut i), [Value::Real(5.0)]);
+            i.enter_initialization_mode().unwrap();
+            assert_eq!(i.state(), State::InitializationMode);
+            i.reset().unwrap();
+            assert_eq!(i.state(), State::Instantiated);
+            assert_eq!(speed(&mut i), [Value::Real(10.0)]);
         }
-    }
-
-    /// A fresh instance in state Instantiated with the start values.
-    pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
-        Self {
-            host: Host::new(M::info(), log, resources),
-            model: None,
-            comm_time: 0.0,
-        }
-    }
-
-    /// The model, built from the current parameters if initialization has not built it yet (so
-    /// calculated parameters can be read in initialization mode).
-    fn model(&mut self) -> Result<&M, String> {
-        if self.model.is_none() {
-            let m = M::build(&self.host.values)?;
-            Self::follow_input_starts(&mut self.host.values, &m);
-            self.model = Some(m);
-        }
-        Ok(self.model.as_ref().expect("just built"))
-    }
-
-    fn read(&mut self, ty: VarType, vr: u32) -> Result<Value, String> {
-        let i = self.host.position(ty, vr)?;
-        let var = self.host.values.variable(i);
-        match var.causality {
-            Causality::Input
-                if self.model.is_none()
-                    && !self.host.values.is_host_set(i)
-                    && M::has_input_start(vr) =>
-            {
-                // An unset input may follow the parameters (FmuModel::input_start): building the
-                // model tells; if the values set so far do not build, the declared start stands.
-                let _ = self.model();
-                Ok(self.host.values.at(i).clone())
-            }
-            Causality::Parameter | Causality::Input => Ok(self.host.values.at(i).clone()),
-            Causality::Independent => Ok(Value::Real(self.comm_time)),
-            Causality::Local => {
-                // Model Exchange's states and derivatives, from this instance's own solver state
-                // (strict hosts read every declared variable and stop on anything but OK).
-                self.apply_pending_inputs()
-                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
-                self.model()
-                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
-                let m = self.model.as_mut().expect("just built");
-                let v = match ty {
-                    VarType::Real => m.local_real(vr).map(Value::Real),
-                    _ => None,
-                };
-                v.ok_or_else(|| format!("{} is not provided by the model", var.name))
-            }
-            Causality::Output | Causality::CalculatedParameter => {
-                // Only what the model computes needs it built (parameters and inputs stay
-                // readable while the values set so far do not yet form a valid model).
-                self.apply_pending_inputs()
-                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
-                let m = self
-                    .model()
-                    .map_err(|e| format!("cannot compute {}: {e}", var.name))?;
-                let v = match ty {
-                    VarType::Real => m.real(vr).map(Value::Real),
-                    VarType::Integer => m.integer(vr).map(Value::Integer),
-                    _ => None,
-                };
-                v.ok_or_else(|| format!("{} is not provided by the model", var.name))
-            }
-        }
-    }
-}
-
-impl<M: FmuModel> Component for Instance<M> {
-    fn info(&self) -> &'static ModelInfo {
-        M::info()
-    }
-
-    fn host(&self) -> &Host {
-        &self.host
-    }
-
-    fn host_mut(&mut self) -> &mut Host {
-        &mut self.host
-    }
-
-    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
-        self.host.setup_experiment(start, stop)?;
-        self.comm_time = start;
-        Ok(())
-    }
-
-    fn exit_initialization_mode(&mut self) -> Result<(), String> {
-        let mut m = match self.model.take() {
-            Some(m) => m,
-            None => {
-                let m = M::build(&self.host.values)?;
-                Self::follow_input_starts(&mut self.host.values, &m);
-                m
-            }
-        };
-        // Inputs first: the model starts in equilibrium on the road it is given at t0.
-        if let Err(e) = m.apply_inputs(&self.host.values) {
-            self.model = Some(m);
-            return Err(e);
-        }
-        m.reset_time(self.host.start_time);
-        self.model = Some(m);
-        self.host.inputs_dirty = false;
-        self.comm_time = self.host.start_time;
-        self.host.state = State::StepComplete;
-        self.host.log.debug("logSolver", || {
-            format!("initialized at t = {}", self.host.start_time)
-        });
-        if let Some(m) = self.model.as_mut() {
-            m.warnings(&mut self.host.warnings);
-        }
-        Ok(())
-    }
-
-    fn reset(&mut self) -> Result<(), String> {
-        let log = self.host.log.clone();
-        *self = Self::new(log, self.host.resources.take());
-        Ok(())
-    }
-
-    fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
-        vrs.iter().map(|&vr| self.read(ty, vr)).collect()
-    }
-
-    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            match self.read(VarType::Real, vr)? {
-                Value::Real(x) => *o = x,
-                _ => unreachable!("Real variables hold Reals"),
-            }
-        }
-        Ok(())
-    }
-
-    /// The event indicators of the Co-Simulation state (FMI 3.0 declares them as variables),
-    /// from the functions Model Exchange uses.
-    fn event_indicator_values(&mut self) -> Result<Vec<f64>, String> {
-        let n = M::info()
-            .model_exchange
-            .map_or(0, |me| me.number_of_event_indicators() as usize);
-        self.apply_pending_inputs()?;
-        self.model()?;
-        let mut z = vec![0.0; n];
-        self.model
-            .as_ref()
-            .expect("just built")
-            .event_indicators(&mut z);
-        Ok(z)
-    }
-
-    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
-        let initialized = self.host.initialized();
-        let model = &mut self.model;
-        self.host.set(
-            ty,
-            vrs,
-            values,
-            M::check,
-            ignored_warning::<M>,
-            |values, i| {
-                let var = values.variable(i);
-                if var.causality == Causality::Parameter && !initialized {
-                    // The cached model (built for calculated parameters) no longer fits; the
-                    // next read rebuilds it and applies the inputs again.
-                    *model = None;
-                } else if var.causality == Causality::Input {
-                    // A new input value without a derivative is held (FMI 2.0 section 4.2.1).
-                    values.store_derivative(i, 0.0);
-                }
-            },
-        )
-    }
-
-    fn set_real_input_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        values: &[f64],
-    ) -> Result<(), String> {
-        let mut checked = Vec::with_capacity(vrs.len());
-        for ((&vr, &order), &d) in vrs.iter().zip(orders).zip(values) {
-            let i = self.host.position(VarType::Real, vr)?;
-            let var = self.host.values.variable(i);
-            if var.causality != Causality::Input {
-                return Err(format!("{} is not an input: no input derivative", var.name));
-            }
-            if order != 1 {
-                return Err(format!(
-                    "{}: input derivative of order {order} not supported (only 1: linear extrapolation)",
-                    var.name
-                ));
-            }
-            if !d.is_finite() {
-                return Err(format!("{}: input derivative {d} is not finite", var.name));
-            }
-            checked.push((i, d));
-        }
-        let mut ignored = Vec::new();
-        for (i, d) in checked {
-            match M::input_derivative_ignored(&self.host.values, self.host.values.variable(i)) {
-                None => self.host.values.store_derivative(i, d),
-                Some(why) => ignored.push(why),
-            }
-        }
-        self.host.inputs_dirty = true;
-        if !ignored.is_empty() {
-            // The model holds these inputs over the step as documented: information, not a
-            // result that may be wrong.
-            self.host.warnings.note(ignored.join("; "));
-        }
-        Ok(())
-    }
-
-    fn get_real_output_derivatives(
-        &mut self,
-        vrs: &[u32],
-        orders: &[i32],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        for (&vr, &order) in vrs.iter().zip(orders) {
-            let i = self.host.position(VarType::Real, vr)?;
-            let var = self.host.values.variable(i);
-            if var.causality != Causality::Output {
-                return Err(format!(
-                    "{} is not an output: no output derivative",
-                    var.name
-                ));
-            }
-            if order != 1 {
-                return Err(format!(
-                    "{}: output derivative of order {order} not provided (maxOutputDerivativeOrder = 1)",
-                    var.name
-                ));
-            }
-        }
-        self.apply_pending_inputs()?;
-        self.model()?;
-        let m = self.model.as_mut().expect("just built");
-        let mut unknown = Vec::new();
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            if m.real_derivatives(&[vr], std::slice::from_mut(o)).is_err() {
-                *o = 0.0;
-                let name = M::info()
-                    .variables
-                    .iter()
-                    .find(|v| v.vr == vr && v.ty == VarType::Real)
-                    .map_or("?", |v| v.name);
-                unknown.push(name);
-            }
-        }
-        if !unknown.is_empty() {
-            self.host.warnings.push(format!(
-                "the time derivative of {} is not known to the model; 0 returned (a host that extrapolates with it holds the output)",
-                unknown.join(", ")
-            ));
-        }
-        Ok(())
-    }
-
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        let tol = TIME_TOLERANCE * t.abs().max(1.0);
-        if !(t.is_finite() && (t - self.comm_time).abs() <= tol) {
-            return Err(format!(
-                "currentCommunicationPoint = {} differs from the FMU's time {} (tolerance {})",
-                Num(t),
-                Num(self.comm_time),
-                Num(tol)
-            ));
-        }
-        // FMI 2.0 section 4.2.2: a communication step has a positive size.
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!(
-                "communicationStepSize = {} is invalid: must be finite and > 0",
-                Num(h)
-            ));
-        }
-        // A point accepted within the tolerance stands for the FMU's own: the step ends at the
-        // host's t + h, but never before the FMU's time (a point accepted early never asks the
-        // model to step backwards).
-        if t + h <= t {
-            return Err(format!(
-                "communicationStepSize = {} s is below the resolution of f64 time at t = {} s \
-                 (t + h == t; spacing {} s): the FMU cannot advance by it",
-                Num(h),
-                Num(t),
-                Num(ulp(t))
-            ));
-        }
-        let t_end = (t + h).max(self.comm_time);
-        if let Some(stop) = self.host.stop_time {
-            if t_end > stop + tol {
-                return Err(format!(
-                    "step to {} passes the experiment's stopTime = {} (fmi2SetupExperiment, fmi3EnterInitializationMode)",
-                    Num(t_end),
-                    Num(stop)
-                ));
-            }
-        }
-        let m = self
-            .model
-            .as_mut()
-            .ok_or("no model: initialization (ExitInitializationMode) was not completed")?;
-        // Argument errors are found before anything changes, so the instance stays usable.
-        m.check_step(t_end)?;
-        if self.host.inputs_dirty {
-            // Values were checked when set; a failure here is a model-level inconsistency.
-            m.apply_inputs(&self.host.values)?;
-        }
-        if let Err(e) = m.advance(t_end) {
-            self.host.state = State::Error;
-            return Err(format!("step {} -> {} failed: {e}", Num(t), Num(t_end)));
-        }
-        m.warnings(&mut self.host.warnings);
-        self.host.inputs_dirty = false;
-        self.comm_time = t_end;
-        self.host
-            .log
-            .debug("logSolver", || format!("step {t} -> {t_end}"));
-        Ok(())
-    }
-
-    fn last_successful_time(&self) -> f64 {
-        self.comm_time
-    }
-
-    fn save(&self) -> Box<dyn Any + Send> {
-        Box::new(SavedState::<M> {
-            state: self.host.state,
-            values: self.host.values.clone(),
-            model: self.model.clone(),
-            comm_time: self.comm_time,
-            start_time: self.host.start_time,
-            stop_time: self.host.stop_time,
-            inputs_dirty: self.host.inputs_dirty,
-        })
-    }
-
-    fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String> {
-        let s = saved
-            .downcast_ref::<SavedState<M>>()
-            .ok_or("the FMU state belongs to another model")?;
-        self.host.state = s.state;
-        self.host.values = s.values.clone();
-        self.model = s.model.clone();
-        self.comm_time = s.comm_time;
-        self.host.start_time = s.start_time;
-        self.host.stop_time = s.stop_time;
-        self.host.inputs_dirty = s.inputs_dirty;
-        Ok(())
-    }
-
-    fn serialize(&self, saved: &(dyn Any + Send)) -> Result<Vec<u8>, String> {
-        let s = saved
-            .downcast_ref::<SavedState<M>>()
-            .ok_or("the FMU state belongs to another model")?;
-        Ok(fmu_state::serialize(s))
-    }
-
-    fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
-        let template = self.model.as_ref().map(|m| (&self.host.values, m));
-        Ok(Box::new(fmu_state::deserialize::<M>(bytes, template)?))
-    }
-
-    /// At a communication point: the partial derivatives of outputs with respect to inputs (the
-    /// direct feedthrough), from the model ([`FmuModel::feedthrough`]).
-    fn directional_derivative(
-        &mut self,
-        unknowns: &[u32],
-        knowns: &[u32],
-        dv_known: &[f64],
-        out: &mut [f64],
-    ) -> Result<(), String> {
-        // The capability is checked by the boundary from the function's descriptor.
-        let mut known_pos = Vec::with_capacity(knowns.len());
-        for (&r, &dv) in knowns.iter().zip(dv_known) {
-            let i = self.host.position(VarType::Real, r)?;
-            let var = self.host.values.variable(i);
-            if var.causality != Causality::Input {
-                return Err(format!(
-                    "known {} is not an input: under Co-Simulation the knowns are the inputs",
-                    var.name
-                ));
-            }
-            if !dv.is_finite() {
-                return Err(format!(
-                    "dvKnown of {} = {} is not finite",
-                    var.name,
-                    Num(dv)
-                ));
-            }
-            known_pos.push(var.vr);
-        }
-        for &r in unknowns {
-            let i = self.host.position(VarType::Real, r)?;
-            let var = self.host.values.variable(i);
-            if var.causality != Causality::Output {
-                return Err(format!(
-                    "unknown {} is not an output: under Co-Simulation the unknowns are the outputs",
-                    var.name
-                ));
-            }
-        }
-        self.apply_pending_inputs()?;
-        self.model()?;
-        let m = self.model.as_ref().expect("just built");
-        for (o, &u) in out.iter_mut().zip(unknowns) {
-            *o = known_pos
-                .iter()
-                .zip(dv_known)
-                .map(|(&k, &dv)| m.feedthrough(u, k) * dv)
-                .sum();
-        }
-        Ok(())
+        let mut cs = Instance::co_simulation::<FullCar>(log(), None);
+        let mut me = Instance::model_exchange::<FullCarMe>(log(), None);
+        assert!(cs.capabilities().can_interpolate_inputs);
+        assert!(!me.capabilities().can_interpolate_inputs);
+        assert!(cs.set_time(0.0).is_err());
+        assert_eq!(me.number_of_continuous_states(), Ok(27));
+        assert!(me.restore(&*cs.save()).is_err());
+        assert!(cs.restore(&*me.save()).is_err());
+        assert!(cs.restore(&*cs.save()).is_ok());
     }
 }

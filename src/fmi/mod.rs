@@ -14,6 +14,7 @@
 //! linearly; setting an input value clears its derivative; `speed` is always held.
 
 pub mod boundary;
+pub mod co_simulation;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmu_state;

@@ -2,7 +2,7 @@
 //! host integrates the model's states with its own solver. The same variable table and values
 //! as the Co-Simulation instance; no physics here.
 //!
-//! [`MeInstance<M>`] is the FMI part, the same for every model (state machine, value lookup, the
+//! [`ModelExchange<M>`] is the FMI part, the same for every model (state machine, value lookup, the
 //! state vector, time, FMU states); [`MeModel`] is what differs (FullCar: [`FullCarMe`] on
 //! [`crate::sim::continuous`]; Seat and Tire: `super::companions`). States are the table's
 //! `state.*` Local variables at `M::STATE_FIRST` + i, their derivatives `der(state.*)` at
@@ -15,8 +15,7 @@ use super::fmu_state;
 use super::fullcar::{config, coupling, Calculated, FullCar, ME_COUPLING};
 use super::fullcar_table::{fullcar_output, Signal};
 use super::host::Host;
-use super::instance::{Component, EventUpdate};
-use super::logger::Logger;
+use super::instance::{Driver, EventUpdate};
 use super::model::{FmuModel, Ignored, Value, Values, Warnings};
 use super::schema::{Capabilities, Causality, MeCapabilities, ModelInfo, VarType, Variable};
 use super::state::State;
@@ -26,7 +25,6 @@ use crate::num::Num;
 use crate::sim::continuous::{ContinuousCar, N_STATES};
 use crate::snapshot::{take, Snapshot};
 use std::any::Any;
-use std::path::PathBuf;
 
 /// A model in the continuous-time form Model Exchange integrates: ẋ = f(x, u) with outputs
 /// y = g(t, x, u), event indicators, and what is sampled at completed integrator steps. The
@@ -91,10 +89,11 @@ pub trait MeModel: Clone + Send + Snapshot + 'static {
     fn input_ignored(values: &Values, var: &Variable, value: &Value) -> Option<Ignored>;
 }
 
-/// An instance of fmuType fmi2ModelExchange of model `M`.
+/// Model Exchange of model `M`, one of the two ways of driving an
+/// [`Instance`](super::instance::Instance) (fmuType fmi2ModelExchange): the host integrates the
+/// states this driver holds.
 #[derive(Clone)]
-pub struct MeInstance<M: MeModel> {
-    host: Host,
+pub struct ModelExchange<M: MeModel> {
     model: Option<M>,
     /// The parameter-only quantities, built when first read.
     calculated: Option<M::Calculated>,
@@ -107,13 +106,15 @@ pub struct MeInstance<M: MeModel> {
 const ME_MAGIC: &[u8; 8] = b"FMI2MES1";
 
 /// What an FMU state of a Model Exchange instance holds (the whole instance but its logger).
-struct Saved<M: MeModel>(Box<MeInstance<M>>);
+struct Saved<M: MeModel> {
+    host: Host,
+    driver: ModelExchange<M>,
+}
 
-impl<M: MeModel> MeInstance<M> {
-    /// A fresh instance in state Instantiated with the start values.
-    pub fn new(log: Logger, resources: Option<PathBuf>) -> Self {
+impl<M: MeModel> ModelExchange<M> {
+    /// The driver of a fresh instance (no model yet).
+    pub(super) fn new() -> Self {
         Self {
-            host: Host::new(M::info(), log, resources),
             model: None,
             calculated: None,
             x: vec![0.0; M::N_STATES],
@@ -129,32 +130,32 @@ impl<M: MeModel> MeInstance<M> {
 
     /// The model from the parameters set so far, started at the start time with the inputs set
     /// so far (before initialization ends every read rebuilds from the current values).
-    fn model(&mut self) -> Result<&mut M, String> {
+    fn model(&mut self, host: &mut Host) -> Result<&mut M, String> {
         if self.model.is_none() {
-            let mut m = M::build(&self.host.values)?;
-            m.apply(&self.host.values)?;
-            self.x = m.start(self.host.start_time);
-            self.time = self.host.start_time;
+            let mut m = M::build(&host.values)?;
+            m.apply(&host.values)?;
+            self.x = m.start(host.start_time);
+            self.time = host.start_time;
             self.model = Some(m);
-            self.host.inputs_dirty = false;
+            host.inputs_dirty = false;
         }
-        if self.host.inputs_dirty {
-            let initialized = self.host.initialized();
+        if host.inputs_dirty {
+            let initialized = host.initialized();
             let m = self.model.as_mut().expect("built above");
-            m.apply(&self.host.values)?;
+            m.apply(&host.values)?;
             if !initialized {
                 // Initialization: the start state is the equilibrium on the inputs set so far.
-                self.x = m.start(self.host.start_time);
+                self.x = m.start(host.start_time);
             }
-            self.host.inputs_dirty = false;
+            host.inputs_dirty = false;
         }
         Ok(self.model.as_mut().expect("built above"))
     }
 
-    fn derivatives(&mut self) -> Result<Vec<f64>, String> {
+    fn derivatives(&mut self, host: &mut Host) -> Result<Vec<f64>, String> {
         let x = std::mem::take(&mut self.x);
         let mut dx = vec![0.0; M::N_STATES];
-        let r = self.model().map(|m| m.derivatives(&x, &mut dx));
+        let r = self.model(host).map(|m| m.derivatives(&x, &mut dx));
         self.x = x;
         r?;
         if let Some(i) = dx.iter().position(|d| !d.is_finite()) {
@@ -169,42 +170,46 @@ impl<M: MeModel> MeInstance<M> {
     }
 
     /// Runs `f` on the model with the time and the states.
-    fn with_model<T>(&mut self, f: impl FnOnce(&mut M, f64, &[f64]) -> T) -> Result<T, String> {
+    fn with_model<T>(
+        &mut self,
+        host: &mut Host,
+        f: impl FnOnce(&mut M, f64, &[f64]) -> T,
+    ) -> Result<T, String> {
         let x = std::mem::take(&mut self.x);
         let t = self.time;
-        let r = self.model().map(|m| f(m, t, &x));
+        let r = self.model(host).map(|m| f(m, t, &x));
         self.x = x;
         r
     }
 
-    fn read_real(&mut self, r: u32) -> Result<f64, String> {
-        let i = self.host.position(VarType::Real, r)?;
-        let var = self.host.values.variable(i);
+    fn read_real(&mut self, host: &mut Host, r: u32) -> Result<f64, String> {
+        let i = host.position(VarType::Real, r)?;
+        let var = host.values.variable(i);
         let value = match var.causality {
-            Causality::Parameter | Causality::Input => match self.host.values.at(i) {
+            Causality::Parameter | Causality::Input => match host.values.at(i) {
                 Value::Real(x) => return Ok(*x),
                 _ => unreachable!("Real variables hold Reals"),
             },
             Causality::CalculatedParameter => {
                 if self.calculated.is_none() {
-                    self.calculated = Some(M::calculated(&self.host.values)?);
+                    self.calculated = Some(M::calculated(&host.values)?);
                 }
                 self.calculated
                     .as_ref()
                     .and_then(|c| M::calculated_value(c, r))
             }
             Causality::Local if self.state_index(r).is_some() => {
-                self.model()?;
+                self.model(host)?;
                 self.state_index(r).map(|k| self.x[k])
             }
             Causality::Local if self.derivative_index(r).is_some() => {
                 let k = self.derivative_index(r).expect("checked");
-                Some(self.derivatives()?[k])
+                Some(self.derivatives(host)?[k])
             }
             Causality::Local => None,
             Causality::Independent => Some(self.time),
             Causality::Output => self
-                .with_model(|m, t, x| m.output(VarType::Real, r, t, x))?
+                .with_model(host, |m, t, x| m.output(VarType::Real, r, t, x))?
                 .and_then(|v| match v {
                     Value::Real(x) => Some(x),
                     _ => None,
@@ -222,28 +227,28 @@ impl<M: MeModel> MeInstance<M> {
         Ok(x)
     }
 
-    fn read(&mut self, ty: VarType, r: u32) -> Result<Value, String> {
+    fn read(&mut self, host: &mut Host, ty: VarType, r: u32) -> Result<Value, String> {
         match ty {
-            VarType::Real => self.read_real(r).map(Value::Real),
+            VarType::Real => self.read_real(host, r).map(Value::Real),
             _ => {
-                let i = self.host.position(ty, r)?;
-                let var = self.host.values.variable(i);
+                let i = host.position(ty, r)?;
+                let var = host.values.variable(i);
                 match var.causality {
                     Causality::Output => self
-                        .with_model(|m, t, x| m.output(ty, r, t, x))?
+                        .with_model(host, |m, t, x| m.output(ty, r, t, x))?
                         .ok_or_else(|| format!("{} is not provided by the model", var.name)),
                     Causality::Local | Causality::CalculatedParameter => {
                         Err(format!("{} is not provided by the model", var.name))
                     }
-                    _ => Ok(self.host.values.at(i).clone()),
+                    _ => Ok(host.values.at(i).clone()),
                 }
             }
         }
     }
 
     /// The name of Real variable `r`, for messages about a value reference that does not fit.
-    fn real_name(&self, r: u32) -> &'static str {
-        let values = &self.host.values;
+    fn real_name(host: &Host, r: u32) -> &'static str {
+        let values = &host.values;
         values
             .position(VarType::Real, r)
             .map_or("an unknown value reference", |i| values.variable(i).name)
@@ -452,13 +457,9 @@ impl MeModel for FullCarMe {
     }
 }
 
-impl<M: MeModel> Component for MeInstance<M> {
-    fn info(&self) -> &'static ModelInfo {
-        M::info()
-    }
-
+impl<M: MeModel> Driver for ModelExchange<M> {
     /// `<ModelExchange>`'s flags.
-    fn capabilities(&self) -> Capabilities {
+    fn capabilities(&self, _info: &'static ModelInfo) -> Capabilities {
         let me = Self::me();
         Capabilities {
             can_get_and_set_fmu_state: me.can_get_and_set_fmu_state,
@@ -469,65 +470,66 @@ impl<M: MeModel> Component for MeInstance<M> {
         }
     }
 
-    fn host(&self) -> &Host {
-        &self.host
-    }
-
-    fn host_mut(&mut self) -> &mut Host {
-        &mut self.host
-    }
-
-    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), String> {
-        self.host.setup_experiment(start, stop)?;
+    fn setup_experiment(
+        &mut self,
+        host: &mut Host,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), String> {
+        host.setup_experiment(start, stop)?;
         self.time = start;
         self.model = None;
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<(), String> {
-        self.host.inputs_dirty = true;
-        self.model()?;
+    fn exit_initialization_mode(&mut self, host: &mut Host) -> Result<(), String> {
+        host.inputs_dirty = true;
+        self.model(host)?;
         let m = self.model.as_mut().expect("built");
-        self.x = m.start(self.host.start_time);
-        self.time = self.host.start_time;
-        self.host.state = State::EventMode;
-        self.host.log.debug("logSolver", || {
-            format!("Model Exchange initialized at t = {}", self.host.start_time)
+        self.x = m.start(host.start_time);
+        self.time = host.start_time;
+        host.state = State::EventMode;
+        host.log.debug("logSolver", || {
+            format!("Model Exchange initialized at t = {}", host.start_time)
         });
         Ok(())
     }
 
-    fn reset(&mut self) -> Result<(), String> {
-        let log = self.host.log.clone();
-        *self = Self::new(log, self.host.resources.take());
-        Ok(())
+    fn reset(&mut self) {
+        *self = Self::new();
     }
 
-    fn get(&mut self, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
-        vrs.iter().map(|&r| self.read(ty, r)).collect()
+    fn get(&mut self, host: &mut Host, ty: VarType, vrs: &[u32]) -> Result<Vec<Value>, String> {
+        vrs.iter().map(|&r| self.read(host, ty, r)).collect()
     }
 
-    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+    fn get_reals(&mut self, host: &mut Host, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         for (o, &r) in out.iter_mut().zip(vrs) {
-            *o = self.read_real(r)?;
+            *o = self.read_real(host, r)?;
         }
         Ok(())
     }
 
-    fn set(&mut self, ty: VarType, vrs: &[u32], values: Vec<Value>) -> Result<(), String> {
+    fn set(
+        &mut self,
+        host: &mut Host,
+        ty: VarType,
+        vrs: &[u32],
+        values: Vec<Value>,
+    ) -> Result<(), String> {
         let (model, calculated) = (&mut self.model, &mut self.calculated);
-        self.host
-            .set(ty, vrs, values, M::check, M::input_ignored, |values, i| {
-                // The models built from the old parameters no longer fit.
-                if values.variable(i).causality == Causality::Parameter {
-                    *model = None;
-                    *calculated = None;
-                }
-            })
+        host.set(ty, vrs, values, M::check, M::input_ignored, |values, i| {
+            // The models built from the old parameters no longer fit.
+            if values.variable(i).causality == Causality::Parameter {
+                *model = None;
+                *calculated = None;
+            }
+        })
     }
 
     fn set_real_input_derivatives(
         &mut self,
+        _host: &mut Host,
         _vrs: &[u32],
         _orders: &[i32],
         _values: &[f64],
@@ -541,6 +543,7 @@ impl<M: MeModel> Component for MeInstance<M> {
 
     fn get_real_output_derivatives(
         &mut self,
+        _host: &mut Host,
         _vrs: &[u32],
         _orders: &[i32],
         _out: &mut [f64],
@@ -548,7 +551,7 @@ impl<M: MeModel> Component for MeInstance<M> {
         Err("fmi2GetRealOutputDerivatives is a Co-Simulation function".into())
     }
 
-    fn do_step(&mut self, _t: f64, _h: f64) -> Result<(), String> {
+    fn do_step(&mut self, _host: &mut Host, _t: f64, _h: f64) -> Result<(), String> {
         Err("fmi2DoStep is a Co-Simulation function".into())
     }
 
@@ -556,17 +559,21 @@ impl<M: MeModel> Component for MeInstance<M> {
         self.time
     }
 
-    fn save(&self) -> Box<dyn Any + Send> {
-        Box::new(Saved(Box::new(self.clone())))
+    fn save(&self, host: &Host) -> Box<dyn Any + Send> {
+        Box::new(Saved {
+            host: host.clone(),
+            driver: self.clone(),
+        })
     }
 
-    fn restore(&mut self, saved: &(dyn Any + Send)) -> Result<(), String> {
+    fn restore(&mut self, host: &mut Host, saved: &(dyn Any + Send)) -> Result<(), String> {
         let s = saved
             .downcast_ref::<Saved<M>>()
             .ok_or("the FMU state belongs to another model or interface")?;
-        let log = self.host.log.clone();
-        *self = (*s.0).clone();
-        self.host.log = log;
+        let log = host.log.clone();
+        *host = s.host.clone();
+        host.log = log;
+        *self = s.driver.clone();
         Ok(())
     }
 
@@ -576,8 +583,7 @@ impl<M: MeModel> Component for MeInstance<M> {
         let s = saved
             .downcast_ref::<Saved<M>>()
             .ok_or("the FMU state belongs to another model or interface")?;
-        let i = &*s.0;
-        let h = &i.host;
+        let (i, h) = (&s.driver, &s.host);
         let b = |x: bool| f64::from(u8::from(x));
         let mut f = vec![
             f64::from(h.state.code()),
@@ -600,7 +606,7 @@ impl<M: MeModel> Component for MeInstance<M> {
     /// Parses [`Self::serialize`]'s byte form: untrusted input, so every value passes the checks
     /// of the function that would have set it (fmi2SetXXX, fmi2SetContinuousStates) and the
     /// model's structure is rebuilt from the stored parameters before its dynamic state loads.
-    fn deserialize(&self, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
+    fn deserialize(&self, host: &Host, bytes: &[u8]) -> Result<Box<dyn Any + Send>, String> {
         let bad = |m: &str| format!("serialized FMU state rejected: {m}");
         if bytes.len() >= 8 && bytes[..4] == *b"FMI2" && bytes[..8] != *ME_MAGIC {
             return Err(bad(
@@ -674,54 +680,56 @@ impl<M: MeModel> Component for MeInstance<M> {
             return Err(bad(&format!("{} values left over", input.len())));
         }
         let host = Host {
-            log: self.host.log.clone(),
+            log: host.log.clone(),
             state,
             values,
             start_time,
             stop_time,
             inputs_dirty,
-            resources: self.host.resources.clone(),
+            resources: host.resources.clone(),
             warned_ignored_input: warned,
             warnings: Warnings::default(),
         };
-        Ok(Box::new(Saved(Box::new(Self {
+        Ok(Box::new(Saved::<M> {
             host,
-            model,
-            calculated: None,
-            x: x.to_vec(),
-            time,
-        }))))
+            driver: Self {
+                model,
+                calculated: None,
+                x: x.to_vec(),
+                time,
+            },
+        }))
     }
 
-    fn enter_event_mode(&mut self) -> Result<(), String> {
-        self.host.state = State::EventMode;
+    fn enter_event_mode(&mut self, host: &mut Host) -> Result<(), String> {
+        host.state = State::EventMode;
         Ok(())
     }
 
     /// The event iteration: the model records the event (e.g. the Tire's lift-off count); no
     /// discrete state changes the states or the equations, so nothing is iterated.
-    fn new_discrete_states(&mut self) -> Result<EventUpdate, String> {
-        if self.host.initialized() {
-            self.with_model(|m, t, x| m.event(t, x))?;
+    fn new_discrete_states(&mut self, host: &mut Host) -> Result<EventUpdate, String> {
+        if host.initialized() {
+            self.with_model(host, |m, t, x| m.event(t, x))?;
         }
         Ok(EventUpdate::default())
     }
 
-    fn enter_continuous_time_mode(&mut self) -> Result<(), String> {
-        self.host.state = State::ContinuousTimeMode;
+    fn enter_continuous_time_mode(&mut self, host: &mut Host) -> Result<(), String> {
+        host.state = State::ContinuousTimeMode;
         Ok(())
     }
 
-    fn completed_integrator_step(&mut self) -> Result<(), String> {
+    fn completed_integrator_step(&mut self, host: &mut Host) -> Result<(), String> {
         let mut warnings = Warnings::default();
-        self.with_model(|m, t, x| m.completed_step(t, x, &mut warnings))?;
+        self.with_model(host, |m, t, x| m.completed_step(t, x, &mut warnings))?;
         for w in warnings.take() {
-            self.host.warnings.push(w);
+            host.warnings.push(w);
         }
         Ok(())
     }
 
-    fn set_time(&mut self, t: f64) -> Result<(), String> {
+    fn set_time(&mut self, _host: &mut Host, t: f64) -> Result<(), String> {
         if !t.is_finite() {
             return Err(format!("time = {} is not finite", Num(t)));
         }
@@ -731,7 +739,7 @@ impl<M: MeModel> Component for MeInstance<M> {
         Ok(())
     }
 
-    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
+    fn set_continuous_states(&mut self, _host: &mut Host, x: &[f64]) -> Result<(), String> {
         check_len::<M>(x.len())?;
         if let Some(i) = x.iter().position(|v| !v.is_finite()) {
             return Err(format!(
@@ -744,7 +752,7 @@ impl<M: MeModel> Component for MeInstance<M> {
         Ok(())
     }
 
-    fn get_event_indicators(&mut self, out: &mut [f64]) -> Result<(), String> {
+    fn get_event_indicators(&mut self, host: &mut Host, out: &mut [f64]) -> Result<(), String> {
         let n = Self::me().number_of_event_indicators() as usize;
         if out.len() != n {
             return Err(format!(
@@ -754,7 +762,7 @@ impl<M: MeModel> Component for MeInstance<M> {
             ));
         }
         if n > 0 {
-            self.with_model(|m, _, x| m.event_indicators(x, out))?;
+            self.with_model(host, |m, _, x| m.event_indicators(x, out))?;
         }
         if let Some(i) = out.iter().position(|v| !v.is_finite()) {
             return Err(format!(
@@ -767,30 +775,34 @@ impl<M: MeModel> Component for MeInstance<M> {
         Ok(())
     }
 
-    fn get_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
+    fn get_continuous_states(&mut self, host: &mut Host, out: &mut [f64]) -> Result<(), String> {
         check_len::<M>(out.len())?;
-        self.model()?;
+        self.model(host)?;
         out.copy_from_slice(&self.x);
         Ok(())
     }
 
-    fn get_derivatives(&mut self, out: &mut [f64]) -> Result<(), String> {
+    fn get_derivatives(&mut self, host: &mut Host, out: &mut [f64]) -> Result<(), String> {
         check_len::<M>(out.len())?;
-        out.copy_from_slice(&self.derivatives()?);
+        out.copy_from_slice(&self.derivatives(host)?);
         Ok(())
     }
 
-    fn number_of_continuous_states(&mut self) -> Result<usize, String> {
+    fn number_of_continuous_states(&mut self, _host: &mut Host) -> Result<usize, String> {
         Ok(M::N_STATES)
     }
 
-    fn number_of_event_indicators(&mut self) -> Result<usize, String> {
+    fn number_of_event_indicators(&mut self, _host: &mut Host) -> Result<usize, String> {
         Ok(Self::me().number_of_event_indicators() as usize)
     }
 
-    fn get_nominals_of_continuous_states(&mut self, out: &mut [f64]) -> Result<(), String> {
+    fn get_nominals_of_continuous_states(
+        &mut self,
+        host: &mut Host,
+        out: &mut [f64],
+    ) -> Result<(), String> {
         check_len::<M>(out.len())?;
-        out.copy_from_slice(&self.model()?.nominals());
+        out.copy_from_slice(&self.model(host)?.nominals());
         Ok(())
     }
 
@@ -798,6 +810,7 @@ impl<M: MeModel> Component for MeInstance<M> {
     /// states and the inputs the model accepts (knowns), from [`MeModel::directional`].
     fn directional_derivative(
         &mut self,
+        host: &mut Host,
         unknowns: &[u32],
         knowns: &[u32],
         dv_known: &[f64],
@@ -816,7 +829,7 @@ impl<M: MeModel> Component for MeInstance<M> {
         }
         for &r in unknowns {
             if self.derivative_index(r).is_none() {
-                let name = self.real_name(r);
+                let name = Self::real_name(host, r);
                 return Err(format!(
                     "unknown {r} ({name}) is not provided: directional derivatives are given for \
                      the state derivatives der(state.*) (value references {}..{})",
@@ -826,7 +839,7 @@ impl<M: MeModel> Component for MeInstance<M> {
             }
         }
         let mut jv = vec![0.0; M::N_STATES];
-        self.with_model(|m, _, x| m.directional(x, &v, &inputs, &mut jv))??;
+        self.with_model(host, |m, _, x| m.directional(x, &v, &inputs, &mut jv))??;
         for (o, &r) in out.iter_mut().zip(unknowns) {
             *o = jv[self.derivative_index(r).expect("checked")];
         }

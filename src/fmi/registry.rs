@@ -5,7 +5,7 @@ use super::fullcar::FullCar;
 use super::instance::{Component, Instance};
 use super::logger::Logger;
 use super::model::FmuModel;
-use super::model_exchange::{FullCarMe, MeInstance, MeModel};
+use super::model_exchange::{FullCarMe, MeModel};
 use super::schema::ModelInfo;
 use std::path::PathBuf;
 
@@ -28,11 +28,11 @@ pub struct Packaged {
 type New = fn(Logger, Option<PathBuf>) -> Box<dyn Component>;
 
 fn boxed<M: FmuModel>(log: Logger, res: Option<PathBuf>) -> Box<dyn Component> {
-    Box::new(Instance::<M>::new(log, res))
+    Box::new(Instance::co_simulation::<M>(log, res))
 }
 
 fn boxed_me<M: MeModel>(log: Logger, res: Option<PathBuf>) -> Box<dyn Component> {
-    Box::new(MeInstance::<M>::new(log, res))
+    Box::new(Instance::model_exchange::<M>(log, res))
 }
 
 /// Every model, with its XML files.

@@ -54,7 +54,7 @@ mod tests {
     #[test]
     fn panics_never_cross_the_boundary() {
         let log = Logger::new(None, std::ptr::null_mut(), "p", &[], false);
-        let inner: Box<dyn Component> = Box::new(Instance::<FullCar>::new(log, None));
+        let inner: Box<dyn Component> = Box::new(Instance::co_simulation::<FullCar>(log, None));
         let c: fmi2Component = Handle::into_raw(HANDLE_MAGIC_FMI2, inner, false);
         let h = c.cast::<Handle>();
         let s = guard(c, Func::SETUP_EXPERIMENT, |_| panic!("boom"));
