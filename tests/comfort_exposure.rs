@@ -101,9 +101,9 @@ fn assessment_reports_both_regulations_and_serialises() {
 fn one_long_period_equals_the_papers_four_hours() {
     // Same vibration for four 1-h periods or one 4-h period: aren and VDVR agree, because both
     // scale the measurement linearly in time (energy, fourth-power dose).
-    use fullcar::comfort::SeatComfort;
+    use fullcar::comfort::{AxisMeter, MeterAxis};
     let fs = 1000.0;
-    let mut seat = SeatComfort::new(fs).unwrap();
+    let mut seat = AxisMeter::new(MeterAxis::SEAT_Z, fs, 4.0 * 3600.0).unwrap();
     for n in 0..(5.0 * fs) as usize {
         let t = n as f64 / fs;
         seat.push(

@@ -1,6 +1,6 @@
 //! aw, running r.m.s., MTVV, VDV, peak, crest factor and the basic-method flags against closed forms.
 
-use fullcar::comfort::{SeatComfort, VibrationMeter, Weighting, WeightingFilter};
+use fullcar::comfort::{AxisMeter, MeterAxis, VibrationMeter, Weighting, WeightingFilter};
 use fullcar::snapshot::Snapshot;
 use std::f64::consts::{PI, SQRT_2};
 
@@ -14,7 +14,7 @@ fn cosine(a: f64, f: f64, n: usize) -> f64 {
 fn weighted_4hz_sine_gives_a_over_sqrt2_times_wk() {
     // The brief's oracle: aw of A sin(2 pi 4 t) = A / sqrt2 |Wk(4 Hz)| within 0.5 %.
     let a = 2.0;
-    let mut seat = SeatComfort::new(FS).unwrap();
+    let mut seat = AxisMeter::new(MeterAxis::SEAT_Z, FS, 4.0 * 3600.0).unwrap();
     for n in 0..(10.0 * FS) as usize {
         seat.push(cosine(a, 4.0, n)); // let the 0.4 Hz high pass settle
     }
@@ -154,7 +154,7 @@ fn empty_meter_reports_zero() {
 }
 
 /// A deterministic irregular input: a 5 Hz tone plus a 47 Hz tone sampled at scrambled phases.
-fn drive(seat: &mut SeatComfort, from: usize, to: usize) -> Vec<f64> {
+fn drive(seat: &mut AxisMeter, from: usize, to: usize) -> Vec<f64> {
     (from..to)
         .map(|n| seat.push(cosine(1.0, 5.0, n) + 0.3 * cosine(1.0, 47.0, n * n % 1009)))
         .collect()
@@ -162,7 +162,7 @@ fn drive(seat: &mut SeatComfort, from: usize, to: usize) -> Vec<f64> {
 
 #[test]
 fn snapshot_round_trip_is_bit_exact() {
-    let mut seat = SeatComfort::new(FS).unwrap();
+    let mut seat = AxisMeter::new(MeterAxis::SEAT_Z, FS, 4.0 * 3600.0).unwrap();
     drive(&mut seat, 0, 1700); // mid-window, ring position not at 0
     let mut saved = Vec::new();
     seat.save(&mut saved);
@@ -170,7 +170,7 @@ fn snapshot_round_trip_is_bit_exact() {
     let reference = drive(&mut ref_seat, 1700, 4000);
 
     // Restore into a fresh object that has seen other data.
-    let mut other = SeatComfort::new(FS).unwrap();
+    let mut other = AxisMeter::new(MeterAxis::SEAT_Z, FS, 4.0 * 3600.0).unwrap();
     drive(&mut other, 0, 333);
     let mut input = saved.as_slice();
     other.load(&mut input).unwrap();
@@ -192,13 +192,15 @@ fn snapshot_round_trip_is_bit_exact() {
 
 #[test]
 fn snapshot_rejects_mismatches_and_leaves_state_unchanged() {
-    let mut seat = SeatComfort::new(FS).unwrap();
+    let mut seat = AxisMeter::new(MeterAxis::SEAT_Z, FS, 4.0 * 3600.0).unwrap();
     drive(&mut seat, 0, 1234);
     let mut before = Vec::new();
     seat.save(&mut before);
 
     let mut other_rate = Vec::new();
-    SeatComfort::new(2000.0).unwrap().save(&mut other_rate);
+    AxisMeter::new(MeterAxis::SEAT_Z, 2000.0, 4.0 * 3600.0)
+        .unwrap()
+        .save(&mut other_rate);
     assert!(seat.load(&mut other_rate.as_slice()).is_err());
     let short = &before[..before.len() - 1];
     assert!(seat.load(&mut &short[..]).is_err());

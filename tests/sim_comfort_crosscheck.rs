@@ -18,7 +18,7 @@ fn simulated_seat_aw_matches_frequency_domain_weighting() {
         sim.advance(k as f64 / fs).unwrap();
         record.push(sim.kinematics().qdd[0]);
     }
-    let live = sim.outputs().comfort_aw;
+    let live = sim.outputs().comfort.aw;
 
     let offline = frequency_domain_aw(&record, fs, Weighting::Wk);
     let rel = live / offline - 1.0;

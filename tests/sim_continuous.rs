@@ -58,30 +58,30 @@ fn follows_the_state_space_solver() {
     let rel = rms(&diff) / rms(&cs);
     assert!(rel < 1e-3, "seat.a differs by {rel:e} of its r.m.s.");
     let (me, co) = (car.outputs(5.0, &x), sim.outputs());
-    let d_aw = (me.comfort_aw - co.comfort_aw).abs() / co.comfort_aw;
+    let d_aw = (me.comfort.aw - co.comfort.aw).abs() / co.comfort.aw;
     assert!(
         d_aw < 5e-3,
         "aw {} vs {} ({d_aw:e})",
-        me.comfort_aw,
-        co.comfort_aw
+        me.comfort.aw,
+        co.comfort.aw
     );
-    let d_vdv = (me.comfort_vdv - co.comfort_vdv).abs() / co.comfort_vdv;
-    assert!(d_vdv < 5e-3, "vdv {} vs {}", me.comfort_vdv, co.comfort_vdv);
-    let d_mtvv = (me.comfort_mtvv - co.comfort_mtvv).abs() / co.comfort_mtvv;
+    let d_vdv = (me.comfort.vdv - co.comfort.vdv).abs() / co.comfort.vdv;
+    assert!(d_vdv < 5e-3, "vdv {} vs {}", me.comfort.vdv, co.comfort.vdv);
+    let d_mtvv = (me.comfort.mtvv - co.comfort.mtvv).abs() / co.comfort.mtvv;
     assert!(
         d_mtvv < 5e-3,
         "mtvv {} vs {}",
-        me.comfort_mtvv,
-        co.comfort_mtvv
+        me.comfort.mtvv,
+        co.comfort.mtvv
     );
     eprintln!(
         "seat.a rel diff {rel:e}; aw {} vs {}; vdv {} vs {}; mtvv {} vs {}",
-        me.comfort_aw,
-        co.comfort_aw,
-        me.comfort_vdv,
-        co.comfort_vdv,
-        me.comfort_mtvv,
-        co.comfort_mtvv
+        me.comfort.aw,
+        co.comfort.aw,
+        me.comfort.vdv,
+        co.comfort.vdv,
+        me.comfort.mtvv,
+        co.comfort.mtvv
     );
 }
 

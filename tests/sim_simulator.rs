@@ -1,7 +1,7 @@
 //! The simulator: grid time keeping, snapshots, external road, the three solvers on the ISO road,
 //! and live comfort against an offline evaluation.
 
-use fullcar::comfort::{SeatComfort, VibrationMeter, Weighting, WeightingFilter};
+use fullcar::comfort::{AxisMeter, MeterAxis, VibrationMeter, Weighting, WeightingFilter};
 use fullcar::model::VehicleParams;
 use fullcar::road::{RoadClass, RoadSpec};
 use fullcar::sim::{RoadSource, SimConfig, Simulator};
@@ -235,14 +235,14 @@ fn live_comfort_equals_offline_evaluation() {
         meter.push(filter.process(s.kinematics().qdd[0]));
     }
     let o = s.outputs();
-    assert_eq!(o.comfort_aw, meter.aw());
-    assert_eq!(o.comfort_vdv, meter.vdv());
-    assert_eq!(o.comfort_mtvv, meter.mtvv());
-    assert!(o.comfort_aw > 0.1);
+    assert_eq!(o.comfort.aw, meter.aw());
+    assert_eq!(o.comfort.vdv, meter.vdv());
+    assert_eq!(o.comfort.mtvv, meter.mtvv());
+    assert!(o.comfort.aw > 0.1);
     // A(8) for the default 4 h exposure: aw sqrt(4/8).
-    assert!((o.comfort_a8 - o.comfort_aw * 0.5f64.sqrt()).abs() < 1e-12);
-    assert!((o.comfort_aren - o.comfort_a8).abs() < 1e-12);
-    let _ = SeatComfort::new(1000.0).unwrap();
+    assert!((o.comfort.a8 - o.comfort.aw * 0.5f64.sqrt()).abs() < 1e-12);
+    assert!((o.comfort.aren - o.comfort.a8).abs() < 1e-12);
+    let _ = AxisMeter::new(MeterAxis::SEAT_Z, 1000.0, 4.0 * 3600.0).unwrap();
 }
 
 /// At the paper's h = 0.08825 s the meter still samples the seat at >= 1 kHz (89 samples per
@@ -371,12 +371,12 @@ fn a_standing_car_stays_exactly_in_equilibrium() {
         assert_eq!(o.wheel_z, start.wheel_z);
         assert_eq!((o.seat_a, o.body_a, o.seat_v), (0.0, 0.0, 0.0));
         assert_eq!(
-            (o.comfort_aw, o.comfort_vdv, o.comfort_a_w),
+            (o.comfort.aw, o.comfort.vdv, o.comfort.a_w),
             (0.0, 0.0, 0.0)
         );
         t.set_speed(10.0).unwrap();
         assert!(!t.at_rest());
         t.advance(3.0).unwrap();
-        assert!(t.outputs().comfort_aw > 0.1);
+        assert!(t.outputs().comfort.aw > 0.1);
     }
 }

@@ -5,16 +5,17 @@
 //! if given, its rate (first-order hold); without a rate it is held. The meter samples that signal
 //! at its own fixed instants t0 + k / fs, k = 0, 1, ..., each in the interval [t_n, t_n+1) of the
 //! setting that covers it, so a value set at a sample instant is used exactly there and the metrics
-//! after a step to t_n+1 cover the samples before t_n+1.
+//! after a step to t_n+1 cover the samples before t_n+1. This file is that sampling; the meter is
+//! [`crate::comfort::AxisMeter`].
 
-use crate::comfort::{ComfortMetrics, LiveMeter, Weighting};
+use crate::comfort::{AxisMeter, ComfortMetrics, MeterAxis};
 use crate::num::Num;
 use crate::snapshot::{take, Snapshot, SnapshotError};
 
 /// The meter with its sample grid and the current input.
 #[derive(Debug, Clone)]
 pub struct AccelerationMeter {
-    meter: LiveMeter,
+    meter: AxisMeter,
     t0: f64,
     /// Samples taken (the next is at t0 + k dt).
     k: u64,
@@ -24,17 +25,11 @@ pub struct AccelerationMeter {
 }
 
 impl AccelerationMeter {
-    /// A meter with `weighting` (`None`: unweighted), axis factor `k`, `sample_rate_hz` and a daily
-    /// exposure of `exposure_s` s.
-    pub fn new(
-        weighting: Option<Weighting>,
-        k: f64,
-        sample_rate_hz: f64,
-        exposure_s: f64,
-    ) -> Result<Self, String> {
+    /// A meter of `axis` (its weighting, `None`: unweighted, and factor) at `sample_rate_hz` with a
+    /// daily exposure of `exposure_s` s.
+    pub fn new(axis: MeterAxis, sample_rate_hz: f64, exposure_s: f64) -> Result<Self, String> {
         Ok(Self {
-            meter: LiveMeter::new(weighting, k, sample_rate_hz, exposure_s)
-                .map_err(|e| e.to_string())?,
+            meter: AxisMeter::new(axis, sample_rate_hz, exposure_s).map_err(|e| e.to_string())?,
             t0: 0.0,
             k: 0,
             t: 0.0,
@@ -135,6 +130,7 @@ impl Snapshot for AccelerationMeter {
     fn save(&self, out: &mut Vec<f64>) {
         out.extend([self.t0, self.k as f64, self.t]);
         out.extend(self.input);
+        self.meter.save_weighted(out);
         self.meter.save(out);
     }
 
@@ -171,6 +167,7 @@ impl Snapshot for AccelerationMeter {
         copy.k = v[1] as u64;
         copy.t = v[2];
         copy.input = [v[3], v[4], v[5]];
+        copy.meter.load_weighted(input)?;
         copy.meter.load(input)?;
         *self = copy;
         Ok(())
@@ -186,11 +183,11 @@ mod tests {
     #[test]
     fn samples_the_held_or_ramped_input_on_its_grid() {
         let signal = |t: f64| (2.0 * std::f64::consts::PI * 5.0 * t).sin();
-        let mut direct = LiveMeter::new(Some(Weighting::Wk), 1.0, 1000.0, 3600.0).unwrap();
+        let mut direct = AxisMeter::new(MeterAxis::SEAT_Z, 1000.0, 3600.0).unwrap();
         for k in 0..1000 {
             direct.push(signal(k as f64 * 1e-3));
         }
-        let mut m = AccelerationMeter::new(Some(Weighting::Wk), 1.0, 1000.0, 3600.0).unwrap();
+        let mut m = AccelerationMeter::new(MeterAxis::SEAT_Z, 1000.0, 3600.0).unwrap();
         m.reset(0.0);
         for n in 0..1000 {
             let t = n as f64 * 1e-3;
@@ -200,7 +197,7 @@ mod tests {
         assert_eq!(m.comfort(), direct.metrics());
         // 4 ms steps with the exact rate: the linear interpolation of a 5 Hz sine between 4 ms
         // points is within (w H)^2 / 8 = 0.2 % of it.
-        let mut r = AccelerationMeter::new(Some(Weighting::Wk), 1.0, 1000.0, 3600.0).unwrap();
+        let mut r = AccelerationMeter::new(MeterAxis::SEAT_Z, 1000.0, 3600.0).unwrap();
         r.reset(0.0);
         let w = 2.0 * std::f64::consts::PI * 5.0;
         for n in 0..250 {

@@ -9,7 +9,7 @@
 
 use super::continuous::SEAT_STATES;
 use super::{Seat, SeatParams};
-use crate::comfort::{ComfortMetrics, LiveMeter, SampleClock, Weighting};
+use crate::comfort::{AxisMeter, ComfortMetrics, MeterAxis, SampleClock};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 
 /// Default sample rate of the seat's meter (Hz): the rate of FullCar's meter at h = 1 ms, where
@@ -20,7 +20,7 @@ pub const SEAT_COMFORT_RATE_HZ: f64 = 1000.0;
 #[derive(Debug, Clone)]
 pub struct SeatWithComfort {
     seat: Seat,
-    meter: LiveMeter,
+    meter: AxisMeter,
     clock: SampleClock,
 }
 
@@ -28,13 +28,8 @@ impl SeatWithComfort {
     /// The seat of `p` with a meter at `sample_rate_hz` and a daily exposure of `exposure_s` s.
     pub fn new(p: SeatParams, exposure_s: f64, sample_rate_hz: f64) -> Result<Self, String> {
         let seat = Seat::new(p)?;
-        let meter = LiveMeter::new(
-            Some(Weighting::Wk),
-            crate::comfort::exposure::K_Z,
-            sample_rate_hz,
-            exposure_s,
-        )
-        .map_err(|e| e.to_string())?;
+        let meter = AxisMeter::new(MeterAxis::SEAT_Z, sample_rate_hz, exposure_s)
+            .map_err(|e| e.to_string())?;
         let clock = SampleClock::new(0.0, meter.dt());
         Ok(Self { seat, meter, clock })
     }
@@ -144,6 +139,7 @@ impl Snapshot for SeatWithComfort {
     fn save(&self, out: &mut Vec<f64>) {
         self.seat.save(out);
         out.extend(self.clock.to_array());
+        self.meter.save_weighted(out);
         self.meter.save(out);
     }
 
@@ -154,6 +150,7 @@ impl Snapshot for SeatWithComfort {
             .clock
             .with_array(take(input, 2, "seat comfort clock")?)
             .ok_or_else(|| SnapshotError("seat comfort clock is invalid".into()))?;
+        copy.meter.load_weighted(input)?;
         copy.meter.load(input)?;
         *self = copy;
         Ok(())

@@ -470,8 +470,10 @@ impl FmuModel for ComfortFmu {
             }
         };
         AccelerationMeter::new(
-            weighting,
-            values.real(comfort_vr::K),
+            crate::comfort::MeterAxis {
+                weighting,
+                factor: values.real(comfort_vr::K),
+            },
             values.real(comfort_vr::SAMPLE_RATE),
             values.real(comfort_vr::EXPOSURE),
         )

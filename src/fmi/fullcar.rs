@@ -462,7 +462,7 @@ mod tests {
         }
         let mut o = Outputs::default();
         o.tire_force[3] = 7.0;
-        o.comfort_vdvr = 9.0;
+        o.comfort.vdvr = 9.0;
         let read = |name: &str| {
             let row = FULLCAR_OUTPUTS.iter().find(|r| r.var.name == name).unwrap();
             output_value(row.read, &o, car.simulator())

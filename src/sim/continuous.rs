@@ -35,7 +35,6 @@
 use super::outputs::Outputs;
 use super::{LiftOff, RoadSource, SimConfig, SimError};
 use crate::comfort::analog::AnalogWeighting;
-use crate::comfort::exposure::{self, Period};
 use crate::comfort::{ComfortMetrics, Weighting, RUNNING_RMS_TAU_S};
 use crate::model::matrices::{corner_constants, Vec4, Vec8, NDOF};
 use crate::model::state_space::{Vec16, NSTATE};
@@ -282,15 +281,7 @@ impl ContinuousCar {
         let (q, qd, qdd, road) = self.kinematics(x);
         let mut out = Outputs::kinematic(&self.vehicle, &q, &qd, &qdd, &road.z, &road.zdot);
         let a = self.vehicle_rate(&Self::vehicle_state(x), &road.z)[SEAT_ACC];
-        let m = self.meter.metrics(t, &x[FILTER..], a);
-        out.comfort_a_w = m.a_w;
-        out.comfort_aw = m.aw;
-        out.comfort_vdv = m.vdv;
-        out.comfort_mtvv = m.mtvv;
-        out.comfort_crest_factor = m.crest_factor;
-        out.comfort_a8 = m.a8;
-        out.comfort_aren = m.aren;
-        out.comfort_vdvr = m.vdvr;
+        out.comfort = self.meter.metrics(t, &x[FILTER..], a);
         out
     }
 
@@ -435,28 +426,17 @@ impl ContinuousMeter {
             0.0
         };
         let vdv = z[FILTER_ORDER + 1].max(0.0).powf(0.25);
-        let t_exp = self.exposure_duration;
-        let mut m = ComfortMetrics {
-            a_w: self.weighted(z, a),
+        // The daily values as every meter computes them (kz = 1: the factor is in a_w).
+        ComfortMetrics::measured(
+            self.weighted(z, a),
             aw,
-            mtvv: (self.max_window_energy / RUNNING_RMS_TAU_S).sqrt(),
+            (self.max_window_energy / RUNNING_RMS_TAU_S).sqrt(),
             vdv,
-            crest_factor: if aw > 0.0 { self.peak / aw } else { 0.0 },
-            a8: exposure::a8(aw, t_exp),
-            ..ComfortMetrics::default()
-        };
-        if duration > 0.0 {
-            let period = [Period {
-                name: "run".into(),
-                aw: exposure::K_Z * aw,
-                vdv: exposure::K_Z * vdv,
-                measured_s: duration,
-                exposure_s: t_exp,
-            }];
-            m.aren = exposure::aren(&period);
-            m.vdvr = exposure::vdvr(&period);
-        }
-        m
+            if aw > 0.0 { self.peak / aw } else { 0.0 },
+            0.0,
+            duration,
+            self.exposure_duration,
+        )
     }
 }
 

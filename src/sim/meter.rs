@@ -1,4 +1,6 @@
-//! The seat's ISO 2631-1 meter on its own sample rate, independent of the internal step h.
+//! An ISO 2631-1 [`AxisMeter`] of one degree of freedom's acceleration (the seat's by default)
+//! on its own sample rate, independent of the internal step h: this file is the sampling, the
+//! meter is [`crate::comfort::AxisMeter`].
 //!
 //! The Wk filter needs the seat acceleration at 1 kHz or more (its gain error is within 2 % from
 //! 1 kHz, `comfort::filter`). The meter period is therefore h / k with k the smallest integer for
@@ -16,7 +18,7 @@
 //!   own q'' at both ends and reproduces the velocity and displacement increments of its step
 //!   (for Newmark exactly eq. 9's increments).
 
-use crate::comfort::SeatComfort;
+use crate::comfort::{AxisMeter, MeterAxis};
 use crate::model::{Dof, Matrices};
 use crate::solver::{Integrator, Kinematics, RoadSample, StateSpace};
 
@@ -42,10 +44,13 @@ enum Between {
     Hermite,
 }
 
-/// Wk filter and meter of the seat acceleration at the meter rate, with the between-step solution.
+/// The meter of one axis fed with a DOF's acceleration at the meter rate, with the between-step
+/// solution.
 #[derive(Clone, Debug)]
-pub struct SeatMeter {
-    comfort: SeatComfort,
+pub struct SampledMeter {
+    comfort: AxisMeter,
+    /// The DOF whose acceleration q''[dof] is measured.
+    dof: usize,
     /// Meter samples per grid step.
     k: u32,
     /// The internal step h (s).
@@ -53,13 +58,21 @@ pub struct SeatMeter {
     between: Between,
 }
 
-impl SeatMeter {
-    /// The meter for internal step `h`; `exact` = the integrator is the state-space form driven by
-    /// the road (then sub-steps are exact), else the Hermite interpolant.
-    pub(super) fn new(mats: &Matrices, h: f64, exact: bool) -> Result<Self, String> {
+impl SampledMeter {
+    /// The meter of `axis` on the acceleration of `dof` for internal step `h` and a daily exposure
+    /// of `exposure_s` s; `exact` = the integrator is the state-space form driven by the road
+    /// (then sub-steps are exact), else the Hermite interpolant.
+    pub(super) fn new(
+        mats: &Matrices,
+        h: f64,
+        exact: bool,
+        axis: MeterAxis,
+        dof: Dof,
+        exposure_s: f64,
+    ) -> Result<Self, String> {
         let k = meter_substeps(h);
         let dt = h / f64::from(k);
-        let comfort = SeatComfort::new(1.0 / dt).map_err(|e| e.to_string())?;
+        let comfort = AxisMeter::new(axis, 1.0 / dt, exposure_s).map_err(|e| e.to_string())?;
         let between = if k > 1 && exact {
             Between::Exact(Box::new(
                 StateSpace::new(mats, dt).map_err(|e| e.to_string())?,
@@ -69,6 +82,7 @@ impl SeatMeter {
         };
         Ok(Self {
             comfort,
+            dof: dof as usize,
             k,
             h,
             between,
@@ -80,16 +94,16 @@ impl SeatMeter {
         self.k
     }
 
-    /// The Wk filter and meter.
-    pub fn comfort(&self) -> &SeatComfort {
+    /// The meter.
+    pub fn comfort(&self) -> &AxisMeter {
         &self.comfort
     }
 
-    pub(super) fn comfort_mut(&mut self) -> &mut SeatComfort {
+    pub(super) fn comfort_mut(&mut self) -> &mut AxisMeter {
         &mut self.comfort
     }
 
-    /// Weights and records one seat acceleration sample; returns the weighted value.
+    /// Weights and records one acceleration sample; returns the weighted value.
     #[inline]
     pub(super) fn push(&mut self, raw: f64) -> f64 {
         self.comfort.push(raw)
@@ -105,7 +119,7 @@ impl SeatMeter {
         r1: &RoadSample,
     ) -> f64 {
         let k = self.k;
-        let seat = Dof::Seat as usize;
+        let seat = self.dof;
         match &mut self.between {
             Between::Exact(sub) => {
                 sub.reset(&k0.q, &k0.qd, r0);

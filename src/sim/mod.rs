@@ -46,12 +46,12 @@ pub use coupling::{Coupling, Port};
 pub use drive::{SpeedAxis, SpeedProfile};
 pub use lift_off::LiftOff;
 pub use limits::MAX_STEPS_PER_CALL;
-pub use meter::{meter_substeps, SeatMeter, METER_MAX_PERIOD};
+pub use meter::{meter_substeps, SampledMeter, METER_MAX_PERIOD};
 pub use outputs::Outputs;
 pub use resolution::{resolution_warning, MAX_ROAD_FRACTION, MAX_STEPS_FRACTION};
 pub use stats::{Comparison, Running, Signal};
 
-use crate::comfort::SeatComfort;
+use crate::comfort::{AxisMeter, MeterAxis};
 use crate::model::{Dof, Matrices, Modes, Vec4, Vec8, VehicleParams};
 use crate::road::{MeasuredRoad, Road, RoadClass, RoadSpec, Terrain};
 use crate::solver::{cfd_max_step, Integrator, RoadSample, Solver, SolverKind};
@@ -133,7 +133,7 @@ pub struct Simulator {
     solver: Solver,
     road: Option<Terrain>,
     /// Seat comfort evaluation at its own sample rate (`meter`); `None` with an external seat.
-    comfort: Option<SeatMeter>,
+    comfort: Option<SampledMeter>,
     /// The kinematics of a standing car (static equilibrium, q' = q'' = 0), see [`Self::at_rest`].
     rest: crate::solver::Kinematics,
     state: Dynamic,
@@ -238,10 +238,13 @@ impl Simulator {
         // state-space form driven by the road, the Hermite interpolant otherwise.
         let comfort = match coupling.seat {
             Port::Builtin => Some(
-                SeatMeter::new(
+                SampledMeter::new(
                     &mats,
                     cfg.step,
                     cfg.solver == SolverKind::StateSpace && coupling.is_builtin(),
+                    MeterAxis::SEAT_Z,
+                    Dof::Seat,
+                    cfg.exposure_duration,
                 )
                 .map_err(SimError)?,
             ),
@@ -785,13 +788,13 @@ impl Simulator {
     }
 
     /// The comfort evaluation of the seat acceleration so far, at the meter's own rate (h / k <=
-    /// 1 ms, see [`SeatMeter`]); `None` with an external seat.
-    pub fn comfort(&self) -> Option<&SeatComfort> {
-        self.comfort.as_ref().map(SeatMeter::comfort)
+    /// 1 ms, see [`SampledMeter`]); `None` with an external seat.
+    pub fn comfort(&self) -> Option<&AxisMeter> {
+        self.comfort.as_ref().map(SampledMeter::comfort)
     }
 
     /// The seat meter (its sample rate and between-step evaluation); `None` with an external seat.
-    pub fn seat_meter(&self) -> Option<&SeatMeter> {
+    pub fn seat_meter(&self) -> Option<&SampledMeter> {
         self.comfort.as_ref()
     }
 

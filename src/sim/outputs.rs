@@ -1,7 +1,7 @@
 //! The named output signals of a [`Simulator`] (the FMU's outputs and the CLI's CSV columns).
 
 use super::Simulator;
-use crate::comfort::exposure::{self, Period};
+use crate::comfort::ComfortMetrics;
 use crate::model::matrices::{body_point, corner_constants, wheel_positions, Vec4, Vec8};
 use crate::model::Dof;
 
@@ -40,22 +40,9 @@ pub struct Outputs {
     pub suspension_deflection: [f64; 4],
     /// Dynamic tire force kt (zr − zw) + ct (żr − żw), positive in compression (N).
     pub tire_force: [f64; 4],
-    /// Wk-weighted seat acceleration now (m/s²).
-    pub comfort_a_w: f64,
-    /// Weighted r.m.s. acceleration aw since the start (m/s²).
-    pub comfort_aw: f64,
-    /// Maximum transient vibration value, running r.m.s. with τ = 1 s (m/s²).
-    pub comfort_mtvv: f64,
-    /// Vibration dose value since the start (m/s^1.75).
-    pub comfort_vdv: f64,
-    /// Crest factor max|aw| / aw.
-    pub comfort_crest_factor: f64,
-    /// EU A(8) for the configured exposure duration (m/s²).
-    pub comfort_a8: f64,
-    /// NHO-09 normalised exposure acceleration aren for the exposure duration (m/s²).
-    pub comfort_aren: f64,
-    /// NHO-09 VDVR, the dose scaled to the exposure duration (m/s^1.75).
-    pub comfort_vdvr: f64,
+    /// ISO 2631-1 metrics of the seat's vertical axis (Wk, kz = 1) now, with the daily values
+    /// for the configured exposure duration; 0 without a built-in seat.
+    pub comfort: ComfortMetrics,
     /// Seat mount point on the body: vertical displacement (m), the external seat's base.
     pub seat_mount_z: f64,
     /// Seat mount point vertical velocity (m/s).
@@ -100,20 +87,12 @@ impl Outputs {
         if let Some(f) = sim.applied_tire_forces(sim.grid_time() + r) {
             out.tire_force = f.into();
         }
-        let Some(meter) = sim.comfort().map(|c| c.meter()) else {
-            return out;
-        };
-        let t_exp = sim.config().exposure_duration;
-        let period = [Period::from_meter("run", meter, exposure::K_Z, t_exp)];
-        out.comfort_a_w = sim.weighted_seat_acceleration();
-        out.comfort_aw = meter.aw();
-        out.comfort_mtvv = meter.mtvv();
-        out.comfort_vdv = meter.vdv();
-        out.comfort_crest_factor = meter.crest_factor();
-        out.comfort_a8 = exposure::a8(meter.aw(), t_exp);
-        if meter.duration() > 0.0 {
-            out.comfort_aren = exposure::aren(&period);
-            out.comfort_vdvr = exposure::vdvr(&period);
+        if let Some(meter) = sim.comfort() {
+            out.comfort = ComfortMetrics {
+                // The simulator's own: the value at the grid point (also after a snapshot).
+                a_w: sim.weighted_seat_acceleration(),
+                ..meter.metrics()
+            };
         }
         out
     }
@@ -197,14 +176,7 @@ impl Outputs {
             road_z: [unknown; 4],
             suspension_deflection: [unknown; 4],
             tire_force: [unknown; 4],
-            comfort_a_w: unknown,
-            comfort_aw: unknown,
-            comfort_mtvv: unknown,
-            comfort_vdv: unknown,
-            comfort_crest_factor: unknown,
-            comfort_a8: unknown,
-            comfort_aren: unknown,
-            comfort_vdvr: unknown,
+            comfort: ComfortMetrics::all(unknown),
             seat_mount_z: now.seat_mount_v,
             seat_mount_v: now.seat_mount_a,
             seat_mount_a: unknown,

@@ -42,10 +42,10 @@ impl Simulator {
         }
         x[DISTANCE] = self.distance_at(self.state.n);
         dx[DISTANCE] = self.state.speed;
-        if let Some(c) = self.comfort.as_ref().map(super::SeatMeter::comfort) {
+        if let Some(c) = self.comfort.as_ref().map(super::SampledMeter::comfort) {
             let meter = c.meter();
-            if meter.duration() > 0.0 {
-                let d = crate::comfort::analog::from_digital(c.filter(), self.state.a_w);
+            if let (Some(f), true) = (c.filter(), meter.duration() > 0.0) {
+                let d = crate::comfort::analog::from_digital(f, self.state.a_w / c.factor());
                 x[FILTER..FILTER + FILTER_ORDER].copy_from_slice(&d.z);
                 dx[FILTER..FILTER + FILTER_ORDER].copy_from_slice(&d.dz);
                 let (aw, vdv) = (meter.aw(), meter.vdv());

@@ -1,16 +1,20 @@
-//! A live ISO 2631-1 meter on its own fixed sample grid, for models whose integration step is not
-//! the meter's (the Seat's Runge-Kutta substeps, a host's communication steps).
+//! The one ISO 2631-1 meter of every model: weighting, axis factor, r.m.s., running r.m.s.,
+//! MTVV, VDV, MSDV and the daily values A(8), aren and VDVR, fed one raw sample at a time.
 //!
-//! [`LiveMeter`] is the same chain as [`super::SeatComfort`] (optional Wk / Wd / Wf weighting filter,
-//! axis factor, [`VibrationMeter`], the daily exposure of [`super::exposure`]) with the weighting
-//! and the factor chosen. [`SampleClock`] places its samples at t0 + k / fs (integer k, no
-//! drift), whatever steps the caller takes, so the metrics do not depend on how time is split.
+//! [`AxisMeter`] is what FullCar's seat (through the simulator's sub-step sampling,
+//! `sim::SampledMeter`), the Seat and Comfort FMUs and the command line measure with; a
+//! [`MeterAxis`] says which axis it measures (weighting and ISO 2631-1 7.2.3 factor), so a model
+//! with more axes holds one meter per axis. [`ComfortMetrics::measured`] is the single place
+//! that turns aw, VDV and the measured time into A(8), aren and VDVR (the Model Exchange form in
+//! continuous time, `sim::continuous::ContinuousMeter`, reports through it too).
+//! [`SampleClock`] places samples at t0 + k / fs (integer k, no drift), whatever steps the
+//! caller takes, so the metrics do not depend on how time is split.
 
 use super::exposure::{self, Period};
 use super::{ComfortError, VibrationMeter, Weighting, WeightingFilter};
 use crate::snapshot::{take, Snapshot, SnapshotError};
 
-/// The metrics a live meter reports (all with the axis factor applied).
+/// The metrics a meter reports (all with the axis factor applied).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ComfortMetrics {
     /// Weighted acceleration at the last sample (m/s2).
@@ -36,6 +40,61 @@ pub struct ComfortMetrics {
 }
 
 impl ComfortMetrics {
+    /// The metrics of a measurement of `measured_s` seconds with the daily values for an exposure
+    /// of `exposure_s` s: A(8) = aw sqrt(T / 8 h) (2002/44/EC) and, once something was measured,
+    /// NHO-09 aren and VDVR of one period ([`exposure::aren`], [`exposure::vdvr`]); `aw` and `vdv`
+    /// carry the axis factor already.
+    #[allow(clippy::too_many_arguments)]
+    pub fn measured(
+        a_w: f64,
+        aw: f64,
+        mtvv: f64,
+        vdv: f64,
+        crest_factor: f64,
+        msdv: f64,
+        measured_s: f64,
+        exposure_s: f64,
+    ) -> Self {
+        let mut m = ComfortMetrics {
+            a_w,
+            aw,
+            mtvv,
+            vdv,
+            crest_factor,
+            a8: exposure::a8(aw, exposure_s),
+            aren: 0.0,
+            vdvr: 0.0,
+            msdv,
+        };
+        if measured_s > 0.0 {
+            let period = [Period {
+                name: "run".into(),
+                aw,
+                vdv,
+                measured_s,
+                exposure_s,
+            }];
+            m.aren = exposure::aren(&period);
+            m.vdvr = exposure::vdvr(&period);
+        }
+        m
+    }
+
+    /// Every metric `x` (e.g. NaN for rates that are not known).
+    pub fn all(x: f64) -> Self {
+        ComfortMetrics {
+            a_w: x,
+            aw: x,
+            mtvv: x,
+            vdv: x,
+            crest_factor: x,
+            a8: x,
+            aren: x,
+            vdvr: x,
+            msdv: x,
+        }
+    }
+
     /// The first metric (by its FMU output name) that is not finite, if any.
     pub fn first_non_finite(&self) -> Option<&'static str> {
         crate::finite::first([
@@ -53,9 +112,38 @@ impl ComfortMetrics {
     }
 }
 
-/// Weighting, axis factor and meter, fed one raw sample at a time.
+/// The axis a meter measures: its frequency weighting (`None`: the acceleration as given, already
+/// weighted or band-limited by the caller) and the ISO 2631-1 7.2.3 axis factor k.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MeterAxis {
+    /// The frequency weighting applied to the raw samples.
+    pub weighting: Option<Weighting>,
+    /// The axis factor k multiplying the weighted value.
+    pub factor: f64,
+}
+
+impl MeterAxis {
+    /// Seat vertical of a seated person: Wk, kz = 1 (ISO 2631-1 Table 1, 7.2.3), so the weighted
+    /// value is also the health value arep.
+    pub const SEAT_Z: MeterAxis = MeterAxis {
+        weighting: Some(Weighting::Wk),
+        factor: exposure::K_Z,
+    };
+    /// Seat fore-and-aft for health: Wd, kx = 1.4 (ISO 2631-1 Table 1, 7.2.3).
+    pub const SEAT_X: MeterAxis = MeterAxis {
+        weighting: Some(Weighting::Wd),
+        factor: exposure::K_X,
+    };
+    /// Seat lateral for health: Wd, ky = 1.4 (ISO 2631-1 Table 1, 7.2.3).
+    pub const SEAT_Y: MeterAxis = MeterAxis {
+        weighting: Some(Weighting::Wd),
+        factor: exposure::K_Y,
+    };
+}
+
+/// Weighting, axis factor and meter of one axis, fed one raw sample at a time.
 #[derive(Clone, Debug)]
-pub struct LiveMeter {
+pub struct AxisMeter {
     filter: Option<WeightingFilter>,
     k: f64,
     exposure_s: f64,
@@ -63,16 +151,15 @@ pub struct LiveMeter {
     a_w: f64,
 }
 
-impl LiveMeter {
-    /// A meter at `sample_rate_hz` with `weighting` (`None`: the acceleration as given, already
-    /// weighted or band-limited by the caller), axis factor `k` (ISO 2631-1 7.2.3: 1 for z,
-    /// 1.4 for x and y seated) and a daily exposure of `exposure_s` seconds for A(8), aren, VDVR.
+impl AxisMeter {
+    /// A meter of `axis` at `sample_rate_hz` with a daily exposure of `exposure_s` seconds for
+    /// A(8), aren and VDVR.
     pub fn new(
-        weighting: Option<Weighting>,
-        k: f64,
+        axis: MeterAxis,
         sample_rate_hz: f64,
         exposure_s: f64,
     ) -> Result<Self, ComfortError> {
+        let k = axis.factor;
         if !(k.is_finite() && k > 0.0) {
             return Err(ComfortError::new(format!(
                 "comfort.k = {k} is invalid: the axis factor must be finite and > 0"
@@ -94,7 +181,8 @@ impl LiveMeter {
                 super::MAX_SAMPLE_RATE_HZ
             )));
         }
-        let filter = weighting
+        let filter = axis
+            .weighting
             .map(|w| WeightingFilter::new(w, sample_rate_hz))
             .transpose()?;
         Ok(Self {
@@ -114,7 +202,10 @@ impl LiveMeter {
     /// Weights one raw acceleration sample (m/s2), records it and returns k times the weighted value.
     #[inline]
     pub fn push(&mut self, raw: f64) -> f64 {
-        let w = self.filter.as_mut().map_or(raw, |f| f.process(raw));
+        let w = match self.filter.as_mut() {
+            Some(f) => f.process(raw),
+            None => raw,
+        };
         self.a_w = self.k * w;
         self.meter.push(self.a_w);
         self.a_w
@@ -135,31 +226,41 @@ impl LiveMeter {
         self.k
     }
 
-    /// Everything measured so far.
+    /// The daily exposure (s) of A(8), aren and VDVR.
+    pub fn exposure_s(&self) -> f64 {
+        self.exposure_s
+    }
+
+    /// The weighted value (factor applied) of the last sample; 0 before the first.
+    pub fn weighted(&self) -> f64 {
+        self.a_w
+    }
+
+    /// The measurement so far as one exposure period of `exposure_s` seconds (the factor is in
+    /// the samples already). Four identical 1 h periods (the paper's day) give the same aren and
+    /// VDVR as one of 4 h.
+    pub fn period(&self, name: &str, exposure_s: f64) -> Period {
+        Period::from_meter(name, &self.meter, 1.0, exposure_s)
+    }
+
+    /// Everything measured so far ([`ComfortMetrics::measured`]).
     pub fn metrics(&self) -> ComfortMetrics {
         let m = &self.meter;
-        // The factor is in the samples already: the period takes k = 1.
-        let period = [Period::from_meter("run", m, 1.0, self.exposure_s)];
-        let measured = m.duration() > 0.0;
-        ComfortMetrics {
-            a_w: self.a_w,
-            aw: m.aw(),
-            mtvv: m.mtvv(),
-            vdv: m.vdv(),
-            crest_factor: m.crest_factor(),
-            a8: exposure::a8(m.aw(), self.exposure_s),
-            aren: if measured {
-                exposure::aren(&period)
-            } else {
-                0.0
-            },
-            vdvr: if measured {
-                exposure::vdvr(&period)
-            } else {
-                0.0
-            },
-            msdv: m.msdv(),
-        }
+        ComfortMetrics::measured(
+            self.a_w,
+            m.aw(),
+            m.mtvv(),
+            m.vdv(),
+            m.crest_factor(),
+            m.msdv(),
+            m.duration(),
+            self.exposure_s,
+        )
+    }
+
+    /// Restarts the metrics but keeps the filter running, e.g. to discard the start-up transient.
+    pub fn reset_meter(&mut self) {
+        self.meter.reset();
     }
 
     /// Clears filter and metrics (a new measurement).
@@ -170,11 +271,30 @@ impl LiveMeter {
         self.meter.reset();
         self.a_w = 0.0;
     }
+
+    /// Saves the last weighted value (the [`Snapshot`] holds filter and metrics only).
+    pub fn save_weighted(&self, out: &mut Vec<f64>) {
+        out.push(self.a_w);
+    }
+
+    /// Restores the last weighted value saved by [`Self::save_weighted`].
+    pub fn load_weighted(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        let a = take(input, 1, "live meter")?[0];
+        if !a.is_finite() {
+            return Err(SnapshotError(format!(
+                "live meter: weighted value {a} is not finite"
+            )));
+        }
+        self.a_w = a;
+        Ok(())
+    }
 }
 
-impl Snapshot for LiveMeter {
+/// Snapshot: the filter's states, then the metrics' ([`VibrationMeter`]); the last weighted value
+/// is not in it (FullCar keeps its own, the companions save it with
+/// [`AxisMeter::save_weighted`] before this).
+impl Snapshot for AxisMeter {
     fn save(&self, out: &mut Vec<f64>) {
-        out.push(self.a_w);
         if let Some(f) = &self.filter {
             f.save(out);
         }
@@ -182,14 +302,8 @@ impl Snapshot for LiveMeter {
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
+        // Load into a copy so that a failure in the meter leaves the filter unchanged too.
         let mut copy = self.clone();
-        let a = take(input, 1, "live meter")?[0];
-        if !a.is_finite() {
-            return Err(SnapshotError(format!(
-                "live meter: weighted value {a} is not finite"
-            )));
-        }
-        copy.a_w = a;
         if let Some(f) = copy.filter.as_mut() {
             f.load(input)?;
         }
@@ -257,19 +371,30 @@ impl SampleClock {
 mod tests {
     use super::*;
 
-    /// With Wk and k = 1 the live meter is exactly the seat meter.
+    fn unweighted(factor: f64) -> MeterAxis {
+        MeterAxis {
+            weighting: None,
+            factor,
+        }
+    }
+
+    /// The seat's vertical axis is exactly Wk filter and meter (kz = 1), and the metrics' daily
+    /// values are those of one exposure period.
     #[test]
-    fn wk_with_unit_factor_is_the_seat_comfort_chain() {
-        let mut a = LiveMeter::new(Some(Weighting::Wk), 1.0, 1000.0, 14400.0).unwrap();
-        let mut b = super::super::SeatComfort::new(1000.0).unwrap();
+    fn seat_z_is_the_wk_chain() {
+        let mut a = AxisMeter::new(MeterAxis::SEAT_Z, 1000.0, 14400.0).unwrap();
+        let mut f = WeightingFilter::new(Weighting::Wk, 1000.0).unwrap();
+        let mut b = VibrationMeter::new(1e-3);
         for i in 0..3000 {
             let x = (i as f64 * 0.033).sin() + 0.3 * (i as f64 * 0.0071).cos();
-            assert_eq!(a.push(x).to_bits(), b.push(x).to_bits());
+            let w = f.process(x);
+            b.push(w);
+            assert_eq!(a.push(x).to_bits(), w.to_bits());
         }
         let m = a.metrics();
-        assert_eq!(m.aw, b.meter().aw());
-        assert_eq!(m.vdv, b.meter().vdv());
-        let p = [b.period("p", 14400.0)];
+        assert_eq!(m.aw, b.aw());
+        assert_eq!(m.vdv, b.vdv());
+        let p = [Period::from_meter("p", &b, exposure::K_Z, 14400.0)];
         assert_eq!(m.aren, exposure::aren(&p));
         assert_eq!(m.vdvr, exposure::vdvr(&p));
     }
@@ -278,7 +403,7 @@ mod tests {
     /// which is aw sqrt(T).
     #[test]
     fn msdv_is_the_square_root_of_the_energy_dose() {
-        let mut a = LiveMeter::new(None, 1.0, 1000.0, 3600.0).unwrap();
+        let mut a = AxisMeter::new(unweighted(1.0), 1000.0, 3600.0).unwrap();
         for _ in 0..3000 {
             a.push(2.0);
         }
@@ -286,7 +411,7 @@ mod tests {
         assert!((m.msdv - 2.0 * 3f64.sqrt()).abs() < 1e-12, "{}", m.msdv);
         assert!((m.msdv - m.aw * 3f64.sqrt()).abs() < 1e-12);
         assert_eq!(
-            LiveMeter::new(None, 1.0, 1000.0, 1.0)
+            AxisMeter::new(unweighted(1.0), 1000.0, 1.0)
                 .unwrap()
                 .metrics()
                 .msdv,
@@ -297,8 +422,16 @@ mod tests {
     /// The axis factor scales every metric linearly (VDV too: it is a fourth root of a fourth power).
     #[test]
     fn axis_factor_scales_the_metrics() {
-        let mut a = LiveMeter::new(Some(Weighting::Wd), 1.0, 1000.0, 3600.0).unwrap();
-        let mut b = LiveMeter::new(Some(Weighting::Wd), 1.4, 1000.0, 3600.0).unwrap();
+        let mut a = AxisMeter::new(
+            MeterAxis {
+                weighting: Some(Weighting::Wd),
+                factor: 1.0,
+            },
+            1000.0,
+            3600.0,
+        )
+        .unwrap();
+        let mut b = AxisMeter::new(MeterAxis::SEAT_X, 1000.0, 3600.0).unwrap();
         for i in 0..2000 {
             let x = (i as f64 * 0.02).sin();
             a.push(x);
@@ -313,7 +446,7 @@ mod tests {
         ] {
             assert!((y - 1.4 * x).abs() < 1e-12 * y, "{x} {y}");
         }
-        assert!(LiveMeter::new(None, 0.0, 1000.0, 1.0).is_err());
-        assert!(LiveMeter::new(None, 1.0, 100.0, 1.0).is_err());
+        assert!(AxisMeter::new(unweighted(0.0), 1000.0, 1.0).is_err());
+        assert!(AxisMeter::new(unweighted(1.0), 100.0, 1.0).is_err());
     }
 }
