@@ -44,8 +44,14 @@ impl Drive {
             ("road.class", class.index() as f64, "--road"),
             ("road.seed", self.seed as f64, "--seed"),
         ];
-        let cfg = super::params::Parameters::resolve(common, command, uses, &flags)?
-            .config(class, self.seed, self.step)?;
+        let cfg = super::params::Parameters::resolve(
+            common.params.as_deref(),
+            &common.set,
+            command,
+            uses,
+            &flags,
+        )?
+        .config(class, self.seed, self.step)?;
         // The road as a whole (e.g. n_min < n_max) once, before any solver is built with it.
         if let crate::sim::RoadSource::Builtin(spec) = &cfg.road {
             spec.validate().map_err(|e| e.to_string())?;
@@ -147,8 +153,14 @@ impl Common {
     /// The vehicle for `command`, which takes only the vehicle parameters: Table 1 with the
     /// `--params` file and every `--set` applied; the first bad one is the error.
     pub fn vehicle(&self, command: &str) -> Result<VehicleParams, String> {
-        super::params::Parameters::resolve(self, command, super::params::VEHICLE, &[])
-            .map(|p| p.vehicle())
+        super::params::Parameters::resolve(
+            self.params.as_deref(),
+            &self.set,
+            command,
+            super::params::VEHICLE,
+            &[],
+        )
+        .map(|p| p.vehicle())
     }
 
     /// These options with only the `--set` entries a command taking `uses` accepts (for the

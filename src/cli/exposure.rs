@@ -248,15 +248,6 @@ fn simulate(
     Ok((metrics, mean_speed, lift_off))
 }
 
-/// Text for a verdict.
-pub fn describe(v: Verdict) -> &'static str {
-    match v {
-        Verdict::BelowAction => "below the action level",
-        Verdict::ActionExceeded => "ACTION LEVEL EXCEEDED",
-        Verdict::LimitExceeded => "LIMIT EXCEEDED",
-    }
-}
-
 /// Runs `exposure`.
 pub fn run(a: &Args) -> Result<(), String> {
     if let Some(path) = &a.cycle {
@@ -400,7 +391,7 @@ fn print_report(r: &Report) {
             j.value,
             j.limits.action,
             j.limits.limit,
-            describe(j.verdict)
+            j.verdict.text()
         );
     }
     if let Some(p) = &r.paper {
@@ -428,7 +419,7 @@ fn print_report(r: &Report) {
                 s.aren_std,
                 s.aren_min,
                 s.aren_max,
-                describe(s.verdict)
+                s.verdict.text()
             );
         } else {
             println!(
@@ -436,7 +427,7 @@ fn print_report(r: &Report) {
                 s.bound,
                 s.gd_n0,
                 s.aren_mean,
-                describe(s.verdict)
+                s.verdict.text()
             );
         }
     }

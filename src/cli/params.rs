@@ -19,7 +19,6 @@
 //! value for a flag's parameter differs from the flag (say which one wins) or that sets a
 //! co-simulation setting away from its default.
 
-use super::common::Common;
 use crate::fmi::fullcar::{config, FullCar};
 use crate::fmi::model::{check_table_range, FmuModel, Value, Values};
 use crate::fmi::schema::{Causality, Start, VarType, Variable};
@@ -219,16 +218,18 @@ pub struct Parameters {
 }
 
 impl Parameters {
-    /// Resolves `common`'s file and `--set` for a command named `command` taking `uses`; `flags`
-    /// are the values of the command's own flags for the parameters they set (name, value, flag).
+    /// Resolves the `--params` file `params` and the `--set` entries `set` for a command named
+    /// `command` taking `uses`; `flags` are the values of the command's own flags for the
+    /// parameters they set (name, value, flag).
     pub fn resolve(
-        common: &Common,
+        params: Option<&Path>,
+        set: &[String],
         command: &str,
         uses: &[Uses],
         flags: &[(&str, f64, &str)],
     ) -> Result<Self, String> {
         let mut values = Values::new(&FULLCAR_INFO);
-        if let Some(file) = &common.params {
+        if let Some(file) = params {
             for (name, text) in read_ssv(file)? {
                 let at = |msg: String| format!("{}: {msg}", file.display());
                 let (i, var) = find(&name).ok_or_else(|| {
@@ -266,7 +267,7 @@ impl Parameters {
                 }
             }
         }
-        for s in &common.set {
+        for s in set {
             let (name, text) = s
                 .split_once('=')
                 .ok_or_else(|| format!("--set expects NAME=VALUE, got '{s}'"))?;

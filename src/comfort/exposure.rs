@@ -102,6 +102,17 @@ pub enum Verdict {
     LimitExceeded,
 }
 
+impl Verdict {
+    /// The verdict in the reports' words.
+    pub fn text(self) -> &'static str {
+        match self {
+            Verdict::BelowAction => "below the action level",
+            Verdict::ActionExceeded => "ACTION LEVEL EXCEEDED",
+            Verdict::LimitExceeded => "LIMIT EXCEEDED",
+        }
+    }
+}
+
 /// An action level and a limit in the unit of the value judged.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Limits {
