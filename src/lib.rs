@@ -21,3 +21,4 @@ pub mod road;
 pub mod sim;
 pub mod snapshot;
 pub mod solver;
+pub mod study;

@@ -79,11 +79,9 @@ def run_sweep(file, out, fmu, scheduler=None, workers=None, progress=None, retri
     import cloudpickle
     from dask.distributed import Client, LocalCluster, as_completed
 
-    from . import plan as plan_mod
     from . import worker
 
     # Workers need fmpy, not this package: the task functions travel by value.
-    cloudpickle.register_pickle_by_value(plan_mod)
     cloudpickle.register_pickle_by_value(worker)
 
     plan = Plan(file)
@@ -115,10 +113,10 @@ def run_sweep(file, out, fmu, scheduler=None, workers=None, progress=None, retri
                                          pure=False)
                            for i in todo]
                 for fut in as_completed(futures):
-                    i, metrics = fut.result()
+                    i, drives = fut.result()
                     if i in done:  # a retried task delivered twice: keep the first
                         continue
-                    line = ",".join(plan.inputs(i) + metrics)
+                    line = plan.rows([(i, drives)])[i]
                     f.write(line + "\n")
                     f.flush()
                     done[i] = line

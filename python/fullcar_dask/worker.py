@@ -1,7 +1,8 @@
 """One run on a worker: FullCar.fmu through fmpy, one FMU instance per drive (a duty cycle's
-period is one drive), a communication step of 1 s, the metrics read from the comfort outputs at
-the end. The FMU arrives as bytes (no shared file system): it is unpacked once per worker
-process into a temporary directory, keyed by its SHA-256."""
+period is one drive) started with the values `fullcar sweep --plan` lists, communication steps
+of 1 s, the metrics read from the comfort outputs at the end (the client combines them with
+`fullcar sweep --combine`). The FMU arrives as bytes (no shared file system): it is unpacked
+once per worker process into a temporary directory, keyed by its SHA-256."""
 
 from __future__ import annotations
 
@@ -9,8 +10,6 @@ import hashlib
 import math
 import os
 import tempfile
-
-from . import plan
 
 _UNPACKED: dict[str, tuple] = {}
 
@@ -42,16 +41,9 @@ def _value(var, text: str):
     return text
 
 
-def meter_substeps(h: float) -> int:
-    """Meter samples per internal step (crate::sim::meter::meter_substeps)."""
-    k = math.ceil(h / 1e-3 * (1.0 - 1e-9))
-    return k if k > 1 else 1
-
-
 def run_drive(fmu_bytes: bytes, drive: dict) -> dict:
-    """Simulates one drive in a fresh FMU instance; aw, MTVV, VDV, crest factor, lift-off count
-    from the FMU's outputs and the measured time (samples times the meter's period, as the
-    library's meter counts it)."""
+    """Simulates one drive in a fresh FMU instance: aw, MTVV, VDV, crest factor and lift-off
+    count from the FMU's outputs."""
     from fmpy.fmi2 import FMU2Slave
 
     unzip, md, vars_ = _unpack(fmu_bytes)
@@ -61,11 +53,12 @@ def run_drive(fmu_bytes: bytes, drive: dict) -> dict:
     try:
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
-        starts = {"solver": 3, "solver.step": drive["step"], "road.source": 1,
-                  "road.class": plan.CLASSES.index(drive["road"]) + 1,
-                  "road.Gd_n0": drive["gd_n0"] if drive["gd_n0"] is not None else 0.0,
-                  "road.seed": drive["seed"], "speed": drive["speed"]}
-        for name, text in drive["sets"].items():
+        if drive["road_file"] is not None:
+            raise ValueError(f"a measured road ({drive['road_file']}) is fed to the FMU at every "
+                             "step (road.source = 0); the Dask runner drives the built-in road "
+                             "only: use `fullcar sweep` for measured roads")
+        starts = {}
+        for name, text in drive["starts"]:
             if name not in vars_:
                 raise ValueError(f"unknown parameter '{name}'")
             starts[name] = _value(vars_[name], text)
@@ -94,15 +87,10 @@ def run_drive(fmu_bytes: bytes, drive: dict) -> dict:
         fmu.terminate()
     finally:
         fmu.freeInstance()
-    h = drive["step"]
-    k = meter_substeps(h)
-    steps = round(d / h)
-    measured = (steps * k) * (1.0 / (1.0 / (h / k)))
     return {"aw": aw, "mtvv": mtvv, "vdv": vdv, "crest_factor": crest,
-            "lift_off_count": int(lift), "measured_s": measured}
+            "lift_off_count": int(lift)}
 
 
-def run_task(fmu_bytes: bytes, task: dict) -> tuple[int, list[str]]:
-    """A whole run: its drives in order, combined into the metric columns."""
-    drives = [run_drive(fmu_bytes, p["drive"]) for p in task["periods"]]
-    return task["run"], plan.combine(task, drives)
+def run_task(fmu_bytes: bytes, task: dict) -> tuple[int, list[dict]]:
+    """A whole run: its drives in order, each drive's FMU metrics."""
+    return task["run"], [run_drive(fmu_bytes, d) for d in task["drives"]]

@@ -26,10 +26,11 @@
 use super::common::{Common, Drive};
 use super::progress::Progress;
 use super::road_file::DriveFiles;
-use crate::comfort::exposure::{self, DailyExposure, Period, Share};
+use crate::comfort::exposure::{self, DailyExposure, Share};
 use crate::road::RoadClass;
 use crate::sim::{RoadSource, SimConfig, Simulator};
 use crate::solver::SolverKind;
+use crate::study::{self, DayMetrics, DriveMetrics};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -118,21 +119,11 @@ pub struct DriveSpec {
     pub sets: Vec<String>,
 }
 
-/// What one drive measured at the seat.
+/// What one drive measured at the seat, and on which road.
 #[derive(Clone, Debug, PartialEq)]
 pub struct DriveResult {
-    /// Weighted r.m.s. aw (m/s²).
-    pub aw: f64,
-    /// MTVV (m/s²).
-    pub mtvv: f64,
-    /// VDV over the measured time (m/s^1.75).
-    pub vdv: f64,
-    /// Crest factor.
-    pub crest_factor: f64,
-    /// Measured time (s).
-    pub measured_s: f64,
-    /// Tire lift-off events summed over the wheels.
-    pub lift_off_events: u64,
+    /// The seat's metrics and the lift-off events.
+    pub metrics: DriveMetrics,
     /// Gd(n0) of the built-in road (m³), None for a measured road.
     pub gd_n0: Option<f64>,
 }
@@ -157,18 +148,8 @@ pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<Driv
             spec.measure_s, spec.step
         ));
     }
-    let lift_off_events = sim.lift_off().events;
-    let m = sim
-        .comfort()
-        .ok_or("the built-in seat has a comfort meter")?
-        .meter();
     Ok(DriveResult {
-        aw: m.aw(),
-        mtvv: m.mtvv(),
-        vdv: m.vdv(),
-        crest_factor: m.crest_factor(),
-        measured_s: m.duration(),
-        lift_off_events,
+        metrics: DriveMetrics::of(&sim).ok_or("the built-in seat has a comfort meter")?,
         gd_n0,
     })
 }
@@ -176,10 +157,11 @@ pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<Driv
 /// The simulator configuration of a drive, every parameter checked (the FMU's checks and
 /// messages), without simulating: the step, speed and measured road too.
 pub fn drive_config(base: &Common, spec: &DriveSpec) -> Result<SimConfig, String> {
-    if !(spec.speed.is_finite() && spec.speed.abs() <= 277.0) {
+    if !(spec.speed.is_finite() && spec.speed.abs() <= crate::sim::MAX_SPEED) {
         return Err(format!(
-            "speed = {}: must be finite with |speed| <= 277 m/s",
-            spec.speed
+            "speed = {}: must be finite with |speed| <= {} m/s",
+            spec.speed,
+            crate::sim::MAX_SPEED
         ));
     }
     super::common::check_duration_named(spec.measure_s, spec.step, "duration =", "step =")?;
@@ -399,8 +381,9 @@ impl Cycle {
 pub struct CycleResult {
     /// Per period.
     pub drives: Vec<DriveResult>,
-    /// The day (periods with their exposure times).
-    pub daily: DailyExposure,
+    /// The day ([`study::day::cycle`]; its daily values list the periods with their exposure
+    /// times).
+    pub day: DayMetrics,
     /// Each period's share of the day's energy and dose.
     pub shares: Vec<Share>,
 }
@@ -412,23 +395,17 @@ pub fn evaluate(cycle: &Cycle, base: &Common, bar: &Progress) -> Result<CycleRes
     for p in &cycle.periods {
         let d = run_drive(base, &p.drive, bar)
             .map_err(|e| format!("{}: period '{}': {e}", cycle.file.display(), p.name))?;
-        periods.push(Period {
-            name: p.name.clone(),
-            aw: exposure::K_Z * d.aw,
-            vdv: exposure::K_Z * d.vdv,
-            measured_s: d.measured_s,
-            exposure_s: p.duration_s,
-        });
+        periods.push((p.name.clone(), d.metrics, p.duration_s));
         drives.push(d);
     }
-    let daily = exposure::assess(&periods);
+    let (day, shares) = study::day::cycle(&periods);
     let simulated: f64 = cycle.periods.iter().map(|p| p.drive.measure_s).sum();
-    crate::finite::daily(&daily, simulated)
+    crate::finite::daily(&day.daily, simulated)
         .map_err(|e| format!("{}: {e}", cycle.file.display()))?;
     Ok(CycleResult {
         drives,
-        shares: exposure::shares(&periods),
-        daily,
+        day,
+        shares,
     })
 }
 
@@ -540,25 +517,25 @@ pub fn report(cycle: &Cycle, r: &CycleResult) -> CycleReport {
         .periods
         .iter()
         .zip(&r.drives)
-        .zip(r.daily.periods.iter().zip(&r.shares))
+        .zip(r.day.daily.periods.iter().zip(&r.shares))
         .map(|((p, d), (q, s))| {
             let measured = p.drive.road_file.is_none();
             PeriodReport {
                 name: p.name.clone(),
                 duration_s: p.duration_s,
-                measured_s: d.measured_s,
+                measured_s: d.metrics.measured_s,
                 road: measured.then_some(p.drive.class.letter()),
                 gd_n0_m3: d.gd_n0,
                 seed: measured.then_some(p.drive.seed),
                 road_file: p.drive.road_file.as_ref().map(|f| f.display().to_string()),
                 speed_m_s: p.drive.speed,
                 set: p.drive.sets.clone(),
-                aw_m_s2: d.aw,
-                mtvv_m_s2: d.mtvv,
-                vdv_m_s1_75: d.vdv,
+                aw_m_s2: d.metrics.aw,
+                mtvv_m_s2: d.metrics.mtvv,
+                vdv_m_s1_75: d.metrics.vdv,
                 vdv_exposure_m_s1_75: q.vdv_exposure(),
-                crest_factor: d.crest_factor,
-                lift_off_events: d.lift_off_events,
+                crest_factor: d.metrics.crest_factor,
+                lift_off_events: d.metrics.lift_off_events,
                 energy_share: s.energy,
                 dose_share: s.dose,
             }
@@ -578,8 +555,8 @@ pub fn report(cycle: &Cycle, r: &CycleResult) -> CycleReport {
             });
         cycle.periods[i].name.clone()
     };
-    let day = r.daily.exposure_s;
-    let d = &r.daily;
+    let day = r.day.daily.exposure_s;
+    let d = &r.day.daily;
     CycleReport {
         cycle: cycle.name.clone(),
         file: cycle.file.display().to_string(),
@@ -666,7 +643,7 @@ fn print_cycle(r: &CycleReport) {
             j.value,
             j.limits.action,
             j.limits.limit,
-            super::exposure::describe(j.verdict),
+            j.verdict.text(),
             hours(t.action_s),
             hours(t.limit_s)
         );

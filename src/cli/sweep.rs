@@ -35,8 +35,9 @@ use super::common::{stats, Common};
 use super::cycle::{self, Cycle, DriveSpec, Seconds};
 use super::plot::{Panel, Series};
 use super::progress::Progress;
-use crate::comfort::exposure::{self, Period};
+use crate::comfort::exposure;
 use crate::road::{Bound, RoadClass};
+use crate::study::{DayMetrics, DriveMetrics, FmuDrive};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::Write;
@@ -48,8 +49,17 @@ pub struct Args {
     /// The sweep file (TOML).
     pub file: PathBuf,
     /// Output directory: results.csv, summary.csv, design.csv and the figures.
-    #[arg(long)]
-    pub out: PathBuf,
+    #[arg(long, required_unless_present_any = ["plan", "combine"])]
+    pub out: Option<PathBuf>,
+    /// Print the runs as JSON instead of simulating (header, each run's results.csv inputs and
+    /// its drives with the FullCar FMU start values), for a host that runs the FMU itself.
+    #[arg(long, conflicts_with_all = ["out", "combine"])]
+    pub plan: bool,
+    /// Read the FMU's metrics of each run's drives (JSON, `-` for stdin: a list of {"run": i,
+    /// "drives": [{"aw", "mtvv", "vdv", "crest_factor": the numbers as text, "lift_off_count"}]})
+    /// and print those runs' results.csv lines, combined as the sweep combines them.
+    #[arg(long, value_name = "FILE", conflicts_with = "out")]
+    pub combine: Option<PathBuf>,
     /// Overwrite files in --out that fullcar did not write there (its manifest `.fullcar-files`
     /// lists those it did; any other is refused without --force).
     #[arg(long)]
@@ -452,84 +462,163 @@ impl Plan {
     fn simulate(&self, i: usize, base: &Common) -> Result<Vec<String>, String> {
         let bar = Progress::new(0).quiet(true);
         let m = match self.drives(i) {
-            Ok(cy) => {
-                let r = cycle::evaluate(&cy, base, &bar)?;
-                let t: f64 = cy.periods.iter().map(|p| p.duration_s).sum();
-                let energy: f64 = r
-                    .daily
-                    .periods
-                    .iter()
-                    .map(|p| p.aw * p.aw * p.exposure_s)
-                    .sum();
-                let max =
-                    |f: fn(&cycle::DriveResult) -> f64| r.drives.iter().map(f).fold(0.0, f64::max);
-                Metrics {
-                    aw: (energy / t).sqrt(),
-                    mtvv: max(|d| d.mtvv),
-                    vdv: r
-                        .drives
-                        .iter()
-                        .map(|d| d.vdv.powi(4))
-                        .sum::<f64>()
-                        .powf(0.25),
-                    crest_factor: max(|d| d.crest_factor),
-                    daily: r.daily,
-                    lift_off: r.drives.iter().map(|d| d.lift_off_events).sum(),
-                }
-            }
+            Ok(cy) => cycle::evaluate(&cy, base, &bar)?.day,
             Err(spec) => {
-                let d = cycle::run_drive(base, &spec, &bar)?;
-                let p = Period {
-                    name: "run".into(),
-                    aw: exposure::K_Z * d.aw,
-                    vdv: exposure::K_Z * d.vdv,
-                    measured_s: d.measured_s,
-                    exposure_s: self.exposure,
-                };
-                let daily = exposure::assess(&[p]);
-                crate::finite::daily(&daily, d.measured_s).map_err(|e| e.to_string())?;
-                Metrics {
-                    aw: d.aw,
-                    mtvv: d.mtvv,
-                    vdv: d.vdv,
-                    crest_factor: d.crest_factor,
-                    daily,
-                    lift_off: d.lift_off_events,
-                }
+                let d = cycle::run_drive(base, &spec, &bar)?.metrics;
+                let day = crate::study::day::single(&d, self.exposure);
+                crate::finite::daily(&day.daily, d.measured_s).map_err(|e| e.to_string())?;
+                day
             }
         };
-        // No row from a number that is not one (the drives are checked; so is what they give).
-        crate::finite::check(
-            [
-                ("aw", m.aw),
-                ("MTVV", m.mtvv),
-                ("VDV", m.vdv),
-                ("crest factor", m.crest_factor),
-            ],
-            m.daily.exposure_s,
-        )
-        .and_then(|()| crate::finite::daily(&m.daily, m.daily.exposure_s))
-        .map_err(|e| e.to_string())?;
-        Ok(vec![
-            m.aw.to_string(),
-            m.mtvv.to_string(),
-            m.vdv.to_string(),
-            m.crest_factor.to_string(),
-            m.daily.eu_a8.value.to_string(),
-            m.daily.nho09_aren.value.to_string(),
-            m.daily.nho09_vdvr.value.to_string(),
-            m.lift_off.to_string(),
-        ])
+        columns(&m)
+    }
+
+    /// Run `i`'s day from the FMU metrics of its drives (the host ran them): the same
+    /// combination and checks as [`Self::simulate`].
+    fn combine(&self, i: usize, fmu: &[FmuDrive]) -> Result<Vec<String>, String> {
+        let at = |d: &DriveSpec, f: &FmuDrive| DriveMetrics::from_fmu(f, d.step, d.measure_s);
+        let m = match self.drives(i) {
+            Ok(cy) => {
+                if fmu.len() != cy.periods.len() {
+                    return Err(format!(
+                        "{} drives given, the run has {}",
+                        fmu.len(),
+                        cy.periods.len()
+                    ));
+                }
+                let periods: Vec<_> = cy
+                    .periods
+                    .iter()
+                    .zip(fmu)
+                    .map(|(p, f)| (p.name.clone(), at(&p.drive, f), p.duration_s))
+                    .collect();
+                let (day, _) = crate::study::day::cycle(&periods);
+                let simulated: f64 = cy.periods.iter().map(|p| p.drive.measure_s).sum();
+                crate::finite::daily(&day.daily, simulated)
+                    .map_err(|e| format!("{}: {e}", cy.file.display()))?;
+                day
+            }
+            Err(spec) => {
+                let [f] = fmu else {
+                    return Err(format!("{} drives given, the run has 1", fmu.len()));
+                };
+                let d = at(&spec, f);
+                let day = crate::study::day::single(&d, self.exposure);
+                crate::finite::daily(&day.daily, d.measured_s).map_err(|e| e.to_string())?;
+                day
+            }
+        };
+        columns(&m)
+    }
+
+    /// The plan as JSON: the header, and per run its results.csv inputs and its drives, each
+    /// with its exposure time and the FullCar FMU start values that simulate it (the state-space
+    /// solver and the built-in road, as `sweep` runs it; the drive's `set` entries last).
+    fn plan_json(&self) -> serde_json::Value {
+        use serde_json::json;
+        let drive = |name: &str, exposure_s: f64, d: &DriveSpec| {
+            let mut starts: Vec<(String, String)> = vec![
+                (
+                    "solver".into(),
+                    crate::solver::SolverKind::StateSpace.code().to_string(),
+                ),
+                ("solver.step".into(), d.step.to_string()),
+                ("road.source".into(), "1".into()),
+                ("road.class".into(), d.class.index().to_string()),
+                ("road.Gd_n0".into(), d.gd_n0.unwrap_or(0.0).to_string()),
+                ("road.seed".into(), d.seed.to_string()),
+                ("speed".into(), d.speed.to_string()),
+            ];
+            starts.extend(d.sets.iter().filter_map(|s| {
+                s.split_once('=')
+                    .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+            }));
+            json!({
+                "name": name,
+                "exposure_s": exposure_s,
+                "step": d.step,
+                "measure_s": d.measure_s,
+                "road_file": d.road_file.as_ref().map(|f| f.display().to_string()),
+                "starts": starts,
+            })
+        };
+        let runs: Vec<serde_json::Value> = (0..self.runs.len())
+            .map(|i| {
+                let drives: Vec<serde_json::Value> = match self.drives(i) {
+                    Ok(cy) => cy
+                        .periods
+                        .iter()
+                        .map(|p| drive(&p.name, p.duration_s, &p.drive))
+                        .collect(),
+                    Err(spec) => vec![drive("run", self.exposure, &spec)],
+                };
+                json!({"run": i, "inputs": self.inputs(i), "drives": drives})
+            })
+            .collect();
+        json!({"header": self.header(), "runs": runs})
     }
 }
 
-struct Metrics {
-    aw: f64,
-    mtvv: f64,
-    vdv: f64,
-    crest_factor: f64,
-    daily: exposure::DailyExposure,
-    lift_off: u64,
+/// The metric columns of a day, each number checked first (no row from a number that is not one).
+fn columns(m: &DayMetrics) -> Result<Vec<String>, String> {
+    crate::finite::check(
+        [
+            ("aw", m.aw),
+            ("MTVV", m.mtvv),
+            ("VDV", m.vdv),
+            ("crest factor", m.crest_factor),
+        ],
+        m.daily.exposure_s,
+    )
+    .and_then(|()| crate::finite::daily(&m.daily, m.daily.exposure_s))
+    .map_err(|e| e.to_string())?;
+    Ok(vec![
+        m.aw.to_string(),
+        m.mtvv.to_string(),
+        m.vdv.to_string(),
+        m.crest_factor.to_string(),
+        m.daily.eu_a8.value.to_string(),
+        m.daily.nho09_aren.value.to_string(),
+        m.daily.nho09_vdvr.value.to_string(),
+        m.lift_off.to_string(),
+    ])
+}
+
+/// One run's FMU metrics for `--combine`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CombineRun {
+    run: usize,
+    drives: Vec<FmuDrive>,
+}
+
+/// `sweep --combine FILE`: the results.csv line of every run given, in the order given.
+fn combine(plan: &Plan, file: &Path) -> Result<(), String> {
+    let text = if file == Path::new("-") {
+        std::io::read_to_string(std::io::stdin()).map_err(|e| format!("stdin: {e}"))?
+    } else {
+        std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?
+    };
+    let runs: Vec<CombineRun> =
+        serde_json::from_str(&text).map_err(|e| format!("--combine {}: {e}", file.display()))?;
+    let mut out = String::new();
+    for r in &runs {
+        if r.run >= plan.runs.len() {
+            return Err(format!(
+                "--combine: run {} is not in the sweep ({} runs)",
+                r.run,
+                plan.runs.len()
+            ));
+        }
+        let mut v = plan.inputs(r.run);
+        v.extend(
+            plan.combine(r.run, &r.drives)
+                .map_err(|e| format!("run {}: {e}", r.run))?,
+        );
+        out.push_str(&v.join(","));
+        out.push('\n');
+    }
+    super::stdout::write_all(&out)
 }
 
 /// Largest results.csv a sweep resumes from: 1 GiB (10^5 runs take 30 MB).
@@ -709,19 +798,32 @@ struct Report {
 /// Runs `sweep`.
 pub fn run(a: &Args) -> Result<(), String> {
     let plan = Plan::load(&a.file)?;
+    if a.plan {
+        return super::json::emit(&plan.plan_json());
+    }
+    if let Some(f) = &a.combine {
+        return combine(&plan, f);
+    }
+    let out = a.out.as_ref().ok_or("--out is required")?;
     // Check the base parameters once, before any thread starts.
-    super::params::Parameters::resolve(&a.common, "exposure", super::params::DRIVE, &[])?;
+    super::params::Parameters::resolve(
+        a.common.params.as_deref(),
+        &a.common.set,
+        "exposure",
+        super::params::DRIVE,
+        &[],
+    )?;
     plan.check(&a.common)?;
     super::out_dir::claim(
-        &a.out,
+        out,
         &OUT_FILES,
         &["results.csv", "results.csv.check"],
         "sweep",
         a.force,
     )?;
-    let path = a.out.join("results.csv");
+    let path = out.join("results.csv");
     let header = plan.header();
-    let check_path = a.out.join("results.csv.check");
+    let check_path = out.join("results.csv.check");
     let mut done = resume(&path, &plan, &header)?;
     if verify(&mut done, &read_checks(&check_path)?, &path) > 0 {
         // The file holds only verified rows before any new one is appended.
@@ -821,8 +923,8 @@ pub fn run(a: &Args) -> Result<(), String> {
     // The table in run order, whatever order the threads finished in.
     write_table(&path, &check_path, &header, &done)?;
     let mut files = vec![path.display().to_string()];
-    files.extend(summaries(&header, &done, &a.out)?);
-    super::out_dir::record(&a.out, &OUT_FILES)?;
+    files.extend(summaries(&header, &done, out)?);
+    super::out_dir::record(out, &OUT_FILES)?;
     let lift_c = header.len() - 1;
     let lift_off_runs = done
         .values()
@@ -830,7 +932,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         .count();
     let report = Report {
         file: a.file.display().to_string(),
-        out: a.out.display().to_string(),
+        out: out.display().to_string(),
         runs: plan.runs.len(),
         resumed,
         threads,

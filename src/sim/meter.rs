@@ -35,6 +35,12 @@ pub fn meter_substeps(h: f64) -> u32 {
     }
 }
 
+/// The meter's sample period (s) for internal step `h`: h / k, as the meter holds it (it is set up
+/// from its rate, so the period is 1 / (1 / (h / k))).
+pub fn meter_period(h: f64) -> f64 {
+    1.0 / (1.0 / (h / f64::from(meter_substeps(h))))
+}
+
 /// How the seat acceleration is evaluated between grid points.
 #[derive(Clone, Debug)]
 enum Between {

@@ -205,3 +205,35 @@ def test_the_runner_s_errors_are_one_line_like_the_cli_s(tmp_path):
         assert len(lines) == 1 and lines[0].startswith("error: --fmu ") and want in lines[0], \
             r.stderr
         assert "Traceback" not in r.stderr
+
+
+def test_the_plan_and_the_combination_come_from_fullcar(tmp_path, monkeypatch):
+    """`Plan` is `fullcar sweep --plan` (header and inputs of results.csv, the drives' FMU start
+    values) and `Plan.rows` is `fullcar sweep --combine`: the FMU metrics of the CLI's own
+    single-drive runs give back its rows byte for byte, and a cycle run's drives are its periods."""
+    from fullcar_dask.plan import Plan
+
+    monkeypatch.setenv("FULLCAR_BIN", str(BIN))
+    cycle = ROOT / "examples" / "cycles" / "tractor_day.toml"
+    file = tmp_path / "s.toml"
+    file.write_text('duration = 2\nseeds = 2\n[axes]\nspeed = [6, 12]\n"seat.c" = [900, 1400]\n')
+    cli = rust_sweep(file, tmp_path / "cli")
+    header, rows = table(cli)
+    plan = Plan(file)
+    assert plan.header() == header and len(plan.runs) == len(rows) == 8
+    n = len(header) - 8
+    results = []
+    for i, row in enumerate(rows):
+        assert plan.inputs(i) == row[:n]
+        starts = dict(plan.task(i)["drives"][0]["starts"])
+        assert starts["speed"] == row[4] and starts["seat.c"] == row[6] and starts["solver"] == "3"
+        aw, mtvv, vdv, crest = (float(x) for x in row[n:n + 4])
+        results.append((i, [{"aw": aw, "mtvv": mtvv, "vdv": vdv, "crest_factor": crest,
+                             "lift_off_count": int(row[-1])}]))
+    lines = cli.read_text().splitlines()[1:]
+    assert plan.rows(results) == dict(enumerate(lines))
+
+    cyc = tmp_path / "c.toml"
+    cyc.write_text(f'mode = "list"\nmeasure = 3\n[[run]]\ncycle = "{cycle}"\n')
+    drives = Plan(cyc).task(0)["drives"]
+    assert len(drives) >= 2 and all(d["measure_s"] == 3 for d in drives)

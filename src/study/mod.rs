@@ -1,0 +1,9 @@
+//! Studies over the model, independent of the FMI layer and of the command line: what a drive
+//! measured at the seat and how drives combine into a working day ([`day`]).
+//!
+//! The command line (`exposure --cycle`, `sweep`) and the Python package call these instead of
+//! writing the combination again, so every route gives the same numbers bit for bit.
+
+pub mod day;
+
+pub use day::{DayMetrics, DriveMetrics, FmuDrive};
