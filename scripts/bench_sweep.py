@@ -65,12 +65,11 @@ def dask(file, out, workers):
             t = time.perf_counter()
             futures = [client.submit(worker.run_task, fut, plan.task(i), pure=False)
                        for i in range(len(plan.runs))]
-            rows = dict(f.result() for f in as_completed(futures))
+            rows = plan.rows([f.result() for f in as_completed(futures)])
             wall = time.perf_counter() - t
         compute = sum(s["stop"] - s["start"] for d in ts.data for s in d["startstops"]
                       if s["action"] == "compute")
-    text = ",".join(plan.header()) + "\n" + "".join(
-        ",".join(plan.inputs(i) + rows[i]) + "\n" for i in sorted(rows))
+    text = ",".join(plan.header()) + "\n" + "".join(rows[i] + "\n" for i in sorted(rows))
     out.mkdir(parents=True, exist_ok=True)
     (out / "results.csv").write_text(text)
     return wall, compute

@@ -2,7 +2,7 @@
 same seeds, each run simulated by FullCar.fmu through fmpy on a worker, and the same
 results.csv (see README "Sweeps on a cluster: Dask")."""
 
-from .plan import Plan, rust_float  # noqa: F401
+from .plan import Plan, SweepError  # noqa: F401
 from .cluster import run_sweep  # noqa: F401
 
 __version__ = "0.1.0"
