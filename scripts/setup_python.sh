@@ -15,7 +15,7 @@ VPY=.venv/bin/python
 bash scripts/setup_system.sh --tests
 
 # Quiet when everything is already there.
-if ! "$VPY" -c "import fmpy, lxml, pytest, numpy, scipy, jsonschema, libcosimpy, ecospy, dask.distributed" 2>/dev/null; then
+if ! "$VPY" -c "import fmpy, lxml, pytest, numpy, scipy, jsonschema, libcosimpy, ecospy, dask.distributed, matplotlib, flit_core" 2>/dev/null; then
     "$VPY" -m pip install --quiet --upgrade pip
     "$VPY" -m pip install --quiet -r scripts/requirements.txt
 fi

@@ -53,3 +53,27 @@ def plot(path, x, series, xlabel, ylabel, title):
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return True
+
+
+def plot_panels(path, x, panels, xlabel, title):
+    """Stacked axes sharing x, one per (ylabel with unit, {label: y}), as PNG when matplotlib is
+    installed; returns the path written, or None."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    fig, axes = plt.subplots(len(panels), 1, figsize=(8, 2.6 * len(panels)), sharex=True)
+    for ax, (ylabel, series) in zip(axes, panels):
+        for label, y in series.items():
+            ax.plot(x, y, label=label, linewidth=0.8)
+        ax.set_ylabel(ylabel)
+        ax.legend(loc="best")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_title(title)
+    axes[-1].set_xlabel(xlabel)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path

@@ -72,6 +72,29 @@ def _read_fmu(path: Path) -> bytes:
     return data
 
 
+def _shut_down(client, cluster):
+    """Closes the client, then the cluster. Closing tears down connections that are still
+    open by design (the client's to the scheduler, the nannies' to their workers), and
+    distributed logs each as an error with a CommClosedError traceback: its loggers are
+    silenced for the shutdown only, and restored after."""
+    import logging
+
+    names = ["distributed", "distributed.client", "distributed.core", "distributed.comm",
+             "distributed.nanny", "distributed.scheduler", "distributed.worker",
+             "distributed.batched", "tornado.application", "asyncio"]
+    loggers = [logging.getLogger(n) for n in names]
+    levels = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(logging.CRITICAL + 1)
+    try:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    finally:
+        for lg, level in zip(loggers, levels):
+            lg.setLevel(level)
+
+
 def run_sweep(file, out, fmu, scheduler=None, workers=None, progress=None, retries=3):
     """Runs the sweep `file` into `out`/results.csv on Dask: `scheduler` (tcp://HOST:PORT) or a
     LocalCluster of `workers` processes (default: every core), one thread each. Returns
@@ -125,9 +148,7 @@ def run_sweep(file, out, fmu, scheduler=None, workers=None, progress=None, retri
                     if progress:
                         progress(len(done), len(plan.runs))
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        _shut_down(client, cluster)
     tmp = out / "results.csv.tmp"
     tmp.write_text(",".join(header) + "\n" + "".join(done[i] + "\n" for i in sorted(done)))
     os.replace(tmp, path)

@@ -8,11 +8,47 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import sys
 import tempfile
 
 from . import plan
 
 _UNPACKED: dict[str, tuple] = {}
+_CALLBACKS = None
+
+_STATUS = ["OK", "WARNING", "DISCARD", "ERROR", "FATAL", "PENDING"]
+
+
+def _log_to_stderr(component, instance, status, category, message):
+    """The FMU's log messages on stderr (fmpy's default logger prints them on stdout, between
+    the results)."""
+    label = _STATUS[status] if 0 <= status < len(_STATUS) else str(status)
+    text = message.decode("utf-8", "replace") if isinstance(message, bytes) else str(message)
+    print(f"[{label}] {text}", file=sys.stderr, flush=True)
+
+
+def _callbacks():
+    """fmi2 callbacks with the stderr logger (kept alive for the process: the FMU holds them)."""
+    global _CALLBACKS
+    if _CALLBACKS is None:
+        from ctypes import byref
+
+        from fmpy import calloc, free
+        from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                               fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+        cb = fmi2CallbackFunctions()
+        cb.logger = fmi2CallbackLoggerTYPE(_log_to_stderr)
+        cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+        cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+        try:  # fmpy's C proxy formats the variadic message before it reaches Python
+            from fmpy.logging import addLoggerProxy
+
+            addLoggerProxy(byref(cb))
+        except Exception:  # noqa: BLE001 - the unformatted message is still printed
+            pass
+        _CALLBACKS = cb
+    return _CALLBACKS
 
 
 def _unpack(fmu_bytes: bytes):
@@ -57,7 +93,7 @@ def run_drive(fmu_bytes: bytes, drive: dict) -> dict:
     unzip, md, vars_ = _unpack(fmu_bytes)
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="run")
-    fmu.instantiate()
+    fmu.instantiate(callbacks=_callbacks())
     try:
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()

@@ -205,3 +205,21 @@ def test_the_runner_s_errors_are_one_line_like_the_cli_s(tmp_path):
         assert len(lines) == 1 and lines[0].startswith("error: --fmu ") and want in lines[0], \
             r.stderr
         assert "Traceback" not in r.stderr
+
+
+def test_the_runner_prints_its_result_alone_on_stdout(tmp_path):
+    """Runs whose FMU warns (tire lift-off on a class H road) on a LocalCluster of two workers:
+    stdout is the one result line (the FMU's log goes to stderr), and the shutdown prints no
+    CommClosedError traceback."""
+    file = tmp_path / "rough.toml"
+    file.write_text('duration = 3\nseeds = 2\n[axes]\nroad = ["H"]\nspeed = [20]\n')
+    r = subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out",
+                        str(tmp_path / "o"), "--fmu", str(FMU), "--workers", "2"],
+                       env=env(), capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.splitlines() == [f"sweep {file}: 2 runs (0 from an earlier run of it) -> "
+                                     f"{tmp_path / 'o'}/results.csv"], r.stdout
+    assert "lift-off" in r.stderr, r.stderr  # the FMU's warning, on stderr
+    assert "Traceback" not in r.stderr and "CommClosedError" not in r.stderr, r.stderr
+    _, rows = table(tmp_path / "o" / "results.csv")
+    assert all(int(row[-1]) > 0 for row in rows)  # lift_off_count: the runs did lift off

@@ -14,13 +14,16 @@ EXAMPLES = ROOT / "examples" / "python"
 FMUS = ROOT / "target" / "fmu"
 
 
-def run(script, tmp_path, duration):
+def run(script, tmp_path, duration, quiet=False):
     for fmu in ("FullCar.fmu", "Seat.fmu"):
         if not (FMUS / fmu).exists():
             pytest.fail(f"{FMUS / fmu} missing: run `cargo build --release && cargo run --release -- fmu`")
     p = subprocess.run([sys.executable, str(EXAMPLES / script), "--duration", str(duration),
                         "--out", str(tmp_path)], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, f"{script} failed:\n{p.stdout}\n{p.stderr}"
+    if quiet:  # a lawful run gives no warning (fmpy's "missing input" ones included)
+        text = (p.stdout + p.stderr).lower()
+        assert "warning" not in text and "missing" not in text, p.stdout + p.stderr
     return p.stdout
 
 
@@ -41,7 +44,9 @@ def test_run_defaults_writes_the_seat_and_body_signals(tmp_path):
 
 
 def test_own_road_reaches_both_axles_with_the_wheelbase_delay(tmp_path):
-    run("own_road.py", tmp_path, 2)
+    out = run("own_road.py", tmp_path, 2, quiet=True)
+    assert f"wrote {tmp_path / 'own_road.csv'} and {tmp_path / 'own_road.png'}" in out
+    assert (tmp_path / "own_road.png").stat().st_size > 10000  # matplotlib is in the venv
     t = table(tmp_path / "own_road.csv")
     fr, rr = t["wheel_fr.road_z"], t["wheel_rr.road_z"]
     assert fr.max() == pytest.approx(0.05, abs=1e-4)  # the 5 cm bump, as the input table has it
