@@ -10,7 +10,7 @@
 use crate::comfort::exposure::DailyExposure;
 use crate::comfort::VibrationMeter;
 use crate::model::matrices::DOF_NAMES as DOF;
-use crate::num::Num;
+use crate::num::Time;
 use crate::sim::Simulator;
 use std::fmt;
 
@@ -33,7 +33,7 @@ impl fmt::Display for NonFinite {
              beyond what the model can represent); no result is reported",
             self.quantity,
             self.value,
-            Num(self.time_s)
+            Time(self.time_s)
         )
     }
 }

@@ -4,7 +4,8 @@
 //! analysis and frequency response ([`model`]), ISO 8608 roads ([`road`]), the paper's three
 //! integrators ([`solver`]), ISO 2631-1 comfort metrics ([`comfort`]) and a simulator that ties
 //! them together ([`sim`]). The [`fmi`] module is the only place with FFI: it exposes the simulator
-//! as an FMI 2.0 Co-Simulation FMU, and [`package`] writes the files that describe and ship it.
+//! as FMUs for FMI 2.0 and FMI 3.0, each with Co-Simulation and Model Exchange in one binary, and
+//! [`package`] writes the files that describe and ship them.
 
 #![warn(missing_docs)]
 

@@ -19,9 +19,33 @@ impl fmt::Display for Num {
     }
 }
 
+/// Displays a simulated time (s) for a message: rounded to 1 ns (times summed step by step carry
+/// noise such as 0.009000000000000001), then as [`Num`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Time(pub f64);
+
+impl fmt::Display for Time {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let t = self.0;
+        let r = (t * 1e9).round() / 1e9;
+        // Beyond 2^53 ns (104 days) the rounding is below f64's resolution anyway.
+        let shown = if r.is_finite() && t.abs() < 9.0e6 { r } else { t };
+        Num(shown).fmt(f)
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::Num;
+    use super::{Num, Time};
+
+    #[test]
+    fn times_are_rounded_to_a_nanosecond() {
+        assert_eq!(Time(0.009000000000000001).to_string(), "0.009");
+        assert_eq!(Time(32.455000000000005).to_string(), "32.455");
+        assert_eq!(Time(0.0).to_string(), "0");
+        assert_eq!(Time(86400.0).to_string(), "86400");
+        assert_eq!(Time(f64::NAN).to_string(), "NaN");
+    }
 
     #[test]
     fn large_and_small_values_are_scientific() {

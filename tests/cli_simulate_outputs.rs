@@ -191,3 +191,50 @@ fn a_run_without_a_step_is_refused() {
         "{err}"
     );
 }
+
+/// The figure draws the columns chosen with --outputs (not the default four), and with a speed
+/// profile a speed trace panel.
+#[test]
+fn the_figure_shows_the_chosen_outputs_and_the_speed_profile() {
+    let dir = tmp("figure-outputs");
+    let out = dir.to_str().unwrap();
+    let (ok, _, err) = fullcar(&[
+        "simulate",
+        "--duration",
+        "1",
+        "--outputs",
+        "tire_fl.force,body.pitch",
+        "--out",
+        out,
+        "--quiet",
+    ]);
+    assert!(ok, "{err}");
+    let svg = std::fs::read_to_string(dir.join("simulate.svg")).unwrap();
+    assert!(svg.contains("tire_fl.force: Front-left dynamic tire force, class E road"), "no tire panel");
+    assert!(svg.contains("body.pitch: difference from state-space"));
+    assert!(!svg.contains("seat.z:") && !svg.contains("Seat vertical"), "default panels drawn");
+    assert!(!svg.contains("Speed ("), "a speed panel without a speed profile");
+    std::fs::remove_dir_all(&dir).ok();
+
+    std::fs::create_dir_all(&dir).unwrap();
+    let ramp = dir.join("ramp.csv");
+    std::fs::write(&ramp, "time [s],speed [m/s]\n0,2\n1,10\n").unwrap();
+    let fig = dir.join("fig");
+    let (ok, _, err) = fullcar(&[
+        "simulate",
+        "--duration",
+        "1",
+        "--solver",
+        "state-space",
+        "--speed-file",
+        ramp.to_str().unwrap(),
+        "--out",
+        fig.to_str().unwrap(),
+        "--quiet",
+    ]);
+    assert!(ok, "{err}");
+    let svg = std::fs::read_to_string(fig.join("simulate.svg")).unwrap();
+    assert!(svg.contains("Speed (speed profile"), "no speed panel");
+    assert!(svg.contains("seat.a: Seat vertical acceleration"));
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -128,7 +128,8 @@ pub struct Common {
     /// Print a machine-readable JSON result on stdout instead of the text report.
     #[arg(long)]
     pub json: bool,
-    /// No progress bar on stderr (it is drawn only on a terminal, for runs over a second).
+    /// No progress bar on stderr (it is drawn only on a terminal, for runs over a second);
+    /// `modes` prints only its frequency table.
     #[arg(long, short)]
     pub quiet: bool,
 }

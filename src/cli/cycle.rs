@@ -600,10 +600,7 @@ pub fn report(cycle: &Cycle, r: &CycleResult) -> CycleReport {
 }
 
 fn hours(t: Option<f64>) -> String {
-    match t {
-        None => "never".into(),
-        Some(t) => format!("{:.2} h", t / 3600.0),
-    }
+    t.map_or("never".into(), super::output::duration_words)
 }
 
 /// Runs `exposure --cycle FILE`.
@@ -619,21 +616,25 @@ pub fn run_exposure(path: &Path, common: &Common) -> Result<(), String> {
 
 fn print_cycle(r: &CycleReport) {
     println!(
-        "Duty cycle '{}' ({}): {} periods, {:.2} h of exposure",
+        "Duty cycle '{}' ({}): {}, {:.2} h of exposure",
         r.cycle,
         r.file,
-        r.periods.len(),
+        super::output::count(r.periods.len(), "period", "periods"),
         r.exposure_s / 3600.0
     );
     for p in &r.periods {
         let road = match (&p.road_file, p.road) {
             (Some(f), _) => format!("road file {f}"),
-            (None, road) => format!(
-                "class {} Gd(n0) = {:.3e} m3 seed {}",
-                road.unwrap_or('-'),
-                p.gd_n0_m3.unwrap_or(f64::NAN),
-                p.seed.unwrap_or(0)
-            ),
+            (None, _) => {
+                let gd = p.gd_n0_m3.unwrap_or(f64::NAN);
+                let words = super::common::road_words(gd);
+                let seed = p.seed.unwrap_or(0);
+                if words.starts_with("class") {
+                    format!("{words} Gd(n0) = {gd:.3e} m3 seed {seed}")
+                } else {
+                    format!("{words} seed {seed}")
+                }
+            }
         };
         println!(
             "  {:<14} {:>6.2} h  {road}, {} m/s{}: aw = {:.3} m/s2, VDV = {:.2} m/s^1.75 ({:.0} s simulated); \

@@ -1,8 +1,11 @@
-//! The paper's Figure 2: seat and body displacement and acceleration, the methods overlaid, and each
-//! method's difference from the reference.
+//! The paper's Figure 2 (by default seat and body displacement and acceleration; any `--outputs`
+//! columns): the methods overlaid, and each method's difference from the reference.
 
 use super::plot::{write_svg_with_notes, Panel, Series};
 use std::path::Path;
+
+/// At most this many columns are drawn (two panels each with a reference); the CSV has all.
+pub const MAX_COLUMNS: usize = 8;
 
 /// What the figure shows: the runs' rows on a common time axis and what to say about them.
 pub struct Figure<'a> {
@@ -15,21 +18,22 @@ pub struct Figure<'a> {
     pub refused: &'a [(&'a str, &'a str)],
     /// Names of the runs, in the order of `rows`.
     pub names: &'a [&'a str],
+    /// The drawn columns: (FMU output name, unit, description), in the order of a row's values.
+    pub columns: &'a [(&'a str, &'a str, &'a str)],
+    /// How many columns simulate.csv has (a note says when the figure shows fewer).
+    pub csv_columns: usize,
     /// Row times (s).
     pub times: &'a [f64],
-    /// Per run, per row: seat z, body z, seat a, body a.
-    pub rows: &'a [Vec<[f64; 4]>],
+    /// Per run, per row: the values of `columns`.
+    pub rows: &'a [Vec<Vec<f64>>],
+    /// The driven speed (m/s) at each row time, when it follows a speed profile.
+    pub speed: Option<&'a [f64]>,
 }
 
-/// Writes the figure: four panels of the signals, then one panel of differences per signal.
+/// Writes the figure: one panel per column with the methods overlaid, then one panel of
+/// differences from the reference per column, and the speed trace of a speed profile.
 pub fn plot(path: &Path, fig: &Figure) -> Result<(), String> {
     let (names, times, rows) = (fig.names, fig.times, fig.rows);
-    const TITLES: [(&str, &str); 4] = [
-        ("Seat vertical displacement", "m"),
-        ("Body vertical displacement", "m"),
-        ("Seat vertical acceleration", "m/s2"),
-        ("Body vertical acceleration", "m/s2"),
-    ];
     let reference = fig
         .reference
         .and_then(|r| names.iter().position(|n| *n == r));
@@ -40,12 +44,30 @@ pub fn plot(path: &Path, fig: &Figure) -> Result<(), String> {
             .map(|(k, &t)| (t, rows[i][k][s] - minus.map_or(0.0, |r| rows[r][k][s])))
             .collect()
     };
+    let unit = |u: &str| if u.is_empty() { "-".to_string() } else { u.to_string() };
+    // The methods agree to the line width: the figure says where their differences are drawn.
+    let overlap = reference.is_some() && names.len() > 1;
+    // A description's first clause ("Seat vertical acceleration (unweighted)" -> "Seat vertical
+    // acceleration"), so that the title fits the width.
+    let short_description = |d: &str| d.split(" (").next().unwrap_or(d).to_string();
     let mut panels = Vec::new();
-    for (s, (title, unit)) in TITLES.iter().enumerate() {
+    if let Some(v) = fig.speed {
         panels.push(Panel {
-            title: format!("{title} ({})", fig.road),
+            title: format!("Speed (speed profile; {})", fig.road),
             x_label: "time (s)".into(),
-            y_label: unit.to_string(),
+            y_label: "m/s".into(),
+            log_x: false,
+            series: vec![Series::solid(
+                "speed",
+                times.iter().copied().zip(v.iter().copied()).collect(),
+            )],
+        });
+    }
+    for (s, (name, u, description)) in fig.columns.iter().enumerate() {
+        panels.push(Panel {
+            title: format!("{name}: {}, {}", short_description(description), fig.road),
+            x_label: "time (s)".into(),
+            y_label: unit(u),
             log_x: false,
             series: (0..names.len())
                 .map(|i| Series::solid(names[i], curve(i, s, None)))
@@ -53,7 +75,7 @@ pub fn plot(path: &Path, fig: &Figure) -> Result<(), String> {
         });
     }
     if let Some(r) = reference {
-        for (s, (title, unit)) in TITLES.iter().enumerate() {
+        for (s, (name, u, _)) in fig.columns.iter().enumerate() {
             let series: Vec<Series> = (0..names.len())
                 .filter(|&i| i != r)
                 .map(|i| {
@@ -62,9 +84,9 @@ pub fn plot(path: &Path, fig: &Figure) -> Result<(), String> {
                 .collect();
             if !series.is_empty() {
                 panels.push(Panel {
-                    title: format!("{title}: difference from {}", names[r]),
+                    title: format!("{name}: difference from {}", names[r]),
                     x_label: "time (s)".into(),
-                    y_label: unit.to_string(),
+                    y_label: unit(u),
                     log_x: false,
                     series,
                 });
@@ -73,11 +95,25 @@ pub fn plot(path: &Path, fig: &Figure) -> Result<(), String> {
     }
     // Say in the figure which methods are missing and why (e.g. central differences above their
     // stability limit at the paper's step), so the figure cannot be read as "all three agree".
-    let notes: Vec<String> = fig
+    let mut notes: Vec<String> = fig
         .refused
         .iter()
         .map(|(solver, why)| format!("{solver} refused, not drawn: {}", short(why)))
         .collect();
+    if overlap {
+        notes.push(format!(
+            "the methods' lines overlap to the line width: their differences from {} are the \
+             lower panels",
+            fig.reference.unwrap_or("the reference")
+        ));
+    }
+    if fig.csv_columns > fig.columns.len() {
+        notes.push(format!(
+            "the figure shows the first {} of the {} selected outputs; simulate.csv has all",
+            fig.columns.len(),
+            fig.csv_columns
+        ));
+    }
     write_svg_with_notes(
         path,
         &panels,

@@ -276,7 +276,8 @@ fn channels(
     ))
 }
 
-/// Figure 3's two panels: single wheels dashed, same-track solid (both tracks is CSV/JSON only).
+/// Figure 3's panels: single wheels dashed, same-track and both-tracks solid; phases in
+/// (-180, 180] with a break where they wrap.
 fn panels(curves: &[Vec<FrfPoint>], speed: f64, freqs: &[f64]) -> [Panel; 4] {
     // Each Figure 3 curve as `points` draws it.
     type Points<'a> = dyn Fn(&[FrfPoint]) -> Vec<(f64, f64)> + 'a;
@@ -284,7 +285,6 @@ fn panels(curves: &[Vec<FrfPoint>], speed: f64, freqs: &[f64]) -> [Panel; 4] {
         CURVES
             .iter()
             .zip(curves)
-            .filter(|(e, _)| !matches!(e, Excitation::BothTracks))
             .map(|(e, c)| {
                 let pts = points(c);
                 match e {

@@ -27,9 +27,10 @@ pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
-/// Reproduces Mondin et al. (CILAMCE 2024) and builds the FullCar FMU.
+/// Reproduces Mondin et al. (CILAMCE 2024) for the paper's car or your own, and builds the FullCar
+/// FMUs (FMI 2.0 and 3.0, Co-Simulation and Model Exchange).
 #[derive(Debug, Parser)]
-#[command(name = "fullcar", version, about)]
+#[command(name = "fullcar", version)]
 pub struct Cli {
     /// What to run.
     #[command(subcommand)]
@@ -41,7 +42,7 @@ pub struct Cli {
 pub enum Command {
     /// Natural frequencies and mode shapes (paper Table 2) beside the paper's values.
     Modes(modes::Args),
-    /// Seat transmissibility (paper Figure 3): CSV and SVG plot.
+    /// Seat transmissibility (paper Figure 3): CSV, SVG and PNG figures, and the peaks.
     Frf(frf::Args),
     /// The three integrators on an ISO 8608 road (paper Figure 2): r.m.s. and deviations.
     Simulate(simulate::Args),
@@ -52,7 +53,8 @@ pub enum Command {
     /// Package the FMUs: FMI 2.0 archives into target/fmu/<modelIdentifier>.fmu, FMI 3.0 ones
     /// into target/fmu/fmi3/<modelIdentifier>.fmu (the same binary), and the SSP systems.
     Fmu(fmu::Args),
-    /// Writes A, B, the road under the wheels and the state-space seat response for scipy.
+    /// Writes the state-space system (A, B, C, D, named, with units), the road under the wheels
+    /// and the seat response, for scipy or python-control.
     ExportSystem(export::Args),
     /// The FMU parameters `--set` and `--params` take; `--out FILE.ssv` writes them as an SSP
     /// parameter set with every default, unit and description.

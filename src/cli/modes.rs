@@ -158,6 +158,10 @@ pub fn run(a: &Args) -> Result<(), String> {
             println!("{:>5} {:<29} {f:>10.4}", j + 1, names[j]);
         }
     }
+    if a.common.quiet {
+        // --quiet: the frequencies only (no shapes, no damped modes).
+        return Ok(());
+    }
     println!();
     if paper_car {
         println!("Mode shapes, computed / paper (unit length; a mode's sign is a convention: the paper's");

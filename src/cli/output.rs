@@ -97,6 +97,30 @@ pub fn header(columns: &[(String, &str)]) -> String {
     h
 }
 
+/// A number in a CSV file: the shortest text that reads back as the same f64 (Rust's `{}`), in
+/// exponent form outside 1e-4 <= |x| < 1e15, so rounding noise such as 3.4e-15 is not written as
+/// `0.0000000000000034106051316484808`.
+pub fn csv_number(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-4..1e15).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// A time span for a sentence (`t` in s): seconds under a minute, minutes under an hour, else
+/// hours ("action reached after 1.2 min" rather than "after 0.02 h").
+pub fn duration_words(t: f64) -> String {
+    if t < 60.0 {
+        format!("{t:.0} s")
+    } else if t < 3600.0 {
+        format!("{:.1} min", t / 60.0)
+    } else {
+        format!("{:.2} h", t / 3600.0)
+    }
+}
+
 /// `n` with its noun in the right number: "1 period", "4 periods".
 pub fn count(n: usize, one: &str, many: &str) -> String {
     format!("{n} {}", if n == 1 { one } else { many })
@@ -105,6 +129,25 @@ pub fn count(n: usize, one: &str, many: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn csv_numbers_read_back_exactly_and_noise_is_in_exponent_form() {
+        assert_eq!(csv_number(3.4106051316484808e-15), "3.4106051316484808e-15");
+        assert_eq!(csv_number(0.0), "0");
+        assert_eq!(csv_number(-1.25), "-1.25");
+        assert_eq!(csv_number(98935.0), "98935");
+        assert_eq!(csv_number(2.5e-5), "2.5e-5");
+        for x in [1.0 / 3.0, -7.1e-9, 6.17e-4, 1.0e20, 0.1 + 0.2] {
+            assert_eq!(csv_number(x).parse::<f64>().unwrap(), x);
+        }
+    }
+
+    #[test]
+    fn durations_are_in_words_of_their_size() {
+        assert_eq!(duration_words(42.0), "42 s");
+        assert_eq!(duration_words(72.0), "1.2 min");
+        assert_eq!(duration_words(7200.0), "2.00 h");
+    }
 
     #[test]
     fn rows_are_exact_multiples_printed_without_noise() {

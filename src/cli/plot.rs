@@ -358,7 +358,7 @@ fn legend_width(panel: &Panel) -> u32 {
 
 /// Draws one panel; the x coordinate type differs between linear and log axes, hence the macro.
 macro_rules! draw_with_x {
-    ($area:expr, $panel:expr, $xrange:expr, $yrange:expr, $x:expr, $fmt:expr) => {{
+    ($area:expr, $panel:expr, $xrange:expr, $yrange:expr, $x:expr, $fmt:expr, $yscale:expr) => {{
         let mut chart = ChartBuilder::on($area)
             .caption(&$panel.title, ("sans-serif", 18))
             .margin(10)
@@ -371,7 +371,7 @@ macro_rules! draw_with_x {
             .x_desc($panel.x_label.as_str())
             .y_desc($panel.y_label.as_str())
             .x_label_formatter($fmt)
-            .y_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v, $yscale))
             .draw()
             .map_err(|e| e.to_string())?;
         let columns = chart.plotting_area().dim_in_pixel().0.max(1) as usize;
@@ -434,6 +434,7 @@ fn draw_panel<DB: DrawingBackend>(
     let (w, _) = area.dim_in_pixel();
     let lw = legend.min(w / 2);
     let (plot_area, legend_area) = area.split_horizontally(w - lw);
+    let yscale = y0.abs().max(y1.abs());
     if panel.log_x {
         let ticks = log_ticks(x0, x1);
         let fmt = |v: &f64| log_label(*v);
@@ -443,11 +444,13 @@ fn draw_panel<DB: DrawingBackend>(
             (x0..x1).log_scale().with_key_points(ticks),
             y0..y1,
             (x0, x1),
-            &fmt
+            &fmt,
+            yscale
         );
     } else {
-        let fmt = |v: &f64| tick_label(*v);
-        draw_with_x!(&plot_area, panel, x0..x1, y0..y1, (x0, x1), &fmt);
+        let xscale = x0.abs().max(x1.abs());
+        let fmt = |v: &f64| tick_label(*v, xscale);
+        draw_with_x!(&plot_area, panel, x0..x1, y0..y1, (x0, x1), &fmt, yscale);
     }
     // A nameless series (e.g. the second edge of a band) has no legend entry and no row.
     let named = panel
@@ -491,17 +494,33 @@ fn draw_panel<DB: DrawingBackend>(
     Ok(())
 }
 
-/// A y tick label with enough significant digits for small ranges (differences between solvers).
-fn tick_label(v: f64) -> String {
-    let a = v.abs();
-    if a < 1e-12 {
+/// A tick label in the axis' one format, chosen from `scale` (the largest |value| on the axis):
+/// plain decimals with three significant digits' worth of places for 0.01 <= scale < 10^4, else
+/// one power of ten for the whole axis (`-8e-3`, `10e-3`), so an axis never mixes `0.01` with
+/// `-1.0e-2`.
+fn tick_label(v: f64, scale: f64) -> String {
+    let trim = |s: String| {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    };
+    if v.abs() < 1e-12 * scale.max(1e-300) || v == 0.0 {
         // Rounding noise of a zero tick (plotters steps ticks by repeated addition).
-        "0".to_string()
-    } else if !(1e-2..1e4).contains(&a) {
-        format!("{v:.1e}")
+        return "0".to_string();
+    }
+    if (1e-2..1e4).contains(&scale) {
+        let places = (2 - scale.log10().floor() as i32).clamp(0, 4) as usize;
+        trim(format!("{v:.places$}"))
     } else {
-        let s = format!("{v:.3}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+        let e = scale.log10().floor() as i32;
+        let m = trim(format!("{:.2}", v / 10f64.powi(e)));
+        if m == "0" || m == "-0" {
+            "0".to_string()
+        } else {
+            format!("{m}e{e}")
+        }
     }
 }
 

@@ -15,6 +15,8 @@ pub struct Column {
     pub name: &'static str,
     /// Its unit ("" for none).
     pub unit: &'static str,
+    /// Its description in the variable table (a figure's panel title).
+    pub description: &'static str,
     signal: Signal,
 }
 
@@ -32,6 +34,7 @@ pub fn all() -> Vec<Column> {
         .map(|row| Column {
             name: row.var.name,
             unit: row.var.unit,
+            description: row.var.description,
             signal: row.read,
         })
         .collect()

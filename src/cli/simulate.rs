@@ -4,7 +4,7 @@ use super::common::{check_duration, DriveArgs};
 use super::output::Grid;
 use super::road_file::{DriveFiles, DriveReport};
 use super::select::Column;
-use crate::sim::{RoadSource, Signal, Simulator, SolverComparison};
+use crate::sim::{RoadSource, Simulator, SolverComparison};
 use crate::solver::SolverKind;
 use serde::Serialize;
 use std::io::Write;
@@ -26,7 +26,7 @@ pub struct Args {
     /// Simulated time: seconds, or with a unit (`90s`, `10min`, `1.5h`); at most one day.
     #[arg(long, default_value_t = 60.0, allow_negative_numbers = true, value_parser = super::limits::seconds)]
     pub duration: f64,
-    /// Directory for simulate.csv and simulate.svg; nothing is written without it.
+    /// Directory for simulate.csv, simulate.svg and simulate.png; nothing is written without it.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Overwrite files in --out that fullcar did not write there (its manifest `.fullcar-files`
@@ -182,7 +182,14 @@ pub fn run(a: &Args) -> Result<(), String> {
         Some(dir) => Some(CsvOut::create(dir, &names, &columns)?),
         None => None,
     };
-    let mut rows: Vec<Vec<[f64; 4]>> = vec![Vec::new(); names.len()];
+    // The figure's columns (the first few of --outputs) and, with a speed profile, the speed.
+    let drawn = &columns[..columns.len().min(super::figure2::MAX_COLUMNS)];
+    let row_of = |sim: &Simulator| -> Vec<f64> {
+        let o = sim.outputs();
+        drawn.iter().map(|c| c.value(&o, sim)).collect()
+    };
+    let mut rows: Vec<Vec<Vec<f64>>> = vec![Vec::new(); names.len()];
+    let mut speeds = Vec::new();
     let mut times = Vec::new();
     let start = Instant::now();
     if let Some(w) = csv.as_mut() {
@@ -190,8 +197,9 @@ pub fn run(a: &Args) -> Result<(), String> {
         w.row(&grid.label(0), cmp_mut.simulators(), &columns)?;
         times.push(0.0);
         for (r, sim) in rows.iter_mut().zip(cmp_mut.simulators()) {
-            r.push(sim.kinematic_set(Signal::PAPER));
+            r.push(row_of(sim));
         }
+        speeds.push(cmp_mut.simulators()[0].speed());
         let bar = super::progress::Progress::new(n_out).quiet(a.opts.common.quiet);
         for k in 1..=n_out {
             let t = grid.time(k);
@@ -201,9 +209,10 @@ pub fn run(a: &Args) -> Result<(), String> {
             }
             w.row(&grid.label(k), cmp_mut.simulators(), &columns)?;
             times.push(t);
-            for (i, r) in rows.iter_mut().enumerate() {
-                r.push(*cmp_mut.values(i));
+            for (r, sim) in rows.iter_mut().zip(cmp_mut.simulators()) {
+                r.push(row_of(sim));
             }
+            speeds.push(cmp_mut.simulators()[0].speed());
             bar.tick(k);
         }
         bar.finish();
@@ -307,8 +316,14 @@ pub fn run(a: &Args) -> Result<(), String> {
             reference: report.reference.as_deref(),
             refused: &refused,
             names: &names,
+            columns: &drawn
+                .iter()
+                .map(|c| (c.name, c.unit, c.description))
+                .collect::<Vec<_>>(),
+            csv_columns: columns.len(),
             times: &times,
             rows: &rows,
+            speed: files.speed.as_ref().map(|_| speeds.as_slice()),
         };
         super::figure2::plot(&svg, &figure)?;
         let png = svg.with_extension("png");
@@ -380,7 +395,7 @@ impl CsvOut {
             let o = sim.outputs();
             for c in columns {
                 line.push(',');
-                line.push_str(&c.value(&o, sim).to_string());
+                line.push_str(&super::output::csv_number(c.value(&o, sim)));
             }
         }
         writeln!(self.w, "{line}").map_err(|e| self.io(e))

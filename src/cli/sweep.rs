@@ -42,8 +42,33 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+/// The sweep file's keys, for `sweep --help` (the module documentation says the same).
+const FILE_HELP: &str = "\
+The sweep file (TOML):
+
+  duration = 60        # simulated seconds of a plain run (no cycle); default 60
+  exposure = \"8h\"      # daily exposure of a plain run (A(8), aren, VDVR); default 8 h
+  step = 0.001         # internal step h (s) of a plain run; default 1 ms
+  measure = \"300s\"     # optional: simulated time of every cycle period (else the cycle's own)
+  seeds = 4            # seeds 1..=4, or a list [1, 5, 9]; default 1
+  mode = \"factorial\"   # every combination of [axes]; or \"list\": the [[run]] tables
+
+  [axes]               # each a list; any other key is an FMU parameter (as --set takes it)
+  road = [\"D\", \"E\"]    # ISO 8608 classes
+  gd_n0 = [1e-4]       # or Gd(n0) (m3)
+  speed = [5, 10]      # m/s
+  cycle = [\"day.toml\"] # duty cycles (relative to this file); then no road, gd_n0, speed
+  \"seat.k\" = [80000, 98935]
+
+  [[run]]              # with mode = \"list\": one table per condition, the same keys as
+  road = \"E\"           # [axes] but single values
+  speed = 10
+
+Durations take a unit (\"90s\", \"10min\", \"1.5h\"). Examples: examples/sweeps/*.toml.";
+
 /// Arguments of `sweep`.
 #[derive(Debug, clap::Args)]
+#[command(after_long_help = FILE_HELP)]
 pub struct Args {
     /// The sweep file (TOML).
     pub file: PathBuf,
@@ -984,11 +1009,7 @@ fn summaries(
             }
             let color = super::plot::palette(k);
             let name = format!("{road} ({:.2e} m3)", gd.parse::<f64>().unwrap_or(f64::NAN));
-            let band = if k == 0 {
-                "mean +- 1 sd over seeds"
-            } else {
-                ""
-            };
+            let band = format!("{name} mean +- 1 sd over seeds");
             bands.push(Series::band(band, &lo, &hi).with_color(color));
             lines.push(Series::solid(format!("{name} mean"), mean).with_color(color));
         }
@@ -1076,30 +1097,58 @@ fn summaries(
                 .filter(|v| v.is_finite())
                 .collect();
             let (_, _, lo, hi) = stats(&finite);
-            let mut series = Vec::new();
-            for l in levels(lo, hi) {
-                series.push(Series::dashed(
-                    format!("p95 aren = {l} m/s2"),
-                    contour(&ks, &cs, &grid, l),
-                ));
+            // Drawn in kN/m (round tick labels); the contour levels in increasing order, the
+            // limit's among them, so the legend reads in order.
+            let kn = |pts: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
+                pts.into_iter().map(|(k, c)| (k / 1000.0, c)).collect()
+            };
+            let mut contours: Vec<(f64, Series)> = levels(lo, hi)
+                .into_iter()
+                .filter(|l| (l - aren_l.limit).abs() > 1e-9)
+                .map(|l| {
+                    let pts = kn(contour(&ks, &cs, &grid, l));
+                    (l, Series::dashed(format!("p95 aren = {l} m/s2"), pts))
+                })
+                .collect();
+            contours.push((
+                aren_l.limit,
+                Series::solid(
+                    format!("p95 aren = {} m/s2 (NHO-09 limit)", aren_l.limit),
+                    kn(contour(&ks, &cs, &grid, aren_l.limit)),
+                )
+                .with_color(super::plot::LIMIT_COLOR),
+            ));
+            contours.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut series: Vec<Series> = contours.into_iter().map(|(_, s)| s).collect();
+            // Every grid point, marked by its side of the limit: the acceptable region at a
+            // glance, and where the contours are interpolated from.
+            let mut within = Vec::new();
+            let mut above = Vec::new();
+            for (i, &k) in ks.iter().enumerate() {
+                for (j, &c) in cs.iter().enumerate() {
+                    match grid[i][j] {
+                        p if p <= aren_l.limit => within.push((k / 1000.0, c)),
+                        p if p.is_finite() => above.push((k / 1000.0, c)),
+                        _ => {}
+                    }
+                }
             }
-            series.push(Series::solid(
-                format!("p95 aren = {} m/s2 (NHO-09 limit)", aren_l.limit),
-                contour(&ks, &cs, &grid, aren_l.limit),
-            ));
-            // The grid's corners, so the axes span the whole design space.
-            series.push(Series::dashed(
-                "",
-                vec![
-                    (ks[0], cs[0]),
-                    (f64::NAN, f64::NAN),
-                    (ks[ks.len() - 1], cs[cs.len() - 1]),
-                ],
-            ));
+            if !within.is_empty() {
+                series.push(
+                    Series::markers("grid point: p95 aren within the limit", within)
+                        .with_color(plotters::style::RGBColor(0, 150, 0)),
+                );
+            }
+            if !above.is_empty() {
+                series.push(
+                    Series::markers("grid point: p95 aren above the limit", above)
+                        .with_color(super::plot::LIMIT_COLOR),
+                );
+            }
             figure(
                 out.join("seat_design_map.svg"),
                 "Seat design map: 95th percentile of aren over the other axes and seeds",
-                ("seat.k (N/m)", "seat.c (N.s/m)"),
+                ("seat.k (kN/m)", "seat.c (N.s/m)"),
                 series,
                 (900, 600),
                 &mut files,

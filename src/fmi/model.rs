@@ -7,7 +7,8 @@ use super::schema::{Causality, ModelInfo, Start, VarType, Variable};
 use crate::snapshot::Snapshot;
 use std::collections::HashMap;
 
-/// A value of one of the four FMI 2.0 base types.
+/// A value of one of the four base types (FMI 2.0 Real, Integer, Boolean, String; FMI 3.0
+/// Float64, Int32, Boolean, String).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     /// Real.
@@ -248,8 +249,8 @@ pub fn check_table_range(var: &Variable, value: &Value) -> Result<(), String> {
     }
 }
 
-/// A simulation model exposed as an FMI 2.0 Co-Simulation slave. No FMI types appear here: the
-/// generic instance does state checks, logging and C conversion.
+/// A simulation model exposed as an FMU: FMI 2.0 and 3.0, Co-Simulation and Model Exchange. No
+/// FMI types appear here: the generic instance does state checks, logging and C conversion.
 pub trait FmuModel: Clone + Snapshot + Send + Sized + 'static {
     /// The model's interface (the same table that generated its modelDescription.xml).
     fn info() -> &'static ModelInfo;

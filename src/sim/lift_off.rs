@@ -81,8 +81,8 @@ impl LiftOff {
     pub fn warning(&self) -> Option<String> {
         let (w, t) = self.first?;
         Some(format!(
-            "wheel lift-off: the total tire force of the {} wheel (static load + dynamic force) went below zero at t = {t} s; {} lift-off events so far, minimum total force {:.1} N. The linear tire model is outside its range on this road/speed (it pulls the wheel to the road); results from then on are not those of a real car. Use external tires (tire.coupling = 1) with Tire.fmu and tire.lift_off = 1 for wheels that leave the road",
-            WHEELS[w], self.events, self.min_force_n
+            "wheel lift-off: the total tire force of the {} wheel (static load + dynamic force) went below zero at t = {} s; {} lift-off events so far, minimum total force {:.1} N. The linear tire model is outside its range on this road/speed (it pulls the wheel to the road); results from then on are not those of a real car. Use external tires (tire.coupling = 1) with Tire.fmu and tire.lift_off = 1 for wheels that leave the road",
+            WHEELS[w], crate::num::Time(t), self.events, self.min_force_n
         ))
     }
 
