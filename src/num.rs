@@ -29,7 +29,11 @@ impl fmt::Display for Time {
         let t = self.0;
         let r = (t * 1e9).round() / 1e9;
         // Beyond 2^53 ns (104 days) the rounding is below f64's resolution anyway.
-        let shown = if r.is_finite() && t.abs() < 9.0e6 { r } else { t };
+        let shown = if r.is_finite() && t.abs() < 9.0e6 {
+            r
+        } else {
+            t
+        };
         Num(shown).fmt(f)
     }
 }

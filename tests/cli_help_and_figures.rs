@@ -24,7 +24,16 @@ fn help_names_fmi_2_and_3_both_interfaces_and_png() {
     let sim = ok(&["simulate", "--help"]);
     assert!(sim.contains("simulate.png"), "{sim}");
     let sweep = ok(&["sweep", "--help"]);
-    for key in ["duration =", "exposure =", "measure =", "seeds =", "mode =", "[axes]", "gd_n0 =", "[[run]]"] {
+    for key in [
+        "duration =",
+        "exposure =",
+        "measure =",
+        "seeds =",
+        "mode =",
+        "[axes]",
+        "gd_n0 =",
+        "[[run]]",
+    ] {
         assert!(sweep.contains(key), "sweep --help lacks {key}");
     }
 }
@@ -34,13 +43,19 @@ fn modes_quiet_prints_the_frequency_table_only() {
     let full = ok(&["modes"]);
     let quiet = ok(&["modes", "--quiet"]);
     assert!(full.contains("Damped modes") && full.contains("Mode shapes"));
-    assert!(!quiet.contains("Damped modes") && !quiet.contains("Mode shapes"), "{quiet}");
+    assert!(
+        !quiet.contains("Damped modes") && !quiet.contains("Mode shapes"),
+        "{quiet}"
+    );
     assert!(quiet.contains("seat") && quiet.lines().count() < full.lines().count() / 2);
 }
 
 #[test]
 fn a_duty_cycle_says_minutes_under_an_hour() {
-    let cycle = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/cycles/tractor_day.toml");
+    let cycle = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/cycles/tractor_day.toml"
+    );
     let out = ok(&["exposure", "--cycle", cycle, "--quiet"]);
     let mut times = 0;
     for part in out.split("after ").skip(1) {
@@ -49,7 +64,9 @@ fn a_duty_cycle_says_minutes_under_an_hour() {
         if value == "never" {
             continue;
         }
-        let v: f64 = value.parse().unwrap_or_else(|_| panic!("'{value}' in {out}"));
+        let v: f64 = value
+            .parse()
+            .unwrap_or_else(|_| panic!("'{value}' in {out}"));
         match unit {
             "h" => assert!(v >= 1.0, "{v} h: say minutes"),
             "min" => assert!(v < 60.0),
@@ -59,8 +76,14 @@ fn a_duty_cycle_says_minutes_under_an_hour() {
         times += 1;
     }
     assert!(times >= 4, "{out}");
-    assert!(out.contains(" min"), "the tractor day reaches its action values within the hour");
-    assert!(out.contains("(tractor_day.toml)") || out.contains("periods,"), "{out}");
+    assert!(
+        out.contains(" min"),
+        "the tractor day reaches its action values within the hour"
+    );
+    assert!(
+        out.contains("(tractor_day.toml)") || out.contains("periods,"),
+        "{out}"
+    );
 }
 
 #[test]
@@ -76,12 +99,24 @@ fn sweep_figures_have_a_band_per_road_and_an_ordered_design_map() {
     )
     .unwrap();
     let out = dir.join("out");
-    ok(&["sweep", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--quiet", "--threads", "2"]);
+    ok(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--threads",
+        "2",
+    ]);
     let aren = std::fs::read_to_string(out.join("aren_vs_speed.svg")).unwrap();
     for road in ["D (", "E ("] {
         assert!(aren.contains(&format!(">\n{road}")), "{road}");
     }
-    assert_eq!(aren.matches("mean +- 1 sd over seeds").count(), 2, "a band entry per road");
+    assert_eq!(
+        aren.matches("mean +- 1 sd over seeds").count(),
+        2,
+        "a band entry per road"
+    );
     let map = std::fs::read_to_string(out.join("seat_design_map.svg")).unwrap();
     assert!(map.contains("seat.k (kN/m)"), "kN/m axis");
     assert!(map.contains("grid point: p95 aren"), "grid points");
@@ -91,7 +126,10 @@ fn sweep_figures_have_a_band_per_road_and_an_ordered_design_map() {
         .filter_map(|s| s.split(' ').next()?.parse().ok())
         .collect();
     assert!(levels.len() >= 2, "{levels:?}");
-    assert!(levels.windows(2).all(|w| w[0] < w[1]), "legend order {levels:?}");
+    assert!(
+        levels.windows(2).all(|w| w[0] < w[1]),
+        "legend order {levels:?}"
+    );
     // No "2.0e4"-style tick on the kN/m axis.
     assert!(!map.contains("e4<"), "ticks in kN/m");
     std::fs::remove_dir_all(&dir).ok();
@@ -103,6 +141,10 @@ fn the_frf_figure_has_both_tracks_in_its_legend() {
     std::fs::remove_dir_all(&dir).ok();
     ok(&["frf", "--points", "40", "--out", dir.to_str().unwrap()]);
     let svg = std::fs::read_to_string(dir.join("frf.svg")).unwrap();
-    assert_eq!(svg.matches(">\nboth_tracks\n<").count(), 4, "one legend entry per panel");
+    assert_eq!(
+        svg.matches(">\nboth_tracks\n<").count(),
+        4,
+        "one legend entry per panel"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -311,13 +311,22 @@ fn a_params_file_that_is_not_xml_says_what_it_is() {
     let e = error(&["modes", "--params", survey]);
     assert!(!e.contains("empty file"), "{e}");
     assert!(e.contains("survey.csv: line 1 '# A synthetic"), "{e}");
-    assert!(e.contains("a CSV table, not XML") && e.contains("--road-file"), "{e}");
+    assert!(
+        e.contains("a CSV table, not XML") && e.contains("--road-file"),
+        "{e}"
+    );
     assert!(e.contains("fullcar params --out car.ssv"), "{e}");
     let d = TempDir::new("not-xml");
     std::fs::write(d.path("notes.txt"), "seat.k = 90000\n").unwrap();
     let e = error(&["modes", "--params", &d.path("notes.txt")]);
-    assert!(e.contains("'seat.k = 90000': text without any XML element"), "{e}");
+    assert!(
+        e.contains("'seat.k = 90000': text without any XML element"),
+        "{e}"
+    );
     std::fs::write(d.path("empty.ssv"), "\n").unwrap();
     let e = error(&["modes", "--params", &d.path("empty.ssv")]);
-    assert!(e.contains("empty file; --params takes an SSP parameter set"), "{e}");
+    assert!(
+        e.contains("empty file; --params takes an SSP parameter set"),
+        "{e}"
+    );
 }

@@ -210,10 +210,19 @@ fn the_figure_shows_the_chosen_outputs_and_the_speed_profile() {
     ]);
     assert!(ok, "{err}");
     let svg = std::fs::read_to_string(dir.join("simulate.svg")).unwrap();
-    assert!(svg.contains("tire_fl.force: Front-left dynamic tire force, class E road"), "no tire panel");
+    assert!(
+        svg.contains("tire_fl.force: Front-left dynamic tire force, class E road"),
+        "no tire panel"
+    );
     assert!(svg.contains("body.pitch: difference from state-space"));
-    assert!(!svg.contains("seat.z:") && !svg.contains("Seat vertical"), "default panels drawn");
-    assert!(!svg.contains("Speed ("), "a speed panel without a speed profile");
+    assert!(
+        !svg.contains("seat.z:") && !svg.contains("Seat vertical"),
+        "default panels drawn"
+    );
+    assert!(
+        !svg.contains("Speed ("),
+        "a speed panel without a speed profile"
+    );
     std::fs::remove_dir_all(&dir).ok();
 
     std::fs::create_dir_all(&dir).unwrap();

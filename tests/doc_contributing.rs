@@ -34,7 +34,11 @@ fn fields(row: &str) -> Vec<String> {
         if c.is_alphanumeric() || c == '_' {
             word.push(c);
         } else {
-            if c == ':' && depth == 1 && paren == 0 && chars.get(i + 1) != Some(&':') && !word.is_empty()
+            if c == ':'
+                && depth == 1
+                && paren == 0
+                && chars.get(i + 1) != Some(&':')
+                && !word.is_empty()
             {
                 out.push(word.clone());
             }
@@ -60,13 +64,23 @@ fn the_adding_a_variable_example_uses_the_current_row_fields() {
     assert_eq!(fields(&row), want, "CONTRIBUTING example: {row}");
 
     let table = read("src/fmi/fullcar_table.rs");
-    for name in ["real_output(", ".initial(INIT_DISPLACEMENT)", "Signal::Field(|o|"] {
+    for name in [
+        "real_output(",
+        ".initial(INIT_DISPLACEMENT)",
+        "Signal::Field(|o|",
+    ] {
         assert!(row.contains(name), "the example no longer shows {name}");
-        assert!(table.contains(name), "{name} is in CONTRIBUTING but not in the table");
+        assert!(
+            table.contains(name),
+            "{name} is in CONTRIBUTING but not in the table"
+        );
     }
     let outputs = read("src/sim/outputs.rs");
     for field in ["seat_z", "seat_mount_z"] {
         assert!(row.contains(&format!("o.{field}")));
-        assert!(outputs.contains(&format!("pub {field}: f64")), "Outputs::{field}");
+        assert!(
+            outputs.contains(&format!("pub {field}: f64")),
+            "Outputs::{field}"
+        );
     }
 }

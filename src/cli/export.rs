@@ -98,7 +98,9 @@ struct Named {
 }
 
 fn named(list: &[(&'static str, &'static str)]) -> Vec<Named> {
-    list.iter().map(|&(name, unit)| Named { name, unit }).collect()
+    list.iter()
+        .map(|&(name, unit)| Named { name, unit })
+        .collect()
 }
 
 /// The matrices and run description written to system.json.
@@ -243,14 +245,14 @@ fn outputs(
     for i in 0..NDOF {
         c[i][i] = 1.0;
         c[12 + i][NDOF + i] = 1.0;
-        for w in 0..4 {
-            d[12 + i][w] = ss.minv_cr[(i, w)];
+        for (w, dw) in d[12 + i].iter_mut().enumerate() {
+            *dw = ss.minv_cr[(i, w)];
         }
     }
     for (w, (x, y)) in wheel_positions(p).into_iter().enumerate() {
         let b = body_point(x, y);
-        for i in 0..NDOF {
-            c[NDOF + w][i] = b[i];
+        for (ci, bi) in c[NDOF + w].iter_mut().zip(b.iter()) {
+            *ci = *bi;
         }
         c[NDOF + w][crate::model::Dof::WheelFr as usize + w] -= 1.0;
     }

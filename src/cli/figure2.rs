@@ -44,7 +44,13 @@ pub fn plot(path: &Path, fig: &Figure) -> Result<(), String> {
             .map(|(k, &t)| (t, rows[i][k][s] - minus.map_or(0.0, |r| rows[r][k][s])))
             .collect()
     };
-    let unit = |u: &str| if u.is_empty() { "-".to_string() } else { u.to_string() };
+    let unit = |u: &str| {
+        if u.is_empty() {
+            "-".to_string()
+        } else {
+            u.to_string()
+        }
+    };
     // The methods agree to the line width: the figure says where their differences are drawn.
     let overlap = reference.is_some() && names.len() > 1;
     // A description's first clause ("Seat vertical acceleration (unweighted)" -> "Seat vertical

@@ -486,13 +486,22 @@ pub fn read_ssv(path: &Path) -> Result<Vec<(String, String)>, String> {
 /// What a file without any XML element is, for the message: empty, or text that is not XML (the
 /// first line quoted; a CSV table is named as one, since roads and speeds come as CSV).
 fn not_xml(text: &str) -> String {
-    const FIX: &str = "--params takes an SSP parameter set (.ssv), e.g. from `fullcar params --out car.ssv`";
+    const FIX: &str =
+        "--params takes an SSP parameter set (.ssv), e.g. from `fullcar params --out car.ssv`";
     let Some(first) = text.lines().map(str::trim).find(|l| !l.is_empty()) else {
         return format!("empty file; {FIX}");
     };
     let shown: String = first.chars().take(60).collect();
-    let ellipsis = if first.chars().count() > 60 { "..." } else { "" };
-    let head: Vec<&str> = text.lines().filter(|l| !l.trim().is_empty()).take(5).collect();
+    let ellipsis = if first.chars().count() > 60 {
+        "..."
+    } else {
+        ""
+    };
+    let head: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .take(5)
+        .collect();
     let what = if head.iter().all(|l| l.contains(',') || l.starts_with('#')) {
         "a CSV table, not XML (a measured road or speed profile goes to --road-file or --speed-file)"
     } else {
