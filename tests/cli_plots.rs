@@ -62,7 +62,8 @@ fn a_long_simulation_draws_a_bounded_svg_and_a_png() {
     // 8 panels' pixel columns.
     let svg = size(&d.0.join("simulate.svg"));
     assert!(svg < 1_500_000, "simulate.svg is {svg} bytes");
-    assert_png(&d.0.join("simulate.png"), 1000, 260 * 8);
+    // Eight panels and one note line (the methods overlap; differences below).
+    assert_png(&d.0.join("simulate.png"), 1000, 260 * 8 + 20);
 }
 
 #[test]
