@@ -575,6 +575,23 @@ mod tests {
     }
 
     #[test]
+    fn an_axis_has_one_tick_format() {
+        // Differences of 1e-3 size: one power of ten, never "0.01" beside "-1.0e-2".
+        let small: Vec<String> = [-0.01, -0.008, 0.0, 0.004, 0.006]
+            .iter()
+            .map(|&v| tick_label(v, 0.0095))
+            .collect();
+        assert_eq!(small, ["-10e-3", "-8e-3", "0", "4e-3", "6e-3"]);
+        let plain: Vec<String> = [-15.0, -2.5, 0.0, 10.0]
+            .iter()
+            .map(|&v| tick_label(v, 15.0))
+            .collect();
+        assert_eq!(plain, ["-15", "-2.5", "0", "10"]);
+        assert_eq!(tick_label(0.05, 0.12), "0.05");
+        assert_eq!(tick_label(20000.0, 25000.0), "2e4");
+    }
+
+    #[test]
     fn log_axis_ticks_are_one_two_five() {
         assert_eq!(
             log_ticks(0.1, 50.0),
