@@ -120,6 +120,14 @@ fn sweep_figures_have_a_band_per_road_and_an_ordered_design_map() {
     let map = std::fs::read_to_string(out.join("seat_design_map.svg")).unwrap();
     assert!(map.contains("seat.k (kN/m)"), "kN/m axis");
     assert!(map.contains("grid point: p95 aren"), "grid points");
+    // The acceptable side is shaded exactly when some grid point's p95 aren is within the limit
+    // (none is on these short, rough drives: then no band covers any point).
+    let design = std::fs::read_to_string(out.join("design.csv")).unwrap();
+    let any_within = design
+        .lines()
+        .skip(1)
+        .any(|l| l.split(',').nth(4).unwrap().parse::<f64>().unwrap() <= 1.1);
+    assert_eq!(map.contains("acceptable side"), any_within, "{design}");
     let levels: Vec<f64> = map
         .split("p95 aren = ")
         .skip(1)

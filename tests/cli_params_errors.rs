@@ -330,3 +330,26 @@ fn a_params_file_that_is_not_xml_says_what_it_is() {
         "{e}"
     );
 }
+
+#[test]
+fn the_params_table_is_in_columns() {
+    // `fullcar params` through the binary: under the header, the unit, set-by and description
+    // columns start at the same character on every line (they did not: the default's width
+    // was ignored).
+    let (ok, out, err) = fullcar(&["params"]);
+    assert!(ok, "{err}");
+    let lines: Vec<Vec<char>> = out.lines().map(|l| l.chars().collect()).collect();
+    let header: String = lines[0].iter().collect();
+    assert!(header.starts_with("parameter"), "{header}");
+    for title in ["unit", "set by", "description"] {
+        let col = header.find(title).unwrap();
+        for l in &lines[1..] {
+            let text: String = l.iter().collect();
+            assert!(
+                l.len() > col && l[col] != ' ' && l[col - 1] == ' ',
+                "{title} at {col}: {text}"
+            );
+        }
+    }
+    assert!(lines.len() > 30, "{out}");
+}

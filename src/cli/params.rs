@@ -638,22 +638,99 @@ pub fn run(a: &Args) -> Result<(), String> {
             "file": a.out,
         }));
     }
-    let mut text = String::new();
-    for r in &rows {
-        text.push_str(&format!(
-            "{:<24} {:>10} {:<6} {:<40} {}\n",
-            r.name, r.default, r.unit, r.cli, r.description
-        ));
-    }
+    let cells: Vec<[String; 5]> = rows
+        .iter()
+        .map(|r| {
+            let unit = if r.unit.is_empty() { "-" } else { r.unit };
+            [
+                r.name.into(),
+                r.default.to_string(),
+                unit.into(),
+                r.cli.clone(),
+                r.description.into(),
+            ]
+        })
+        .collect();
+    let mut text = aligned(
+        &["parameter", "default", "unit", "set by", "description"],
+        &cells,
+    );
     if let Some(p) = &a.out {
         text.push_str(&format!("wrote {}\n", p.display()));
     }
     super::stdout::write_all(&text)
 }
 
+/// The table in columns as wide as their widest cell (the last column runs free), under a header:
+/// `serde_json::Value`'s Display ignores width and alignment, so every cell is a string first.
+fn aligned(header: &[&str; 5], cells: &[[String; 5]]) -> String {
+    let mut width = header.map(|h| h.chars().count());
+    for row in cells {
+        for (w, c) in width.iter_mut().zip(row) {
+            *w = (*w).max(c.chars().count());
+        }
+    }
+    let line = |row: [&str; 5]| {
+        let mut l = String::new();
+        for (i, c) in row.iter().enumerate() {
+            if i + 1 == row.len() {
+                l.push_str(c);
+            } else {
+                // The default is a number: right-aligned; the rest left-aligned.
+                let pad = " ".repeat(width[i] - c.chars().count());
+                if i == 1 {
+                    l.push_str(&format!("{pad}{c}  "));
+                } else {
+                    l.push_str(&format!("{c}{pad}  "));
+                }
+            }
+        }
+        l.push('\n');
+        l
+    };
+    let mut text = line(*header);
+    for row in cells {
+        text.push_str(&line([&row[0], &row[1], &row[2], &row[3], &row[4]]));
+    }
+    text
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_table_s_columns_line_up_whatever_the_cell_widths() {
+        let cells = [
+            [
+                "seat.m".to_string(),
+                "100.0".into(),
+                "kg".into(),
+                "--set".into(),
+                "Mass".into(),
+            ],
+            [
+                "front.k_tire".into(),
+                "200000.0".into(),
+                "N.s/m".into(),
+                "--solver".into(),
+                "x".into(),
+            ],
+        ];
+        let text = aligned(
+            &["parameter", "default", "unit", "set by", "description"],
+            &cells,
+        );
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 3);
+        // Each column starts at the same character in every line: the unit column after the
+        // right-aligned default, the description after the set-by column.
+        let at = |l: &str, s: &str| l.find(s).unwrap();
+        assert_eq!(at(lines[1], "kg"), at(lines[2], "N.s/m"));
+        assert_eq!(at(lines[1], "kg"), at(lines[0], "unit"));
+        assert_eq!(at(lines[1], "Mass"), at(lines[2], "x"));
+        assert_eq!(at(lines[1], "100.0") + 5, at(lines[2], "200000.0") + 8);
+    }
 
     #[test]
     fn every_table_parameter_has_a_role_and_the_written_file_reads_back() {

@@ -1235,6 +1235,13 @@ fn summaries(
                     }
                 }
             }
+            if let Some((lower, upper)) = acceptable_band(&ks, &cs, &grid, aren_l.limit) {
+                series.insert(
+                    0,
+                    Series::band("acceptable side", &lower, &upper)
+                        .with_color(plotters::style::RGBColor(0, 150, 0)),
+                );
+            }
             if !within.is_empty() {
                 series.push(
                     Series::markers("grid point: p95 aren within the limit", within)
@@ -1258,6 +1265,76 @@ fn summaries(
         }
     }
     Ok(files)
+}
+
+/// (seat.k in kN/m, seat.c) points of a figure.
+type Points = Vec<(f64, f64)>;
+
+/// The shaded acceptable side of the design map, in kN/m: for each seat.k column whose grid points
+/// within `limit` form one run of seat.c values, the band from its lowest to its highest c. `None`
+/// when the acceptable points do not form one region of whole runs (holes, or columns without
+/// any between columns with some): the markers still show every point then, and a band would
+/// cover points above the limit.
+fn acceptable_band(
+    ks: &[f64],
+    cs: &[f64],
+    grid: &[Vec<f64>],
+    limit: f64,
+) -> Option<(Points, Points)> {
+    let mut columns = Vec::new();
+    for (i, &k) in ks.iter().enumerate() {
+        let ok: Vec<usize> = (0..cs.len()).filter(|&j| grid[i][j] <= limit).collect();
+        match (ok.first(), ok.last()) {
+            (Some(&a), Some(&b)) if b - a + 1 == ok.len() => columns.push(Some((i, k, a, b))),
+            (Some(_), Some(_)) => return None,
+            _ => columns.push(None),
+        }
+    }
+    let used: Vec<(usize, f64, usize, usize)> = columns.iter().flatten().copied().collect();
+    let (first, last) = (used.first()?.0, used.last()?.0);
+    if last - first + 1 != used.len() {
+        return None;
+    }
+    let lower = used
+        .iter()
+        .map(|&(_, k, a, _)| (k / 1000.0, cs[a]))
+        .collect();
+    let upper = used
+        .iter()
+        .map(|&(_, k, _, b)| (k / 1000.0, cs[b]))
+        .collect();
+    Some((lower, upper))
+}
+
+#[cfg(test)]
+mod design_band_tests {
+    use super::acceptable_band;
+
+    #[test]
+    fn the_band_covers_only_grid_points_within_the_limit() {
+        let ks = [10e3, 20e3, 30e3];
+        let cs = [500.0, 1000.0, 1500.0];
+        // Column 0: c 1000-1500 within; column 1: all; column 2: none.
+        let grid = vec![
+            vec![2.0, 0.5, 0.4],
+            vec![0.9, 0.8, 0.7],
+            vec![2.0, 2.0, 2.0],
+        ];
+        let (lo, hi) = acceptable_band(&ks, &cs, &grid, 1.0).unwrap();
+        assert_eq!(lo, vec![(10.0, 1000.0), (20.0, 500.0)]);
+        assert_eq!(hi, vec![(10.0, 1500.0), (20.0, 1500.0)]);
+        // A hole in a column (within, above, within): no band rather than one over the hole.
+        let holed = vec![
+            vec![0.5, 2.0, 0.5],
+            vec![0.9, 0.8, 0.7],
+            vec![2.0, 2.0, 2.0],
+        ];
+        assert!(acceptable_band(&ks, &cs, &holed, 1.0).is_none());
+        // Nothing within: no band.
+        assert!(
+            acceptable_band(&ks, &cs, &[vec![2.0; 3], vec![2.0; 3], vec![2.0; 3]], 1.0).is_none()
+        );
+    }
 }
 
 /// Draws one panel with linear axes into `svg` at `size` pixels (the PNG goes beside it) and lists
