@@ -10,33 +10,48 @@ FMUS = ROOT / "target" / "fmu"
 
 
 def arguments(description, duration):
-    """--duration (s), --fmu-dir and --out (directory for the CSV and PNG files)."""
+    """--duration (s), --fmu-dir and --out (directory for the CSV and PNG files). As with the
+    `fullcar` commands, nothing is written without --out; each file written is named on stdout."""
     ap = argparse.ArgumentParser(description=description)
     ap.add_argument("--duration", type=float, default=duration, help="simulated time (s)")
     ap.add_argument("--fmu-dir", default=str(FMUS),
                     help="directory with FullCar.fmu and Seat.fmu (`cargo run --release -- fmu`)")
-    ap.add_argument("--out", default=".", help="directory for the CSV (and PNG) files")
+    ap.add_argument("--out", default=None,
+                    help="directory for the CSV (and PNG) files; without it nothing is written")
     args = ap.parse_args()
-    args.out = pathlib.Path(args.out)
-    args.out.mkdir(parents=True, exist_ok=True)
+    if args.out is None:
+        print("no --out: the results are printed, no file is written")
+    else:
+        args.out = pathlib.Path(args.out)
+        args.out.mkdir(parents=True, exist_ok=True)
     args.fmu_dir = pathlib.Path(args.fmu_dir)
     return args
 
 
+def output(args, name):
+    """The path of file `name` in --out, or None without --out (then nothing is written)."""
+    return None if args.out is None else args.out / name
+
+
 def write_csv(path, columns):
-    """columns: {name: sequence}, all of the same length; returns the path."""
+    """columns: {name: sequence}, all of the same length; returns the path (None: not written)."""
+    if path is None:
+        return None
     names = list(columns)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(names)
         for row in zip(*(columns[n] for n in names)):
             w.writerow([repr(float(x)) for x in row])
+    print(f"wrote {path}")
     return path
 
 
 def plot(path, x, series, xlabel, ylabel, title):
     """A line plot of {label: y} against x as PNG when matplotlib is installed; returns whether
     it was written (the CSV beside it has the same data)."""
+    if path is None:
+        return False
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -52,12 +67,15 @@ def plot(path, x, series, xlabel, ylabel, title):
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+    print(f"wrote {path}")
     return True
 
 
 def plot_panels(path, x, panels, xlabel, title):
     """Stacked axes sharing x, one per (ylabel with unit, {label: y}), as PNG when matplotlib is
     installed; returns the path written, or None."""
+    if path is None:
+        return None
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -76,4 +94,5 @@ def plot_panels(path, x, panels, xlabel, title):
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
+    print(f"wrote {path}")
     return path

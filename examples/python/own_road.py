@@ -18,7 +18,7 @@ their own axes) and says which files it wrote.
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
-from common import arguments, plot_panels, write_csv
+from common import arguments, output, plot_panels, write_csv
 
 args = arguments(__doc__.splitlines()[0], duration=8.0)
 fmu = str(args.fmu_dir / "FullCar.fmu")
@@ -50,12 +50,13 @@ r = simulate_fmu(fmu, stop_time=args.duration, output_interval=1e-3, input=table
                  start_values={"road.source": 0, "speed": speed},
                  output=["wheel_fr.road_z", "wheel_rr.road_z", "seat.a", "body.roll"])
 names = ["wheel_fr.road_z", "wheel_rr.road_z", "seat.a", "body.roll"]
-csv_path = write_csv(args.out / "own_road.csv", {"time": r["time"], **{n: r[n] for n in names}})
-png = plot_panels(args.out / "own_road.png", r["time"], [
+csv_path = write_csv(output(args, "own_road.csv"), {"time": r["time"], **{n: r[n] for n in names}})
+png = plot_panels(output(args, "own_road.png"), r["time"], [
     ("road height (m)", {"front right": r["wheel_fr.road_z"], "rear right": r["wheel_rr.road_z"]}),
     ("seat.a (m/s2)", {"seat acceleration": r["seat.a"]}),
     ("body.roll (rad)", {"body roll": r["body.roll"]}),
 ], "time (s)", "5 cm bump under the right track at 10 m/s")
 print(f"peak |seat.a| = {np.max(np.abs(r['seat.a'])):.3f} m/s2, "
       f"peak |body.roll| = {np.max(np.abs(r['body.roll'])):.2e} rad")
-print(f"wrote {csv_path}" + (f" and {png}" if png else " (no PNG: matplotlib is not installed)"))
+if csv_path and not png:
+    print("no PNG: matplotlib is not installed")

@@ -10,7 +10,7 @@ Writes parameter_sweep.csv (and parameter_sweep.png with matplotlib).
 import numpy as np
 from fmpy import read_model_description, simulate_fmu
 
-from common import arguments, plot, write_csv
+from common import arguments, output, plot, write_csv
 
 args = arguments(__doc__.splitlines()[0], duration=20.0)
 fmu = str(args.fmu_dir / "FullCar.fmu")
@@ -25,6 +25,6 @@ for f in factors:
     rms.append(float(np.sqrt(np.mean(r["seat.a"] ** 2))))
     print(f"seat.k = {f * k0:9.1f} N/m: aw = {aw[-1]:.3f} m/s2, seat.a rms = {rms[-1]:.3f} m/s2")
 ks = [f * k0 for f in factors]
-write_csv(args.out / "parameter_sweep.csv", {"seat.k": ks, "comfort.aw": aw, "seat.a_rms": rms})
-plot(args.out / "parameter_sweep.png", ks, {"aw (Wk weighted)": aw, "seat.a r.m.s.": rms},
+write_csv(output(args, "parameter_sweep.csv"), {"seat.k": ks, "comfort.aw": aw, "seat.a_rms": rms})
+plot(output(args, "parameter_sweep.png"), ks, {"aw (Wk weighted)": aw, "seat.a r.m.s.": rms},
      "seat.k (N/m)", "m/s2", "Seat stiffness sweep, class E road, 10 m/s")

@@ -12,7 +12,7 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-from common import arguments, plot, write_csv
+from common import arguments, output, plot, write_csv
 
 args = arguments(__doc__.splitlines()[0], duration=2.0)
 H = 1e-3
@@ -81,8 +81,8 @@ for i in range(n):
 for s in (car, seat, mono):
     s.done()
 err = np.sqrt(np.mean((coupled - reference) ** 2)) / np.sqrt(np.mean(reference ** 2))
-write_csv(args.out / "seat_master.csv",
+write_csv(output(args, "seat_master.csv"),
           {"time": t, "seat.a coupled": coupled, "seat.a monolithic": reference})
-plot(args.out / "seat_master.png", t, {"FullCar + Seat": coupled, "FullCar": reference},
+plot(output(args, "seat_master.png"), t, {"FullCar + Seat": coupled, "FullCar": reference},
      "time (s)", "seat acceleration (m/s2)", f"Jacobi, H = {H * 1e3:g} ms")
 print(f"r.m.s. difference coupled - monolithic: {100 * err:.3f} % of the seat acceleration r.m.s.")

@@ -45,7 +45,7 @@ def test_run_defaults_writes_the_seat_and_body_signals(tmp_path):
 
 def test_own_road_reaches_both_axles_with_the_wheelbase_delay(tmp_path):
     out = run("own_road.py", tmp_path, 2, quiet=True)
-    assert f"wrote {tmp_path / 'own_road.csv'} and {tmp_path / 'own_road.png'}" in out
+    assert f"wrote {tmp_path / 'own_road.csv'}\nwrote {tmp_path / 'own_road.png'}\n" in out
     assert (tmp_path / "own_road.png").stat().st_size > 10000  # matplotlib is in the venv
     t = table(tmp_path / "own_road.csv")
     fr, rr = t["wheel_fr.road_z"], t["wheel_rr.road_z"]
@@ -73,3 +73,15 @@ def test_seat_master_matches_the_monolithic_car(tmp_path):
     # Jacobi with a first-order hold of the seat force at H = 1 ms: 0.020 % over 2 s at
     # 20 m/s in fmu/README-cosim.md; well under 1 % here.
     assert np.sqrt(np.mean((c - m) ** 2)) < 0.01 * np.sqrt(np.mean(m ** 2))
+
+
+@pytest.mark.parametrize("script", ["run_defaults.py", "own_road.py"])
+def test_without_out_an_example_writes_nothing_and_says_so(tmp_path, script):
+    """The `fullcar` commands' rule: files only with --out, each one named. Run from an empty
+    folder without --out, an example leaves it empty and says that it wrote nothing."""
+    p = subprocess.run([sys.executable, str(EXAMPLES / script), "--duration", "0.5"],
+                       capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "no --out: the results are printed, no file is written" in p.stdout, p.stdout
+    assert "wrote" not in p.stdout, p.stdout
+    assert list(tmp_path.iterdir()) == []
