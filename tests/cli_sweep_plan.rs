@@ -112,3 +112,32 @@ fn plan_and_combine_reproduce_the_sweep_table() {
     assert!(err.contains("run 99 is not in the sweep (8 runs)"), "{err}");
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// `--combine` is bounded like every file input: a device is refused from its metadata before it
+/// is read (it never ends), and a file that is not the metrics list is refused with its name.
+#[test]
+fn combine_refuses_a_device_and_a_non_list() {
+    let d = std::env::temp_dir().join(format!("fullcar-combine-bounds-{}", std::process::id()));
+    std::fs::remove_dir_all(&d).ok();
+    std::fs::create_dir_all(&d).unwrap();
+    let file = d.join("s.toml");
+    std::fs::write(&file, FILE).unwrap();
+    let (ok, _, err) = fullcar(&["sweep", file.to_str().unwrap(), "--combine", "/dev/zero"]);
+    assert!(
+        !ok && err.contains("--combine /dev/zero") && err.contains("not a regular file"),
+        "{err}"
+    );
+    let bad = d.join("m.json");
+    std::fs::write(&bad, "garbage").unwrap();
+    let (ok, _, err) = fullcar(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--combine",
+        bad.to_str().unwrap(),
+    ]);
+    assert!(
+        !ok && err.contains("--combine") && err.contains("m.json"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&d).ok();
+}

@@ -27,6 +27,8 @@ pub const MAX_EXPOSURE_S: f64 = crate::model::params::EXPOSURE_DURATION.max;
 pub const MAX_STEPS_PER_RUN: f64 = 1e9;
 /// Most runs in one sweep, counted from its axes and seeds before any is built.
 pub const MAX_SWEEP_RUNS: u64 = 100_000;
+/// `sweep --combine` input (JSON metrics of the runs' drives, a few hundred bytes per drive).
+pub const MAX_COMBINE_BYTES: u64 = 256 << 20;
 /// Most seeds of `exposure --seeds` or of a sweep.
 pub const MAX_SEEDS: u64 = 10_000;
 /// Most exposure periods of `--periods` or of a duty cycle.

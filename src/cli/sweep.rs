@@ -619,10 +619,23 @@ struct CombineRun {
 
 /// `sweep --combine FILE`: the results.csv line of every run given, in the order given.
 fn combine(plan: &Plan, file: &Path) -> Result<(), String> {
+    let limit = super::limits::MAX_COMBINE_BYTES;
     let text = if file == Path::new("-") {
-        std::io::read_to_string(std::io::stdin()).map_err(|e| format!("stdin: {e}"))?
+        // Bounded like every file input: the read stops at limit + 1 bytes.
+        use std::io::Read;
+        let mut bytes = Vec::new();
+        std::io::stdin()
+            .take(limit + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| format!("--combine -: stdin: {e}"))?;
+        if bytes.len() as u64 > limit {
+            return Err(format!(
+                "--combine -: more than the {limit} bytes the metrics may have"
+            ));
+        }
+        String::from_utf8(bytes).map_err(|e| format!("--combine -: not UTF-8 text: {e}"))?
     } else {
-        std::fs::read_to_string(file).map_err(|e| format!("{}: {e}", file.display()))?
+        super::limits::read_text(file, "--combine", limit)?
     };
     let runs: Vec<CombineRun> =
         serde_json::from_str(&text).map_err(|e| format!("--combine {}: {e}", file.display()))?;
