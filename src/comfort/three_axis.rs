@@ -38,6 +38,15 @@ impl SeatAxis {
             SeatAxis::Z => "z",
         }
     }
+
+    /// The axis as the FMUs' Real outputs give it: 1 x, 2 y, 3 z (0 is left for "not measured").
+    pub fn code(self) -> f64 {
+        match self {
+            SeatAxis::X => 1.0,
+            SeatAxis::Y => 2.0,
+            SeatAxis::Z => 3.0,
+        }
+    }
 }
 
 /// Comfort factor of the rotational axis rx (roll) at the seat surface (ISO 2631-1 8.2, m/rad).

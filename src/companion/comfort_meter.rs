@@ -1,59 +1,90 @@
-//! A stand-alone ISO 2631-1 meter for an acceleration signal set from outside (the Comfort FMU):
-//! any seat model from any tool gets the verdict FullCar gives for its own seat.
+//! A stand-alone ISO 2631-1 meter for accelerations set from outside (the Comfort FMU): any seat
+//! model from any tool gets the verdict FullCar gives for its own seat.
 //!
-//! Between two settings the acceleration is a(t) = a_n + ȧ_n (t − t_n): the value set at t_n and,
+//! Between two settings each acceleration is a(t) = a_n + ȧ_n (t − t_n): the value set at t_n and,
 //! if given, its rate (first-order hold); without a rate it is held. The meter samples that signal
 //! at its own fixed instants t0 + k / fs, k = 0, 1, ..., each in the interval [t_n, t_n+1) of the
 //! setting that covers it, so a value set at a sample instant is used exactly there and the metrics
-//! after a step to t_n+1 cover the samples before t_n+1. This file is that sampling; the meter is
-//! [`crate::comfort::AxisMeter`].
+//! after a step to t_n+1 cover the samples before t_n+1. This file is that sampling; the meters are
+//! [`crate::comfort::AxisMeter`]s.
+//!
+//! Three translational inputs: the main one (z in a seat, with the configured weighting and
+//! factor) and the seat's fore-and-aft x and lateral y, always Wd with k = 1.4 (ISO 2631-1 Table 1,
+//! 7.2.3, health, seated). The three axes' rules (the Directive's highest axis, NHO-09's resultant)
+//! are those of [`SeatAxesMetrics`], fed with the three meters.
 
 use crate::comfort::{AxisMeter, ComfortMetrics, MeterAxis};
 use crate::num::Num;
+use crate::sim::seat_axes::SeatAxesMetrics;
 use crate::snapshot::{take, Snapshot, SnapshotError};
 
-/// The meter with its sample grid and the current input.
+/// The axes' input names, in the order of [`AccelerationMeter::set_inputs`] (main, x, y).
+pub const INPUT_NAMES: [&str; 3] = ["acceleration", "acceleration_x", "acceleration_y"];
+
+/// The meters with their sample grid and the current inputs.
 #[derive(Debug, Clone)]
 pub struct AccelerationMeter {
-    meter: AxisMeter,
+    /// The main axis (z), then x and y.
+    meters: [AxisMeter; 3],
     t0: f64,
     /// Samples taken (the next is at t0 + k dt).
     k: u64,
     t: f64,
-    /// Acceleration, its rate, and the time they were set.
-    input: [f64; 3],
+    /// Each axis's acceleration and its rate (main, x, y).
+    input: [[f64; 2]; 3],
+    /// The time the inputs were set.
+    input_t: f64,
 }
 
 impl AccelerationMeter {
-    /// A meter of `axis` (its weighting, `None`: unweighted, and factor) at `sample_rate_hz` with a
-    /// daily exposure of `exposure_s` s.
+    /// A meter of `axis` (its weighting, `None`: unweighted, and factor) for the main input, Wd
+    /// with 1.4 for x and y, at `sample_rate_hz` with a daily exposure of `exposure_s` s.
     pub fn new(axis: MeterAxis, sample_rate_hz: f64, exposure_s: f64) -> Result<Self, String> {
+        let meter =
+            |axis| AxisMeter::new(axis, sample_rate_hz, exposure_s).map_err(|e| e.to_string());
         Ok(Self {
-            meter: AxisMeter::new(axis, sample_rate_hz, exposure_s).map_err(|e| e.to_string())?,
+            meters: [
+                meter(axis)?,
+                meter(MeterAxis::SEAT_X)?,
+                meter(MeterAxis::SEAT_Y)?,
+            ],
             t0: 0.0,
             k: 0,
             t: 0.0,
-            input: [0.0; 3],
+            input: [[0.0; 2]; 3],
+            input_t: 0.0,
         })
     }
 
-    /// Restarts at `t0` (no samples yet; the input set so far is kept, now valid from t0).
+    /// Restarts at `t0` (no samples yet; the inputs set so far are kept, now valid from t0).
     pub fn reset(&mut self, t0: f64) {
-        self.meter.reset();
+        for m in &mut self.meters {
+            m.reset();
+        }
         self.t0 = t0;
         self.t = t0;
         self.k = 0;
-        self.input[2] = t0;
+        self.input_t = t0;
     }
 
-    /// Sets the acceleration (m/s²) and its rate (m/s³; 0 holds it) at the current time.
+    /// Sets the main acceleration (m/s²) and its rate (m/s³; 0 holds it) at the current time,
+    /// x and y unchanged.
     pub fn set_input(&mut self, a: f64, rate: f64) -> Result<(), String> {
-        if !(a.is_finite() && rate.is_finite()) {
-            return Err(format!(
-                "acceleration = {a} (rate {rate}) is invalid: must be finite"
-            ));
+        let [_, x, y] = self.input;
+        self.set_inputs([[a, rate], x, y])
+    }
+
+    /// Sets the three accelerations (m/s²) and rates (m/s³) at the current time: main, x, y.
+    pub fn set_inputs(&mut self, input: [[f64; 2]; 3]) -> Result<(), String> {
+        for (name, [a, rate]) in INPUT_NAMES.iter().zip(input) {
+            if !(a.is_finite() && rate.is_finite()) {
+                return Err(format!(
+                    "{name} = {a} (rate {rate}) is invalid: must be finite"
+                ));
+            }
         }
-        self.input = [a, rate, self.t];
+        self.input = input;
+        self.input_t = self.t;
         Ok(())
     }
 
@@ -65,11 +96,11 @@ impl AccelerationMeter {
                 self.t
             ));
         }
-        let dt = self.meter.dt();
+        let dt = self.dt();
         self.check_advance(t_end)?;
         // On a copy, so that metrics out of range leave the meter as it was before the call.
         let mut next = self.clone();
-        let [a, rate, ts] = next.input;
+        let (input, ts) = (next.input, next.input_t);
         loop {
             let s = next.t0 + next.k as f64 * dt;
             // Within 1e-9 of a sample, t_end counts as that sample's time (host rounding): the
@@ -77,24 +108,33 @@ impl AccelerationMeter {
             if s >= t_end - 1e-9 * dt {
                 break;
             }
-            next.meter.push(a + rate * (s - ts));
+            for (m, [a, rate]) in next.meters.iter_mut().zip(input) {
+                m.push(a + rate * (s - ts));
+            }
             next.k += 1;
         }
         next.t = t_end;
-        if let Some(bad) = next.comfort().first_non_finite() {
-            return Err(format!(
-                "{bad} is not finite at t = {} s: the acceleration input is out of any physical range",
-                Num(t_end)
-            ));
+        for (name, m) in INPUT_NAMES.iter().zip(&next.meters) {
+            if let Some(bad) = m.metrics().first_non_finite() {
+                return Err(format!(
+                    "{bad} of {name} is not finite at t = {} s: the acceleration input is out of \
+                     any physical range",
+                    Num(t_end)
+                ));
+            }
         }
         *self = next;
         Ok(())
     }
 
+    fn dt(&self) -> f64 {
+        self.meters[0].dt()
+    }
+
     /// Whether an advance to `t_end` stays within the per-call bound on meter samples (checked
     /// before anything changes).
     pub fn check_advance(&self, t_end: f64) -> Result<(), String> {
-        let dt = self.meter.dt();
+        let dt = self.dt();
         let samples = self.samples_to(t_end);
         if samples > crate::sim::MAX_STEPS_PER_CALL {
             return Err(format!(
@@ -111,7 +151,7 @@ impl AccelerationMeter {
 
     /// Meter samples an advance to `t_end` takes (0 when `t_end` is not later than now).
     pub fn samples_to(&self, t_end: f64) -> f64 {
-        ((t_end - self.t) / self.meter.dt()).ceil().max(0.0)
+        ((t_end - self.t) / self.dt()).ceil().max(0.0)
     }
 
     /// Current time (s).
@@ -119,30 +159,45 @@ impl AccelerationMeter {
         self.t
     }
 
-    /// The metrics so far.
+    /// The main axis's metrics so far.
     pub fn comfort(&self) -> ComfortMetrics {
-        self.meter.metrics()
+        self.meters[0].metrics()
+    }
+
+    /// The three axes so far (x, y: Wd with 1.4; z: the main axis) and their rules; no
+    /// rotational axes (the comfort total then has translations only).
+    pub fn axes(&self) -> SeatAxesMetrics {
+        SeatAxesMetrics {
+            x: self.meters[1].metrics(),
+            y: self.meters[2].metrics(),
+            z: self.meters[0].metrics(),
+            aw_roll: 0.0,
+            aw_pitch: 0.0,
+            measured: true,
+        }
     }
 }
 
-/// Snapshot: t0, k, t, input (3), then the meter's.
+/// Snapshot: t0, k, t, the input time, the inputs (3 x 2), then each meter's.
 impl Snapshot for AccelerationMeter {
     fn save(&self, out: &mut Vec<f64>) {
-        out.extend([self.t0, self.k as f64, self.t]);
-        out.extend(self.input);
-        self.meter.save_weighted(out);
-        self.meter.save(out);
+        out.extend([self.t0, self.k as f64, self.t, self.input_t]);
+        out.extend(self.input.iter().flatten());
+        for m in &self.meters {
+            m.save_weighted(out);
+            m.save(out);
+        }
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
-        let v = take(input, 6, "comfort meter")?;
+        let v = take(input, 10, "comfort meter")?;
         if !(v.iter().all(|x| x.is_finite()) && v[1] >= 0.0 && v[1].fract() == 0.0) {
             return Err(SnapshotError("comfort meter state is invalid".into()));
         }
         // What a live meter keeps true: its samples are exactly those of [t0, t) on its grid, and
-        // the input was set within the run.
-        let (t0, k, t, ts) = (v[0], v[1], v[2], v[5]);
-        let dt = self.meter.dt();
+        // the inputs were set within the run.
+        let (t0, k, t, ts) = (v[0], v[1], v[2], v[3]);
+        let dt = self.dt();
         let tol = 1e-9 * dt + 4.0 * f64::EPSILON * t0.abs().max(t.abs());
         let next = t0 + k * dt;
         let last = t0 + (k - 1.0) * dt;
@@ -163,12 +218,15 @@ impl Snapshot for AccelerationMeter {
             )));
         }
         let mut copy = self.clone();
-        copy.t0 = v[0];
-        copy.k = v[1] as u64;
-        copy.t = v[2];
-        copy.input = [v[3], v[4], v[5]];
-        copy.meter.load_weighted(input)?;
-        copy.meter.load(input)?;
+        copy.t0 = t0;
+        copy.k = k as u64;
+        copy.t = t;
+        copy.input_t = ts;
+        copy.input = [[v[4], v[5]], [v[6], v[7]], [v[8], v[9]]];
+        for m in &mut copy.meters {
+            m.load_weighted(input)?;
+            m.load(input)?;
+        }
         *self = copy;
         Ok(())
     }

@@ -485,10 +485,12 @@ impl FmuModel for ComfortFmu {
     }
 
     fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
-        self.0.set_input(
-            values.real(comfort_vr::INPUT),
-            values.real_derivative(comfort_vr::INPUT),
-        )
+        let axis = |vr| [values.real(vr), values.real_derivative(vr)];
+        self.0.set_inputs([
+            axis(comfort_vr::INPUT),
+            axis(comfort_vr::INPUT_X),
+            axis(comfort_vr::INPUT_Y),
+        ])
     }
 
     /// The per-call bound on meter samples, checked before anything changes.
