@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{fdf8bcb0-aa51-d4b2-6bce-f3f3f0a508f3}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{8ce139d3-330c-baca-4060-20fe4f670f89}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -618,325 +618,353 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 140 -->
+    <ScalarVariable name="expected.valid" valueReference="230" description="1 when the expected.* values below hold: the stationary (spectral) method of the linear car on the built-in ISO 8608 road (road.source = 1, seat.coupling = tire.coupling = 0) at the speed at initialization, |speed| &gt;= 0.01 m/s, every mode damped; else 0, the expected.* values are 0 and the reason is logged at OK. Computed at the first read (about 1 ms), never per step" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="expected.aw" valueReference="231" description="Expected Wk-weighted r.m.s. of the seat&apos;s z over all road realisations (ISO 2631-1 eq. 1, kz = 1; exposure --method spectral): valid for the built-in road and the linear car only (no lift-off, no end stops), see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="expected.awx" valueReference="232" description="Expected 1.4 x Wd-weighted r.m.s. of the seat&apos;s fore-and-aft acceleration (ISO 2631-1 7.2.3), the rigid seat seat.h above the CG; valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="expected.awy" valueReference="233" description="Expected 1.4 x Wd-weighted r.m.s. of the seat&apos;s lateral acceleration (ISO 2631-1 7.2.3); valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="expected.A8_highest" valueReference="234" description="Directive 2002/44/EC A(8) of an 8 h day of this drive: the highest of expected.aw, expected.awx, expected.awy (Annex part B point 1); valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="expected.aren_resultant" valueReference="235" description="NHO-09 aren of an 8 h day of this drive, the resultant of the three axes sqrt(expected.aw^2 + expected.awx^2 + expected.awy^2); valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="expected.aren" valueReference="236" description="NHO-09 aren of an 8 h day of this drive from the z axis alone, as the paper; valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 147 -->
     <ScalarVariable name="state.seat.z" valueReference="300" description="Model Exchange state: Seat displacement q1" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 148 -->
     <ScalarVariable name="state.body.z" valueReference="301" description="Model Exchange state: Body displacement q2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 149 -->
     <ScalarVariable name="state.body.pitch" valueReference="302" description="Model Exchange state: Body pitch q3" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 150 -->
     <ScalarVariable name="state.body.roll" valueReference="303" description="Model Exchange state: Body roll q4" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 151 -->
     <ScalarVariable name="state.wheel_fr.z" valueReference="304" description="Model Exchange state: Front-right wheel displacement q5" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 152 -->
     <ScalarVariable name="state.wheel_fl.z" valueReference="305" description="Model Exchange state: Front-left wheel displacement q6" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 153 -->
     <ScalarVariable name="state.wheel_rr.z" valueReference="306" description="Model Exchange state: Rear-right wheel displacement q7" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 154 -->
     <ScalarVariable name="state.wheel_rl.z" valueReference="307" description="Model Exchange state: Rear-left wheel displacement q8" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 155 -->
     <ScalarVariable name="state.seat.v" valueReference="308" description="Model Exchange state: Seat velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 156 -->
     <ScalarVariable name="state.body.v" valueReference="309" description="Model Exchange state: Body velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 157 -->
     <ScalarVariable name="state.body.pitch_rate" valueReference="310" description="Model Exchange state: Body pitch rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 158 -->
     <ScalarVariable name="state.body.roll_rate" valueReference="311" description="Model Exchange state: Body roll rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 159 -->
     <ScalarVariable name="state.wheel_fr.v_shifted" valueReference="312" description="Model Exchange state: Front-right wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 160 -->
     <ScalarVariable name="state.wheel_fl.v_shifted" valueReference="313" description="Model Exchange state: Front-left wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 161 -->
     <ScalarVariable name="state.wheel_rr.v_shifted" valueReference="314" description="Model Exchange state: Rear-right wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 162 -->
     <ScalarVariable name="state.wheel_rl.v_shifted" valueReference="315" description="Model Exchange state: Rear-left wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 163 -->
     <ScalarVariable name="state.distance" valueReference="316" description="Model Exchange state: Distance travelled by the front axle; the built-in road is evaluated at it (rear axle: minus the wheelbase)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 157 -->
+    <!-- index 164 -->
     <ScalarVariable name="state.wk[1]" valueReference="317" description="Model Exchange state: ISO 2631-1 Wk filter state 1 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 165 -->
     <ScalarVariable name="state.wk[2]" valueReference="318" description="Model Exchange state: ISO 2631-1 Wk filter state 2 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 166 -->
     <ScalarVariable name="state.wk[3]" valueReference="319" description="Model Exchange state: ISO 2631-1 Wk filter state 3 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 167 -->
     <ScalarVariable name="state.wk[4]" valueReference="320" description="Model Exchange state: ISO 2631-1 Wk filter state 4 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 168 -->
     <ScalarVariable name="state.wk[5]" valueReference="321" description="Model Exchange state: ISO 2631-1 Wk filter state 5 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 169 -->
     <ScalarVariable name="state.wk[6]" valueReference="322" description="Model Exchange state: ISO 2631-1 Wk filter state 6 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 170 -->
     <ScalarVariable name="state.wk[7]" valueReference="323" description="Model Exchange state: ISO 2631-1 Wk filter state 7 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 171 -->
     <ScalarVariable name="state.wk[8]" valueReference="324" description="Model Exchange state: ISO 2631-1 Wk filter state 8 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 172 -->
     <ScalarVariable name="state.aw2_integral" valueReference="325" description="Model Exchange state: Integral of the squared Wk-weighted seat acceleration (comfort.aw = sqrt(it / T))" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 166 -->
+    <!-- index 173 -->
     <ScalarVariable name="state.aw4_integral" valueReference="326" description="Model Exchange state: Integral of the fourth power of the Wk-weighted seat acceleration (comfort.vdv = its fourth root)" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 167 -->
-    <ScalarVariable name="der(state.seat.z)" valueReference="340" description="Time derivative of state.seat.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="140"/>
-    </ScalarVariable>
-    <!-- index 168 -->
-    <ScalarVariable name="der(state.body.z)" valueReference="341" description="Time derivative of state.body.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="141"/>
-    </ScalarVariable>
-    <!-- index 169 -->
-    <ScalarVariable name="der(state.body.pitch)" valueReference="342" description="Time derivative of state.body.pitch" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="142"/>
-    </ScalarVariable>
-    <!-- index 170 -->
-    <ScalarVariable name="der(state.body.roll)" valueReference="343" description="Time derivative of state.body.roll" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="143"/>
-    </ScalarVariable>
-    <!-- index 171 -->
-    <ScalarVariable name="der(state.wheel_fr.z)" valueReference="344" description="Time derivative of state.wheel_fr.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="144"/>
-    </ScalarVariable>
-    <!-- index 172 -->
-    <ScalarVariable name="der(state.wheel_fl.z)" valueReference="345" description="Time derivative of state.wheel_fl.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="145"/>
-    </ScalarVariable>
-    <!-- index 173 -->
-    <ScalarVariable name="der(state.wheel_rr.z)" valueReference="346" description="Time derivative of state.wheel_rr.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="146"/>
-    </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="der(state.wheel_rl.z)" valueReference="347" description="Time derivative of state.wheel_rl.z" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.seat.z)" valueReference="340" description="Time derivative of state.seat.z" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="147"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="der(state.seat.v)" valueReference="348" description="Time derivative of state.seat.v" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="148"/>
+    <ScalarVariable name="der(state.body.z)" valueReference="341" description="Time derivative of state.body.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="148"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="der(state.body.v)" valueReference="349" description="Time derivative of state.body.v" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="149"/>
+    <ScalarVariable name="der(state.body.pitch)" valueReference="342" description="Time derivative of state.body.pitch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="149"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="der(state.body.pitch_rate)" valueReference="350" description="Time derivative of state.body.pitch_rate" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="150"/>
+    <ScalarVariable name="der(state.body.roll)" valueReference="343" description="Time derivative of state.body.roll" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="150"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="der(state.body.roll_rate)" valueReference="351" description="Time derivative of state.body.roll_rate" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="151"/>
+    <ScalarVariable name="der(state.wheel_fr.z)" valueReference="344" description="Time derivative of state.wheel_fr.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="151"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="der(state.wheel_fr.v_shifted)" valueReference="352" description="Time derivative of state.wheel_fr.v_shifted" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="152"/>
+    <ScalarVariable name="der(state.wheel_fl.z)" valueReference="345" description="Time derivative of state.wheel_fl.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="152"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="der(state.wheel_fl.v_shifted)" valueReference="353" description="Time derivative of state.wheel_fl.v_shifted" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="153"/>
+    <ScalarVariable name="der(state.wheel_rr.z)" valueReference="346" description="Time derivative of state.wheel_rr.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="153"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="der(state.wheel_rr.v_shifted)" valueReference="354" description="Time derivative of state.wheel_rr.v_shifted" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="154"/>
+    <ScalarVariable name="der(state.wheel_rl.z)" valueReference="347" description="Time derivative of state.wheel_rl.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="154"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="der(state.wheel_rl.v_shifted)" valueReference="355" description="Time derivative of state.wheel_rl.v_shifted" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.seat.v)" valueReference="348" description="Time derivative of state.seat.v" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2" derivative="155"/>
     </ScalarVariable>
     <!-- index 183 -->
-    <ScalarVariable name="der(state.distance)" valueReference="356" description="Time derivative of state.distance" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="156"/>
+    <ScalarVariable name="der(state.body.v)" valueReference="349" description="Time derivative of state.body.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="156"/>
     </ScalarVariable>
     <!-- index 184 -->
-    <ScalarVariable name="der(state.wk[1])" valueReference="357" description="Time derivative of state.wk[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="157"/>
+    <ScalarVariable name="der(state.body.pitch_rate)" valueReference="350" description="Time derivative of state.body.pitch_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="157"/>
     </ScalarVariable>
     <!-- index 185 -->
-    <ScalarVariable name="der(state.wk[2])" valueReference="358" description="Time derivative of state.wk[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="158"/>
+    <ScalarVariable name="der(state.body.roll_rate)" valueReference="351" description="Time derivative of state.body.roll_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="158"/>
     </ScalarVariable>
     <!-- index 186 -->
-    <ScalarVariable name="der(state.wk[3])" valueReference="359" description="Time derivative of state.wk[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="159"/>
+    <ScalarVariable name="der(state.wheel_fr.v_shifted)" valueReference="352" description="Time derivative of state.wheel_fr.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="159"/>
     </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="der(state.wk[4])" valueReference="360" description="Time derivative of state.wk[4]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="160"/>
+    <ScalarVariable name="der(state.wheel_fl.v_shifted)" valueReference="353" description="Time derivative of state.wheel_fl.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="160"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="der(state.wk[5])" valueReference="361" description="Time derivative of state.wk[5]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="161"/>
+    <ScalarVariable name="der(state.wheel_rr.v_shifted)" valueReference="354" description="Time derivative of state.wheel_rr.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="161"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="der(state.wk[6])" valueReference="362" description="Time derivative of state.wk[6]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="162"/>
+    <ScalarVariable name="der(state.wheel_rl.v_shifted)" valueReference="355" description="Time derivative of state.wheel_rl.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="162"/>
     </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="der(state.wk[7])" valueReference="363" description="Time derivative of state.wk[7]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="163"/>
+    <ScalarVariable name="der(state.distance)" valueReference="356" description="Time derivative of state.distance" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="163"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="der(state.wk[8])" valueReference="364" description="Time derivative of state.wk[8]" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.wk[1])" valueReference="357" description="Time derivative of state.wk[1]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="164"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="der(state.aw2_integral)" valueReference="365" description="Time derivative of state.aw2_integral" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.wk[2])" valueReference="358" description="Time derivative of state.wk[2]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="165"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="der(state.aw4_integral)" valueReference="366" description="Time derivative of state.aw4_integral" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(state.wk[3])" valueReference="359" description="Time derivative of state.wk[3]" causality="local" variability="continuous" initial="calculated">
       <Real derivative="166"/>
+    </ScalarVariable>
+    <!-- index 194 -->
+    <ScalarVariable name="der(state.wk[4])" valueReference="360" description="Time derivative of state.wk[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="167"/>
+    </ScalarVariable>
+    <!-- index 195 -->
+    <ScalarVariable name="der(state.wk[5])" valueReference="361" description="Time derivative of state.wk[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="168"/>
+    </ScalarVariable>
+    <!-- index 196 -->
+    <ScalarVariable name="der(state.wk[6])" valueReference="362" description="Time derivative of state.wk[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="169"/>
+    </ScalarVariable>
+    <!-- index 197 -->
+    <ScalarVariable name="der(state.wk[7])" valueReference="363" description="Time derivative of state.wk[7]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="170"/>
+    </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="der(state.wk[8])" valueReference="364" description="Time derivative of state.wk[8]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="171"/>
+    </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="der(state.aw2_integral)" valueReference="365" description="Time derivative of state.aw2_integral" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="172"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="der(state.aw4_integral)" valueReference="366" description="Time derivative of state.aw4_integral" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="173"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="56" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="57" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="58" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="59" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="60" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="61" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="62" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="63" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="64" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="65" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="66" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="67" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="68" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="69" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="70" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="71" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="72" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="73" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="74" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="75" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="76" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="77" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="78" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="79" dependencies="37 38 39 40 41 46 47 48 49 51 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="80" dependencies="37 38 39 40 41 46 47 48 49 52 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="81" dependencies="37 38 39 40 41 46 47 48 49 53 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="82" dependencies="37 38 39 40 41 46 47 48 49 54 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="83" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="84" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="85" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="86" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="87" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="88" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="89" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="90" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="91" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="92" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="93" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="94" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="95" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="96" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="97" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="98" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="99" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="100" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="101" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="102" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="103" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="104" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="105" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="106" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="107" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="108" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="109" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="110" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="111" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="112" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="113" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="114" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="115" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="116" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="117" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="118" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="119" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="120" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="121" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="122" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="123" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="124" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="125" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
-      <Unknown index="126" dependencies="37 38 39 40 41 46 47 48 49 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166"/>
+      <Unknown index="55" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="56" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="57" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="58" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="59" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="60" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="61" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="62" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="63" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="64" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="65" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="66" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="67" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="68" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="69" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="70" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="71" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="72" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="73" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="74" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="75" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="76" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="77" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="78" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="79" dependencies="37 38 39 40 41 46 47 48 49 51 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="80" dependencies="37 38 39 40 41 46 47 48 49 52 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="81" dependencies="37 38 39 40 41 46 47 48 49 53 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="82" dependencies="37 38 39 40 41 46 47 48 49 54 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="83" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="84" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="85" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="86" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="87" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="88" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="89" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="90" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="91" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="92" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="93" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="94" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="95" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="96" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="97" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="98" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="99" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="100" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="101" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="102" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="103" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="104" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="105" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="106" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="107" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="108" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="109" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="110" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="111" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="112" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="113" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="114" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="115" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="116" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="117" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="118" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="119" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="120" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="121" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="122" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="123" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="124" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="125" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="126" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="167" dependencies="148"/>
-      <Unknown index="168" dependencies="149"/>
-      <Unknown index="169" dependencies="150"/>
-      <Unknown index="170" dependencies="151"/>
-      <Unknown index="171" dependencies="152 156 38"/>
-      <Unknown index="172" dependencies="153 156 39"/>
-      <Unknown index="173" dependencies="154 156 40"/>
-      <Unknown index="174" dependencies="155 156 41"/>
-      <Unknown index="175" dependencies="140 141 142 143 148 149 150 151"/>
-      <Unknown index="176" dependencies="140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 38 39 40 41"/>
-      <Unknown index="177" dependencies="140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 38 39 40 41"/>
-      <Unknown index="178" dependencies="140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 38 39 40 41"/>
-      <Unknown index="179" dependencies="141 142 143 144 149 150 151 152 156 38"/>
-      <Unknown index="180" dependencies="141 142 143 145 149 150 151 153 156 39"/>
-      <Unknown index="181" dependencies="141 142 143 146 149 150 151 154 156 40"/>
-      <Unknown index="182" dependencies="141 142 143 147 149 150 151 155 156 41"/>
-      <Unknown index="183" dependencies="37"/>
-      <Unknown index="184" dependencies="158"/>
-      <Unknown index="185" dependencies="140 141 142 143 148 149 150 151 157 158"/>
-      <Unknown index="186" dependencies="160"/>
-      <Unknown index="187" dependencies="140 141 142 143 148 149 150 151 157 158 159 160"/>
-      <Unknown index="188" dependencies="162"/>
-      <Unknown index="189" dependencies="159 161 162"/>
-      <Unknown index="190" dependencies="164"/>
-      <Unknown index="191" dependencies="161 162 163 164"/>
-      <Unknown index="192" dependencies="161 162 163 164"/>
-      <Unknown index="193" dependencies="161 162 163 164"/>
+      <Unknown index="174" dependencies="155"/>
+      <Unknown index="175" dependencies="156"/>
+      <Unknown index="176" dependencies="157"/>
+      <Unknown index="177" dependencies="158"/>
+      <Unknown index="178" dependencies="159 163 38"/>
+      <Unknown index="179" dependencies="160 163 39"/>
+      <Unknown index="180" dependencies="161 163 40"/>
+      <Unknown index="181" dependencies="162 163 41"/>
+      <Unknown index="182" dependencies="147 148 149 150 155 156 157 158"/>
+      <Unknown index="183" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 38 39 40 41"/>
+      <Unknown index="184" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 38 39 40 41"/>
+      <Unknown index="185" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 38 39 40 41"/>
+      <Unknown index="186" dependencies="148 149 150 151 156 157 158 159 163 38"/>
+      <Unknown index="187" dependencies="148 149 150 152 156 157 158 160 163 39"/>
+      <Unknown index="188" dependencies="148 149 150 153 156 157 158 161 163 40"/>
+      <Unknown index="189" dependencies="148 149 150 154 156 157 158 162 163 41"/>
+      <Unknown index="190" dependencies="37"/>
+      <Unknown index="191" dependencies="165"/>
+      <Unknown index="192" dependencies="147 148 149 150 155 156 157 158 164 165"/>
+      <Unknown index="193" dependencies="167"/>
+      <Unknown index="194" dependencies="147 148 149 150 155 156 157 158 164 165 166 167"/>
+      <Unknown index="195" dependencies="169"/>
+      <Unknown index="196" dependencies="166 168 169"/>
+      <Unknown index="197" dependencies="171"/>
+      <Unknown index="198" dependencies="168 169 170 171"/>
+      <Unknown index="199" dependencies="168 169 170 171"/>
+      <Unknown index="200" dependencies="168 169 170 171"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
@@ -1024,13 +1052,13 @@
       <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
       <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
       <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="140"/>
-      <Unknown index="141"/>
-      <Unknown index="142"/>
-      <Unknown index="143"/>
-      <Unknown index="144"/>
-      <Unknown index="145"/>
-      <Unknown index="146"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
+      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
+      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
+      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
       <Unknown index="147"/>
       <Unknown index="148"/>
       <Unknown index="149"/>
@@ -1078,6 +1106,13 @@
       <Unknown index="191"/>
       <Unknown index="192"/>
       <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

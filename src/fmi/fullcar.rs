@@ -1,5 +1,6 @@
 //! The FullCar model behind the FMU: maps the variable table onto [`Simulator`]. No physics here.
 
+use super::fullcar_expected::Expected;
 use super::fullcar_table::{fullcar_output, Signal, FULLCAR_OUTPUTS};
 use super::model::{FmuModel, Value, Values, Warnings};
 use super::schema::{ModelInfo, VarType, Variable};
@@ -27,6 +28,7 @@ pub struct FullCar {
     /// Whether the initialization warnings and the first lift-off have been reported.
     warned_init: bool,
     warned_lift_off: bool,
+    warned_expected: bool,
 }
 
 /// Why FullCar's comfort outputs stay 0 with an external seat (a note at initialization: the
@@ -71,6 +73,8 @@ pub struct Calculated {
     cfd_max_step: f64,
     /// tire_*.f_static (N): the static tire loads of the weight distribution.
     f_static: [f64; 4],
+    /// expected.* : the stationary method's seat values, evaluated at the first read.
+    expected: Expected,
 }
 
 impl Calculated {
@@ -92,6 +96,7 @@ impl Calculated {
             modal: Modes::compute(&mats).natural_frequencies_hz,
             cfd_max_step: cfd_max_step(&mats),
             f_static: static_tire_loads(&cfg.vehicle),
+            expected: Expected::of(values),
         })
     }
 
@@ -103,7 +108,7 @@ impl Calculated {
             vr::F_STATIC_FIRST..=vr::F_STATIC_LAST => {
                 Some(self.f_static[(r - vr::F_STATIC_FIRST) as usize])
             }
-            _ => None,
+            _ => self.expected.real(r),
         }
     }
 }
@@ -214,11 +219,13 @@ impl FmuModel for FullCar {
                 modal: sim.natural_frequencies(),
                 cfd_max_step: sim.cfd_max_step(),
                 f_static: sim.static_tire_loads(),
+                expected: Expected::of(values),
             },
             sim,
             me_state: None,
             warned_init: false,
             warned_lift_off: false,
+            warned_expected: false,
         };
         m.refresh();
         Ok(m)
@@ -232,6 +239,10 @@ impl FmuModel for FullCar {
     fn apply_inputs(&mut self, values: &Values) -> Result<(), String> {
         // First: a later input refused must not leave outputs of the state before.
         self.refresh();
+        // Until initialization is through, the expected.* values follow the speed set.
+        if !self.warned_init {
+            self.calculated.expected.follow_speed(values);
+        }
         self.sim
             .set_speed(values.real(vr::SPEED))
             .map_err(|e| e.to_string())?;
@@ -320,6 +331,7 @@ impl FmuModel for FullCar {
             vr::MODAL_FIRST..=vr::MODAL_LAST
             | vr::CFD_MAX_STEP
             | vr::F_STATIC_FIRST..=vr::F_STATIC_LAST => self.calculated.real(r),
+            r if vr::EXPECTED.contains(&r) => self.calculated.real(r),
             _ => match fullcar_output(VarType::Real, r)?.read {
                 Signal::Count(_) => None,
                 s => Some(output_value(s, self.outputs(), &self.sim)),
@@ -366,6 +378,14 @@ impl FmuModel for FullCar {
             }
             if self.sim.coupling().tires == Port::External {
                 out.note(EXTERNAL_TIRES.to_string());
+            }
+        }
+        // Why expected.* read 0: known from the configuration at initialization, or once the
+        // first read evaluated the day.
+        if !self.warned_expected {
+            if let Some(why) = self.calculated.expected.known_unavailable() {
+                self.warned_expected = true;
+                out.note(format!("expected.* are 0 (expected.valid = 0): {why}"));
             }
         }
         // The linear tire's range: with external tires the partner applies its own force law and

@@ -2,7 +2,7 @@
 //! the get/set dispatch, the CLI's `--outputs` and the interface documentation all read.
 
 use super::schema::*;
-use crate::comfort::three_axis::{Highest, SeatAxis};
+use crate::comfort::three_axis::Highest;
 use crate::model::params::{ParamInfo, PARAMETERS};
 use crate::sim::seat_axes::SeatAxesMetrics;
 use crate::sim::{LiftOff, Outputs};
@@ -79,6 +79,10 @@ pub mod vr {
     pub const F_STATIC_FIRST: u32 = 220;
     /// tire_rl.f_static, the last static load.
     pub const F_STATIC_LAST: u32 = F_STATIC_FIRST + crate::model::NWHEEL as u32 - 1;
+    /// Real calculated parameters expected.valid, expected.aw, ... (the stationary method).
+    pub const EXPECTED_FIRST: u32 = 230;
+    /// The seven expected.* value references.
+    pub const EXPECTED: Range<u32> = EXPECTED_FIRST..EXPECTED_FIRST + 7;
     /// Model Exchange continuous states start here (27, in the order of sim::continuous).
     pub const STATE_FIRST: u32 = 300;
     /// Their derivatives start here, in the same order.
@@ -306,11 +310,7 @@ fn axis_code(o: &Outputs, rule: fn(&SeatAxesMetrics) -> Highest) -> f64 {
     if !o.axes.measured {
         return 0.0;
     }
-    match rule(&o.axes).axis {
-        SeatAxis::X => 1.0,
-        SeatAxis::Y => 2.0,
-        SeatAxis::Z => 3.0,
-    }
+    rule(&o.axes).axis.code()
 }
 
 /// One FullCar output: its variable and its [`Signal`]; adding an output is one row here.
@@ -399,6 +399,15 @@ pub const FULLCAR_OUTPUTS: &[Output] = &[
     Output { var: real_output("comfort.aw_pitch", 171, "rad/s2", "r.m.s. of the We-weighted body pitch acceleration since the start, the seat's ry; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0").initial(INIT_CONSTANT), read: Signal::Field(|o| o.axes.aw_pitch) },
 ];
 
+/// A calculated parameter of the stationary method: it follows the parameters and the speed set
+/// before initialization ends.
+const fn expected(name: &'static str, vr: u32, unit: &'static str, description: &'static str) -> Variable {
+    Variable {
+        initial_deps: Deps::ParametersAnd(&["speed"]),
+        ..real_calculated(name, vr, unit, &[], description)
+    }
+}
+
 /// Calculated parameters.
 const CALCULATED: &[Variable] = &[
     real_calculated("modal.f1", vr::MODAL_FIRST, "Hz", FULLCAR_VEHICLE_NAMES, "Undamped natural frequency 1 (lowest) for the parameters set"),
@@ -414,6 +423,13 @@ const CALCULATED: &[Variable] = &[
     real_calculated("tire_fl.f_static", vr::F_STATIC_FIRST + 1, "N", FULLCAR_VEHICLE_NAMES, "Static front-left tire load"),
     real_calculated("tire_rr.f_static", vr::F_STATIC_FIRST + 2, "N", FULLCAR_VEHICLE_NAMES, "Static rear-right tire load"),
     real_calculated("tire_rl.f_static", vr::F_STATIC_FIRST + 3, "N", FULLCAR_VEHICLE_NAMES, "Static rear-left tire load"),
+    expected("expected.valid", vr::EXPECTED_FIRST, "", "1 when the expected.* values below hold: the stationary (spectral) method of the linear car on the built-in ISO 8608 road (road.source = 1, seat.coupling = tire.coupling = 0) at the speed at initialization, |speed| >= 0.01 m/s, every mode damped; else 0, the expected.* values are 0 and the reason is logged at OK. Computed at the first read (about 1 ms), never per step"),
+    expected("expected.aw", vr::EXPECTED_FIRST + 1, "m/s2", "Expected Wk-weighted r.m.s. of the seat's z over all road realisations (ISO 2631-1 eq. 1, kz = 1; exposure --method spectral): valid for the built-in road and the linear car only (no lift-off, no end stops), see expected.valid"),
+    expected("expected.awx", vr::EXPECTED_FIRST + 2, "m/s2", "Expected 1.4 x Wd-weighted r.m.s. of the seat's fore-and-aft acceleration (ISO 2631-1 7.2.3), the rigid seat seat.h above the CG; valid for the built-in road and the linear car only, see expected.valid"),
+    expected("expected.awy", vr::EXPECTED_FIRST + 3, "m/s2", "Expected 1.4 x Wd-weighted r.m.s. of the seat's lateral acceleration (ISO 2631-1 7.2.3); valid for the built-in road and the linear car only, see expected.valid"),
+    expected("expected.A8_highest", vr::EXPECTED_FIRST + 4, "m/s2", "Directive 2002/44/EC A(8) of an 8 h day of this drive: the highest of expected.aw, expected.awx, expected.awy (Annex part B point 1); valid for the built-in road and the linear car only, see expected.valid"),
+    expected("expected.aren_resultant", vr::EXPECTED_FIRST + 5, "m/s2", "NHO-09 aren of an 8 h day of this drive, the resultant of the three axes sqrt(expected.aw^2 + expected.awx^2 + expected.awy^2); valid for the built-in road and the linear car only, see expected.valid"),
+    expected("expected.aren", vr::EXPECTED_FIRST + 6, "m/s2", "NHO-09 aren of an 8 h day of this drive from the z axis alone, as the paper; valid for the built-in road and the linear car only, see expected.valid"),
     // Model Exchange: continuous states (value references STATE_FIRST + i) and their
     // derivatives (DERIVATIVE_FIRST + i), in the order of sim::continuous; the derivatives' dependencies are the
     // exact Jacobian's pattern, union over road.source (tests/fmi_model_exchange.rs checks it).

@@ -19,6 +19,7 @@ pub mod fmi2;
 pub mod fmi3;
 pub mod fmu_state;
 pub mod fullcar;
+mod fullcar_expected;
 pub mod host;
 pub mod instance;
 pub mod instantiate;

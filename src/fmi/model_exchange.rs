@@ -491,6 +491,10 @@ impl<M: MeModel> Driver for ModelExchange<M> {
         let m = self.model.as_mut().expect("built");
         self.x = m.start(host.start_time);
         self.time = host.start_time;
+        // The calculated parameters are fixed from here: those of the values at this point.
+        if self.calculated.is_none() {
+            self.calculated = M::calculated(&host.values).ok();
+        }
         host.state = State::EventMode;
         host.log.debug("logSolver", || {
             format!("Model Exchange initialized at t = {}", host.start_time)
@@ -510,11 +514,18 @@ impl<M: MeModel> Driver for ModelExchange<M> {
         values: Vec<Value>,
     ) -> Result<(), String> {
         let (model, calculated) = (&mut self.model, &mut self.calculated);
+        let initialized = host.initialized();
         host.set(ty, vrs, values, M::check, M::input_ignored, |values, i| {
-            // The models built from the old parameters no longer fit.
-            if values.variable(i).causality == Causality::Parameter {
-                *model = None;
-                *calculated = None;
+            match values.variable(i).causality {
+                // The models built from the old parameters no longer fit.
+                Causality::Parameter => {
+                    *model = None;
+                    *calculated = None;
+                }
+                // Calculated parameters may follow an input (FullCar's expected.* the speed)
+                // until initialization ends.
+                Causality::Input if !initialized => *calculated = None,
+                _ => {}
             }
         })
     }

@@ -13,6 +13,7 @@ mod output;
 pub mod quadrature;
 pub mod response;
 mod road_input;
+mod seat_day;
 pub mod spread;
 
 pub use output::Output;
@@ -20,6 +21,7 @@ pub use response::{
     psd, stationary, Drive, Response, Stationary, Weighted, DEFAULT_TOLERANCE, MIN_SPEED,
 };
 pub use road_input::WheelInput;
+pub use seat_day::{seat_day, SeatDay};
 pub use spread::Spread;
 
 use crate::model::ParamError;
