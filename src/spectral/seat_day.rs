@@ -43,3 +43,40 @@ pub fn seat_day(drive: &Drive, day_s: f64) -> Result<SeatDay, SpectralError> {
         aren_z: day.z.nho09_aren.value,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::comfort::exposure::EIGHT_HOURS_S;
+    use crate::model::VehicleParams;
+    use crate::road::{RoadClass, RoadSpec};
+
+    /// An 8 h day of one drive: each axis's A(8) is its aw, the Directive takes the highest,
+    /// NHO-09 the resultant, and the z-only aren is aw z (Directive Annex part B point 1, NHO-09).
+    #[test]
+    fn the_eight_hour_day_is_the_axes_own_values() {
+        let drive = Drive {
+            vehicle: VehicleParams::default(),
+            road: RoadSpec::iso8608(RoadClass::E, 1),
+            speed_m_s: 10.0,
+        };
+        let d = seat_day(&drive, EIGHT_HOURS_S).unwrap();
+        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
+        assert!(rel(d.aren_z, d.aw_z) < 1e-14, "{d:?}");
+        assert!(
+            rel(d.eu_a8, d.aw_z.max(d.aw_x).max(d.aw_y)) < 1e-14,
+            "{d:?}"
+        );
+        let resultant = (d.aw_z * d.aw_z + d.aw_x * d.aw_x + d.aw_y * d.aw_y).sqrt();
+        assert!(rel(d.nho09_aren, resultant) < 1e-14, "{d:?}");
+        // A standing car has no stationary answer.
+        let standing = Drive {
+            speed_m_s: 0.0,
+            ..drive
+        };
+        assert!(matches!(
+            seat_day(&standing, EIGHT_HOURS_S),
+            Err(SpectralError::Speed(_))
+        ));
+    }
+}
