@@ -102,3 +102,27 @@ def test_external_seat_has_no_stationary_answer(unzipped):
     assert got["expected.valid"] == 0.0 and got["expected.aw"] == 0.0
     assert any("seat.coupling or tire.coupling = 1" in m for _, _, m in inst.messages)
     inst.close()
+
+
+@pytest.mark.parametrize("version,interface", CASES)
+def test_undamped_mode_reads_zero_and_says_why(version, interface, unzipped):
+    """Every damping 0: the modes inside the road's band are undamped and the stationary response
+    unbounded (the CLI refuses it): the first read finds that, at OK, and Co-Simulation logs it
+    after the next step."""
+    dampings = ["seat.c", "front.c_susp", "rear.c_susp", "front.c_tire", "rear.c_tire"]
+    sets = [a for n in dampings for a in ("--set", f"{n}=0")]
+    r = subprocess.run([str(BIN), "exposure", "--method", "spectral", *sets],
+                       capture_output=True, text=True)
+    assert r.returncode != 0 and "damping ratio" in r.stderr
+    inst = instance(version, interface, unzipped, "undamped")
+    for n in dampings:
+        inst.set(n, 0.0)
+    inst.enter_init()
+    inst.exit_init()
+    got = inst.read_all()
+    assert got["expected.valid"] == 0.0 and all(got[n] == 0.0 for n in NAMES)
+    inst.do_step(1e-3)
+    if interface == "CS":
+        notes = [m for s, _, m in inst.messages if s == 0 and "expected.* are 0" in m]
+        assert notes and "damping ratio" in notes[0], inst.messages
+    inst.close()
