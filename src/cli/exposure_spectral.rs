@@ -4,14 +4,14 @@
 
 use super::exposure::Args;
 use super::seat_axes::{Rule, NOT_MODELLED};
-use crate::comfort::exposure::{self, DailyExposure, EIGHT_HOURS_S};
+use crate::comfort::exposure::DailyExposure;
 use crate::comfort::three_axis::{self, PerAxis};
 use crate::sim::RoadSource;
 use crate::spectral::{self, daily, Drive, Output, Spread};
 use serde::Serialize;
 
 /// The flags the spectral method refuses: they configure a time-domain run.
-const TIME_DOMAIN_ONLY: [(&str, &str); 8] = [
+pub const TIME_DOMAIN_ONLY: [(&str, &str); 7] = [
     (
         "--seed",
         "there is no road realisation: the method averages over all of them",
@@ -20,10 +20,6 @@ const TIME_DOMAIN_ONLY: [(&str, &str); 8] = [
     ("--step", "there is no time step"),
     ("--road-file", "a measured road has no stationary spectrum"),
     ("--speed-file", "the method is for one constant speed"),
-    (
-        "--cycle",
-        "give one drive (duty cycles run in the time domain)",
-    ),
     ("--no-spread", "the spread costs nothing here"),
     (
         "--compare-paper",
@@ -46,6 +42,8 @@ pub struct Expected {
     pub aw_pitch_rad_s2: f64,
     /// ISO 2631-1 8.2 point vibration total value (m/s²).
     pub point_vibration_total_m_s2: f64,
+    /// Its comfort band (ISO 2631-1 Annex C).
+    pub comfort_band: String,
 }
 
 /// What one drive of `--duration` measures of the z axis.
@@ -120,13 +118,29 @@ pub struct Report {
     pub assumptions: &'static str,
 }
 
-const VDV_METHOD: &str = "Gaussian estimate VDV^4 = 3 sigma^4 T";
-const ASSUMPTIONS: &str =
+/// How the stationary method gets a VDV.
+pub const VDV_METHOD: &str = "Gaussian estimate VDV^4 = 3 sigma^4 T";
+/// What the stationary method assumes.
+pub const ASSUMPTIONS: &str =
     "linear model (no tire lift-off), stationary Gaussian road, constant speed";
+
+/// The three-axis day of `day`.
+pub fn three_axis_day(day: &daily::SpectralDay) -> ThreeAxisDay {
+    let t = &day.three_axis;
+    ThreeAxisDay {
+        a8_m_s2: t.a8,
+        vdv_m_s1_75: t.vdv,
+        eu_a8: Rule::new(t.eu_a8, "m/s2", Some(t.eu_a8_axis)),
+        eu_vdv: Rule::new(t.eu_vdv, "m/s1.75", Some(t.eu_vdv_axis)),
+        nho09_aren: Rule::new(t.nho09_aren, "m/s2", None),
+        nho09_vdvr: Rule::new(t.nho09_vdvr, "m/s1.75", None),
+        not_modelled: NOT_MODELLED,
+    }
+}
 
 /// Whether the command line names `flag` (clap's derive does not say whether a value is a
 /// default or typed).
-fn given(flag: &str) -> bool {
+pub fn given(flag: &str) -> bool {
     std::env::args().any(|a| a == flag || a.starts_with(&format!("{flag}=")))
 }
 
@@ -137,6 +151,9 @@ pub fn run(a: &Args) -> Result<(), String> {
             "{flag} has no meaning with --method spectral: {why}; remove {flag} or use \
              --method time-domain"
         ));
+    }
+    if let Some(path) = &a.cycle {
+        return super::cycle_spectral::run(path, &a.opts.common);
     }
     let periods = super::exposure::parse_periods(&a.periods)?;
     let base = a.opts.config("exposure", super::params::DRIVE)?;
@@ -184,7 +201,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         Err(e @ spectral::SpectralError::Duration { min, .. }) if min > 0.0 => (None, Some(err(e))),
         Err(e) => return Err(err(e)),
     };
-    let t = &day.three_axis;
+    let pvt = three_axis::point_vibration_total(x.rms, y.rms, z.rms, roll, pitch);
     let report = Report {
         method: "spectral",
         drive: a.files.report(road.gd_n0, a.opts.drive.speed, a.duration),
@@ -195,20 +212,11 @@ pub fn run(a: &Args) -> Result<(), String> {
             awy_m_s2: y.axis.factor * y.rms,
             aw_roll_rad_s2: roll,
             aw_pitch_rad_s2: pitch,
-            point_vibration_total_m_s2: three_axis::point_vibration_total(
-                x.rms, y.rms, z.rms, roll, pitch,
-            ),
+            point_vibration_total_m_s2: pvt,
+            comfort_band: three_axis::comfort_band(pvt),
         },
+        three_axis: three_axis_day(&day),
         daily: day.z,
-        three_axis: ThreeAxisDay {
-            a8_m_s2: t.a8,
-            vdv_m_s1_75: t.vdv,
-            eu_a8: Rule::new(t.eu_a8, "m/s2", Some(t.eu_a8_axis)),
-            eu_vdv: Rule::new(t.eu_vdv, "m/s1.75", Some(t.eu_vdv_axis)),
-            nho09_aren: Rule::new(t.nho09_aren, "m/s2", None),
-            nho09_vdvr: Rule::new(t.nho09_vdvr, "m/s1.75", None),
-            not_modelled: NOT_MODELLED,
-        },
         vdv_method: VDV_METHOD,
         spread,
         spread_unavailable,
@@ -219,20 +227,18 @@ pub fn run(a: &Args) -> Result<(), String> {
     a.opts.common.emit(&report, || print_report(&report))
 }
 
-/// What one drive of the spread's duration measures, for a day of `total_s` seconds.
+/// What one drive of the spread's duration measures, for a day of `total_s` seconds made of it.
 fn spread_report(sp: &Spread, total_s: f64) -> SpreadReport {
-    // One drive's aw gives the day's A(8) = aw sqrt(T / 8 h): a level L on the day is
-    // L sqrt(8 h / T) on the drive.
-    let day_level = |l: f64| sp.exceedance(l * (EIGHT_HOURS_S / total_s).sqrt());
+    let p = daily::DaySpread::of(&[(*sp, total_s)]).exceedances();
     SpreadReport {
         duration_s: sp.duration_s,
         aw_std_m_s2: sp.aw_std(),
         aw_p05_m_s2: sp.aw_quantile(0.05),
         aw_p95_m_s2: sp.aw_quantile(0.95),
         dof: sp.dof,
-        p_eu_a8_above_action: day_level(exposure::EU_A8.action),
-        p_eu_a8_above_limit: day_level(exposure::EU_A8.limit),
-        p_nho09_aren_above_limit: day_level(exposure::NHO09_AREN.limit),
+        p_eu_a8_above_action: p.eu_a8_action,
+        p_eu_a8_above_limit: p.eu_a8_limit,
+        p_nho09_aren_above_limit: p.nho09_aren_limit,
     }
 }
 
@@ -277,8 +283,7 @@ fn print_report(r: &Report) {
     super::seat_axes::print_rules([&t.eu_a8, &t.eu_vdv, &t.nho09_aren, &t.nho09_vdvr]);
     println!(
         "  comfort (ISO 2631-1 8.2): point vibration total value {:.3} m/s2: {}",
-        e.point_vibration_total_m_s2,
-        three_axis::comfort_band(e.point_vibration_total_m_s2)
+        e.point_vibration_total_m_s2, e.comfort_band
     );
     println!("  Not in the model: {}.", t.not_modelled);
 }

@@ -9,8 +9,9 @@
 
 use super::output::Output;
 use super::response::Stationary;
+use super::spread::Spread;
 use super::SpectralError;
-use crate::comfort::exposure::{self, DailyExposure, Period};
+use crate::comfort::exposure::{self, DailyExposure, Period, EIGHT_HOURS_S};
 use crate::comfort::three_axis::{self, AxisDay, ThreeAxisDaily};
 
 /// The Gaussian VDV estimate (3 σ⁴ T)^(1/4) of a weighted r.m.s. σ over `duration_s`.
@@ -27,48 +28,195 @@ pub struct SpectralDay {
     pub three_axis: ThreeAxisDaily,
 }
 
-/// The periods of one axis for the day `periods_s`.
-fn periods(
-    s: &Stationary,
-    output: Output,
-    periods_s: &[f64],
-) -> Result<Vec<Period>, SpectralError> {
-    let w = s
+/// One exposure period of a day whose periods may be different drives: its name, the
+/// stationary values of its drive (the seat's z, x and y, [`Output::SEAT`]) and its exposure
+/// time T_i (s).
+#[derive(Clone, Copy, Debug)]
+pub struct StationaryPeriod<'a> {
+    /// Named in the day's periods.
+    pub name: &'a str,
+    /// The drive's stationary values.
+    pub stationary: &'a Stationary,
+    /// Exposure time T_i (s).
+    pub exposure_s: f64,
+}
+
+/// One axis's exposure period of `p`.
+fn period(p: &StationaryPeriod, output: Output) -> Result<Period, SpectralError> {
+    let w = p
+        .stationary
         .get(output)
         .and_then(|r| r.weighted)
         .ok_or_else(|| SpectralError::Output(format!("{} was not computed", output.name())))?;
-    let k = w.axis.factor;
-    Ok(periods_s
-        .iter()
-        .enumerate()
-        .map(|(i, &t)| Period {
-            name: format!("period {}", i + 1),
-            aw: k * w.rms,
-            vdv: k * gaussian_vdv(w.rms, t),
-            measured_s: t,
-            exposure_s: t,
-        })
-        .collect())
+    let (k, t) = (w.axis.factor, p.exposure_s);
+    Ok(Period {
+        name: p.name.to_string(),
+        aw: k * w.rms,
+        vdv: k * gaussian_vdv(w.rms, t),
+        measured_s: t,
+        exposure_s: t,
+    })
 }
 
 /// The day made of `periods_s` (each > 0 s, one day in all at most) of the stationary drive `s`,
 /// which must hold the seat's z, x and y ([`Output::SEAT`]).
 pub fn day(s: &Stationary, periods_s: &[f64]) -> Result<SpectralDay, SpectralError> {
-    let total: f64 = periods_s.iter().sum();
-    if periods_s.is_empty()
-        || periods_s.iter().any(|t| !(t.is_finite() && *t > 0.0))
+    let names: Vec<String> = (1..=periods_s.len())
+        .map(|i| format!("period {i}"))
+        .collect();
+    let periods: Vec<StationaryPeriod> = names
+        .iter()
+        .zip(periods_s)
+        .map(|(name, &t)| StationaryPeriod {
+            name,
+            stationary: s,
+            exposure_s: t,
+        })
+        .collect();
+    day_of(&periods)
+}
+
+/// The day of `periods`, each from its own stationary drive (each T_i > 0 s, one day in all at
+/// most), by the partial-exposure rules of [`exposure::assess`] and [`three_axis::assess`].
+pub fn day_of(periods: &[StationaryPeriod]) -> Result<SpectralDay, SpectralError> {
+    let times: Vec<f64> = periods.iter().map(|p| p.exposure_s).collect();
+    let total: f64 = times.iter().sum();
+    if times.is_empty()
+        || times.iter().any(|t| !(t.is_finite() && *t > 0.0))
         || total > super::spread::MAX_DURATION_S
     {
-        return Err(SpectralError::Periods(periods_s.to_vec()));
+        return Err(SpectralError::Periods(times));
     }
-    let z = periods(s, Output::SeatZ, periods_s)?;
+    let axis = |o: Output| -> Result<Vec<Period>, SpectralError> {
+        periods.iter().map(|p| period(p, o)).collect()
+    };
+    let z = axis(Output::SeatZ)?;
     let axes = AxisDay {
-        x: periods(s, Output::SeatX, periods_s)?,
-        y: periods(s, Output::SeatY, periods_s)?,
+        x: axis(Output::SeatX)?,
+        y: axis(Output::SeatY)?,
         z: z.clone(),
     };
     Ok(SpectralDay {
         z: exposure::assess(&z),
         three_axis: three_axis::assess(&axes),
     })
+}
+
+/// The spread over road realisations of the day's z-only A(8), which is also NHO-09's aren
+/// (kz = 1), when each period i is measured by one drive of its own and stands for T_i:
+///
+/// A(8)² = Σ w_i ms_i with w_i = k_i² T_i / 8 h (Directive 2002/44/EC Annex A),
+///
+/// ms_i the mean square period i's drive measures ([`Spread`]). Different periods drive
+/// independent roads, so the mean and the variance add: M = Σ w_i σ_i², V = Σ w_i² Var(ms_i).
+/// A(8)² is taken as the scaled chi-square with these two moments, ν = 2 M² / V degrees of
+/// freedom (F. E. Satterthwaite, Biometrics Bulletin 2, 110-114, 1946), whose quantiles follow
+/// as for one drive ([`super::spread::rms_quantile`]). One period gives back ν = 2 B_e T.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DaySpread {
+    /// Expected A(8)² = M (m²/s⁴).
+    pub mean_square: f64,
+    /// Standard deviation of A(8)², sqrt(V) (m²/s⁴).
+    pub mean_square_std: f64,
+    /// Degrees of freedom 2 M² / V.
+    pub dof: f64,
+}
+
+/// The probabilities that one realisation of the day exceeds the regulations' z-only values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Exceedances {
+    /// P(A(8) > EU action value 0.5 m/s²).
+    pub eu_a8_action: f64,
+    /// P(A(8) > EU limit value 1.15 m/s²).
+    pub eu_a8_limit: f64,
+    /// P(aren > NHO-09 action value 0.5 m/s²).
+    pub nho09_aren_action: f64,
+    /// P(aren > NHO-09 limit value 1.1 m/s²).
+    pub nho09_aren_limit: f64,
+}
+
+impl DaySpread {
+    /// From each period's spread (of the drive that measures it) and its exposure time T_i (s).
+    pub fn of(periods: &[(Spread, f64)]) -> Self {
+        let (mut m, mut v) = (0.0, 0.0);
+        for (sp, t) in periods {
+            let w = sp.factor * sp.factor * t / EIGHT_HOURS_S;
+            m += w * sp.mean_square;
+            v += (w * sp.mean_square_std).powi(2);
+        }
+        DaySpread {
+            mean_square: m,
+            mean_square_std: v.sqrt(),
+            dof: 2.0 * m * m / v,
+        }
+    }
+
+    /// The expected day's value sqrt(M) (m/s²).
+    pub fn expected(&self) -> f64 {
+        self.mean_square.sqrt()
+    }
+
+    /// The A(8) that a fraction `p` (0 < p < 1) of days stays at or below (m/s²).
+    pub fn quantile(&self, p: f64) -> f64 {
+        super::spread::rms_quantile(self.mean_square, self.dof, p)
+    }
+
+    /// Probability that one day's A(8) exceeds `level` (m/s²).
+    pub fn exceedance(&self, level: f64) -> f64 {
+        super::spread::rms_exceedance(self.mean_square, self.dof, level)
+    }
+
+    /// The probabilities of exceeding the action and limit values.
+    pub fn exceedances(&self) -> Exceedances {
+        Exceedances {
+            eu_a8_action: self.exceedance(exposure::EU_A8.action),
+            eu_a8_limit: self.exceedance(exposure::EU_A8.limit),
+            nho09_aren_action: self.exceedance(exposure::NHO09_AREN.action),
+            nho09_aren_limit: self.exceedance(exposure::NHO09_AREN.limit),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::comfort::MeterAxis;
+
+    fn spread(ms: f64, bandwidth: f64, t: f64) -> Spread {
+        Spread::of(
+            &super::super::Weighted {
+                axis: MeterAxis::SEAT_Z,
+                mean_square: ms,
+                rms: ms.sqrt(),
+                psd_square_integral: ms * ms / bandwidth,
+            },
+            t,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn one_period_is_the_drive_scaled_to_eight_hours() {
+        let sp = spread(1.0, 5.0, 60.0);
+        let d = DaySpread::of(&[(sp, 4.0 * 3600.0)]);
+        assert!((d.dof - sp.dof).abs() < 1e-9 * sp.dof);
+        assert!((d.expected() - 0.5f64.sqrt()).abs() < 1e-15);
+        // A(8) = aw sqrt(T / 8 h): the day's quantile is the drive's scaled.
+        let q = sp.aw_quantile(0.95) * 0.5f64.sqrt();
+        assert!((d.quantile(0.95) - q).abs() < 1e-12);
+    }
+
+    #[test]
+    fn two_periods_add_means_and_variances() {
+        // By hand: w = T / 8 h = 0.25 and 0.5; σ² = 4, 1; Var(ms) = σ⁴ / (B T) = 16 / 600, 1 / 300.
+        let d = DaySpread::of(&[
+            (spread(4.0, 10.0, 60.0), 7200.0),
+            (spread(1.0, 5.0, 60.0), 14_400.0),
+        ]);
+        let m = 0.25 * 4.0 + 0.5 * 1.0;
+        let v: f64 = 0.0625 * 16.0 / 600.0 + 0.25 / 300.0;
+        assert!((d.mean_square - m).abs() < 1e-15);
+        assert!((d.mean_square_std - v.sqrt()).abs() < 1e-15);
+        assert!((d.dof - 2.0 * m * m / v).abs() < 1e-9);
+    }
 }

@@ -98,26 +98,33 @@ impl Spread {
         self.factor * self.mean_square_std / (2.0 * self.mean_square.sqrt())
     }
 
-    fn c(&self) -> f64 {
-        2.0 / (9.0 * self.dof)
-    }
-
     /// The aw (factor applied) that a fraction `p` of drives stays at or below (0 < p < 1).
     pub fn aw_quantile(&self, p: f64) -> f64 {
-        let c = self.c();
-        let cube = (1.0 - c + normal_quantile(p) * c.sqrt()).max(0.0);
-        self.factor * (self.mean_square * cube.powi(3)).sqrt()
+        self.factor * rms_quantile(self.mean_square, self.dof, p)
     }
 
     /// Probability that one drive measures aw (factor applied) above `level`.
     pub fn exceedance(&self, level: f64) -> f64 {
-        if level <= 0.0 {
-            return 1.0;
-        }
-        let ratio = (level / self.factor).powi(2) / self.mean_square;
-        let c = self.c();
-        1.0 - normal_cdf((ratio.cbrt() - (1.0 - c)) / c.sqrt())
+        rms_exceedance(self.mean_square, self.dof, level / self.factor)
     }
+}
+
+/// The r.m.s. sqrt(ms) that a fraction `p` (0 < p < 1) of realisations stays at or below, when
+/// the mean square ms is σ² χ²_ν / ν with mean `mean_square` = σ² and `dof` = ν (Wilson-Hilferty).
+pub fn rms_quantile(mean_square: f64, dof: f64, p: f64) -> f64 {
+    let c = 2.0 / (9.0 * dof);
+    let cube = (1.0 - c + normal_quantile(p) * c.sqrt()).max(0.0);
+    (mean_square * cube.powi(3)).sqrt()
+}
+
+/// Probability that the r.m.s. of [`rms_quantile`]'s law exceeds `level`.
+pub fn rms_exceedance(mean_square: f64, dof: f64, level: f64) -> f64 {
+    if level <= 0.0 {
+        return 1.0;
+    }
+    let ratio = level * level / mean_square;
+    let c = 2.0 / (9.0 * dof);
+    1.0 - normal_cdf((ratio.cbrt() - (1.0 - c)) / c.sqrt())
 }
 
 /// Standard normal distribution function Φ(x) = erfc(−x / √2) / 2.

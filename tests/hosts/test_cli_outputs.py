@@ -28,7 +28,7 @@ DIMENSIONLESS = {
     "seat_z", "body_z", "seat_a", "body_a", "printed", "likely", "a", "b", "x0",
     "lift_off_events", "lift_off_runs", "seeds", "energy_share", "dose_share", "runs", "resumed", "threads",
     "relative_error", "evaluations", "dof", "p_eu_a8_above_action", "p_eu_a8_above_limit",
-    "p_nho09_aren_above_limit",
+    "p_nho09_aren_above_limit", "p_nho09_aren_above_action",
 }
 
 
@@ -94,13 +94,16 @@ def cases(out):
         "export-system": ["export-system", "--json", "--duration", "1", "--out", str(out / "ex")],
         "exposure-cycle": ["exposure", "--json", "--cycle",
                            str(ROOT / "examples" / "cycles" / "tractor_day.toml")],
+        "exposure-cycle-spectral": ["exposure", "--json", "--method", "spectral", "--cycle",
+                                    str(ROOT / "examples" / "cycles" / "tractor_day.toml")],
         "sweep": ["sweep", str(ROOT / "examples" / "sweeps" / "speed_roads.toml"), "--json",
                   "--out", str(out / "sweep")],
     }
 
 
 @pytest.mark.parametrize("name", ["modes", "frf", "simulate", "exposure", "params", "export-system",
-                                  "exposure-cycle", "sweep", "exposure-spectral"])
+                                  "exposure-cycle", "sweep", "exposure-spectral",
+                                  "exposure-cycle-spectral"])
 def test_each_command_json_matches_its_schema_and_the_key_rule(name, out):
     doc = json.loads(fullcar(*cases(out)[name]))
     validate(doc, name)
