@@ -27,6 +27,7 @@ pub mod select;
 pub mod simulate;
 pub mod stdout;
 pub mod sweep;
+pub mod sweep_spectral;
 
 use clap::{Parser, Subcommand};
 

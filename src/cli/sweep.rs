@@ -97,6 +97,11 @@ pub struct Args {
     /// axes and a cycle's `set` on top), `--json`, `--quiet`.
     #[command(flatten)]
     pub common: Common,
+    /// time-domain: simulate every run (the default); spectral: every condition's expected
+    /// values and percentiles over all road realisations by the stationary method (no seeds,
+    /// no results.csv; `sweep_spectral`).
+    #[arg(long, value_enum, default_value_t = super::exposure::Method::TimeDomain)]
+    pub method: super::exposure::Method,
 }
 
 #[derive(Debug, Deserialize)]
@@ -120,7 +125,7 @@ struct SweepFile {
 }
 
 /// The runs of a sweep file ([`sweep::Plan`]), with the file's columns and its JSON.
-struct Plan(sweep::Plan);
+pub(super) struct Plan(sweep::Plan);
 
 impl std::ops::Deref for Plan {
     type Target = sweep::Plan;
@@ -174,7 +179,7 @@ fn assign(c: &mut Condition, key: &str, v: &toml::Value) -> Result<(), String> {
 }
 
 impl Plan {
-    fn load(path: &Path) -> Result<Self, String> {
+    pub(super) fn load(path: &Path) -> Result<Self, String> {
         let f: SweepFile = cycle::read_toml(path).map_err(|e| {
             // A duty cycle given where a sweep file belongs: say so, and how to sweep over it.
             let text = std::fs::read_to_string(path).unwrap_or_default();
@@ -314,7 +319,7 @@ impl Plan {
         Ok(Plan(plan))
     }
 
-    fn header(&self) -> Vec<String> {
+    pub(super) fn header(&self) -> Vec<String> {
         let mut h: Vec<String> = ["run", "cycle", "road", "gd_n0_m3", "speed_m_s", "seed"]
             .map(String::from)
             .to_vec();
@@ -339,7 +344,7 @@ impl Plan {
     }
 
     /// The defining columns of run `i` (everything up to the metrics).
-    fn inputs(&self, i: usize) -> Vec<String> {
+    pub(super) fn inputs(&self, i: usize) -> Vec<String> {
         let (ci, seed) = self.runs[i];
         let c = &self.conditions[ci];
         let mut v = vec![i.to_string()];
@@ -733,6 +738,9 @@ struct Report {
 
 /// Runs `sweep`.
 pub fn run(a: &Args) -> Result<(), String> {
+    if a.method == super::exposure::Method::Spectral {
+        return super::sweep_spectral::run(a);
+    }
     let plan = Plan::load(&a.file)?;
     if a.plan {
         return super::json::emit(&plan.plan_json());
