@@ -206,8 +206,12 @@ def docs(rows, w, g, duration):
     else:
         lines.append("Not measured in this run (numpy/scipy missing).")
     path = os.path.join(ROOT, "docs", "performance.md")
+    # scripts/bench_study.py's section after its marker stays as that script wrote it.
+    marker = "<!-- scripts/bench_study.py writes below this line -->"
+    old = open(path).read() if os.path.exists(path) else ""
+    tail = marker + old.split(marker, 1)[1] if marker in old else ""
     with open(path, "w") as f:
-        f.write("\n".join(lines) + "\n")
+        f.write("\n".join(lines) + "\n" + ("\n" + tail if tail else ""))
     print(f"wrote {path}")
 
 
