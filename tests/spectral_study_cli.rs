@@ -271,3 +271,93 @@ fn sweep_spectral_gives_exposure_spectral_at_the_same_point() {
         num(&rows[0]["aw_p95_m_s2"])
     );
 }
+
+/// README "The tractor driver's day": the table of both methods and the spectral day's figures
+/// are what the commands print.
+#[test]
+fn the_readme_tractor_study_is_what_the_sweeps_give() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let readme = std::fs::read_to_string(root.join("README.md")).unwrap();
+    let d = dir("readme");
+    let design = |file: &str, extra: &[&str]| -> Vec<Vec<String>> {
+        let out = d.join(file.replace('/', "-"));
+        let f = root.join(file);
+        let mut args = vec!["sweep", f.to_str().unwrap(), "--out", out.to_str().unwrap()];
+        args.extend(extra);
+        args.push("--quiet");
+        let (ok, _, err) = fullcar(&args);
+        assert!(ok, "{file}: {err}");
+        std::fs::read_to_string(out.join("design.csv"))
+            .unwrap()
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(String::from).collect())
+            .collect()
+    };
+    let time = design("examples/sweeps/tractor_seat.toml", &[]);
+    let spectral = design(
+        "examples/sweeps/tractor_seat_spectral.toml",
+        &["--method", "spectral"],
+    );
+    let table = readme
+        .split("<!-- tractor-spectral-table")
+        .nth(1)
+        .expect("the README marks the table");
+    let rows: Vec<&str> = table.lines().skip(3).take(4).collect();
+    let v = |x: &str| x.parse::<f64>().unwrap();
+    for (t, s) in time.iter().zip(&spectral) {
+        // design.csv: seat.k, seat.c, count, then (time) mean, p95 / (spectral) max, p95 max.
+        assert_eq!((&t[0], &t[1]), (&s[0], &s[1]));
+        let cell = format!("{:.2} / {:.2} ({:.2})", v(&t[4]), v(&s[4]), v(&s[3]));
+        let cell = if v(&s[4]) < 1.1 {
+            format!("**{cell}**")
+        } else {
+            cell
+        };
+        let row = rows
+            .iter()
+            .find(|r| r.starts_with(&format!("   | {} |", t[0])))
+            .unwrap_or_else(|| panic!("no README row for seat.k = {}", t[0]));
+        assert!(
+            row.contains(&cell),
+            "seat {} {}: '{cell}' not in {row}",
+            t[0],
+            t[1]
+        );
+    }
+    // The marginal seat's probability.
+    let marginal = spectral
+        .iter()
+        .find(|s| s[0] == "60000" && s[1] == "1200")
+        .unwrap();
+    assert!(readme.contains(&format!("probability {:.2}", v(&marginal[5]))));
+    // The two spectral days.
+    let cycle = root.join("examples/cycles/tractor_day.toml");
+    for (sets, text) in [
+        (
+            vec![],
+            "aren = {a} m/s² (5 % .. 95 % of\n   one realisation of 3 x 300 s: {lo} .. {hi})",
+        ),
+        (
+            vec!["--set", "seat.k=40000", "--set", "seat.c=1200"],
+            "Spectral: aren = {a} m/s²\n   ({lo} .. {hi})",
+        ),
+    ] {
+        let mut args = vec![
+            "exposure",
+            "--method",
+            "spectral",
+            "--json",
+            "--cycle",
+            cycle.to_str().unwrap(),
+        ];
+        args.extend(sets);
+        let j = json(&args);
+        let f = |x: &Value| format!("{:.3}", num(x));
+        let want = text
+            .replace("{a}", &f(&j["daily"]["nho09_aren"]["value"]))
+            .replace("{lo}", &f(&j["day_spread"]["a8_p05_m_s2"]))
+            .replace("{hi}", &f(&j["day_spread"]["a8_p95_m_s2"]));
+        assert!(readme.contains(&want), "README lacks '{want}'");
+    }
+}

@@ -265,7 +265,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     a.common.emit(&report, || print(&report, &names, &table))
 }
 
-/// design.csv when seat.k and seat.c are inputs: per seat, over everything else (occupants,
+/// design.csv when seat.k and seat.c are inputs: per seat (by seat.k, then seat.c), over everything else (occupants,
 /// roads, cycles), the largest expected aren, the largest 95th percentile and the largest
 /// probability above the NHO-09 limit. Returns the file written.
 fn design(names: &[&str], table: &[Line], out: &Path) -> Result<Option<String>, String> {
@@ -298,6 +298,13 @@ fn design(names: &[&str], table: &[Line], out: &Path) -> Result<Option<String>, 
         }
         s.2 += 1;
     }
+    // By stiffness, then damping, as the time-domain design.csv.
+    let key = |t: &str| t.parse::<f64>().unwrap_or(f64::NAN);
+    seats.sort_by(|((k1, c1), ..), ((k2, c2), ..)| {
+        key(k1)
+            .total_cmp(&key(k2))
+            .then(key(c1).total_cmp(&key(c2)))
+    });
     let mut text = String::from(
         "seat.k,seat.c,conditions,aren_max_m_s2,aren_p95_max_m_s2,p_nho09_aren_above_limit_max\n",
     );
