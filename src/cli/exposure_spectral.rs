@@ -152,8 +152,8 @@ pub fn run(a: &Args) -> Result<(), String> {
              --method time-domain"
         ));
     }
-    if let Some(path) = &a.cycle {
-        return super::cycle_spectral::run(path, &a.opts.common);
+    if a.cycle.is_some() {
+        return Err("internal: --cycle --method spectral runs cycle_spectral::run".into());
     }
     let periods = super::exposure::parse_periods(&a.periods)?;
     let base = a.opts.config("exposure", super::params::DRIVE)?;

@@ -74,14 +74,16 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Modes(a) => modes::run(&a),
         Command::Frf(a) => frf::run(&a),
         Command::Simulate(a) => simulate::run(&a),
-        Command::Exposure(a) if a.method == exposure::Method::Spectral => {
-            exposure_spectral::run(&a)
-        }
+        Command::Exposure(a) if a.method == exposure::Method::Spectral => match &a.cycle {
+            Some(path) => cycle_spectral::run(path, &a.opts.common),
+            None => exposure_spectral::run(&a),
+        },
         Command::Exposure(a) => exposure::run(&a),
         Command::Paper(a) => paper::run(&a),
         Command::Fmu(a) => fmu::run(&a),
         Command::ExportSystem(a) => export::run(&a),
         Command::Params(a) => params::run(&a),
+        Command::Sweep(a) if a.method == exposure::Method::Spectral => sweep_spectral::run(&a),
         Command::Sweep(a) => sweep::run(&a),
     }
 }

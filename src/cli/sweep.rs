@@ -739,7 +739,7 @@ struct Report {
 /// Runs `sweep`.
 pub fn run(a: &Args) -> Result<(), String> {
     if a.method == super::exposure::Method::Spectral {
-        return super::sweep_spectral::run(a);
+        return Err("internal: --method spectral runs sweep_spectral::run".into());
     }
     let plan = Plan::load(&a.file)?;
     if a.plan {
