@@ -66,7 +66,9 @@ The sweep file (TOML):
   road = \"E\"           # [axes] but single values
   speed = 10
 
-Durations take a unit (\"90s\", \"10min\", \"1.5h\"). Examples: examples/sweeps/*.toml.";
+Durations take a unit (\"90s\", \"10min\", \"1.5h\"). Examples: examples/sweeps/*.toml.
+With --method spectral: no seeds, seed axis or step (refused); summary.csv gives expected values
+and percentiles over roads.";
 
 /// Arguments of `sweep`.
 #[derive(Debug, clap::Args)]

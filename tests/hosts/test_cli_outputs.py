@@ -28,7 +28,7 @@ DIMENSIONLESS = {
     "seat_z", "body_z", "seat_a", "body_a", "printed", "likely", "a", "b", "x0",
     "lift_off_events", "lift_off_runs", "seeds", "energy_share", "dose_share", "runs", "resumed", "threads",
     "relative_error", "evaluations", "dof", "p_eu_a8_above_action", "p_eu_a8_above_limit",
-    "p_nho09_aren_above_limit", "p_nho09_aren_above_action",
+    "p_nho09_aren_above_limit", "p_nho09_aren_above_action", "conditions",
 }
 
 
@@ -98,12 +98,14 @@ def cases(out):
                                     str(ROOT / "examples" / "cycles" / "tractor_day.toml")],
         "sweep": ["sweep", str(ROOT / "examples" / "sweeps" / "speed_roads.toml"), "--json",
                   "--out", str(out / "sweep")],
+        "sweep-spectral": ["sweep", str(ROOT / "examples" / "sweeps" / "tractor_seat_spectral.toml"),
+                           "--method", "spectral", "--json", "--out", str(out / "sweep-spectral")],
     }
 
 
 @pytest.mark.parametrize("name", ["modes", "frf", "simulate", "exposure", "params", "export-system",
                                   "exposure-cycle", "sweep", "exposure-spectral",
-                                  "exposure-cycle-spectral"])
+                                  "exposure-cycle-spectral", "sweep-spectral"])
 def test_each_command_json_matches_its_schema_and_the_key_rule(name, out):
     doc = json.loads(fullcar(*cases(out)[name]))
     validate(doc, name)
