@@ -42,15 +42,16 @@ fn num(v: &Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
 }
 
+/// `exposure --method spectral --cycle PATH --json`: (success, stdout, stderr).
+fn run_spectral_cycle(path: &Path) -> (bool, String, String) {
+    let p = path.to_str().unwrap();
+    fullcar(&["exposure", "--method", "spectral", "--cycle", p, "--json"])
+}
+
 fn spectral_cycle(path: &Path) -> Value {
-    json(&[
-        "exposure",
-        "--method",
-        "spectral",
-        "--cycle",
-        path.to_str().unwrap(),
-        "--json",
-    ])
+    let (ok, out, err) = run_spectral_cycle(path);
+    assert!(ok, "{}: {err}", path.display());
+    serde_json::from_str(&out).unwrap()
 }
 
 #[test]
@@ -145,13 +146,7 @@ fn a_period_without_a_stationary_spectrum_is_refused_by_name() {
         ),
     )
     .unwrap();
-    let (ok, _, err) = fullcar(&[
-        "exposure",
-        "--method",
-        "spectral",
-        "--cycle",
-        p.to_str().unwrap(),
-    ]);
+    let (ok, _, err) = run_spectral_cycle(&p);
     assert!(
         !ok && err.contains("period 'yard'") && err.contains("road_file"),
         "{err}"
@@ -161,17 +156,19 @@ fn a_period_without_a_stationary_spectrum_is_refused_by_name() {
         .unwrap()
         .replace("speed = 6.0", "speed = 0.0");
     std::fs::write(&standing, text).unwrap();
-    let (ok, _, err) = fullcar(&[
-        "exposure",
-        "--method",
-        "spectral",
-        "--cycle",
-        standing.to_str().unwrap(),
-    ]);
+    let (ok, _, err) = run_spectral_cycle(&standing);
     assert!(
         !ok && err.contains("period 'track'") && err.contains("speed = 0") && err.contains("m/s"),
         "{err}"
     );
+}
+
+/// `sweep FILE --method spectral --out OUT` and `extra`: (success, stdout, stderr).
+fn sweep_spectral(file: &Path, out: &Path, extra: &[&str]) -> (bool, String, String) {
+    let (f, o) = (file.to_str().unwrap(), out.to_str().unwrap());
+    let mut args = vec!["sweep", f, "--method", "spectral", "--out", o];
+    args.extend(extra);
+    fullcar(&args)
 }
 
 #[test]
@@ -185,14 +182,7 @@ fn sweep_spectral_refuses_seeds() {
         let f = d.join(format!("{name}.toml"));
         std::fs::write(&f, text).unwrap();
         let out = d.join(format!("out-{name}"));
-        let (ok, _, err) = fullcar(&[
-            "sweep",
-            f.to_str().unwrap(),
-            "--method",
-            "spectral",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
+        let (ok, _, err) = sweep_spectral(&f, &out, &[]);
         assert!(
             !ok && err.contains(key) && err.contains("seeds mean nothing"),
             "{name}: {err}"
@@ -212,34 +202,17 @@ fn sweep_spectral_gives_exposure_spectral_at_the_same_point() {
     )
     .unwrap();
     let out = d.join("out");
-    let s = json(&[
-        "sweep",
-        f.to_str().unwrap(),
-        "--method",
-        "spectral",
-        "--out",
-        out.to_str().unwrap(),
-        "--json",
-    ]);
+    let (ok, text, err) = sweep_spectral(&f, &out, &["--json"]);
+    assert!(ok, "{err}");
+    let s: Value = serde_json::from_str(&text).unwrap();
     let rows = s["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 2);
     for (row, speed) in rows.iter().zip(["12", "4"]) {
-        let e = json(&[
-            "exposure",
-            "--method",
-            "spectral",
-            "--road",
-            "D",
-            "--speed",
-            speed,
-            "--duration",
-            "300",
-            "--periods",
-            "4h",
-            "--set",
-            "seat.k=40000",
-            "--json",
-        ]);
+        let line = format!(
+            "exposure --method spectral --road D --speed {speed} --duration 300 --periods 4h \
+             --set seat.k=40000 --json"
+        );
+        let e = json(&line.split_whitespace().collect::<Vec<_>>());
         assert_eq!(row["inputs"]["speed_m_s"], speed);
         assert_eq!(num(&row["aw_m_s2"]), num(&e["expected"]["aw_m_s2"]));
         assert_eq!(

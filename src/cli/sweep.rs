@@ -738,6 +738,18 @@ struct Report {
     files: Vec<String>,
 }
 
+/// Checks the command's `--params` and `--set` once, before any thread starts.
+pub(super) fn check_base(common: &Common) -> Result<(), String> {
+    super::params::Parameters::resolve(
+        common.params.as_deref(),
+        &common.set,
+        "exposure",
+        super::params::DRIVE,
+        &[],
+    )
+    .map(|_| ())
+}
+
 /// Runs `sweep`.
 pub fn run(a: &Args) -> Result<(), String> {
     if a.method == super::exposure::Method::Spectral {
@@ -751,14 +763,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         return combine(&plan, f);
     }
     let out = a.out.as_ref().ok_or("--out is required")?;
-    // Check the base parameters once, before any thread starts.
-    super::params::Parameters::resolve(
-        a.common.params.as_deref(),
-        &a.common.set,
-        "exposure",
-        super::params::DRIVE,
-        &[],
-    )?;
+    check_base(&a.common)?;
     plan.check(&a.common)?;
     super::out_dir::claim(
         out,

@@ -166,13 +166,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     refuse_time_domain_keys(&a.file)?;
     let plan = Plan::load(&a.file)?;
     let out = a.out.as_ref().ok_or("--out is required")?;
-    super::params::Parameters::resolve(
-        a.common.params.as_deref(),
-        &a.common.set,
-        "exposure",
-        super::params::DRIVE,
-        &[],
-    )?;
+    super::sweep::check_base(&a.common)?;
     // Seeds are refused, so each condition is one run.
     let header = plan.header();
     let keep: Vec<usize> = (0..header.len() - 11)
