@@ -235,6 +235,13 @@ fn sweep_spectral_gives_exposure_spectral_at_the_same_point() {
             );
         }
     }
+    // A directory with a time-domain table is not mixed with spectral summaries.
+    let mixed = d.join("mixed");
+    std::fs::create_dir_all(&mixed).unwrap();
+    std::fs::write(mixed.join("results.csv"), "run\n").unwrap();
+    let (ok, _, err) = sweep_spectral(&f, &mixed, &[]);
+    assert!(!ok && err.contains("results.csv"), "{err}");
+    assert!(!mixed.join("summary.csv").exists());
     // summary.csv holds the same numbers as the JSON.
     let text = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     let lines: Vec<Vec<&str>> = text.lines().map(|l| l.split(',').collect()).collect();

@@ -208,6 +208,15 @@ pub fn run(a: &Args) -> Result<(), String> {
             v.spread.err(),
         ));
     }
+    // A time-domain sweep's table beside these summaries would contradict them.
+    let table_path = out.join("results.csv");
+    if table_path.exists() {
+        return Err(format!(
+            "--out {}: {} holds a time-domain sweep's runs; --method spectral writes its own              summary.csv and design.csv: choose another --out",
+            out.display(),
+            table_path.display()
+        ));
+    }
     super::out_dir::claim(out, &OUT_FILES, &[], "sweep", a.force)?;
     let names: Vec<&str> = keep.iter().map(|&c| header[c].as_str()).collect();
     let mut csv = names.join(",");
