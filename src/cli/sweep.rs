@@ -66,7 +66,9 @@ The sweep file (TOML):
   road = \"E\"           # [axes] but single values
   speed = 10
 
-Durations take a unit (\"90s\", \"10min\", \"1.5h\"). Examples: examples/sweeps/*.toml.";
+Durations take a unit (\"90s\", \"10min\", \"1.5h\"). Examples: examples/sweeps/*.toml.
+With --method spectral: no seeds, seed axis or step (refused); summary.csv gives expected values
+and percentiles over roads.";
 
 /// Arguments of `sweep`.
 #[derive(Debug, clap::Args)]
@@ -97,6 +99,11 @@ pub struct Args {
     /// axes and a cycle's `set` on top), `--json`, `--quiet`.
     #[command(flatten)]
     pub common: Common,
+    /// time-domain: simulate every run (the default); spectral: every condition's expected
+    /// values and percentiles over all road realisations by the stationary method (no seeds,
+    /// no results.csv; `sweep_spectral`).
+    #[arg(long, value_enum, default_value_t = super::exposure::Method::TimeDomain)]
+    pub method: super::exposure::Method,
 }
 
 #[derive(Debug, Deserialize)]
@@ -120,7 +127,7 @@ struct SweepFile {
 }
 
 /// The runs of a sweep file ([`sweep::Plan`]), with the file's columns and its JSON.
-struct Plan(sweep::Plan);
+pub(super) struct Plan(sweep::Plan);
 
 impl std::ops::Deref for Plan {
     type Target = sweep::Plan;
@@ -174,7 +181,7 @@ fn assign(c: &mut Condition, key: &str, v: &toml::Value) -> Result<(), String> {
 }
 
 impl Plan {
-    fn load(path: &Path) -> Result<Self, String> {
+    pub(super) fn load(path: &Path) -> Result<Self, String> {
         let f: SweepFile = cycle::read_toml(path).map_err(|e| {
             // A duty cycle given where a sweep file belongs: say so, and how to sweep over it.
             let text = std::fs::read_to_string(path).unwrap_or_default();
@@ -314,7 +321,7 @@ impl Plan {
         Ok(Plan(plan))
     }
 
-    fn header(&self) -> Vec<String> {
+    pub(super) fn header(&self) -> Vec<String> {
         let mut h: Vec<String> = ["run", "cycle", "road", "gd_n0_m3", "speed_m_s", "seed"]
             .map(String::from)
             .to_vec();
@@ -339,7 +346,7 @@ impl Plan {
     }
 
     /// The defining columns of run `i` (everything up to the metrics).
-    fn inputs(&self, i: usize) -> Vec<String> {
+    pub(super) fn inputs(&self, i: usize) -> Vec<String> {
         let (ci, seed) = self.runs[i];
         let c = &self.conditions[ci];
         let mut v = vec![i.to_string()];
@@ -731,8 +738,23 @@ struct Report {
     files: Vec<String>,
 }
 
+/// Checks the command's `--params` and `--set` once, before any thread starts.
+pub(super) fn check_base(common: &Common) -> Result<(), String> {
+    super::params::Parameters::resolve(
+        common.params.as_deref(),
+        &common.set,
+        "exposure",
+        super::params::DRIVE,
+        &[],
+    )
+    .map(|_| ())
+}
+
 /// Runs `sweep`.
 pub fn run(a: &Args) -> Result<(), String> {
+    if a.method == super::exposure::Method::Spectral {
+        return Err("internal: --method spectral runs sweep_spectral::run".into());
+    }
     let plan = Plan::load(&a.file)?;
     if a.plan {
         return super::json::emit(&plan.plan_json());
@@ -741,14 +763,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         return combine(&plan, f);
     }
     let out = a.out.as_ref().ok_or("--out is required")?;
-    // Check the base parameters once, before any thread starts.
-    super::params::Parameters::resolve(
-        a.common.params.as_deref(),
-        &a.common.set,
-        "exposure",
-        super::params::DRIVE,
-        &[],
-    )?;
+    check_base(&a.common)?;
     plan.check(&a.common)?;
     super::out_dir::claim(
         out,
