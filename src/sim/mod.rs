@@ -38,6 +38,7 @@ pub mod seat_axes;
 mod snapshot;
 mod states;
 mod stats;
+pub mod trade_offs;
 
 /// The vehicle statics live in [`crate::model::statics`]; re-exported for the callers that reach
 /// them through the simulator (the FMI layer and the SSP writer).
@@ -195,6 +196,10 @@ pub struct Simulator {
     coupled: Option<Box<coupling::Coupled>>,
     /// The seat's x, y and rotational meters (opt-in, [`Self::enable_seat_axes`]).
     axes: Option<Box<seat_axes::SeatAxesMeter>>,
+    /// The seat designer's trade-offs (opt-in, [`Self::enable_trade_offs`]).
+    trade: Option<Box<trade_offs::TradeOffMeter>>,
+    /// Whether any opt-in meter runs (`axes` or `trade`): the internal step tests this one flag.
+    extra: bool,
 }
 
 /// The dynamic state besides the solver's and the comfort meter's (saved by snapshots).
@@ -301,6 +306,8 @@ impl Simulator {
             cfg,
             coupled,
             axes: None,
+            trade: None,
+            extra: false,
         };
         if sim.coupled.is_none() {
             let [kt, ct, _] = sim.car.tire_kcf;
@@ -392,6 +399,9 @@ impl Simulator {
         if let Some(m) = self.axes.as_mut() {
             m.reset(&q0);
         }
+        if let Some(m) = self.trade.as_mut() {
+            m.reset();
+        }
         self.car.lift_off = LiftOff::default();
         let f = self.total_tire_forces();
         self.car.lift_off.record(f, t0, 0.0);
@@ -460,10 +470,62 @@ impl Simulator {
     #[inline(always)]
     fn grid_step(&mut self) {
         const SEAT: Probes<1> = Probes::new([SEAT_ACCELERATION]);
-        if self.axes.is_some() {
-            return self.grid_step_axes();
+        if self.extra {
+            return self.grid_step_extra();
         }
         let _ = self.grid_step_core(&SEAT, 0);
+    }
+
+    /// [`Self::grid_step`] with the opt-in meters (three axes, trade-offs).
+    #[inline(always)]
+    fn grid_step_extra(&mut self) {
+        const SEAT: Probes<1> = Probes::new([SEAT_ACCELERATION]);
+        if self.axes.is_some() {
+            self.grid_step_axes();
+        } else {
+            let _ = self.grid_step_core(&SEAT, 0);
+        }
+        if self.trade.is_some() {
+            self.push_trade_offs();
+        }
+    }
+
+    /// The trade-off meter's sample at the new grid point (off the default path).
+    #[inline(never)]
+    fn push_trade_offs(&mut self) {
+        let f = self.total_tire_forces();
+        let f0 = self.car.tire_kcf[2];
+        let k = *self.kinematics();
+        if let Some(m) = self.trade.as_mut() {
+            m.push(&k, std::array::from_fn(|w| f[w] - f0[w]));
+        }
+    }
+
+    /// Starts measuring the seat designer's trade-offs ([`trade_offs`]) from now on, with the
+    /// seat's end-stop gap `gap` (m, ±); refused for h > 1 ms (one sample per grid point) or a gap
+    /// outside [`trade_offs::END_STOP_GAP`]. Opt-in: a meter and the kinematics per step.
+    pub fn enable_trade_offs(&mut self, gap: f64) -> Result<(), SimError> {
+        if self.coupling().seat == Port::External {
+            return Err(SimError::Invalid(
+                "the seat's trade-offs need the built-in seat (coupling.seat is external)".into(),
+            ));
+        }
+        let m = trade_offs::TradeOffMeter::new(
+            &self.cfg.vehicle,
+            self.cfg.step,
+            gap,
+            self.cfg.exposure_duration,
+        )
+        .map_err(SimError::Invalid)?;
+        self.trade = Some(Box::new(m));
+        self.extra = true;
+        Ok(())
+    }
+
+    /// The trade-offs measured since [`Self::enable_trade_offs`]; `None` if not enabled or
+    /// before the first step.
+    pub fn trade_offs(&self) -> Option<trade_offs::TradeOffs> {
+        self.trade.as_ref()?.result()
     }
 
     /// [`Self::grid_step`] with the seat's three-axis meters: their pitch and roll rows come
@@ -500,8 +562,13 @@ impl Simulator {
         seat: usize,
     ) -> Option<[f64; K]> {
         let out = self.grid_step_core(plan, seat);
-        if self.axes.is_some() {
-            self.push_seat_axes();
+        if self.extra {
+            if self.axes.is_some() {
+                self.push_seat_axes();
+            }
+            if self.trade.is_some() {
+                self.push_trade_offs();
+            }
         }
         out
     }
@@ -540,6 +607,7 @@ impl Simulator {
         )
         .map_err(SimError::Invalid)?;
         self.axes = Some(Box::new(m));
+        self.extra = true;
         Ok(())
     }
 
@@ -845,6 +913,7 @@ impl Simulator {
         (kin + road.z.norm_squared() + road.zdot.norm_squared() + a_w * a_w).is_finite()
             && self.comfort.as_ref().is_none_or(SampledMeter::is_finite)
             && self.axes.as_ref().is_none_or(|a| a.is_finite())
+            && self.trade.as_ref().is_none_or(|t| t.is_finite())
     }
 
     /// Outputs at the last communication point.

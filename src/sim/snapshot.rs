@@ -256,6 +256,11 @@ impl Snapshot for Simulator {
             m.load(&mut cursor)?;
         }
         self.axes = axes;
+        // The trade-offs are not in the snapshot: their measurement restarts at the restored
+        // state rather than mixing two histories.
+        if let Some(t) = self.trade.as_mut() {
+            t.reset();
+        }
         self.car.lift_off = lift_off;
         (self.car.speed, self.car.ext_z, self.car.ext_zdot) = (speed, ext_z, ext_zdot);
         self.solver = solver;
