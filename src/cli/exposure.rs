@@ -35,7 +35,7 @@ pub struct Args {
     /// every period, a period's `set` on top).
     #[arg(long, value_name = "FILE.toml", conflicts_with_all = [
         "road", "speed", "step", "seed", "duration", "periods", "seeds", "road_file", "speed_file",
-        "compare_paper", "no_spread"
+        "compare_paper", "no_spread", "trade_offs"
     ])]
     pub cycle: Option<std::path::PathBuf>,
     /// Compare with the paper's aren (section 3.3) even when the car, road or speed is not the
@@ -50,6 +50,9 @@ pub struct Args {
     /// spread one drive of --duration measures (no seeds, step or road files).
     #[arg(long, value_enum, default_value_t = Method::TimeDomain)]
     pub method: Method,
+    /// The seat designer's trade-offs on the main run.
+    #[command(flatten)]
+    pub trade: super::trade_offs::Flags,
 }
 
 /// How `exposure` gets the seat's vibration.
@@ -139,6 +142,9 @@ pub struct RunMetrics {
     /// The seat's three axes and the regulations' own rules over them (the main run; null for
     /// --step > 1 ms, too coarse for the x and y meters).
     pub three_axis: Option<super::seat_axes::ThreeAxis>,
+    /// The seat designer's trade-offs of the main run (with --trade-offs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trade_offs: Option<super::trade_offs::Report>,
 }
 
 /// Mean and spread over seeds for one class bound.
@@ -232,6 +238,10 @@ fn simulate(
     if axes && a.opts.drive.step <= crate::sim::METER_MAX_PERIOD {
         sim.enable_seat_axes().map_err(|e| e.to_string())?;
     }
+    if axes && a.trade.trade_offs {
+        sim.enable_trade_offs(a.trade.end_stop_gap)
+            .map_err(|e| format!("--trade-offs: {e}"))?;
+    }
     // The same step and speed for every run of the command: say it once.
     static WARNED: std::sync::Once = std::sync::Once::new();
     if let Some(w) = sim.step_warning() {
@@ -266,6 +276,7 @@ fn simulate(
         crest_factor: m.crest_factor(),
         additional_methods_needed: m.flags().any(),
         three_axis: super::seat_axes::of(&sim, &list),
+        trade_offs: sim.trade_offs().as_ref().map(super::trade_offs::Report::of),
         daily,
     };
     Ok((metrics, mean_speed, lift_off))
@@ -444,6 +455,9 @@ fn print_report(r: &Report) {
         None => println!(
             "Three axes: not measured (--step above 1 ms is too coarse for the seat's x and y meters)"
         ),
+    }
+    if let Some(t) = &r.run.trade_offs {
+        t.print();
     }
     if let Some(p) = &r.paper {
         println!(

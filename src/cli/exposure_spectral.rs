@@ -11,7 +11,7 @@ use crate::spectral::{self, daily, Drive, Output, Spread};
 use serde::Serialize;
 
 /// The flags the spectral method refuses: they configure a time-domain run.
-const TIME_DOMAIN_ONLY: [(&str, &str); 8] = [
+const TIME_DOMAIN_ONLY: [(&str, &str); 9] = [
     (
         "--seed",
         "there is no road realisation: the method averages over all of them",
@@ -28,6 +28,10 @@ const TIME_DOMAIN_ONLY: [(&str, &str); 8] = [
     (
         "--compare-paper",
         "the paper's value is one time-domain realisation",
+    ),
+    (
+        "--trade-offs",
+        "the travel's share beyond the end stops and the peaks are measured on a drive",
     ),
 ];
 

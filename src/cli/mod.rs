@@ -26,6 +26,7 @@ pub mod select;
 pub mod simulate;
 pub mod stdout;
 pub mod sweep;
+pub mod trade_offs;
 
 use clap::{Parser, Subcommand};
 

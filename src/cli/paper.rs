@@ -188,6 +188,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 compare_paper: true,
                 no_spread: false,
                 method: exposure::Method::TimeDomain,
+                trade: Default::default(),
             })
         },
     )?;

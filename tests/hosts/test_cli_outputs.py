@@ -21,14 +21,14 @@ SSP_SCHEMA = pathlib.Path(fmpy.__file__).parent / "ssp" / "schema"
 
 # Keys holding dimensional numbers end in their SI unit (README "Machine-readable output").
 # dB and degrees are allowed as the units of gains and phases.
-UNIT_SUFFIX = re.compile(r"(^|_)(m|s|m_s|m_s2|m3|hz|db|deg|m_s1_75|n|rad_s2)$")
+UNIT_SUFFIX = re.compile(r"(^|_)(m|s|m_s|m_s2|m3|hz|db|deg|m_s1_75|n|rad_s2|pct)$")
 # Numbers without a unit: counts, seeds, ratios, and values inside an object that names its unit.
 DIMENSIONLESS = {
     "seed", "steps", "events", "mode", "largest_relative_deviation", "damping_ratio", "crest_factor",
     "seat_z", "body_z", "seat_a", "body_a", "printed", "likely", "a", "b", "x0",
     "lift_off_events", "lift_off_runs", "seeds", "energy_share", "dose_share", "runs", "resumed", "threads",
     "relative_error", "evaluations", "dof", "p_eu_a8_above_action", "p_eu_a8_above_limit",
-    "p_nho09_aren_above_limit",
+    "p_nho09_aren_above_limit", "beyond_end_stop_share", "dynamic_tire_load_ratio",
 }
 
 
@@ -106,6 +106,19 @@ def test_each_command_json_matches_its_schema_and_the_key_rule(name, out):
     validate(doc, name)
     if name != "params":  # the parameter table gives each row's unit in its `unit` member
         check_key_rule(doc)
+
+
+def test_exposure_trade_offs_match_the_schema_and_the_key_rule():
+    doc = json.loads(fullcar("exposure", "--json", "--duration", "10", "--no-spread", "--trade-offs",
+                             "--end-stop-gap", "0.01"))
+    validate(doc, "exposure")
+    check_key_rule(doc)
+    t = doc["run"]["trade_offs"]
+    assert t["end_stop_gap_m"] == 0.01 and 0 < t["beyond_end_stop_share"] < 1
+    # The SEAT value is the ratio of the two r.m.s. it prints, the seat's the run's own aw.
+    assert t["seat_value_pct"] == pytest.approx(100 * t["aw_seat_m_s2"] / t["aw_floor_m_s2"], rel=1e-12)
+    assert t["aw_seat_m_s2"] == pytest.approx(doc["run"]["aw_m_s2"], rel=1e-12)
+    assert "trade_offs" not in json.loads(fullcar("exposure", "--json", "--duration", "2", "--no-spread"))["run"]
 
 
 def test_simulate_at_the_paper_step_matches_the_schema(out):
