@@ -105,10 +105,23 @@ pub struct DriveResult {
     pub metrics: DriveMetrics,
     /// Gd(n0) of the built-in road (m³), None for a measured road.
     pub gd_n0: Option<f64>,
+    /// The seat's x and y, when measured ([`run_drive_axes`]).
+    pub axes: Option<super::cycle_axes::AxisPeriods>,
 }
 
 /// Runs one drive; `base` holds the command's `--params` and `--set`.
 pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<DriveResult, String> {
+    run_drive_axes(base, spec, bar, false)
+}
+
+/// [`run_drive`], with `axes` also measuring the seat's x and y where the step allows (h <= 1 ms;
+/// four more meters per step).
+pub fn run_drive_axes(
+    base: &Common,
+    spec: &DriveSpec,
+    bar: &Progress,
+    axes: bool,
+) -> Result<DriveResult, String> {
     let cfg = drive_config(base, spec)?;
     let gd_n0 = match &cfg.road {
         RoadSource::Builtin(s) => Some(s.gd_n0),
@@ -116,6 +129,9 @@ pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<Driv
     };
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
     sim.set_speed(spec.speed).map_err(|e| e.to_string())?;
+    if axes && spec.step <= crate::sim::METER_MAX_PERIOD {
+        sim.enable_seat_axes().map_err(|e| e.to_string())?;
+    }
     static WARNED: std::sync::Once = std::sync::Once::new();
     if let Some(w) = sim.step_warning() {
         WARNED.call_once(|| eprintln!("warning: {w}"));
@@ -130,6 +146,7 @@ pub fn run_drive(base: &Common, spec: &DriveSpec, bar: &Progress) -> Result<Driv
     Ok(DriveResult {
         metrics: DriveMetrics::of(&sim).ok_or("the built-in seat has a comfort meter")?,
         gd_n0,
+        axes: super::cycle_axes::AxisPeriods::of(&sim),
     })
 }
 
@@ -328,9 +345,19 @@ pub struct CycleResult {
 
 /// Simulates every period of `cycle` (in order) and assesses the day.
 pub fn evaluate(cycle: &Cycle, base: &Common, bar: &Progress) -> Result<CycleResult, String> {
+    evaluate_axes(cycle, base, bar, false)
+}
+
+/// [`evaluate`], with `axes` also measuring every period's x and y ([`run_drive_axes`]).
+pub fn evaluate_axes(
+    cycle: &Cycle,
+    base: &Common,
+    bar: &Progress,
+    axes: bool,
+) -> Result<CycleResult, String> {
     let mut drives = Vec::new();
     for p in &cycle.periods {
-        let d = run_drive(base, &p.drive, bar)
+        let d = run_drive_axes(base, &p.drive, bar, axes)
             .map_err(|e| format!("{}: period '{}': {e}", cycle.file.display(), p.name))?;
         drives.push(d);
     }
@@ -433,6 +460,9 @@ pub struct CycleReport {
     pub dominant: Dominant,
     /// Time to reach the action and limit values with the same mix.
     pub time_to: TimeTo,
+    /// The day on the seat's three axes (null for a step above 1 ms, too coarse for the x and y
+    /// meters); `daily` above is the z axis only.
+    pub three_axis: Option<super::cycle_axes::CycleAxes>,
 }
 
 fn times(value: f64, day_s: f64, l: exposure::Limits, rms: bool) -> Times {
@@ -509,6 +539,10 @@ pub fn report(cycle: &Cycle, r: &CycleResult) -> CycleReport {
             nho09_aren: times(d.nho09_aren.value, day, d.nho09_aren.limits, true),
             nho09_vdvr: times(d.nho09_vdvr.value, day, d.nho09_vdvr.limits, false),
         },
+        three_axis: super::cycle_axes::day(
+            &d.periods,
+            &r.drives.iter().map(|d| d.axes.clone()).collect::<Vec<_>>(),
+        ),
     }
 }
 
@@ -521,7 +555,7 @@ pub fn run_exposure(path: &Path, common: &Common) -> Result<(), String> {
     let cycle = load(path, None)?;
     let bar = Progress::new(cycle.measured_s().ceil().max(1.0) as u64 + cycle.periods.len() as u64)
         .quiet(common.quiet);
-    let r = evaluate(&cycle, common, &bar)?;
+    let r = evaluate_axes(&cycle, common, &bar, true)?;
     bar.finish();
     let rep = report(&cycle, &r);
     common.emit(&rep, || print_cycle(&rep))
@@ -589,4 +623,10 @@ fn print_cycle(r: &CycleReport) {
         "  dominant period: '{}' for A(8)/aren, '{}' for the VDV dose",
         r.dominant.energy, r.dominant.dose
     );
+    match &r.three_axis {
+        Some(t) => super::cycle_axes::print(t),
+        None => println!(
+            "Three axes: not measured (a step above 1 ms is too coarse for the seat's x and y meters)"
+        ),
+    }
 }

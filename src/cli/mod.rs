@@ -2,6 +2,7 @@
 
 pub mod common;
 pub mod cycle;
+pub mod cycle_axes;
 pub mod export;
 pub mod exposure;
 pub mod exposure_spectral;
