@@ -121,9 +121,9 @@ impl TradeOffMeter {
         let travel = k.q[Dof::Seat as usize] - self.mount.dot(&k.q);
         self.travel.push(travel);
         self.beyond += u64::from(travel.abs() > self.gap);
-        for w in 0..4 {
+        for (w, f) in f_dyn.into_iter().enumerate() {
             self.deflection[w].push(self.corners[w].dot(&k.q));
-            self.tire[w].push(f_dyn[w]);
+            self.tire[w].push(f);
         }
     }
 
