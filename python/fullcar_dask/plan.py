@@ -74,8 +74,14 @@ class Plan:
         """The results.csv lines of runs from their drives' FMU metrics (`fullcar sweep
         --combine`)."""
         # The numbers as text (repr: the shortest digits that round-trip), read exactly.
-        runs = [{"run": i, "drives": [{k: v if k == "lift_off_count" else repr(float(v))
-                                       for k, v in d.items()} for d in drives]}
+        def exact(k, v):
+            if k == "lift_off_count":
+                return v
+            if k == "axes":  # the seat's x and y (three_axis = true)
+                return {a: repr(float(x)) for a, x in v.items()}
+            return repr(float(v))
+
+        runs = [{"run": i, "drives": [{k: exact(k, v) for k, v in d.items()} for d in drives]}
                 for i, drives in results]
         text = _fullcar(["sweep", str(self.path), "--combine", "-"], json.dumps(runs))
         lines = text.splitlines()

@@ -120,11 +120,18 @@ def run_drive(fmu_bytes: bytes, drive: dict) -> dict:
                 ("comfort.aw", "comfort.mtvv", "comfort.vdv", "comfort.crest_factor")]
         aw, mtvv, vdv, crest = fmu.getReal(real)
         (lift,) = fmu.getInteger([vars_["tire.lift_off_count"].valueReference])
+        axes = None
+        if starts.get("seat.axes") == 1:  # a sweep with three_axis = true: x and y too
+            names = ("comfort_x.aw", "comfort_x.vdv", "comfort_y.aw", "comfort_y.vdv")
+            values = fmu.getReal([vars_[n].valueReference for n in names])
+            axes = dict(zip(("aw_x", "vdv_x", "aw_y", "vdv_y"), values))
         fmu.terminate()
     finally:
         fmu.freeInstance()
-    return {"aw": aw, "mtvv": mtvv, "vdv": vdv, "crest_factor": crest,
-            "lift_off_count": int(lift)}
+    out = {"aw": aw, "mtvv": mtvv, "vdv": vdv, "crest_factor": crest, "lift_off_count": int(lift)}
+    if axes is not None:
+        out["axes"] = axes
+    return out
 
 
 def run_task(fmu_bytes: bytes, task: dict) -> tuple[int, list[dict]]:

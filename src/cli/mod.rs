@@ -27,6 +27,7 @@ pub mod select;
 pub mod simulate;
 pub mod stdout;
 pub mod sweep;
+pub mod sweep_axes;
 pub mod trade_offs;
 
 use clap::{Parser, Subcommand};

@@ -117,10 +117,12 @@ struct SweepFile {
     mode: Option<String>,
     axes: Option<toml::Table>,
     run: Option<Vec<toml::Table>>,
+    three_axis: Option<bool>,
 }
 
-/// The runs of a sweep file ([`sweep::Plan`]), with the file's columns and its JSON.
-struct Plan(sweep::Plan);
+/// The runs of a sweep file ([`sweep::Plan`]), with the file's columns and its JSON; the flag
+/// says whether the seat's three axes are measured (`three_axis = true`, [`sweep_axes`]).
+struct Plan(sweep::Plan, bool);
 
 impl std::ops::Deref for Plan {
     type Target = sweep::Plan;
@@ -311,7 +313,25 @@ impl Plan {
                  (`fullcar params` lists the parameters; `fullcar sweep --help` the keys)"
             )));
         }
-        Ok(Plan(plan))
+        let three_axis = f.three_axis.unwrap_or(false);
+        if three_axis {
+            let steps = std::iter::once(plan.step).chain(
+                plan.cycles
+                    .values()
+                    .flat_map(|c| c.periods.iter().map(|p| p.drive.step)),
+            );
+            if let Some(h) = steps
+                .into_iter()
+                .find(|&h| h > crate::sim::METER_MAX_PERIOD * (1.0 + 1e-9))
+            {
+                return Err(at(format!(
+                    "three_axis = true: step = {h} s is too coarse for the seat's x and y meters \
+                     (one sample per internal step): give step <= {} s",
+                    crate::sim::METER_MAX_PERIOD
+                )));
+            }
+        }
+        Ok(Plan(plan, three_axis))
     }
 
     fn header(&self) -> Vec<String> {
@@ -335,6 +355,9 @@ impl Plan {
             ]
             .map(String::from),
         );
+        if self.1 {
+            h.extend(super::sweep_axes::COLUMNS.map(String::from));
+        }
         h
     }
 
@@ -403,14 +426,23 @@ impl Plan {
     /// Simulates run `i`: its metrics columns.
     fn simulate(&self, i: usize, base: &Common) -> Result<Vec<String>, String> {
         let bar = Progress::new(0).quiet(true);
-        let m = match self.drives(i) {
-            RunDrives::Cycle(cy) => cycle::evaluate(&cy, base, &bar)?.day,
+        let (m, axes) = match self.drives(i) {
+            RunDrives::Cycle(cy) => {
+                let r = cycle::evaluate_axes(&cy, base, &bar, self.1)?;
+                (r.day, r.drives.into_iter().map(|d| d.axes).collect())
+            }
             RunDrives::Single(spec) => {
-                let d = cycle::run_drive(base, &spec, &bar)?.metrics;
-                self.day(i, &[d]).map_err(|e| e.to_string())?
+                let d = cycle::run_drive_axes(base, &spec, &bar, self.1)?;
+                let day = self.day(i, &[d.metrics]).map_err(|e| e.to_string())?;
+                (day, vec![d.axes])
             }
         };
-        columns(&m)
+        let mut v = columns(&m)?;
+        if self.1 {
+            let xy = super::sweep_axes::cli_xy(&axes)?;
+            v.extend(super::sweep_axes::columns(&m.daily.periods, &xy)?);
+        }
+        Ok(v)
     }
 
     /// The plan as JSON: the header, and per run its results.csv inputs and its drives, each
@@ -419,7 +451,10 @@ impl Plan {
     fn plan_json(&self) -> serde_json::Value {
         use serde_json::json;
         let drive = |name: &str, exposure_s: f64, d: &DriveSpec| {
-            let starts = d.fmu_starts();
+            let mut starts = d.fmu_starts();
+            if self.1 {
+                starts.push(("seat.axes".into(), "1".into()));
+            }
             json!({
                 "name": name,
                 "exposure_s": exposure_s,
@@ -522,6 +557,28 @@ fn combine(plan: &Plan, file: &Path) -> Result<(), String> {
             .combine(r.run, &r.drives)
             .map_err(|e| format!("run {}: {e}", r.run))?;
         v.extend(columns(&day).map_err(|e| format!("run {}: {e}", r.run))?);
+        if plan.1 {
+            let xy = r
+                .drives
+                .iter()
+                .enumerate()
+                .map(|(k, d)| {
+                    d.axes.as_ref().map(super::sweep_axes::Xy::of_fmu).ok_or_else(|| {
+                        format!(
+                            "run {}: drive {k}: the sweep has three_axis = true: give the \
+                             drive's \"axes\": {{\"aw_x\", \"vdv_x\", \"aw_y\", \"vdv_y\"}} (the FMU's \
+                             comfort_x.aw, comfort_x.vdv, comfort_y.aw, comfort_y.vdv with \
+                             seat.axes = 1)",
+                            r.run
+                        )
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            v.extend(
+                super::sweep_axes::columns(&day.daily.periods, &xy)
+                    .map_err(|e| format!("run {}: {e}", r.run))?,
+            );
+        }
         out.push_str(&v.join(","));
         out.push('\n');
     }
@@ -562,13 +619,14 @@ fn csv(x: f64) -> String {
 /// Rewrites verified rows of an earlier version's files in today's number format (same values:
 /// the text reads back exactly), so that a condition's rows group together in summary.csv
 /// whichever version wrote them. Returns how many rows changed.
-fn normalize(rows: &mut BTreeMap<usize, String>, plan: &Plan, columns: usize) -> usize {
-    let n_inputs = columns - 8;
+fn normalize(rows: &mut BTreeMap<usize, String>, plan: &Plan, header: &[String]) -> usize {
+    let n_inputs = n_inputs(header);
+    let lift_c = column(header, "lift_off_count");
     let mut changed = 0;
     for (i, line) in rows.iter_mut() {
         let mut fields = plan.inputs(*i);
         for (k, f) in line.split(',').enumerate().skip(n_inputs) {
-            fields.push(match (k + 1 < columns, f.parse::<f64>()) {
+            fields.push(match (k != lift_c, f.parse::<f64>()) {
                 (true, Ok(x)) => csv(x),
                 _ => f.to_string(),
             });
@@ -675,7 +733,7 @@ fn resume(path: &Path, plan: &Plan, header: &[String]) -> Result<BTreeMap<usize,
             ))
         }
     }
-    let n_inputs = header.len() - 8;
+    let n_inputs = n_inputs(header);
     for (k, line) in lines.enumerate() {
         let fields: Vec<&str> = line.split(',').collect();
         let bad = |m: &str| at(format!("line {}: {m}", k + 2));
@@ -762,7 +820,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let check_path = out.join("results.csv.check");
     let mut done = resume(&path, &plan, &header)?;
     let dropped = verify(&mut done, &read_checks(&check_path)?, &path);
-    if normalize(&mut done, &plan, header.len()) + dropped > 0 {
+    if normalize(&mut done, &plan, &header) + dropped > 0 {
         // The file holds only verified rows, in today's number format, before any new one is
         // appended.
         write_table(&path, &check_path, &header, &done)?;
@@ -863,7 +921,7 @@ pub fn run(a: &Args) -> Result<(), String> {
     let mut files = vec![path.display().to_string()];
     files.extend(summaries(&header, &done, out)?);
     super::out_dir::record(out, &OUT_FILES)?;
-    let lift_c = header.len() - 1;
+    let lift_c = column(&header, "lift_off_count");
     let lift_off_runs = done
         .values()
         .filter(|l| l.split(',').nth(lift_c).is_some_and(|v| v != "0"))
@@ -902,6 +960,16 @@ pub fn run(a: &Args) -> Result<(), String> {
     })
 }
 
+/// Position of column `name` in `header` (the sweep's own header has it).
+fn column(header: &[String], name: &str) -> usize {
+    header.iter().position(|h| h == name).expect("column")
+}
+
+/// The defining columns' count: every column before the metrics, which start at aw.
+fn n_inputs(header: &[String]) -> usize {
+    column(header, "aw_m_s2")
+}
+
 /// The nearest-rank 95th percentile: the smallest value at or above 95 % of the sample.
 fn p95(x: &[f64]) -> f64 {
     let mut s = x.to_vec();
@@ -930,7 +998,7 @@ fn summaries(
     let num = |r: &Vec<String>, c: usize| r[c].parse::<f64>().unwrap_or(f64::NAN);
     // Conditions: every input column but run and seed, in run order.
     let seed_c = col("seed");
-    let n_inputs = header.len() - 8;
+    let n_inputs = n_inputs(header);
     let key_cols: Vec<usize> = (1..n_inputs).filter(|&c| c != seed_c).collect();
     // Linear in the rows (a sweep may have 10^5): each key's group found by a hash map.
     let mut groups: Vec<(Vec<String>, Vec<usize>)> = Vec::new();
@@ -952,7 +1020,16 @@ fn summaries(
         .map(|&c| header[c].clone())
         .collect::<Vec<_>>()
         .join(",");
-    s.push_str(",seeds,aw_mean_m_s2,aren_mean_m_s2,aren_std_m_s2,aren_min_m_s2,aren_max_m_s2,aren_above_action,aren_above_limit,vdvr_mean_m_s1_75,vdvr_above_action,vdvr_above_limit,lift_off_runs,lift_off_events\n");
+    s.push_str(",seeds,aw_mean_m_s2,aren_mean_m_s2,aren_std_m_s2,aren_min_m_s2,aren_max_m_s2,aren_above_action,aren_above_limit,vdvr_mean_m_s1_75,vdvr_above_action,vdvr_above_limit,lift_off_runs,lift_off_events");
+    // The three axes (three_axis = true), after the z-only columns.
+    let axes_c = header
+        .iter()
+        .position(|h| h == "eu_a8_axes_m_s2")
+        .map(|eu| (eu, col("eu_a8_axis"), col("aren_resultant_m_s2")));
+    if axes_c.is_some() {
+        s.push_str(super::sweep_axes::SUMMARY);
+    }
+    s.push('\n');
     for (key, members) in &groups {
         let aren: Vec<f64> = members.iter().map(|&r| num(&table[r], aren_c)).collect();
         let vdvr: Vec<f64> = members.iter().map(|&r| num(&table[r], vdvr_c)).collect();
@@ -979,6 +1056,22 @@ fn summaries(
             lifts.iter().filter(|&&n| n > 0).count(),
             lifts.iter().sum::<u64>(),
         ));
+        if let Some((eu_c, axis_c, res_c)) = axes_c {
+            let eu: Vec<f64> = members.iter().map(|&r| num(&table[r], eu_c)).collect();
+            let res: Vec<f64> = members.iter().map(|&r| num(&table[r], res_c)).collect();
+            let axes: Vec<&str> = members.iter().map(|&r| table[r][axis_c].as_str()).collect();
+            s.insert_str(
+                s.len() - 1,
+                &format!(
+                    ",{},{},{},{},{}",
+                    csv(stats(&eu).0),
+                    csv(fraction(&eu, exposure::EU_A8.limit)),
+                    super::sweep_axes::most(&axes),
+                    csv(stats(&res).0),
+                    csv(fraction(&res, aren_l.limit)),
+                ),
+            );
+        }
     }
     let mut files = Vec::new();
     let summary = out.join("summary.csv");

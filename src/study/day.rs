@@ -92,6 +92,27 @@ pub struct FmuDrive {
     pub crest_factor: f64,
     /// `tire.lift_off_count`.
     pub lift_off_count: u64,
+    /// The seat's x and y (`seat.axes = 1`), for a sweep with `three_axis = true`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub axes: Option<FmuAxes>,
+}
+
+/// The seat's x and y as FullCar's FMU outputs give them (factor 1.4 in), numbers as text.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FmuAxes {
+    /// `comfort_x.aw` (m/s²).
+    #[serde(with = "exact")]
+    pub aw_x: f64,
+    /// `comfort_x.vdv` (m/s^1.75).
+    #[serde(with = "exact")]
+    pub vdv_x: f64,
+    /// `comfort_y.aw` (m/s²).
+    #[serde(with = "exact")]
+    pub aw_y: f64,
+    /// `comfort_y.vdv` (m/s^1.75).
+    #[serde(with = "exact")]
+    pub vdv_y: f64,
 }
 
 /// A day's metrics: its own aw, MTVV, VDV and crest factor, the daily values and the lift-off
@@ -211,10 +232,22 @@ mod tests {
             vdv: 2.3841875195574866,
             crest_factor: 1e-300,
             lift_off_count: 3,
+            axes: None,
         };
         let text = serde_json::to_string(&f).unwrap();
         assert!(text.contains(r#""aw":"3.9732322446811437""#), "{text}");
         assert_eq!(serde_json::from_str::<FmuDrive>(&text).unwrap(), f);
+        let g = FmuDrive {
+            axes: Some(FmuAxes {
+                aw_x: 0.1 + 0.2,
+                vdv_x: 1e-300,
+                aw_y: 2.3841875195574866,
+                vdv_y: 7.0,
+            }),
+            ..f
+        };
+        let text = serde_json::to_string(&g).unwrap();
+        assert_eq!(serde_json::from_str::<FmuDrive>(&text).unwrap(), g);
         assert!(serde_json::from_str::<FmuDrive>(
             r#"{"aw": 1.0, "mtvv": "1", "vdv": "1", "crest_factor": "1", "lift_off_count": 0}"#
         )

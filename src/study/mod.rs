@@ -11,5 +11,5 @@ pub mod params;
 mod solver_row;
 pub mod sweep;
 
-pub use day::{DayMetrics, DriveMetrics, FmuDrive};
+pub use day::{DayMetrics, DriveMetrics, FmuAxes, FmuDrive};
 pub use params::{Group, Kind, Parameter, ParameterError, ParameterSet, PARAMETERS};

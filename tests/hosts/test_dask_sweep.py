@@ -176,6 +176,46 @@ speed = 9
     assert len(rows) == 4 and rows[0][1] == str(cycle) and rows[2][3] == "0.00025"
 
 
+def test_three_axis_columns_from_the_fmu_are_the_cli_s_byte_for_byte(tmp_path):
+    """three_axis = true: the FMU runs with seat.axes = 1, its comfort_x/comfort_y outputs go
+    through `--combine`, and the table (the z-only columns, then per-axis aw and A(8), the
+    Directive's highest axis and NHO-09's resultant) is `fullcar sweep`'s, byte for byte."""
+    cycle = ROOT / "examples" / "cycles" / "tractor_day.toml"
+    file = tmp_path / "axes.toml"
+    file.write_text(f"""
+mode = "list"
+measure = 4
+duration = 5
+seeds = [1, 2]
+three_axis = true
+[[run]]
+cycle = "{cycle}"
+"seat.h" = 1.5
+[[run]]
+road = "D"
+speed = 12
+""")
+    cli = rust_sweep(file, tmp_path / "cli")
+    r = subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out",
+                        str(tmp_path / "dask"), "--fmu", str(FMU), "--workers", "1"],
+                       env=env(), capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "dask" / "results.csv").read_text() == cli.read_text()
+    header, rows = table(cli)
+    assert header[-10:] == ["awx_m_s2", "awy_m_s2", "awz_m_s2", "a8_x_m_s2", "a8_y_m_s2",
+                            "a8_z_m_s2", "eu_a8_axes_m_s2", "eu_a8_axis", "aren_resultant_m_s2",
+                            "vdvr_resultant_m_s1_75"]
+    col = {h: k for k, h in enumerate(header)}
+    for row in rows:
+        # z is the z-only day's; the Directive takes the highest axis, NHO-09 the resultant.
+        assert row[col["awz_m_s2"]] == row[col["aw_m_s2"]]
+        assert row[col["a8_z_m_s2"]] == row[col["a8_m_s2"]]
+        a8 = {a: float(row[col[f"a8_{a}_m_s2"]]) for a in "xyz"}
+        top = max(a8, key=a8.get)
+        assert row[col["eu_a8_axis"]] == top and float(row[col["eu_a8_axes_m_s2"]]) == a8[top]
+        assert float(row[col["aren_resultant_m_s2"]]) > float(row[col["aren_m_s2"]])
+
+
 def test_the_python_side_refuses_what_the_cli_refuses(tmp_path):
     from fullcar_dask.plan import Plan, SweepError
 
