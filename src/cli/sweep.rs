@@ -11,6 +11,7 @@
 //! measure = "300s"     # optional: simulated time of every cycle period (else the cycle's own)
 //! seeds = 4            # seeds 1..=4, or a list [1, 5, 9]; default 1
 //! mode = "factorial"   # every combination of [axes]; or "list": the [[run]] tables
+//! three_axis = true    # optional: also the seat's x and y, columns at the end (step <= 1 ms)
 //!
 //! [axes]               # each a list; any other key is an FMU parameter (as `--set` takes it)
 //! road = ["D", "E"]    # ISO 8608 classes
@@ -54,6 +55,7 @@ The sweep file (TOML):
   measure = \"300s\"     # optional: simulated time of every cycle period (else the cycle's own)
   seeds = 4            # seeds 1..=4, or a list [1, 5, 9]; default 1
   mode = \"factorial\"   # every combination of [axes]; or \"list\": the [[run]] tables
+  three_axis = true    # optional: also the seat's x and y, columns at the end (step <= 1 ms)
 
   [axes]               # each a list; any other key is an FMU parameter (as --set takes it)
   road = [\"D\", \"E\"]    # ISO 8608 classes
