@@ -3,7 +3,7 @@
 //! exposures, the Directive's highest axis and NHO-09's resultant (docs/domain.md sections 4
 //! and 4a; the rules are the library's [`three_axis::assess`]).
 
-use super::seat_axes::{print_rules, Rule, NOT_MODELLED};
+use super::seat_axes::DayRules;
 use crate::comfort::exposure::Period;
 use crate::comfort::three_axis::{self, AxisDay, PerAxis};
 use crate::sim::Simulator;
@@ -44,20 +44,9 @@ pub struct PeriodAxes {
 pub struct CycleAxes {
     /// Per period.
     pub periods: Vec<PeriodAxes>,
-    /// Each axis's daily A(8) (m/s²).
-    pub a8_m_s2: PerAxis,
-    /// Each axis's daily VDV (m/s^1.75).
-    pub vdv_m_s1_75: PerAxis,
-    /// Directive 2002/44/EC A(8): the highest axis.
-    pub eu_a8: Rule,
-    /// Directive 2002/44/EC daily VDV: the highest axis.
-    pub eu_vdv: Rule,
-    /// NHO-09 aren of the resultant.
-    pub nho09_aren: Rule,
-    /// NHO-09 VDVR of the resultant.
-    pub nho09_vdvr: Rule,
-    /// What the model does not hold.
-    pub not_modelled: &'static str,
+    /// The day's rules (their keys stand in this object).
+    #[serde(flatten)]
+    pub day: DayRules,
 }
 
 /// The three-axis day from the periods' z measurements `z` (the z-only day's periods, with
@@ -91,16 +80,9 @@ pub fn day(z: &[Period], xy: &[Option<AxisPeriods>]) -> Option<CycleAxes> {
             },
         })
         .collect();
-    let a = three_axis::assess(&d);
     Some(CycleAxes {
         periods,
-        a8_m_s2: a.a8,
-        vdv_m_s1_75: a.vdv,
-        eu_a8: Rule::new(a.eu_a8, "m/s2", Some(a.eu_a8_axis)),
-        eu_vdv: Rule::new(a.eu_vdv, "m/s1.75", Some(a.eu_vdv_axis)),
-        nho09_aren: Rule::new(a.nho09_aren, "m/s2", None),
-        nho09_vdvr: Rule::new(a.nho09_vdvr, "m/s1.75", None),
-        not_modelled: NOT_MODELLED,
+        day: DayRules::of(&three_axis::assess(&d)),
     })
 }
 
@@ -115,10 +97,11 @@ pub fn print(t: &CycleAxes) {
             p.name, p.aw_m_s2.x, p.aw_m_s2.y, p.aw_m_s2.z
         );
     }
+    let a8 = &t.day.a8_m_s2;
     println!(
         "  A(8) per axis: x {:.3}  y {:.3}  z {:.3} m/s2",
-        t.a8_m_s2.x, t.a8_m_s2.y, t.a8_m_s2.z
+        a8.x, a8.y, a8.z
     );
-    print_rules([&t.eu_a8, &t.eu_vdv, &t.nho09_aren, &t.nho09_vdvr]);
-    println!("  Not in the model: {}.", t.not_modelled);
+    t.day.print();
+    println!("  Not in the model: {}.", t.day.not_modelled);
 }

@@ -3,9 +3,8 @@
 //! No time-domain run: the seed, the step, road files and the seed spread mean nothing here.
 
 use super::exposure::Args;
-use super::seat_axes::{Rule, NOT_MODELLED};
 use crate::comfort::exposure::{self, DailyExposure, EIGHT_HOURS_S};
-use crate::comfort::three_axis::{self, PerAxis};
+use crate::comfort::three_axis;
 use crate::sim::RoadSource;
 use crate::spectral::{self, daily, Drive, Output, Spread};
 use serde::Serialize;
@@ -73,24 +72,8 @@ pub struct SpreadReport {
     pub p_nho09_aren_above_limit: f64,
 }
 
-/// The three-axis day.
-#[derive(Debug, Serialize)]
-pub struct ThreeAxisDay {
-    /// Each axis's daily A(8), factors applied (m/s²).
-    pub a8_m_s2: PerAxis,
-    /// Each axis's daily VDV estimate, factors applied (m/s^1.75).
-    pub vdv_m_s1_75: PerAxis,
-    /// Directive 2002/44/EC A(8): the highest axis.
-    pub eu_a8: Rule,
-    /// Directive daily VDV (estimate): the highest axis.
-    pub eu_vdv: Rule,
-    /// NHO-09 aren of the resultant.
-    pub nho09_aren: Rule,
-    /// NHO-09 VDVR (estimate) of the resultant.
-    pub nho09_vdvr: Rule,
-    /// What the model does not hold.
-    pub not_modelled: &'static str,
-}
+/// The three-axis day (its VDVs are the Gaussian estimates, `vdv_method`).
+pub use super::seat_axes::DayRules as ThreeAxisDay;
 
 /// The report.
 #[derive(Debug, Serialize)]
@@ -204,15 +187,7 @@ pub fn run(a: &Args) -> Result<(), String> {
             ),
         },
         daily: day.z,
-        three_axis: ThreeAxisDay {
-            a8_m_s2: t.a8,
-            vdv_m_s1_75: t.vdv,
-            eu_a8: Rule::new(t.eu_a8, "m/s2", Some(t.eu_a8_axis)),
-            eu_vdv: Rule::new(t.eu_vdv, "m/s1.75", Some(t.eu_vdv_axis)),
-            nho09_aren: Rule::new(t.nho09_aren, "m/s2", None),
-            nho09_vdvr: Rule::new(t.nho09_vdvr, "m/s1.75", None),
-            not_modelled: NOT_MODELLED,
-        },
+        three_axis: ThreeAxisDay::of(t),
         vdv_method: VDV_METHOD,
         spread,
         spread_unavailable,

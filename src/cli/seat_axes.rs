@@ -66,17 +66,10 @@ impl Rule {
     }
 }
 
-/// The seat's three axes over the main run and its day (JSON key `run.three_axis`).
+/// A day's rules on the seat's three axes (the library's [`three_axis::assess`]): each axis's
+/// values, the Directive's highest axis, NHO-09's resultant and what the model does not hold.
 #[derive(Debug, Clone, Serialize)]
-pub struct ThreeAxis {
-    /// Seat surface height above the body's CG (m), the lever of pitch and roll.
-    pub seat_h_m: f64,
-    /// Fore-and-aft (Wd, 1.4).
-    pub x: AxisRun,
-    /// Lateral (Wd, 1.4).
-    pub y: AxisRun,
-    /// ISO 2631-1 vector sum sqrt((1.4 awx)² + (1.4 awy)² + awz²) of the run (m/s²).
-    pub vector_sum_m_s2: f64,
+pub struct DayRules {
     /// Each axis's daily A(8), factors applied (m/s²).
     pub a8_m_s2: PerAxis,
     /// Each axis's daily VDV, factors applied (m/s^1.75).
@@ -89,6 +82,49 @@ pub struct ThreeAxis {
     pub nho09_aren: Rule,
     /// NHO-09 VDVR of the resultant.
     pub nho09_vdvr: Rule,
+    /// What the model does not hold ([`NOT_MODELLED`]).
+    pub not_modelled: &'static str,
+}
+
+impl DayRules {
+    /// The rules of an assessed day.
+    pub fn of(d: &three_axis::ThreeAxisDaily) -> Self {
+        Self {
+            a8_m_s2: d.a8,
+            vdv_m_s1_75: d.vdv,
+            eu_a8: Rule::new(d.eu_a8, "m/s2", Some(d.eu_a8_axis)),
+            eu_vdv: Rule::new(d.eu_vdv, "m/s1.75", Some(d.eu_vdv_axis)),
+            nho09_aren: Rule::new(d.nho09_aren, "m/s2", None),
+            nho09_vdvr: Rule::new(d.nho09_vdvr, "m/s1.75", None),
+            not_modelled: NOT_MODELLED,
+        }
+    }
+
+    /// The four rules' lines ([`print_rules`]).
+    pub fn print(&self) {
+        print_rules([
+            &self.eu_a8,
+            &self.eu_vdv,
+            &self.nho09_aren,
+            &self.nho09_vdvr,
+        ]);
+    }
+}
+
+/// The seat's three axes over the main run and its day (JSON key `run.three_axis`).
+#[derive(Debug, Clone, Serialize)]
+pub struct ThreeAxis {
+    /// Seat surface height above the body's CG (m), the lever of pitch and roll.
+    pub seat_h_m: f64,
+    /// Fore-and-aft (Wd, 1.4).
+    pub x: AxisRun,
+    /// Lateral (Wd, 1.4).
+    pub y: AxisRun,
+    /// ISO 2631-1 vector sum sqrt((1.4 awx)² + (1.4 awy)² + awz²) of the run (m/s²).
+    pub vector_sum_m_s2: f64,
+    /// The day's rules (their keys stand in this object).
+    #[serde(flatten)]
+    pub day: DayRules,
     /// We-weighted r.m.s. roll acceleration (rad/s²).
     pub aw_roll_rad_s2: f64,
     /// We-weighted r.m.s. pitch acceleration (rad/s²).
@@ -97,8 +133,6 @@ pub struct ThreeAxis {
     pub point_vibration_total_m_s2: f64,
     /// Its ISO 2631-1 Annex C comfort reaction(s).
     pub comfort_band: String,
-    /// What the model does not hold ([`NOT_MODELLED`]).
-    pub not_modelled: &'static str,
 }
 
 /// The three axes of `sim` after its run, with the day made of the z periods `z` (whose
@@ -123,17 +157,11 @@ pub fn of(sim: &Simulator, z: &[Period]) -> Option<ThreeAxis> {
         x: AxisRun::of(&m.x),
         y: AxisRun::of(&m.y),
         vector_sum_m_s2: m.vector_sum(),
-        a8_m_s2: d.a8,
-        vdv_m_s1_75: d.vdv,
-        eu_a8: Rule::new(d.eu_a8, "m/s2", Some(d.eu_a8_axis)),
-        eu_vdv: Rule::new(d.eu_vdv, "m/s1.75", Some(d.eu_vdv_axis)),
-        nho09_aren: Rule::new(d.nho09_aren, "m/s2", None),
-        nho09_vdvr: Rule::new(d.nho09_vdvr, "m/s1.75", None),
+        day: DayRules::of(&d),
         aw_roll_rad_s2: m.aw_roll,
         aw_pitch_rad_s2: m.aw_pitch,
         point_vibration_total_m_s2: av,
         comfort_band: three_axis::comfort_band(av),
-        not_modelled: NOT_MODELLED,
     })
 }
 
@@ -153,12 +181,12 @@ pub fn print(t: &ThreeAxis) {
         "  vector sum (ISO 2631-1 6.5) = {:.3} m/s2",
         t.vector_sum_m_s2
     );
-    print_rules([&t.eu_a8, &t.eu_vdv, &t.nho09_aren, &t.nho09_vdvr]);
+    t.day.print();
     println!(
         "  comfort (ISO 2631-1 8.2, with roll and pitch, We): point vibration total value {:.3} m/s2: {}",
         t.point_vibration_total_m_s2, t.comfort_band
     );
-    println!("  Not in the model: {}.", t.not_modelled);
+    println!("  Not in the model: {}.", t.day.not_modelled);
 }
 
 /// The lines of the three-axis day: EU A(8) and VDV (with the highest axis named), NHO-09 aren
