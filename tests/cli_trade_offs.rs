@@ -33,7 +33,7 @@ fn exposure_trade_offs_are_the_library_figures_of_the_same_drive() {
         .map(|(x, l, r)| format!("{x},{l},{r}\n"))
         .collect();
     std::fs::write(&file, format!("distance,left,right\n{text}")).unwrap();
-    let (ok, out, err) = fullcar(&[
+    let args = [
         "exposure",
         "--road-file",
         file.to_str().unwrap(),
@@ -42,8 +42,8 @@ fn exposure_trade_offs_are_the_library_figures_of_the_same_drive() {
         "--trade-offs",
         "--end-stop-gap",
         "0.002",
-        "--json",
-    ]);
+    ];
+    let (ok, out, err) = fullcar(&[&args[..], &["--json"]].concat());
     assert!(ok, "{err}");
     let v: Value = serde_json::from_str(&out).unwrap();
     let t = &v["run"]["trade_offs"];
@@ -124,16 +124,7 @@ fn exposure_trade_offs_are_the_library_figures_of_the_same_drive() {
     assert_eq!(num("aw_seat_m_s2"), v["run"]["aw_m_s2"].as_f64().unwrap());
     assert!(lib.beyond_gap > 0.0 && lib.beyond_gap < 1.0, "{lib:?}");
 
-    let (ok, text, err) = fullcar(&[
-        "exposure",
-        "--road-file",
-        file.to_str().unwrap(),
-        "--duration",
-        "20",
-        "--trade-offs",
-        "--end-stop-gap",
-        "0.002",
-    ]);
+    let (ok, text, err) = fullcar(&args);
     assert!(ok, "{err}");
     for line in [
         "SEAT value (ISO 10326-1) =",

@@ -72,6 +72,13 @@ def rust_sweep(file, out):
     return out / "results.csv"
 
 
+def local_dask(file, out):
+    """fullcar-dask on a LocalCluster of one worker."""
+    return subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out", str(out),
+                           "--fmu", str(FMU), "--workers", "1"],
+                          env=env(), capture_output=True, text=True, timeout=600)
+
+
 @pytest.fixture
 def cluster():
     port = free_port()
@@ -165,9 +172,7 @@ speed = 9
     lines = cli.read_text().splitlines(keepends=True)
     (tmp_path / "dask").mkdir()
     (tmp_path / "dask" / "results.csv").write_text("".join(lines[:3]) + lines[3][:20])
-    r = subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out",
-                        str(tmp_path / "dask"), "--fmu", str(FMU), "--workers", "1"],
-                       env=env(), capture_output=True, text=True, timeout=600)
+    r = local_dask(file, tmp_path / "dask")
     assert r.returncode == 0, r.stderr
     assert "4 runs (2 from an earlier run of it)" in r.stdout, r.stdout
     assert_same_table(tmp_path / "dask" / "results.csv", cli)
@@ -196,9 +201,7 @@ road = "D"
 speed = 12
 """)
     cli = rust_sweep(file, tmp_path / "cli")
-    r = subprocess.run([sys.executable, "-m", "fullcar_dask", str(file), "--out",
-                        str(tmp_path / "dask"), "--fmu", str(FMU), "--workers", "1"],
-                       env=env(), capture_output=True, text=True, timeout=600)
+    r = local_dask(file, tmp_path / "dask")
     assert r.returncode == 0, r.stderr
     assert (tmp_path / "dask" / "results.csv").read_text() == cli.read_text()
     header, rows = table(cli)
