@@ -3,15 +3,14 @@
 //! No time-domain run: the seed, the step, road files and the seed spread mean nothing here.
 
 use super::exposure::Args;
-use super::seat_axes::{Rule, NOT_MODELLED};
 use crate::comfort::exposure::DailyExposure;
-use crate::comfort::three_axis::{self, PerAxis};
+use crate::comfort::three_axis;
 use crate::sim::RoadSource;
 use crate::spectral::{self, daily, Drive, Output, Spread};
 use serde::Serialize;
 
 /// The flags the spectral method refuses: they configure a time-domain run.
-pub const TIME_DOMAIN_ONLY: [(&str, &str); 7] = [
+pub const TIME_DOMAIN_ONLY: [(&str, &str); 8] = [
     (
         "--seed",
         "there is no road realisation: the method averages over all of them",
@@ -24,6 +23,10 @@ pub const TIME_DOMAIN_ONLY: [(&str, &str); 7] = [
     (
         "--compare-paper",
         "the paper's value is one time-domain realisation",
+    ),
+    (
+        "--trade-offs",
+        "the travel's share beyond the end stops and the peaks are measured on a drive",
     ),
 ];
 
@@ -67,24 +70,8 @@ pub struct SpreadReport {
     pub p_nho09_aren_above_limit: f64,
 }
 
-/// The three-axis day.
-#[derive(Debug, Serialize)]
-pub struct ThreeAxisDay {
-    /// Each axis's daily A(8), factors applied (m/s²).
-    pub a8_m_s2: PerAxis,
-    /// Each axis's daily VDV estimate, factors applied (m/s^1.75).
-    pub vdv_m_s1_75: PerAxis,
-    /// Directive 2002/44/EC A(8): the highest axis.
-    pub eu_a8: Rule,
-    /// Directive daily VDV (estimate): the highest axis.
-    pub eu_vdv: Rule,
-    /// NHO-09 aren of the resultant.
-    pub nho09_aren: Rule,
-    /// NHO-09 VDVR (estimate) of the resultant.
-    pub nho09_vdvr: Rule,
-    /// What the model does not hold.
-    pub not_modelled: &'static str,
-}
+/// The three-axis day (its VDVs are the Gaussian estimates, `vdv_method`).
+pub use super::seat_axes::DayRules as ThreeAxisDay;
 
 /// The report.
 #[derive(Debug, Serialize)]
@@ -126,16 +113,7 @@ pub const ASSUMPTIONS: &str =
 
 /// The three-axis day of `day`.
 pub fn three_axis_day(day: &daily::SpectralDay) -> ThreeAxisDay {
-    let t = &day.three_axis;
-    ThreeAxisDay {
-        a8_m_s2: t.a8,
-        vdv_m_s1_75: t.vdv,
-        eu_a8: Rule::new(t.eu_a8, "m/s2", Some(t.eu_a8_axis)),
-        eu_vdv: Rule::new(t.eu_vdv, "m/s1.75", Some(t.eu_vdv_axis)),
-        nho09_aren: Rule::new(t.nho09_aren, "m/s2", None),
-        nho09_vdvr: Rule::new(t.nho09_vdvr, "m/s1.75", None),
-        not_modelled: NOT_MODELLED,
-    }
+    ThreeAxisDay::of(&day.three_axis)
 }
 
 /// Whether the command line names `flag` (clap's derive does not say whether a value is a

@@ -3,6 +3,7 @@
 pub mod common;
 pub mod cycle;
 pub mod cycle_spectral;
+pub mod cycle_axes;
 pub mod export;
 pub mod exposure;
 pub mod exposure_spectral;
@@ -28,6 +29,8 @@ pub mod simulate;
 pub mod stdout;
 pub mod sweep;
 pub mod sweep_spectral;
+pub mod sweep_axes;
+pub mod trade_offs;
 
 use clap::{Parser, Subcommand};
 

@@ -54,6 +54,13 @@ fn refuse_time_domain_keys(path: &Path) -> Result<(), String> {
     if t.contains_key("step") {
         return at("step", "there is no time step");
     }
+    if t.contains_key("three_axis") {
+        return at(
+            "three_axis",
+            "its table is the z axis (expectations and percentiles); `fullcar exposure --cycle \
+             FILE --method spectral` gives one condition's three-axis day",
+        );
+    }
     let tables = t
         .get("axes")
         .and_then(toml::Value::as_table)
