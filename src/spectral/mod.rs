@@ -8,12 +8,16 @@
 //! drive measures follows from the integral of the squared PSD ([`spread`]). Assumptions: linear
 //! (no tire lift-off, no end stops), stationary Gaussian road, constant speed.
 
+pub mod bands;
 pub mod daily;
+pub mod octave;
 mod output;
 pub mod quadrature;
 pub mod response;
 mod road_input;
 pub mod spread;
+pub mod time_run;
+pub mod welch;
 
 pub use output::Output;
 pub use response::{

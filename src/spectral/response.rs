@@ -34,12 +34,12 @@ pub const MIN_TOLERANCE: f64 = 1e-12;
 /// Loosest accepted tolerance.
 pub const MAX_TOLERANCE: f64 = 1e-2;
 /// Interval budget of one evaluation (at least four per starting interval).
-const MAX_INTERVALS: usize = 4000;
+pub(super) const MAX_INTERVALS: usize = 4000;
 /// Smallest damping ratio of a mode inside the band: below it the response peak is too narrow
 /// for the interval budget (and at 0 unbounded).
 pub const MIN_DAMPING_RATIO: f64 = 1e-4;
 /// Integrals per output: ∫ S, ∫ S², ∫ |W|² S, ∫ (|W|² S)².
-const COMPONENTS: usize = 4;
+pub(super) const COMPONENTS: usize = 4;
 /// Intervals per decade of the starting partition.
 const PER_DECADE: f64 = 3.0;
 
@@ -109,17 +109,17 @@ impl Stationary {
 }
 
 /// Everything fixed for one drive.
-struct Evaluator {
+pub(super) struct Evaluator {
     vehicle: VehicleParams,
     mats: Matrices,
-    input: WheelInput,
+    pub(super) input: WheelInput,
     outputs: Vec<Output>,
 }
 
 impl Evaluator {
     /// The components at `f_hz`: per output its PSD S, S², |W|² S and (|W|² S)² (the last two 0
     /// without a weighting).
-    fn densities(&self, f_hz: f64, out: &mut [f64]) {
+    pub(super) fn densities(&self, f_hz: f64, out: &mut [f64]) {
         let g = self.input.psd(f_hz);
         let a = self.input.cross_ratio(f_hz);
         let w = 2.0 * PI * f_hz;
@@ -141,7 +141,7 @@ impl Evaluator {
     }
 
     /// The starting partition in ln f.
-    fn partition(&self) -> Result<Vec<f64>, SpectralError> {
+    pub(super) fn partition(&self) -> Result<Vec<f64>, SpectralError> {
         let (f1, f2) = self.input.band_hz();
         let mut f = vec![f1, f2];
         let modes = damped_modes(&self.mats);
@@ -180,7 +180,7 @@ impl Evaluator {
 pub const MIN_SPEED: f64 = 0.01;
 
 /// Checks the drive; the error names the first bad input, its value and its range.
-fn check(drive: &Drive, outputs: &[Output], rel_tol: f64) -> Result<(), SpectralError> {
+pub(super) fn check(drive: &Drive, outputs: &[Output], rel_tol: f64) -> Result<(), SpectralError> {
     drive.vehicle.validate().map_err(SpectralError::Vehicle)?;
     drive.road.validate().map_err(SpectralError::Road)?;
     let v = drive.speed_m_s;
@@ -199,7 +199,7 @@ fn check(drive: &Drive, outputs: &[Output], rel_tol: f64) -> Result<(), Spectral
     Ok(())
 }
 
-fn evaluator(drive: &Drive, outputs: &[Output]) -> Evaluator {
+pub(super) fn evaluator(drive: &Drive, outputs: &[Output]) -> Evaluator {
     Evaluator {
         vehicle: drive.vehicle,
         mats: Matrices::assemble(&drive.vehicle),
