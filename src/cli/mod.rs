@@ -24,6 +24,7 @@ pub mod road_file;
 pub mod seat_axes;
 pub mod select;
 pub mod simulate;
+pub mod spectrum;
 pub mod stdout;
 pub mod sweep;
 
@@ -64,6 +65,10 @@ pub enum Command {
     /// Many drives or duty cycles over axes of road, speed, seed, FMU parameters and duty
     /// cycles, on every core: DIR/results.csv (one row per run), summaries and figures.
     Sweep(sweep::Args),
+    /// The seat's acceleration PSD (z, x, y, roll, pitch) and its one-third-octave bands by the
+    /// stationary method, beside Welch's estimate of a time-domain drive; psd.csv, bands.csv and
+    /// a figure with --out.
+    Spectrum(spectrum::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -81,5 +86,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::ExportSystem(a) => export::run(&a),
         Command::Params(a) => params::run(&a),
         Command::Sweep(a) => sweep::run(&a),
+        Command::Spectrum(a) => spectrum::run(&a),
     }
 }

@@ -21,7 +21,7 @@ pub mod welch;
 
 pub use output::Output;
 pub use response::{
-    psd, stationary, Drive, Response, Stationary, Weighted, DEFAULT_TOLERANCE, MIN_SPEED,
+    psd, psd_curve, stationary, Drive, Response, Stationary, Weighted, DEFAULT_TOLERANCE, MIN_SPEED,
 };
 pub use road_input::WheelInput;
 pub use spread::Spread;

@@ -65,6 +65,27 @@ pub fn third_octave_bands(f_lo: f64, f_hi: f64) -> Option<Vec<Band>> {
     )
 }
 
+/// ∫ g(f) P(f) df over `band` of a PSD `psd` sampled at the equally spaced `freqs_hz` (a Welch
+/// estimate): the bins with f_k in [lower, upper) times the spacing (rectangle rule; a band a few
+/// bins wide is a coarse value). `g` is 1 or a weighting's |W(f)|².
+pub fn sampled_band_mean_square(
+    freqs_hz: &[f64],
+    psd: &[f64],
+    band: &Band,
+    g: impl Fn(f64) -> f64,
+) -> f64 {
+    let df = match freqs_hz {
+        [a, b, ..] => b - a,
+        _ => return 0.0,
+    };
+    freqs_hz
+        .iter()
+        .zip(psd)
+        .filter(|(f, _)| **f >= band.lower_hz && **f < band.upper_hz)
+        .map(|(f, p)| g(*f) * p * df)
+        .sum()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -103,5 +124,19 @@ mod tests {
         assert!(third_octave_bands(10.0, 1.0).is_none());
         assert!(third_octave_bands(f64::NAN, 1.0).is_none());
         assert_eq!(third_octave_bands(0.5, 80.0).unwrap().len(), 23);
+    }
+
+    #[test]
+    fn a_sampled_flat_psd_gives_its_level_times_the_bins_inside() {
+        let f: Vec<f64> = (0..1000).map(|k| k as f64 * 0.01).collect();
+        let p = vec![2.0; f.len()];
+        let b = Band::new(0);
+        let n = f
+            .iter()
+            .filter(|x| **x >= b.lower_hz && **x < b.upper_hz)
+            .count();
+        assert_eq!(n, 23);
+        let ms = sampled_band_mean_square(&f, &p, &b, |_| 1.0);
+        assert!((ms - 2.0 * 0.01 * n as f64).abs() < 1e-12);
     }
 }

@@ -294,14 +294,28 @@ fn collect(drive: &Drive, ev: &Evaluator, outputs: &[Output], q: &Quadrature) ->
 /// The one-sided PSD of `output` at `f_hz` and its ISO 2631-1 weighted PSD (0 for an output
 /// without a weighting), in unit²/Hz; 0 outside the road's band.
 pub fn psd(drive: &Drive, output: Output, f_hz: f64) -> Result<(f64, f64), SpectralError> {
+    psd_curve(drive, output, &[f_hz]).map(|v| v[0])
+}
+
+/// [`psd`] at each of `freqs_hz` (each finite and > 0), the car's matrices and modes built once.
+pub fn psd_curve(
+    drive: &Drive,
+    output: Output,
+    freqs_hz: &[f64],
+) -> Result<Vec<(f64, f64)>, SpectralError> {
     check(drive, &[output], DEFAULT_TOLERANCE)?;
-    if !(f_hz.is_finite() && f_hz > 0.0) {
-        return Err(SpectralError::Frequency(f_hz));
+    if let Some(f) = freqs_hz.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+        return Err(SpectralError::Frequency(*f));
     }
     let ev = evaluator(drive, &[output]);
     // The same refusal of an undamped mode as the integral's.
     ev.partition()?;
     let mut out = [0.0; COMPONENTS];
-    ev.densities(f_hz, &mut out);
-    Ok((out[0], out[2]))
+    Ok(freqs_hz
+        .iter()
+        .map(|&f| {
+            ev.densities(f, &mut out);
+            (out[0], out[2])
+        })
+        .collect())
 }
