@@ -112,6 +112,8 @@ pub struct Report {
     /// Why the spread is null.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spread_unavailable: Option<String>,
+    /// The crest factor and MTVV of one drive of `--duration`, Gaussian estimates.
+    pub peak_estimates: super::spectral_peaks::PeakEstimates,
     /// Largest relative error estimate of the integrals.
     pub relative_error: f64,
     /// Frequencies evaluated.
@@ -212,6 +214,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         vdv_method: VDV_METHOD,
         spread,
         spread_unavailable,
+        peak_estimates: super::spectral_peaks::estimate(&drive, &z, a.duration)?,
         relative_error: s.relative_error,
         evaluations: s.evaluations,
         assumptions: ASSUMPTIONS,
@@ -259,6 +262,7 @@ fn print_report(r: &Report) {
             why.as_deref().unwrap_or("-")
         ),
     }
+    super::spectral_peaks::print(&r.peak_estimates);
     println!(
         "Daily exposure, z axis only: {}, {:.2} h in all (VDV: {})",
         super::output::count(r.periods_s.len(), "period", "periods"),

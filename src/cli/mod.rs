@@ -24,6 +24,7 @@ pub mod road_file;
 pub mod seat_axes;
 pub mod select;
 pub mod simulate;
+pub mod spectral_peaks;
 pub mod spectrum;
 pub mod stdout;
 pub mod sweep;

@@ -116,8 +116,19 @@ pub fn integrate(
     n: usize,
     rel_tol: f64,
     max_intervals: usize,
+    f: impl FnMut(f64, &mut [f64]),
+) -> Result<Quadrature, Unconverged> {
+    integrate_to(breaks, &vec![rel_tol; n], max_intervals, f)
+}
+
+/// [`integrate`] with a relative tolerance per component (`rel_tols[i]` for component i).
+pub fn integrate_to(
+    breaks: &[f64],
+    rel_tols: &[f64],
+    max_intervals: usize,
     mut f: impl FnMut(f64, &mut [f64]),
 ) -> Result<Quadrature, Unconverged> {
+    let n = rel_tols.len();
     let mut buf = vec![0.0; n];
     let mut parts: Vec<Interval> = breaks
         .windows(2)
@@ -135,7 +146,11 @@ pub fn integrate(
             }
         }
         // Per component, the error allowed; the worst ratio decides.
-        let allowed: Vec<f64> = values.iter().map(|v| rel_tol * v.abs()).collect();
+        let allowed: Vec<f64> = values
+            .iter()
+            .zip(rel_tols)
+            .map(|(v, t)| t * v.abs())
+            .collect();
         let ratio = |e: &[f64]| {
             e.iter()
                 .zip(&allowed)

@@ -9,7 +9,8 @@
 //!
 //! its mean square ∫ S df, its ISO 2631-1 weighted mean square ∫ |W(f)|² S df with W the
 //! Annex A response of the output's weighting ([`crate::comfort::Weighting::analog_response`],
-//! band limits included), and ∫ (|W|² S)² df for the spread of finite drives ([`super::spread`]).
+//! band limits included), ∫ (|W|² S)² df for the spread of finite drives ([`super::spread`]) and
+//! the second moment ∫ f² |W|² S df for the Gaussian peak estimates ([`super::daily`]).
 //! The integrals run over the road's band in ln f, adaptively ([`super::quadrature`]), from a
 //! partition that has a point at each damped mode, three intervals per decade, and intervals no
 //! wider than |v| / L, one period of the wheelbase's ripple in f; the bisection does the rest.
@@ -38,8 +39,13 @@ pub(super) const MAX_INTERVALS: usize = 4000;
 /// Smallest damping ratio of a mode inside the band: below it the response peak is too narrow
 /// for the interval budget (and at 0 unbounded).
 pub const MIN_DAMPING_RATIO: f64 = 1e-4;
-/// Integrals per output: ∫ S, ∫ S², ∫ |W|² S, ∫ (|W|² S)².
-pub(super) const COMPONENTS: usize = 4;
+/// Integrals per output: ∫ S, ∫ S², ∫ |W|² S, ∫ (|W|² S)², ∫ f² |W|² S.
+pub(super) const COMPONENTS: usize = 5;
+/// Relative tolerance of the second moment m2 (the last component), looser than the others':
+/// the peak estimates take it through sqrt(ln(sqrt(m2 / m0) T)), so 1e-3 in m2 moves the crest
+/// factor by about 1e-5 of itself ([`super::daily`]), and a tighter m2 would double the
+/// evaluations (its f² weight favours the wheelbase's notches at high f).
+pub const SECOND_MOMENT_TOLERANCE: f64 = 1e-3;
 /// Intervals per decade of the starting partition.
 const PER_DECADE: f64 = 3.0;
 
@@ -65,6 +71,10 @@ pub struct Weighted {
     pub rms: f64,
     /// ∫ (|W|² S)² df, for the variance of a finite drive's mean square.
     pub psd_square_integral: f64,
+    /// Second spectral moment m2 = ∫ f² |W|² S df (Hz² unit²), for the zero up-crossing rate
+    /// sqrt(m2 / m0) ([`super::daily`]); to [`SECOND_MOMENT_TOLERANCE`] at the loosest, and not
+    /// in the response's `relative_error`.
+    pub second_moment: f64,
 }
 
 /// The stationary response of one output.
@@ -117,8 +127,8 @@ pub(super) struct Evaluator {
 }
 
 impl Evaluator {
-    /// The components at `f_hz`: per output its PSD S, S², |W|² S and (|W|² S)² (the last two 0
-    /// without a weighting).
+    /// The components at `f_hz`: per output its PSD S, S², |W|² S, (|W|² S)² and f² |W|² S (the
+    /// last three 0 without a weighting).
     pub(super) fn densities(&self, f_hz: f64, out: &mut [f64]) {
         let g = self.input.psd(f_hz);
         let a = self.input.cross_ratio(f_hz);
@@ -137,6 +147,7 @@ impl Evaluator {
                 .map_or(0.0, |wt| wt.analog_response(f_hz).norm_sqr() * s);
             c[2] = sw;
             c[3] = sw * sw;
+            c[4] = f_hz * f_hz * sw;
         }
     }
 
@@ -225,7 +236,17 @@ pub fn stationary(
     let n = COMPONENTS * outputs.len();
     // A long wheelbase on a wide band starts with many ripple intervals: room to refine them all.
     let budget = MAX_INTERVALS.max(4 * breaks.len());
-    let q = quadrature::integrate(&breaks, n, rel_tol, budget, |x, out| {
+    // Each output's m2 to at most SECOND_MOMENT_TOLERANCE, the rest to rel_tol.
+    let tolerances: Vec<f64> = (0..n)
+        .map(|i| {
+            if i % COMPONENTS == COMPONENTS - 1 {
+                rel_tol.max(SECOND_MOMENT_TOLERANCE)
+            } else {
+                rel_tol
+            }
+        })
+        .collect();
+    let q = quadrature::integrate_to(&breaks, &tolerances, budget, |x, out| {
         let f = x.exp();
         ev.densities(f, out);
         out.iter_mut().for_each(|v| *v *= f);
@@ -270,6 +291,7 @@ fn collect(drive: &Drive, ev: &Evaluator, outputs: &[Output], q: &Quadrature) ->
                 mean_square: q.values[c + 2],
                 rms: q.values[c + 2].max(0.0).sqrt(),
                 psd_square_integral: q.values[c + 3],
+                second_moment: q.values[c + 4],
             });
             Response {
                 output,
@@ -277,15 +299,20 @@ fn collect(drive: &Drive, ev: &Evaluator, outputs: &[Output], q: &Quadrature) ->
                 rms: ms.max(0.0).sqrt(),
                 psd_square_integral: q.values[c + 1],
                 weighted,
-                relative_error: (c..c + COMPONENTS).map(rel).fold(0.0, f64::max),
+                // m2 has its own, looser tolerance: the figure is that of the other integrals.
+                relative_error: (c..c + COMPONENTS - 1).map(rel).fold(0.0, f64::max),
             }
         })
-        .collect();
+        .collect::<Vec<Response>>();
+    let relative_error = responses
+        .iter()
+        .map(|r| r.relative_error)
+        .fold(0.0, f64::max);
     Stationary {
         drive: drive.clone(),
         band_hz: ev.input.band_hz(),
         responses,
-        relative_error: q.relative_error(),
+        relative_error,
         evaluations: q.evaluations,
         intervals: q.intervals,
     }

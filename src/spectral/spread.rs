@@ -225,6 +225,7 @@ mod tests {
             mean_square: ms,
             rms: ms.sqrt(),
             psd_square_integral: ms * ms / bandwidth,
+            second_moment: ms * bandwidth * bandwidth / 3.0,
         }
     }
 

@@ -1,5 +1,7 @@
 //! Time-domain drives for the stationary method's tests: the library's simulator on seeded roads.
 
+#![allow(dead_code)]
+
 use fullcar::model::VehicleParams;
 use fullcar::road::RoadSpec;
 use fullcar::sim::{RoadSource, SimConfig, Simulator};
