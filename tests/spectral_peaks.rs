@@ -92,11 +92,7 @@ fn the_default_car_on_class_e() {
 fn a_soft_seat_on_class_d() {
     case(
         "soft seat, class D, 15 m/s",
-        VehicleParams {
-            seat_k: 20_000.0,
-            seat_c: 400.0,
-            ..VehicleParams::default()
-        },
+        spectral_support::soft_seat(),
         RoadSpec::iso8608(RoadClass::D, 1),
         15.0,
     );

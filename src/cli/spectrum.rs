@@ -23,8 +23,7 @@ pub struct Args {
     /// (`10min`), at least --segment, at most one day.
     #[arg(long, default_value_t = 600.0, allow_hyphen_values = true, value_parser = super::limits::seconds)]
     pub duration: f64,
-    /// Welch segment length (s), MIN_SEGMENT_S to MAX_SEGMENT_S: the frequency spacing of
-    /// psd.csv is 1 / segment.
+    /// Welch segment length (s), 1 to 1000 s: the frequency spacing of psd.csv is 1 / segment.
     #[arg(long, default_value_t = 20.0, allow_hyphen_values = true, value_parser = super::limits::seconds)]
     pub segment: f64,
     /// Lowest frequency and band centre (Hz), 0.1 to 400.
@@ -46,7 +45,7 @@ pub struct Args {
     pub force: bool,
 }
 
-/// Shortest Welch segment (s): ten periods of the slowest band edge of interest, 1 Hz / 10.
+/// Shortest Welch segment (s): a 1 Hz spacing, already wider than every band below 5 Hz.
 pub const MIN_SEGMENT_S: f64 = 1.0;
 /// Longest Welch segment (s): a resolution of 1 mHz is finer than any band.
 pub const MAX_SEGMENT_S: f64 = 1000.0;
@@ -183,6 +182,7 @@ fn check(a: &Args) -> Result<(), String> {
             Num(a.segment)
         ));
     }
+    // Welch's estimate near f_s / 2 folds in what lies above it: a quarter of f_s keeps clear.
     let nyquist = 0.25 / a.opts.drive.step;
     if a.fmax > nyquist {
         return Err(format!(

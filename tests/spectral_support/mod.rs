@@ -69,3 +69,12 @@ pub fn mean_std(v: &[f64]) -> (f64, f64) {
     let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
     (mean, var.sqrt())
 }
+
+/// The soft seat of the tests (20 kN/m, 400 N s/m) on the paper's car.
+pub fn soft_seat() -> VehicleParams {
+    VehicleParams {
+        seat_k: 20_000.0,
+        seat_c: 400.0,
+        ..VehicleParams::default()
+    }
+}
