@@ -26,6 +26,8 @@ pub mod road_file;
 pub mod seat_axes;
 pub mod select;
 pub mod simulate;
+pub mod spectral_peaks;
+pub mod spectrum;
 pub mod stdout;
 pub mod sweep;
 pub mod sweep_axes;
@@ -69,6 +71,10 @@ pub enum Command {
     /// Many drives or duty cycles over axes of road, speed, seed, FMU parameters and duty
     /// cycles, on every core: DIR/results.csv (one row per run), summaries and figures.
     Sweep(sweep::Args),
+    /// The seat's acceleration PSD (z, x, y, roll, pitch) and its one-third-octave bands by the
+    /// stationary method, beside Welch's estimate of a time-domain drive; psd.csv, bands.csv and
+    /// a figure with --out.
+    Spectrum(spectrum::Args),
 }
 
 /// Runs the parsed command; an error is reported by `main` as one line and a non-zero exit.
@@ -88,5 +94,6 @@ pub fn run(cli: Cli) -> Result<(), String> {
         Command::Params(a) => params::run(&a),
         Command::Sweep(a) if a.method == exposure::Method::Spectral => sweep_spectral::run(&a),
         Command::Sweep(a) => sweep::run(&a),
+        Command::Spectrum(a) => spectrum::run(&a),
     }
 }

@@ -8,17 +8,21 @@
 //! drive measures follows from the integral of the squared PSD ([`spread`]). Assumptions: linear
 //! (no tire lift-off, no end stops), stationary Gaussian road, constant speed.
 
+pub mod bands;
 pub mod daily;
+pub mod octave;
 mod output;
 pub mod quadrature;
 pub mod response;
 mod road_input;
 mod seat_day;
 pub mod spread;
+pub mod time_run;
+pub mod welch;
 
 pub use output::Output;
 pub use response::{
-    psd, stationary, Drive, Response, Stationary, Weighted, DEFAULT_TOLERANCE, MIN_SPEED,
+    psd, psd_curve, stationary, Drive, Response, Stationary, Weighted, DEFAULT_TOLERANCE, MIN_SPEED,
 };
 pub use road_input::WheelInput;
 pub use seat_day::{seat_day, SeatDay};

@@ -1,5 +1,7 @@
 //! Time-domain drives for the stationary method's tests: the library's simulator on seeded roads.
 
+#![allow(dead_code)]
+
 use fullcar::model::VehicleParams;
 use fullcar::road::RoadSpec;
 use fullcar::sim::{RoadSource, SimConfig, Simulator};
@@ -66,4 +68,13 @@ pub fn mean_std(v: &[f64]) -> (f64, f64) {
     let mean = v.iter().sum::<f64>() / n;
     let var = v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0);
     (mean, var.sqrt())
+}
+
+/// The soft seat of the tests (20 kN/m, 400 N s/m) on the paper's car.
+pub fn soft_seat() -> VehicleParams {
+    VehicleParams {
+        seat_k: 20_000.0,
+        seat_c: 400.0,
+        ..VehicleParams::default()
+    }
 }
