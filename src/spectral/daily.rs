@@ -326,6 +326,8 @@ mod tests {
                 mean_square: ms,
                 rms: ms.sqrt(),
                 psd_square_integral: ms * ms / bandwidth,
+                // The spread does not use the second moment.
+                second_moment: f64::NAN,
             },
             t,
         )
