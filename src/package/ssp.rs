@@ -147,8 +147,9 @@ pub fn seat_system() -> System {
     }
 }
 
-/// The seat system + Comfort (Wk, k = 1) fed with the Seat's acceleration: the ISO 2631-1 verdict
-/// of an external seat, twice (the Seat's own comfort outputs and Comfort's).
+/// The seat system + Comfort (Wk, k = 1) fed with the Seat's acceleration (z) and the car's seat
+/// mount's horizontal accelerations (x, y): the ISO 2631-1 verdict of an external seat, twice
+/// (the Seat's own comfort outputs and Comfort's), and Comfort's three-axis rules.
 pub fn seat_comfort_system() -> System {
     let mut sys = seat_system();
     sys.name = "FullCarSeatComfort";
@@ -172,6 +173,15 @@ pub fn seat_comfort_system() -> System {
         COMFORT.into(),
         "acceleration".into(),
     ));
+    // The seat is rigid horizontally: the mount's x and y accelerations are the seat surface's
+    // (docs/domain.md section 4a), so Comfort's three axes see what a monolithic FullCar's do.
+    for (o, i) in [
+        ("seat.a_x", "acceleration_x"),
+        ("seat.a_y", "acceleration_y"),
+    ] {
+        sys.connections
+            .push(("car".into(), o.into(), COMFORT.into(), i.into()));
+    }
     sys
 }
 
