@@ -1045,10 +1045,10 @@ fn null_and_foreign_instances_are_refused_by_every_function() {
 }
 
 /// seat.axes = 1 under Co-Simulation: the x and y meters are the simulator's (bit for bit), the
-/// rules follow from them, and the z-only comfort.aren of the paper does not move; Model Exchange,
-/// which has no states for those filters, refuses it by name.
+/// rules follow from them, and the z-only comfort.aren of the paper does not move; Model Exchange
+/// initializes with them (its axis meters are continuous states; tests/hosts compares the runs).
 #[test]
-fn seat_axes_are_co_simulation_only_and_measure_the_simulator() {
+fn seat_axes_measure_the_simulator_and_initialize_under_model_exchange() {
     use fullcar::sim::{SimConfig, Simulator};
     type SetI32 = unsafe extern "C" fn(Inst, *const u32, usize, *const i32, usize) -> c_int;
     let lib = Lib::load();
@@ -1108,11 +1108,10 @@ fn seat_axes_are_co_simulation_only_and_measure_the_simulator() {
         OK => me.call0("fmi3ExitInitializationMode"),
         s => s,
     };
-    assert_eq!(s, ERROR);
-    assert!(
-        me.last_error()
-            .contains("seat.axes = 1 is Co-Simulation only"),
-        "{:?}",
-        me.messages()
+    assert_eq!(s, OK, "{:?}", me.messages());
+    assert_eq!(
+        me.get(&vrs, vrs.len()).unwrap()[1],
+        0.0,
+        "no exposure at the start"
     );
 }

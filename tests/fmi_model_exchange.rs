@@ -1,6 +1,7 @@
 //! The Model Exchange part of FullCar's variable table: its states and derivatives are those of
 //! `sim::continuous` in order, and ModelStructure/Derivatives declares exactly the Jacobian's
-//! pattern (true dependencies), for both road sources and for a vehicle without symmetries.
+//! pattern (true dependencies), for both road sources and for a vehicle without symmetries, with
+//! the seat axes' meters running (seat.axes = 1; without them their derivatives are 0).
 
 use fullcar::fmi::schema::{Causality, Deps};
 use fullcar::fmi::{vr, FULLCAR_INFO};
@@ -16,7 +17,7 @@ fn knowns() -> Vec<&'static str> {
             FULLCAR_INFO
                 .variables
                 .iter()
-                .find(|v| v.vr == vr::STATE_FIRST + i && v.causality == Causality::Local)
+                .find(|v| v.vr == vr::state(i as usize) && v.causality == Causality::Local)
                 .expect("state variable")
                 .name
         })
@@ -40,6 +41,7 @@ fn derivatives_declare_exactly_the_jacobian_pattern() {
             (v.front_c_tire, v.rear_c_tire, v.rear_k_susp) = (700.0, 500.0, 60000.0);
         }
         let mut car = ContinuousCar::new(&c).unwrap();
+        car.enable_seat_axes();
         car.set_road_inputs([0.01, 0.02, 0.03, 0.04], [0.0; 4])
             .unwrap();
         let mut x = car.start(0.0);
@@ -67,7 +69,7 @@ fn derivatives_declare_exactly_the_jacobian_pattern() {
         let der = FULLCAR_INFO
             .variables
             .iter()
-            .find(|v| v.vr == vr::DERIVATIVE_FIRST + i as u32)
+            .find(|v| v.vr == vr::derivative(i))
             .expect("derivative variable");
         assert_eq!(der.derivative_of, Some(names[i]), "{}", der.name);
         assert_eq!(der.name, format!("der({})", names[i]));
@@ -79,11 +81,45 @@ fn derivatives_declare_exactly_the_jacobian_pattern() {
     }
 }
 
+/// Without seat.axes the axis meters' derivatives are 0 and so are their directional
+/// derivatives, whatever the states hold; the other rows are those of the run with them.
+#[test]
+fn seat_axes_off_leaves_their_states_still() {
+    let c = SimConfig::default();
+    let (mut on, mut off) = (
+        ContinuousCar::new(&c).unwrap(),
+        ContinuousCar::new(&c).unwrap(),
+    );
+    on.enable_seat_axes();
+    let mut x = on.start(0.0);
+    off.start(0.0);
+    for (i, xi) in x.iter_mut().enumerate() {
+        *xi += 0.01 * (i as f64 + 1.0);
+    }
+    let (mut d_on, mut d_off) = ([0.0; N_STATES], [1.0; N_STATES]);
+    on.derivatives(&x, &mut d_on);
+    off.derivatives(&x, &mut d_off);
+    let axes = fullcar::sim::continuous::AXES;
+    assert_eq!(d_on[..axes], d_off[..axes]);
+    assert!(d_off[axes..].iter().all(|d| *d == 0.0));
+    assert!(d_on[axes..].iter().any(|d| *d != 0.0));
+    let mut j = [1.0; N_STATES];
+    off.directional(&x, &[1.0; N_STATES], 1.0, &Vec4::zeros(), &mut j);
+    assert!(j[axes..].iter().all(|d| *d == 0.0));
+}
+
 #[test]
 fn model_exchange_variables_use_their_value_reference_range() {
     for v in FULLCAR_INFO.variables {
         if v.causality == Causality::Local || v.name.starts_with("road.v_") {
-            assert!((300..400).contains(&v.vr), "{} at {}", v.name, v.vr);
+            assert!(
+                (300..400).contains(&v.vr)
+                    || vr::AXIS_STATES.contains(&v.vr)
+                    || (640..680).contains(&v.vr),
+                "{} at {}",
+                v.name,
+                v.vr
+            );
         }
     }
     assert!(FULLCAR_INFO.model_exchange.is_some());

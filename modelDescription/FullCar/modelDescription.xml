@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{8ce139d3-330c-baca-4060-20fe4f670f89}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{094dbfd4-4b47-d733-6945-f310fb956e9e}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -861,81 +861,337 @@
     <ScalarVariable name="der(state.aw4_integral)" valueReference="366" description="Time derivative of state.aw4_integral" causality="local" variability="continuous" initial="calculated">
       <Real derivative="173"/>
     </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="state.wd_x[1]" valueReference="600" description="Model Exchange state: ISO 2631-1 Wd filter state 1 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="state.wd_x[2]" valueReference="601" description="Model Exchange state: ISO 2631-1 Wd filter state 2 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 203 -->
+    <ScalarVariable name="state.wd_x[3]" valueReference="602" description="Model Exchange state: ISO 2631-1 Wd filter state 3 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="state.wd_x[4]" valueReference="603" description="Model Exchange state: ISO 2631-1 Wd filter state 4 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="state.wd_x[5]" valueReference="604" description="Model Exchange state: ISO 2631-1 Wd filter state 5 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 206 -->
+    <ScalarVariable name="state.wd_x[6]" valueReference="605" description="Model Exchange state: ISO 2631-1 Wd filter state 6 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 207 -->
+    <ScalarVariable name="state.aw2_integral_x" valueReference="606" description="Model Exchange state: Integral of the squared Wd-weighted seat x acceleration times 1.4 (comfort_x.aw = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 208 -->
+    <ScalarVariable name="state.aw4_integral_x" valueReference="607" description="Model Exchange state: Integral of the fourth power of the Wd-weighted seat x acceleration times 1.4 (comfort_x.vdv = its fourth root; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 209 -->
+    <ScalarVariable name="state.wd_y[1]" valueReference="608" description="Model Exchange state: ISO 2631-1 Wd filter state 1 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 210 -->
+    <ScalarVariable name="state.wd_y[2]" valueReference="609" description="Model Exchange state: ISO 2631-1 Wd filter state 2 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="state.wd_y[3]" valueReference="610" description="Model Exchange state: ISO 2631-1 Wd filter state 3 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 212 -->
+    <ScalarVariable name="state.wd_y[4]" valueReference="611" description="Model Exchange state: ISO 2631-1 Wd filter state 4 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 213 -->
+    <ScalarVariable name="state.wd_y[5]" valueReference="612" description="Model Exchange state: ISO 2631-1 Wd filter state 5 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 214 -->
+    <ScalarVariable name="state.wd_y[6]" valueReference="613" description="Model Exchange state: ISO 2631-1 Wd filter state 6 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 215 -->
+    <ScalarVariable name="state.aw2_integral_y" valueReference="614" description="Model Exchange state: Integral of the squared Wd-weighted seat y acceleration times 1.4 (comfort_y.aw = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 216 -->
+    <ScalarVariable name="state.aw4_integral_y" valueReference="615" description="Model Exchange state: Integral of the fourth power of the Wd-weighted seat y acceleration times 1.4 (comfort_y.vdv = its fourth root; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 217 -->
+    <ScalarVariable name="state.we_roll[1]" valueReference="616" description="Model Exchange state: ISO 2631-1 We filter state 1 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 218 -->
+    <ScalarVariable name="state.we_roll[2]" valueReference="617" description="Model Exchange state: ISO 2631-1 We filter state 2 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="state.we_roll[3]" valueReference="618" description="Model Exchange state: ISO 2631-1 We filter state 3 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="state.we_roll[4]" valueReference="619" description="Model Exchange state: ISO 2631-1 We filter state 4 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 221 -->
+    <ScalarVariable name="state.we_roll[5]" valueReference="620" description="Model Exchange state: ISO 2631-1 We filter state 5 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="state.we_roll[6]" valueReference="621" description="Model Exchange state: ISO 2631-1 We filter state 6 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="state.aw2_integral_roll" valueReference="622" description="Model Exchange state: Integral of the squared We-weighted body roll acceleration (comfort.aw_roll = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="state.aw4_integral_roll" valueReference="623" description="Model Exchange state: Integral of the fourth power of the We-weighted body roll acceleration (0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="state.we_pitch[1]" valueReference="624" description="Model Exchange state: ISO 2631-1 We filter state 1 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="state.we_pitch[2]" valueReference="625" description="Model Exchange state: ISO 2631-1 We filter state 2 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="state.we_pitch[3]" valueReference="626" description="Model Exchange state: ISO 2631-1 We filter state 3 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="state.we_pitch[4]" valueReference="627" description="Model Exchange state: ISO 2631-1 We filter state 4 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="state.we_pitch[5]" valueReference="628" description="Model Exchange state: ISO 2631-1 We filter state 5 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="state.we_pitch[6]" valueReference="629" description="Model Exchange state: ISO 2631-1 We filter state 6 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="state.aw2_integral_pitch" valueReference="630" description="Model Exchange state: Integral of the squared We-weighted body pitch acceleration (comfort.aw_pitch = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="state.aw4_integral_pitch" valueReference="631" description="Model Exchange state: Integral of the fourth power of the We-weighted body pitch acceleration (0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="der(state.wd_x[1])" valueReference="640" description="Time derivative of state.wd_x[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="201"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="der(state.wd_x[2])" valueReference="641" description="Time derivative of state.wd_x[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="202"/>
+    </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="der(state.wd_x[3])" valueReference="642" description="Time derivative of state.wd_x[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="203"/>
+    </ScalarVariable>
+    <!-- index 236 -->
+    <ScalarVariable name="der(state.wd_x[4])" valueReference="643" description="Time derivative of state.wd_x[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="204"/>
+    </ScalarVariable>
+    <!-- index 237 -->
+    <ScalarVariable name="der(state.wd_x[5])" valueReference="644" description="Time derivative of state.wd_x[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="205"/>
+    </ScalarVariable>
+    <!-- index 238 -->
+    <ScalarVariable name="der(state.wd_x[6])" valueReference="645" description="Time derivative of state.wd_x[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="206"/>
+    </ScalarVariable>
+    <!-- index 239 -->
+    <ScalarVariable name="der(state.aw2_integral_x)" valueReference="646" description="Time derivative of state.aw2_integral_x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="207"/>
+    </ScalarVariable>
+    <!-- index 240 -->
+    <ScalarVariable name="der(state.aw4_integral_x)" valueReference="647" description="Time derivative of state.aw4_integral_x" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="208"/>
+    </ScalarVariable>
+    <!-- index 241 -->
+    <ScalarVariable name="der(state.wd_y[1])" valueReference="648" description="Time derivative of state.wd_y[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="209"/>
+    </ScalarVariable>
+    <!-- index 242 -->
+    <ScalarVariable name="der(state.wd_y[2])" valueReference="649" description="Time derivative of state.wd_y[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="210"/>
+    </ScalarVariable>
+    <!-- index 243 -->
+    <ScalarVariable name="der(state.wd_y[3])" valueReference="650" description="Time derivative of state.wd_y[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="211"/>
+    </ScalarVariable>
+    <!-- index 244 -->
+    <ScalarVariable name="der(state.wd_y[4])" valueReference="651" description="Time derivative of state.wd_y[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="212"/>
+    </ScalarVariable>
+    <!-- index 245 -->
+    <ScalarVariable name="der(state.wd_y[5])" valueReference="652" description="Time derivative of state.wd_y[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="213"/>
+    </ScalarVariable>
+    <!-- index 246 -->
+    <ScalarVariable name="der(state.wd_y[6])" valueReference="653" description="Time derivative of state.wd_y[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="214"/>
+    </ScalarVariable>
+    <!-- index 247 -->
+    <ScalarVariable name="der(state.aw2_integral_y)" valueReference="654" description="Time derivative of state.aw2_integral_y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="215"/>
+    </ScalarVariable>
+    <!-- index 248 -->
+    <ScalarVariable name="der(state.aw4_integral_y)" valueReference="655" description="Time derivative of state.aw4_integral_y" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="216"/>
+    </ScalarVariable>
+    <!-- index 249 -->
+    <ScalarVariable name="der(state.we_roll[1])" valueReference="656" description="Time derivative of state.we_roll[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="217"/>
+    </ScalarVariable>
+    <!-- index 250 -->
+    <ScalarVariable name="der(state.we_roll[2])" valueReference="657" description="Time derivative of state.we_roll[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="218"/>
+    </ScalarVariable>
+    <!-- index 251 -->
+    <ScalarVariable name="der(state.we_roll[3])" valueReference="658" description="Time derivative of state.we_roll[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="219"/>
+    </ScalarVariable>
+    <!-- index 252 -->
+    <ScalarVariable name="der(state.we_roll[4])" valueReference="659" description="Time derivative of state.we_roll[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="220"/>
+    </ScalarVariable>
+    <!-- index 253 -->
+    <ScalarVariable name="der(state.we_roll[5])" valueReference="660" description="Time derivative of state.we_roll[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="221"/>
+    </ScalarVariable>
+    <!-- index 254 -->
+    <ScalarVariable name="der(state.we_roll[6])" valueReference="661" description="Time derivative of state.we_roll[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="222"/>
+    </ScalarVariable>
+    <!-- index 255 -->
+    <ScalarVariable name="der(state.aw2_integral_roll)" valueReference="662" description="Time derivative of state.aw2_integral_roll" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="223"/>
+    </ScalarVariable>
+    <!-- index 256 -->
+    <ScalarVariable name="der(state.aw4_integral_roll)" valueReference="663" description="Time derivative of state.aw4_integral_roll" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="224"/>
+    </ScalarVariable>
+    <!-- index 257 -->
+    <ScalarVariable name="der(state.we_pitch[1])" valueReference="664" description="Time derivative of state.we_pitch[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="225"/>
+    </ScalarVariable>
+    <!-- index 258 -->
+    <ScalarVariable name="der(state.we_pitch[2])" valueReference="665" description="Time derivative of state.we_pitch[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="226"/>
+    </ScalarVariable>
+    <!-- index 259 -->
+    <ScalarVariable name="der(state.we_pitch[3])" valueReference="666" description="Time derivative of state.we_pitch[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="227"/>
+    </ScalarVariable>
+    <!-- index 260 -->
+    <ScalarVariable name="der(state.we_pitch[4])" valueReference="667" description="Time derivative of state.we_pitch[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="228"/>
+    </ScalarVariable>
+    <!-- index 261 -->
+    <ScalarVariable name="der(state.we_pitch[5])" valueReference="668" description="Time derivative of state.we_pitch[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="229"/>
+    </ScalarVariable>
+    <!-- index 262 -->
+    <ScalarVariable name="der(state.we_pitch[6])" valueReference="669" description="Time derivative of state.we_pitch[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="230"/>
+    </ScalarVariable>
+    <!-- index 263 -->
+    <ScalarVariable name="der(state.aw2_integral_pitch)" valueReference="670" description="Time derivative of state.aw2_integral_pitch" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="231"/>
+    </ScalarVariable>
+    <!-- index 264 -->
+    <ScalarVariable name="der(state.aw4_integral_pitch)" valueReference="671" description="Time derivative of state.aw4_integral_pitch" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="232"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="56" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="57" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="58" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="59" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="60" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="61" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="62" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="63" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="64" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="65" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="66" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="67" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="68" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="69" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="70" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="71" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="72" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="73" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="74" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="75" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="76" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="77" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="78" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="79" dependencies="37 38 39 40 41 46 47 48 49 51 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="80" dependencies="37 38 39 40 41 46 47 48 49 52 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="81" dependencies="37 38 39 40 41 46 47 48 49 53 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="82" dependencies="37 38 39 40 41 46 47 48 49 54 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="83" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="84" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="85" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="86" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="87" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="88" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="89" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="90" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="91" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="92" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="93" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="94" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="95" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="96" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="97" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="98" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="99" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="100" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="101" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="102" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="103" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="104" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="105" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="106" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="107" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="108" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="109" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="110" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="111" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="112" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="113" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="114" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="115" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="116" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="117" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="118" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="119" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="120" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="121" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="122" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="123" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="124" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="125" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="126" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="55" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="56" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="57" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="58" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="59" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="60" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="61" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="62" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="63" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="64" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="65" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="66" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="67" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="68" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="69" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="70" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="71" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="72" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="73" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="74" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="75" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="76" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="77" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="78" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="79" dependencies="37 38 39 40 41 46 47 48 49 51 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="80" dependencies="37 38 39 40 41 46 47 48 49 52 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="81" dependencies="37 38 39 40 41 46 47 48 49 53 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="82" dependencies="37 38 39 40 41 46 47 48 49 54 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="83" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="84" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="85" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="86" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="87" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="88" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="89" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="90" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="91" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="92" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="93" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="94" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="95" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="96" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="97" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="98" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="99" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="100" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="101" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="102" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="103" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="104" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="105" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="106" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="107" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="108" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="109" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="110" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="111" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="112" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="113" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="114" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="115" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="116" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="117" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="118" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="119" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="120" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="121" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="122" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="123" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="124" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="125" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
+      <Unknown index="126" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232"/>
     </Outputs>
     <Derivatives>
       <Unknown index="174" dependencies="155"/>
@@ -965,6 +1221,38 @@
       <Unknown index="198" dependencies="168 169 170 171"/>
       <Unknown index="199" dependencies="168 169 170 171"/>
       <Unknown index="200" dependencies="168 169 170 171"/>
+      <Unknown index="233" dependencies="202"/>
+      <Unknown index="234" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 201 202 38 39 40 41"/>
+      <Unknown index="235" dependencies="204"/>
+      <Unknown index="236" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 201 202 203 204 38 39 40 41"/>
+      <Unknown index="237" dependencies="206"/>
+      <Unknown index="238" dependencies="203 205 206"/>
+      <Unknown index="239" dependencies="205 206"/>
+      <Unknown index="240" dependencies="205 206"/>
+      <Unknown index="241" dependencies="210"/>
+      <Unknown index="242" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 209 210 38 39 40 41"/>
+      <Unknown index="243" dependencies="212"/>
+      <Unknown index="244" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 209 210 211 212 38 39 40 41"/>
+      <Unknown index="245" dependencies="214"/>
+      <Unknown index="246" dependencies="211 213 214"/>
+      <Unknown index="247" dependencies="213 214"/>
+      <Unknown index="248" dependencies="213 214"/>
+      <Unknown index="249" dependencies="218"/>
+      <Unknown index="250" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 217 218 38 39 40 41"/>
+      <Unknown index="251" dependencies="220"/>
+      <Unknown index="252" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 217 218 219 220 38 39 40 41"/>
+      <Unknown index="253" dependencies="222"/>
+      <Unknown index="254" dependencies="219 221 222"/>
+      <Unknown index="255" dependencies="221 222"/>
+      <Unknown index="256" dependencies="221 222"/>
+      <Unknown index="257" dependencies="226"/>
+      <Unknown index="258" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 225 226 38 39 40 41"/>
+      <Unknown index="259" dependencies="228"/>
+      <Unknown index="260" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 225 226 227 228 38 39 40 41"/>
+      <Unknown index="261" dependencies="230"/>
+      <Unknown index="262" dependencies="227 229 230"/>
+      <Unknown index="263" dependencies="229 230"/>
+      <Unknown index="264" dependencies="229 230"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
@@ -1113,6 +1401,70 @@
       <Unknown index="198"/>
       <Unknown index="199"/>
       <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

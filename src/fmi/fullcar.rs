@@ -81,14 +81,11 @@ impl Calculated {
     /// From the parameter values with the built-in seat and tires (the equations Model Exchange
     /// integrates): the vehicle's matrices, its modes and its static loads, computed as the
     /// simulator computes them, without building one. `Err` names an invalid value, or the
-    /// coupling or seat meters that Model Exchange does not provide.
+    /// coupling that Model Exchange does not provide.
     pub fn of_parameters(values: &Values) -> Result<Self, String> {
         let cfg = config(values)?;
         if !coupling(values)?.is_builtin() {
             return Err(ME_COUPLING.into());
-        }
-        if values.integer(vr::SEAT_AXES) == 1 {
-            return Err(ME_SEAT_AXES.into());
         }
         cfg.vehicle.validate().map_err(|e| e.to_string())?;
         let mats = Matrices::assemble(&cfg.vehicle);
@@ -112,11 +109,6 @@ impl Calculated {
         }
     }
 }
-
-/// Why the seat's three-axis meters have no Model Exchange form.
-pub(crate) const ME_SEAT_AXES: &str = "seat.axes = 1 is Co-Simulation only: Model Exchange \
-     has no states for the seat's x, y, roll and pitch weighting filters; set seat.axes = 0 or use \
-     Co-Simulation";
 
 /// Why a coupled configuration has no Model Exchange form.
 pub(crate) const ME_COUPLING: &str = "seat.coupling and tire.coupling must be 0 under Model \
@@ -445,11 +437,9 @@ impl FmuModel for FullCar {
         let (x, dx) = &**self
             .me_state
             .get_or_insert_with(|| Box::new(self.sim.continuous_state()));
-        match r {
-            _ if vr::STATES.contains(&r) => Some(x[(r - vr::STATE_FIRST) as usize]),
-            _ if vr::DERIVATIVES.contains(&r) => Some(dx[(r - vr::DERIVATIVE_FIRST) as usize]),
-            _ => None,
-        }
+        vr::state_index(r)
+            .map(|i| x[i])
+            .or_else(|| vr::derivative_index(r).map(|i| dx[i]))
     }
 
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {

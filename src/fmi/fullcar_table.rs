@@ -12,7 +12,7 @@ use crate::study::params as study;
 /// interface uses the same numbers).
 pub mod vr {
     use crate::model::NWHEEL;
-    use crate::sim::continuous::N_STATES;
+    use crate::sim::continuous::{AXES, N_STATES};
     use std::ops::Range;
 
     /// First vehicle parameter; vehicle parameter i of `PARAMETERS` has value reference 1 + i.
@@ -83,10 +83,15 @@ pub mod vr {
     pub const EXPECTED_FIRST: u32 = 230;
     /// The seven expected.* value references.
     pub const EXPECTED: Range<u32> = EXPECTED_FIRST..EXPECTED_FIRST + 7;
-    /// Model Exchange continuous states start here (27, in the order of sim::continuous).
+    /// Model Exchange continuous states start here (the 27 before the seat axes', in the order
+    /// of sim::continuous).
     pub const STATE_FIRST: u32 = 300;
     /// Their derivatives start here, in the same order.
     pub const DERIVATIVE_FIRST: u32 = 340;
+    /// The seat-axis meters' states (sim::continuous::AXES on) start here: 300..340 is full.
+    pub const AXIS_STATE_FIRST: u32 = 600;
+    /// Their derivatives start here.
+    pub const AXIS_DERIVATIVE_FIRST: u32 = 640;
     /// road.v_fr .. road.v_rl (inputs: the road rates under Model Exchange) start here.
     pub const ROAD_V_FIRST: u32 = 380;
     /// The FMI 3.0 per-wheel arrays (road.z, road.v, ...) start here, in table order.
@@ -102,10 +107,34 @@ pub mod vr {
     pub const ROAD_V: Range<u32> = wheels(ROAD_V_FIRST);
     /// wheel_fr.f_z .. wheel_rl.f_z.
     pub const TIRE_FORCE: Range<u32> = wheels(TIRE_FORCE_FIRST);
-    /// The Model Exchange states state.*.
-    pub const STATES: Range<u32> = STATE_FIRST..STATE_FIRST + N_STATES as u32;
-    /// Their derivatives der(state.*).
-    pub const DERIVATIVES: Range<u32> = DERIVATIVE_FIRST..DERIVATIVE_FIRST + N_STATES as u32;
+    /// The Model Exchange states state.* before the seat axes'.
+    pub const STATES: Range<u32> = STATE_FIRST..STATE_FIRST + AXES as u32;
+    /// The seat axes' states.
+    pub const AXIS_STATES: Range<u32> = AXIS_STATE_FIRST..AXIS_STATE_FIRST + (N_STATES - AXES) as u32;
+
+    /// The value reference of state `i` (sim::continuous order).
+    pub const fn state(i: usize) -> u32 {
+        if i < AXES {
+            STATE_FIRST + i as u32
+        } else {
+            AXIS_STATE_FIRST + (i - AXES) as u32
+        }
+    }
+
+    /// The value reference of the derivative of state `i`.
+    pub const fn derivative(i: usize) -> u32 {
+        state(i) - STATE_FIRST + DERIVATIVE_FIRST
+    }
+
+    /// The state whose value reference is `r`.
+    pub fn state_index(r: u32) -> Option<usize> {
+        (0..N_STATES).find(|&i| state(i) == r)
+    }
+
+    /// The state whose derivative's value reference is `r`.
+    pub fn derivative_index(r: u32) -> Option<usize> {
+        (0..N_STATES).find(|&i| derivative(i) == r)
+    }
 }
 
 /// Names of the vehicle parameters (paper Table 1), the knowns the calculated parameters use.
@@ -487,6 +516,72 @@ const CALCULATED: &[Variable] = &[
     real_derivative("der(state.wk[8])", vr::DERIVATIVE_FIRST + 24, "", "state.wk[8]", &["state.wk[5]", "state.wk[6]", "state.wk[7]", "state.wk[8]"], "Time derivative of state.wk[8]"),
     real_derivative("der(state.aw2_integral)", vr::DERIVATIVE_FIRST + 25, "", "state.aw2_integral", &["state.wk[5]", "state.wk[6]", "state.wk[7]", "state.wk[8]"], "Time derivative of state.aw2_integral"),
     real_derivative("der(state.aw4_integral)", vr::DERIVATIVE_FIRST + 26, "", "state.aw4_integral", &["state.wk[5]", "state.wk[6]", "state.wk[7]", "state.wk[8]"], "Time derivative of state.aw4_integral"),
+    // The seat axes' meters (x, y, roll, pitch; sim::continuous::AXES on), at value references
+    // AXIS_STATE_FIRST + i and AXIS_DERIVATIVE_FIRST + i.
+    real_state("state.wd_x[1]", vr::AXIS_STATE_FIRST, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 1 of seat.a_x relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_x[2]", vr::AXIS_STATE_FIRST + 1, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 2 of seat.a_x relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_x[3]", vr::AXIS_STATE_FIRST + 2, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 3 of seat.a_x relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_x[4]", vr::AXIS_STATE_FIRST + 3, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 4 of seat.a_x relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_x[5]", vr::AXIS_STATE_FIRST + 4, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 5 of seat.a_x relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_x[6]", vr::AXIS_STATE_FIRST + 5, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 6 of seat.a_x relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.aw2_integral_x", vr::AXIS_STATE_FIRST + 6, "", "Model Exchange state: Integral of the squared Wd-weighted seat x acceleration times 1.4 (comfort_x.aw = sqrt(it / T); 0 unless seat.axes = 1)"),
+    real_state("state.aw4_integral_x", vr::AXIS_STATE_FIRST + 7, "", "Model Exchange state: Integral of the fourth power of the Wd-weighted seat x acceleration times 1.4 (comfort_x.vdv = its fourth root; 0 unless seat.axes = 1)"),
+    real_state("state.wd_y[1]", vr::AXIS_STATE_FIRST + 8, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 1 of seat.a_y relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_y[2]", vr::AXIS_STATE_FIRST + 9, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 2 of seat.a_y relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_y[3]", vr::AXIS_STATE_FIRST + 10, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 3 of seat.a_y relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_y[4]", vr::AXIS_STATE_FIRST + 11, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 4 of seat.a_y relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_y[5]", vr::AXIS_STATE_FIRST + 12, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 5 of seat.a_y relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.wd_y[6]", vr::AXIS_STATE_FIRST + 13, "m/s2", "Model Exchange state: ISO 2631-1 Wd filter state 6 of seat.a_y relative to the start's tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.aw2_integral_y", vr::AXIS_STATE_FIRST + 14, "", "Model Exchange state: Integral of the squared Wd-weighted seat y acceleration times 1.4 (comfort_y.aw = sqrt(it / T); 0 unless seat.axes = 1)"),
+    real_state("state.aw4_integral_y", vr::AXIS_STATE_FIRST + 15, "", "Model Exchange state: Integral of the fourth power of the Wd-weighted seat y acceleration times 1.4 (comfort_y.vdv = its fourth root; 0 unless seat.axes = 1)"),
+    real_state("state.we_roll[1]", vr::AXIS_STATE_FIRST + 16, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 1 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_roll[2]", vr::AXIS_STATE_FIRST + 17, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 2 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_roll[3]", vr::AXIS_STATE_FIRST + 18, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 3 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_roll[4]", vr::AXIS_STATE_FIRST + 19, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 4 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_roll[5]", vr::AXIS_STATE_FIRST + 20, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 5 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_roll[6]", vr::AXIS_STATE_FIRST + 21, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 6 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.aw2_integral_roll", vr::AXIS_STATE_FIRST + 22, "", "Model Exchange state: Integral of the squared We-weighted body roll acceleration (comfort.aw_roll = sqrt(it / T); 0 unless seat.axes = 1)"),
+    real_state("state.aw4_integral_roll", vr::AXIS_STATE_FIRST + 23, "", "Model Exchange state: Integral of the fourth power of the We-weighted body roll acceleration (0 unless seat.axes = 1)"),
+    real_state("state.we_pitch[1]", vr::AXIS_STATE_FIRST + 24, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 1 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_pitch[2]", vr::AXIS_STATE_FIRST + 25, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 2 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_pitch[3]", vr::AXIS_STATE_FIRST + 26, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 3 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_pitch[4]", vr::AXIS_STATE_FIRST + 27, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 4 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_pitch[5]", vr::AXIS_STATE_FIRST + 28, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 5 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.we_pitch[6]", vr::AXIS_STATE_FIRST + 29, "rad/s2", "Model Exchange state: ISO 2631-1 We filter state 6 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)"),
+    real_state("state.aw2_integral_pitch", vr::AXIS_STATE_FIRST + 30, "", "Model Exchange state: Integral of the squared We-weighted body pitch acceleration (comfort.aw_pitch = sqrt(it / T); 0 unless seat.axes = 1)"),
+    real_state("state.aw4_integral_pitch", vr::AXIS_STATE_FIRST + 31, "", "Model Exchange state: Integral of the fourth power of the We-weighted body pitch acceleration (0 unless seat.axes = 1)"),
+    real_derivative("der(state.wd_x[1])", vr::AXIS_DERIVATIVE_FIRST, "", "state.wd_x[1]", &["state.wd_x[2]"], "Time derivative of state.wd_x[1]"),
+    real_derivative("der(state.wd_x[2])", vr::AXIS_DERIVATIVE_FIRST + 1, "", "state.wd_x[2]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.wd_x[1]", "state.wd_x[2]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.wd_x[2]"),
+    real_derivative("der(state.wd_x[3])", vr::AXIS_DERIVATIVE_FIRST + 2, "", "state.wd_x[3]", &["state.wd_x[4]"], "Time derivative of state.wd_x[3]"),
+    real_derivative("der(state.wd_x[4])", vr::AXIS_DERIVATIVE_FIRST + 3, "", "state.wd_x[4]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.wd_x[1]", "state.wd_x[2]", "state.wd_x[3]", "state.wd_x[4]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.wd_x[4]"),
+    real_derivative("der(state.wd_x[5])", vr::AXIS_DERIVATIVE_FIRST + 4, "", "state.wd_x[5]", &["state.wd_x[6]"], "Time derivative of state.wd_x[5]"),
+    real_derivative("der(state.wd_x[6])", vr::AXIS_DERIVATIVE_FIRST + 5, "", "state.wd_x[6]", &["state.wd_x[3]", "state.wd_x[5]", "state.wd_x[6]"], "Time derivative of state.wd_x[6]"),
+    real_derivative("der(state.aw2_integral_x)", vr::AXIS_DERIVATIVE_FIRST + 6, "", "state.aw2_integral_x", &["state.wd_x[5]", "state.wd_x[6]"], "Time derivative of state.aw2_integral_x"),
+    real_derivative("der(state.aw4_integral_x)", vr::AXIS_DERIVATIVE_FIRST + 7, "", "state.aw4_integral_x", &["state.wd_x[5]", "state.wd_x[6]"], "Time derivative of state.aw4_integral_x"),
+    real_derivative("der(state.wd_y[1])", vr::AXIS_DERIVATIVE_FIRST + 8, "", "state.wd_y[1]", &["state.wd_y[2]"], "Time derivative of state.wd_y[1]"),
+    real_derivative("der(state.wd_y[2])", vr::AXIS_DERIVATIVE_FIRST + 9, "", "state.wd_y[2]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.wd_y[1]", "state.wd_y[2]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.wd_y[2]"),
+    real_derivative("der(state.wd_y[3])", vr::AXIS_DERIVATIVE_FIRST + 10, "", "state.wd_y[3]", &["state.wd_y[4]"], "Time derivative of state.wd_y[3]"),
+    real_derivative("der(state.wd_y[4])", vr::AXIS_DERIVATIVE_FIRST + 11, "", "state.wd_y[4]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.wd_y[1]", "state.wd_y[2]", "state.wd_y[3]", "state.wd_y[4]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.wd_y[4]"),
+    real_derivative("der(state.wd_y[5])", vr::AXIS_DERIVATIVE_FIRST + 12, "", "state.wd_y[5]", &["state.wd_y[6]"], "Time derivative of state.wd_y[5]"),
+    real_derivative("der(state.wd_y[6])", vr::AXIS_DERIVATIVE_FIRST + 13, "", "state.wd_y[6]", &["state.wd_y[3]", "state.wd_y[5]", "state.wd_y[6]"], "Time derivative of state.wd_y[6]"),
+    real_derivative("der(state.aw2_integral_y)", vr::AXIS_DERIVATIVE_FIRST + 14, "", "state.aw2_integral_y", &["state.wd_y[5]", "state.wd_y[6]"], "Time derivative of state.aw2_integral_y"),
+    real_derivative("der(state.aw4_integral_y)", vr::AXIS_DERIVATIVE_FIRST + 15, "", "state.aw4_integral_y", &["state.wd_y[5]", "state.wd_y[6]"], "Time derivative of state.aw4_integral_y"),
+    real_derivative("der(state.we_roll[1])", vr::AXIS_DERIVATIVE_FIRST + 16, "", "state.we_roll[1]", &["state.we_roll[2]"], "Time derivative of state.we_roll[1]"),
+    real_derivative("der(state.we_roll[2])", vr::AXIS_DERIVATIVE_FIRST + 17, "", "state.we_roll[2]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.we_roll[1]", "state.we_roll[2]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.we_roll[2]"),
+    real_derivative("der(state.we_roll[3])", vr::AXIS_DERIVATIVE_FIRST + 18, "", "state.we_roll[3]", &["state.we_roll[4]"], "Time derivative of state.we_roll[3]"),
+    real_derivative("der(state.we_roll[4])", vr::AXIS_DERIVATIVE_FIRST + 19, "", "state.we_roll[4]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.we_roll[1]", "state.we_roll[2]", "state.we_roll[3]", "state.we_roll[4]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.we_roll[4]"),
+    real_derivative("der(state.we_roll[5])", vr::AXIS_DERIVATIVE_FIRST + 20, "", "state.we_roll[5]", &["state.we_roll[6]"], "Time derivative of state.we_roll[5]"),
+    real_derivative("der(state.we_roll[6])", vr::AXIS_DERIVATIVE_FIRST + 21, "", "state.we_roll[6]", &["state.we_roll[3]", "state.we_roll[5]", "state.we_roll[6]"], "Time derivative of state.we_roll[6]"),
+    real_derivative("der(state.aw2_integral_roll)", vr::AXIS_DERIVATIVE_FIRST + 22, "", "state.aw2_integral_roll", &["state.we_roll[5]", "state.we_roll[6]"], "Time derivative of state.aw2_integral_roll"),
+    real_derivative("der(state.aw4_integral_roll)", vr::AXIS_DERIVATIVE_FIRST + 23, "", "state.aw4_integral_roll", &["state.we_roll[5]", "state.we_roll[6]"], "Time derivative of state.aw4_integral_roll"),
+    real_derivative("der(state.we_pitch[1])", vr::AXIS_DERIVATIVE_FIRST + 24, "", "state.we_pitch[1]", &["state.we_pitch[2]"], "Time derivative of state.we_pitch[1]"),
+    real_derivative("der(state.we_pitch[2])", vr::AXIS_DERIVATIVE_FIRST + 25, "", "state.we_pitch[2]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.we_pitch[1]", "state.we_pitch[2]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.we_pitch[2]"),
+    real_derivative("der(state.we_pitch[3])", vr::AXIS_DERIVATIVE_FIRST + 26, "", "state.we_pitch[3]", &["state.we_pitch[4]"], "Time derivative of state.we_pitch[3]"),
+    real_derivative("der(state.we_pitch[4])", vr::AXIS_DERIVATIVE_FIRST + 27, "", "state.we_pitch[4]", &["state.seat.z", "state.body.z", "state.body.pitch", "state.body.roll", "state.wheel_fr.z", "state.wheel_fl.z", "state.wheel_rr.z", "state.wheel_rl.z", "state.seat.v", "state.body.v", "state.body.pitch_rate", "state.body.roll_rate", "state.wheel_fr.v_shifted", "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted", "state.distance", "state.we_pitch[1]", "state.we_pitch[2]", "state.we_pitch[3]", "state.we_pitch[4]", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"], "Time derivative of state.we_pitch[4]"),
+    real_derivative("der(state.we_pitch[5])", vr::AXIS_DERIVATIVE_FIRST + 28, "", "state.we_pitch[5]", &["state.we_pitch[6]"], "Time derivative of state.we_pitch[5]"),
+    real_derivative("der(state.we_pitch[6])", vr::AXIS_DERIVATIVE_FIRST + 29, "", "state.we_pitch[6]", &["state.we_pitch[3]", "state.we_pitch[5]", "state.we_pitch[6]"], "Time derivative of state.we_pitch[6]"),
+    real_derivative("der(state.aw2_integral_pitch)", vr::AXIS_DERIVATIVE_FIRST + 30, "", "state.aw2_integral_pitch", &["state.we_pitch[5]", "state.we_pitch[6]"], "Time derivative of state.aw2_integral_pitch"),
+    real_derivative("der(state.aw4_integral_pitch)", vr::AXIS_DERIVATIVE_FIRST + 31, "", "state.aw4_integral_pitch", &["state.we_pitch[5]", "state.we_pitch[6]"], "Time derivative of state.aw4_integral_pitch"),
 ];
 
 /// What any output may depend on under Model Exchange: the states, the speed (the built-in
@@ -498,6 +593,7 @@ const FULLCAR_ME_OUTPUT_KNOWNS: &[&str] = &[
     "state.wheel_fl.v_shifted", "state.wheel_rr.v_shifted", "state.wheel_rl.v_shifted",
     "state.distance", "state.wk[1]", "state.wk[2]", "state.wk[3]", "state.wk[4]", "state.wk[5]",
     "state.wk[6]", "state.wk[7]", "state.wk[8]", "state.aw2_integral", "state.aw4_integral",
+    "state.wd_x[1]", "state.wd_x[2]", "state.wd_x[3]", "state.wd_x[4]", "state.wd_x[5]", "state.wd_x[6]", "state.aw2_integral_x", "state.aw4_integral_x", "state.wd_y[1]", "state.wd_y[2]", "state.wd_y[3]", "state.wd_y[4]", "state.wd_y[5]", "state.wd_y[6]", "state.aw2_integral_y", "state.aw4_integral_y", "state.we_roll[1]", "state.we_roll[2]", "state.we_roll[3]", "state.we_roll[4]", "state.we_roll[5]", "state.we_roll[6]", "state.aw2_integral_roll", "state.aw4_integral_roll", "state.we_pitch[1]", "state.we_pitch[2]", "state.we_pitch[3]", "state.we_pitch[4]", "state.we_pitch[5]", "state.we_pitch[6]", "state.aw2_integral_pitch", "state.aw4_integral_pitch",
     "speed", "road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl", "road.v_fr", "road.v_fl",
     "road.v_rr", "road.v_rl",
 ];

@@ -12,7 +12,7 @@
 //! that the host's integrator stops there instead of stepping over it.
 
 use super::fmu_state;
-use super::fullcar::{config, coupling, Calculated, FullCar, ME_COUPLING, ME_SEAT_AXES};
+use super::fullcar::{config, coupling, Calculated, FullCar, ME_COUPLING};
 use super::fullcar_table::{fullcar_output, Signal};
 use super::host::Host;
 use super::instance::{Driver, EventUpdate};
@@ -39,6 +39,14 @@ pub trait MeModel: Clone + Send + Snapshot + 'static {
     const DERIVATIVE_FIRST: u32;
     /// Number of continuous states.
     const N_STATES: usize;
+    /// Value reference of state `i` (the states may lie in more than one range).
+    fn state_vr(i: usize) -> u32 {
+        Self::STATE_FIRST + i as u32
+    }
+    /// Value reference of the derivative of state `i`.
+    fn derivative_vr(i: usize) -> u32 {
+        Self::DERIVATIVE_FIRST + i as u32
+    }
     /// The interface (its `model_exchange` is `Some`).
     fn info() -> &'static ModelInfo;
     /// The model from the parameter values, or why they do not form one under Model Exchange.
@@ -192,16 +200,12 @@ impl<M: MeModel> ModelExchange<M> {
 
     /// The index of a state value reference in the state vector.
     fn state_index(&self, r: u32) -> Option<usize> {
-        (M::STATE_FIRST..M::STATE_FIRST + M::N_STATES as u32)
-            .contains(&r)
-            .then(|| (r - M::STATE_FIRST) as usize)
+        (0..M::N_STATES).find(|&i| M::state_vr(i) == r)
     }
 
     /// The index of a derivative value reference in the state vector.
     fn derivative_index(&self, r: u32) -> Option<usize> {
-        (M::DERIVATIVE_FIRST..M::DERIVATIVE_FIRST + M::N_STATES as u32)
-            .contains(&r)
-            .then(|| (r - M::DERIVATIVE_FIRST) as usize)
+        (0..M::N_STATES).find(|&i| M::derivative_vr(i) == r)
     }
 }
 
@@ -210,7 +214,7 @@ fn state_name<M: MeModel>(i: usize) -> &'static str {
     M::info()
         .variables
         .iter()
-        .find(|v| v.ty == VarType::Real && v.vr == M::STATE_FIRST + i as u32)
+        .find(|v| v.ty == VarType::Real && v.vr == M::state_vr(i))
         .map_or("?", |v| v.name)
 }
 
@@ -267,6 +271,14 @@ impl MeModel for FullCarMe {
     const DERIVATIVE_FIRST: u32 = vr::DERIVATIVE_FIRST;
     const N_STATES: usize = N_STATES;
 
+    fn state_vr(i: usize) -> u32 {
+        vr::state(i)
+    }
+
+    fn derivative_vr(i: usize) -> u32 {
+        vr::derivative(i)
+    }
+
     fn info() -> &'static ModelInfo {
         &FULLCAR_INFO
     }
@@ -276,10 +288,10 @@ impl MeModel for FullCarMe {
         if !c.is_builtin() {
             return Err(ME_COUPLING.into());
         }
+        let mut car = ContinuousCar::new(&config(values)?).map_err(|e| e.to_string())?;
         if values.integer(vr::SEAT_AXES) == 1 {
-            return Err(ME_SEAT_AXES.into());
+            car.enable_seat_axes();
         }
-        let car = ContinuousCar::new(&config(values)?).map_err(|e| e.to_string())?;
         Ok(Self {
             car,
             warned_lift_off: false,
@@ -364,9 +376,11 @@ impl MeModel for FullCarMe {
                         .map_or("an unknown value reference", |v| v.name);
                     return Err(format!(
                         "known {r} ({name}) is not a known of the derivatives: use the states \
-                         (value references {}..{}), speed or road.z_*",
-                        vr::STATE_FIRST,
-                        vr::STATE_FIRST + N_STATES as u32 - 1
+                         (value references {}..{} and {}..{}), speed or road.z_*",
+                        vr::STATES.start,
+                        vr::STATES.end - 1,
+                        vr::AXIS_STATES.start,
+                        vr::AXIS_STATES.end - 1
                     ));
                 }
             }
@@ -835,9 +849,9 @@ impl<M: MeModel> Driver for ModelExchange<M> {
                 let name = Self::real_name(host, r);
                 return Err(format!(
                     "unknown {r} ({name}) is not provided: directional derivatives are given for \
-                     the state derivatives der(state.*) (value references {}..{})",
-                    M::DERIVATIVE_FIRST,
-                    M::DERIVATIVE_FIRST + M::N_STATES as u32 - 1
+                     the state derivatives der(state.*) (value reference {} for der({}), ...)",
+                    M::derivative_vr(0),
+                    state_name::<M>(0)
                 ));
             }
         }

@@ -55,11 +55,21 @@ pub const FILTER_ORDER: usize = 8;
 pub const ENERGY: usize = FILTER + FILTER_ORDER;
 /// D = ∫ a_w⁴ dt (m⁴/s⁷).
 pub const DOSE: usize = ENERGY + 1;
+/// First state of the seat's other axes' meters (x, y, roll, pitch, [`AXIS_METER_STATES`]
+/// each: the Wd or We filter, then E and D); they stay 0 unless [`ContinuousCar::enable_seat_axes`].
+pub const AXES: usize = DOSE + 1;
+/// States of one axis meter: Wd and We have three sections (six filter states), then E and D.
+pub const AXIS_METER_STATES: usize = 8;
+/// Number of seat-axis meters: x, y (Wd, 1.4), roll, pitch (We, 1).
+pub const N_AXIS_METERS: usize = 4;
 /// Number of continuous states.
-pub const N_STATES: usize = DOSE + 1;
+pub const N_STATES: usize = AXES + N_AXIS_METERS * AXIS_METER_STATES;
 
 /// Index of the seat's acceleration row in ẋ (the second half of x holds q' − M⁻¹Cr zr).
 const SEAT_ACC: usize = NDOF + Dof::Seat as usize;
+/// Pitch θ and roll φ in x, and θ'' and φ'' in ẋ (M⁻¹Cr has no body rows: these are q'').
+const PITCH: usize = Dof::Pitch as usize;
+const ROLL: usize = Dof::Roll as usize;
 
 /// The vehicle, its road and its comfort meter as an ODE; see the [module docs](self).
 #[derive(Clone)]
@@ -69,6 +79,37 @@ pub struct ContinuousCar {
     ss: StateSpaceModel,
     mats: Matrices,
     meter: ContinuousMeter,
+    /// The seat's x, y, roll and pitch meters (opt-in, [`Self::enable_seat_axes`]).
+    axes: Option<Box<AxesMeters>>,
+}
+
+/// The seat-axis meters in continuous time: the inputs a_x = hs θ'' − g θ and
+/// a_y = −hs φ'' + g φ relative to the start's static tilt, φ'' and θ'' (`sim::seat_axes`).
+#[derive(Clone, Debug)]
+struct AxesMeters {
+    /// x, y, roll, pitch.
+    meters: [ContinuousMeter; N_AXIS_METERS],
+    /// (a_x, a_y) at the start, subtracted from every input.
+    offset: (f64, f64),
+}
+
+impl AxesMeters {
+    /// The four meters' inputs from (θ, φ, θ'', φ'') for a seat `hs` above the CG; `offset`
+    /// (0 for a direction) the start's tilt.
+    fn inputs(hs: f64, angles: [f64; 4], offset: (f64, f64)) -> [f64; N_AXIS_METERS] {
+        let (ax, ay) = super::seat_axes::horizontal(hs, angles);
+        [ax - offset.0, ay - offset.1, angles[3], angles[2]]
+    }
+}
+
+/// (θ, φ, θ'', φ'') from the vehicle state `xv` and its rate `dxv`.
+fn angles(xv: &Vec16, dxv: &Vec16) -> [f64; 4] {
+    [xv[PITCH], xv[ROLL], dxv[NDOF + PITCH], dxv[NDOF + ROLL]]
+}
+
+/// The states of axis meter `k`.
+pub fn axis_states(k: usize) -> std::ops::Range<usize> {
+    AXES + k * AXIS_METER_STATES..AXES + (k + 1) * AXIS_METER_STATES
 }
 
 impl ContinuousCar {
@@ -81,7 +122,30 @@ impl ContinuousCar {
             ss: StateSpaceModel::new(&mats),
             mats,
             meter: ContinuousMeter::new(cfg.exposure_duration),
+            axes: None,
         })
+    }
+
+    /// Runs the seat's x, y (Wd, 1.4), roll and pitch (We) meters in the [`AXES`] states
+    /// (from the next [`Self::start`]; without it their derivatives are 0).
+    pub fn enable_seat_axes(&mut self) {
+        let t = self.meter.exposure_duration;
+        let meter = |a: crate::comfort::MeterAxis| {
+            let w = a.weighting.expect("the seat axes are weighted");
+            ContinuousMeter::weighted_by(w, a.factor, t)
+        };
+        let rot = super::seat_axes::ROTATION;
+        let meters = [
+            meter(crate::comfort::MeterAxis::SEAT_X),
+            meter(crate::comfort::MeterAxis::SEAT_Y),
+            meter(rot),
+            meter(rot),
+        ];
+        debug_assert!(meters.iter().all(|m| m.states() == AXIS_METER_STATES));
+        self.axes = Some(Box::new(AxesMeters {
+            meters,
+            offset: (0.0, 0.0),
+        }));
     }
 
     /// The car's physics state (road, speed, road inputs, tires, lift-off).
@@ -123,6 +187,14 @@ impl ContinuousCar {
         x[VEHICLE..VEHICLE + NSTATE].copy_from_slice(xv.as_slice());
         let f = self.total_tire_forces(&x);
         self.car.lift_off.record(f, t0, 0.0);
+        let hs = self.car.vehicle.seat_h;
+        if let Some(axes) = self.axes.as_mut() {
+            let (ax, ay) = super::seat_axes::horizontal(hs, [q[PITCH], q[ROLL], 0.0, 0.0]);
+            axes.offset = (ax, ay);
+            for m in &mut axes.meters {
+                m.start(t0);
+            }
+        }
         x
     }
 
@@ -161,6 +233,16 @@ impl ContinuousCar {
         dx[DISTANCE] = self.car.speed;
         self.meter
             .derivatives(&x[FILTER..], dxv[SEAT_ACC], &mut dx[FILTER..]);
+        match self.axes.as_deref() {
+            Some(axes) => {
+                let u = AxesMeters::inputs(self.car.vehicle.seat_h, angles(&xv, &dxv), axes.offset);
+                for (k, m) in axes.meters.iter().enumerate() {
+                    let r = axis_states(k);
+                    m.derivatives(&x[r.clone()], u[k], &mut dx[r]);
+                }
+            }
+            None => dx[AXES..N_STATES].fill(0.0),
+        }
     }
 
     /// The Jacobian-vector product J v of [`Self::derivatives`] at `x`: `v` a direction in the
@@ -182,7 +264,8 @@ impl ContinuousCar {
             *dv_road
         };
         let xv = Self::vehicle_state(x);
-        let a = self.vehicle_rate(&xv, &road.z)[SEAT_ACC];
+        let rate = self.vehicle_rate(&xv, &road.z);
+        let a = rate[SEAT_ACC];
         let dxv = self.vehicle_rate(&Self::vehicle_state(v), &dzr);
         out[VEHICLE..VEHICLE + NSTATE].copy_from_slice(dxv.as_slice());
         out[DISTANCE] = dv_speed;
@@ -193,6 +276,18 @@ impl ContinuousCar {
             dxv[SEAT_ACC],
             &mut out[FILTER..],
         );
+        match self.axes.as_deref() {
+            Some(axes) => {
+                let hs = self.car.vehicle.seat_h;
+                let u = AxesMeters::inputs(hs, angles(&xv, &rate), axes.offset);
+                let du = AxesMeters::inputs(hs, angles(&Self::vehicle_state(v), &dxv), (0.0, 0.0));
+                for (k, m) in axes.meters.iter().enumerate() {
+                    let r = axis_states(k);
+                    m.directional(&x[r.clone()], u[k], &v[r.clone()], du[k], &mut out[r]);
+                }
+            }
+            None => out[AXES..N_STATES].fill(0.0),
+        }
     }
 
     /// Typical magnitudes of the states (FMI nominals; hosts scale their absolute tolerance by
@@ -239,8 +334,22 @@ impl ContinuousCar {
     pub fn outputs(&mut self, t: f64, x: &[f64]) -> Outputs {
         let (q, qd, qdd, road) = self.kinematics(x);
         let mut out = Outputs::kinematic(&self.car.vehicle, &q, &qd, &qdd, &road.z, &road.zdot);
-        let a = self.vehicle_rate(&Self::vehicle_state(x), &road.z)[SEAT_ACC];
-        out.comfort = self.meter.metrics(t, &x[FILTER..], a);
+        let xv = Self::vehicle_state(x);
+        let dxv = self.vehicle_rate(&xv, &road.z);
+        out.comfort = self.meter.metrics(t, &x[FILTER..], dxv[SEAT_ACC]);
+        if let Some(axes) = self.axes.as_deref() {
+            let u = AxesMeters::inputs(self.car.vehicle.seat_h, angles(&xv, &dxv), axes.offset);
+            let m: [ComfortMetrics; N_AXIS_METERS] =
+                std::array::from_fn(|k| axes.meters[k].metrics(t, &x[axis_states(k)], u[k]));
+            out.axes = super::seat_axes::SeatAxesMetrics {
+                x: m[0],
+                y: m[1],
+                z: out.comfort,
+                aw_roll: m[2].aw,
+                aw_pitch: m[3].aw,
+                measured: true,
+            };
+        }
         out
     }
 
@@ -249,9 +358,17 @@ impl ContinuousCar {
     pub fn completed_step(&mut self, t: f64, x: &[f64]) {
         let dt = t - self.meter.last_completed();
         let road = self.road_at(x);
-        let a = self.vehicle_rate(&Self::vehicle_state(x), &road.z)[SEAT_ACC];
-        if !self.meter.completed_step(t, &x[FILTER..], a) {
+        let xv = Self::vehicle_state(x);
+        let dxv = self.vehicle_rate(&xv, &road.z);
+        if !self.meter.completed_step(t, &x[FILTER..], dxv[SEAT_ACC]) {
             return;
+        }
+        let hs = self.car.vehicle.seat_h;
+        if let Some(axes) = self.axes.as_deref_mut() {
+            let u = AxesMeters::inputs(hs, angles(&xv, &dxv), axes.offset);
+            for (k, m) in axes.meters.iter_mut().enumerate() {
+                m.completed_step(t, &x[axis_states(k)], u[k]);
+            }
         }
         let f = self.total_tire_forces(x);
         self.car.lift_off.record(f, t, dt);
@@ -279,7 +396,12 @@ pub const METER_STATES: usize = FILTER_ORDER + 2;
 /// [module docs](self)).
 #[derive(Clone, Debug)]
 pub struct ContinuousMeter {
+    /// The weighting's analogue state space (Wk for the z meter).
     wk: AnalogWeighting,
+    /// The axis factor k (ISO 2631-1 7.2.3; 1 for z), applied to a_w so every metric has it.
+    factor: f64,
+    /// Filter states (the weighting's order); E and D follow them.
+    order: usize,
     exposure_duration: f64,
     t0: f64,
     /// (t, E, a_w²) at the completed steps of the last second and one before.
@@ -292,8 +414,18 @@ pub struct ContinuousMeter {
 impl ContinuousMeter {
     /// A meter for a daily exposure of `exposure_duration` s (A(8), aren, VDVR).
     pub fn new(exposure_duration: f64) -> Self {
+        Self::weighted_by(Weighting::Wk, 1.0, exposure_duration)
+    }
+
+    /// A meter of weighting `w` with axis factor `factor` (ISO 2631-1 Table 1: Wd with 1.4 for
+    /// the seat's x and y, We with 1 for its rotations); its states are
+    /// [`Self::states`] long.
+    pub fn weighted_by(w: Weighting, factor: f64, exposure_duration: f64) -> Self {
+        let wk = AnalogWeighting::new(w);
         Self {
-            wk: AnalogWeighting::new(Weighting::Wk),
+            order: wk.order(),
+            wk,
+            factor,
             exposure_duration,
             t0: 0.0,
             history: VecDeque::new(),
@@ -301,6 +433,11 @@ impl ContinuousMeter {
             peak: 0.0,
             last_completed: 0.0,
         }
+    }
+
+    /// Number of states: the filter's, then E and D ([`METER_STATES`] for Wk).
+    pub fn states(&self) -> usize {
+        self.order + 2
     }
 
     /// Restarts at `t0` (the states start at zero): clears the completed-step records.
@@ -318,30 +455,30 @@ impl ContinuousMeter {
         self.last_completed
     }
 
-    /// The weighted acceleration C z + D a for meter states `z` and seat acceleration `a`.
+    /// The weighted acceleration k (C z + D a) for meter states `z` and acceleration `a`.
     pub fn weighted(&self, z: &[f64], a: f64) -> f64 {
-        self.wk.output(&z[..FILTER_ORDER], a)
+        self.factor * self.wk.output(&z[..self.order], a)
     }
 
-    /// The meter's state derivatives (z', a_w², a_w⁴) into `dz[..METER_STATES]`.
+    /// The meter's state derivatives (z', a_w², a_w⁴) into `dz[..self.states()]`.
     pub fn derivatives(&self, z: &[f64], a: f64, dz: &mut [f64]) {
-        let f = &z[..FILTER_ORDER];
-        self.wk.derivative(f, a, &mut dz[..FILTER_ORDER]);
-        let aw = self.wk.output(f, a);
+        let n = self.order;
+        self.wk.derivative(&z[..n], a, &mut dz[..n]);
+        let aw = self.weighted(z, a);
         let aw2 = aw * aw;
-        dz[FILTER_ORDER] = aw2;
-        dz[FILTER_ORDER + 1] = aw2 * aw2;
+        dz[n] = aw2;
+        dz[n + 1] = aw2 * aw2;
     }
 
     /// The Jacobian-vector product of [`Self::derivatives`] at (`z`, `a`) along (`v`, `da`):
     /// linear in the filter, 2 a_w and 4 a_w³ times the change of a_w for E and D.
     pub fn directional(&self, z: &[f64], a: f64, v: &[f64], da: f64, out: &mut [f64]) {
-        let (f, df) = (&z[..FILTER_ORDER], &v[..FILTER_ORDER]);
-        self.wk.derivative(df, da, &mut out[..FILTER_ORDER]);
-        let aw = self.wk.output(f, a);
-        let daw = self.wk.output(df, da);
-        out[FILTER_ORDER] = 2.0 * aw * daw;
-        out[FILTER_ORDER + 1] = 4.0 * aw * aw * aw * daw;
+        let n = self.order;
+        self.wk.derivative(&v[..n], da, &mut out[..n]);
+        let aw = self.weighted(z, a);
+        let daw = self.weighted(v, da);
+        out[n] = 2.0 * aw * daw;
+        out[n + 1] = 4.0 * aw * aw * aw * daw;
     }
 
     /// Records a completed step at `t` (running r.m.s. for MTVV, peak |a_w|); `false` (nothing
@@ -351,7 +488,7 @@ impl ContinuousMeter {
             return false;
         }
         let aw = self.weighted(z, a);
-        let energy = z[FILTER_ORDER];
+        let energy = z[self.order];
         self.history.push_back([t, energy, aw * aw]);
         let t_back = t - RUNNING_RMS_TAU_S;
         // Keep one record at or before t − τ for the interpolation.
@@ -378,13 +515,13 @@ impl ContinuousMeter {
     /// crest factor's peak as of the last completed step; msdv is not measured: 0).
     pub fn metrics(&self, t: f64, z: &[f64], a: f64) -> ComfortMetrics {
         let duration = t - self.t0;
-        let energy = z[FILTER_ORDER].max(0.0);
+        let energy = z[self.order].max(0.0);
         let aw = if duration > 0.0 {
             (energy / duration).sqrt()
         } else {
             0.0
         };
-        let vdv = z[FILTER_ORDER + 1].max(0.0).powf(0.25);
+        let vdv = z[self.order + 1].max(0.0).powf(0.25);
         // The daily values as every meter computes them (kz = 1: the factor is in a_w).
         ComfortMetrics::measured(
             self.weighted(z, a),
@@ -455,8 +592,9 @@ impl Snapshot for ContinuousMeter {
     }
 }
 
-/// Snapshot: speed, road inputs (4 heights, 4 rates), the meter's, the lift-off record's; the
-/// structure (matrices, road profile) is rebuilt from the parameters.
+/// Snapshot: speed, road inputs (4 heights, 4 rates), the meter's, the lift-off record's, then
+/// with the seat axes their start offsets and four meters'; the structure (matrices, road
+/// profile, whether the axes run) is rebuilt from the parameters.
 impl Snapshot for ContinuousCar {
     fn save(&self, out: &mut Vec<f64>) {
         out.push(self.car.speed);
@@ -464,6 +602,12 @@ impl Snapshot for ContinuousCar {
         out.extend(self.car.ext_zdot.iter());
         self.meter.save(out);
         out.extend(self.car.lift_off.to_vec());
+        if let Some(axes) = self.axes.as_deref() {
+            out.extend([axes.offset.0, axes.offset.1]);
+            for m in &axes.meters {
+                m.save(out);
+            }
+        }
     }
 
     fn load(&mut self, input: &mut &[f64]) -> Result<(), SnapshotError> {
@@ -480,6 +624,18 @@ impl Snapshot for ContinuousCar {
         next.meter.load(&mut rest)?;
         next.car.lift_off = LiftOff::from_slice(take(&mut rest, 9, "tire lift-off")?)
             .ok_or_else(|| SnapshotError("tire lift-off record is invalid".into()))?;
+        if let Some(axes) = next.axes.as_deref_mut() {
+            let o = take(&mut rest, 2, "seat axes")?;
+            if !(o[0].is_finite() && o[1].is_finite()) {
+                return Err(SnapshotError(format!(
+                    "seat axes: start offsets {o:?} are not finite"
+                )));
+            }
+            axes.offset = (o[0], o[1]);
+            for m in &mut axes.meters {
+                m.load(&mut rest)?;
+            }
+        }
         *self = next;
         *input = rest;
         Ok(())

@@ -38,7 +38,7 @@ pub fn seat_horizontal(p: &VehicleParams, q: &Vec8, qdd: &Vec8) -> (f64, f64) {
 
 /// (ax, ay) for a seat `hs` above the CG from pitch θ, roll φ, θ'' and φ'' (see the module).
 #[inline]
-fn horizontal(hs: f64, [theta, phi, theta_dd, phi_dd]: [f64; 4]) -> (f64, f64) {
+pub(crate) fn horizontal(hs: f64, [theta, phi, theta_dd, phi_dd]: [f64; 4]) -> (f64, f64) {
     (
         hs * theta_dd - GRAVITY * theta,
         -hs * phi_dd + GRAVITY * phi,
@@ -51,7 +51,7 @@ const AXIS_SECTIONS: usize = 3;
 
 /// The rotational axes at the seat surface for comfort: We, factor 1 here (the clause 8.2
 /// factors, 0.63 and 0.4 m/rad, are applied in [`three_axis::point_vibration_total`]).
-const ROTATION: MeterAxis = MeterAxis {
+pub(crate) const ROTATION: MeterAxis = MeterAxis {
     weighting: Some(Weighting::We),
     factor: 1.0,
 };
@@ -179,6 +179,11 @@ impl SeatAxesMeter {
         self.y.push_through::<AXIS_SECTIONS>(ay - self.offset.1);
         self.roll.push_through::<AXIS_SECTIONS>(angles[3]);
         self.pitch.push_through::<AXIS_SECTIONS>(angles[2]);
+    }
+
+    /// The x, y, roll and pitch meters (Model Exchange's order, `sim::continuous::AXES`).
+    pub(crate) fn meters(&self) -> [&AxisMeter; 4] {
+        [&self.x, &self.y, &self.roll, &self.pitch]
     }
 
     /// Restarts the measurement at a new start with displacements `q0`.

@@ -14,12 +14,34 @@
 //!   rate), and their rates;
 //! - E = ∫ a_w² dt = aw² T and D = ∫ a_w⁴ dt = VDV⁴ of the meter, with rates a_w² and a_w⁴.
 //!
+//! - the seat axes' meters (seat.axes = 1): the same for each of their Wd and We filters.
+//!
 //! With an external seat there is no seat acceleration: the filter states and integrals are 0,
-//! as the comfort outputs are.
+//! as the comfort outputs are; so are the axis meters' without seat.axes.
 
-use super::continuous::{DISTANCE, DOSE, ENERGY, FILTER, FILTER_ORDER, N_STATES, VEHICLE};
+use super::continuous::{axis_states, FILTER, N_STATES, VEHICLE};
+use super::continuous::{DISTANCE, METER_STATES};
 use super::Simulator;
+use crate::comfort::AxisMeter;
 use crate::model::matrices::NDOF;
+
+/// Meter `c`'s filter states, E = aw² T and D = VDV⁴ into `x`, their rates into `dx`, from its
+/// last weighted value `a_w` (factor in); nothing before its first sample.
+fn meter_state(c: &AxisMeter, a_w: f64, x: &mut [f64], dx: &mut [f64]) {
+    let meter = c.meter();
+    if let (Some(f), true) = (c.filter(), meter.duration() > 0.0) {
+        let d = crate::comfort::analog::from_digital(f, a_w / c.factor());
+        let n = d.z.len();
+        x[..n].copy_from_slice(&d.z);
+        dx[..n].copy_from_slice(&d.dz);
+        let (aw, vdv) = (meter.aw(), meter.vdv());
+        x[n] = aw * aw * meter.duration();
+        x[n + 1] = vdv.powi(4);
+        let a2 = a_w * a_w;
+        dx[n] = a2;
+        dx[n + 1] = a2 * a2;
+    }
+}
 
 impl Simulator {
     /// The Model Exchange states and their time derivatives ([`super::continuous`] order).
@@ -43,17 +65,13 @@ impl Simulator {
         x[DISTANCE] = self.distance_at(self.state.n);
         dx[DISTANCE] = self.car.speed;
         if let Some(c) = self.comfort.as_ref().map(super::SampledMeter::comfort) {
-            let meter = c.meter();
-            if let (Some(f), true) = (c.filter(), meter.duration() > 0.0) {
-                let d = crate::comfort::analog::from_digital(f, self.state.a_w / c.factor());
-                x[FILTER..FILTER + FILTER_ORDER].copy_from_slice(&d.z);
-                dx[FILTER..FILTER + FILTER_ORDER].copy_from_slice(&d.dz);
-                let (aw, vdv) = (meter.aw(), meter.vdv());
-                x[ENERGY] = aw * aw * meter.duration();
-                x[DOSE] = vdv.powi(4);
-                let a2 = self.state.a_w * self.state.a_w;
-                dx[ENERGY] = a2;
-                dx[DOSE] = a2 * a2;
+            let r = FILTER..FILTER + METER_STATES;
+            meter_state(c, self.state.a_w, &mut x[r.clone()], &mut dx[r]);
+        }
+        if let Some(axes) = self.seat_axes_meter() {
+            for (k, m) in axes.meters().into_iter().enumerate() {
+                let r = axis_states(k);
+                meter_state(m, m.weighted(), &mut x[r.clone()], &mut dx[r]);
             }
         }
         (x, dx)

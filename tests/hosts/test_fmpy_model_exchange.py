@@ -15,6 +15,8 @@ from fmpy.fmi2 import FMU2Model, FMU2Slave
 from fmpy.validation import validate_fmu
 
 DURATION = 5.0
+# Continuous states: 27, then the seat axes' meters (32; their derivatives 0 unless seat.axes = 1).
+NX = 59
 OUT = ["seat.a", "comfort.aw", "comfort.vdv", "comfort.mtvv", "tire_fr.force", "body.z"]
 
 
@@ -66,7 +68,7 @@ def test_fmpy_validation_and_the_model_structure(fmu_path, md):
     assert validate_fmu(fmu_path) == []
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.providesDirectionalDerivative
-    assert len(md.derivatives) == 27
+    assert len(md.derivatives) == NX
     states = [d.variable.derivative.name for d in md.derivatives]
     assert states[0] == "state.seat.z" and "state.distance" in states
     # True dependencies: the seat's velocity rate does not see the wheels or the road.
@@ -101,12 +103,15 @@ def initialized(fmu):
     fmu.enterContinuousTimeMode()
 
 
-def test_directional_derivatives_equal_finite_differences(fmu_path, unzipdir, md, vrs):
-    """fmi2GetDirectionalDerivative (exact, from A, B of eq. 10) against central differences of
-    fmi2GetDerivatives in every state, to 1e-6 of the column's largest entry."""
+@pytest.mark.parametrize("axes", [0, 1])
+def test_directional_derivatives_equal_finite_differences(fmu_path, unzipdir, md, vrs, axes):
+    """fmi2GetDirectionalDerivative (exact, from A, B of eq. 10 and the Wk, Wd, We state
+    spaces) against central differences of fmi2GetDerivatives in every state, to 1e-6 of the
+    column's largest entry, without and with the seat axes' meters."""
     fmu = instantiate_me(fmu_path, unzipdir, md)
+    fmu.setInteger([vrs["seat.axes"]], [axes])
     initialized(fmu)
-    nx = 27
+    nx = NX
     # Move off the equilibrium: half a second of explicit steps at 0.1 ms.
     t = 0.0
     for _ in range(5000):
@@ -143,14 +148,14 @@ def test_directional_derivatives_equal_finite_differences(fmu_path, unzipdir, md
 def test_the_model_exchange_state_machine_refuses_calls_out_of_order(fmu_path, unzipdir, md, vrs):
     fmu = instantiate_me(fmu_path, unzipdir, md, "order")
     with pytest.raises(FMICallException):
-        get(fmu.getDerivatives, 27)  # Instantiated
+        get(fmu.getDerivatives, NX)  # Instantiated
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     with pytest.raises(FMICallException):
-        set_states(fmu, [0.0] * 27)  # InitializationMode
+        set_states(fmu, [0.0] * NX)  # InitializationMode
     fmu.exitInitializationMode()
     with pytest.raises(FMICallException):
-        set_states(fmu, [0.0] * 27)  # EventMode
+        set_states(fmu, [0.0] * NX)  # EventMode
     with pytest.raises(FMICallException):
         fmu.completedIntegratorStep()  # EventMode
     fmu.newDiscreteStates()
@@ -158,14 +163,14 @@ def test_the_model_exchange_state_machine_refuses_calls_out_of_order(fmu_path, u
     with pytest.raises(FMICallException):
         fmu.newDiscreteStates()  # ContinuousTimeMode
     with pytest.raises(FMICallException):
-        set_states(fmu, [0.0] * 26)  # wrong nx
+        set_states(fmu, [0.0] * (NX - 1))  # wrong nx
     with pytest.raises(FMICallException):
-        set_states(fmu, [float("nan")] + [0.0] * 26)
+        set_states(fmu, [float("nan")] + [0.0] * (NX - 1))
     with pytest.raises(FMICallException):
         fmu.setReal([vrs["seat.m"]], [90.0])  # a fixed parameter after initialization
     fmu.setReal([vrs["speed"]], [12.0])  # an input: allowed
     fmu.terminate()
-    assert np.all(np.isfinite(get(fmu.getContinuousStates, 27)))  # Terminated: readable
+    assert np.all(np.isfinite(get(fmu.getContinuousStates, NX)))  # Terminated: readable
     with pytest.raises(FMICallException):
         fmu.setTime(1.0)  # Terminated
     fmu.freeInstance()
@@ -239,7 +244,7 @@ def test_fmu_state_get_set_restores_the_states_and_the_sampled_meter(fmu_path, u
     so does its serialized form deserialized into the same instance (canSerializeFMUstate)."""
     fmu = instantiate_me(fmu_path, unzipdir, md, "state")
     initialized(fmu)
-    nx, t = 27, 0.0
+    nx, t = NX, 0.0
 
     def run(t, n):
         for _ in range(n):

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{4c896fe8-0f81-2421-e71a-59a4bbf8e70e}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{66aa3fd5-9101-2092-a198-a44f1e97c02b}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -262,6 +262,70 @@
     <Float64 name="der(state.wk[8])" valueReference="364" description="Time derivative of state.wk[8]" causality="local" variability="continuous" initial="calculated" derivative="324"/>
     <Float64 name="der(state.aw2_integral)" valueReference="365" description="Time derivative of state.aw2_integral" causality="local" variability="continuous" initial="calculated" derivative="325"/>
     <Float64 name="der(state.aw4_integral)" valueReference="366" description="Time derivative of state.aw4_integral" causality="local" variability="continuous" initial="calculated" derivative="326"/>
+    <Float64 name="state.wd_x[1]" valueReference="600" description="Model Exchange state: ISO 2631-1 Wd filter state 1 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_x[2]" valueReference="601" description="Model Exchange state: ISO 2631-1 Wd filter state 2 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_x[3]" valueReference="602" description="Model Exchange state: ISO 2631-1 Wd filter state 3 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_x[4]" valueReference="603" description="Model Exchange state: ISO 2631-1 Wd filter state 4 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_x[5]" valueReference="604" description="Model Exchange state: ISO 2631-1 Wd filter state 5 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_x[6]" valueReference="605" description="Model Exchange state: ISO 2631-1 Wd filter state 6 of seat.a_x relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.aw2_integral_x" valueReference="606" description="Model Exchange state: Integral of the squared Wd-weighted seat x acceleration times 1.4 (comfort_x.aw = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="state.aw4_integral_x" valueReference="607" description="Model Exchange state: Integral of the fourth power of the Wd-weighted seat x acceleration times 1.4 (comfort_x.vdv = its fourth root; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="state.wd_y[1]" valueReference="608" description="Model Exchange state: ISO 2631-1 Wd filter state 1 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_y[2]" valueReference="609" description="Model Exchange state: ISO 2631-1 Wd filter state 2 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_y[3]" valueReference="610" description="Model Exchange state: ISO 2631-1 Wd filter state 3 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_y[4]" valueReference="611" description="Model Exchange state: ISO 2631-1 Wd filter state 4 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_y[5]" valueReference="612" description="Model Exchange state: ISO 2631-1 Wd filter state 5 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.wd_y[6]" valueReference="613" description="Model Exchange state: ISO 2631-1 Wd filter state 6 of seat.a_y relative to the start&apos;s tilt (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="state.aw2_integral_y" valueReference="614" description="Model Exchange state: Integral of the squared Wd-weighted seat y acceleration times 1.4 (comfort_y.aw = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="state.aw4_integral_y" valueReference="615" description="Model Exchange state: Integral of the fourth power of the Wd-weighted seat y acceleration times 1.4 (comfort_y.vdv = its fourth root; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="state.we_roll[1]" valueReference="616" description="Model Exchange state: ISO 2631-1 We filter state 1 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_roll[2]" valueReference="617" description="Model Exchange state: ISO 2631-1 We filter state 2 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_roll[3]" valueReference="618" description="Model Exchange state: ISO 2631-1 We filter state 3 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_roll[4]" valueReference="619" description="Model Exchange state: ISO 2631-1 We filter state 4 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_roll[5]" valueReference="620" description="Model Exchange state: ISO 2631-1 We filter state 5 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_roll[6]" valueReference="621" description="Model Exchange state: ISO 2631-1 We filter state 6 of the body roll acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.aw2_integral_roll" valueReference="622" description="Model Exchange state: Integral of the squared We-weighted body roll acceleration (comfort.aw_roll = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="state.aw4_integral_roll" valueReference="623" description="Model Exchange state: Integral of the fourth power of the We-weighted body roll acceleration (0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="state.we_pitch[1]" valueReference="624" description="Model Exchange state: ISO 2631-1 We filter state 1 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_pitch[2]" valueReference="625" description="Model Exchange state: ISO 2631-1 We filter state 2 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_pitch[3]" valueReference="626" description="Model Exchange state: ISO 2631-1 We filter state 3 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_pitch[4]" valueReference="627" description="Model Exchange state: ISO 2631-1 We filter state 4 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_pitch[5]" valueReference="628" description="Model Exchange state: ISO 2631-1 We filter state 5 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.we_pitch[6]" valueReference="629" description="Model Exchange state: ISO 2631-1 We filter state 6 of the body pitch acceleration (analogue Annex A sections in state space; 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="state.aw2_integral_pitch" valueReference="630" description="Model Exchange state: Integral of the squared We-weighted body pitch acceleration (comfort.aw_pitch = sqrt(it / T); 0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="state.aw4_integral_pitch" valueReference="631" description="Model Exchange state: Integral of the fourth power of the We-weighted body pitch acceleration (0 unless seat.axes = 1)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="der(state.wd_x[1])" valueReference="640" description="Time derivative of state.wd_x[1]" causality="local" variability="continuous" initial="calculated" derivative="600"/>
+    <Float64 name="der(state.wd_x[2])" valueReference="641" description="Time derivative of state.wd_x[2]" causality="local" variability="continuous" initial="calculated" derivative="601"/>
+    <Float64 name="der(state.wd_x[3])" valueReference="642" description="Time derivative of state.wd_x[3]" causality="local" variability="continuous" initial="calculated" derivative="602"/>
+    <Float64 name="der(state.wd_x[4])" valueReference="643" description="Time derivative of state.wd_x[4]" causality="local" variability="continuous" initial="calculated" derivative="603"/>
+    <Float64 name="der(state.wd_x[5])" valueReference="644" description="Time derivative of state.wd_x[5]" causality="local" variability="continuous" initial="calculated" derivative="604"/>
+    <Float64 name="der(state.wd_x[6])" valueReference="645" description="Time derivative of state.wd_x[6]" causality="local" variability="continuous" initial="calculated" derivative="605"/>
+    <Float64 name="der(state.aw2_integral_x)" valueReference="646" description="Time derivative of state.aw2_integral_x" causality="local" variability="continuous" initial="calculated" derivative="606"/>
+    <Float64 name="der(state.aw4_integral_x)" valueReference="647" description="Time derivative of state.aw4_integral_x" causality="local" variability="continuous" initial="calculated" derivative="607"/>
+    <Float64 name="der(state.wd_y[1])" valueReference="648" description="Time derivative of state.wd_y[1]" causality="local" variability="continuous" initial="calculated" derivative="608"/>
+    <Float64 name="der(state.wd_y[2])" valueReference="649" description="Time derivative of state.wd_y[2]" causality="local" variability="continuous" initial="calculated" derivative="609"/>
+    <Float64 name="der(state.wd_y[3])" valueReference="650" description="Time derivative of state.wd_y[3]" causality="local" variability="continuous" initial="calculated" derivative="610"/>
+    <Float64 name="der(state.wd_y[4])" valueReference="651" description="Time derivative of state.wd_y[4]" causality="local" variability="continuous" initial="calculated" derivative="611"/>
+    <Float64 name="der(state.wd_y[5])" valueReference="652" description="Time derivative of state.wd_y[5]" causality="local" variability="continuous" initial="calculated" derivative="612"/>
+    <Float64 name="der(state.wd_y[6])" valueReference="653" description="Time derivative of state.wd_y[6]" causality="local" variability="continuous" initial="calculated" derivative="613"/>
+    <Float64 name="der(state.aw2_integral_y)" valueReference="654" description="Time derivative of state.aw2_integral_y" causality="local" variability="continuous" initial="calculated" derivative="614"/>
+    <Float64 name="der(state.aw4_integral_y)" valueReference="655" description="Time derivative of state.aw4_integral_y" causality="local" variability="continuous" initial="calculated" derivative="615"/>
+    <Float64 name="der(state.we_roll[1])" valueReference="656" description="Time derivative of state.we_roll[1]" causality="local" variability="continuous" initial="calculated" derivative="616"/>
+    <Float64 name="der(state.we_roll[2])" valueReference="657" description="Time derivative of state.we_roll[2]" causality="local" variability="continuous" initial="calculated" derivative="617"/>
+    <Float64 name="der(state.we_roll[3])" valueReference="658" description="Time derivative of state.we_roll[3]" causality="local" variability="continuous" initial="calculated" derivative="618"/>
+    <Float64 name="der(state.we_roll[4])" valueReference="659" description="Time derivative of state.we_roll[4]" causality="local" variability="continuous" initial="calculated" derivative="619"/>
+    <Float64 name="der(state.we_roll[5])" valueReference="660" description="Time derivative of state.we_roll[5]" causality="local" variability="continuous" initial="calculated" derivative="620"/>
+    <Float64 name="der(state.we_roll[6])" valueReference="661" description="Time derivative of state.we_roll[6]" causality="local" variability="continuous" initial="calculated" derivative="621"/>
+    <Float64 name="der(state.aw2_integral_roll)" valueReference="662" description="Time derivative of state.aw2_integral_roll" causality="local" variability="continuous" initial="calculated" derivative="622"/>
+    <Float64 name="der(state.aw4_integral_roll)" valueReference="663" description="Time derivative of state.aw4_integral_roll" causality="local" variability="continuous" initial="calculated" derivative="623"/>
+    <Float64 name="der(state.we_pitch[1])" valueReference="664" description="Time derivative of state.we_pitch[1]" causality="local" variability="continuous" initial="calculated" derivative="624"/>
+    <Float64 name="der(state.we_pitch[2])" valueReference="665" description="Time derivative of state.we_pitch[2]" causality="local" variability="continuous" initial="calculated" derivative="625"/>
+    <Float64 name="der(state.we_pitch[3])" valueReference="666" description="Time derivative of state.we_pitch[3]" causality="local" variability="continuous" initial="calculated" derivative="626"/>
+    <Float64 name="der(state.we_pitch[4])" valueReference="667" description="Time derivative of state.we_pitch[4]" causality="local" variability="continuous" initial="calculated" derivative="627"/>
+    <Float64 name="der(state.we_pitch[5])" valueReference="668" description="Time derivative of state.we_pitch[5]" causality="local" variability="continuous" initial="calculated" derivative="628"/>
+    <Float64 name="der(state.we_pitch[6])" valueReference="669" description="Time derivative of state.we_pitch[6]" causality="local" variability="continuous" initial="calculated" derivative="629"/>
+    <Float64 name="der(state.aw2_integral_pitch)" valueReference="670" description="Time derivative of state.aw2_integral_pitch" causality="local" variability="continuous" initial="calculated" derivative="630"/>
+    <Float64 name="der(state.aw4_integral_pitch)" valueReference="671" description="Time derivative of state.aw4_integral_pitch" causality="local" variability="continuous" initial="calculated" derivative="631"/>
     <Float64 name="road.z" valueReference="400" description="Road heights under the wheels fr, fl, rr, rl (used when road.source = 0)" causality="input" variability="continuous" unit="m" start="0 0 0 0">
       <Dimension start="4"/>
     </Float64>
@@ -294,84 +358,84 @@
     </Float64>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="100" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="101" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="102" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="103" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="104" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="105" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="106" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="107" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="108" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="109" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="110" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="111" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="112" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="113" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="114" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="115" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="116" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="117" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="118" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="119" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="120" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="121" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="122" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="123" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="124" dependencies="60 61 62 63 64 71 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402"/>
-    <Output valueReference="125" dependencies="60 61 62 63 64 72 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402"/>
-    <Output valueReference="126" dependencies="60 61 62 63 64 73 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402"/>
-    <Output valueReference="127" dependencies="60 61 62 63 64 74 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402"/>
-    <Output valueReference="128" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="129" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="130" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="131" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="132" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="133" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="134" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="135" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="136" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="137" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="138" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="139" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="140" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="141" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="142" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="143" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="144" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="145" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="146" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="147" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="148" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="510" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="150" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="151" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="152" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="153" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="154" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="155" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="156" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="157" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="158" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="159" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="160" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="161" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="162" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="163" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="164" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="165" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="166" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="167" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="168" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="169" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="170" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="171" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="403" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="404" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="405" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="406" dependencies="60 61 62 63 64 71 72 73 74 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402"/>
-    <Output valueReference="407" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
-    <Output valueReference="408" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="100" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="101" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="102" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="103" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="104" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="105" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="106" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="107" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="108" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="109" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="110" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="111" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="112" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="113" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="114" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="115" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="116" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="117" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="118" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="119" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="120" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="121" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="122" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="123" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="124" dependencies="60 61 62 63 64 71 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="125" dependencies="60 61 62 63 64 72 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="126" dependencies="60 61 62 63 64 73 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="127" dependencies="60 61 62 63 64 74 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="128" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="129" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="130" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="131" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="132" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="133" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="134" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="135" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="136" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="137" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="138" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="139" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="140" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="141" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="142" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="143" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="144" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="145" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="146" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="147" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="148" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="510" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="150" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="151" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="152" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="153" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="154" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="155" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="156" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="157" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="158" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="159" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="160" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="161" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="162" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="163" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="164" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="165" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="166" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="167" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="168" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="169" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="170" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="171" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="403" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="404" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="405" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="406" dependencies="60 61 62 63 64 71 72 73 74 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 402 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="407" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
+    <Output valueReference="408" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
     <ContinuousStateDerivative valueReference="340" dependencies="308"/>
     <ContinuousStateDerivative valueReference="341" dependencies="309"/>
     <ContinuousStateDerivative valueReference="342" dependencies="310"/>
@@ -399,6 +463,38 @@
     <ContinuousStateDerivative valueReference="364" dependencies="321 322 323 324"/>
     <ContinuousStateDerivative valueReference="365" dependencies="321 322 323 324"/>
     <ContinuousStateDerivative valueReference="366" dependencies="321 322 323 324"/>
+    <ContinuousStateDerivative valueReference="640" dependencies="601"/>
+    <ContinuousStateDerivative valueReference="641" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 600 601"/>
+    <ContinuousStateDerivative valueReference="642" dependencies="603"/>
+    <ContinuousStateDerivative valueReference="643" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 600 601 602 603"/>
+    <ContinuousStateDerivative valueReference="644" dependencies="605"/>
+    <ContinuousStateDerivative valueReference="645" dependencies="602 604 605"/>
+    <ContinuousStateDerivative valueReference="646" dependencies="604 605"/>
+    <ContinuousStateDerivative valueReference="647" dependencies="604 605"/>
+    <ContinuousStateDerivative valueReference="648" dependencies="609"/>
+    <ContinuousStateDerivative valueReference="649" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 608 609"/>
+    <ContinuousStateDerivative valueReference="650" dependencies="611"/>
+    <ContinuousStateDerivative valueReference="651" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 608 609 610 611"/>
+    <ContinuousStateDerivative valueReference="652" dependencies="613"/>
+    <ContinuousStateDerivative valueReference="653" dependencies="610 612 613"/>
+    <ContinuousStateDerivative valueReference="654" dependencies="612 613"/>
+    <ContinuousStateDerivative valueReference="655" dependencies="612 613"/>
+    <ContinuousStateDerivative valueReference="656" dependencies="617"/>
+    <ContinuousStateDerivative valueReference="657" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 616 617"/>
+    <ContinuousStateDerivative valueReference="658" dependencies="619"/>
+    <ContinuousStateDerivative valueReference="659" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 616 617 618 619"/>
+    <ContinuousStateDerivative valueReference="660" dependencies="621"/>
+    <ContinuousStateDerivative valueReference="661" dependencies="618 620 621"/>
+    <ContinuousStateDerivative valueReference="662" dependencies="620 621"/>
+    <ContinuousStateDerivative valueReference="663" dependencies="620 621"/>
+    <ContinuousStateDerivative valueReference="664" dependencies="625"/>
+    <ContinuousStateDerivative valueReference="665" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 624 625"/>
+    <ContinuousStateDerivative valueReference="666" dependencies="627"/>
+    <ContinuousStateDerivative valueReference="667" dependencies="61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 400 624 625 626 627"/>
+    <ContinuousStateDerivative valueReference="668" dependencies="629"/>
+    <ContinuousStateDerivative valueReference="669" dependencies="626 628 629"/>
+    <ContinuousStateDerivative valueReference="670" dependencies="628 629"/>
+    <ContinuousStateDerivative valueReference="671" dependencies="628 629"/>
     <InitialUnknown valueReference="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
     <InitialUnknown valueReference="101" dependencies=""/>
     <InitialUnknown valueReference="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
@@ -545,6 +641,70 @@
     <InitialUnknown valueReference="364"/>
     <InitialUnknown valueReference="365"/>
     <InitialUnknown valueReference="366"/>
+    <InitialUnknown valueReference="600"/>
+    <InitialUnknown valueReference="601"/>
+    <InitialUnknown valueReference="602"/>
+    <InitialUnknown valueReference="603"/>
+    <InitialUnknown valueReference="604"/>
+    <InitialUnknown valueReference="605"/>
+    <InitialUnknown valueReference="606"/>
+    <InitialUnknown valueReference="607"/>
+    <InitialUnknown valueReference="608"/>
+    <InitialUnknown valueReference="609"/>
+    <InitialUnknown valueReference="610"/>
+    <InitialUnknown valueReference="611"/>
+    <InitialUnknown valueReference="612"/>
+    <InitialUnknown valueReference="613"/>
+    <InitialUnknown valueReference="614"/>
+    <InitialUnknown valueReference="615"/>
+    <InitialUnknown valueReference="616"/>
+    <InitialUnknown valueReference="617"/>
+    <InitialUnknown valueReference="618"/>
+    <InitialUnknown valueReference="619"/>
+    <InitialUnknown valueReference="620"/>
+    <InitialUnknown valueReference="621"/>
+    <InitialUnknown valueReference="622"/>
+    <InitialUnknown valueReference="623"/>
+    <InitialUnknown valueReference="624"/>
+    <InitialUnknown valueReference="625"/>
+    <InitialUnknown valueReference="626"/>
+    <InitialUnknown valueReference="627"/>
+    <InitialUnknown valueReference="628"/>
+    <InitialUnknown valueReference="629"/>
+    <InitialUnknown valueReference="630"/>
+    <InitialUnknown valueReference="631"/>
+    <InitialUnknown valueReference="640"/>
+    <InitialUnknown valueReference="641"/>
+    <InitialUnknown valueReference="642"/>
+    <InitialUnknown valueReference="643"/>
+    <InitialUnknown valueReference="644"/>
+    <InitialUnknown valueReference="645"/>
+    <InitialUnknown valueReference="646"/>
+    <InitialUnknown valueReference="647"/>
+    <InitialUnknown valueReference="648"/>
+    <InitialUnknown valueReference="649"/>
+    <InitialUnknown valueReference="650"/>
+    <InitialUnknown valueReference="651"/>
+    <InitialUnknown valueReference="652"/>
+    <InitialUnknown valueReference="653"/>
+    <InitialUnknown valueReference="654"/>
+    <InitialUnknown valueReference="655"/>
+    <InitialUnknown valueReference="656"/>
+    <InitialUnknown valueReference="657"/>
+    <InitialUnknown valueReference="658"/>
+    <InitialUnknown valueReference="659"/>
+    <InitialUnknown valueReference="660"/>
+    <InitialUnknown valueReference="661"/>
+    <InitialUnknown valueReference="662"/>
+    <InitialUnknown valueReference="663"/>
+    <InitialUnknown valueReference="664"/>
+    <InitialUnknown valueReference="665"/>
+    <InitialUnknown valueReference="666"/>
+    <InitialUnknown valueReference="667"/>
+    <InitialUnknown valueReference="668"/>
+    <InitialUnknown valueReference="669"/>
+    <InitialUnknown valueReference="670"/>
+    <InitialUnknown valueReference="671"/>
     <InitialUnknown valueReference="403" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
     <InitialUnknown valueReference="404" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
     <InitialUnknown valueReference="405" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
