@@ -820,13 +820,13 @@ fn rows3() -> Vec<Bad> {
             "SetContinuousStates on a Co-Simulation instance",
             ERROR,
             ["fmi3SetContinuousStates"],
-            |c| (c.a3().set_continuous_states)(c.c, [0.0; 27].as_ptr(), 27)
+            |c| (c.a3().set_continuous_states)(c.c, [0.0; 59].as_ptr(), 59)
         )),
         ONLY_3(bad!(
             "GetContinuousStateDerivatives on a Co-Simulation instance",
             ERROR,
             ["fmi3GetContinuousStateDerivatives"],
-            |c| (c.a3().get_derivatives)(c.c, [0.0; 27].as_mut_ptr(), 27)
+            |c| (c.a3().get_derivatives)(c.c, [0.0; 59].as_mut_ptr(), 59)
         )),
         ONLY_3(bad!(
             "CompletedIntegratorStep on a Co-Simulation instance",

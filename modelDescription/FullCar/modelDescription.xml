@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{094dbfd4-4b47-d733-6945-f310fb956e9e}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{cbe635e5-07af-4bae-336a-7085446a5ba9}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -238,7 +238,7 @@
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="seat.axes" valueReference="509" description="Seat x and y health meters (Wd, 1.4) and roll and pitch comfort meters (We) from seat.a_x, seat.a_y, body.roll_acc, body.pitch_acc: 0 off (the comfort_x.*, comfort_y.* and three-axis comfort.* outputs are 0), 1 on (Co-Simulation only, solver.step &lt;= 0.001 s; Model Exchange refuses it: it has no states for these filters)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seat.axes" valueReference="509" description="Seat x and y health meters (Wd, 1.4) and roll and pitch comfort meters (We) from seat.a_x, seat.a_y, body.roll_acc, body.pitch_acc: 0 off (the comfort_x.*, comfort_y.* and three-axis comfort.* outputs are 0), 1 on (Co-Simulation: solver.step &lt;= 0.001 s; Model Exchange: the meters are 32 more continuous states, whose derivatives are 0 while off)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 46 -->

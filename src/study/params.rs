@@ -141,7 +141,7 @@ pub const SETTINGS: &[Parameter] = &[
     integer("seat.coupling", 0, 0, 1, Group::Coupling, "Seat: 0 built-in (paper eq. 6), 1 external (the seat DoF is dropped; seat_mount.* ports; seat and comfort outputs are 0)"),
     integer("tire.coupling", 0, 0, 1, Group::Coupling, "Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)"),
     integer("coupling.extrapolation", 0, 0, 1, Group::Coupling, "Port forces between communication points when the host gives no input derivative: 0 held, 1 continued with the slope of the last two values set (first-order hold, for hosts that pass values only, e.g. libcosim, ecos)"),
-    integer("seat.axes", 0, 0, 1, Group::Exposure, "Seat x and y health meters (Wd, 1.4) and roll and pitch comfort meters (We) from seat.a_x, seat.a_y, body.roll_acc, body.pitch_acc: 0 off (the comfort_x.*, comfort_y.* and three-axis comfort.* outputs are 0), 1 on (Co-Simulation only, solver.step <= 0.001 s; Model Exchange refuses it: it has no states for these filters)"),
+    integer("seat.axes", 0, 0, 1, Group::Exposure, "Seat x and y health meters (Wd, 1.4) and roll and pitch comfort meters (We) from seat.a_x, seat.a_y, body.roll_acc, body.pitch_acc: 0 off (the comfort_x.*, comfort_y.* and three-axis comfort.* outputs are 0), 1 on (Co-Simulation: solver.step <= 0.001 s; Model Exchange: the meters are 32 more continuous states, whose derivatives are 0 while off)"),
 ];
 
 /// How many of [`SETTINGS`] the FMU table lists before its inputs (the couplings come after).

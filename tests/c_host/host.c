@@ -71,10 +71,10 @@ static int companion(const char *guid, fmi2CallbackFunctions *cb) {
     return 0;
 }
 
-/* FullCar under Model Exchange: the host integrates the 27 states (explicit Euler, 0.1 ms, 0.5 s)
+/* FullCar under Model Exchange: the host integrates the 59 states (explicit Euler, 0.1 ms, 0.5 s)
    through the whole ME state machine; one illegal call (fmi2DoStep) is refused. */
 static int model_exchange(const char *guid, const fmi2CallbackFunctions *cb) {
-    enum { NX = 27 };
+    enum { NX = 59 };
     fmi2Component c = fmi2Instantiate("me", fmi2ModelExchange, guid, NULL, cb, fmi2False, fmi2False);
     CHECK(c != NULL);
     CHECK(fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK);

@@ -16,6 +16,8 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi2 import FMU2Model
 
+from conftest import fmu2_archive, fmu3_archive
+
 DURATION = 5.0
 AXES = {"seat.axes": 1}
 PER_AXIS = ["comfort.aw", "comfort_x.aw", "comfort_y.aw", "comfort.aw_roll", "comfort.aw_pitch",
@@ -127,3 +129,14 @@ def test_fmu_state_carries_the_axis_meters(fmu_path, unzipdir, md, vrs):
     assert third == first
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_fmi3_model_exchange_equals_fmi2_with_the_axes():
+    """The FMI 3.0 archive (same binary, same states) gives the 2.0 run bit for bit."""
+    kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8, stop_time=2.0,
+              output_interval=1e-3, start_values=AXES, output=OUT)
+    r2 = simulate_fmu(fmu2_archive("FullCar"), **kw)
+    r3 = simulate_fmu(fmu3_archive("FullCar"), **kw)
+    assert r2["comfort_x.aw"][-1] > 0
+    for n in OUT:
+        assert np.array_equal(r2[n], r3[n]), n
