@@ -174,3 +174,18 @@ def host(md, unzipdir):
 
 def rms(x):
     return float(np.sqrt(np.mean(np.square(x))))
+
+
+def euler_steps(fmu, nx, t, n, h=1e-4):
+    """n explicit Euler steps of h of a Model Exchange instance in continuous-time mode, each a
+    completed integrator step; returns the time reached."""
+    from ctypes import c_double
+    x, dx = (c_double * nx)(), (c_double * nx)()
+    for _ in range(n):
+        fmu.getContinuousStates(x, nx)
+        fmu.getDerivatives(dx, nx)
+        t += h
+        fmu.setTime(t)
+        fmu.setContinuousStates((c_double * nx)(*(np.array(x) + h * np.array(dx))), nx)
+        fmu.completedIntegratorStep()
+    return t

@@ -9,14 +9,12 @@ and rule within 8.4e-5 of Co-Simulation (z's own comfort.aw: 8.1e-5), the digita
 the 1 ms solver's difference; CVode itself moves them by less than 1e-7 from rtol 1e-8 to 1e-10.
 """
 
-from ctypes import c_double
-
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 from fmpy.fmi2 import FMU2Model
 
-from conftest import fmu2_archive, fmu3_archive
+from conftest import euler_steps, fmu2_archive, fmu3_archive
 
 DURATION = 5.0
 AXES = {"seat.axes": 1}
@@ -85,12 +83,6 @@ def test_no_warning_in_the_default_and_the_axes_configuration(fmu_path):
         assert bad == [], bad
 
 
-def get(f, n):
-    a = (c_double * n)()
-    f(a, n)
-    return np.array(a)
-
-
 def test_fmu_state_carries_the_axis_meters(fmu_path, unzipdir, md, vrs):
     """Get the FMU state mid-run, go on, restore and go on again: the same axis outputs, from
     the serialized state too."""
@@ -107,14 +99,7 @@ def test_fmu_state_carries_the_axis_meters(fmu_path, unzipdir, md, vrs):
     outs = [vrs[n] for n in ["comfort_x.aw", "comfort_y.mtvv", "comfort.aw_pitch"]]
 
     def run(t, n):
-        for _ in range(n):
-            x = get(fmu.getContinuousStates, nx)
-            dx = get(fmu.getDerivatives, nx)
-            t += 1e-4
-            fmu.setTime(t)
-            fmu.setContinuousStates((c_double * nx)(*(x + 1e-4 * dx)), nx)
-            fmu.completedIntegratorStep()
-        return t, fmu.getReal(outs)
+        return euler_steps(fmu, nx, t, n), fmu.getReal(outs)
 
     t, _ = run(0.0, 12000)
     state = fmu.getFMUstate()

@@ -14,6 +14,8 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Model, FMU2Slave
 from fmpy.validation import validate_fmu
 
+from conftest import euler_steps
+
 DURATION = 5.0
 # Continuous states: 27, then the seat axes' meters (32; their derivatives 0 unless seat.axes = 1).
 NX = 59
@@ -113,14 +115,7 @@ def test_directional_derivatives_equal_finite_differences(fmu_path, unzipdir, md
     initialized(fmu)
     nx = NX
     # Move off the equilibrium: half a second of explicit steps at 0.1 ms.
-    t = 0.0
-    for _ in range(5000):
-        x = get(fmu.getContinuousStates, nx)
-        dx = get(fmu.getDerivatives, nx)
-        t += 1e-4
-        fmu.setTime(t)
-        set_states(fmu, x + 1e-4 * dx)
-        fmu.completedIntegratorStep()
+    euler_steps(fmu, nx, 0.0, 5000)
     x0 = get(fmu.getContinuousStates, nx)
     nominal = get(fmu.getNominalsOfContinuousStates, nx)
     ders = [d.variable.valueReference for d in md.derivatives]
@@ -247,14 +242,7 @@ def test_fmu_state_get_set_restores_the_states_and_the_sampled_meter(fmu_path, u
     nx, t = NX, 0.0
 
     def run(t, n):
-        for _ in range(n):
-            x = get(fmu.getContinuousStates, nx)
-            dx = get(fmu.getDerivatives, nx)
-            t += 1e-4
-            fmu.setTime(t)
-            set_states(fmu, x + 1e-4 * dx)
-            fmu.completedIntegratorStep()
-        return t
+        return euler_steps(fmu, nx, t, n)
 
     t = run(t, 2000)
     saved = fmu.getFMUState()
