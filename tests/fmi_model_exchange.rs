@@ -115,7 +115,8 @@ fn model_exchange_variables_use_their_value_reference_range() {
             assert!(
                 (300..400).contains(&v.vr)
                     || vr::AXIS_STATES.contains(&v.vr)
-                    || (640..680).contains(&v.vr),
+                    || vr::AXIS_STATES
+                        .contains(&(v.vr - vr::AXIS_DERIVATIVE_FIRST + vr::AXIS_STATE_FIRST)),
                 "{} at {}",
                 v.name,
                 v.vr

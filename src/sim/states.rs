@@ -118,4 +118,35 @@ mod tests {
         assert!(dx[FILTER..FILTER + 8].iter().any(|z| z.abs() > 1e-3));
         assert_eq!(x[crate::sim::continuous::DISTANCE], sim.distance());
     }
+
+    /// With the seat axes the four meters' recovered states give Model Exchange's filter rates:
+    /// the rate of each E (a_w² of the analogue filter at the recovered state) is the digital
+    /// meter's a_w² to 10 %, and E and D are measured.
+    #[test]
+    fn co_simulation_axis_states_fit_the_model_exchange_equations() {
+        use crate::sim::continuous::{axis_states, AXIS_METER_STATES, N_AXIS_METERS};
+        let cfg = SimConfig::default();
+        let mut sim = Simulator::new(cfg.clone()).unwrap();
+        sim.enable_seat_axes().unwrap();
+        sim.advance(2.0).unwrap();
+        let (x, dx) = sim.continuous_state();
+        let mut car = ContinuousCar::new(&cfg).unwrap();
+        car.enable_seat_axes();
+        car.start(0.0);
+        car.set_speed(sim.speed()).unwrap();
+        let mut f = [0.0; N_STATES];
+        car.derivatives(&x, &mut f);
+        for k in 0..N_AXIS_METERS {
+            let r = axis_states(k);
+            let e = r.start + AXIS_METER_STATES - 2;
+            assert!(dx[e] > 0.0, "meter {k} measured");
+            assert!(
+                (f[e] - dx[e]).abs() <= 0.1 * dx[e].max(1e-2),
+                "meter {k}: {} vs {}",
+                f[e],
+                dx[e]
+            );
+            assert!(x[e] > 0.0 && x[e + 1] > 0.0, "meter {k}: E and D");
+        }
+    }
 }
