@@ -115,8 +115,9 @@ fn model_exchange_variables_use_their_value_reference_range() {
             assert!(
                 (300..400).contains(&v.vr)
                     || vr::AXIS_STATES.contains(&v.vr)
-                    || vr::AXIS_STATES
-                        .contains(&(v.vr - vr::AXIS_DERIVATIVE_FIRST + vr::AXIS_STATE_FIRST)),
+                    || (vr::AXIS_DERIVATIVE_FIRST
+                        ..vr::AXIS_DERIVATIVE_FIRST + vr::AXIS_STATES.len() as u32)
+                        .contains(&v.vr),
                 "{} at {}",
                 v.name,
                 v.vr
