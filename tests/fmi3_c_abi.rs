@@ -709,7 +709,7 @@ fn model_exchange_lifecycle() {
             assert!(!e && !s);
         }
     }
-    let states: Vec<u32> = (0..nx as u32).map(|j| table_vr::STATE_FIRST + j).collect();
+    let states: Vec<u32> = (0..nx).map(table_vr::state).collect();
     assert_eq!(
         i.get(&states, nx).unwrap(),
         x,
@@ -767,10 +767,8 @@ fn adjoint_is_the_transpose_of_directional() {
     i.init();
     assert_eq!(i.call0("fmi3EnterContinuousTimeMode"), OK);
     let nx = fullcar::sim::continuous::N_STATES;
-    let unknowns: Vec<u32> = (0..nx as u32)
-        .map(|j| table_vr::DERIVATIVE_FIRST + j)
-        .collect();
-    let mut knowns: Vec<u32> = (0..nx as u32).map(|j| table_vr::STATE_FIRST + j).collect();
+    let unknowns: Vec<u32> = (0..nx).map(table_vr::derivative).collect();
+    let mut knowns: Vec<u32> = (0..nx).map(table_vr::state).collect();
     let road = FULLCAR_INFO
         .arrays
         .iter()
@@ -845,10 +843,8 @@ fn sensitivities_that_overflow_are_refused_naming_the_variable() {
     i.init();
     assert_eq!(i.call0("fmi3EnterContinuousTimeMode"), OK);
     let nx = fullcar::sim::continuous::N_STATES;
-    let unknowns: Vec<u32> = (0..nx as u32)
-        .map(|j| table_vr::DERIVATIVE_FIRST + j)
-        .collect();
-    let knowns: Vec<u32> = (0..nx as u32).map(|j| table_vr::STATE_FIRST + j).collect();
+    let unknowns: Vec<u32> = (0..nx).map(table_vr::derivative).collect();
+    let knowns: Vec<u32> = (0..nx).map(table_vr::state).collect();
     let huge = vec![1e308; nx];
     for f in ["fmi3GetDirectionalDerivative", "fmi3GetAdjointDerivative"] {
         assert_eq!(
