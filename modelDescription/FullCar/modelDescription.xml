@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{8ce139d3-330c-baca-4060-20fe4f670f89}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FullCar" guid="{d4c40d75-4f73-c08f-c3c5-bf3bae78c460}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" completedIntegratorStepNotNeeded="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -242,785 +242,886 @@
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- index 46 -->
+    <ScalarVariable name="seat.trade_offs" valueReference="511" description="The seat designer&apos;s trade-offs (SEAT value, seat travel, suspension working space, dynamic tire load; ISO 10326-1 for the SEAT value): 0 off (the trade_offs.* outputs and the per-corner deflection_rms, deflection_peak, dynamic_load_ratio read 0 with trade_offs.valid = 0), 1 on from the start of the run (Co-Simulation with the built-in seat only, solver.step &lt;= 0.001 s; Model Exchange refuses it: its integrator has no per-step meters)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="seat.end_stop_gap" valueReference="51" description="End-stop gap of the seat&apos;s travel relative to its mount (m, +-): trade_offs.beyond_end_stop is the share of the time beyond it (default 0.05, half a suspension seat&apos;s typical 100 mm stroke; used with seat.trade_offs = 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="0.5" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 48 -->
     <ScalarVariable name="road.v_fr" valueReference="380" description="Rate of road.z_fr (road.source = 0) under Model Exchange, where a host cannot give input derivatives: the tire damping&apos;s road rate in tire_fr.force and wheel_fr.road_v (the states need none); ignored under Co-Simulation, which takes the input derivative of road.z_fr" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 49 -->
     <ScalarVariable name="road.v_fl" valueReference="381" description="Rate of road.z_fl under Model Exchange (road.source = 0); ignored under Co-Simulation" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 50 -->
     <ScalarVariable name="road.v_rr" valueReference="382" description="Rate of road.z_rr under Model Exchange (road.source = 0); ignored under Co-Simulation" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 51 -->
     <ScalarVariable name="road.v_rl" valueReference="383" description="Rate of road.z_rl under Model Exchange (road.source = 0); ignored under Co-Simulation" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 52 -->
     <ScalarVariable name="seat_mount.f_z" valueReference="70" description="Force of the external seat on the body at the seat mount point, positive up (seat.coupling = 1)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 53 -->
     <ScalarVariable name="wheel_fr.f_z" valueReference="71" description="Total vertical tire force on the front-right wheel, positive up; the static load tire_fr.f_static is subtracted (tire.coupling = 1). Start: the default vehicle&apos;s static load; until set, the FMU uses tire_fr.f_static of the parameters set" causality="input" variability="continuous">
       <Real unit="N" start="10215.190084"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 54 -->
     <ScalarVariable name="wheel_fl.f_z" valueReference="72" description="Total vertical tire force on the front-left wheel (tire.coupling = 1); until set, tire_fl.f_static" causality="input" variability="continuous">
       <Real unit="N" start="10515.012343"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 55 -->
     <ScalarVariable name="wheel_rr.f_z" valueReference="73" description="Total vertical tire force on the rear-right wheel (tire.coupling = 1); until set, tire_rr.f_static" causality="input" variability="continuous">
       <Real unit="N" start="8054.598866"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 56 -->
     <ScalarVariable name="wheel_rl.f_z" valueReference="74" description="Total vertical tire force on the rear-left wheel (tire.coupling = 1); until set, tire_rl.f_static" causality="input" variability="continuous">
       <Real unit="N" start="8245.109107"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 57 -->
     <ScalarVariable name="seat.z" valueReference="100" description="Seat vertical displacement (q1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 58 -->
     <ScalarVariable name="seat.v" valueReference="101" description="Seat vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 59 -->
     <ScalarVariable name="seat.a" valueReference="102" description="Seat vertical acceleration (unweighted)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 60 -->
     <ScalarVariable name="body.z" valueReference="103" description="Body (CG) vertical displacement (q2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 61 -->
     <ScalarVariable name="body.v" valueReference="104" description="Body vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 62 -->
     <ScalarVariable name="body.a" valueReference="105" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 63 -->
     <ScalarVariable name="body.pitch" valueReference="106" description="Body pitch angle (q3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 64 -->
     <ScalarVariable name="body.pitch_rate" valueReference="107" description="Body pitch rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 65 -->
     <ScalarVariable name="body.pitch_acc" valueReference="108" description="Body pitch acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 66 -->
     <ScalarVariable name="body.roll" valueReference="109" description="Body roll angle (q4)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 67 -->
     <ScalarVariable name="body.roll_rate" valueReference="110" description="Body roll rate" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 68 -->
     <ScalarVariable name="body.roll_acc" valueReference="111" description="Body roll acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 69 -->
     <ScalarVariable name="wheel_fr.z" valueReference="112" description="Front-right wheel vertical displacement (q5)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 70 -->
     <ScalarVariable name="wheel_fl.z" valueReference="113" description="Front-left wheel vertical displacement (q6)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 71 -->
     <ScalarVariable name="wheel_rr.z" valueReference="114" description="Rear-right wheel vertical displacement (q7)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 72 -->
     <ScalarVariable name="wheel_rl.z" valueReference="115" description="Rear-left wheel vertical displacement (q8)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 73 -->
     <ScalarVariable name="wheel_fr.road_z" valueReference="116" description="Road height applied under the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 74 -->
     <ScalarVariable name="wheel_fl.road_z" valueReference="117" description="Road height applied under the front-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 75 -->
     <ScalarVariable name="wheel_rr.road_z" valueReference="118" description="Road height applied under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 76 -->
     <ScalarVariable name="wheel_rl.road_z" valueReference="119" description="Road height applied under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 77 -->
     <ScalarVariable name="suspension_fr.deflection" valueReference="120" description="Front-right suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 78 -->
     <ScalarVariable name="suspension_fl.deflection" valueReference="121" description="Front-left suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 79 -->
     <ScalarVariable name="suspension_rr.deflection" valueReference="122" description="Rear-right suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 80 -->
     <ScalarVariable name="suspension_rl.deflection" valueReference="123" description="Rear-left suspension deflection" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 81 -->
     <ScalarVariable name="tire_fr.force" valueReference="124" description="Front-right dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 82 -->
     <ScalarVariable name="tire_fl.force" valueReference="125" description="Front-left dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 83 -->
     <ScalarVariable name="tire_rr.force" valueReference="126" description="Rear-right dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 84 -->
     <ScalarVariable name="tire_rl.force" valueReference="127" description="Rear-left dynamic tire force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 85 -->
     <ScalarVariable name="comfort.a_w" valueReference="128" description="Wk-weighted seat acceleration now (ISO 2631-1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 86 -->
     <ScalarVariable name="comfort.aw" valueReference="129" description="r.m.s. of the weighted seat acceleration since the start (ISO 2631-1 eq. 1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 87 -->
     <ScalarVariable name="comfort.mtvv" valueReference="130" description="Maximum transient vibration value, 1 s running r.m.s. (ISO 2631-1 eq. 3); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 88 -->
     <ScalarVariable name="comfort.vdv" valueReference="131" description="Vibration dose value since the start (ISO 2631-1 eq. 5); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 89 -->
     <ScalarVariable name="comfort.crest_factor" valueReference="132" description="Crest factor max|a_w| / aw (ISO 2631-1 6.2.1); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 90 -->
     <ScalarVariable name="comfort.A8" valueReference="133" description="Daily exposure A(8) = aw sqrt(T / 8 h), T = exposure.duration (2002/44/EC); 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 91 -->
     <ScalarVariable name="comfort.aren" valueReference="134" description="Normalised exposure aren (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 92 -->
     <ScalarVariable name="comfort.vdvr" valueReference="135" description="Resulting vibration dose value VDVR (NHO-09), T = exposure.duration; 0 with seat.coupling = 1 (no seat in FullCar then: use the comfort.* outputs of Seat.fmu or Comfort.fmu)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 93 -->
     <ScalarVariable name="seat_mount.z" valueReference="136" description="Seat mount point on the body: vertical displacement (the external seat&apos;s base)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 94 -->
     <ScalarVariable name="seat_mount.v_z" valueReference="137" description="Seat mount point vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 95 -->
     <ScalarVariable name="seat_mount.a_z" valueReference="138" description="Seat mount point vertical acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 96 -->
     <ScalarVariable name="wheel_fr.v_z" valueReference="139" description="Front-right wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 97 -->
     <ScalarVariable name="wheel_fl.v_z" valueReference="140" description="Front-left wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 98 -->
     <ScalarVariable name="wheel_rr.v_z" valueReference="141" description="Rear-right wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 99 -->
     <ScalarVariable name="wheel_rl.v_z" valueReference="142" description="Rear-left wheel hub vertical velocity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 100 -->
     <ScalarVariable name="wheel_fr.road_v" valueReference="143" description="Road rate under the front-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 101 -->
     <ScalarVariable name="wheel_fl.road_v" valueReference="144" description="Road rate under the front-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 102 -->
     <ScalarVariable name="wheel_rr.road_v" valueReference="145" description="Road rate under the rear-right wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 103 -->
     <ScalarVariable name="wheel_rl.road_v" valueReference="146" description="Road rate under the rear-left wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 104 -->
     <ScalarVariable name="tire.lift_off_time" valueReference="147" description="Total time with any total tire force (tire_*.f_static + tire_*.force) below zero since the start, in internal steps: the linear tire pulls the wheel to the road, outside its range (use Tire.fmu with tire.lift_off = 1); fmi2Warning when it first happens" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 105 -->
     <ScalarVariable name="tire.min_force" valueReference="148" description="Smallest total tire force tire_*.f_static + tire_*.force of any wheel since the start; below zero the linear tire model is outside its range" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 106 -->
     <ScalarVariable name="tire.lift_off_count" valueReference="510" description="Wheel lift-off events since the start, summed over the four wheels: a total tire force tire_*.f_static + tire_*.force going below zero" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 107 -->
     <ScalarVariable name="seat.a_x" valueReference="150" description="Seat-surface fore-and-aft acceleration in the seat&apos;s axes, seat.h * body.pitch_acc - g * body.pitch (pitch lever and gravity along the tilted x axis; unweighted; the seat is rigid horizontally, so it is also the mount&apos;s: the base input of an external seat model)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 108 -->
     <ScalarVariable name="seat.a_y" valueReference="151" description="Seat-surface lateral acceleration in the seat&apos;s axes, -seat.h * body.roll_acc + g * body.roll (roll lever and gravity along the tilted y axis; unweighted; also the mount&apos;s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 109 -->
     <ScalarVariable name="comfort_x.aw" valueReference="152" description="r.m.s. of the Wd-weighted seat fore-and-aft acceleration seat.a_x times kx = 1.4 since the start (ISO 2631-1 eq. 1, 7.2.3); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 110 -->
     <ScalarVariable name="comfort_x.mtvv" valueReference="153" description="MTVV of the seat fore-and-aft axis, 1 s running r.m.s. (Wd, 1.4; ISO 2631-1 eq. 3); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 111 -->
     <ScalarVariable name="comfort_x.vdv" valueReference="154" description="Vibration dose value of the seat fore-and-aft axis since the start (Wd, 1.4; ISO 2631-1 eq. 5); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 112 -->
     <ScalarVariable name="comfort_x.crest_factor" valueReference="155" description="Crest factor of the seat fore-and-aft axis (Wd; ISO 2631-1 6.2.1); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 113 -->
     <ScalarVariable name="comfort_x.A8" valueReference="156" description="A(8) of the seat fore-and-aft axis, 1.4 awx sqrt(T / 8 h), T = exposure.duration (2002/44/EC); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 114 -->
     <ScalarVariable name="comfort_y.aw" valueReference="157" description="r.m.s. of the Wd-weighted seat lateral acceleration seat.a_y times ky = 1.4 since the start (ISO 2631-1 eq. 1, 7.2.3); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 115 -->
     <ScalarVariable name="comfort_y.mtvv" valueReference="158" description="MTVV of the seat lateral axis, 1 s running r.m.s. (Wd, 1.4; ISO 2631-1 eq. 3); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 116 -->
     <ScalarVariable name="comfort_y.vdv" valueReference="159" description="Vibration dose value of the seat lateral axis since the start (Wd, 1.4; ISO 2631-1 eq. 5); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 117 -->
     <ScalarVariable name="comfort_y.crest_factor" valueReference="160" description="Crest factor of the seat lateral axis (Wd; ISO 2631-1 6.2.1); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 118 -->
     <ScalarVariable name="comfort_y.A8" valueReference="161" description="A(8) of the seat lateral axis, 1.4 awy sqrt(T / 8 h), T = exposure.duration (2002/44/EC); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 119 -->
     <ScalarVariable name="comfort.vector_sum" valueReference="162" description="ISO 2631-1 vector sum sqrt((1.4 awx)^2 + (1.4 awy)^2 + awz^2) for health (6.5, 7.2.3); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 120 -->
     <ScalarVariable name="comfort.A8_highest" valueReference="163" description="Directive 2002/44/EC A(8): the highest of the three axes&apos; A(8) (1.4 awx, 1.4 awy, awz; Annex part B point 1); comfort.A8 is the z axis alone; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 119 -->
+    <!-- index 121 -->
     <ScalarVariable name="comfort.A8_axis" valueReference="164" description="The axis of comfort.A8_highest: 1 x, 2 y, 3 z (0 when not measured); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 120 -->
+    <!-- index 122 -->
     <ScalarVariable name="comfort.vdv_highest" valueReference="165" description="Directive 2002/44/EC daily VDV: the highest of the three axes&apos; VDV extrapolated to exposure.duration; comfort.vdvr is the z axis alone; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 123 -->
     <ScalarVariable name="comfort.vdv_axis" valueReference="166" description="The axis of comfort.vdv_highest: 1 x, 2 y, 3 z (0 when not measured); the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 124 -->
     <ScalarVariable name="comfort.aren_resultant" valueReference="167" description="NHO-09 aren of the resultant sqrt((1.4 awx)^2 + (1.4 awy)^2 + awz^2), T = exposure.duration; comfort.aren is the z axis alone, as in the paper; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 125 -->
     <ScalarVariable name="comfort.vdvr_resultant" valueReference="168" description="NHO-09 VDVR of the three axes, ((1.4 VDVx)^4 + (1.4 VDVy)^4 + VDVz^4)^(1/4) extrapolated to exposure.duration; comfort.vdvr is the z axis alone; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s1.75"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 126 -->
     <ScalarVariable name="comfort.point_vibration_total" valueReference="169" description="ISO 2631-1 8.2 point vibration total value at the seat surface for comfort: sqrt(awx^2 + awy^2 + awz^2 + (0.63 aw_roll)^2 + (0.4 aw_pitch)^2), translational factors 1, no yaw in the model; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 127 -->
     <ScalarVariable name="comfort.aw_roll" valueReference="170" description="r.m.s. of the We-weighted body roll acceleration since the start (ISO 2631-1 Table A.2), the seat&apos;s rx; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 128 -->
     <ScalarVariable name="comfort.aw_pitch" valueReference="171" description="r.m.s. of the We-weighted body pitch acceleration since the start, the seat&apos;s ry; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 129 -->
+    <ScalarVariable name="trade_offs.valid" valueReference="180" description="1 when the seat designer&apos;s trade-offs (trade_offs.*, suspension_*.deflection_rms/_peak, tire_*.dynamic_load_ratio) hold a measurement, 0 when they are not measured (seat.trade_offs = 0, seat.coupling = 1) or before the first step: then they read 0, which is not a figure" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="trade_offs.seat_value" valueReference="181" description="SEAT value 100 trade_offs.aw_seat / trade_offs.aw_floor in percent (ISO 10326-1 seat effective amplitude transmissibility, Wk): below 100 the seat isolates; 0 also while the floor has not moved (trade_offs.aw_floor = 0, e.g. a standing car: no SEAT value); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="trade_offs.aw_seat" valueReference="182" description="Wk-weighted r.m.s. seat-surface acceleration over the trade-offs&apos; samples (ISO 2631-1 Table 3); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="trade_offs.aw_floor" valueReference="183" description="Wk-weighted r.m.s. floor acceleration at the seat mount (the SEAT value&apos;s denominator); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="trade_offs.seat_travel_rms" valueReference="184" description="r.m.s. of the seat&apos;s travel relative to its mount, seat.z - seat_mount.z; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="trade_offs.seat_travel_peak" valueReference="185" description="Largest |seat.z - seat_mount.z|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="trade_offs.beyond_end_stop" valueReference="186" description="Share of the samples (0..1) with |seat.z - seat_mount.z| above seat.end_stop_gap; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="suspension_fr.deflection_rms" valueReference="187" description="Front-right suspension working space: r.m.s. of suspension_fr.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="suspension_fl.deflection_rms" valueReference="188" description="Front-left suspension working space: r.m.s. of suspension_fl.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="suspension_rr.deflection_rms" valueReference="189" description="Rear-right suspension working space: r.m.s. of suspension_rr.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="suspension_rl.deflection_rms" valueReference="190" description="Rear-left suspension working space: r.m.s. of suspension_rl.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="suspension_fr.deflection_peak" valueReference="191" description="Front-right suspension working space: largest |suspension_fr.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="suspension_fl.deflection_peak" valueReference="192" description="Front-left suspension working space: largest |suspension_fl.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="suspension_rr.deflection_peak" valueReference="193" description="Rear-right suspension working space: largest |suspension_rr.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="suspension_rl.deflection_peak" valueReference="194" description="Rear-left suspension working space: largest |suspension_rl.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="tire_fr.dynamic_load_ratio" valueReference="195" description="Front-right dynamic load coefficient: r.m.s. of tire_fr.force over the static load tire_fr.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="tire_fl.dynamic_load_ratio" valueReference="196" description="Front-left dynamic load coefficient: r.m.s. of tire_fl.force over the static load tire_fl.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="tire_rr.dynamic_load_ratio" valueReference="197" description="Rear-right dynamic load coefficient: r.m.s. of tire_rr.force over the static load tire_rr.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="tire_rl.dynamic_load_ratio" valueReference="198" description="Rear-left dynamic load coefficient: r.m.s. of tire_rl.force over the static load tire_rl.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 148 -->
     <ScalarVariable name="modal.f1" valueReference="200" description="Undamped natural frequency 1 (lowest) for the parameters set" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 149 -->
     <ScalarVariable name="modal.f2" valueReference="201" description="Undamped natural frequency 2" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 150 -->
     <ScalarVariable name="modal.f3" valueReference="202" description="Undamped natural frequency 3" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 151 -->
     <ScalarVariable name="modal.f4" valueReference="203" description="Undamped natural frequency 4" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 152 -->
     <ScalarVariable name="modal.f5" valueReference="204" description="Undamped natural frequency 5" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 153 -->
     <ScalarVariable name="modal.f6" valueReference="205" description="Undamped natural frequency 6" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 154 -->
     <ScalarVariable name="modal.f7" valueReference="206" description="Undamped natural frequency 7" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 155 -->
     <ScalarVariable name="modal.f8" valueReference="207" description="Undamped natural frequency 8 (highest)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 156 -->
     <ScalarVariable name="solver.cfd_max_step" valueReference="210" description="Stability limit of central differences (paper eq. 8, damping included) for the equations integrated: without the springs of an external seat or tires when coupled" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 157 -->
     <ScalarVariable name="tire_fr.f_static" valueReference="220" description="Static front-right tire load from the weight distribution (the Tire preload)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 158 -->
     <ScalarVariable name="tire_fl.f_static" valueReference="221" description="Static front-left tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 159 -->
     <ScalarVariable name="tire_rr.f_static" valueReference="222" description="Static rear-right tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 160 -->
     <ScalarVariable name="tire_rl.f_static" valueReference="223" description="Static rear-left tire load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 161 -->
     <ScalarVariable name="expected.valid" valueReference="230" description="1 when the expected.* values below hold: the stationary (spectral) method of the linear car on the built-in ISO 8608 road (road.source = 1, seat.coupling = tire.coupling = 0) at the speed at initialization, |speed| &gt;= 0.01 m/s, every mode damped; else 0, the expected.* values are 0 and the reason is logged at OK. Computed at the first read (about 1 ms), never per step" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 162 -->
     <ScalarVariable name="expected.aw" valueReference="231" description="Expected Wk-weighted r.m.s. of the seat&apos;s z over all road realisations (ISO 2631-1 eq. 1, kz = 1; exposure --method spectral): valid for the built-in road and the linear car only (no lift-off, no end stops), see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 163 -->
     <ScalarVariable name="expected.awx" valueReference="232" description="Expected 1.4 x Wd-weighted r.m.s. of the seat&apos;s fore-and-aft acceleration (ISO 2631-1 7.2.3), the rigid seat seat.h above the CG; valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 164 -->
     <ScalarVariable name="expected.awy" valueReference="233" description="Expected 1.4 x Wd-weighted r.m.s. of the seat&apos;s lateral acceleration (ISO 2631-1 7.2.3); valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 165 -->
     <ScalarVariable name="expected.A8_highest" valueReference="234" description="Directive 2002/44/EC A(8) of an 8 h day of this drive: the highest of expected.aw, expected.awx, expected.awy (Annex part B point 1); valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 166 -->
     <ScalarVariable name="expected.aren_resultant" valueReference="235" description="NHO-09 aren of an 8 h day of this drive, the resultant of the three axes sqrt(expected.aw^2 + expected.awx^2 + expected.awy^2); valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 167 -->
     <ScalarVariable name="expected.aren" valueReference="236" description="NHO-09 aren of an 8 h day of this drive from the z axis alone, as the paper; valid for the built-in road and the linear car only, see expected.valid" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 168 -->
     <ScalarVariable name="state.seat.z" valueReference="300" description="Model Exchange state: Seat displacement q1" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 169 -->
     <ScalarVariable name="state.body.z" valueReference="301" description="Model Exchange state: Body displacement q2" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 170 -->
     <ScalarVariable name="state.body.pitch" valueReference="302" description="Model Exchange state: Body pitch q3" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 171 -->
     <ScalarVariable name="state.body.roll" valueReference="303" description="Model Exchange state: Body roll q4" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 172 -->
     <ScalarVariable name="state.wheel_fr.z" valueReference="304" description="Model Exchange state: Front-right wheel displacement q5" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 173 -->
     <ScalarVariable name="state.wheel_fl.z" valueReference="305" description="Model Exchange state: Front-left wheel displacement q6" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 174 -->
     <ScalarVariable name="state.wheel_rr.z" valueReference="306" description="Model Exchange state: Rear-right wheel displacement q7" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 175 -->
     <ScalarVariable name="state.wheel_rl.z" valueReference="307" description="Model Exchange state: Rear-left wheel displacement q8" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 176 -->
     <ScalarVariable name="state.seat.v" valueReference="308" description="Model Exchange state: Seat velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 177 -->
     <ScalarVariable name="state.body.v" valueReference="309" description="Model Exchange state: Body velocity" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 157 -->
+    <!-- index 178 -->
     <ScalarVariable name="state.body.pitch_rate" valueReference="310" description="Model Exchange state: Body pitch rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 179 -->
     <ScalarVariable name="state.body.roll_rate" valueReference="311" description="Model Exchange state: Body roll rate" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 180 -->
     <ScalarVariable name="state.wheel_fr.v_shifted" valueReference="312" description="Model Exchange state: Front-right wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 181 -->
     <ScalarVariable name="state.wheel_fl.v_shifted" valueReference="313" description="Model Exchange state: Front-left wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 182 -->
     <ScalarVariable name="state.wheel_rr.v_shifted" valueReference="314" description="Model Exchange state: Rear-right wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 183 -->
     <ScalarVariable name="state.wheel_rl.v_shifted" valueReference="315" description="Model Exchange state: Rear-left wheel velocity minus (c_tire / m_wheel) times the road height under it (the paper eq. 10 state q&apos; - M^-1 Cr zr)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 184 -->
     <ScalarVariable name="state.distance" valueReference="316" description="Model Exchange state: Distance travelled by the front axle; the built-in road is evaluated at it (rear axle: minus the wheelbase)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 185 -->
     <ScalarVariable name="state.wk[1]" valueReference="317" description="Model Exchange state: ISO 2631-1 Wk filter state 1 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 186 -->
     <ScalarVariable name="state.wk[2]" valueReference="318" description="Model Exchange state: ISO 2631-1 Wk filter state 2 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 166 -->
+    <!-- index 187 -->
     <ScalarVariable name="state.wk[3]" valueReference="319" description="Model Exchange state: ISO 2631-1 Wk filter state 3 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 167 -->
+    <!-- index 188 -->
     <ScalarVariable name="state.wk[4]" valueReference="320" description="Model Exchange state: ISO 2631-1 Wk filter state 4 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 168 -->
+    <!-- index 189 -->
     <ScalarVariable name="state.wk[5]" valueReference="321" description="Model Exchange state: ISO 2631-1 Wk filter state 5 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 169 -->
+    <!-- index 190 -->
     <ScalarVariable name="state.wk[6]" valueReference="322" description="Model Exchange state: ISO 2631-1 Wk filter state 6 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 170 -->
+    <!-- index 191 -->
     <ScalarVariable name="state.wk[7]" valueReference="323" description="Model Exchange state: ISO 2631-1 Wk filter state 7 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 171 -->
+    <!-- index 192 -->
     <ScalarVariable name="state.wk[8]" valueReference="324" description="Model Exchange state: ISO 2631-1 Wk filter state 8 (analogue Annex A sections in state space)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 172 -->
+    <!-- index 193 -->
     <ScalarVariable name="state.aw2_integral" valueReference="325" description="Model Exchange state: Integral of the squared Wk-weighted seat acceleration (comfort.aw = sqrt(it / T))" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 173 -->
+    <!-- index 194 -->
     <ScalarVariable name="state.aw4_integral" valueReference="326" description="Model Exchange state: Integral of the fourth power of the Wk-weighted seat acceleration (comfort.vdv = its fourth root)" causality="local" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- index 174 -->
-    <ScalarVariable name="der(state.seat.z)" valueReference="340" description="Time derivative of state.seat.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="147"/>
-    </ScalarVariable>
-    <!-- index 175 -->
-    <ScalarVariable name="der(state.body.z)" valueReference="341" description="Time derivative of state.body.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="148"/>
-    </ScalarVariable>
-    <!-- index 176 -->
-    <ScalarVariable name="der(state.body.pitch)" valueReference="342" description="Time derivative of state.body.pitch" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="149"/>
-    </ScalarVariable>
-    <!-- index 177 -->
-    <ScalarVariable name="der(state.body.roll)" valueReference="343" description="Time derivative of state.body.roll" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="150"/>
-    </ScalarVariable>
-    <!-- index 178 -->
-    <ScalarVariable name="der(state.wheel_fr.z)" valueReference="344" description="Time derivative of state.wheel_fr.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="151"/>
-    </ScalarVariable>
-    <!-- index 179 -->
-    <ScalarVariable name="der(state.wheel_fl.z)" valueReference="345" description="Time derivative of state.wheel_fl.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="152"/>
-    </ScalarVariable>
-    <!-- index 180 -->
-    <ScalarVariable name="der(state.wheel_rr.z)" valueReference="346" description="Time derivative of state.wheel_rr.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="153"/>
-    </ScalarVariable>
-    <!-- index 181 -->
-    <ScalarVariable name="der(state.wheel_rl.z)" valueReference="347" description="Time derivative of state.wheel_rl.z" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="154"/>
-    </ScalarVariable>
-    <!-- index 182 -->
-    <ScalarVariable name="der(state.seat.v)" valueReference="348" description="Time derivative of state.seat.v" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="155"/>
-    </ScalarVariable>
-    <!-- index 183 -->
-    <ScalarVariable name="der(state.body.v)" valueReference="349" description="Time derivative of state.body.v" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="156"/>
-    </ScalarVariable>
-    <!-- index 184 -->
-    <ScalarVariable name="der(state.body.pitch_rate)" valueReference="350" description="Time derivative of state.body.pitch_rate" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="157"/>
-    </ScalarVariable>
-    <!-- index 185 -->
-    <ScalarVariable name="der(state.body.roll_rate)" valueReference="351" description="Time derivative of state.body.roll_rate" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s2" derivative="158"/>
-    </ScalarVariable>
-    <!-- index 186 -->
-    <ScalarVariable name="der(state.wheel_fr.v_shifted)" valueReference="352" description="Time derivative of state.wheel_fr.v_shifted" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="159"/>
-    </ScalarVariable>
-    <!-- index 187 -->
-    <ScalarVariable name="der(state.wheel_fl.v_shifted)" valueReference="353" description="Time derivative of state.wheel_fl.v_shifted" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="160"/>
-    </ScalarVariable>
-    <!-- index 188 -->
-    <ScalarVariable name="der(state.wheel_rr.v_shifted)" valueReference="354" description="Time derivative of state.wheel_rr.v_shifted" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="161"/>
-    </ScalarVariable>
-    <!-- index 189 -->
-    <ScalarVariable name="der(state.wheel_rl.v_shifted)" valueReference="355" description="Time derivative of state.wheel_rl.v_shifted" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s2" derivative="162"/>
-    </ScalarVariable>
-    <!-- index 190 -->
-    <ScalarVariable name="der(state.distance)" valueReference="356" description="Time derivative of state.distance" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="163"/>
-    </ScalarVariable>
-    <!-- index 191 -->
-    <ScalarVariable name="der(state.wk[1])" valueReference="357" description="Time derivative of state.wk[1]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="164"/>
-    </ScalarVariable>
-    <!-- index 192 -->
-    <ScalarVariable name="der(state.wk[2])" valueReference="358" description="Time derivative of state.wk[2]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="165"/>
-    </ScalarVariable>
-    <!-- index 193 -->
-    <ScalarVariable name="der(state.wk[3])" valueReference="359" description="Time derivative of state.wk[3]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="166"/>
-    </ScalarVariable>
-    <!-- index 194 -->
-    <ScalarVariable name="der(state.wk[4])" valueReference="360" description="Time derivative of state.wk[4]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="167"/>
-    </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="der(state.wk[5])" valueReference="361" description="Time derivative of state.wk[5]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="168"/>
+    <ScalarVariable name="der(state.seat.z)" valueReference="340" description="Time derivative of state.seat.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="168"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="der(state.wk[6])" valueReference="362" description="Time derivative of state.wk[6]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="169"/>
+    <ScalarVariable name="der(state.body.z)" valueReference="341" description="Time derivative of state.body.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="169"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="der(state.wk[7])" valueReference="363" description="Time derivative of state.wk[7]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="170"/>
+    <ScalarVariable name="der(state.body.pitch)" valueReference="342" description="Time derivative of state.body.pitch" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="170"/>
     </ScalarVariable>
     <!-- index 198 -->
-    <ScalarVariable name="der(state.wk[8])" valueReference="364" description="Time derivative of state.wk[8]" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="171"/>
+    <ScalarVariable name="der(state.body.roll)" valueReference="343" description="Time derivative of state.body.roll" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="171"/>
     </ScalarVariable>
     <!-- index 199 -->
-    <ScalarVariable name="der(state.aw2_integral)" valueReference="365" description="Time derivative of state.aw2_integral" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="172"/>
+    <ScalarVariable name="der(state.wheel_fr.z)" valueReference="344" description="Time derivative of state.wheel_fr.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="172"/>
     </ScalarVariable>
     <!-- index 200 -->
+    <ScalarVariable name="der(state.wheel_fl.z)" valueReference="345" description="Time derivative of state.wheel_fl.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="173"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="der(state.wheel_rr.z)" valueReference="346" description="Time derivative of state.wheel_rr.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="174"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="der(state.wheel_rl.z)" valueReference="347" description="Time derivative of state.wheel_rl.z" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="175"/>
+    </ScalarVariable>
+    <!-- index 203 -->
+    <ScalarVariable name="der(state.seat.v)" valueReference="348" description="Time derivative of state.seat.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="176"/>
+    </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="der(state.body.v)" valueReference="349" description="Time derivative of state.body.v" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="177"/>
+    </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="der(state.body.pitch_rate)" valueReference="350" description="Time derivative of state.body.pitch_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="178"/>
+    </ScalarVariable>
+    <!-- index 206 -->
+    <ScalarVariable name="der(state.body.roll_rate)" valueReference="351" description="Time derivative of state.body.roll_rate" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="179"/>
+    </ScalarVariable>
+    <!-- index 207 -->
+    <ScalarVariable name="der(state.wheel_fr.v_shifted)" valueReference="352" description="Time derivative of state.wheel_fr.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="180"/>
+    </ScalarVariable>
+    <!-- index 208 -->
+    <ScalarVariable name="der(state.wheel_fl.v_shifted)" valueReference="353" description="Time derivative of state.wheel_fl.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="181"/>
+    </ScalarVariable>
+    <!-- index 209 -->
+    <ScalarVariable name="der(state.wheel_rr.v_shifted)" valueReference="354" description="Time derivative of state.wheel_rr.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="182"/>
+    </ScalarVariable>
+    <!-- index 210 -->
+    <ScalarVariable name="der(state.wheel_rl.v_shifted)" valueReference="355" description="Time derivative of state.wheel_rl.v_shifted" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="183"/>
+    </ScalarVariable>
+    <!-- index 211 -->
+    <ScalarVariable name="der(state.distance)" valueReference="356" description="Time derivative of state.distance" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="184"/>
+    </ScalarVariable>
+    <!-- index 212 -->
+    <ScalarVariable name="der(state.wk[1])" valueReference="357" description="Time derivative of state.wk[1]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="185"/>
+    </ScalarVariable>
+    <!-- index 213 -->
+    <ScalarVariable name="der(state.wk[2])" valueReference="358" description="Time derivative of state.wk[2]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="186"/>
+    </ScalarVariable>
+    <!-- index 214 -->
+    <ScalarVariable name="der(state.wk[3])" valueReference="359" description="Time derivative of state.wk[3]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="187"/>
+    </ScalarVariable>
+    <!-- index 215 -->
+    <ScalarVariable name="der(state.wk[4])" valueReference="360" description="Time derivative of state.wk[4]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="188"/>
+    </ScalarVariable>
+    <!-- index 216 -->
+    <ScalarVariable name="der(state.wk[5])" valueReference="361" description="Time derivative of state.wk[5]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="189"/>
+    </ScalarVariable>
+    <!-- index 217 -->
+    <ScalarVariable name="der(state.wk[6])" valueReference="362" description="Time derivative of state.wk[6]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="190"/>
+    </ScalarVariable>
+    <!-- index 218 -->
+    <ScalarVariable name="der(state.wk[7])" valueReference="363" description="Time derivative of state.wk[7]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="191"/>
+    </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="der(state.wk[8])" valueReference="364" description="Time derivative of state.wk[8]" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="192"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="der(state.aw2_integral)" valueReference="365" description="Time derivative of state.aw2_integral" causality="local" variability="continuous" initial="calculated">
+      <Real derivative="193"/>
+    </ScalarVariable>
+    <!-- index 221 -->
     <ScalarVariable name="der(state.aw4_integral)" valueReference="366" description="Time derivative of state.aw4_integral" causality="local" variability="continuous" initial="calculated">
-      <Real derivative="173"/>
+      <Real derivative="194"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="56" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="57" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="58" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="59" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="60" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="61" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="62" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="63" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="64" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="65" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="66" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="67" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="68" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="69" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="70" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="71" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="72" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="73" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="74" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="75" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="76" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="77" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="78" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="79" dependencies="37 38 39 40 41 46 47 48 49 51 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="80" dependencies="37 38 39 40 41 46 47 48 49 52 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="81" dependencies="37 38 39 40 41 46 47 48 49 53 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="82" dependencies="37 38 39 40 41 46 47 48 49 54 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="83" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="84" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="85" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="86" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="87" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="88" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="89" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="90" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="91" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="92" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="93" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="94" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="95" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="96" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="97" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="98" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="99" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="100" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="101" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="102" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="103" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="104" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="105" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="106" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="107" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="108" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="109" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="110" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="111" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="112" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="113" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="114" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="115" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="116" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="117" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="118" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="119" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="120" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="121" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="122" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="123" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="124" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="125" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
-      <Unknown index="126" dependencies="37 38 39 40 41 46 47 48 49 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
+      <Unknown index="57" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="58" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="59" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="60" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="61" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="62" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="63" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="64" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="65" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="66" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="67" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="68" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="69" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="70" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="71" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="72" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="73" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="74" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="75" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="76" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="77" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="78" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="79" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="80" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="81" dependencies="37 38 39 40 41 48 49 50 51 53 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="82" dependencies="37 38 39 40 41 48 49 50 51 54 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="83" dependencies="37 38 39 40 41 48 49 50 51 55 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="84" dependencies="37 38 39 40 41 48 49 50 51 56 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="85" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="86" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="87" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="88" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="89" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="90" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="91" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="92" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="93" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="94" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="95" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="96" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="97" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="98" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="99" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="100" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="101" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="102" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="103" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="104" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="105" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="106" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="107" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="108" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="109" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="110" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="111" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="112" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="113" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="114" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="115" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="116" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="117" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="118" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="119" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="120" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="121" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="122" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="123" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="124" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="125" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="126" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="127" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="128" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="129" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="130" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="131" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="132" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="133" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="134" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="135" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="136" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="137" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="138" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="139" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="140" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="141" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="142" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="143" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="144" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="145" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="146" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
+      <Unknown index="147" dependencies="37 38 39 40 41 48 49 50 51 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="174" dependencies="155"/>
-      <Unknown index="175" dependencies="156"/>
-      <Unknown index="176" dependencies="157"/>
-      <Unknown index="177" dependencies="158"/>
-      <Unknown index="178" dependencies="159 163 38"/>
-      <Unknown index="179" dependencies="160 163 39"/>
-      <Unknown index="180" dependencies="161 163 40"/>
-      <Unknown index="181" dependencies="162 163 41"/>
-      <Unknown index="182" dependencies="147 148 149 150 155 156 157 158"/>
-      <Unknown index="183" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 38 39 40 41"/>
-      <Unknown index="184" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 38 39 40 41"/>
-      <Unknown index="185" dependencies="147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 38 39 40 41"/>
-      <Unknown index="186" dependencies="148 149 150 151 156 157 158 159 163 38"/>
-      <Unknown index="187" dependencies="148 149 150 152 156 157 158 160 163 39"/>
-      <Unknown index="188" dependencies="148 149 150 153 156 157 158 161 163 40"/>
-      <Unknown index="189" dependencies="148 149 150 154 156 157 158 162 163 41"/>
-      <Unknown index="190" dependencies="37"/>
-      <Unknown index="191" dependencies="165"/>
-      <Unknown index="192" dependencies="147 148 149 150 155 156 157 158 164 165"/>
-      <Unknown index="193" dependencies="167"/>
-      <Unknown index="194" dependencies="147 148 149 150 155 156 157 158 164 165 166 167"/>
-      <Unknown index="195" dependencies="169"/>
-      <Unknown index="196" dependencies="166 168 169"/>
-      <Unknown index="197" dependencies="171"/>
-      <Unknown index="198" dependencies="168 169 170 171"/>
-      <Unknown index="199" dependencies="168 169 170 171"/>
-      <Unknown index="200" dependencies="168 169 170 171"/>
+      <Unknown index="195" dependencies="176"/>
+      <Unknown index="196" dependencies="177"/>
+      <Unknown index="197" dependencies="178"/>
+      <Unknown index="198" dependencies="179"/>
+      <Unknown index="199" dependencies="180 184 38"/>
+      <Unknown index="200" dependencies="181 184 39"/>
+      <Unknown index="201" dependencies="182 184 40"/>
+      <Unknown index="202" dependencies="183 184 41"/>
+      <Unknown index="203" dependencies="168 169 170 171 176 177 178 179"/>
+      <Unknown index="204" dependencies="168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 38 39 40 41"/>
+      <Unknown index="205" dependencies="168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 38 39 40 41"/>
+      <Unknown index="206" dependencies="168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 38 39 40 41"/>
+      <Unknown index="207" dependencies="169 170 171 172 177 178 179 180 184 38"/>
+      <Unknown index="208" dependencies="169 170 171 173 177 178 179 181 184 39"/>
+      <Unknown index="209" dependencies="169 170 171 174 177 178 179 182 184 40"/>
+      <Unknown index="210" dependencies="169 170 171 175 177 178 179 183 184 41"/>
+      <Unknown index="211" dependencies="37"/>
+      <Unknown index="212" dependencies="186"/>
+      <Unknown index="213" dependencies="168 169 170 171 176 177 178 179 185 186"/>
+      <Unknown index="214" dependencies="188"/>
+      <Unknown index="215" dependencies="168 169 170 171 176 177 178 179 185 186 187 188"/>
+      <Unknown index="216" dependencies="190"/>
+      <Unknown index="217" dependencies="187 189 190"/>
+      <Unknown index="218" dependencies="192"/>
+      <Unknown index="219" dependencies="189 190 191 192"/>
+      <Unknown index="220" dependencies="189 190 191 192"/>
+      <Unknown index="221" dependencies="189 190 191 192"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 51"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 52"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 53"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 54"/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 53"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 54"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 55"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 56"/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45"/>
+      <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 38 39 40 41 42 43 44 45 46 47"/>
       <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 50 51 52 53 54"/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 52 53 54 55 56"/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
@@ -1039,47 +1140,47 @@
       <Unknown index="124" dependencies=""/>
       <Unknown index="125" dependencies=""/>
       <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 42 43"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45"/>
-      <Unknown index="147"/>
-      <Unknown index="148"/>
-      <Unknown index="149"/>
-      <Unknown index="150"/>
-      <Unknown index="151"/>
-      <Unknown index="152"/>
-      <Unknown index="153"/>
-      <Unknown index="154"/>
-      <Unknown index="155"/>
-      <Unknown index="156"/>
-      <Unknown index="157"/>
-      <Unknown index="158"/>
-      <Unknown index="159"/>
-      <Unknown index="160"/>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="149" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 42 43"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
+      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
+      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 42 43 44 45 46 47"/>
       <Unknown index="168"/>
       <Unknown index="169"/>
       <Unknown index="170"/>
@@ -1113,6 +1214,27 @@
       <Unknown index="198"/>
       <Unknown index="199"/>
       <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,8 +2,8 @@
 
 pub mod common;
 pub mod cycle;
-pub mod cycle_spectral;
 pub mod cycle_axes;
+pub mod cycle_spectral;
 pub mod export;
 pub mod exposure;
 pub mod exposure_spectral;
@@ -28,8 +28,8 @@ pub mod select;
 pub mod simulate;
 pub mod stdout;
 pub mod sweep;
-pub mod sweep_spectral;
 pub mod sweep_axes;
+pub mod sweep_spectral;
 pub mod trade_offs;
 
 use clap::{Parser, Subcommand};

@@ -72,6 +72,8 @@ fn role(name: &str) -> Role {
         (_, "seat.axes") => Role::NotCli(
             "the FMU's opt-in meters: `exposure` measures every seat axis where the step allows",
         ),
+        (_, "seat.trade_offs") => Role::Flag("--trade-offs"),
+        (_, "seat.end_stop_gap") => Role::Flag("--end-stop-gap"),
         (Group::Exposure, _) => Role::Flag("--periods"),
         (Group::Road, _) => Role::NotCli("the command line drives the car over the built-in road"),
         (Group::Coupling, _) => Role::NotCli(

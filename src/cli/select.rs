@@ -22,7 +22,8 @@ pub struct Column {
 impl Column {
     /// The column's value in `o`, the outputs of `sim` (Integer outputs as f64).
     pub fn value(&self, o: &Outputs, sim: &Simulator) -> f64 {
-        self.signal.value(o, sim.lift_off())
+        self.signal
+            .value(o, sim.lift_off(), sim.trade_offs().as_ref())
     }
 }
 

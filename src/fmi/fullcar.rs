@@ -90,6 +90,9 @@ impl Calculated {
         if values.integer(vr::SEAT_AXES) == 1 {
             return Err(ME_SEAT_AXES.into());
         }
+        if values.integer(vr::TRADE_OFFS) == 1 {
+            return Err(ME_TRADE_OFFS.into());
+        }
         cfg.vehicle.validate().map_err(|e| e.to_string())?;
         let mats = Matrices::assemble(&cfg.vehicle);
         Ok(Self {
@@ -117,6 +120,12 @@ impl Calculated {
 pub(crate) const ME_SEAT_AXES: &str = "seat.axes = 1 is Co-Simulation only: Model Exchange \
      has no states for the seat's x, y, roll and pitch weighting filters; set seat.axes = 0 or use \
      Co-Simulation";
+
+/// Why the trade-offs have no Model Exchange form: their peaks and end-stop share are taken at
+/// the internal grid points, which the host's integrator does not have.
+pub(crate) const ME_TRADE_OFFS: &str = "seat.trade_offs = 1 is Co-Simulation only: Model \
+     Exchange has no per-step meters for the seat's travel peaks and end-stop share or the floor's \
+     Wk filter; set seat.trade_offs = 0 or use Co-Simulation";
 
 /// Why a coupled configuration has no Model Exchange form.
 pub(crate) const ME_COUPLING: &str = "seat.coupling and tire.coupling must be 0 under Model \
@@ -147,7 +156,7 @@ impl FullCar {
 /// The value `signal` gives for the simulator `sim` with outputs `o` (also the CLI's CSV columns,
 /// so both name the same signals); Integer outputs as f64.
 pub(crate) fn output_value(signal: Signal, o: &Outputs, sim: &Simulator) -> f64 {
-    signal.value(o, sim.lift_off())
+    signal.value(o, sim.lift_off(), sim.trade_offs().as_ref())
 }
 
 /// 2^53: the largest grid step count for which t0 + n h is exact.
@@ -212,6 +221,11 @@ impl FmuModel for FullCar {
         // With an external seat the axes' outputs stay 0 (documented): no meters to run.
         if values.integer(vr::SEAT_AXES) == 1 && sim.coupling().seat == Port::Builtin {
             sim.enable_seat_axes().map_err(|e| e.to_string())?;
+        }
+        // Likewise the trade-offs (trade_offs.valid = 0 says they are not measured).
+        if values.integer(vr::TRADE_OFFS) == 1 && sim.coupling().seat == Port::Builtin {
+            sim.enable_trade_offs(values.real(vr::END_STOP_GAP))
+                .map_err(|e| e.to_string())?;
         }
         let mut m = Self {
             out: OnceCell::new(),

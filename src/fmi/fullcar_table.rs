@@ -5,6 +5,7 @@ use super::schema::*;
 use crate::comfort::three_axis::Highest;
 use crate::model::params::{ParamInfo, PARAMETERS};
 use crate::sim::seat_axes::SeatAxesMetrics;
+use crate::sim::trade_offs::TradeOffs;
 use crate::sim::{LiftOff, Outputs};
 use crate::study::params as study;
 
@@ -71,6 +72,12 @@ pub mod vr {
     pub const LIFT_OFF_COUNT: u32 = 510;
     /// Whether the seat's x and y meters run (`seat.axes`).
     pub const SEAT_AXES: u32 = 509;
+    /// Whether the seat designer's trade-offs are measured (`seat.trade_offs`).
+    pub const TRADE_OFFS: u32 = 511;
+    /// seat.end_stop_gap (m).
+    pub const END_STOP_GAP: u32 = 51;
+    /// The trade-off outputs (trade_offs.valid, the SEAT value, ..., the tire loads) start here.
+    pub const TRADE_OFF_FIRST: u32 = 180;
     /// seat_mount.f_z (input).
     pub const SEAT_FORCE: u32 = 70;
     /// wheel_fr.f_z .. wheel_rl.f_z (inputs) start here.
@@ -176,6 +183,8 @@ const PARAMETER_VRS: &[(&str, u32)] = &[
     ("exposure.duration", vr::EXPOSURE),
     ("seat.coupling", vr::SEAT_COUPLING),
     ("seat.axes", vr::SEAT_AXES),
+    ("seat.trade_offs", vr::TRADE_OFFS),
+    ("seat.end_stop_gap", vr::END_STOP_GAP),
     ("tire.coupling", vr::TIRE_COUPLING),
     ("coupling.extrapolation", vr::COUPLING_EXTRAPOLATION),
 ];
@@ -291,15 +300,20 @@ pub enum Signal {
     Run(fn(&LiftOff) -> f64, Option<fn(&LiftOff) -> f64>),
     /// An Integer counter of the run.
     Count(fn(&LiftOff) -> i32),
+    /// A figure of the seat designer's trade-offs ([`TradeOffs`], `seat.trade_offs = 1`); 0
+    /// while none is measured (off, an external seat, no sample yet), as trade_offs.valid says.
+    Trade(fn(&TradeOffs) -> f64),
 }
 
 impl Signal {
-    /// The value for the outputs `o` and the run statistics `run`; Integer outputs as f64.
-    pub fn value(self, o: &Outputs, run: &LiftOff) -> f64 {
+    /// The value for the outputs `o`, the run statistics `run` and the trade-offs `trade`;
+    /// Integer outputs as f64.
+    pub fn value(self, o: &Outputs, run: &LiftOff, trade: Option<&TradeOffs>) -> f64 {
         match self {
             Signal::Field(f) => f(o),
             Signal::Run(f, _) => f(run),
             Signal::Count(f) => f64::from(f(run)),
+            Signal::Trade(f) => trade.map_or(0.0, f),
         }
     }
 }
@@ -397,6 +411,26 @@ pub const FULLCAR_OUTPUTS: &[Output] = &[
     Output { var: real_output("comfort.point_vibration_total", 169, "m/s2", "ISO 2631-1 8.2 point vibration total value at the seat surface for comfort: sqrt(awx^2 + awy^2 + awz^2 + (0.63 aw_roll)^2 + (0.4 aw_pitch)^2), translational factors 1, no yaw in the model; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0").initial(INIT_CONSTANT), read: Signal::Field(|o| o.axes.point_vibration_total()) },
     Output { var: real_output("comfort.aw_roll", 170, "rad/s2", "r.m.s. of the We-weighted body roll acceleration since the start (ISO 2631-1 Table A.2), the seat's rx; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0").initial(INIT_CONSTANT), read: Signal::Field(|o| o.axes.aw_roll) },
     Output { var: real_output("comfort.aw_pitch", 171, "rad/s2", "r.m.s. of the We-weighted body pitch acceleration since the start, the seat's ry; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0").initial(INIT_CONSTANT), read: Signal::Field(|o| o.axes.aw_pitch) },
+    // The seat designer's trade-offs (seat.trade_offs = 1; docs/domain.md section 4c).
+    Output { var: real_output("trade_offs.valid", vr::TRADE_OFF_FIRST, "", "1 when the seat designer's trade-offs (trade_offs.*, suspension_*.deflection_rms/_peak, tire_*.dynamic_load_ratio) hold a measurement, 0 when they are not measured (seat.trade_offs = 0, seat.coupling = 1) or before the first step: then they read 0, which is not a figure").initial(INIT_CONSTANT), read: Signal::Trade(|_| 1.0) },
+    Output { var: real_output("trade_offs.seat_value", vr::TRADE_OFF_FIRST + 1, "", "SEAT value 100 trade_offs.aw_seat / trade_offs.aw_floor in percent (ISO 10326-1 seat effective amplitude transmissibility, Wk): below 100 the seat isolates; 0 also while the floor has not moved (trade_offs.aw_floor = 0, e.g. a standing car: no SEAT value); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.seat_pct.unwrap_or(0.0)) },
+    Output { var: real_output("trade_offs.aw_seat", vr::TRADE_OFF_FIRST + 2, "m/s2", "Wk-weighted r.m.s. seat-surface acceleration over the trade-offs' samples (ISO 2631-1 Table 3); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.aw_seat) },
+    Output { var: real_output("trade_offs.aw_floor", vr::TRADE_OFF_FIRST + 3, "m/s2", "Wk-weighted r.m.s. floor acceleration at the seat mount (the SEAT value's denominator); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.aw_floor) },
+    Output { var: real_output("trade_offs.seat_travel_rms", vr::TRADE_OFF_FIRST + 4, "m", "r.m.s. of the seat's travel relative to its mount, seat.z - seat_mount.z; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.travel_rms) },
+    Output { var: real_output("trade_offs.seat_travel_peak", vr::TRADE_OFF_FIRST + 5, "m", "Largest |seat.z - seat_mount.z|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.travel_peak) },
+    Output { var: real_output("trade_offs.beyond_end_stop", vr::TRADE_OFF_FIRST + 6, "", "Share of the samples (0..1) with |seat.z - seat_mount.z| above seat.end_stop_gap; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.beyond_gap) },
+    Output { var: real_output("suspension_fr.deflection_rms", vr::TRADE_OFF_FIRST + 7, "m", "Front-right suspension working space: r.m.s. of suspension_fr.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_rms[0]) },
+    Output { var: real_output("suspension_fl.deflection_rms", vr::TRADE_OFF_FIRST + 8, "m", "Front-left suspension working space: r.m.s. of suspension_fl.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_rms[1]) },
+    Output { var: real_output("suspension_rr.deflection_rms", vr::TRADE_OFF_FIRST + 9, "m", "Rear-right suspension working space: r.m.s. of suspension_rr.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_rms[2]) },
+    Output { var: real_output("suspension_rl.deflection_rms", vr::TRADE_OFF_FIRST + 10, "m", "Rear-left suspension working space: r.m.s. of suspension_rl.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_rms[3]) },
+    Output { var: real_output("suspension_fr.deflection_peak", vr::TRADE_OFF_FIRST + 11, "m", "Front-right suspension working space: largest |suspension_fr.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_peak[0]) },
+    Output { var: real_output("suspension_fl.deflection_peak", vr::TRADE_OFF_FIRST + 12, "m", "Front-left suspension working space: largest |suspension_fl.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_peak[1]) },
+    Output { var: real_output("suspension_rr.deflection_peak", vr::TRADE_OFF_FIRST + 13, "m", "Rear-right suspension working space: largest |suspension_rr.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_peak[2]) },
+    Output { var: real_output("suspension_rl.deflection_peak", vr::TRADE_OFF_FIRST + 14, "m", "Rear-left suspension working space: largest |suspension_rl.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.deflection_peak[3]) },
+    Output { var: real_output("tire_fr.dynamic_load_ratio", vr::TRADE_OFF_FIRST + 15, "", "Front-right dynamic load coefficient: r.m.s. of tire_fr.force over the static load tire_fr.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.tire_load_rms[0]) },
+    Output { var: real_output("tire_fl.dynamic_load_ratio", vr::TRADE_OFF_FIRST + 16, "", "Front-left dynamic load coefficient: r.m.s. of tire_fl.force over the static load tire_fl.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.tire_load_rms[1]) },
+    Output { var: real_output("tire_rr.dynamic_load_ratio", vr::TRADE_OFF_FIRST + 17, "", "Rear-right dynamic load coefficient: r.m.s. of tire_rr.force over the static load tire_rr.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.tire_load_rms[2]) },
+    Output { var: real_output("tire_rl.dynamic_load_ratio", vr::TRADE_OFF_FIRST + 18, "", "Rear-left dynamic load coefficient: r.m.s. of tire_rl.force over the static load tire_rl.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)").initial(INIT_CONSTANT), read: Signal::Trade(|t| t.tire_load_rms[3]) },
 ];
 
 /// A calculated parameter of the stationary method: it follows the parameters and the speed set

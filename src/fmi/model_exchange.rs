@@ -12,7 +12,9 @@
 //! that the host's integrator stops there instead of stepping over it.
 
 use super::fmu_state;
-use super::fullcar::{config, coupling, Calculated, FullCar, ME_COUPLING, ME_SEAT_AXES};
+use super::fullcar::{
+    config, coupling, Calculated, FullCar, ME_COUPLING, ME_SEAT_AXES, ME_TRADE_OFFS,
+};
 use super::fullcar_table::{fullcar_output, Signal};
 use super::host::Host;
 use super::instance::{Driver, EventUpdate};
@@ -276,6 +278,9 @@ impl MeModel for FullCarMe {
         if !c.is_builtin() {
             return Err(ME_COUPLING.into());
         }
+        if values.integer(vr::TRADE_OFFS) == 1 {
+            return Err(ME_TRADE_OFFS.into());
+        }
         if values.integer(vr::SEAT_AXES) == 1 {
             return Err(ME_SEAT_AXES.into());
         }
@@ -314,6 +319,8 @@ impl MeModel for FullCarMe {
             Signal::Count(f) => Value::Integer(f(car.lift_off())),
             Signal::Run(f, _) => Value::Real(f(car.lift_off())),
             Signal::Field(f) => Value::Real(f(&car.outputs(t, x))),
+            // Not measured under Model Exchange (seat.trade_offs = 1 is refused): 0, valid 0.
+            Signal::Trade(_) => Value::Real(0.0),
         })
     }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{4c896fe8-0f81-2421-e71a-59a4bbf8e70e}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{4da0d431-b81e-4df4-4726-3da4ca366dd7}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -107,6 +107,8 @@
     <Int32 name="tire.coupling" valueReference="506" description="Tires: 0 built-in, 1 external (the four tire spring-dampers are dropped; wheel_*.f_z inputs)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
     <Int32 name="coupling.extrapolation" valueReference="507" description="Port forces between communication points when the host gives no input derivative: 0 held, 1 continued with the slope of the last two values set (first-order hold, for hosts that pass values only, e.g. libcosim, ecos)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
     <Int32 name="seat.axes" valueReference="509" description="Seat x and y health meters (Wd, 1.4) and roll and pitch comfort meters (We) from seat.a_x, seat.a_y, body.roll_acc, body.pitch_acc: 0 off (the comfort_x.*, comfort_y.* and three-axis comfort.* outputs are 0), 1 on (Co-Simulation only, solver.step &lt;= 0.001 s; Model Exchange refuses it: it has no states for these filters)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Int32 name="seat.trade_offs" valueReference="511" description="The seat designer&apos;s trade-offs (SEAT value, seat travel, suspension working space, dynamic tire load; ISO 10326-1 for the SEAT value): 0 off (the trade_offs.* outputs and the per-corner deflection_rms, deflection_peak, dynamic_load_ratio read 0 with trade_offs.valid = 0), 1 on from the start of the run (Co-Simulation with the built-in seat only, solver.step &lt;= 0.001 s; Model Exchange refuses it: its integrator has no per-step meters)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Float64 name="seat.end_stop_gap" valueReference="51" description="End-stop gap of the seat&apos;s travel relative to its mount (m, +-): trade_offs.beyond_end_stop is the share of the time beyond it (default 0.05, half a suspension seat&apos;s typical 100 mm stroke; used with seat.trade_offs = 1)" causality="parameter" variability="fixed" initial="exact" unit="m" min="0.001" max="0.5" start="0.05"/>
     <Float64 name="road.v_fr" valueReference="380" description="Rate of road.z_fr (road.source = 0) under Model Exchange, where a host cannot give input derivatives: the tire damping&apos;s road rate in tire_fr.force and wheel_fr.road_v (the states need none); ignored under Co-Simulation, which takes the input derivative of road.z_fr" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="road.v_fl" valueReference="381" description="Rate of road.z_fl under Model Exchange (road.source = 0); ignored under Co-Simulation" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="road.v_rr" valueReference="382" description="Rate of road.z_rr under Model Exchange (road.source = 0); ignored under Co-Simulation" causality="input" variability="continuous" unit="m/s" start="0"/>
@@ -188,6 +190,25 @@
     <Float64 name="comfort.point_vibration_total" valueReference="169" description="ISO 2631-1 8.2 point vibration total value at the seat surface for comfort: sqrt(awx^2 + awy^2 + awz^2 + (0.63 aw_roll)^2 + (0.4 aw_pitch)^2), translational factors 1, no yaw in the model; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="comfort.aw_roll" valueReference="170" description="r.m.s. of the We-weighted body roll acceleration since the start (ISO 2631-1 Table A.2), the seat&apos;s rx; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
     <Float64 name="comfort.aw_pitch" valueReference="171" description="r.m.s. of the We-weighted body pitch acceleration since the start, the seat&apos;s ry; the seat is rigid horizontally, with no fore-and-aft or lateral road input and no seat back or feet; 0 unless seat.axes = 1 and seat.coupling = 0" causality="output" variability="continuous" initial="calculated" unit="rad/s2"/>
+    <Float64 name="trade_offs.valid" valueReference="180" description="1 when the seat designer&apos;s trade-offs (trade_offs.*, suspension_*.deflection_rms/_peak, tire_*.dynamic_load_ratio) hold a measurement, 0 when they are not measured (seat.trade_offs = 0, seat.coupling = 1) or before the first step: then they read 0, which is not a figure" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="trade_offs.seat_value" valueReference="181" description="SEAT value 100 trade_offs.aw_seat / trade_offs.aw_floor in percent (ISO 10326-1 seat effective amplitude transmissibility, Wk): below 100 the seat isolates; 0 also while the floor has not moved (trade_offs.aw_floor = 0, e.g. a standing car: no SEAT value); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="trade_offs.aw_seat" valueReference="182" description="Wk-weighted r.m.s. seat-surface acceleration over the trade-offs&apos; samples (ISO 2631-1 Table 3); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="trade_offs.aw_floor" valueReference="183" description="Wk-weighted r.m.s. floor acceleration at the seat mount (the SEAT value&apos;s denominator); 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="trade_offs.seat_travel_rms" valueReference="184" description="r.m.s. of the seat&apos;s travel relative to its mount, seat.z - seat_mount.z; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="trade_offs.seat_travel_peak" valueReference="185" description="Largest |seat.z - seat_mount.z|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="trade_offs.beyond_end_stop" valueReference="186" description="Share of the samples (0..1) with |seat.z - seat_mount.z| above seat.end_stop_gap; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="suspension_fr.deflection_rms" valueReference="187" description="Front-right suspension working space: r.m.s. of suspension_fr.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="suspension_fl.deflection_rms" valueReference="188" description="Front-left suspension working space: r.m.s. of suspension_fl.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="suspension_rr.deflection_rms" valueReference="189" description="Rear-right suspension working space: r.m.s. of suspension_rr.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="suspension_rl.deflection_rms" valueReference="190" description="Rear-left suspension working space: r.m.s. of suspension_rl.deflection; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="suspension_fr.deflection_peak" valueReference="191" description="Front-right suspension working space: largest |suspension_fr.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="suspension_fl.deflection_peak" valueReference="192" description="Front-left suspension working space: largest |suspension_fl.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="suspension_rr.deflection_peak" valueReference="193" description="Rear-right suspension working space: largest |suspension_rr.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="suspension_rl.deflection_peak" valueReference="194" description="Rear-left suspension working space: largest |suspension_rl.deflection|; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="tire_fr.dynamic_load_ratio" valueReference="195" description="Front-right dynamic load coefficient: r.m.s. of tire_fr.force over the static load tire_fr.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="tire_fl.dynamic_load_ratio" valueReference="196" description="Front-left dynamic load coefficient: r.m.s. of tire_fl.force over the static load tire_fl.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="tire_rr.dynamic_load_ratio" valueReference="197" description="Rear-right dynamic load coefficient: r.m.s. of tire_rr.force over the static load tire_rr.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="tire_rl.dynamic_load_ratio" valueReference="198" description="Rear-left dynamic load coefficient: r.m.s. of tire_rl.force over the static load tire_rl.f_static; 0 with trade_offs.valid = 0 unless seat.trade_offs = 1 and seat.coupling = 0; measured from the start of the run over every internal step (a restored FMU state restarts it)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="modal.f1" valueReference="200" description="Undamped natural frequency 1 (lowest) for the parameters set" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
     <Float64 name="modal.f2" valueReference="201" description="Undamped natural frequency 2" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
     <Float64 name="modal.f3" valueReference="202" description="Undamped natural frequency 3" causality="calculatedParameter" variability="fixed" initial="calculated" unit="Hz"/>
@@ -366,6 +387,25 @@
     <Output valueReference="169" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
     <Output valueReference="170" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
     <Output valueReference="171" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="180" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="181" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="182" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="183" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="184" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="185" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="186" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="187" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="188" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="189" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="190" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="191" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="192" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="193" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="194" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="195" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="196" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="197" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
+    <Output valueReference="198" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
     <Output valueReference="403" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
     <Output valueReference="404" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
     <Output valueReference="405" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401"/>
@@ -399,34 +439,34 @@
     <ContinuousStateDerivative valueReference="364" dependencies="321 322 323 324"/>
     <ContinuousStateDerivative valueReference="365" dependencies="321 322 323 324"/>
     <ContinuousStateDerivative valueReference="366" dependencies="321 322 323 324"/>
-    <InitialUnknown valueReference="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="101" dependencies=""/>
-    <InitialUnknown valueReference="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="104" dependencies=""/>
-    <InitialUnknown valueReference="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="107" dependencies=""/>
-    <InitialUnknown valueReference="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="110" dependencies=""/>
-    <InitialUnknown valueReference="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 71 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 72 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 73 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 74 400 402 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 71 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 72 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 73 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="128" dependencies=""/>
     <InitialUnknown valueReference="129" dependencies=""/>
     <InitialUnknown valueReference="130" dependencies=""/>
@@ -435,22 +475,22 @@
     <InitialUnknown valueReference="133" dependencies=""/>
     <InitialUnknown valueReference="134" dependencies=""/>
     <InitialUnknown valueReference="135" dependencies=""/>
-    <InitialUnknown valueReference="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="137" dependencies=""/>
-    <InitialUnknown valueReference="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="139" dependencies=""/>
     <InitialUnknown valueReference="140" dependencies=""/>
     <InitialUnknown valueReference="141" dependencies=""/>
     <InitialUnknown valueReference="142" dependencies=""/>
-    <InitialUnknown valueReference="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="145" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="147" dependencies=""/>
-    <InitialUnknown valueReference="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="510" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="510" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 70 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="152" dependencies=""/>
     <InitialUnknown valueReference="153" dependencies=""/>
     <InitialUnknown valueReference="154" dependencies=""/>
@@ -471,6 +511,25 @@
     <InitialUnknown valueReference="169" dependencies=""/>
     <InitialUnknown valueReference="170" dependencies=""/>
     <InitialUnknown valueReference="171" dependencies=""/>
+    <InitialUnknown valueReference="180" dependencies=""/>
+    <InitialUnknown valueReference="181" dependencies=""/>
+    <InitialUnknown valueReference="182" dependencies=""/>
+    <InitialUnknown valueReference="183" dependencies=""/>
+    <InitialUnknown valueReference="184" dependencies=""/>
+    <InitialUnknown valueReference="185" dependencies=""/>
+    <InitialUnknown valueReference="186" dependencies=""/>
+    <InitialUnknown valueReference="187" dependencies=""/>
+    <InitialUnknown valueReference="188" dependencies=""/>
+    <InitialUnknown valueReference="189" dependencies=""/>
+    <InitialUnknown valueReference="190" dependencies=""/>
+    <InitialUnknown valueReference="191" dependencies=""/>
+    <InitialUnknown valueReference="192" dependencies=""/>
+    <InitialUnknown valueReference="193" dependencies=""/>
+    <InitialUnknown valueReference="194" dependencies=""/>
+    <InitialUnknown valueReference="195" dependencies=""/>
+    <InitialUnknown valueReference="196" dependencies=""/>
+    <InitialUnknown valueReference="197" dependencies=""/>
+    <InitialUnknown valueReference="198" dependencies=""/>
     <InitialUnknown valueReference="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
     <InitialUnknown valueReference="201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
     <InitialUnknown valueReference="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
@@ -484,13 +543,13 @@
     <InitialUnknown valueReference="221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
     <InitialUnknown valueReference="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
     <InitialUnknown valueReference="223" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
-    <InitialUnknown valueReference="230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="231" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="233" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="234" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="235" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="236" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="231" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="233" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="234" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="235" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="236" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="300"/>
     <InitialUnknown valueReference="301"/>
     <InitialUnknown valueReference="302"/>
@@ -545,12 +604,12 @@
     <InitialUnknown valueReference="364"/>
     <InitialUnknown valueReference="365"/>
     <InitialUnknown valueReference="366"/>
-    <InitialUnknown valueReference="403" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="404" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="405" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 61 62 63 64 400 501 502 503 504 505 506 507 508 509"/>
-    <InitialUnknown valueReference="406" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 61 62 63 64 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="403" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="404" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="405" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 61 62 63 64 400 501 502 503 504 505 506 507 508 509 511"/>
+    <InitialUnknown valueReference="406" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 61 62 63 64 71 72 73 74 400 402 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="407" dependencies=""/>
-    <InitialUnknown valueReference="408" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 60 501 502 503 504 505 506 507 508 509"/>
+    <InitialUnknown valueReference="408" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511"/>
     <InitialUnknown valueReference="409" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22"/>
   </ModelStructure>
 </fmiModelDescription>
