@@ -107,6 +107,8 @@ pub struct DriveResult {
     pub gd_n0: Option<f64>,
     /// The seat's x and y, when measured ([`run_drive_axes`]).
     pub axes: Option<super::cycle_axes::AxisPeriods>,
+    /// The seat designer's trade-offs, when measured ([`run_drive_meters`]).
+    pub trade: Option<crate::sim::trade_offs::TradeOffs>,
 }
 
 /// Runs one drive; `base` holds the command's `--params` and `--set`.
@@ -122,6 +124,18 @@ pub fn run_drive_axes(
     bar: &Progress,
     axes: bool,
 ) -> Result<DriveResult, String> {
+    run_drive_meters(base, spec, bar, axes, None)
+}
+
+/// [`run_drive_axes`], with `trade_gap` (the end-stop gap, m) also measuring the seat
+/// designer's trade-offs from the start of the drive (`sim::trade_offs`).
+pub fn run_drive_meters(
+    base: &Common,
+    spec: &DriveSpec,
+    bar: &Progress,
+    axes: bool,
+    trade_gap: Option<f64>,
+) -> Result<DriveResult, String> {
     let cfg = drive_config(base, spec)?;
     let gd_n0 = match &cfg.road {
         RoadSource::Builtin(s) => Some(s.gd_n0),
@@ -131,6 +145,10 @@ pub fn run_drive_axes(
     sim.set_speed(spec.speed).map_err(|e| e.to_string())?;
     if axes && spec.step <= crate::sim::METER_MAX_PERIOD {
         sim.enable_seat_axes().map_err(|e| e.to_string())?;
+    }
+    if let Some(gap) = trade_gap {
+        sim.enable_trade_offs(gap)
+            .map_err(|e| format!("trade_offs = true: {e}"))?;
     }
     static WARNED: std::sync::Once = std::sync::Once::new();
     if let Some(w) = sim.step_warning() {
@@ -147,6 +165,7 @@ pub fn run_drive_axes(
         metrics: DriveMetrics::of(&sim).ok_or("the built-in seat has a comfort meter")?,
         gd_n0,
         axes: super::cycle_axes::AxisPeriods::of(&sim),
+        trade: sim.trade_offs(),
     })
 }
 

@@ -30,6 +30,7 @@ pub mod stdout;
 pub mod sweep;
 pub mod sweep_axes;
 pub mod sweep_spectral;
+pub mod sweep_trade_offs;
 pub mod trade_offs;
 
 use clap::{Parser, Subcommand};

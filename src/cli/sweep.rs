@@ -12,6 +12,9 @@
 //! seeds = 4            # seeds 1..=4, or a list [1, 5, 9]; default 1
 //! mode = "factorial"   # every combination of [axes]; or "list": the [[run]] tables
 //! three_axis = true    # optional: also the seat's x and y, columns at the end (step <= 1 ms)
+//! trade_offs = true    # optional: the seat's trade-offs (SEAT value, travel, working space,
+//!                      # tire load), columns after those (plain runs, step <= 1 ms)
+//! end_stop_gap = 0.05  # optional with trade_offs: the seat's end-stop gap (m, +-; 0.001..0.5)
 //!
 //! [axes]               # each a list; any other key is an FMU parameter (as `--set` takes it)
 //! road = ["D", "E"]    # ISO 8608 classes
@@ -56,6 +59,9 @@ The sweep file (TOML):
   seeds = 4            # seeds 1..=4, or a list [1, 5, 9]; default 1
   mode = \"factorial\"   # every combination of [axes]; or \"list\": the [[run]] tables
   three_axis = true    # optional: also the seat's x and y, columns at the end (step <= 1 ms)
+  trade_offs = true    # optional: the seat's trade-offs (SEAT value, travel, working space,
+                       # tire load), columns after those (plain runs, step <= 1 ms)
+  end_stop_gap = 0.05  # optional with trade_offs: the seat's end-stop gap (m, +-; 0.001..0.5)
 
   [axes]               # each a list; any other key is an FMU parameter (as --set takes it)
   road = [\"D\", \"E\"]    # ISO 8608 classes
@@ -127,11 +133,16 @@ struct SweepFile {
     axes: Option<toml::Table>,
     run: Option<Vec<toml::Table>>,
     three_axis: Option<bool>,
+    trade_offs: Option<bool>,
+    end_stop_gap: Option<f64>,
 }
 
 /// The runs of a sweep file ([`sweep::Plan`]), with the file's columns and its JSON; the flag
-/// says whether the seat's three axes are measured (`three_axis = true`, [`sweep_axes`]).
-pub(super) struct Plan(sweep::Plan, bool);
+/// says whether the seat's three axes are measured (`three_axis = true`, [`sweep_axes`]), the
+/// gap the seat designer's trade-offs' end stops (`trade_offs = true`, [`sweep_trade_offs`]).
+///
+/// [`sweep_trade_offs`]: super::sweep_trade_offs
+pub(super) struct Plan(sweep::Plan, bool, Option<f64>);
 
 impl std::ops::Deref for Plan {
     type Target = sweep::Plan;
@@ -340,7 +351,14 @@ impl Plan {
                 )));
             }
         }
-        Ok(Plan(plan, three_axis))
+        let trade = super::sweep_trade_offs::gap(
+            f.trade_offs,
+            f.end_stop_gap,
+            !plan.cycles.is_empty(),
+            plan.step,
+        )
+        .map_err(at)?;
+        Ok(Plan(plan, three_axis, trade))
     }
 
     pub(super) fn header(&self) -> Vec<String> {
@@ -366,6 +384,9 @@ impl Plan {
         );
         if self.1 {
             h.extend(super::sweep_axes::COLUMNS.map(String::from));
+        }
+        if self.2.is_some() {
+            h.extend(super::sweep_trade_offs::columns_header());
         }
         h
     }
@@ -435,21 +456,24 @@ impl Plan {
     /// Simulates run `i`: its metrics columns.
     fn simulate(&self, i: usize, base: &Common) -> Result<Vec<String>, String> {
         let bar = Progress::new(0).quiet(true);
-        let (m, axes) = match self.drives(i) {
+        let (m, axes, trade) = match self.drives(i) {
             RunDrives::Cycle(cy) => {
                 let r = cycle::evaluate_axes(&cy, base, &bar, self.1)?;
-                (r.day, r.drives.into_iter().map(|d| d.axes).collect())
+                (r.day, r.drives.into_iter().map(|d| d.axes).collect(), None)
             }
             RunDrives::Single(spec) => {
-                let d = cycle::run_drive_axes(base, &spec, &bar, self.1)?;
+                let d = cycle::run_drive_meters(base, &spec, &bar, self.1, self.2)?;
                 let day = self.day(i, &[d.metrics]).map_err(|e| e.to_string())?;
-                (day, vec![d.axes])
+                (day, vec![d.axes], d.trade)
             }
         };
         let mut v = columns(&m)?;
         if self.1 {
             let xy = super::sweep_axes::cli_xy(&axes)?;
             v.extend(super::sweep_axes::columns(&m.daily.periods, &xy)?);
+        }
+        if self.2.is_some() {
+            v.extend(super::sweep_trade_offs::columns(trade.as_ref())?);
         }
         Ok(v)
     }
@@ -552,6 +576,14 @@ fn combine(plan: &Plan, file: &Path) -> Result<(), String> {
             file.display()
         )
     })?;
+    if plan.2.is_some() {
+        return Err(
+            "--combine: the sweep has trade_offs = true, whose columns the FMU's \
+                    metrics do not carry yet: run it with `fullcar sweep` (the trade-offs come \
+                    from the command line's own drives)"
+                .into(),
+        );
+    }
     let mut out = String::new();
     for r in &runs {
         if r.run >= plan.runs.len() {
@@ -1046,6 +1078,11 @@ fn summaries(
     if axes_c.is_some() {
         s.push_str(super::sweep_axes::SUMMARY);
     }
+    // The trade-offs (trade_offs = true), after the three axes.
+    let trade = header.iter().any(|h| h == "seat_value_pct");
+    if trade {
+        s.push_str(super::sweep_trade_offs::SUMMARY);
+    }
     s.push('\n');
     for (key, members) in &groups {
         let aren: Vec<f64> = members.iter().map(|&r| num(&table[r], aren_c)).collect();
@@ -1087,6 +1124,13 @@ fn summaries(
                     csv(stats(&res).0),
                     csv(fraction(&res, aren_l.limit)),
                 ),
+            );
+        }
+        if trade {
+            let runs: Vec<&Vec<String>> = members.iter().map(|&r| &table[r]).collect();
+            s.insert_str(
+                s.len() - 1,
+                &super::sweep_trade_offs::summary(header, &runs),
             );
         }
     }
