@@ -10,31 +10,12 @@ use cli_support::fullcar;
 use std::path::{Path, PathBuf};
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("fullcar-sweep-axes-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    cli_support::temp_dir("sweep-axes", name)
 }
 
 fn sweep(d: &Path, body: &str, out: &str) -> (Vec<String>, Vec<Vec<String>>) {
-    let file = d.join(format!("{out}.toml"));
-    std::fs::write(&file, body).unwrap();
-    let o = d.join(out);
-    let (ok, _, err) = fullcar(&[
-        "sweep",
-        file.to_str().unwrap(),
-        "--out",
-        o.to_str().unwrap(),
-        "-q",
-    ]);
-    assert!(ok, "{err}");
-    let text = std::fs::read_to_string(o.join("results.csv")).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(String::from).collect())
-        .collect();
-    (header, rows)
+    let o = cli_support::sweep_in(d, body, out).unwrap_or_else(|e| panic!("{e}"));
+    cli_support::text_table(&o.join("results.csv"))
 }
 
 const BODY: &str = "duration = 5\nexposure = \"4h\"\nseeds = 2\n[axes]\nroad = [\"D\"]\nspeed = [6, 12]\n\"seat.h\" = [1.0, 1.5]\n";

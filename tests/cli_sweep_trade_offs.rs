@@ -6,42 +6,10 @@
 mod cli_support;
 use cli_support::fullcar;
 
-use std::path::{Path, PathBuf};
+use cli_support::{sweep_in as sweep, temp_dir, text_table as table};
 
-fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("fullcar-sweep-trade-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(String::from).collect())
-        .collect();
-    (header, rows)
-}
-
-/// Runs the sweep `body`; `Err` is its stderr.
-fn sweep(d: &Path, body: &str, out: &str) -> Result<PathBuf, String> {
-    let file = d.join(format!("{out}.toml"));
-    std::fs::write(&file, body).unwrap();
-    let o = d.join(out);
-    let (ok, _, err) = fullcar(&[
-        "sweep",
-        file.to_str().unwrap(),
-        "--out",
-        o.to_str().unwrap(),
-        "-q",
-    ]);
-    if ok {
-        Ok(o)
-    } else {
-        Err(err)
-    }
+fn dir(name: &str) -> std::path::PathBuf {
+    temp_dir("sweep-trade", name)
 }
 
 const BODY: &str = "duration = 4\nexposure = \"8h\"\nseeds = 2\n[axes]\nroad = [\"D\"]\nspeed = [15]\n\"seat.k\" = [60000, 90000]\n";

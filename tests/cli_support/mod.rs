@@ -34,3 +34,42 @@ pub fn csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
         .collect();
     (header, rows)
 }
+
+/// A fresh temporary directory for test `group`/`name` (removed first if left over).
+pub fn temp_dir(group: &str, name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("fullcar-{group}-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// A CSV the command wrote, as text cells: the header and the rows.
+pub fn text_table(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().split(',').map(String::from).collect();
+    let rows = lines
+        .map(|l| l.split(',').map(String::from).collect())
+        .collect();
+    (header, rows)
+}
+
+/// `fullcar sweep` on the sweep file `body` written to `d/out.toml`, results in `d/out`;
+/// `Err` is its stderr.
+pub fn sweep_in(d: &Path, body: &str, out: &str) -> Result<std::path::PathBuf, String> {
+    let file = d.join(format!("{out}.toml"));
+    std::fs::write(&file, body).unwrap();
+    let o = d.join(out);
+    let (ok, _, err) = fullcar(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--out",
+        o.to_str().unwrap(),
+        "-q",
+    ]);
+    if ok {
+        Ok(o)
+    } else {
+        Err(err)
+    }
+}
