@@ -168,3 +168,35 @@ fn bad_trade_off_keys_are_refused_by_name() {
     .unwrap_err();
     assert!(err.contains("trade_offs = true is for plain runs"), "{err}");
 }
+
+#[test]
+fn the_seat_design_map_draws_the_end_stop_constraint() {
+    let d = dir("map");
+    let body = "duration = 2\n[axes]\nroad = [\"D\"]\nspeed = [15]\n\"seat.k\" = [40000, 120000]\n\"seat.c\" = [500, 3000]\n";
+    let with = sweep(
+        &d,
+        &format!("trade_offs = true\nend_stop_gap = 0.01\n{body}"),
+        "with",
+    )
+    .unwrap();
+    let svg = std::fs::read_to_string(with.join("seat_design_map.svg")).unwrap();
+    assert!(
+        svg.contains("p95 travel = end stop +-10 mm"),
+        "the constraint's legend entry"
+    );
+    // The soft, lightly damped corner travels beyond +-10 mm on this road (its results.csv row).
+    let (h, r) = table(&with.join("results.csv"));
+    let col = |n: &str| h.iter().position(|x| x == n).unwrap();
+    let soft = r
+        .iter()
+        .find(|row| row[col("seat.k")] == "40000" && row[col("seat.c")] == "500")
+        .unwrap();
+    assert!(soft[col("seat_travel_peak_m")].parse::<f64>().unwrap() > 0.01);
+    assert!(svg.contains("grid point: travel beyond it"));
+    let without = sweep(&d, body, "without").unwrap();
+    let svg = std::fs::read_to_string(without.join("seat_design_map.svg")).unwrap();
+    assert!(
+        !svg.contains("end stop"),
+        "no constraint without the trade-offs"
+    );
+}

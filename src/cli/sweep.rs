@@ -1020,7 +1020,7 @@ fn n_inputs(header: &[String]) -> usize {
 }
 
 /// The nearest-rank 95th percentile: the smallest value at or above 95 % of the sample.
-fn p95(x: &[f64]) -> f64 {
+pub(super) fn p95(x: &[f64]) -> f64 {
     let mut s = x.to_vec();
     s.sort_by(f64::total_cmp);
     let rank = (0.95 * s.len() as f64).ceil() as usize;
@@ -1326,6 +1326,20 @@ fn summaries(
                     Series::markers("grid point: p95 aren above the limit", above)
                         .with_color(super::plot::LIMIT_COLOR),
                 );
+            }
+            // The seat's travel constraint (trade_offs = true): where the 95th percentile of the
+            // travel peak reaches the end stops at +-gap, beside the comfort contours.
+            if let (Some(peak_c), Some(gap_c)) = (
+                header.iter().position(|h| h == "seat_travel_peak_m"),
+                header.iter().position(|h| h == "end_stop_gap_m"),
+            ) {
+                series.extend(super::sweep_trade_offs::map_constraint(
+                    &table,
+                    (kc, cc, peak_c, gap_c),
+                    &ks,
+                    &cs,
+                    |xs, ys, v, l| kn(contour(xs, ys, v, l)),
+                ));
             }
             figure(
                 out.join("seat_design_map.svg"),

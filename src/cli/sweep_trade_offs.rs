@@ -125,3 +125,51 @@ pub fn summary(header: &[String], rows: &[&Vec<String>]) -> String {
     ];
     format!(",{}", cells.join(","))
 }
+
+/// The seat design map's travel constraint: over the grid `ks` × `cs` (seat.k, seat.c), the
+/// 95th percentile (nearest rank) of each point's runs' seat travel peak, drawn as its contour
+/// at the end-stop gap and as markers at the points beyond it. `cols` are the results.csv
+/// columns of seat.k, seat.c, the travel peak and the gap; `contour_kn` draws a level of a grid
+/// in the map's units.
+pub fn map_constraint(
+    table: &[Vec<String>],
+    cols: (usize, usize, usize, usize),
+    ks: &[f64],
+    cs: &[f64],
+    contour_kn: impl Fn(&[f64], &[f64], &[Vec<f64>], f64) -> Vec<(f64, f64)>,
+) -> Vec<super::plot::Series> {
+    use super::plot::Series;
+    let (kc, cc, peak_c, gap_c) = cols;
+    let num = |r: &Vec<String>, c: usize| r[c].parse::<f64>().unwrap_or(f64::NAN);
+    let Some(gap) = table.first().map(|r| num(r, gap_c)) else {
+        return Vec::new();
+    };
+    let mut grid = vec![vec![f64::NAN; cs.len()]; ks.len()];
+    let mut beyond = Vec::new();
+    for (i, &k) in ks.iter().enumerate() {
+        for (j, &c) in cs.iter().enumerate() {
+            let x: Vec<f64> = table
+                .iter()
+                .filter(|r| num(r, kc) == k && num(r, cc) == c)
+                .map(|r| num(r, peak_c))
+                .collect();
+            if x.is_empty() {
+                continue;
+            }
+            grid[i][j] = super::sweep::p95(&x);
+            if grid[i][j] > gap {
+                beyond.push((k / 1000.0, c));
+            }
+        }
+    }
+    let travel = plotters::style::RGBColor(120, 60, 160);
+    let mut out = vec![Series::solid(
+        format!("p95 travel = end stop +-{} mm", 1e3 * gap),
+        contour_kn(ks, cs, &grid, gap),
+    )
+    .with_color(travel)];
+    if !beyond.is_empty() {
+        out.push(Series::markers("grid point: travel beyond it", beyond).with_color(travel));
+    }
+    out
+}
