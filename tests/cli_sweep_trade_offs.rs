@@ -167,6 +167,19 @@ fn bad_trade_off_keys_are_refused_by_name() {
     )
     .unwrap_err();
     assert!(err.contains("trade_offs = true is for plain runs"), "{err}");
+    // The stationary method has no travel peaks: the key is refused, not ignored.
+    let file = d.join("spectral.toml");
+    std::fs::write(&file, "trade_offs = true\n[axes]\nspeed = [10]\n").unwrap();
+    let out = d.join("spectral");
+    let (ok, _, err) = fullcar(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--method",
+        "spectral",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("trade_offs"), "{err}");
 }
 
 #[test]

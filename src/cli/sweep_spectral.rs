@@ -61,6 +61,15 @@ fn refuse_time_domain_keys(path: &Path) -> Result<(), String> {
              FILE --method spectral` gives one condition's three-axis day",
         );
     }
+    for k in ["trade_offs", "end_stop_gap"] {
+        if t.contains_key(k) {
+            return at(
+                k,
+                "the seat's travel peaks and end-stop share are time-domain figures; run the \
+                 sweep without --method spectral",
+            );
+        }
+    }
     let tables = t
         .get("axes")
         .and_then(toml::Value::as_table)
