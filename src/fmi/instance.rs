@@ -412,7 +412,10 @@ mod tests {
         assert!(cs.capabilities().can_interpolate_inputs);
         assert!(!me.capabilities().can_interpolate_inputs);
         assert!(cs.set_time(0.0).is_err());
-        assert_eq!(me.number_of_continuous_states(), Ok(27));
+        assert_eq!(
+            me.number_of_continuous_states(),
+            Ok(crate::sim::continuous::N_STATES)
+        );
         assert!(me.restore(&*cs.save()).is_err());
         assert!(cs.restore(&*me.save()).is_err());
         assert!(cs.restore(&*cs.save()).is_ok());
