@@ -972,6 +972,7 @@ const POSITIVE: &[&str] = &[
     "road.n_max",
     "road.waviness",
     "exposure.duration",
+    "seat.end_stop_gap",
 ];
 /// Zero allowed: no damping, the class's own Gd(n0), independent tracks, standing still.
 const NON_NEGATIVE: &[&str] = &[

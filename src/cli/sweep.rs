@@ -1019,14 +1019,6 @@ fn n_inputs(header: &[String]) -> usize {
     column(header, "aw_m_s2")
 }
 
-/// The nearest-rank 95th percentile: the smallest value at or above 95 % of the sample.
-pub(super) fn p95(x: &[f64]) -> f64 {
-    let mut s = x.to_vec();
-    s.sort_by(f64::total_cmp);
-    let rank = (0.95 * s.len() as f64).ceil() as usize;
-    s[rank.clamp(1, s.len()) - 1]
-}
-
 fn fraction(x: &[f64], level: f64) -> f64 {
     x.iter().filter(|&&v| v > level).count() as f64 / x.len() as f64
 }
@@ -1249,7 +1241,7 @@ fn summaries(
                 if x.is_empty() {
                     continue;
                 }
-                grid[i][j] = p95(&x);
+                grid[i][j] = sweep::p95(&x);
                 d.push_str(&format!(
                     "{},{},{},{},{},{}\n",
                     csv(k),
@@ -1586,8 +1578,8 @@ mod tests {
     #[test]
     fn the_95th_percentile_is_the_nearest_rank() {
         let x: Vec<f64> = (1..=20).map(f64::from).collect();
-        assert_eq!(p95(&x), 19.0);
-        assert_eq!(p95(&[3.0]), 3.0);
+        assert_eq!(sweep::p95(&x), 19.0);
+        assert_eq!(sweep::p95(&[3.0]), 3.0);
         assert_eq!(levels(0.8, 1.4), vec![0.9, 1.0, 1.1, 1.2, 1.3]);
     }
 }

@@ -156,7 +156,7 @@ pub fn map_constraint(
             if x.is_empty() {
                 continue;
             }
-            grid[i][j] = super::sweep::p95(&x);
+            grid[i][j] = crate::study::sweep::p95(&x);
             if grid[i][j] > gap {
                 beyond.push((k / 1000.0, c));
             }

@@ -85,6 +85,15 @@ impl fmt::Display for SweepError {
 
 impl std::error::Error for SweepError {}
 
+/// The nearest-rank 95th percentile: the smallest value at or above 95 % of the sample (the
+/// design table's "over the masses and seeds"); `x` must not be empty.
+pub fn p95(x: &[f64]) -> f64 {
+    let mut s = x.to_vec();
+    s.sort_by(f64::total_cmp);
+    let rank = (0.95 * s.len() as f64).ceil() as usize;
+    s[rank.clamp(1, s.len()) - 1]
+}
+
 /// The order in which a factorial sweep varies its axes `keys`: the [`SWEEP_KEYS`] present, then
 /// the parameters by name (byte order); the last varies fastest.
 pub fn axis_order<'a>(keys: impl IntoIterator<Item = &'a str>) -> Vec<&'a str> {
