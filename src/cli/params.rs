@@ -62,7 +62,7 @@ fn role(name: &str) -> Role {
         return Role::NotCli("not used by the command line");
     };
     match (p.group, name) {
-        (Group::Vehicle, _) => Role::Used(Uses::Vehicle),
+        (Group::Vehicle | Group::Element, _) => Role::Used(Uses::Vehicle),
         (Group::SolverParameter, _) => Role::Used(Uses::Newmark),
         (Group::RoadSpectrum, _) => Role::Used(Uses::RoadSpectrum),
         (_, "solver") => Role::Flag("--solver"),

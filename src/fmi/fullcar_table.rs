@@ -3,6 +3,7 @@
 
 use super::schema::*;
 use crate::comfort::three_axis::Highest;
+use crate::model::elements::PARAMETERS as ELEMENTS;
 use crate::model::params::{ParamInfo, PARAMETERS};
 use crate::sim::seat_axes::SeatAxesMetrics;
 use crate::sim::trade_offs::TradeOffs;
@@ -103,6 +104,9 @@ pub mod vr {
     pub const ROAD_V_FIRST: u32 = 380;
     /// The FMI 3.0 per-wheel arrays (road.z, road.v, ...) start here, in table order.
     pub const ARRAY_FIRST: u32 = 400;
+    /// The nonlinear elements' parameters (`model::elements::PARAMETERS`) start here, in
+    /// their table's order.
+    pub const ELEMENT_FIRST: u32 = 1000;
 
     /// Four per-wheel value references from `first` (fr, fl, rr, rl).
     const fn wheels(first: u32) -> Range<u32> {
@@ -144,19 +148,27 @@ pub mod vr {
     }
 }
 
-/// Names of the vehicle parameters (paper Table 1), the knowns the calculated parameters use.
-pub const FULLCAR_VEHICLE_NAMES: &[&str] = &names::<{ PARAMETERS.len() }>(PARAMETERS, &[]);
+/// Names of the vehicle parameters (paper Table 1) and its elements' (whose linearisation the
+/// matrices hold), the knowns the calculated parameters use.
+pub const FULLCAR_VEHICLE_NAMES: &[&str] = &names::<{ PARAMETERS.len() + ELEMENTS.len() }>(PARAMETERS, &[]);
 
-/// What solver.cfd_max_step depends on: the vehicle and which elements the couplings remove.
+/// What solver.cfd_max_step depends on: the vehicle with its elements (the stiffest they can
+/// get) and which elements the couplings remove.
 pub const CFD_LIMIT_DEPS: &[&str] =
-    &names::<{ PARAMETERS.len() + 2 }>(PARAMETERS, &["seat.coupling", "tire.coupling"]);
+    &names::<{ PARAMETERS.len() + ELEMENTS.len() + 2 }>(PARAMETERS, &["seat.coupling", "tire.coupling"]);
 
-/// The names of `params`, then `more`.
+/// The names of `params`, of the element parameters, then `more`.
 const fn names<const N: usize>(params: &[ParamInfo], more: &[&'static str]) -> [&'static str; N] {
     let mut out = [""; N];
     let mut i = 0;
     while i < N {
-        out[i] = if i < params.len() { params[i].name } else { more[i - params.len()] };
+        out[i] = if i < params.len() {
+            params[i].name
+        } else if i < params.len() + ELEMENTS.len() {
+            ELEMENTS[i - params.len()].info.name
+        } else {
+            more[i - params.len() - ELEMENTS.len()]
+        };
         i += 1;
     }
     out
@@ -261,6 +273,9 @@ const fn parameter_vr(p: &study::Parameter, position: usize) -> u32 {
     }
     if matches!(p.group, study::Group::SolverParameter) {
         return vr::SOLVER_PARAM_FIRST + solver_params_before(position) as u32;
+    }
+    if matches!(p.group, study::Group::Element) {
+        return vr::ELEMENT_FIRST + (position - (study::PARAMETERS.len() - ELEMENTS.len())) as u32;
     }
     let mut i = 0;
     while i < PARAMETER_VRS.len() {

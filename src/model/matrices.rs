@@ -92,6 +92,8 @@ impl Matrices {
     /// c e eᵀ to C: the seat (seat minus its body mount point), four suspensions (body point
     /// minus wheel) and four tires (wheel minus road).
     pub fn assemble(p: &VehicleParams) -> Self {
+        // Nonlinear elements enter through their linearisation (the solvers add the rest).
+        let p = &p.linearized();
         let mut m = Mat8::zeros();
         m[(0, 0)] = p.seat_m;
         m[(1, 1)] = p.body_m;

@@ -3,6 +3,7 @@
 //! static wheel loads.
 
 pub mod eigen;
+pub mod elements;
 pub mod frf;
 pub mod matrices;
 pub mod modal;

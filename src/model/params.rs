@@ -106,6 +106,9 @@ macro_rules! vehicle_params {
         #[derive(Debug, Clone, Copy, PartialEq)]
         pub struct VehicleParams {
             $( #[doc = $desc] pub $field: f64, )*
+            /// The nonlinear elements at the seat and the suspensions (default: the paper's
+            /// linear ones; [`super::elements`]).
+            pub elements: super::elements::Elements,
         }
 
         /// Every vehicle parameter, in declaration order.
@@ -116,7 +119,7 @@ macro_rules! vehicle_params {
 
         impl Default for VehicleParams {
             fn default() -> Self {
-                Self { $( $field: $default, )* }
+                Self { $( $field: $default, )* elements: Default::default() }
             }
         }
 
@@ -162,6 +165,8 @@ vehicle_params! {
 pub enum ParamError {
     /// No parameter has this name.
     Unknown(String),
+    /// A nonlinear element's curve or combination refused ([`super::elements::Site::validate`]).
+    Element(super::elements::ElementError),
     /// The value is outside the parameter's range.
     OutOfRange {
         /// Parameter name.
@@ -184,6 +189,7 @@ impl fmt::Display for ParamError {
                     known.join(", ")
                 )
             }
+            ParamError::Element(e) => e.fmt(f),
             ParamError::OutOfRange { name, value, range } => write!(
                 f,
                 "parameter {name} = {} is invalid: must be {}",
@@ -239,7 +245,34 @@ impl VehicleParams {
                 });
             }
         }
-        Ok(())
+        let mut copy = *self;
+        for row in super::elements::PARAMETERS {
+            let value = *(row.info.slot)(&mut copy);
+            if !row.info.range.contains(value) {
+                return Err(ParamError::OutOfRange {
+                    name: row.info.name,
+                    value,
+                    range: row.info.range,
+                });
+            }
+        }
+        self.elements.validate().map_err(ParamError::Element)
+    }
+
+    /// The linear car of eq. 6 about the static equilibrium: each element's k and c replaced by
+    /// its linearisation ([`super::elements::ElementLaw::linear`]); the paper's car unchanged,
+    /// bit for bit.
+    pub fn linearized(&self) -> Self {
+        if self.elements.is_linear() {
+            return *self;
+        }
+        let mut p = *self;
+        let e = super::elements::CarElements::new(self);
+        (p.seat_k, p.seat_c) = e.laws[0].linear();
+        (p.front_k_susp, p.front_c_susp) = e.laws[1].linear();
+        (p.rear_k_susp, p.rear_c_susp) = e.laws[3].linear();
+        p.elements = Default::default();
+        p
     }
 
     /// Wheelbase lf + lr (m): the distance a rear wheel trails its front wheel.

@@ -116,6 +116,12 @@ impl ContinuousCar {
     /// The model of `cfg` (its solver and step are the host's business here and are ignored).
     pub fn new(cfg: &SimConfig) -> Result<Self, SimError> {
         let car = Car::new(cfg)?;
+        if !cfg.vehicle.elements.is_linear() {
+            return Err(SimError::Invalid(format!(
+                "Model Exchange does not integrate the nonlinear elements of the {} yet",
+                cfg.vehicle.elements.nonlinear_sites()
+            )));
+        }
         let mats = Matrices::assemble(&cfg.vehicle);
         Ok(Self {
             car,

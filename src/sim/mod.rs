@@ -237,6 +237,12 @@ impl Simulator {
     /// design: 8×8 matrices with the elements removed, forces as extra load terms).
     pub fn new_coupled(cfg: SimConfig, coupling: Coupling) -> Result<Self, SimError> {
         let car = Car::new(&cfg)?;
+        if !cfg.vehicle.elements.is_linear() {
+            return Err(SimError::Invalid(format!(
+                "the nonlinear elements of the {} are not integrated by this solver yet",
+                cfg.vehicle.elements.nonlinear_sites()
+            )));
+        }
         let exposure = crate::model::params::EXPOSURE_DURATION;
         if !exposure.contains(cfg.exposure_duration) {
             return Err(SimError::Invalid(format!(

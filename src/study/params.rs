@@ -10,6 +10,7 @@
 //! values against it, so a name, a range and a message are the same everywhere.
 
 use super::solver_row::SOLVER_DESCRIPTION;
+use crate::model::elements::{ElementParam, PARAMETERS as ELEMENT_PARAMETERS};
 use crate::model::params::{ParamInfo, Range, EXPOSURE_DURATION};
 use crate::model::VehicleParams;
 use crate::num::Num;
@@ -44,6 +45,9 @@ pub enum Group {
     Exposure,
     /// Co-simulation settings: which subsystems are external, and the port forces' hold.
     Coupling,
+    /// The nonlinear seat and suspension elements (`model::elements`; default the paper's
+    /// linear ones).
+    Element,
 }
 
 /// One parameter: everything the FMU row, `--set` and a study file need to know about it.
@@ -159,10 +163,34 @@ const fn solver_param_count(solvers: &[SolverInfo]) -> usize {
     n
 }
 
+/// The row of the element parameter `e` (an Integer for the curves' point counts).
+const fn element(e: &ElementParam) -> Parameter {
+    let p = &e.info;
+    let mut row = real(
+        p.name,
+        p.default,
+        p.unit,
+        p.range.min,
+        p.range.max,
+        Group::Element,
+        p.description,
+    );
+    if e.integer {
+        row.kind = Kind::Integer;
+    }
+    row
+}
+
 /// Every parameter: the vehicle (Table 1), `solver` and `solver.step`, the solvers' own
-/// parameters, then the other [`SETTINGS`] (the FMU table's order).
-pub const PARAMETERS: &[Parameter] =
-    &all::<{ crate::model::PARAMETERS.len() + solver_param_count(SOLVERS) + SETTINGS.len() }>();
+/// parameters, the other [`SETTINGS`], then the nonlinear elements (the FMU table's order).
+pub const PARAMETERS: &[Parameter] = &all::<
+    {
+        crate::model::PARAMETERS.len()
+            + solver_param_count(SOLVERS)
+            + SETTINGS.len()
+            + ELEMENT_PARAMETERS.len()
+    },
+>();
 
 const fn all<const N: usize>() -> [Parameter; N] {
     let vehicle_rows = crate::model::PARAMETERS;
@@ -201,6 +229,12 @@ const fn all<const N: usize>() -> [Parameter; N] {
     i = 2;
     while i < SETTINGS.len() {
         out[k] = SETTINGS[i];
+        k += 1;
+        i += 1;
+    }
+    i = 0;
+    while i < ELEMENT_PARAMETERS.len() {
+        out[k] = element(&ELEMENT_PARAMETERS[i]);
         k += 1;
         i += 1;
     }
@@ -403,6 +437,9 @@ impl ParameterSet {
         let mut v = VehicleParams::default();
         for p in crate::model::PARAMETERS {
             *(p.slot)(&mut v) = self.value(p.name);
+        }
+        for e in ELEMENT_PARAMETERS {
+            *(e.info.slot)(&mut v) = self.value(e.info.name);
         }
         v
     }
