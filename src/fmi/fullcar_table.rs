@@ -684,8 +684,26 @@ pub const FULLCAR_INFO: ModelInfo = ModelInfo {
     arrays: FULLCAR_ARRAYS,
 };
 
+/// An FMI 3.0 array over the ten points of one element curve (`model::elements::CURVE_POINTS`):
+/// the whole table in one set.
+macro_rules! curve_array {
+    ($name:literal, $k:literal, $desc:literal) => {
+        ArrayVar {
+            name: $name,
+            vr: vr::ARRAY_FIRST + $k,
+            description: $desc,
+            elements: &[
+                concat!($name, "1"), concat!($name, "2"), concat!($name, "3"), concat!($name, "4"),
+                concat!($name, "5"), concat!($name, "6"), concat!($name, "7"), concat!($name, "8"),
+                concat!($name, "9"), concat!($name, "10"),
+            ],
+        }
+    };
+}
+const _: () = assert!(crate::model::elements::CURVE_POINTS == 10, "curve_array! lists ten points");
+
 /// FMI 3.0 arrays of the per-wheel variables, element i being wheel i of the paper's order (fr,
-/// fl, rr, rl): one connection or one get in place of four. The scalar names stay (FMI 2.0 and
+/// fl, rr, rl): one connection or one get in place of four; and of the element curves' points. The scalar names stay (FMI 2.0 and
 /// hosts without arrays use them); an array and its elements are the same values.
 pub const FULLCAR_ARRAYS: &[ArrayVar] = &[
     ArrayVar { name: "road.z", vr: vr::ARRAY_FIRST, description: "Road heights under the wheels fr, fl, rr, rl (used when road.source = 0)", elements: &["road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"] },
@@ -698,4 +716,16 @@ pub const FULLCAR_ARRAYS: &[ArrayVar] = &[
     ArrayVar { name: "wheel.v_z", vr: vr::ARRAY_FIRST + 7, description: "Wheel hub vertical velocities fr, fl, rr, rl", elements: &["wheel_fr.v_z", "wheel_fl.v_z", "wheel_rr.v_z", "wheel_rl.v_z"] },
     ArrayVar { name: "wheel.road_v", vr: vr::ARRAY_FIRST + 8, description: "Road rates under the wheels fr, fl, rr, rl", elements: &["wheel_fr.road_v", "wheel_fl.road_v", "wheel_rr.road_v", "wheel_rl.road_v"] },
     ArrayVar { name: "tire.f_static", vr: vr::ARRAY_FIRST + 9, description: "Static tire loads fr, fl, rr, rl", elements: &["tire_fr.f_static", "tire_fl.f_static", "tire_rr.f_static", "tire_rl.f_static"] },
+    curve_array!("seat.damper_v", 10, "The seat damper curve's elongation rates (m/s, increasing; the first seat.damper_points are used)"),
+    curve_array!("seat.damper_f", 11, "The seat damper curve's forces (N, tension positive)"),
+    curve_array!("seat.spring_x", 12, "The seat spring curve's elongations from the static equilibrium (m, increasing; the first seat.spring_points are used)"),
+    curve_array!("seat.spring_f", 13, "The seat spring curve's forces over the static load (N)"),
+    curve_array!("front.damper_v", 14, "The front damper curve's elongation rates (m/s, increasing; the first front.damper_points are used)"),
+    curve_array!("front.damper_f", 15, "The front damper curve's forces (N, tension positive)"),
+    curve_array!("front.spring_x", 16, "The front spring curve's elongations from the static equilibrium (m, increasing; the first front.spring_points are used)"),
+    curve_array!("front.spring_f", 17, "The front spring curve's forces over the static load (N)"),
+    curve_array!("rear.damper_v", 18, "The rear damper curve's elongation rates (m/s, increasing; the first rear.damper_points are used)"),
+    curve_array!("rear.damper_f", 19, "The rear damper curve's forces (N, tension positive)"),
+    curve_array!("rear.spring_x", 20, "The rear spring curve's elongations from the static equilibrium (m, increasing; the first rear.spring_points are used)"),
+    curve_array!("rear.spring_f", 21, "The rear spring curve's forces over the static load (N)"),
 ];
