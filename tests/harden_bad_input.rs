@@ -1007,6 +1007,27 @@ const ANY_FINITE: &[&str] = &[
     "wheel_rl.f_z",
 ];
 
+/// The nonlinear elements' Real rows by their meaning: stop gaps and the rebound ratio
+/// positive, stop stiffness and damping zero or more (0 = no stop), the curves' points signed
+/// (extension positive, compression negative).
+fn element_classes() -> (Vec<&'static str>, Vec<&'static str>, Vec<&'static str>) {
+    let (mut positive, mut non_negative, mut signed) = (Vec::new(), Vec::new(), Vec::new());
+    for r in fullcar::model::elements::PARAMETERS
+        .iter()
+        .filter(|r| !r.integer)
+    {
+        let n = r.info.name;
+        if n.ends_with("_gap") || n.ends_with(".rebound_ratio") {
+            positive.push(n);
+        } else if n.ends_with("_stop_k") || n.ends_with("_stop_c") {
+            non_negative.push(n);
+        } else {
+            signed.push(n);
+        }
+    }
+    (positive, non_negative, signed)
+}
+
 #[test]
 fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
     parameter_rows(Version::V2);
@@ -1029,7 +1050,11 @@ fn parameter_rows(v: Version) {
         })
         .map(|v| v.name)
         .collect();
-    let mut classified: Vec<&str> = [POSITIVE, NON_NEGATIVE, ANY_FINITE, SYMMETRIC].concat();
+    let (pos, non_neg, sym) = element_classes();
+    let positive: Vec<&str> = [POSITIVE, &pos].concat();
+    let non_negative: Vec<&str> = [NON_NEGATIVE, &non_neg].concat();
+    let mut classified: Vec<&str> =
+        [&positive[..], &non_negative, ANY_FINITE, SYMMETRIC, &sym].concat();
     classified.sort();
     let mut all = settable.clone();
     all.sort();
@@ -1052,8 +1077,8 @@ fn parameter_rows(v: Version) {
         let var = fullcar::fmi::FULLCAR_INFO.variable(name).unwrap();
         let (lo, hi) = (var.min, var.max);
         let class_ok = match lo {
-            Some(l) if POSITIVE.contains(&name) => l > 0.0,
-            Some(l) if NON_NEGATIVE.contains(&name) => l == 0.0,
+            Some(l) if positive.contains(&name) => l > 0.0,
+            Some(l) if non_negative.contains(&name) => l == 0.0,
             Some(l) => l < 0.0,
             None => ANY_FINITE.contains(&name),
         };

@@ -162,6 +162,15 @@ pub fn run(a: &Args) -> Result<(), String> {
     };
     let band = super::common::class_of(gd_n0).unwrap_or(class).letter();
     let vehicle = cfg.vehicle;
+    if !vehicle.elements.is_linear() {
+        return Err(format!(
+            "export-system writes the linear system x' = A x + B zr, and the elements of the {} \
+             are nonlinear: the matrices would be their linearisation about the static \
+             equilibrium and the seat response not the model's; `fullcar simulate` runs the \
+             nonlinear car",
+            vehicle.elements.nonlinear_sites()
+        ));
+    }
     let mut sim = Simulator::new(cfg).map_err(|e| e.to_string())?;
     sim.set_speed(a.opts.drive.speed)
         .map_err(|e| e.to_string())?;

@@ -400,9 +400,7 @@ impl Site {
                         &format!("{what}_{xname}{}", i + 1),
                         x[i],
                         format!(
-                            "the curve's points must increase: {what}_{xname}{} = {} is not above {what}_{xname}{i} = {}",
-                            i + 1,
-                            Num(x[i]),
+                            "the curve's points must increase, and it is not above {prefix}.{what}_{xname}{i} = {}",
                             Num(x[i - 1])
                         ),
                     ));
@@ -697,13 +695,13 @@ impl Elements {
         self.seat.is_linear() && self.front.is_linear() && self.rear.is_linear()
     }
 
-    /// The names of the sites that are not linear, for messages ("front, seat").
+    /// The sites that are not linear, for messages ("seat, front suspension").
     pub fn nonlinear_sites(&self) -> String {
         let mut v = Vec::new();
         for (name, s) in [
             ("seat", &self.seat),
-            ("front", &self.front),
-            ("rear", &self.rear),
+            ("front suspension", &self.front),
+            ("rear suspension", &self.rear),
         ] {
             if !s.is_linear() {
                 v.push(name);

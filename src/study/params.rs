@@ -279,6 +279,8 @@ pub enum ParameterError {
     Solver(SolverError),
     /// A road spectrum value the road refuses.
     Road(RoadError),
+    /// A nonlinear element's curve or combination (checked as a whole).
+    Element(crate::model::elements::ElementError),
 }
 
 impl ParameterError {
@@ -289,6 +291,7 @@ impl ParameterError {
             Self::OutOfRange { name, .. } | Self::Invalid { name, .. } => name,
             Self::Solver(_) => "solver",
             Self::Road(e) => e.field(),
+            Self::Element(e) => &e.name,
         }
     }
 }
@@ -341,6 +344,7 @@ impl fmt::Display for ParameterError {
             ),
             Self::Solver(e) => e.fmt(f),
             Self::Road(e) => e.fmt(f),
+            Self::Element(e) => e.fmt(f),
         }
     }
 }
@@ -471,6 +475,11 @@ impl ParameterSet {
     /// the exposure time. The solver's own checks (Newmark's β with γ) run here; the road as a
     /// whole is checked where it is built ([`RoadSpec::validate`]).
     pub fn config(&self) -> Result<SimConfig, ParameterError> {
+        let vehicle = self.vehicle();
+        vehicle
+            .elements
+            .validate()
+            .map_err(ParameterError::Element)?;
         let solver = crate::solver::list::by_code(self.code("solver"))?
             .kind_with(|name| self.value(name))?;
         let road = match self.code("road.source") {
@@ -510,7 +519,7 @@ impl ParameterSet {
             }
         };
         Ok(SimConfig {
-            vehicle: self.vehicle(),
+            vehicle,
             solver,
             step: self.value("solver.step"),
             road,

@@ -1,0 +1,174 @@
+//! The nonlinear elements' parameters through the binary: every one a `--set` and an SSP
+//! parameter, the curves checked as a whole, the linear analyses on their linearisation.
+
+mod cli_support;
+use cli_support::fullcar;
+
+fn refused(args: &[&str], want: &[&str]) {
+    let (ok, out, err) = fullcar(args);
+    assert!(!ok, "{args:?} passed: {out}");
+    for w in want {
+        assert!(err.contains(w), "{args:?}: want '{w}' in {err}");
+    }
+}
+
+/// The undamped natural frequencies `modes --json` gives (Hz).
+fn frequencies(args: &[&str]) -> Vec<f64> {
+    let mut all = vec!["modes", "--json"];
+    all.extend_from_slice(args);
+    let (ok, out, err) = fullcar(&all);
+    assert!(ok, "{all:?}: {err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("stdout is JSON");
+    let f: Vec<f64> = v["natural_frequencies_hz"]
+        .as_array()
+        .expect("natural_frequencies_hz")
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(f.len(), 8, "{out}");
+    f
+}
+
+#[test]
+fn a_spring_curve_enters_the_modes_by_its_slope_at_the_equilibrium() {
+    // A progressive front spring, 2 x 96 861 N/m through the static position (20 % softer
+    // below, twice as stiff above): the linear analysis sees 193 722 N/m.
+    let curve = [
+        "--set",
+        "front.spring_points=3",
+        "--set",
+        "front.spring_x1=-0.1",
+        "--set",
+        "front.spring_f1=-15497.76",
+        "--set",
+        "front.spring_x2=0",
+        "--set",
+        "front.spring_f2=0",
+        "--set",
+        "front.spring_x3=0.1",
+        "--set",
+        "front.spring_f3=23246.64",
+    ];
+    let tabulated = frequencies(&curve);
+    let linear = frequencies(&["--set", "front.k_susp=193722"]);
+    let paper = frequencies(&[]);
+    for i in 0..8 {
+        assert!(
+            (tabulated[i] - linear[i]).abs() < 1e-9 * linear[i],
+            "mode {i}: {tabulated:?} vs {linear:?}"
+        );
+    }
+    assert!(tabulated[7] > paper[7] * 1.05, "{tabulated:?} vs {paper:?}");
+    // Stops and an asymmetric damper leave the undamped frequencies as they are.
+    let stops = frequencies(&[
+        "--set",
+        "rear.bump_stop_k=5e5",
+        "--set",
+        "rear.rebound_stop_k=5e5",
+        "--set",
+        "seat.rebound_ratio=3",
+    ]);
+    assert_eq!(stops, paper);
+}
+
+#[test]
+fn curves_are_refused_as_a_whole_with_the_point_at_fault() {
+    refused(
+        &[
+            "modes",
+            "--set",
+            "rear.spring_points=2",
+            "--set",
+            "rear.spring_x1=0.1",
+        ],
+        &[
+            "rear.spring_x2 = 0",
+            "must increase",
+            "rear.spring_x1 = 0.1",
+        ],
+    );
+    refused(
+        &[
+            "modes",
+            "--set",
+            "seat.damper_points=2",
+            "--set",
+            "seat.damper_v1=-1",
+            "--set",
+            "seat.damper_v2=1",
+            "--set",
+            "seat.damper_f1=200",
+            "--set",
+            "seat.damper_f2=100",
+        ],
+        &["seat.damper_f2", "passive"],
+    );
+    refused(
+        &["modes", "--set", "front.damper_points=1"],
+        &["front.damper_points = 1", "0 (no curve) or 2..10"],
+    );
+    refused(
+        &["modes", "--set", "front.damper_points=11"],
+        &["front.damper_points = 11", "[0, 10]"],
+    );
+    refused(
+        &["modes", "--set", "front.bump_stop_gap=0"],
+        &["front.bump_stop_gap = 0", "[0.001, 1]"],
+    );
+    refused(
+        &["modes", "--set", "rear.rebound_ratio=20"],
+        &["rear.rebound_ratio = 20", "[0.1, 10]"],
+    );
+}
+
+#[test]
+fn an_ssp_parameter_set_carries_the_elements() {
+    let d = std::env::temp_dir().join(format!("fullcar-elements-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    let ssv = d.join("p.ssv");
+    let (ok, _, err) = fullcar(&["params", "--out", ssv.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let text = std::fs::read_to_string(&ssv).unwrap();
+    for name in [
+        "front.rebound_ratio",
+        "seat.damper_v10",
+        "rear.rebound_stop_c",
+    ] {
+        assert!(
+            text.contains(&format!("name=\"{name}\"")),
+            "{name} not in the .ssv"
+        );
+    }
+    // A value edited in the file reaches the checks: 0.05 is below the ratio's range.
+    let start = text.find("name=\"front.rebound_ratio\"").unwrap();
+    let value = start + text[start..].find("value=\"1\"").unwrap();
+    let edited = format!("{}value=\"0.05\"{}", &text[..value], &text[value + 9..]);
+    let bad = d.join("bad.ssv");
+    std::fs::write(&bad, edited).unwrap();
+    refused(
+        &["modes", "--params", bad.to_str().unwrap()],
+        &["front.rebound_ratio", "0.05", "[0.1, 10]"],
+    );
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn export_system_refuses_a_nonlinear_car() {
+    let d = std::env::temp_dir().join(format!("fullcar-elements-x-{}", std::process::id()));
+    refused(
+        &[
+            "export-system",
+            "--set",
+            "rear.bump_stop_k=1e5",
+            "--out",
+            d.to_str().unwrap(),
+        ],
+        &[
+            "export-system",
+            "rear suspension",
+            "nonlinear",
+            "linearisation",
+        ],
+    );
+    assert!(!d.join("system.json").exists());
+}
