@@ -72,6 +72,39 @@ fn a_spring_curve_enters_the_modes_by_its_slope_at_the_equilibrium() {
 }
 
 #[test]
+fn a_curve_is_one_list_under_its_array_name() {
+    let one_by_one = frequencies(&[
+        "--set",
+        "rear.spring_points=2",
+        "--set",
+        "rear.spring_x1=-0.1",
+        "--set",
+        "rear.spring_x2=0.1",
+        "--set",
+        "rear.spring_f1=-8000",
+        "--set",
+        "rear.spring_f2=8000",
+    ]);
+    let listed = frequencies(&[
+        "--set",
+        "rear.spring_points=2",
+        "--set",
+        "rear.spring_x=-0.1, 0.1",
+        "--set",
+        "rear.spring_f=-8000,8000",
+    ]);
+    assert_eq!(one_by_one, listed);
+    refused(
+        &["modes", "--set", "rear.spring_x=1,2,3,4,5,6,7,8,9,10,11"],
+        &["rear.spring_x", "11 values", "at most 10"],
+    );
+    refused(
+        &["modes", "--set", "rear.spring_x=0,x"],
+        &["rear.spring_x2", "'x' is not a number"],
+    );
+}
+
+#[test]
 fn curves_are_refused_as_a_whole_with_the_point_at_fault() {
     refused(
         &[

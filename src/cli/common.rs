@@ -124,7 +124,8 @@ pub fn check_duration_named(
 #[derive(Debug, Clone, ClapArgs)]
 pub struct Common {
     /// Override an FMU parameter, e.g. `--set geometry.lf=1.5` (repeatable; the FMU's names,
-    /// ranges and checks; `fullcar params` lists them).
+    /// ranges and checks; `fullcar params` lists them); an element curve's points as one list,
+    /// e.g. `--set front.damper_v=-1,0,1`.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
     /// Read parameters from an SSP parameter set (.ssv, e.g. from `fullcar params --out`);

@@ -170,6 +170,36 @@ fn find(name: &str) -> Option<&'static Parameter> {
     crate::study::params::parameter(name)
 }
 
+/// `--set` entries with an element curve given whole under its FMI 3.0 array's name
+/// (`front.damper_v=-1,0,1`) as one entry per point (`front.damper_v1=-1`, ...); the others as
+/// they are.
+fn expand_curves(set: &[String]) -> Result<Vec<String>, String> {
+    use crate::model::elements::{row, CURVE_POINTS};
+    let mut out = Vec::new();
+    for s in set {
+        let curve = s.split_once('=').filter(|(name, _)| {
+            let name = name.trim();
+            find(name).is_none() && row(&format!("{name}1")).is_some()
+        });
+        let Some((name, text)) = curve else {
+            out.push(s.clone());
+            continue;
+        };
+        let name = name.trim();
+        let values: Vec<&str> = text.split(',').collect();
+        if values.len() > CURVE_POINTS {
+            return Err(format!(
+                "--set {name}: {} values given, a curve has at most {CURVE_POINTS} points",
+                values.len()
+            ));
+        }
+        for (i, v) in values.iter().enumerate() {
+            out.push(format!("{name}{}={}", i + 1, v.trim()));
+        }
+    }
+    Ok(out)
+}
+
 /// Parses `text` as a value of `p`'s type (an Integer as the FMU's 32-bit one) and checks it
 /// against the parameter's range.
 fn checked(p: &Parameter, text: &str) -> Result<f64, String> {
@@ -253,7 +283,7 @@ impl Parameters {
                 }
             }
         }
-        for s in set {
+        for s in &expand_curves(set)? {
             let (name, text) = s
                 .split_once('=')
                 .ok_or_else(|| format!("--set expects NAME=VALUE, got '{s}'"))?;
