@@ -39,10 +39,12 @@ def read(model, version):
 
 
 def array_elements(name, scalars):
-    """The four per-wheel scalars an array view stands for, in the paper's wheel order: `road.z`
-    -> road.z_fr, ... or `wheel.z` -> wheel_fr.z, ...; None if neither naming matches."""
+    """The scalars an array view stands for: the four per-wheel ones in the paper's wheel order
+    (`road.z` -> road.z_fr, ... or `wheel.z` -> wheel_fr.z, ...), or an element curve's ten
+    points (`front.damper_v` -> front.damper_v1 .. front.damper_v10); None if no naming matches."""
     prefix, _, suffix = name.rpartition(".")
-    for names in ([f"{prefix}.{suffix}_{w}" for w in WHEELS], [f"{prefix}_{w}.{suffix}" for w in WHEELS]):
+    for names in ([f"{prefix}.{suffix}_{w}" for w in WHEELS], [f"{prefix}_{w}.{suffix}" for w in WHEELS],
+                  [f"{name}{i}" for i in range(1, 11)]):
         if all(n in scalars for n in names):
             return names
     return None
@@ -113,8 +115,8 @@ def test_fmi3_variables_equal_the_2_0_ones(model):
         assert extra == []
     for arr in extra:
         els = array_elements(arr.name, v2)
-        assert els is not None, f"{arr.name} is neither a 2.0 variable nor a wheel array"
-        assert arr.shape == (4,), arr.name
+        assert els is not None, f"{arr.name} is neither a 2.0 variable nor a wheel or curve array"
+        assert arr.shape == (len(els),), arr.name
         e = [v2[n] for n in els]
         assert TYPE3[e[0].type] == arr.type
         for f in ["causality", "variability", "initial", "unit", "min", "max"]:
