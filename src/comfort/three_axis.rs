@@ -140,7 +140,11 @@ pub fn nho09_aren(day: &AxisDay) -> f64 {
 
 /// NHO-09 VDVR = (Σ_axes VDVexp_axis⁴)^(1/4), each axis's VDVexp combining its components.
 pub fn nho09_vdvr(day: &AxisDay) -> f64 {
-    let v = daily_vdv(day);
+    fourth_power_sum(daily_vdv(day))
+}
+
+/// (x⁴ + y⁴ + z⁴)^(1/4): NHO-09's resultant of the axes' vibration dose values.
+pub fn fourth_power_sum(v: PerAxis) -> f64 {
     (v.x.powi(4) + v.y.powi(4) + v.z.powi(4)).powf(0.25)
 }
 

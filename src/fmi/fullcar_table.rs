@@ -230,21 +230,6 @@ const PARAMETER_VRS: &[(&str, u32)] = &[
     ("coupling.extrapolation", vr::COUPLING_EXTRAPOLATION),
 ];
 
-const fn same(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
-}
-
 /// How many of `study::PARAMETERS[..end]` are solver parameters.
 const fn solver_params_before(end: usize) -> usize {
     let (mut n, mut i) = (0, 0);
@@ -279,7 +264,7 @@ const fn parameter_vr(p: &study::Parameter, position: usize) -> u32 {
     }
     let mut i = 0;
     while i < PARAMETER_VRS.len() {
-        if same(PARAMETER_VRS[i].0, p.name) {
+        if str_eq(PARAMETER_VRS[i].0, p.name) {
             return PARAMETER_VRS[i].1;
         }
         i += 1;

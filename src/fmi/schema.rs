@@ -624,7 +624,8 @@ pub const UNITS: &[UnitDef] = &[
     UnitDef { name: "m/s1.5", base: None },
 ];
 
-const fn str_eq(a: &str, b: &str) -> bool {
+/// Whether two strings are equal, in a `const` context (the tables' name look-ups).
+pub(crate) const fn str_eq(a: &str, b: &str) -> bool {
     let (a, b) = (a.as_bytes(), b.as_bytes());
     if a.len() != b.len() {
         return false;

@@ -25,15 +25,18 @@ use crate::snapshot::{take, Snapshot, SnapshotError};
 /// Seat-surface accelerations (ax, ay) in the seat's axes (m/s²) from q and q'' (see the module).
 #[inline]
 pub fn seat_horizontal(p: &VehicleParams, q: &Vec8, qdd: &Vec8) -> (f64, f64) {
-    horizontal(
-        p.seat_h,
-        [
-            q[Dof::Pitch as usize],
-            q[Dof::Roll as usize],
-            qdd[Dof::Pitch as usize],
-            qdd[Dof::Roll as usize],
-        ],
-    )
+    horizontal(p.seat_h, angles_of(q, qdd))
+}
+
+/// Pitch θ, roll φ, θ'' and φ'' from q and q''.
+#[inline]
+fn angles_of(q: &Vec8, qdd: &Vec8) -> [f64; 4] {
+    [
+        q[Dof::Pitch as usize],
+        q[Dof::Roll as usize],
+        qdd[Dof::Pitch as usize],
+        qdd[Dof::Roll as usize],
+    ]
 }
 
 /// (ax, ay) for a seat `hs` above the CG from pitch θ, roll φ, θ'' and φ'' (see the module).
@@ -69,7 +72,8 @@ pub struct SeatAxesMeter {
     y: AxisMeter,
     roll: AxisMeter,
     pitch: AxisMeter,
-    vehicle: VehicleParams,
+    /// Height of the seat surface above the CG (m), the lever of pitch and roll.
+    seat_h: f64,
     /// (ax, ay) at the start, subtracted from every sample.
     offset: (f64, f64),
 }
@@ -115,8 +119,7 @@ impl SeatAxesMetrics {
 
     /// NHO-09 VDVR, the fourth-power resultant of the axes' extrapolated doses.
     pub fn nho09_vdvr(&self) -> f64 {
-        let v = self.per_axis(|m| m.vdvr);
-        (v.x.powi(4) + v.y.powi(4) + v.z.powi(4)).powf(0.25)
+        three_axis::fourth_power_sum(self.per_axis(|m| m.vdvr))
     }
 
     /// ISO 2631-1 clause 8.2 point vibration total value at the seat surface (comfort factors:
@@ -166,7 +169,7 @@ impl SeatAxesMeter {
             y: meter(MeterAxis::SEAT_Y)?,
             roll: meter(ROTATION)?,
             pitch: meter(ROTATION)?,
-            vehicle: *p,
+            seat_h: p.seat_h,
             offset: seat_horizontal(p, q0, &Vec8::zeros()),
         })
     }
@@ -174,7 +177,7 @@ impl SeatAxesMeter {
     /// Records the grid point from what the meters read: pitch θ, roll φ, θ'' and φ''.
     #[inline]
     pub fn push_angles(&mut self, angles: [f64; 4]) {
-        let (ax, ay) = horizontal(self.vehicle.seat_h, angles);
+        let (ax, ay) = horizontal(self.seat_h, angles);
         self.x.push_through::<AXIS_SECTIONS>(ax - self.offset.0);
         self.y.push_through::<AXIS_SECTIONS>(ay - self.offset.1);
         self.roll.push_through::<AXIS_SECTIONS>(angles[3]);
@@ -191,7 +194,7 @@ impl SeatAxesMeter {
         for m in [&mut self.x, &mut self.y, &mut self.roll, &mut self.pitch] {
             m.reset();
         }
-        self.offset = seat_horizontal(&self.vehicle, q0, &Vec8::zeros());
+        self.offset = horizontal(self.seat_h, angles_of(q0, &Vec8::zeros()));
     }
 
     /// The x and y measurements so far as exposure periods of `exposure_s` seconds (factors in).
