@@ -32,6 +32,17 @@ use crate::num::Num;
 /// Points of a tabulated curve (the FMU's fixed number of table entries per curve).
 pub const CURVE_POINTS: usize = 10;
 
+/// Switching functions one element can have ([`ElementLaw::switch_slots`]): its two stops, then
+/// the breakpoints inside a damper curve and a spring curve.
+pub const SWITCH_SLOTS: usize = 2 + 2 * (CURVE_POINTS - 2);
+/// The first damper slot and the first spring slot of [`ElementLaw::switch_slots`].
+pub const DAMPER_SLOT: usize = 2;
+/// See [`DAMPER_SLOT`].
+pub const SPRING_SLOT: usize = DAMPER_SLOT + CURVE_POINTS - 2;
+/// The value of a switching slot an element does not use: constant and nonzero, so it never
+/// crosses (a host sees no event there).
+pub const UNUSED_SWITCH: f64 = 1.0;
+
 /// A piecewise-linear curve y(x) through its first `n` points (x strictly increasing),
 /// continued linearly past both ends with the end segments' slopes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -563,23 +574,52 @@ impl ElementLaw {
         (k + kb.max(kr), c + cb.max(cr))
     }
 
-    /// Where the force law switches, as functions of (s, s') that change sign there: the stops'
-    /// contacts (−s − g_b, s − g_r), the damper's bump/rebound change (s') when its two slopes
-    /// differ, and the tabulated curves' breakpoints. `out` receives them; returns how many.
+    /// Where the force law switches, as functions of (s, s') that change sign there: each
+    /// stop's contact set (bump: p − max(0, c_b s' / k_b) with p = −s − g_b, positive exactly
+    /// where the stop pushes, so it crosses at contact and where the damping would start to
+    /// pull; rebound alike with p = s − g_r and −s'), the damper's bump/rebound change (s') when
+    /// its two slopes differ, and the tabulated curves' breakpoints (s' − v_i, s − x_i). `out`
+    /// receives them.
     pub fn switches(&self, s: f64, v: f64, out: &mut Vec<f64>) {
+        self.each_switch(s, v, |_, z| out.push(z));
+    }
+
+    /// [`ElementLaw::switches`] in a fixed layout of [`SWITCH_SLOTS`] (bump stop, rebound stop,
+    /// [`CURVE_POINTS`] − 2 damper slots, as many spring slots), the same for every
+    /// configuration; a slot this law does not use holds [`UNUSED_SWITCH`].
+    pub fn switch_slots(&self, s: f64, v: f64, out: &mut [f64; SWITCH_SLOTS]) {
+        out.fill(UNUSED_SWITCH);
+        self.each_switch(s, v, |slot, z| out[slot] = z);
+    }
+
+    /// Calls `f(slot, value)` for each switching function (slots as [`Self::switch_slots`]).
+    #[inline]
+    fn each_switch(&self, s: f64, v: f64, mut f: impl FnMut(usize, f64)) {
         if self.bump.is_active() {
-            out.push(-s - self.bump.gap);
+            f(
+                0,
+                -s - self.bump.gap - (self.bump.c * v / self.bump.k).max(0.0),
+            );
         }
         if self.rebound.is_active() {
-            out.push(s - self.rebound.gap);
+            f(
+                1,
+                s - self.rebound.gap - (-self.rebound.c * v / self.rebound.k).max(0.0),
+            );
         }
         match &self.damper {
-            Some(d) => out.extend(d.breakpoints().iter().map(|b| v - b)),
-            None if self.c_rebound != self.c_bump => out.push(v),
+            Some(d) => {
+                for (i, b) in d.breakpoints().iter().enumerate() {
+                    f(DAMPER_SLOT + i, v - b);
+                }
+            }
+            None if self.c_rebound != self.c_bump => f(DAMPER_SLOT, v),
             None => {}
         }
         if let Some(c) = &self.spring {
-            out.extend(c.breakpoints().iter().map(|b| s - b));
+            for (i, b) in c.breakpoints().iter().enumerate() {
+                f(SPRING_SLOT + i, s - b);
+            }
         }
     }
 

@@ -43,6 +43,10 @@ use crate::snapshot::{take, Snapshot, SnapshotError};
 use crate::solver::RoadSample;
 use std::collections::VecDeque;
 
+pub mod elements;
+
+use elements::{indicators, ContinuousElements};
+
 /// First state of the vehicle (x of paper eq. 10, 16 states).
 pub const VEHICLE: usize = 0;
 /// The travelled distance of the front axle (m).
@@ -81,6 +85,8 @@ pub struct ContinuousCar {
     meter: ContinuousMeter,
     /// The seat's x, y, roll and pitch meters (opt-in, [`Self::enable_seat_axes`]).
     axes: Option<Box<AxesMeters>>,
+    /// The nonlinear elements' remainder over the matrices (`None`: the paper's linear car).
+    elements: Option<Box<ContinuousElements>>,
 }
 
 /// The seat-axis meters in continuous time: the inputs a_x = hs θ'' − g θ and
@@ -116,19 +122,16 @@ impl ContinuousCar {
     /// The model of `cfg` (its solver and step are the host's business here and are ignored).
     pub fn new(cfg: &SimConfig) -> Result<Self, SimError> {
         let car = Car::new(cfg)?;
-        if !cfg.vehicle.elements.is_linear() {
-            return Err(SimError::Invalid(format!(
-                "Model Exchange does not integrate the nonlinear elements of the {} yet",
-                cfg.vehicle.elements.nonlinear_sites()
-            )));
-        }
         let mats = Matrices::assemble(&cfg.vehicle);
+        let ss = StateSpaceModel::new(&mats);
+        let elements = ContinuousElements::new(&cfg.vehicle, ss.minv).map(Box::new);
         Ok(Self {
             car,
-            ss: StateSpaceModel::new(&mats),
+            ss,
             mats,
             meter: ContinuousMeter::new(cfg.exposure_duration),
             axes: None,
+            elements,
         })
     }
 
@@ -183,12 +186,11 @@ impl ContinuousCar {
         self.car.lift_off = LiftOff::default();
         let mut x = [0.0; N_STATES];
         let road = self.road_at(&x);
-        let q = self
-            .mats
-            .k
-            .lu()
-            .solve(&(self.mats.kr * road.z))
-            .unwrap_or_else(Vec8::zeros);
+        let load = self.mats.kr * road.z;
+        let mut q = self.mats.k.lu().solve(&load).unwrap_or_else(Vec8::zeros);
+        if let Some(e) = self.elements.as_deref() {
+            q = e.equilibrium(&self.mats.k, &load, q);
+        }
         let xv = self.ss.state_from(&q, &Vec8::zeros(), &road.z);
         x[VEHICLE..VEHICLE + NSTATE].copy_from_slice(xv.as_slice());
         let f = self.total_tire_forces(&x);
@@ -225,9 +227,33 @@ impl ContinuousCar {
         Vec16::from_column_slice(&x[VEHICLE..VEHICLE + NSTATE])
     }
 
-    /// ẋ of the vehicle block and the seat acceleration.
+    /// ẋ of the vehicle block: eq. 10, plus M⁻¹ R(q, q') in the second block for nonlinear
+    /// elements ([`elements`]).
+    #[inline]
     fn vehicle_rate(&self, xv: &Vec16, zr: &Vec4) -> Vec16 {
-        self.ss.a * xv + self.ss.b * zr
+        let mut rate = self.ss.a * xv + self.ss.b * zr;
+        if let Some(e) = self.elements.as_deref() {
+            let (q, qd) = self.displacement_and_rate(xv, zr);
+            let mut acc = rate.fixed_rows_mut::<NDOF>(NDOF);
+            acc += e.acceleration(&q, &qd);
+        }
+        rate
+    }
+
+    /// q and q' = x₂ + M⁻¹Cr zr of vehicle state `xv` on road heights `zr`.
+    #[inline]
+    fn displacement_and_rate(&self, xv: &Vec16, zr: &Vec4) -> (Vec8, Vec8) {
+        let q: Vec8 = xv.fixed_rows::<NDOF>(0).into_owned();
+        let qd: Vec8 = xv.fixed_rows::<NDOF>(NDOF).into_owned() + self.ss.minv_cr * zr;
+        (q, qd)
+    }
+
+    /// The elements' event indicators in state `x` ([`elements::indicators`];
+    /// constant for the linear car).
+    pub fn event_indicators(&mut self, x: &[f64], out: &mut [f64]) {
+        let road = self.road_at(x);
+        let (q, qd) = self.displacement_and_rate(&Self::vehicle_state(x), &road.z);
+        indicators(self.elements.as_deref().map(|e| e.elements()), &q, &qd, out);
     }
 
     /// ẋ = f(x) with the inputs set, into `dx`.
@@ -253,8 +279,9 @@ impl ContinuousCar {
 
     /// The Jacobian-vector product J v of [`Self::derivatives`] at `x`: `v` a direction in the
     /// states, `dv_speed` in the speed input, `dv_road` in the road inputs (heights). Exact: the
-    /// vehicle and filter blocks are linear (A, B of eq. 10; the Wk state space), the road enters
-    /// through its slope, and E, D through 2 a_w and 4 a_w³.
+    /// vehicle and filter blocks are linear (A, B of eq. 10; the Wk state space) but for the
+    /// elements' remainder, whose tangent −M⁻¹ (S dq + D dq') is added with dq' = dx₂ + M⁻¹Cr dzr;
+    /// the road enters through its slope, and E, D through 2 a_w and 4 a_w³.
     pub fn directional(
         &mut self,
         x: &[f64],
@@ -272,7 +299,14 @@ impl ContinuousCar {
         let xv = Self::vehicle_state(x);
         let rate = self.vehicle_rate(&xv, &road.z);
         let a = rate[SEAT_ACC];
-        let dxv = self.vehicle_rate(&Self::vehicle_state(v), &dzr);
+        let dir = Self::vehicle_state(v);
+        let mut dxv = self.ss.a * dir + self.ss.b * dzr;
+        if let Some(e) = self.elements.as_deref() {
+            let (q, qd) = self.displacement_and_rate(&xv, &road.z);
+            let (dq, dqd) = self.displacement_and_rate(&dir, &dzr);
+            let mut acc = dxv.fixed_rows_mut::<NDOF>(NDOF);
+            acc += e.tangent(&q, &qd, &dq, &dqd);
+        }
         out[VEHICLE..VEHICLE + NSTATE].copy_from_slice(dxv.as_slice());
         out[DISTANCE] = dv_speed;
         self.meter.directional(
@@ -286,7 +320,7 @@ impl ContinuousCar {
             Some(axes) => {
                 let hs = self.car.vehicle.seat_h;
                 let u = AxesMeters::inputs(hs, angles(&xv, &rate), axes.offset);
-                let du = AxesMeters::inputs(hs, angles(&Self::vehicle_state(v), &dxv), (0.0, 0.0));
+                let du = AxesMeters::inputs(hs, angles(&dir, &dxv), (0.0, 0.0));
                 for (k, m) in axes.meters.iter().enumerate() {
                     let r = axis_states(k);
                     m.directional(&x[r.clone()], u[k], &v[r.clone()], du[k], &mut out[r]);
@@ -313,8 +347,7 @@ impl ContinuousCar {
         let road = self.road_at(x);
         let xv = Self::vehicle_state(x);
         let dxv = self.vehicle_rate(&xv, &road.z);
-        let q: Vec8 = xv.fixed_rows::<NDOF>(0).into_owned();
-        let qd: Vec8 = xv.fixed_rows::<NDOF>(NDOF).into_owned() + self.ss.minv_cr * road.z;
+        let (q, qd) = self.displacement_and_rate(&xv, &road.z);
         let qdd: Vec8 = dxv.fixed_rows::<NDOF>(NDOF).into_owned() + self.ss.minv_cr * road.zdot;
         (q, qd, qdd, road)
     }
