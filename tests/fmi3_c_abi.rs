@@ -659,7 +659,7 @@ fn model_exchange_lifecycle() {
         );
     }
     assert!(nx > 8, "{nx}");
-    assert_eq!(ni, 0);
+    assert_eq!(ni, fullcar::sim::continuous::elements::N_ELEMENT_INDICATORS);
     i.init();
     let mut flags = [true; 5];
     let mut next = f64::NAN;

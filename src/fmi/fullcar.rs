@@ -456,6 +456,18 @@ impl FmuModel for FullCar {
             .or_else(|| vr::derivative_index(r).map(|i| dx[i]))
     }
 
+    /// The elements' event indicators (FMI 3.0 variables) at the solver's current q, q', by the
+    /// functions Model Exchange evaluates.
+    fn event_indicators(&self, out: &mut [f64]) {
+        let k = self.sim.kinematics();
+        crate::sim::continuous::elements::indicators_of(
+            &self.sim.config().vehicle,
+            &k.q,
+            &k.qd,
+            out,
+        );
+    }
+
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {
         let d = self.sim.output_derivatives();
         for (o, &r) in out.iter_mut().zip(vrs) {

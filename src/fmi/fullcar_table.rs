@@ -666,7 +666,7 @@ pub const FULLCAR_INFO: ModelInfo = ModelInfo {
         can_serialize_fmu_state: true,
         provides_directional_derivative: true,
         completed_integrator_step_not_needed: false,
-        event_indicators: &[],
+        event_indicators: super::fullcar_events::FULLCAR_EVENT_INDICATORS,
         output_knowns: FULLCAR_ME_OUTPUT_KNOWNS,
     }),
     units: FULLCAR_UNITS,

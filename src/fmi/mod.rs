@@ -40,6 +40,8 @@ mod companion_info;
 pub mod companion_tables;
 #[rustfmt::skip]
 pub mod fullcar_table;
+#[rustfmt::skip]
+pub mod fullcar_events;
 /// The Seat and Tire companion FMU models.
 pub mod companions;
 

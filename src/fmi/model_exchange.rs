@@ -321,6 +321,11 @@ impl MeModel for FullCarMe {
         self.car.derivatives(x, dx);
     }
 
+    /// The nonlinear elements' switching functions (`super::fullcar_events`; 1 where unused).
+    fn event_indicators(&mut self, x: &[f64], out: &mut [f64]) {
+        self.car.event_indicators(x, out);
+    }
+
     fn output(&mut self, ty: VarType, r: u32, t: f64, x: &[f64]) -> Option<Value> {
         // The run statistics the Co-Simulation reads from its simulator come from the
         // completed integrator steps here (the same LiftOff).

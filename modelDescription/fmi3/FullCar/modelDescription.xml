@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{b5ae2773-3bd1-0796-1d3e-6781deca56dd}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FullCar" instantiationToken="{363e49ca-da19-943b-ee84-14c1a5432a6e}" description="8-DOF full-car ride model with driver&apos;s seat (Mondin et al., CILAMCE 2024): ISO 8608 road, ISO 2631-1 comfort" version="0.1.0" generationTool="fullcar (quick-xml)" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="true" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="FullCar" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
@@ -524,6 +524,96 @@
     <Float64 name="tire.f_static" valueReference="409" description="Static tire loads fr, fl, rr, rl" causality="calculatedParameter" variability="fixed" initial="calculated" unit="N">
       <Dimension start="4"/>
     </Float64>
+    <Float64 name="event.seat.bump_stop" valueReference="1200" description="Bump stop of the seat element: penetration -s - seat.bump_stop_gap less max(0, seat.bump_stop_c s&apos; / seat.bump_stop_k), positive exactly while the stop pushes (1 with seat.bump_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.rebound_stop" valueReference="1201" description="Rebound stop of the seat element: s - seat.rebound_stop_gap less max(0, -seat.rebound_stop_c s&apos; / seat.rebound_stop_k), positive exactly while the stop pulls the ends together (1 with seat.rebound_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.damper[1]" valueReference="1202" description="Damper of the seat element: s&apos; - seat.damper_v2 (breakpoint 1 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.damper[2]" valueReference="1203" description="Damper of the seat element: s&apos; - seat.damper_v3 (breakpoint 2 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.damper[3]" valueReference="1204" description="Damper of the seat element: s&apos; - seat.damper_v4 (breakpoint 3 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.damper[4]" valueReference="1205" description="Damper of the seat element: s&apos; - seat.damper_v5 (breakpoint 4 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.damper[5]" valueReference="1206" description="Damper of the seat element: s&apos; - seat.damper_v6 (breakpoint 5 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.damper[6]" valueReference="1207" description="Damper of the seat element: s&apos; - seat.damper_v7 (breakpoint 6 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.damper[7]" valueReference="1208" description="Damper of the seat element: s&apos; - seat.damper_v8 (breakpoint 7 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.damper[8]" valueReference="1209" description="Damper of the seat element: s&apos; - seat.damper_v9 (breakpoint 8 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when seat.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.seat.spring[1]" valueReference="1210" description="Spring of the seat element: s - seat.spring_x2 (breakpoint 1 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.spring[2]" valueReference="1211" description="Spring of the seat element: s - seat.spring_x3 (breakpoint 2 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.spring[3]" valueReference="1212" description="Spring of the seat element: s - seat.spring_x4 (breakpoint 3 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.spring[4]" valueReference="1213" description="Spring of the seat element: s - seat.spring_x5 (breakpoint 4 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.spring[5]" valueReference="1214" description="Spring of the seat element: s - seat.spring_x6 (breakpoint 5 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.spring[6]" valueReference="1215" description="Spring of the seat element: s - seat.spring_x7 (breakpoint 6 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.spring[7]" valueReference="1216" description="Spring of the seat element: s - seat.spring_x8 (breakpoint 7 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.seat.spring[8]" valueReference="1217" description="Spring of the seat element: s - seat.spring_x9 (breakpoint 8 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.bump_stop" valueReference="1218" description="Bump stop of the suspension_fr element: penetration -s - front.bump_stop_gap less max(0, front.bump_stop_c s&apos; / front.bump_stop_k), positive exactly while the stop pushes (1 with front.bump_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.rebound_stop" valueReference="1219" description="Rebound stop of the suspension_fr element: s - front.rebound_stop_gap less max(0, -front.rebound_stop_c s&apos; / front.rebound_stop_k), positive exactly while the stop pulls the ends together (1 with front.rebound_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.damper[1]" valueReference="1220" description="Damper of the suspension_fr element: s&apos; - front.damper_v2 (breakpoint 1 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.damper[2]" valueReference="1221" description="Damper of the suspension_fr element: s&apos; - front.damper_v3 (breakpoint 2 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.damper[3]" valueReference="1222" description="Damper of the suspension_fr element: s&apos; - front.damper_v4 (breakpoint 3 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.damper[4]" valueReference="1223" description="Damper of the suspension_fr element: s&apos; - front.damper_v5 (breakpoint 4 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.damper[5]" valueReference="1224" description="Damper of the suspension_fr element: s&apos; - front.damper_v6 (breakpoint 5 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.damper[6]" valueReference="1225" description="Damper of the suspension_fr element: s&apos; - front.damper_v7 (breakpoint 6 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.damper[7]" valueReference="1226" description="Damper of the suspension_fr element: s&apos; - front.damper_v8 (breakpoint 7 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.damper[8]" valueReference="1227" description="Damper of the suspension_fr element: s&apos; - front.damper_v9 (breakpoint 8 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fr.spring[1]" valueReference="1228" description="Spring of the suspension_fr element: s - front.spring_x2 (breakpoint 1 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.spring[2]" valueReference="1229" description="Spring of the suspension_fr element: s - front.spring_x3 (breakpoint 2 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.spring[3]" valueReference="1230" description="Spring of the suspension_fr element: s - front.spring_x4 (breakpoint 3 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.spring[4]" valueReference="1231" description="Spring of the suspension_fr element: s - front.spring_x5 (breakpoint 4 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.spring[5]" valueReference="1232" description="Spring of the suspension_fr element: s - front.spring_x6 (breakpoint 5 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.spring[6]" valueReference="1233" description="Spring of the suspension_fr element: s - front.spring_x7 (breakpoint 6 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.spring[7]" valueReference="1234" description="Spring of the suspension_fr element: s - front.spring_x8 (breakpoint 7 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fr.spring[8]" valueReference="1235" description="Spring of the suspension_fr element: s - front.spring_x9 (breakpoint 8 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.bump_stop" valueReference="1236" description="Bump stop of the suspension_fl element: penetration -s - front.bump_stop_gap less max(0, front.bump_stop_c s&apos; / front.bump_stop_k), positive exactly while the stop pushes (1 with front.bump_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.rebound_stop" valueReference="1237" description="Rebound stop of the suspension_fl element: s - front.rebound_stop_gap less max(0, -front.rebound_stop_c s&apos; / front.rebound_stop_k), positive exactly while the stop pulls the ends together (1 with front.rebound_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.damper[1]" valueReference="1238" description="Damper of the suspension_fl element: s&apos; - front.damper_v2 (breakpoint 1 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.damper[2]" valueReference="1239" description="Damper of the suspension_fl element: s&apos; - front.damper_v3 (breakpoint 2 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.damper[3]" valueReference="1240" description="Damper of the suspension_fl element: s&apos; - front.damper_v4 (breakpoint 3 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.damper[4]" valueReference="1241" description="Damper of the suspension_fl element: s&apos; - front.damper_v5 (breakpoint 4 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.damper[5]" valueReference="1242" description="Damper of the suspension_fl element: s&apos; - front.damper_v6 (breakpoint 5 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.damper[6]" valueReference="1243" description="Damper of the suspension_fl element: s&apos; - front.damper_v7 (breakpoint 6 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.damper[7]" valueReference="1244" description="Damper of the suspension_fl element: s&apos; - front.damper_v8 (breakpoint 7 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.damper[8]" valueReference="1245" description="Damper of the suspension_fl element: s&apos; - front.damper_v9 (breakpoint 8 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when front.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_fl.spring[1]" valueReference="1246" description="Spring of the suspension_fl element: s - front.spring_x2 (breakpoint 1 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.spring[2]" valueReference="1247" description="Spring of the suspension_fl element: s - front.spring_x3 (breakpoint 2 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.spring[3]" valueReference="1248" description="Spring of the suspension_fl element: s - front.spring_x4 (breakpoint 3 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.spring[4]" valueReference="1249" description="Spring of the suspension_fl element: s - front.spring_x5 (breakpoint 4 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.spring[5]" valueReference="1250" description="Spring of the suspension_fl element: s - front.spring_x6 (breakpoint 5 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.spring[6]" valueReference="1251" description="Spring of the suspension_fl element: s - front.spring_x7 (breakpoint 6 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.spring[7]" valueReference="1252" description="Spring of the suspension_fl element: s - front.spring_x8 (breakpoint 7 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_fl.spring[8]" valueReference="1253" description="Spring of the suspension_fl element: s - front.spring_x9 (breakpoint 8 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.bump_stop" valueReference="1254" description="Bump stop of the suspension_rr element: penetration -s - rear.bump_stop_gap less max(0, rear.bump_stop_c s&apos; / rear.bump_stop_k), positive exactly while the stop pushes (1 with rear.bump_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.rebound_stop" valueReference="1255" description="Rebound stop of the suspension_rr element: s - rear.rebound_stop_gap less max(0, -rear.rebound_stop_c s&apos; / rear.rebound_stop_k), positive exactly while the stop pulls the ends together (1 with rear.rebound_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.damper[1]" valueReference="1256" description="Damper of the suspension_rr element: s&apos; - rear.damper_v2 (breakpoint 1 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.damper[2]" valueReference="1257" description="Damper of the suspension_rr element: s&apos; - rear.damper_v3 (breakpoint 2 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.damper[3]" valueReference="1258" description="Damper of the suspension_rr element: s&apos; - rear.damper_v4 (breakpoint 3 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.damper[4]" valueReference="1259" description="Damper of the suspension_rr element: s&apos; - rear.damper_v5 (breakpoint 4 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.damper[5]" valueReference="1260" description="Damper of the suspension_rr element: s&apos; - rear.damper_v6 (breakpoint 5 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.damper[6]" valueReference="1261" description="Damper of the suspension_rr element: s&apos; - rear.damper_v7 (breakpoint 6 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.damper[7]" valueReference="1262" description="Damper of the suspension_rr element: s&apos; - rear.damper_v8 (breakpoint 7 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.damper[8]" valueReference="1263" description="Damper of the suspension_rr element: s&apos; - rear.damper_v9 (breakpoint 8 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rr.spring[1]" valueReference="1264" description="Spring of the suspension_rr element: s - rear.spring_x2 (breakpoint 1 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.spring[2]" valueReference="1265" description="Spring of the suspension_rr element: s - rear.spring_x3 (breakpoint 2 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.spring[3]" valueReference="1266" description="Spring of the suspension_rr element: s - rear.spring_x4 (breakpoint 3 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.spring[4]" valueReference="1267" description="Spring of the suspension_rr element: s - rear.spring_x5 (breakpoint 4 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.spring[5]" valueReference="1268" description="Spring of the suspension_rr element: s - rear.spring_x6 (breakpoint 5 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.spring[6]" valueReference="1269" description="Spring of the suspension_rr element: s - rear.spring_x7 (breakpoint 6 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.spring[7]" valueReference="1270" description="Spring of the suspension_rr element: s - rear.spring_x8 (breakpoint 7 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rr.spring[8]" valueReference="1271" description="Spring of the suspension_rr element: s - rear.spring_x9 (breakpoint 8 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.bump_stop" valueReference="1272" description="Bump stop of the suspension_rl element: penetration -s - rear.bump_stop_gap less max(0, rear.bump_stop_c s&apos; / rear.bump_stop_k), positive exactly while the stop pushes (1 with rear.bump_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.rebound_stop" valueReference="1273" description="Rebound stop of the suspension_rl element: s - rear.rebound_stop_gap less max(0, -rear.rebound_stop_c s&apos; / rear.rebound_stop_k), positive exactly while the stop pulls the ends together (1 with rear.rebound_stop_k = 0)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.damper[1]" valueReference="1274" description="Damper of the suspension_rl element: s&apos; - rear.damper_v2 (breakpoint 1 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.damper[2]" valueReference="1275" description="Damper of the suspension_rl element: s&apos; - rear.damper_v3 (breakpoint 2 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.damper[3]" valueReference="1276" description="Damper of the suspension_rl element: s&apos; - rear.damper_v4 (breakpoint 3 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.damper[4]" valueReference="1277" description="Damper of the suspension_rl element: s&apos; - rear.damper_v5 (breakpoint 4 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.damper[5]" valueReference="1278" description="Damper of the suspension_rl element: s&apos; - rear.damper_v6 (breakpoint 5 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.damper[6]" valueReference="1279" description="Damper of the suspension_rl element: s&apos; - rear.damper_v7 (breakpoint 6 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.damper[7]" valueReference="1280" description="Damper of the suspension_rl element: s&apos; - rear.damper_v8 (breakpoint 7 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.damper[8]" valueReference="1281" description="Damper of the suspension_rl element: s&apos; - rear.damper_v9 (breakpoint 8 of the tabulated curve); slot 1 of a damper without a curve is s&apos; when rear.rebound_ratio != 1 (1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="event.suspension_rl.spring[1]" valueReference="1282" description="Spring of the suspension_rl element: s - rear.spring_x2 (breakpoint 1 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.spring[2]" valueReference="1283" description="Spring of the suspension_rl element: s - rear.spring_x3 (breakpoint 2 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.spring[3]" valueReference="1284" description="Spring of the suspension_rl element: s - rear.spring_x4 (breakpoint 3 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.spring[4]" valueReference="1285" description="Spring of the suspension_rl element: s - rear.spring_x5 (breakpoint 4 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.spring[5]" valueReference="1286" description="Spring of the suspension_rl element: s - rear.spring_x6 (breakpoint 5 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.spring[6]" valueReference="1287" description="Spring of the suspension_rl element: s - rear.spring_x7 (breakpoint 6 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.spring[7]" valueReference="1288" description="Spring of the suspension_rl element: s - rear.spring_x8 (breakpoint 7 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="event.suspension_rl.spring[8]" valueReference="1289" description="Spring of the suspension_rl element: s - rear.spring_x9 (breakpoint 8 of the tabulated curve; 1 when unused)" causality="local" variability="continuous" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="100" dependencies="60 61 62 63 64 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 380 381 382 383 400 401 600 601 602 603 604 605 606 607 608 609 610 611 612 613 614 615 616 617 618 619 620 621 622 623 624 625 626 627 628 629 630 631"/>
@@ -918,5 +1008,95 @@
     <InitialUnknown valueReference="407" dependencies=""/>
     <InitialUnknown valueReference="408" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 30 31 32 40 41 42 43 44 50 51 60 501 502 503 504 505 506 507 508 509 511 1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107 1108 1109 1110 1111 1112 1113 1114 1115 1116 1117 1118 1119 1120 1121 1122 1123 1124 1125 1126 1127 1128 1129 1130 1131 1132 1133 1134 1135 1136 1137 1138 1139 1140 1141 1142 1143 1144 1145 1146"/>
     <InitialUnknown valueReference="409" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 1000 1001 1002 1003 1004 1005 1006 1007 1008 1009 1010 1011 1012 1013 1014 1015 1016 1017 1018 1019 1020 1021 1022 1023 1024 1025 1026 1027 1028 1029 1030 1031 1032 1033 1034 1035 1036 1037 1038 1039 1040 1041 1042 1043 1044 1045 1046 1047 1048 1049 1050 1051 1052 1053 1054 1055 1056 1057 1058 1059 1060 1061 1062 1063 1064 1065 1066 1067 1068 1069 1070 1071 1072 1073 1074 1075 1076 1077 1078 1079 1080 1081 1082 1083 1084 1085 1086 1087 1088 1089 1090 1091 1092 1093 1094 1095 1096 1097 1098 1099 1100 1101 1102 1103 1104 1105 1106 1107 1108 1109 1110 1111 1112 1113 1114 1115 1116 1117 1118 1119 1120 1121 1122 1123 1124 1125 1126 1127 1128 1129 1130 1131 1132 1133 1134 1135 1136 1137 1138 1139 1140 1141 1142 1143 1144 1145 1146"/>
+    <EventIndicator valueReference="1200"/>
+    <EventIndicator valueReference="1201"/>
+    <EventIndicator valueReference="1202"/>
+    <EventIndicator valueReference="1203"/>
+    <EventIndicator valueReference="1204"/>
+    <EventIndicator valueReference="1205"/>
+    <EventIndicator valueReference="1206"/>
+    <EventIndicator valueReference="1207"/>
+    <EventIndicator valueReference="1208"/>
+    <EventIndicator valueReference="1209"/>
+    <EventIndicator valueReference="1210"/>
+    <EventIndicator valueReference="1211"/>
+    <EventIndicator valueReference="1212"/>
+    <EventIndicator valueReference="1213"/>
+    <EventIndicator valueReference="1214"/>
+    <EventIndicator valueReference="1215"/>
+    <EventIndicator valueReference="1216"/>
+    <EventIndicator valueReference="1217"/>
+    <EventIndicator valueReference="1218"/>
+    <EventIndicator valueReference="1219"/>
+    <EventIndicator valueReference="1220"/>
+    <EventIndicator valueReference="1221"/>
+    <EventIndicator valueReference="1222"/>
+    <EventIndicator valueReference="1223"/>
+    <EventIndicator valueReference="1224"/>
+    <EventIndicator valueReference="1225"/>
+    <EventIndicator valueReference="1226"/>
+    <EventIndicator valueReference="1227"/>
+    <EventIndicator valueReference="1228"/>
+    <EventIndicator valueReference="1229"/>
+    <EventIndicator valueReference="1230"/>
+    <EventIndicator valueReference="1231"/>
+    <EventIndicator valueReference="1232"/>
+    <EventIndicator valueReference="1233"/>
+    <EventIndicator valueReference="1234"/>
+    <EventIndicator valueReference="1235"/>
+    <EventIndicator valueReference="1236"/>
+    <EventIndicator valueReference="1237"/>
+    <EventIndicator valueReference="1238"/>
+    <EventIndicator valueReference="1239"/>
+    <EventIndicator valueReference="1240"/>
+    <EventIndicator valueReference="1241"/>
+    <EventIndicator valueReference="1242"/>
+    <EventIndicator valueReference="1243"/>
+    <EventIndicator valueReference="1244"/>
+    <EventIndicator valueReference="1245"/>
+    <EventIndicator valueReference="1246"/>
+    <EventIndicator valueReference="1247"/>
+    <EventIndicator valueReference="1248"/>
+    <EventIndicator valueReference="1249"/>
+    <EventIndicator valueReference="1250"/>
+    <EventIndicator valueReference="1251"/>
+    <EventIndicator valueReference="1252"/>
+    <EventIndicator valueReference="1253"/>
+    <EventIndicator valueReference="1254"/>
+    <EventIndicator valueReference="1255"/>
+    <EventIndicator valueReference="1256"/>
+    <EventIndicator valueReference="1257"/>
+    <EventIndicator valueReference="1258"/>
+    <EventIndicator valueReference="1259"/>
+    <EventIndicator valueReference="1260"/>
+    <EventIndicator valueReference="1261"/>
+    <EventIndicator valueReference="1262"/>
+    <EventIndicator valueReference="1263"/>
+    <EventIndicator valueReference="1264"/>
+    <EventIndicator valueReference="1265"/>
+    <EventIndicator valueReference="1266"/>
+    <EventIndicator valueReference="1267"/>
+    <EventIndicator valueReference="1268"/>
+    <EventIndicator valueReference="1269"/>
+    <EventIndicator valueReference="1270"/>
+    <EventIndicator valueReference="1271"/>
+    <EventIndicator valueReference="1272"/>
+    <EventIndicator valueReference="1273"/>
+    <EventIndicator valueReference="1274"/>
+    <EventIndicator valueReference="1275"/>
+    <EventIndicator valueReference="1276"/>
+    <EventIndicator valueReference="1277"/>
+    <EventIndicator valueReference="1278"/>
+    <EventIndicator valueReference="1279"/>
+    <EventIndicator valueReference="1280"/>
+    <EventIndicator valueReference="1281"/>
+    <EventIndicator valueReference="1282"/>
+    <EventIndicator valueReference="1283"/>
+    <EventIndicator valueReference="1284"/>
+    <EventIndicator valueReference="1285"/>
+    <EventIndicator valueReference="1286"/>
+    <EventIndicator valueReference="1287"/>
+    <EventIndicator valueReference="1288"/>
+    <EventIndicator valueReference="1289"/>
   </ModelStructure>
 </fmiModelDescription>
