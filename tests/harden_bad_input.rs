@@ -1007,6 +1007,34 @@ const ANY_FINITE: &[&str] = &[
     "wheel_rl.f_z",
 ];
 
+/// The nonlinear elements' Real rows by the classes above, from what each is: stop gaps and
+/// rebound ratios positive, stop stiffnesses and dampings non-negative (0 = no stop), the tabulated
+/// curves' points signed within symmetric ranges.
+#[derive(PartialEq)]
+enum ElementClass {
+    Positive,
+    NonNegative,
+    Symmetric,
+}
+
+fn element_rows(class: ElementClass) -> Vec<&'static str> {
+    fullcar::model::elements::PARAMETERS
+        .iter()
+        .filter(|r| !r.integer)
+        .map(|r| r.info.name)
+        .filter(|n| {
+            let c = if n.ends_with("_gap") || n.ends_with(".rebound_ratio") {
+                ElementClass::Positive
+            } else if n.ends_with("_stop_k") || n.ends_with("_stop_c") {
+                ElementClass::NonNegative
+            } else {
+                ElementClass::Symmetric
+            };
+            c == class
+        })
+        .collect()
+}
+
 #[test]
 fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
     parameter_rows(Version::V2);
@@ -1029,7 +1057,10 @@ fn parameter_rows(v: Version) {
         })
         .map(|v| v.name)
         .collect();
-    let mut classified: Vec<&str> = [POSITIVE, NON_NEGATIVE, ANY_FINITE, SYMMETRIC].concat();
+    let positive = [POSITIVE, &element_rows(ElementClass::Positive)].concat();
+    let non_negative = [NON_NEGATIVE, &element_rows(ElementClass::NonNegative)].concat();
+    let symmetric = [SYMMETRIC, &element_rows(ElementClass::Symmetric)].concat();
+    let mut classified: Vec<&str> = [&positive, &non_negative, ANY_FINITE, &symmetric].concat();
     classified.sort();
     let mut all = settable.clone();
     all.sort();
@@ -1052,8 +1083,8 @@ fn parameter_rows(v: Version) {
         let var = fullcar::fmi::FULLCAR_INFO.variable(name).unwrap();
         let (lo, hi) = (var.min, var.max);
         let class_ok = match lo {
-            Some(l) if POSITIVE.contains(&name) => l > 0.0,
-            Some(l) if NON_NEGATIVE.contains(&name) => l == 0.0,
+            Some(l) if positive.contains(&name) => l > 0.0,
+            Some(l) if non_negative.contains(&name) => l == 0.0,
             Some(l) => l < 0.0,
             None => ANY_FINITE.contains(&name),
         };
