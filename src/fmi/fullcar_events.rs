@@ -10,65 +10,32 @@ use crate::sim::continuous::elements::N_ELEMENT_INDICATORS;
 /// Value reference of the first event indicator (FMI 3.0 variables; after the element rows).
 pub const EVENT_FIRST: u32 = 1200;
 
-/// One element's [`SWITCH_SLOTS`] indicators from value reference `$first`: `$el` names it in
-/// the variable names, `$site` is its parameters' prefix.
+/// One element's [`SWITCH_SLOTS`] indicators from value reference `$first`, in slot order: `$el`
+/// names it in the variable names, `$site` is its parameters' prefix; each breakpoint slot `$i` is
+/// the curve's point `$p` = `$i` + 1.
 macro_rules! element_events {
     ($first:expr, $el:literal, $site:literal) => {
-        ([
+        element_events!($first, $el, $site; 1 2, 2 3, 3 4, 4 5, 5 6, 6 7, 7 8, 8 9)
+    };
+    ($first:expr, $el:literal, $site:literal; $($i:literal $p:literal),*) => {
+        [
             EventIndicator { name: concat!("event.", $el, ".bump_stop"), vr: $first, unit: "m", description: concat!("Bump stop of the ", $el, " element: penetration -s - ", $site, ".bump_stop_gap less max(0, ", $site, ".bump_stop_c s' / ", $site, ".bump_stop_k), positive exactly while the stop pushes (1 with ", $site, ".bump_stop_k = 0)") },
             EventIndicator { name: concat!("event.", $el, ".rebound_stop"), vr: $first + 1, unit: "m", description: concat!("Rebound stop of the ", $el, " element: s - ", $site, ".rebound_stop_gap less max(0, -", $site, ".rebound_stop_c s' / ", $site, ".rebound_stop_k), positive exactly while the stop pulls the ends together (1 with ", $site, ".rebound_stop_k = 0)") },
-        ],
-            element_events!(@damper $first, $el, $site; 1 2, 2 3, 3 4, 4 5, 5 6, 6 7, 7 8, 8 9),
-            element_events!(@spring $first, $el, $site; 1 2, 2 3, 3 4, 4 5, 5 6, 6 7, 7 8, 8 9),
-        )
+            $(EventIndicator { name: concat!("event.", $el, ".damper[", $i, "]"), vr: $first + 1 + $i, unit: "m/s", description: concat!("Damper of the ", $el, " element: s' - ", $site, ".damper_v", $p, " (breakpoint ", $i, " of the tabulated curve); slot 1 of a damper without a curve is s' when ", $site, ".rebound_ratio != 1 (1 when unused)") },)*
+            $(EventIndicator { name: concat!("event.", $el, ".spring[", $i, "]"), vr: $first + 9 + $i, unit: "m", description: concat!("Spring of the ", $el, " element: s - ", $site, ".spring_x", $p, " (breakpoint ", $i, " of the tabulated curve; 1 when unused)") },)*
+        ]
     };
-    (@damper $first:expr, $el:literal, $site:literal; $($i:literal $p:literal),*) => {
-        [$(EventIndicator { name: concat!("event.", $el, ".damper[", $i, "]"), vr: $first + 1 + $i, unit: "m/s", description: concat!("Damper of the ", $el, " element: s' - ", $site, ".damper_v", $p, " (breakpoint ", $i, " of the tabulated curve); slot 1 of a damper without a curve is s' when ", $site, ".rebound_ratio != 1 (1 when unused)") }),*]
-    };
-    (@spring $first:expr, $el:literal, $site:literal; $($i:literal $p:literal),*) => {
-        [$(EventIndicator { name: concat!("event.", $el, ".spring[", $i, "]"), vr: $first + 9 + $i, unit: "m", description: concat!("Spring of the ", $el, " element: s - ", $site, ".spring_x", $p, " (breakpoint ", $i, " of the tabulated curve; 1 when unused)") }),*]
-    };
-}
-
-/// One element's indicators as a flat array (the macro's nested groups in slot order).
-const fn flat(
-    stops: &[EventIndicator],
-    damper: &[EventIndicator],
-    spring: &[EventIndicator],
-) -> [EventIndicator; SWITCH_SLOTS] {
-    let mut out = [stops[0]; SWITCH_SLOTS];
-    let mut k = 0;
-    let parts = [stops, damper, spring];
-    let mut p = 0;
-    while p < parts.len() {
-        let mut i = 0;
-        while i < parts[p].len() {
-            out[k] = parts[p][i];
-            k += 1;
-            i += 1;
-        }
-        p += 1;
-    }
-    assert!(k == SWITCH_SLOTS);
-    out
-}
-
-macro_rules! element {
-    ($first:expr, $el:literal, $site:literal) => {{
-        let (stops, damper, spring) = element_events!($first, $el, $site);
-        flat(&stops, &damper, &spring)
-    }};
 }
 
 /// The five elements' indicators, seat, FR, FL, RR, RL, in the order of
 /// `sim::continuous::elements::indicators`.
 pub const FULLCAR_EVENT_INDICATORS: &[EventIndicator] = &{
-    let each = [
-        element!(EVENT_FIRST, "seat", "seat"),
-        element!(EVENT_FIRST + SWITCH_SLOTS as u32, "suspension_fr", "front"),
-        element!(EVENT_FIRST + 2 * SWITCH_SLOTS as u32, "suspension_fl", "front"),
-        element!(EVENT_FIRST + 3 * SWITCH_SLOTS as u32, "suspension_rr", "rear"),
-        element!(EVENT_FIRST + 4 * SWITCH_SLOTS as u32, "suspension_rl", "rear"),
+    let each: [[EventIndicator; SWITCH_SLOTS]; 5] = [
+        element_events!(EVENT_FIRST, "seat", "seat"),
+        element_events!(EVENT_FIRST + SWITCH_SLOTS as u32, "suspension_fr", "front"),
+        element_events!(EVENT_FIRST + 2 * SWITCH_SLOTS as u32, "suspension_fl", "front"),
+        element_events!(EVENT_FIRST + 3 * SWITCH_SLOTS as u32, "suspension_rr", "rear"),
+        element_events!(EVENT_FIRST + 4 * SWITCH_SLOTS as u32, "suspension_rl", "rear"),
     ];
     let mut out = [each[0][0]; N_ELEMENT_INDICATORS];
     let mut k = 0;
