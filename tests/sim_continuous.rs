@@ -1,7 +1,8 @@
 //! The continuous-time model (the Model Exchange right-hand side) against the Co-Simulation
 //! solver, and its Jacobian against finite differences.
 
-use fullcar::model::matrices::Vec4;
+mod continuous_support;
+
 use fullcar::sim::continuous::{self, ContinuousCar, N_STATES};
 use fullcar::sim::{SimConfig, Simulator};
 use fullcar::solver::SolverKind;
@@ -102,51 +103,13 @@ fn directional_derivatives_match_finite_differences() {
         for _ in 0..2000 {
             rk4(&mut car, &mut x, 5e-4);
         }
-        let nominal = ContinuousCar::nominals();
-        let mut dirs: Vec<([f64; N_STATES], f64, Vec4)> = (0..N_STATES)
-            .map(|i| {
-                let mut v = [0.0; N_STATES];
-                v[i] = 1.0;
-                (v, 0.0, Vec4::zeros())
-            })
-            .collect();
-        dirs.push(([0.0; N_STATES], 1.0, Vec4::zeros()));
-        for w in 0..4 {
-            let mut r = Vec4::zeros();
-            r[w] = 1.0;
-            dirs.push(([0.0; N_STATES], 0.0, r));
-        }
-        for (v, dspeed, droad) in dirs {
-            let mut jv = [0.0; N_STATES];
-            car.directional(&x, &v, dspeed, &droad, &mut jv);
-            // Central differences with a step scaled to the direction's nominal.
-            let i = v.iter().position(|&e| e != 0.0);
-            let eps = i.map_or(1e-6, |i| 1e-6 * nominal[i]);
-            let eval = |car: &mut ContinuousCar, s: f64| {
-                let mut y = x;
-                for k in 0..N_STATES {
-                    y[k] += s * v[k];
-                }
-                car.set_speed(10.0 + s * dspeed).unwrap();
-                let z = Vec4::new(0.01, -0.02, 0.005, 0.0) + droad * s;
-                car.set_road_inputs(z.into(), [0.0; 4]).unwrap();
-                let mut d = [0.0; N_STATES];
-                car.derivatives(&y, &mut d);
-                d
-            };
-            let (p, m) = (eval(&mut car, eps), eval(&mut car, -eps));
-            eval(&mut car, 0.0);
-            let scale = jv.iter().fold(0.0f64, |a, b| a.max(b.abs())).max(1e-300);
-            for k in 0..N_STATES {
-                let fd = (p[k] - m[k]) / (2.0 * eps);
-                assert!(
-                    (fd - jv[k]).abs() <= 1e-6 * scale.max(fd.abs()),
-                    "builtin {builtin}, direction {i:?} (speed {dspeed}, road {droad:?}), \
-                     row {k}: J v = {} vs finite difference {fd}",
-                    jv[k]
-                );
-            }
-        }
+        let what = format!("builtin {builtin}");
+        continuous_support::assert_directional_matches_differences(
+            &mut car,
+            &x,
+            [0.01, -0.02, 0.005, 0.0],
+            &what,
+        );
         let _ = continuous::DISTANCE;
     }
 }
