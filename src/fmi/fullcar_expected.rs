@@ -3,8 +3,8 @@
 //! speed at initialization. No physics here: which configurations have a stationary answer, and
 //! the one evaluation (about 1 ms) made at the first read, never per step.
 //!
-//! Where there is none (the road.z_* inputs, an external seat or tires, a standing car, a mode
-//! without damping) every `expected.*` value reads 0 and `expected.valid` 0, at fmi2OK: a strict
+//! Where there is none (the road.z_* inputs, an external seat or tires, nonlinear elements, a
+//! standing car, a mode without damping) every `expected.*` value reads 0 and `expected.valid` 0, at fmi2OK: a strict
 //! host reads every declared variable, and NaN is no OK value. The reason is logged at OK.
 
 use super::model::Values;
@@ -97,6 +97,13 @@ fn drive(values: &Values) -> Result<Drive, String> {
                     linear car with its built-in seat and tires"
                 .into(),
         );
+    }
+    if !cfg.vehicle.elements.is_linear() {
+        return Err(format!(
+            "nonlinear elements at the {}: the stationary method is for the linear car (its \
+             linearisation would be taken for the car)",
+            cfg.vehicle.elements.nonlinear_sites()
+        ));
     }
     let speed = values.real(vr::SPEED);
     if speed.abs() < MIN_SPEED {

@@ -199,3 +199,29 @@ def test_fmi3_reads_the_indicators_in_both_interfaces(tmp_path):
     assert cs.getFloat64(indicators) == [1.0] * 90
     cs.terminate()
     cs.freeInstance()
+
+
+def test_a_nonlinear_car_has_no_stationary_expectation(tmp_path):
+    """expected.* is the stationary method of the linear car: with nonlinear elements on the
+    built-in road (which the linear car would have one for) it reads 0 with expected.valid = 0,
+    at OK, rather than the linearisation's answer."""
+    from fmpy.fmi2 import FMU2Model
+    path = fmu2_archive("FullCar")
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzip = extract(path, unzipdir=str(tmp_path / "fullcar"))
+    read = ["expected.valid", "expected.aw"]
+    for start, valid in [({}, 1.0), ({"front.rebound_ratio": 3.0}, 0.0)]:
+        me = FMU2Model(guid=md.guid, unzipDirectory=unzip,
+                       modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+        me.instantiate()
+        for k, v in start.items():
+            me.setReal([vr[k]], [v])
+        me.setupExperiment(startTime=0.0)
+        me.enterInitializationMode()
+        me.exitInitializationMode()
+        got = me.getReal([vr[n] for n in read])
+        assert got[0] == valid, (start, got)
+        assert (got[1] > 0.1) == (valid == 1.0), (start, got)
+        me.terminate()
+        me.freeInstance()
