@@ -8,6 +8,9 @@
 //!   x = [q; q' − M⁻¹Cr zr], ẋ = A x + B zr. The road enters through its height alone, so the
 //!   tire damping needs no road rate in the states: any road the host gives is integrated
 //!   exactly as given.
+//!   Nonlinear seat or suspension elements add M⁻¹ R(q, q') to the second block, their
+//!   remainder over the linear matrices ([`elements`], docs/domain.md 6b); where their laws
+//!   switch are the event indicators ([`ContinuousCar::event_indicators`]).
 //! - 16: the front axle's travelled distance s, ṡ = speed. The built-in road is evaluated at s
 //!   (front wheels) and s − wheelbase (rear wheels), where it is a smooth function of the state
 //!   (a Catmull-Rom cubic between the profile's grid points) with slope dz/ds.
