@@ -75,6 +75,8 @@ impl Coupling {
 
 /// The matrices of the coupled variant: see the module docs.
 pub(super) fn coupled_matrices(p: &VehicleParams, c: Coupling) -> Matrices {
+    // The seat's k1, c1 removed are the linearised ones the matrices hold.
+    let p = &p.linearized();
     let mut m = Matrices::assemble(p);
     let s = Dof::Seat as usize;
     let e_s = body_point(p.seat_x, p.seat_y);

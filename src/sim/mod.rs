@@ -32,6 +32,7 @@ mod drive;
 pub mod lift_off;
 mod limits;
 mod meter;
+mod nonlinear;
 mod outputs;
 mod resolution;
 pub mod seat_axes;
@@ -237,12 +238,6 @@ impl Simulator {
     /// design: 8×8 matrices with the elements removed, forces as extra load terms).
     pub fn new_coupled(cfg: SimConfig, coupling: Coupling) -> Result<Self, SimError> {
         let car = Car::new(&cfg)?;
-        if !cfg.vehicle.elements.is_linear() {
-            return Err(SimError::Invalid(format!(
-                "the nonlinear elements of the {} are not integrated by this solver yet",
-                cfg.vehicle.elements.nonlinear_sites()
-            )));
-        }
         let exposure = crate::model::params::EXPOSURE_DURATION;
         if !exposure.contains(cfg.exposure_duration) {
             return Err(SimError::Invalid(format!(
@@ -255,13 +250,23 @@ impl Simulator {
         let modes = Modes::compute(&mats);
         // The stability limit of the matrices actually integrated: with external tires or seat the
         // removed springs no longer bound the step (the companions' own limits are theirs).
+        // Nonlinear elements: Newmark or central differences with Newton (`nonlinear.rs`).
+        let elements = nonlinear::in_use(&cfg.vehicle, coupling);
         let (solver, coupled, cfd_limit) = if coupling.is_builtin() {
-            let limit = cfd_max_step(&mats);
-            (
-                Solver::new(cfg.solver, &mats, cfg.step).map_err(err)?,
-                None,
-                limit,
-            )
+            match elements {
+                Some(e) => {
+                    let (s, limit) = nonlinear::solver(&cfg, coupling, &mats, e)?;
+                    (s, None, limit)
+                }
+                None => {
+                    let limit = cfd_max_step(&mats);
+                    (
+                        Solver::new(cfg.solver, &mats, cfg.step).map_err(err)?,
+                        None,
+                        limit,
+                    )
+                }
+            }
         } else {
             let cm = coupling::coupled_matrices(&cfg.vehicle, coupling);
             let c = coupling::Coupled {
@@ -271,8 +276,14 @@ impl Simulator {
                 forces: coupling::ForceInputs::default(),
                 extrapolate: false,
             };
-            let solver = Solver::with_forces(cfg.solver, &cm, cfg.step).map_err(err)?;
-            (solver, Some(Box::new(c)), cfd_max_step(&cm))
+            let (solver, limit) = match elements {
+                Some(e) => nonlinear::solver(&cfg, coupling, &cm, e)?,
+                None => (
+                    Solver::with_forces(cfg.solver, &cm, cfg.step).map_err(err)?,
+                    cfd_max_step(&cm),
+                ),
+            };
+            (solver, Some(Box::new(c)), limit)
         };
         // The meter runs at >= 1 kHz whatever h is (meter.rs); exact sub-steps for the
         // state-space form driven by the road, the Hermite interpolant otherwise.
@@ -377,17 +388,20 @@ impl Simulator {
             .solve(&(self.mats.kr * road.z))
             .unwrap_or_else(Vec8::zeros);
         match self.coupled.as_mut() {
-            None => self.solver.reset(&q, &Vec8::zeros(), &Load::road(&road)),
+            None => {
+                let q = nonlinear::equilibrium(&self.solver, q, &road, &Vec8::zeros());
+                self.solver.reset(&q, &Vec8::zeros(), &Load::road(&road))
+            }
             Some(c) => {
                 c.forces.t = t0;
                 c.forces.forget_history();
-                let mut q = q;
+                let f = c.generalised_forces(t0);
+                let mut q = nonlinear::equilibrium(&self.solver, q, &road, &f);
                 if c.coupling.seat == Port::External {
                     // The seat spring is unstretched in static equilibrium and the seat DoF,
                     // decoupled, starts at rest.
                     q[Dof::Seat as usize] = 0.0;
                 }
-                let f = c.generalised_forces(t0);
                 self.solver
                     .reset(&q, &Vec8::zeros(), &Load::with_force(&road, &f));
             }
@@ -466,8 +480,17 @@ impl Simulator {
                 c.forces.limit_horizon(t_end - t);
             }
         }
+        // A failed Newton step of the nonlinear elements leaves the run as it was.
+        let before = self.solver.nonlinear().map(|_| self.clone());
         // Grid steps n+1 .. n_end with t0 + n_end h <= t_end (within tolerance).
         grid_steps(self, n_end.saturating_sub(self.state.n));
+        if let Some(f) = self.solver.nonlinear().and_then(|s| s.failure()) {
+            let e = nonlinear::failure_error(&f, self.grid_time(), self.cfg.step);
+            if let Some(b) = before {
+                *self = b;
+            }
+            return Err(e);
+        }
         self.state.t_comm = t_end;
         Ok(())
     }
@@ -968,7 +991,8 @@ impl Simulator {
     }
 
     /// Central-difference stability limit (s) of the equations integrated (the configured vehicle,
-    /// without the elements an external seat or external tires replace).
+    /// without the elements an external seat or external tires replace); with nonlinear elements,
+    /// the limit of their stiffest configuration (`nonlinear.rs`, docs/domain.md section 6).
     pub fn cfd_max_step(&self) -> f64 {
         self.cfd_max_step
     }

@@ -121,12 +121,14 @@ mod kernel;
 pub mod list;
 mod modal_step;
 mod newmark;
+pub mod nonlinear;
 mod stability;
 mod state_space;
 
 pub use central_difference::CentralDifference;
 pub use list::{SolverInfo, SolverParam, SOLVERS};
 pub use newmark::Newmark;
+pub use nonlinear::Nonlinear;
 pub use stability::{cfd_max_step, cfd_spectral_radius};
 pub use state_space::StateSpace;
 
@@ -417,6 +419,9 @@ pub enum Solver {
     CentralDifference(CentralDifference),
     /// See [`StateSpace`].
     StateSpace(StateSpace),
+    /// Newmark or central differences with the nonlinear elements ([`Nonlinear`]; the
+    /// simulator builds it when the car has them).
+    Nonlinear(Box<Nonlinear>),
 }
 
 impl Solver {
@@ -455,6 +460,15 @@ impl Solver {
             Self::Newmark(s) => s.kind(),
             Self::CentralDifference(_) => SolverKind::CentralDifference,
             Self::StateSpace(_) => SolverKind::StateSpace,
+            Self::Nonlinear(s) => s.kind(),
+        }
+    }
+
+    /// The nonlinear integrator, if this is one.
+    pub fn nonlinear(&self) -> Option<&Nonlinear> {
+        match self {
+            Self::Nonlinear(s) => Some(s),
+            _ => None,
         }
     }
 }
@@ -465,6 +479,7 @@ macro_rules! dispatch {
             Solver::Newmark($s) => $e,
             Solver::CentralDifference($s) => $e,
             Solver::StateSpace($s) => $e,
+            Solver::Nonlinear($s) => $e,
         }
     };
 }
@@ -1030,6 +1045,7 @@ mod tests {
                 Solver::Newmark(s) => s.is_modal(),
                 Solver::CentralDifference(s) => s.is_modal(),
                 Solver::StateSpace(s) => s.is_modal(),
+                Solver::Nonlinear(_) => false,
             };
             assert!(is_modal, "{name}: modal form not chosen");
             let (dev, peak) = run_pair(&mut modal, &mut dense, &road);
