@@ -191,6 +191,50 @@ pub struct Report {
     pub paper: Option<PaperComparison>,
     /// Tire lift-off of the main run (total tire force below zero).
     pub tire_lift_off: super::lift_off::TireLiftOff,
+    /// How the nonlinear elements were integrated (absent for the paper's linear elements,
+    /// which the exact state-space solution integrates).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub nonlinear_elements: Option<NonlinearRun>,
+}
+
+/// The integration of a car with nonlinear elements: the state-space solution is exact for the
+/// linear car only, so `exposure` runs Newmark (average acceleration, Newton iterations on the
+/// elements; docs/domain.md section 6) at the drive's step.
+#[derive(Debug, Serialize)]
+pub struct NonlinearRun {
+    /// The sites whose elements are nonlinear ("front, seat").
+    pub sites: String,
+    /// The solver that ran ("newmark").
+    pub solver: &'static str,
+    /// Its internal step (s).
+    #[serde(rename = "step_s")]
+    pub step: f64,
+}
+
+impl NonlinearRun {
+    /// The run's integration for vehicle `v` at step `step`, `None` for linear elements.
+    pub fn of(v: &crate::model::VehicleParams, step: f64) -> Option<Self> {
+        (!v.elements.is_linear()).then(|| Self {
+            sites: v.elements.nonlinear_sites(),
+            solver: SolverKind::newmark_default().name(),
+            step,
+        })
+    }
+
+    /// The solver that runs.
+    pub fn kind(&self) -> SolverKind {
+        SolverKind::newmark_default()
+    }
+
+    /// The report's line.
+    pub fn line(&self) -> String {
+        format!(
+            "Nonlinear elements of the {}: integrated by Newmark (average acceleration) with Newton \
+             iterations at h = {} s (the exact state-space solution holds for the linear car only)",
+            self.sites,
+            crate::num::Num(self.step)
+        )
+    }
 }
 
 /// The run beside the paper's section 3.3 result.
@@ -200,7 +244,7 @@ pub struct PaperComparison {
     #[serde(rename = "aren_m_s2")]
     pub aren: f64,
     /// Gd(n0) (m³) at which the seed-mean aren equals the paper's: the model is linear, so aren
-    /// scales exactly with sqrt(Gd(n0)). None for a measured road.
+    /// scales exactly with sqrt(Gd(n0)). None for a measured road or nonlinear elements.
     #[serde(rename = "equivalent_gd_n0_m3")]
     pub equivalent_gd_n0: Option<f64>,
     /// The ISO 8608 class whose band holds that Gd(n0).
@@ -227,7 +271,8 @@ fn simulate(
     };
     let cfg = SimConfig {
         vehicle: base.vehicle,
-        solver: SolverKind::StateSpace,
+        solver: NonlinearRun::of(&base.vehicle, a.opts.drive.step)
+            .map_or(SolverKind::StateSpace, |n| n.kind()),
         step: a.opts.drive.step,
         road,
         exposure_duration: periods.iter().sum(),
@@ -369,9 +414,11 @@ pub fn run(a: &Args) -> Result<(), String> {
         && a.files.road_file.is_none()
         && a.files.speed_file.is_none();
     let paper = (paper_case || a.compare_paper).then(|| {
+        // aren scales with sqrt(Gd(n0)) for the linear car only.
+        let linear = base.vehicle.elements.is_linear();
         let equivalent = spread
             .iter()
-            .find(|s| s.bound == "mean")
+            .find(|s| linear && s.bound == "mean")
             .map(|mean| mean.gd_n0 * (PAPER_AREN / mean.aren_mean).powi(2));
         let modes = crate::model::Modes::compute(&crate::model::Matrices::assemble(&base.vehicle));
         PaperComparison {
@@ -399,6 +446,7 @@ pub fn run(a: &Args) -> Result<(), String> {
         seeds: a.seeds,
         paper,
         tire_lift_off,
+        nonlinear_elements: NonlinearRun::of(&base.vehicle, a.opts.drive.step),
     };
     a.opts.common.emit(&report, || print_report(&report))
 }
@@ -436,6 +484,9 @@ fn print_report(r: &Report) {
         "Whole-body vibration at the seat, z axis only{as_paper} (ISO 2631-1 Wk, kz = 1): {road}, {speed}, {} s simulated",
         r.drive.duration
     );
+    if let Some(n) = &r.nonlinear_elements {
+        println!("{}", n.line());
+    }
     println!(
         "  aw    = {:.3} m/s2   MTVV = {:.3} m/s2   VDV = {:.2} m/s^1.75   crest factor = {:.2}",
         r.run.aw, r.run.mtvv, r.run.vdv, r.run.crest_factor

@@ -136,7 +136,7 @@ pub fn run(a: &Args) -> Result<(), String> {
                 .map(|(e, c)| (e.label(), json!(c.iter().map(value).collect::<Vec<_>>())))
                 .collect::<serde_json::Map<_, _>>()
         };
-        let out = json!({
+        let mut out = json!({
             "speed_m_s": a.speed,
             "lf_m": p.lf,
             "rear_delay_s": delay,
@@ -156,9 +156,11 @@ pub fn run(a: &Args) -> Result<(), String> {
                 "seat_acceleration_phase_deg": by_curve(|q| phase_deg(q.seat_acc)),
             },
         });
+        super::linearised::add_json(&p, &mut out);
         return super::json::emit(&out);
     }
 
+    super::linearised::print(&p);
     if a.speed > 0.0 {
         println!(
             "Seat transmissibility at {} m/s (rear delay {:.4} s, lf = {} m)",

@@ -15,6 +15,7 @@ pub mod interrupt;
 pub mod json;
 pub mod lift_off;
 pub mod limits;
+pub mod linearised;
 pub mod modes;
 pub mod out_dir;
 pub mod output;

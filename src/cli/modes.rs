@@ -122,9 +122,11 @@ pub fn run(a: &Args) -> Result<(), String> {
                 })).collect::<Vec<_>>(),
             });
         }
+        super::linearised::add_json(&p, &mut out);
         return super::json::emit(&out);
     }
 
+    super::linearised::print(&p);
     if paper_car {
         println!("Natural frequencies (Hz), lf = {} m; paper Table 2", p.lf);
         println!(

@@ -193,6 +193,15 @@ pub const MIN_SPEED: f64 = 0.01;
 /// Checks the drive; the error names the first bad input, its value and its range.
 pub(super) fn check(drive: &Drive, outputs: &[Output], rel_tol: f64) -> Result<(), SpectralError> {
     drive.vehicle.validate().map_err(SpectralError::Vehicle)?;
+    if !drive.vehicle.elements.is_linear() {
+        // A response function exists for the linear car only (docs/domain.md section 6).
+        return Err(SpectralError::Output(format!(
+            "the stationary method holds for the linear car only, and the elements of the {} are \
+             nonlinear: drive it in the time domain (exposure --method time-domain runs Newmark \
+             with the elements)",
+            drive.vehicle.elements.nonlinear_sites()
+        )));
+    }
     drive.road.validate().map_err(SpectralError::Road)?;
     let v = drive.speed_m_s;
     if !(v.is_finite() && v.abs() >= MIN_SPEED && v.abs() <= crate::sim::MAX_SPEED) {
