@@ -52,6 +52,7 @@ pub use drive::{SpeedAxis, SpeedProfile};
 pub use lift_off::LiftOff;
 pub use limits::MAX_STEPS_PER_CALL;
 pub use meter::{meter_period, meter_substeps, SampledMeter, METER_MAX_PERIOD};
+pub use nonlinear::stiffest_car;
 pub use outputs::Outputs;
 pub use resolution::{resolution_warning, MAX_ROAD_FRACTION, MAX_STEPS_FRACTION};
 pub use stats::{Comparison, Running, Signal};

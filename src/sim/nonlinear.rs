@@ -30,7 +30,7 @@ pub(super) fn in_use(p: &VehicleParams, coupling: Coupling) -> Option<CarElement
 
 /// The car with every element at its stiffest tangent ([`crate::model::elements::ElementLaw::stiffest`]),
 /// as a linear car: the configuration whose central-difference limit bounds the nonlinear one.
-pub fn stiffest(p: &VehicleParams) -> VehicleParams {
+pub fn stiffest_car(p: &VehicleParams) -> VehicleParams {
     let e = CarElements::new(p);
     let mut s = *p;
     (s.seat_k, s.seat_c) = e.laws[0].stiffest();
@@ -58,7 +58,7 @@ pub(super) fn solver(
         )));
     }
     let nl = Nonlinear::new(cfg.solver, mats, elements, cfg.step)?;
-    let stiff = stiffest(&cfg.vehicle);
+    let stiff = stiffest_car(&cfg.vehicle);
     let stiff_mats = if coupling.is_builtin() {
         Matrices::assemble(&stiff)
     } else {
