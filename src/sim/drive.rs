@@ -150,7 +150,7 @@ impl Simulator {
             }
         }
         self.grid_step();
-        Ok(())
+        self.step_failure()
     }
 
     /// Like [`Simulator::advance`], with the speed from `profile` at every internal grid point and

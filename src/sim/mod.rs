@@ -485,8 +485,7 @@ impl Simulator {
         let before = self.solver.nonlinear().map(|_| self.clone());
         // Grid steps n+1 .. n_end with t0 + n_end h <= t_end (within tolerance).
         grid_steps(self, n_end.saturating_sub(self.state.n));
-        if let Some(f) = self.solver.nonlinear().and_then(|s| s.failure()) {
-            let e = nonlinear::failure_error(&f, self.grid_time(), self.cfg.step);
+        if let Err(e) = self.step_failure() {
             if let Some(b) = before {
                 *self = b;
             }

@@ -80,15 +80,28 @@ pub(super) fn solver(
     Ok((Solver::Nonlinear(Box::new(nl)), limit))
 }
 
-/// A failed Newton step as the error [`super::Simulator::advance`] returns, at grid time
-/// `t_now` with step `h`.
-pub(super) fn failure_error(f: &Failure, t_now: f64, h: f64) -> SimError {
+impl super::Simulator {
+    /// The failed Newton step of the nonlinear elements since the last reset as an error (every
+    /// stepping path returns it: [`super::Simulator::advance`], the driven steps, the
+    /// comparisons), else `Ok`.
+    pub(super) fn step_failure(&self) -> Result<(), SimError> {
+        match self.solver.nonlinear().and_then(Nonlinear::failure) {
+            Some(f) => Err(failure_error(&f, self.grid_time(), self.cfg.step)),
+            None => Ok(()),
+        }
+    }
+}
+
+/// A failed Newton step as an error, at grid time `t_now` with step `h`.
+fn failure_error(f: &Failure, t_now: f64, h: f64) -> SimError {
     let t = t_now - f.later as f64 * h;
     SimError::Invalid(format!(
         "the nonlinear elements' Newton iterations did not converge in the step to t = {} s: \
          the {} still moved by {} (m or rad) after {MAX_NEWTON} iterations (required: \
-         |dq| <= {} (1 + |q|)); the element switches within the step (a stop's contact damping \
-         makes its force jump at contact): use a smaller solver.step",
+         |dq| <= {} (1 + |q|)). A stop with contact damping that closes makes its force jump \
+         at contact, where Newmark's implicit step may have no solution: use central \
+         differences (solver = 2), whose contact force is continuous in the step, or a stop \
+         without contact damping (*.bump_stop_c, *.rebound_stop_c = 0)",
         Num(t),
         ELEMENT_NAMES[f.element],
         Num(f.last_correction),

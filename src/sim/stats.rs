@@ -266,6 +266,10 @@ impl<const N: usize> Comparison<N> {
                 self.update_deviations();
             }
         }
+        for sim in &self.sims {
+            // A nonlinear run whose Newton step failed stops the comparison by name.
+            sim.step_failure()?;
+        }
         for sim in &mut self.sims {
             sim.state.t_comm = t_end;
         }
