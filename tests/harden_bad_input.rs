@@ -1007,6 +1007,37 @@ const ANY_FINITE: &[&str] = &[
     "wheel_rl.f_z",
 ];
 
+/// The nonlinear elements' Real rows (docs/domain.md section 6), classified by what they are:
+/// stop gaps and rebound ratios positive, stop stiffnesses and dampings zero allowed (no stop,
+/// no contact damping), the curves' points signed within symmetric ranges.
+fn element_class(name: &str) -> Option<&'static [&'static str]> {
+    let (_, field) = name.split_once('.')?;
+    if !["seat.", "front.", "rear."]
+        .iter()
+        .any(|s| name.starts_with(s))
+    {
+        return None;
+    }
+    match field {
+        "rebound_ratio" | "bump_stop_gap" | "rebound_stop_gap" => Some(&["positive"]),
+        "bump_stop_k" | "bump_stop_c" | "rebound_stop_k" | "rebound_stop_c" => {
+            Some(&["non-negative"])
+        }
+        f if ["damper_v", "damper_f", "spring_x", "spring_f"]
+            .iter()
+            .any(|p| f.strip_prefix(p).is_some_and(|i| i.parse::<u8>().is_ok())) =>
+        {
+            Some(&["symmetric"])
+        }
+        _ => None,
+    }
+}
+
+/// Whether `name` is in `list` or an element row of that class.
+fn in_class(list: &[&str], class: &str, name: &str) -> bool {
+    list.contains(&name) || element_class(name).is_some_and(|c| c[0] == class)
+}
+
 #[test]
 fn every_real_parameter_and_input_refuses_zero_negative_nan_and_inf() {
     parameter_rows(Version::V2);
@@ -1029,7 +1060,9 @@ fn parameter_rows(v: Version) {
         })
         .map(|v| v.name)
         .collect();
+    let elements = settable.iter().filter(|n| element_class(n).is_some());
     let mut classified: Vec<&str> = [POSITIVE, NON_NEGATIVE, ANY_FINITE, SYMMETRIC].concat();
+    classified.extend(elements);
     classified.sort();
     let mut all = settable.clone();
     all.sort();
@@ -1052,8 +1085,8 @@ fn parameter_rows(v: Version) {
         let var = fullcar::fmi::FULLCAR_INFO.variable(name).unwrap();
         let (lo, hi) = (var.min, var.max);
         let class_ok = match lo {
-            Some(l) if POSITIVE.contains(&name) => l > 0.0,
-            Some(l) if NON_NEGATIVE.contains(&name) => l == 0.0,
+            Some(l) if in_class(POSITIVE, "positive", name) => l > 0.0,
+            Some(l) if in_class(NON_NEGATIVE, "non-negative", name) => l == 0.0,
             Some(l) => l < 0.0,
             None => ANY_FINITE.contains(&name),
         };

@@ -300,3 +300,40 @@ fn external_tires_with_nonlinear_suspensions_follow_the_monolithic_car() {
     eprintln!("seat a: largest deviation {dev:.3e} of peak {peak:.3e}");
     assert!(peak > 1.0 && dev < 0.05 * peak, "{dev} {peak}");
 }
+
+/// Stops with contact damping: the force jumps by c |s'| at a closing contact, where Newmark's
+/// residual has no zero; its step then ends on the contact with the stop's force between 0 and
+/// the jump, and the drive follows central differences (whose contact force is continuous in
+/// the step) to a fraction of a percent over 20 s of class E road.
+#[test]
+fn damped_stops_run_with_newmark_and_agree_with_central_differences() {
+    let mut p = VehicleParams::default();
+    p.elements.front.bump_stop = Stop {
+        gap: 0.002,
+        k: 1e6,
+        c: 5e4,
+    };
+    p.elements.rear.rebound_stop = Stop {
+        gap: 0.005,
+        k: 1e6,
+        c: 2e4,
+    };
+    let mut nm = drive(p, SolverKind::newmark_default());
+    let mut cd = drive(p, SolverKind::CentralDifference);
+    nm.advance(20.0).unwrap();
+    cd.advance(20.0).unwrap();
+    let aw = |s: &Simulator| s.comfort().unwrap().meter().aw();
+    let (a, b) = (aw(&nm), aw(&cd));
+    let mut lin = drive(VehicleParams::default(), SolverKind::newmark_default());
+    lin.advance(20.0).unwrap();
+    eprintln!(
+        "aw: Newmark {a:.5}, central differences {b:.5}, linear car {:.5} m/s2",
+        aw(&lin)
+    );
+    assert!((a - b).abs() < 2e-3 * b, "{a} {b}");
+    assert!(
+        (a - aw(&lin)).abs() > 0.05 * a,
+        "the stops act: {a} {}",
+        aw(&lin)
+    );
+}

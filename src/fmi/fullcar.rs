@@ -94,7 +94,12 @@ impl Calculated {
         let mats = Matrices::assemble(&cfg.vehicle);
         Ok(Self {
             modal: Modes::compute(&mats).natural_frequencies_hz,
-            cfd_max_step: cfd_max_step(&mats),
+            // With nonlinear elements, the limit of their stiffest configuration (as the
+            // simulator reports it).
+            cfd_max_step: match cfg.vehicle.elements.is_linear() {
+                true => cfd_max_step(&mats),
+                false => cfd_max_step(&Matrices::assemble(&crate::sim::stiffest_car(&cfg.vehicle))),
+            },
             f_static: static_tire_loads(&cfg.vehicle),
             expected: Expected::of(values),
         })

@@ -93,7 +93,8 @@ pub struct Stop {
 }
 
 impl Stop {
-    fn is_active(&self) -> bool {
+    /// Whether there is a stop (k > 0).
+    pub fn is_active(&self) -> bool {
         self.k > 0.0
     }
 }
@@ -539,6 +540,11 @@ impl ElementLaw {
             None => 0.5 * (self.c_bump + self.c_rebound),
         };
         (k, c)
+    }
+
+    /// The bump and the rebound stop (k = 0: none).
+    pub fn stops(&self) -> [Stop; 2] {
+        [self.bump, self.rebound]
     }
 
     /// The stiffest tangent the element can reach (N/m, N.s/m): the steepest spring segment

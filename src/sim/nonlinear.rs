@@ -98,10 +98,8 @@ fn failure_error(f: &Failure, t_now: f64, h: f64) -> SimError {
     SimError::Invalid(format!(
         "the nonlinear elements' Newton iterations did not converge in the step to t = {} s: \
          the {} still moved by {} (m or rad) after {MAX_NEWTON} iterations (required: \
-         |dq| <= {} (1 + |q|)). A stop with contact damping that closes makes its force jump \
-         at contact, where Newmark's implicit step may have no solution: use central \
-         differences (solver = 2), whose contact force is continuous in the step, or a stop \
-         without contact damping (*.bump_stop_c, *.rebound_stop_c = 0)",
+         |dq| <= {} (1 + |q|)), nor on a stop's contact with a force the contact can carry: \
+         use central differences (solver = 2) or a smaller solver.step",
         Num(t),
         ELEMENT_NAMES[f.element],
         Num(f.last_correction),

@@ -21,7 +21,9 @@
 //! iterations the step fails and the solver keeps the failure ([`Nonlinear::failure`]) and takes
 //! no further step: the simulator returns it as an error naming the time and the element.
 //! The elements' laws are piecewise linear, so Newton ends exactly once the active pieces no
-//! longer change (two or three iterations at a contact, one plus the check elsewhere).
+//! longer change (two or three iterations at a contact, one plus the check elsewhere). A stop
+//! with contact damping makes the force jump at a closing contact, where Newmark's residual may
+//! have no zero; the step then ends on the contact ([`Nonlinear::on_contact`]).
 
 use super::{
     validate_step, Integrator, Kinematics, Load, RoadSample, SolverError, SolverKind, TireRows,
@@ -192,8 +194,12 @@ impl Nonlinear {
     }
 
     /// Newton's iterations from `x` on the residual and Jacobian `eval(x)` gives; the
-    /// converged x or the failure.
-    fn newton(&self, mut x: Vec8, eval: impl Fn(&Vec8) -> (Vec8, Mat8)) -> Result<Vec8, Failure> {
+    /// converged x, or the failure with the last iterate.
+    fn newton(
+        &self,
+        mut x: Vec8,
+        eval: impl Fn(&Vec8) -> (Vec8, Mat8),
+    ) -> Result<Vec8, (Failure, Vec8)> {
         let mut dx = Vec8::zeros();
         for _ in 0..MAX_NEWTON {
             let (res, jac) = eval(&x);
@@ -206,11 +212,68 @@ impl Nonlinear {
                 return Ok(x);
             }
         }
-        Err(Failure {
+        let f = Failure {
             later: 0,
             element: self.most_moved(&dx),
             last_correction: dx.amax(),
-        })
+        };
+        Err((f, x))
+    }
+
+    /// Newmark's step when Newton alternates across a stop's contact whose damping makes the
+    /// force jump there (by c |s'| when closing), so that the residual has no zero: the step
+    /// ends on the contact, s = ∓g, with the stop's force λ the unknown of one more equation,
+    /// R_out(x) ± λ d = 0 (R_out the residual with the stop open, evaluated 1e-15 m outside
+    /// it), solved by Newton on (x, λ); accepted when 0 <= λ <= the jump, the force the
+    /// contact can carry at that instant (the set-valued contact force of a discontinuous law,
+    /// A. F. Filippov, Differential Equations with Discontinuous Righthand Sides, Kluwer 1988,
+    /// section 2.4). `None` when the element has no stop or λ falls outside.
+    pub(crate) fn on_contact(
+        &self,
+        e: usize,
+        x: Vec8,
+        eval: &impl Fn(&Vec8) -> (Vec8, Mat8),
+        rate: &impl Fn(&Vec8) -> Vec8,
+    ) -> Option<Vec8> {
+        let d = self.elements.rows[e];
+        let dd = d.dot(&d);
+        let s = d.dot(&x);
+        let [bump, rebound] = self.elements.laws[e].stops();
+        // The stop nearer to s: bump (sign −1, s = −g) or rebound (+1, s = +g).
+        let (sign, stop) = match (bump.is_active(), rebound.is_active()) {
+            (true, true) if (s + bump.gap).abs() <= (s - rebound.gap).abs() => (-1.0, bump),
+            (true, false) => (-1.0, bump),
+            (_, true) => (1.0, rebound),
+            (false, false) => return None,
+        };
+        if dd == 0.0 {
+            return None;
+        }
+        let target = sign * stop.gap;
+        let mut x = x + d * ((target - s) / dd);
+        let mut lambda = 0.0;
+        for _ in 0..MAX_NEWTON {
+            let (r, j) = eval(&(x - d * (sign * 1e-15 / dd)));
+            let mut a = nalgebra::SMatrix::<f64, 9, 9>::zeros();
+            a.fixed_view_mut::<8, 8>(0, 0).copy_from(&j);
+            let mut rhs = nalgebra::SVector::<f64, 9>::zeros();
+            for i in 0..8 {
+                a[(i, 8)] = sign * d[i];
+                a[(8, i)] = d[i];
+                rhs[i] = r[i] + sign * lambda * d[i];
+            }
+            rhs[8] = d.dot(&x) - target;
+            let y = a.lu().solve(&rhs)?;
+            let dx = Vec8::from_fn(|i, _| y[i]);
+            x -= dx;
+            lambda -= y[8];
+            if converged(&dx, &x) {
+                let jump = (sign * stop.c * d.dot(&rate(&x))).max(0.0);
+                let slack = 1e-9 * (1.0 + jump);
+                return (lambda >= -slack && lambda <= jump + slack).then_some(x);
+            }
+        }
+        None
     }
 
     /// One Newmark step to the load at t_{n+1} (module docs).
@@ -229,13 +292,18 @@ impl Nonlinear {
         let linear_jac = m.k + m.m * a[0] + m.c * a[1];
         // Predictor: the Taylor step with the current acceleration.
         let x0 = q + qd * self.h + qdd * (0.5 * self.h * self.h);
-        let x = self.newton(x0, |x| {
+        let rate = |x: &Vec8| (x - q) * a[1] + base_v;
+        let eval = |x: &Vec8| {
             let qdd1 = (x - q) * a[0] + base_a;
-            let qd1 = (x - q) * a[1] + base_v;
+            let qd1 = rate(x);
             let r = self.elements.remainder(x, &qd1);
             let res = m.m * qdd1 + m.c * qd1 + m.k * x - rhs - r.force;
             (res, linear_jac + r.stiffness + r.damping * a[1])
-        })?;
+        };
+        let x = match self.newton(x0, eval) {
+            Ok(x) => x,
+            Err((f, last)) => self.on_contact(f.element, last, &eval, &rate).ok_or(f)?,
+        };
         let qdd1 = (x - q) * a[0] + base_a;
         let qd1 = qd + (qdd * (1.0 - gamma) + qdd1 * gamma) * self.h;
         Ok(Kinematics {
@@ -261,10 +329,12 @@ impl Nonlinear {
             - (m.k - m_h2 * 2.0) * q
             - (m_h2 - c_2h) * q_prev;
         let x0 = q * 2.0 - q_prev;
-        let x = self.newton(x0, |x| {
-            let r = self.elements.remainder(&q, &((x - q_prev) / (2.0 * h)));
-            (lhs * x - rhs - r.force, lhs + r.damping / (2.0 * h))
-        })?;
+        let x = self
+            .newton(x0, |x| {
+                let r = self.elements.remainder(&q, &((x - q_prev) / (2.0 * h)));
+                (lhs * x - rhs - r.force, lhs + r.damping / (2.0 * h))
+            })
+            .map_err(|(f, _)| f)?;
         let qd1 = (x * 3.0 - q * 4.0 + q_prev) * (0.5 / h);
         Ok(Kinematics {
             q: x,
