@@ -17,7 +17,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = ROOT / "target" / "release" / "fullcar"
 ARCHIVES = {"2": ROOT / "target" / "fmu" / "FullCar.fmu",
             "3": ROOT / "target" / "fmu" / "fmi3" / "FullCar.fmu"}
-DURATION, SPEED, SEED = 4.0, 15.0, 3
+DURATION, SPEED, SEED = 4.0, 10.0, 3
 ELEMENTS = {"front.rebound_ratio": 3.0, "front.bump_stop_k": 2e5, "front.bump_stop_gap": 0.005}
 
 
@@ -29,7 +29,7 @@ def unzipped(tmp_path_factory):
 
 def cli():
     args = [str(BIN), "exposure", "--json", "--no-spread", "-q", "--duration", str(DURATION),
-            "--speed", str(SPEED), "--seed", str(SEED)]
+            "--speed", str(SPEED), "--seed", str(SEED), "--road", "D"]
     for k, v in ELEMENTS.items():
         args += ["--set", f"{k}={v}"]
     return json.loads(subprocess.run(args, check=True, capture_output=True, text=True).stdout)
@@ -37,7 +37,7 @@ def cli():
 
 def car(version, unzipped, name, solver=1, elements=ELEMENTS):
     inst = Instance(str(ARCHIVES[version]), "CS", unzipped[version], name)
-    starts = {"solver": solver, "solver.step": 1e-3, "road.class": 5, "road.seed": SEED,
+    starts = {"solver": solver, "solver.step": 1e-3, "road.class": 4, "road.seed": SEED,
               "speed": SPEED, **elements}
     for k, x in starts.items():
         inst.set(k, x)
@@ -68,11 +68,14 @@ def test_a_restored_state_continues_bit_for_bit(version, unzipped):
     inst = car(version, unzipped, f"st{version}")
     for _ in range(10):
         inst.do_step(0.1)
-    state = inst.fmu.getFMUstate()
+    get, put = (("getFMUstate", "setFMUstate") if version == "2"
+                else ("getFMUState", "setFMUState"))
+    state, t = getattr(inst.fmu, get)(), inst.t
     for _ in range(10):
         inst.do_step(0.1)
     first = inst.read_all()
-    inst.fmu.setFMUstate(state)
+    getattr(inst.fmu, put)(state)
+    inst.t = t
     for _ in range(10):
         inst.do_step(0.1)
     again = inst.read_all()
