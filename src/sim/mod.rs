@@ -396,13 +396,14 @@ impl Simulator {
             Some(c) => {
                 c.forces.t = t0;
                 c.forces.forget_history();
-                let f = c.generalised_forces(t0);
-                let mut q = nonlinear::equilibrium(&self.solver, q, &road, &f);
+                // The road's equilibrium, as the linear car's (the forces set act from t0 on).
+                let mut q = nonlinear::equilibrium(&self.solver, q, &road, &Vec8::zeros());
                 if c.coupling.seat == Port::External {
                     // The seat spring is unstretched in static equilibrium and the seat DoF,
                     // decoupled, starts at rest.
                     q[Dof::Seat as usize] = 0.0;
                 }
+                let f = c.generalised_forces(t0);
                 self.solver
                     .reset(&q, &Vec8::zeros(), &Load::with_force(&road, &f));
             }
