@@ -350,6 +350,7 @@ fn converged(dx: &Vec8, x: &Vec8) -> bool {
 }
 
 impl Integrator for Nonlinear {
+    #[inline(never)]
     fn reset(&mut self, q: &Vec8, qd: &Vec8, load: &Load) {
         let f = load.force.copied().unwrap_or_else(Vec8::zeros);
         let qdd = self.acceleration(q, qd, load.road, &f);
@@ -367,6 +368,8 @@ impl Integrator for Nonlinear {
         self.failure = None;
     }
 
+    // Out of line: the linear solvers' inlined steps stay as they were (tests/loop_budget.rs).
+    #[inline(never)]
     fn step(&mut self, load: &Load) {
         if let Some(f) = self.failure.as_mut() {
             f.later += 1;
