@@ -205,3 +205,64 @@ fn export_system_refuses_a_nonlinear_car() {
     );
     assert!(!d.join("system.json").exists());
 }
+
+#[test]
+fn sweep_axes_and_cycle_periods_take_the_elements() {
+    let d = std::env::temp_dir().join(format!("fullcar-elements-s-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    let sweep = d.join("s.toml");
+    std::fs::write(
+        &sweep,
+        "duration = 5\nexposure = \"8h\"\n[axes]\n\"front.rebound_ratio\" = [1, 3]\nspeed = [5]\n",
+    )
+    .unwrap();
+    let out = d.join("out");
+    let (ok, _, err) = fullcar(&[
+        "sweep",
+        sweep.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv.lines().map(|l| l.split(',').collect()).collect();
+    let col = |name: &str| rows[0].iter().position(|h| *h == name).unwrap();
+    let aw = |r: usize| rows[r][col("aw_m_s2")].parse::<f64>().unwrap();
+    // A rebound damper three times as stiff makes the body ride harder on class E.
+    assert!(aw(2) > aw(1) * 1.05, "{csv}");
+    // The plan a host runs: state space for the linear car, Newmark for the nonlinear one.
+    let (ok, plan, err) = fullcar(&["sweep", sweep.to_str().unwrap(), "--plan"]);
+    assert!(ok, "{err}");
+    let plan: serde_json::Value = serde_json::from_str(&plan).unwrap();
+    let solvers: Vec<String> = plan["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            let starts = r["drives"][0]["starts"].as_array().unwrap();
+            let s = starts.iter().find(|kv| kv[0] == "solver").unwrap();
+            s[1].as_str().unwrap().to_string()
+        })
+        .collect();
+    assert_eq!(solvers, ["3", "1"]);
+    // A duty-cycle period with a bump stop runs (Newmark) and differs from the linear day.
+    let cycle = |set: &str| {
+        let f = d.join("c.toml");
+        std::fs::write(
+            &f,
+            format!(
+                "measure = \"20s\"\n[[period]]\nname = \"field\"\nduration = \"1h\"\nroad = \"E\"\nspeed = 3.0\n{set}"
+            ),
+        )
+        .unwrap();
+        let (ok, out, err) = fullcar(&["exposure", "--cycle", f.to_str().unwrap(), "--json"]);
+        assert!(ok, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        v["periods"][0]["aw_m_s2"].as_f64().unwrap()
+    };
+    let linear = cycle("");
+    let stop =
+        cycle("[period.set]\n\"front.bump_stop_k\" = 2e5\n\"front.bump_stop_gap\" = 0.005\n");
+    assert!(stop > linear * 1.01, "{stop} vs {linear}");
+    std::fs::remove_dir_all(&d).ok();
+}

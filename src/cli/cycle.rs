@@ -29,7 +29,6 @@ use super::road_file::DriveFiles;
 use crate::comfort::exposure::{self, DailyExposure, Share};
 use crate::road::RoadClass;
 use crate::sim::{RoadSource, SimConfig, Simulator};
-use crate::solver::SolverKind;
 pub use crate::study::cycle::{Cycle, CyclePeriod, DriveSpec};
 use crate::study::{DayMetrics, DriveMetrics};
 use serde::{Deserialize, Serialize};
@@ -209,7 +208,7 @@ pub fn drive_config(base: &Common, spec: &DriveSpec) -> Result<SimConfig, String
         None => base_cfg.road.clone(),
     };
     Ok(SimConfig {
-        solver: SolverKind::StateSpace,
+        solver: crate::study::cycle::drive_solver(&base_cfg.vehicle),
         road,
         ..base_cfg
     })

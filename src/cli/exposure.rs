@@ -216,12 +216,12 @@ impl NonlinearRun {
     pub fn of(v: &crate::model::VehicleParams, step: f64) -> Option<Self> {
         (!v.elements.is_linear()).then(|| Self {
             sites: v.elements.nonlinear_sites(),
-            solver: SolverKind::newmark_default().name(),
+            solver: crate::study::cycle::drive_solver(v).name(),
             step,
         })
     }
 
-    /// The solver that runs.
+    /// The solver that runs ([`crate::study::cycle::drive_solver`] of a nonlinear car).
     pub fn kind(&self) -> SolverKind {
         SolverKind::newmark_default()
     }

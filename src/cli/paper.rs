@@ -222,9 +222,10 @@ fn coherence_models(common: &Common, seed: u64) -> Result<(), String> {
     use crate::road::{CoherenceModel, RoadClass, RoadSpec};
     use crate::sim::{RoadSource, SimConfig, Simulator};
     let aw = |model: CoherenceModel| -> Result<f64, String> {
+        let vehicle = common.vehicle("paper")?;
         let cfg = SimConfig {
-            vehicle: common.vehicle("paper")?,
-            solver: crate::solver::SolverKind::StateSpace,
+            vehicle,
+            solver: crate::study::cycle::drive_solver(&vehicle),
             road: RoadSource::Builtin(RoadSpec {
                 coherence_model: model,
                 ..RoadSpec::iso8608(RoadClass::E, seed)

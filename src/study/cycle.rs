@@ -10,8 +10,20 @@ use crate::finite::NonFinite;
 use crate::road::RoadClass;
 use std::path::PathBuf;
 
-/// One drive: a road, a speed and parameters, simulated for `measure_s` with the exact
-/// state-space solution (the solver of `exposure`).
+/// The solver a drive runs (`exposure`, a duty cycle's period, a sweep run): the exact
+/// state-space solution for the linear car, Newmark (average acceleration, Newton iterations on
+/// the elements; docs/domain.md section 6) where an element is nonlinear, since the state-space
+/// solution holds for the linear car only.
+pub fn drive_solver(v: &crate::model::VehicleParams) -> crate::solver::SolverKind {
+    if v.elements.is_linear() {
+        crate::solver::SolverKind::StateSpace
+    } else {
+        crate::solver::SolverKind::newmark_default()
+    }
+}
+
+/// One drive: a road, a speed and parameters, simulated for `measure_s` with the solver of
+/// [`drive_solver`] (the one of `exposure`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DriveSpec {
     /// ISO 8608 class (its geometric mean unless `gd_n0` is given).
@@ -34,14 +46,21 @@ pub struct DriveSpec {
 }
 
 impl DriveSpec {
-    /// The FullCar FMU start values that simulate this drive as `sweep` does (the state-space
-    /// solver, the built-in road), as (name, value text) pairs, its `sets` last: what a host
-    /// running the FMU sets (`sweep --plan`).
+    /// The FullCar FMU start values that simulate this drive as `sweep` does (the solver of
+    /// [`drive_solver`] for the vehicle its `sets` give, the built-in road), as (name, value
+    /// text) pairs, its `sets` last: what a host running the FMU sets (`sweep --plan`).
     pub fn fmu_starts(&self) -> Vec<(String, String)> {
+        let mut vehicle = super::ParameterSet::default();
+        for (k, v) in self.sets.iter().filter_map(|s| s.split_once('=')) {
+            // Checked where the drive is configured; an unreadable value leaves the default.
+            if let Ok(x) = v.trim().parse() {
+                let _ = vehicle.set(k.trim(), x);
+            }
+        }
         let mut starts: Vec<(String, String)> = vec![
             (
                 "solver".into(),
-                crate::solver::SolverKind::StateSpace.code().to_string(),
+                drive_solver(&vehicle.vehicle()).code().to_string(),
             ),
             ("solver.step".into(), self.step.to_string()),
             ("road.source".into(), "1".into()),
