@@ -266,3 +266,65 @@ fn sweep_axes_and_cycle_periods_take_the_elements() {
     assert!(stop > linear * 1.01, "{stop} vs {linear}");
     std::fs::remove_dir_all(&d).ok();
 }
+
+/// README's worked example ("Nonlinear dampers, springs and stops"): on a class F field at
+/// 3 m/s a rebound damper three times the bump one and bump stops 20 mm from the static position
+/// each raise aw, VDV and the lift-offs, and together most.
+#[test]
+fn the_readme_field_example_goes_the_way_it_says() {
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "exposure",
+            "--road",
+            "F",
+            "--speed",
+            "3",
+            "--duration",
+            "600",
+            "--no-spread",
+            "--trade-offs",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let (ok, out, err) = fullcar(&args);
+        assert!(ok, "{args:?}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let f = |p: &str| v.pointer(p).and_then(|x| x.as_f64()).unwrap();
+        (
+            f("/run/aw_m_s2"),
+            f("/run/vdv_m_s1_75"),
+            f("/tire_lift_off/events"),
+            f("/run/trade_offs/seat_travel_rms_m"),
+        )
+    };
+    let rebound = [
+        "--set",
+        "front.rebound_ratio=3",
+        "--set",
+        "rear.rebound_ratio=3",
+    ];
+    let stops = [
+        "--set",
+        "front.bump_stop_k=2e5",
+        "--set",
+        "front.bump_stop_gap=0.02",
+        "--set",
+        "rear.bump_stop_k=2e5",
+        "--set",
+        "rear.bump_stop_gap=0.02",
+    ];
+    let linear = run(&[]);
+    let r = run(&rebound);
+    let s = run(&stops);
+    let both = run(&[&rebound[..], &stops[..]].concat());
+    for (name, x) in [("rebound", r), ("stops", s)] {
+        assert!(x.0 > 1.2 * linear.0, "{name} aw {x:?} vs {linear:?}");
+        assert!(x.1 > 1.2 * linear.1, "{name} VDV {x:?} vs {linear:?}");
+        assert!(x.2 > 4.0 * linear.2, "{name} lift-offs {x:?} vs {linear:?}");
+        assert!(x.3 > linear.3, "{name} seat travel {x:?} vs {linear:?}");
+        assert!(
+            both.0 > x.0 && both.1 > x.1 && both.2 > x.2,
+            "{both:?} vs {name} {x:?}"
+        );
+    }
+}

@@ -71,7 +71,7 @@ fn state_space_refuses_nonlinear_elements_naming_the_solver_the_sites_and_the_al
     for part in [
         "solver = 3 (state space)",
         "linear car only",
-        "seat, front",
+        "seat, front suspension",
         "solver = 1 (Newmark",
         "2 (central differences)",
     ] {
@@ -112,7 +112,7 @@ fn central_differences_refuse_a_step_above_the_stiffest_limit() {
         format!("solver.step = {} s", Num(1.5 * stiff)),
         format!("stability limit {} s", Num(stiff)),
         format!("linearised car's limit is {} s", Num(linear)),
-        "front at their stiffest".to_string(),
+        "front suspension at their stiffest".to_string(),
         "solver = 1 (Newmark".to_string(),
     ] {
         assert!(err.contains(&part), "missing {part:?}: {err}");
@@ -155,7 +155,7 @@ fn exposure_runs_newmark_with_the_elements_and_their_effects_have_the_physical_d
     for v in [&rebound, &stop] {
         let n = &v["nonlinear_elements"];
         assert_eq!(n["solver"], "newmark", "{v}");
-        assert_eq!(n["sites"], "front");
+        assert_eq!(n["sites"], "front suspension");
         assert_eq!(n["step_s"], 0.001);
     }
     let get = |v: &Value, k: &str| v["run"][k].as_f64().unwrap();
@@ -180,7 +180,7 @@ fn exposure_runs_newmark_with_the_elements_and_their_effects_have_the_physical_d
     ]);
     assert!(ok, "{err}");
     assert!(
-        out.contains("Nonlinear elements of the front: integrated by Newmark"),
+        out.contains("Nonlinear elements of the front suspension: integrated by Newmark"),
         "{out}"
     );
 }
@@ -203,13 +203,13 @@ fn modes_and_frf_say_the_elements_are_linearised() {
         let text = with(&set, false);
         assert!(
             text.contains(
-                "the nonlinear elements of the rear are linearised about the static equilibrium"
+                "the nonlinear elements of the rear suspension are linearised about the static equilibrium"
             ),
             "{text}"
         );
         assert!(!with(&[], false).contains("linearised"));
         let v: Value = serde_json::from_str(&with(&set, true)).unwrap();
-        assert_eq!(v["nonlinear_elements"]["sites"], "rear", "{v}");
+        assert_eq!(v["nonlinear_elements"]["sites"], "rear suspension", "{v}");
         assert_eq!(
             v["nonlinear_elements"]["treatment"],
             "linearised about the static equilibrium"

@@ -249,7 +249,9 @@ fn the_elements_act_and_the_step_limit_is_the_stiffest() {
     });
     let e = ss.err().unwrap().to_string();
     assert!(
-        e.contains("state space") && e.contains("seat, front, rear") && e.contains("Newmark"),
+        e.contains("state space")
+            && e.contains("seat, front suspension, rear suspension")
+            && e.contains("Newmark"),
         "{e}"
     );
 }

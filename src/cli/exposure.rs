@@ -202,7 +202,7 @@ pub struct Report {
 /// elements; docs/domain.md section 6) at the drive's step.
 #[derive(Debug, Serialize)]
 pub struct NonlinearRun {
-    /// The sites whose elements are nonlinear ("front, seat").
+    /// The sites whose elements are nonlinear ("seat, front suspension").
     pub sites: String,
     /// The solver that ran ("newmark").
     pub solver: &'static str,

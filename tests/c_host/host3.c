@@ -133,10 +133,14 @@ static int model_exchange(const char *token) {
     CHECK(c != NULL);
     size_t nx = 0, nz = 99;
     CHECK(fmi3GetNumberOfContinuousStates(c, &nx) == fmi3OK && nx > 0 && nx <= 64);
-    CHECK(fmi3GetNumberOfEventIndicators(c, &nz) == fmi3OK && nz == 0);
-    fmi3Float64 x[64], dx[64], nominal[64];
+    /* Five nonlinear elements (seat, four suspensions) of 18 switching slots each; the paper's
+     * linear car uses none, and an unused slot reads 1: no event to locate. */
+    CHECK(fmi3GetNumberOfEventIndicators(c, &nz) == fmi3OK && nz == 90);
+    fmi3Float64 x[64], dx[64], nominal[64], z[90];
     CHECK(fmi3EnterInitializationMode(c, fmi3False, 0.0, 0.0, fmi3False, 0.0) == fmi3OK);
     CHECK(fmi3ExitInitializationMode(c) == fmi3OK); /* -> Event Mode */
+    CHECK(fmi3GetEventIndicators(c, z, nz) == fmi3OK);
+    for (size_t i = 0; i < nz; i++) CHECK(z[i] == 1.0);
     fmi3Boolean need = fmi3True, term = fmi3True, nominals = fmi3True, values = fmi3True, next = fmi3True;
     fmi3Float64 tnext = 0;
     CHECK(fmi3UpdateDiscreteStates(c, &need, &term, &nominals, &values, &next, &tnext) == fmi3OK);
