@@ -94,7 +94,12 @@ impl Calculated {
         let mats = Matrices::assemble(&cfg.vehicle);
         Ok(Self {
             modal: Modes::compute(&mats).natural_frequencies_hz,
-            cfd_max_step: cfd_max_step(&mats),
+            // With nonlinear elements, the limit of their stiffest configuration (as the
+            // simulator reports it).
+            cfd_max_step: match cfg.vehicle.elements.is_linear() {
+                true => cfd_max_step(&mats),
+                false => cfd_max_step(&Matrices::assemble(&crate::sim::stiffest_car(&cfg.vehicle))),
+            },
             f_static: static_tire_loads(&cfg.vehicle),
             expected: Expected::of(values),
         })
@@ -454,6 +459,18 @@ impl FmuModel for FullCar {
         vr::state_index(r)
             .map(|i| x[i])
             .or_else(|| vr::derivative_index(r).map(|i| dx[i]))
+    }
+
+    /// The elements' event indicators (FMI 3.0 variables) at the solver's current q, q', by the
+    /// functions Model Exchange evaluates.
+    fn event_indicators(&self, out: &mut [f64]) {
+        let k = self.sim.kinematics();
+        crate::sim::continuous::elements::indicators_of(
+            &self.sim.config().vehicle,
+            &k.q,
+            &k.qd,
+            out,
+        );
     }
 
     fn real_derivatives(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), u32> {

@@ -3,6 +3,7 @@
 
 use super::schema::*;
 use crate::comfort::three_axis::Highest;
+use crate::model::elements::PARAMETERS as ELEMENTS;
 use crate::model::params::{ParamInfo, PARAMETERS};
 use crate::sim::seat_axes::SeatAxesMetrics;
 use crate::sim::trade_offs::TradeOffs;
@@ -103,6 +104,9 @@ pub mod vr {
     pub const ROAD_V_FIRST: u32 = 380;
     /// The FMI 3.0 per-wheel arrays (road.z, road.v, ...) start here, in table order.
     pub const ARRAY_FIRST: u32 = 400;
+    /// The nonlinear elements' parameters (`model::elements::PARAMETERS`) start here, in
+    /// their table's order.
+    pub const ELEMENT_FIRST: u32 = 1000;
 
     /// Four per-wheel value references from `first` (fr, fl, rr, rl).
     const fn wheels(first: u32) -> Range<u32> {
@@ -144,19 +148,27 @@ pub mod vr {
     }
 }
 
-/// Names of the vehicle parameters (paper Table 1), the knowns the calculated parameters use.
-pub const FULLCAR_VEHICLE_NAMES: &[&str] = &names::<{ PARAMETERS.len() }>(PARAMETERS, &[]);
+/// Names of the vehicle parameters (paper Table 1) and its elements' (whose linearisation the
+/// matrices hold), the knowns the calculated parameters use.
+pub const FULLCAR_VEHICLE_NAMES: &[&str] = &names::<{ PARAMETERS.len() + ELEMENTS.len() }>(PARAMETERS, &[]);
 
-/// What solver.cfd_max_step depends on: the vehicle and which elements the couplings remove.
+/// What solver.cfd_max_step depends on: the vehicle with its elements (the stiffest they can
+/// get) and which elements the couplings remove.
 pub const CFD_LIMIT_DEPS: &[&str] =
-    &names::<{ PARAMETERS.len() + 2 }>(PARAMETERS, &["seat.coupling", "tire.coupling"]);
+    &names::<{ PARAMETERS.len() + ELEMENTS.len() + 2 }>(PARAMETERS, &["seat.coupling", "tire.coupling"]);
 
-/// The names of `params`, then `more`.
+/// The names of `params`, of the element parameters, then `more`.
 const fn names<const N: usize>(params: &[ParamInfo], more: &[&'static str]) -> [&'static str; N] {
     let mut out = [""; N];
     let mut i = 0;
     while i < N {
-        out[i] = if i < params.len() { params[i].name } else { more[i - params.len()] };
+        out[i] = if i < params.len() {
+            params[i].name
+        } else if i < params.len() + ELEMENTS.len() {
+            ELEMENTS[i - params.len()].info.name
+        } else {
+            more[i - params.len() - ELEMENTS.len()]
+        };
         i += 1;
     }
     out
@@ -218,21 +230,6 @@ const PARAMETER_VRS: &[(&str, u32)] = &[
     ("coupling.extrapolation", vr::COUPLING_EXTRAPOLATION),
 ];
 
-const fn same(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
-}
-
 /// How many of `study::PARAMETERS[..end]` are solver parameters.
 const fn solver_params_before(end: usize) -> usize {
     let (mut n, mut i) = (0, 0);
@@ -262,9 +259,12 @@ const fn parameter_vr(p: &study::Parameter, position: usize) -> u32 {
     if matches!(p.group, study::Group::SolverParameter) {
         return vr::SOLVER_PARAM_FIRST + solver_params_before(position) as u32;
     }
+    if matches!(p.group, study::Group::Element) {
+        return vr::ELEMENT_FIRST + (position - (study::PARAMETERS.len() - ELEMENTS.len())) as u32;
+    }
     let mut i = 0;
     while i < PARAMETER_VRS.len() {
-        if same(PARAMETER_VRS[i].0, p.name) {
+        if str_eq(PARAMETER_VRS[i].0, p.name) {
             return PARAMETER_VRS[i].1;
         }
         i += 1;
@@ -651,7 +651,7 @@ pub const FULLCAR_INFO: ModelInfo = ModelInfo {
         can_serialize_fmu_state: true,
         provides_directional_derivative: true,
         completed_integrator_step_not_needed: false,
-        event_indicators: &[],
+        event_indicators: super::fullcar_events::FULLCAR_EVENT_INDICATORS,
         output_knowns: FULLCAR_ME_OUTPUT_KNOWNS,
     }),
     units: FULLCAR_UNITS,
@@ -669,8 +669,26 @@ pub const FULLCAR_INFO: ModelInfo = ModelInfo {
     arrays: FULLCAR_ARRAYS,
 };
 
+/// An FMI 3.0 array over the ten points of one element curve (`model::elements::CURVE_POINTS`):
+/// the whole table in one set.
+macro_rules! curve_array {
+    ($name:literal, $k:literal, $desc:literal) => {
+        ArrayVar {
+            name: $name,
+            vr: vr::ARRAY_FIRST + $k,
+            description: $desc,
+            elements: &[
+                concat!($name, "1"), concat!($name, "2"), concat!($name, "3"), concat!($name, "4"),
+                concat!($name, "5"), concat!($name, "6"), concat!($name, "7"), concat!($name, "8"),
+                concat!($name, "9"), concat!($name, "10"),
+            ],
+        }
+    };
+}
+const _: () = assert!(crate::model::elements::CURVE_POINTS == 10, "curve_array! lists ten points");
+
 /// FMI 3.0 arrays of the per-wheel variables, element i being wheel i of the paper's order (fr,
-/// fl, rr, rl): one connection or one get in place of four. The scalar names stay (FMI 2.0 and
+/// fl, rr, rl): one connection or one get in place of four; and of the element curves' points. The scalar names stay (FMI 2.0 and
 /// hosts without arrays use them); an array and its elements are the same values.
 pub const FULLCAR_ARRAYS: &[ArrayVar] = &[
     ArrayVar { name: "road.z", vr: vr::ARRAY_FIRST, description: "Road heights under the wheels fr, fl, rr, rl (used when road.source = 0)", elements: &["road.z_fr", "road.z_fl", "road.z_rr", "road.z_rl"] },
@@ -683,4 +701,16 @@ pub const FULLCAR_ARRAYS: &[ArrayVar] = &[
     ArrayVar { name: "wheel.v_z", vr: vr::ARRAY_FIRST + 7, description: "Wheel hub vertical velocities fr, fl, rr, rl", elements: &["wheel_fr.v_z", "wheel_fl.v_z", "wheel_rr.v_z", "wheel_rl.v_z"] },
     ArrayVar { name: "wheel.road_v", vr: vr::ARRAY_FIRST + 8, description: "Road rates under the wheels fr, fl, rr, rl", elements: &["wheel_fr.road_v", "wheel_fl.road_v", "wheel_rr.road_v", "wheel_rl.road_v"] },
     ArrayVar { name: "tire.f_static", vr: vr::ARRAY_FIRST + 9, description: "Static tire loads fr, fl, rr, rl", elements: &["tire_fr.f_static", "tire_fl.f_static", "tire_rr.f_static", "tire_rl.f_static"] },
+    curve_array!("seat.damper_v", 10, "The seat damper curve's elongation rates (m/s, increasing; the first seat.damper_points are used)"),
+    curve_array!("seat.damper_f", 11, "The seat damper curve's forces (N, tension positive)"),
+    curve_array!("seat.spring_x", 12, "The seat spring curve's elongations from the static equilibrium (m, increasing; the first seat.spring_points are used)"),
+    curve_array!("seat.spring_f", 13, "The seat spring curve's forces over the static load (N)"),
+    curve_array!("front.damper_v", 14, "The front damper curve's elongation rates (m/s, increasing; the first front.damper_points are used)"),
+    curve_array!("front.damper_f", 15, "The front damper curve's forces (N, tension positive)"),
+    curve_array!("front.spring_x", 16, "The front spring curve's elongations from the static equilibrium (m, increasing; the first front.spring_points are used)"),
+    curve_array!("front.spring_f", 17, "The front spring curve's forces over the static load (N)"),
+    curve_array!("rear.damper_v", 18, "The rear damper curve's elongation rates (m/s, increasing; the first rear.damper_points are used)"),
+    curve_array!("rear.damper_f", 19, "The rear damper curve's forces (N, tension positive)"),
+    curve_array!("rear.spring_x", 20, "The rear spring curve's elongations from the static equilibrium (m, increasing; the first rear.spring_points are used)"),
+    curve_array!("rear.spring_f", 21, "The rear spring curve's forces over the static load (N)"),
 ];

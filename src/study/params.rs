@@ -10,6 +10,7 @@
 //! values against it, so a name, a range and a message are the same everywhere.
 
 use super::solver_row::SOLVER_DESCRIPTION;
+use crate::model::elements::{ElementParam, PARAMETERS as ELEMENT_PARAMETERS};
 use crate::model::params::{ParamInfo, Range, EXPOSURE_DURATION};
 use crate::model::VehicleParams;
 use crate::num::Num;
@@ -44,6 +45,9 @@ pub enum Group {
     Exposure,
     /// Co-simulation settings: which subsystems are external, and the port forces' hold.
     Coupling,
+    /// The nonlinear seat and suspension elements (`model::elements`; default the paper's
+    /// linear ones).
+    Element,
 }
 
 /// One parameter: everything the FMU row, `--set` and a study file need to know about it.
@@ -159,10 +163,34 @@ const fn solver_param_count(solvers: &[SolverInfo]) -> usize {
     n
 }
 
+/// The row of the element parameter `e` (an Integer for the curves' point counts).
+const fn element(e: &ElementParam) -> Parameter {
+    let p = &e.info;
+    let mut row = real(
+        p.name,
+        p.default,
+        p.unit,
+        p.range.min,
+        p.range.max,
+        Group::Element,
+        p.description,
+    );
+    if e.integer {
+        row.kind = Kind::Integer;
+    }
+    row
+}
+
 /// Every parameter: the vehicle (Table 1), `solver` and `solver.step`, the solvers' own
-/// parameters, then the other [`SETTINGS`] (the FMU table's order).
-pub const PARAMETERS: &[Parameter] =
-    &all::<{ crate::model::PARAMETERS.len() + solver_param_count(SOLVERS) + SETTINGS.len() }>();
+/// parameters, the other [`SETTINGS`], then the nonlinear elements (the FMU table's order).
+pub const PARAMETERS: &[Parameter] = &all::<
+    {
+        crate::model::PARAMETERS.len()
+            + solver_param_count(SOLVERS)
+            + SETTINGS.len()
+            + ELEMENT_PARAMETERS.len()
+    },
+>();
 
 const fn all<const N: usize>() -> [Parameter; N] {
     let vehicle_rows = crate::model::PARAMETERS;
@@ -201,6 +229,12 @@ const fn all<const N: usize>() -> [Parameter; N] {
     i = 2;
     while i < SETTINGS.len() {
         out[k] = SETTINGS[i];
+        k += 1;
+        i += 1;
+    }
+    i = 0;
+    while i < ELEMENT_PARAMETERS.len() {
+        out[k] = element(&ELEMENT_PARAMETERS[i]);
         k += 1;
         i += 1;
     }
@@ -245,6 +279,8 @@ pub enum ParameterError {
     Solver(SolverError),
     /// A road spectrum value the road refuses.
     Road(RoadError),
+    /// A nonlinear element's curve or combination (checked as a whole).
+    Element(crate::model::elements::ElementError),
 }
 
 impl ParameterError {
@@ -255,6 +291,7 @@ impl ParameterError {
             Self::OutOfRange { name, .. } | Self::Invalid { name, .. } => name,
             Self::Solver(_) => "solver",
             Self::Road(e) => e.field(),
+            Self::Element(e) => &e.name,
         }
     }
 }
@@ -307,6 +344,7 @@ impl fmt::Display for ParameterError {
             ),
             Self::Solver(e) => e.fmt(f),
             Self::Road(e) => e.fmt(f),
+            Self::Element(e) => e.fmt(f),
         }
     }
 }
@@ -404,6 +442,9 @@ impl ParameterSet {
         for p in crate::model::PARAMETERS {
             *(p.slot)(&mut v) = self.value(p.name);
         }
+        for e in ELEMENT_PARAMETERS {
+            *(e.info.slot)(&mut v) = self.value(e.info.name);
+        }
         v
     }
 
@@ -434,6 +475,11 @@ impl ParameterSet {
     /// the exposure time. The solver's own checks (Newmark's β with γ) run here; the road as a
     /// whole is checked where it is built ([`RoadSpec::validate`]).
     pub fn config(&self) -> Result<SimConfig, ParameterError> {
+        let vehicle = self.vehicle();
+        vehicle
+            .elements
+            .validate()
+            .map_err(ParameterError::Element)?;
         let solver = crate::solver::list::by_code(self.code("solver"))?
             .kind_with(|name| self.value(name))?;
         let road = match self.code("road.source") {
@@ -473,7 +519,7 @@ impl ParameterSet {
             }
         };
         Ok(SimConfig {
-            vehicle: self.vehicle(),
+            vehicle,
             solver,
             step: self.value("solver.step"),
             road,
